@@ -1,0 +1,26 @@
+# skyweave_add_component(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...] [TESTS ...])
+# One static library per component (skyweave_<name>, alias skyweave::<name>), warnings as errors,
+# public headers under include/skyweave/, and one gtest executable for the component's *_test.cpp files.
+set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+function(skyweave_target_defaults target)
+  target_compile_options(${target} PRIVATE ${SKYWEAVE_WARNINGS} -ffp-contract=off)
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+endfunction()
+
+function(skyweave_add_component name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS;TESTS;TEST_DEPS" ${ARGN})
+  add_library(skyweave_${name} STATIC ${ARG_SOURCES})
+  add_library(skyweave::${name} ALIAS skyweave_${name})
+  skyweave_target_defaults(skyweave_${name})
+  target_include_directories(skyweave_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(skyweave_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  if(SKYWEAVE_BUILD_TESTS AND ARG_TESTS)
+    add_executable(skyweave_${name}_tests ${ARG_TESTS})
+    skyweave_target_defaults(skyweave_${name}_tests)
+    target_include_directories(skyweave_${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(skyweave_${name}_tests PRIVATE skyweave_${name} ${ARG_TEST_DEPS} GTest::gtest_main GTest::gmock)
+    gtest_discover_tests(skyweave_${name}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
+endfunction()

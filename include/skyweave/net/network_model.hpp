@@ -1,0 +1,97 @@
+#pragma once
+// The network-model interface: the paper's Table 4 in skyweave's terms.
+//   submit()          = netDataReady: the NCU hands the model a packet at the current time
+//   advance_to()      = netSendData: the model delivers every packet due by then
+//   update_node()     = globalPositionChanged: the engine pushes each MAV's true position and velocity
+// Positions are NED metres in the scenario's shared local frame. A packet submitted at time t is never
+// delivered before the engine's next tick. Randomness comes only from the streams given at construction.
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "skyweave/core/geo.hpp"
+#include "skyweave/core/ids.hpp"
+#include "skyweave/core/time.hpp"
+
+namespace skyweave::net {
+
+using Payload = std::shared_ptr<const std::vector<uint8_t>>;
+
+struct Packet {
+  uint64_t id = 0;       // unique per run, assigned by the engine in submit order
+  MavId src = 0;
+  MavId dst = kBroadcastId;
+  Payload payload;
+  SimTime tx_time;
+  size_t size_bytes() const { return payload ? payload->size() : 0; }
+};
+
+/// A packet handed to a destination MAV, with what the model knows about its reception.
+struct Delivery {
+  uint64_t packet_id = 0;
+  MavId src = 0;
+  MavId dst = 0;        // the receiving MAV (never kBroadcastId)
+  Payload payload;
+  SimTime tx_time;
+  SimTime rx_time;
+  double rss_dbm = NAN;  // NaN where the model has no radio
+  double snr_db = NAN;   // SNR/SINR where the model has one
+  int hops = -1;         // -1 unknown; 1 = direct
+};
+
+/// One row of packets.csv: the fate of one packet at one intended receiver.
+struct PacketRecord {
+  uint64_t packet_id = 0;
+  MavId src = 0;
+  MavId dst = 0;  // the intended receiver (for broadcasts: each other MAV)
+  size_t size_bytes = 0;
+  SimTime tx_time;
+  std::optional<SimTime> rx_time;  // empty when lost
+  double distance_m = 0.0;         // 3-D distance at send time
+  double rss_dbm = NAN;
+  double snr_db = NAN;
+  int hops = -1;
+  bool delivered() const { return rx_time.has_value(); }
+};
+
+struct NodeState {
+  Vec3 position_ned_m = Vec3::Zero();
+  Vec3 velocity_ned_m_s = Vec3::Zero();
+};
+
+/// Per-MAV traffic counters (bytes put on the air), for overhead figures.
+struct TrafficCounters {
+  uint64_t data_tx_bytes = 0;
+  uint64_t routing_tx_bytes = 0;
+  uint64_t data_tx_packets = 0;
+  uint64_t routing_tx_packets = 0;
+};
+
+class NetworkModel {
+ public:
+  NetworkModel() = default;
+  NetworkModel(const NetworkModel&) = delete;
+  NetworkModel& operator=(const NetworkModel&) = delete;
+  virtual ~NetworkModel() = default;
+
+  /// Short registry name ("range", "wifi", "ns3").
+  virtual std::string name() const = 0;
+  /// Called once per MAV, in id order, before the first tick.
+  virtual void add_node(MavId id, const NodeState& initial) = 0;
+  /// globalPositionChanged: called every tick for every MAV, in id order, before submits.
+  virtual void update_node(MavId id, const NodeState& state) = 0;
+  /// netDataReady: queue a packet for transmission at packet.tx_time (the current time).
+  virtual void submit(const Packet& packet) = 0;
+  /// netSendData: advance the model to `until`, appending deliveries with rx_time <= until (in rx_time
+  /// order) and the packet records that became final.
+  virtual void advance_to(SimTime until, std::vector<Delivery>& deliveries, std::vector<PacketRecord>& records) = 0;
+  /// End of run: append records still pending (e.g. packets never received) as lost.
+  virtual void finish(SimTime end, std::vector<PacketRecord>& records) = 0;
+  /// Per-MAV traffic counters, where the model knows them (default: none).
+  virtual std::optional<TrafficCounters> counters(MavId) const { return std::nullopt; }
+};
+
+}  // namespace skyweave::net
