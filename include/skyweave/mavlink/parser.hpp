@@ -1,0 +1,61 @@
+#pragma once
+// Streaming MAVLink v1/v2 parser for one link direction. Holds one fixed frame-sized buffer, never allocates,
+// never reads past its input, and resynchronises after garbage: a candidate frame that fails (bad CRC, unknown
+// msgid, unknown incompat flag) costs only its magic byte, and scanning restarts at the byte after it.
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include "skyweave/mavlink/frame.hpp"
+
+namespace skyweave::mavlink {
+
+class Parser {
+ public:
+  struct Stats {
+    uint64_t frames_ok = 0;           // delivered frames
+    uint64_t crc_errors = 0;          // known msgid, checksum mismatch
+    uint64_t unknown_msgid = 0;       // CRC cannot be checked: skipped, not delivered
+    uint64_t bytes_dropped = 0;       // bytes not part of any delivered frame
+    uint64_t bad_incompat_flags = 0;  // v2 header with an incompat bit we do not understand
+  };
+
+  /// Feeds received bytes; calls on_frame(const Frame&) for each complete valid frame, in order. The Frame reference
+  /// is valid only during the call. Frames may span several feed() calls. on_frame must not call feed() re-entrantly.
+  template <class F>
+  void feed(std::span<const uint8_t> bytes, F&& on_frame) {
+    while (true) {
+      bytes = bytes.subspan(consume(bytes));
+      if (!frame_ready_) return;
+      on_frame(static_cast<const Frame&>(frame_));
+      release_frame();
+    }
+  }
+
+  const Stats& stats() const { return stats_; }
+  /// Bytes of an incomplete candidate frame currently held.
+  size_t buffered() const { return buffered_; }
+  /// Discards any partial frame (e.g. when a link is reset); stats are kept.
+  void reset();
+
+ private:
+  // Consumes input until a frame is ready (frame_ready_) or all input is used; returns the bytes consumed.
+  size_t consume(std::span<const uint8_t> in);
+  // Decides on the buffered candidate; returns false if more bytes are needed.
+  bool step();
+  // Drops the buffered magic byte and moves the buffer to the next magic byte, if any.
+  void resync();
+  void release_frame();
+
+  Frame frame_;           // frame_.raw doubles as the assembly buffer
+  size_t buffered_ = 0;   // bytes held in frame_.raw
+  size_t needed_ = 0;     // bytes the current candidate needs before the next decision
+  bool frame_ready_ = false;
+  Stats stats_;
+};
+
+/// Parses exactly one complete frame (as produced by encode or found in a FrameBuffer/tlog). nullopt if the bytes are
+/// not exactly one valid frame of a known message.
+std::optional<Frame> parse_frame(std::span<const uint8_t> bytes);
+
+}  // namespace skyweave::mavlink
