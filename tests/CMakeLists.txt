@@ -1,1 +1,1 @@
-# (component not yet built)
+add_subdirectory(integration)

@@ -1,1 +1,11 @@
-# (component not yet built)
+foreach(dep skyweave_agent skyweave_net skyweave_autopilot skyweave_mavlink)
+  if(NOT TARGET ${dep})
+    message(STATUS "skyweave: engine skipped until ${dep} exists")
+    return()
+  endif()
+endforeach()
+skyweave_add_component(engine
+  SOURCES scenario_loader.cpp simulation.cpp agent_host.cpp recorder.cpp
+  PUBLIC_DEPS skyweave::core skyweave::agent skyweave::net skyweave::autopilot skyweave::mavlink
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json
+  TESTS scenario_loader_test.cpp)

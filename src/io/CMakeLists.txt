@@ -1,1 +1,3 @@
-# (component not yet built)
+skyweave_add_component(io
+  SOURCES pacer.cpp
+  PUBLIC_DEPS skyweave::core Threads::Threads)

@@ -1,0 +1,41 @@
+// skyweave command line: run | validate | list. Exit status 0 ok, 2 bad input, 1 other failure.
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+#include <unistd.h>
+
+#include "run_command.hpp"
+
+namespace {
+constexpr const char* kVersion = "skyweave 0.1.0";
+}
+
+int main(int argc, char** argv) {
+  CLI::App app{"skyweave: deterministic emulator for swarms of networked drones (MAVLink, ns-3)"};
+  app.set_version_flag("--version", kVersion);
+  app.require_subcommand(1);
+
+  skyweave::apps::RunArgs run_args;
+  auto* run = app.add_subcommand("run", "Run a scenario and write its results to a run folder");
+  skyweave::apps::add_run_options(*run, run_args);
+
+  std::string validate_path;
+  auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
+  validate->add_option("scenario", validate_path, "Scenario YAML file")->required();
+
+  auto* list = app.add_subcommand("list", "List built-in missions and network models");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (*run) return skyweave::apps::run_scenario(run_args);
+  if (*validate) return skyweave::apps::validate_scenario(validate_path);
+  if (*list) return skyweave::apps::list_registered();
+  return 2;
+}

@@ -1,0 +1,147 @@
+#include "run_command.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "registries.hpp"
+#include "skyweave/engine/simulation.hpp"
+#include "skyweave/io/pacer.hpp"
+
+namespace skyweave::apps {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+void on_signal(int) { g_interrupted = true; }
+
+std::vector<engine::Override> parse_sets(const std::vector<std::string>& sets) {
+  std::vector<engine::Override> out;
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + s + ": expected key=value");
+    out.push_back({s.substr(0, eq), s.substr(eq + 1)});
+  }
+  return out;
+}
+
+std::string default_out_dir(const std::string& scenario_name) {
+  // the only wall-clock read that names something: the run folder (outputs inside stay deterministic)
+  std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
+  std::string base = "runs/" + scenario_name + "-" + buf;
+  std::string dir = base;
+  for (int i = 2; std::filesystem::exists(dir); ++i) dir = base + "-" + std::to_string(i);
+  return dir;
+}
+
+void print_progress(const engine::Progress& p, double wall_s, bool final_line) {
+  const double speed = wall_s > 0 ? p.now.seconds() / wall_s : 0.0;
+  std::fprintf(stderr, "\r  t=%8.1f s", p.now.seconds());
+  if (p.duration) std::fprintf(stderr, " / %.0f s", p.duration->seconds());
+  std::fprintf(stderr, "  %6.1fx real time  airborne %zu/%zu  missions done %zu/%zu  packets %llu\033[K", speed,
+               p.airborne, p.vehicles, p.agents_finished, p.agents_total,
+               static_cast<unsigned long long>(p.packets_sent));
+  if (final_line) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+void add_run_options(CLI::App& cmd, RunArgs& a) {
+  cmd.add_option("scenario", a.scenario, "Scenario YAML file (e.g. scenarios/three-mav.yaml)")->required();
+  cmd.add_option("--out", a.out_dir, "Run folder (default runs/<scenario>-<UTC timestamp>)");
+  cmd.add_option("--speed", a.speed, "max (as fast as possible) or a factor of real time, e.g. 1")->default_val("max");
+  cmd.add_option("--seed", a.seed, "Override the scenario's seed");
+  cmd.add_option("--set", a.sets, "Override a scenario field: key=value (e.g. network.range_m=80); repeatable");
+  cmd.add_flag("--quiet", a.quiet, "No progress line");
+  cmd.add_flag("--no-tlog", a.no_tlog, "Do not write mav-<id>.tlog files");
+}
+
+int run_scenario(const RunArgs& a) {
+  double factor = 0.0;  // 0 = max
+  if (a.speed != "max") {
+    char* end = nullptr;
+    factor = std::strtod(a.speed.c_str(), &end);
+    if (end == a.speed.c_str() || *end != '\0' || !(factor > 0.0) || factor > 1e6) {
+      std::cerr << "skyweave: --speed: expected 'max' or a positive factor, got '" << a.speed << "'\n";
+      return 2;
+    }
+  }
+  try {
+    const Registries reg = make_registries();
+    const engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets), a.seed);
+    engine::RunOptions opts;
+    opts.out_dir = a.out_dir.empty() ? default_out_dir(sc.name) : a.out_dir;
+    opts.write_tlogs = !a.no_tlog;
+    engine::Simulation sim(sc, reg.missions, reg.networks, opts);
+
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const bool tty = isatty(STDERR_FILENO) && !a.quiet;
+    std::cerr << "skyweave: running " << sc.name << " (" << sc.vehicles.size() << " MAVs, network " << sim.network_name()
+              << ", seed " << sc.seed << ", speed " << a.speed << ")\n";
+    io::Stopwatch wall;
+    std::optional<io::WallClockPacer> pacer;
+    if (factor > 0) pacer.emplace(factor);
+    double next_progress_s = 0.5;
+    while (sim.step()) {
+      if (g_interrupted) sim.request_stop();
+      if (pacer) pacer->wait_until(sim.now());
+      if (tty && wall.elapsed_s() >= next_progress_s) {
+        print_progress(sim.progress(), wall.elapsed_s(), false);
+        next_progress_s = wall.elapsed_s() + 0.25;
+      }
+    }
+    const double wall_s = wall.elapsed_s();
+    if (tty) print_progress(sim.progress(), wall_s, true);
+    sim.finish(wall_s);
+    const engine::Progress p = sim.progress();
+    std::printf("skyweave: %s finished at t=%.1f s in %.2f s wall (%.1fx real time)%s\n", sc.name.c_str(), p.now.seconds(),
+                wall_s, wall_s > 0 ? p.now.seconds() / wall_s : 0.0, g_interrupted ? " [interrupted]" : "");
+    std::printf("  missions finished %zu/%zu, packets sent %llu, delivered records %llu\n", p.agents_finished, p.agents_total,
+                static_cast<unsigned long long>(p.packets_sent), static_cast<unsigned long long>(p.packets_delivered));
+    std::printf("  results: %s/ (events.csv telemetry.csv packets.csv summary.json%s)\n", opts.out_dir.c_str(),
+                opts.write_tlogs ? " mav-<id>.tlog" : "");
+    return 0;
+  } catch (const ConfigError& e) {
+    std::cerr << "skyweave: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int validate_scenario(const std::string& path) {
+  try {
+    const Registries reg = make_registries();
+    const engine::ScenarioConfig sc = engine::load_scenario(path);
+    for (const auto& v : sc.vehicles) {
+      if (!v.mission.empty()) {
+        auto agent = reg.missions.create(v.mission, v.mission_params);
+        v.mission_params.reject_unused();
+      }
+    }
+    std::printf("%s: ok (%zu vehicles, network %s)\n", path.c_str(), sc.vehicles.size(), sc.network_model.c_str());
+    return 0;
+  } catch (const ConfigError& e) {
+    std::cerr << "skyweave: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int list_registered() {
+  const Registries reg = make_registries();
+  std::printf("missions:\n");
+  for (const auto& [name, desc] : reg.missions.list()) std::printf("  %-22s %s\n", name.c_str(), desc.c_str());
+  std::printf("network models:\n");
+  for (const auto& name : reg.networks.names()) std::printf("  %s\n", name.c_str());
+  return 0;
+}
+
+}  // namespace skyweave::apps

@@ -1,0 +1,60 @@
+#pragma once
+// The typed scenario: parsed and validated once from YAML (see docs/scenario-format.md), immutable after.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "skyweave/core/geo.hpp"
+#include "skyweave/core/ids.hpp"
+#include "skyweave/core/settings.hpp"
+#include "skyweave/core/time.hpp"
+
+namespace skyweave::engine {
+
+struct VehicleConfig {
+  MavId id = 0;
+  double north_m = 0.0;  // start offset from the scenario home
+  double east_m = 0.0;
+  double yaw_deg = 0.0;
+  std::string mission;   // registered mission name; empty = none (vehicle waits for a ground station)
+  Settings mission_params;
+  Duration start_delay;  // agent start time
+  std::vector<std::pair<std::string, double>> autopilot_params;  // ArduPilot NAME -> value
+  std::string where;     // "file:line" of the vehicle entry
+};
+
+struct ScenarioConfig {
+  std::string name;
+  std::string description;
+  std::string source_path;
+  uint64_t seed = 1;
+  std::optional<Duration> duration;  // none = run until stopped (or until every mission is done)
+  bool stop_when_done = true;        // end once every agent has finished and every vehicle is disarmed
+  GeoPoint home{43.000755, -78.776023, 180.0};
+  double loop_rate_hz = 400.0;
+  double telemetry_rate_hz = 10.0;
+  std::string network_model = "range";
+  Settings network{"network"};
+  std::vector<VehicleConfig> vehicles;  // sorted by id, ids unique
+};
+
+/// `--set key=value` overrides, applied to the YAML tree before validation ("network.range_m=80",
+/// "vehicles.0.params.loiter_s=10").
+struct Override {
+  std::string key;
+  std::string value;
+};
+
+/// Loads and validates a scenario. Throws ConfigError "file:line: field 'x': problem" on bad input.
+ScenarioConfig load_scenario(const std::string& path, const std::vector<Override>& overrides = {},
+                             std::optional<uint64_t> seed_override = std::nullopt);
+/// The same from YAML text (tests); `name_for_errors` stands in for the file name.
+ScenarioConfig parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
+                              const std::vector<Override>& overrides = {},
+                              std::optional<uint64_t> seed_override = std::nullopt);
+/// Reads an ArduPilot .parm file ("NAME VALUE" or "NAME,VALUE", '#' comments).
+std::vector<std::pair<std::string, double>> load_parm_file(const std::string& path);
+
+}  // namespace skyweave::engine

@@ -1,0 +1,105 @@
+#pragma once
+// The emulation engine: the single owner of simulated time. One Simulation holds one MAV object per
+// vehicle (flight controller + agent), the network model and the run's recorder.
+//
+// Tick pipeline at time t = k * loop period (integer nanoseconds), in this order:
+//   1. Deliver   network model advanced to t; deliveries queued as events at their receive time
+//   2. Agents    events with time <= t run in (time, insertion) order: agent timers, packet deliveries;
+//                then each MCU reads the frames its flight controller produced in the previous tick
+//   3. Autopilot each flight controller reads the agent's (and ground stations') frames and steps
+//   4. Network   true positions pushed to the model; packets sent during phase 2 submitted with tx time t
+//   5. Record    telemetry rows, flight events, packet records (read-only)
+// MAVs are visited in id order in every phase, so results never depend on container iteration order.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "skyweave/core/time.hpp"
+#include "skyweave/engine/scenario.hpp"
+
+namespace skyweave::agent {
+class MissionRegistry;
+}
+namespace skyweave::net {
+class NetworkRegistry;
+class NetworkModel;
+}
+namespace skyweave::autopilot {
+class Copter;
+}
+
+namespace skyweave::engine {
+
+struct RunOptions {
+  std::string out_dir;     // run folder; created if missing
+  bool write_tlogs = true;
+};
+
+/// A snapshot for progress displays.
+struct Progress {
+  SimTime now;
+  std::optional<Duration> duration;
+  size_t vehicles = 0;
+  size_t airborne = 0;
+  size_t armed = 0;
+  size_t agents_finished = 0;
+  size_t agents_total = 0;
+  uint64_t packets_sent = 0;
+  uint64_t packets_delivered = 0;
+};
+
+/// Something outside the simulation that exchanges MAVLink with flight controllers (ground-station
+/// links in src/io). Called once per tick between phases 2 and 3; it must not read the wall clock to
+/// make decisions that change the simulation other than passing bytes.
+class LiveLink {
+ public:
+  virtual ~LiveLink() = default;
+  virtual void exchange(SimTime now) = 0;
+};
+
+class MavObject;
+class Recorder;
+
+class Simulation {
+ public:
+  Simulation(const ScenarioConfig& scenario, const agent::MissionRegistry& missions,
+             const net::NetworkRegistry& networks, RunOptions options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances one tick. Returns false once the run is over (duration reached or every mission done).
+  bool step();
+  /// Ends the run: flushes outputs and writes summary.json. `wall_seconds` is reported, never used.
+  void finish(double wall_seconds);
+  /// Asks the run to end at the next tick (e.g. Ctrl-C).
+  void request_stop() { stop_requested_ = true; }
+
+  SimTime now() const { return now_; }
+  Duration tick() const { return tick_; }
+  Progress progress() const;
+  const ScenarioConfig& scenario() const { return scenario_; }
+  const std::string& out_dir() const { return options_.out_dir; }
+  const std::string& network_name() const;
+
+  /// Flight controllers by vehicle id, for ground-station links.
+  std::vector<MavId> vehicle_ids() const;
+  autopilot::Copter& copter(MavId id);
+  void add_live_link(LiveLink* link) { live_links_.push_back(link); }
+
+ private:
+  bool finished_condition() const;
+
+  ScenarioConfig scenario_;
+  RunOptions options_;
+  Duration tick_;
+  SimTime now_;
+  bool stop_requested_ = false;
+  struct Core;
+  std::unique_ptr<Core> core_;
+  std::vector<LiveLink*> live_links_;
+};
+
+}  // namespace skyweave::engine

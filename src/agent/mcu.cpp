@@ -1,0 +1,314 @@
+// The MCU speaks plain MAVLink v2 to whatever flight controller sits on the other end of the transport.
+#include "skyweave/agent/mcu.hpp"
+
+#include <cmath>
+#include <deque>
+
+#include "skyweave/mavlink/codec.hpp"
+#include "skyweave/mavlink/enums.hpp"
+#include "skyweave/mavlink/messages.hpp"
+#include "skyweave/mavlink/parser.hpp"
+
+namespace skyweave::agent {
+
+const char* to_string(CommandResult r) {
+  switch (r) {
+    case CommandResult::Accepted: return "ACCEPTED";
+    case CommandResult::TemporarilyRejected: return "TEMPORARILY_REJECTED";
+    case CommandResult::Denied: return "DENIED";
+    case CommandResult::Unsupported: return "UNSUPPORTED";
+    case CommandResult::Failed: return "FAILED";
+    case CommandResult::InProgress: return "IN_PROGRESS";
+    case CommandResult::Cancelled: return "CANCELLED";
+    case CommandResult::Timeout: return "TIMEOUT";
+  }
+  return "?";
+}
+
+const char* copter_mode_name(uint32_t m) {
+  switch (m) {
+    case 0: return "STABILIZE";
+    case 1: return "ACRO";
+    case 2: return "ALT_HOLD";
+    case 3: return "AUTO";
+    case 4: return "GUIDED";
+    case 5: return "LOITER";
+    case 6: return "RTL";
+    case 7: return "CIRCLE";
+    case 9: return "LAND";
+    case 11: return "DRIFT";
+    case 13: return "SPORT";
+    case 14: return "FLIP";
+    case 15: return "AUTOTUNE";
+    case 16: return "POSHOLD";
+    case 17: return "BRAKE";
+    case 18: return "THROW";
+    case 19: return "AVOID_ADSB";
+    case 20: return "GUIDED_NOGPS";
+    case 21: return "SMART_RTL";
+    case 22: return "FLOWHOLD";
+    case 23: return "FOLLOW";
+    case 24: return "ZIGZAG";
+    case 25: return "SYSTEMID";
+    case 26: return "AUTOROTATE";
+    case 27: return "AUTO_RTL";
+    case 28: return "TURTLE";
+  }
+  return "UNKNOWN";
+}
+
+namespace {
+constexpr Duration kHeartbeatPeriod = Duration::s(1);
+constexpr Duration kLinkTimeout = Duration::ms(3500);  // as QGroundControl
+
+CommandResult from_mav_result(uint8_t r) {
+  switch (r) {
+    case 0: return CommandResult::Accepted;
+    case 1: return CommandResult::TemporarilyRejected;
+    case 2: return CommandResult::Denied;
+    case 3: return CommandResult::Unsupported;
+    case 4: return CommandResult::Failed;
+    case 5: return CommandResult::InProgress;
+    case 6: return CommandResult::Cancelled;
+    default: return CommandResult::Failed;
+  }
+}
+}  // namespace
+
+struct Mcu::Impl {
+  Impl(MavlinkTransport& t, Options o) : transport(t), options(o), sender(o.own_sysid, o.own_compid) {}
+
+  struct Pending {
+    mavlink::CommandLong cmd;
+    ResultCallback done;
+  };
+
+  MavlinkTransport& transport;
+  Options options;
+  mavlink::Sender sender;
+  mavlink::Parser parser;
+  mavlink::FrameBuffer scratch;
+  std::deque<Pending> queue;  // front is in flight when in_flight
+  bool in_flight = false;
+  int attempts = 0;
+  SimTime sent_at;
+  SimTime now;
+  SimTime last_heartbeat_tx;
+  bool heartbeat_sent = false;
+  SimTime last_heartbeat_rx;
+  uint64_t frames_ok = 0;
+
+  template <class M>
+  void send(const M& msg) {
+    scratch.clear();
+    sender.send(msg, scratch);
+    transport.write(scratch.bytes());
+  }
+
+  void send_front() {
+    Pending& p = queue.front();
+    p.cmd.confirmation = static_cast<uint8_t>(attempts);
+    send(p.cmd);
+    in_flight = true;
+    sent_at = now;
+    ++attempts;
+  }
+
+  void complete_front(CommandResult r) {
+    Pending p = std::move(queue.front());
+    queue.pop_front();
+    in_flight = false;
+    attempts = 0;
+    if (p.done) p.done(r);
+    if (!queue.empty() && !in_flight) send_front();
+  }
+
+  void enqueue(uint16_t command, const std::array<float, 7>& params, ResultCallback done) {
+    mavlink::CommandLong c{};
+    c.param1 = params[0];
+    c.param2 = params[1];
+    c.param3 = params[2];
+    c.param4 = params[3];
+    c.param5 = params[4];
+    c.param6 = params[5];
+    c.param7 = params[6];
+    c.command = command;
+    c.target_system = options.target_sysid;
+    c.target_component = options.target_compid;
+    queue.push_back({c, std::move(done)});
+    if (!in_flight) send_front();
+  }
+};
+
+Mcu::Mcu(MavlinkTransport& transport, Options options) : impl_(std::make_unique<Impl>(transport, options)) {}
+Mcu::~Mcu() = default;
+
+uint64_t Mcu::frames_received() const { return impl_->parser.stats().frames_ok; }
+uint64_t Mcu::frames_dropped() const {
+  const auto& s = impl_->parser.stats();
+  return s.crc_errors + s.unknown_msgid + s.bad_incompat_flags;
+}
+
+void Mcu::on_bytes(std::span<const uint8_t> bytes, SimTime now) {
+  Impl& m = *impl_;
+  m.now = now;
+  const VehicleState before = state_;
+  m.parser.feed(bytes, [&](const mavlink::Frame& f) {
+    if (f.sysid != m.options.target_sysid || f.compid != m.options.target_compid) return;
+    switch (f.msgid) {
+      case mavlink::Heartbeat::kId: {
+        const auto h = mavlink::decode<mavlink::Heartbeat>(f);
+        state_.armed = (h->base_mode & 128) != 0;
+        state_.custom_mode = h->custom_mode;
+        state_.system_status = h->system_status;
+        state_.connected = true;
+        m.last_heartbeat_rx = now;
+        break;
+      }
+      case mavlink::ExtendedSysState::kId:
+        state_.landed_state = mavlink::decode<mavlink::ExtendedSysState>(f)->landed_state;
+        break;
+      case mavlink::GlobalPositionInt::kId: {
+        const auto g = mavlink::decode<mavlink::GlobalPositionInt>(f);
+        telemetry_.position = {g->lat * 1e-7, g->lon * 1e-7, g->alt * 1e-3};
+        telemetry_.relative_alt_m = g->relative_alt * 1e-3;
+        telemetry_.velocity_ned_m_s = Vec3(g->vx * 0.01, g->vy * 0.01, g->vz * 0.01);
+        if (g->hdg != 65535) telemetry_.heading_deg = g->hdg * 0.01;
+        telemetry_.position_time = now;
+        telemetry_.has_position = true;
+        break;
+      }
+      case mavlink::Attitude::kId: {
+        const auto a = mavlink::decode<mavlink::Attitude>(f);
+        telemetry_.roll_rad = a->roll;
+        telemetry_.pitch_rad = a->pitch;
+        telemetry_.yaw_rad = a->yaw;
+        break;
+      }
+      case mavlink::VfrHud::kId: {
+        const auto v = mavlink::decode<mavlink::VfrHud>(f);
+        telemetry_.groundspeed_m_s = v->groundspeed;
+        telemetry_.climb_m_s = v->climb;
+        break;
+      }
+      case mavlink::SysStatus::kId: {
+        const auto s = mavlink::decode<mavlink::SysStatus>(f);
+        telemetry_.battery_voltage_v = s->voltage_battery * 1e-3;
+        telemetry_.battery_current_a = s->current_battery < 0 ? 0.0 : s->current_battery * 0.01;
+        telemetry_.battery_remaining_pct = s->battery_remaining;
+        break;
+      }
+      case mavlink::ScaledPressure::kId: {
+        const auto p = mavlink::decode<mavlink::ScaledPressure>(f);
+        telemetry_.pressure_hpa = p->press_abs;
+        telemetry_.temperature_c = p->temperature * 0.01;
+        break;
+      }
+      case mavlink::GpsRawInt::kId:
+        telemetry_.gps_fix_type = mavlink::decode<mavlink::GpsRawInt>(f)->fix_type;
+        break;
+      case mavlink::HomePosition::kId: {
+        const auto h = mavlink::decode<mavlink::HomePosition>(f);
+        telemetry_.home = GeoPoint{h->latitude * 1e-7, h->longitude * 1e-7, h->altitude * 1e-3};
+        break;
+      }
+      case mavlink::CommandAck::kId: {
+        const auto a = mavlink::decode<mavlink::CommandAck>(f);
+        if (m.in_flight && a->command == m.queue.front().cmd.command) {
+          if (a->result == 5) {  // IN_PROGRESS: keep waiting for the final ack
+            m.sent_at = now;
+          } else {
+            m.complete_front(from_mav_result(a->result));
+          }
+        }
+        break;
+      }
+      default:
+        break;
+    }
+  });
+  if (!(before == state_) && state_cb_) state_cb_(before, state_);
+}
+
+void Mcu::poll(SimTime now) {
+  Impl& m = *impl_;
+  m.now = now;
+  if (!m.heartbeat_sent || now - m.last_heartbeat_tx >= kHeartbeatPeriod) {
+    mavlink::Heartbeat hb{};
+    hb.type = 18;       // MAV_TYPE_ONBOARD_CONTROLLER
+    hb.autopilot = 8;   // MAV_AUTOPILOT_INVALID
+    hb.system_status = 4;
+    hb.mavlink_version = 3;
+    m.send(hb);
+    m.last_heartbeat_tx = now;
+    m.heartbeat_sent = true;
+  }
+  if (state_.connected && now - m.last_heartbeat_rx > kLinkTimeout) {
+    const VehicleState before = state_;
+    state_.connected = false;
+    if (state_cb_) state_cb_(before, state_);
+  }
+  if (m.in_flight && now - m.sent_at >= m.options.ack_timeout) {
+    if (m.attempts > m.options.max_retries) {
+      m.complete_front(CommandResult::Timeout);
+    } else {
+      m.send_front();
+    }
+  }
+}
+
+void Mcu::arm(ResultCallback done) { impl_->enqueue(400, {1, 0, 0, 0, 0, 0, 0}, std::move(done)); }
+
+void Mcu::disarm(ResultCallback done, bool force) {
+  impl_->enqueue(400, {0, force ? 21196.0f : 0.0f, 0, 0, 0, 0, 0}, std::move(done));
+}
+
+void Mcu::set_mode(CopterMode mode, ResultCallback done) { set_mode(static_cast<uint32_t>(mode), std::move(done)); }
+
+void Mcu::set_mode(uint32_t custom_mode, ResultCallback done) {
+  // base_mode must carry MAV_MODE_FLAG_CUSTOM_MODE_ENABLED for ArduPilot to honour custom_mode
+  impl_->enqueue(176, {1, static_cast<float>(custom_mode), 0, 0, 0, 0, 0}, std::move(done));
+}
+
+void Mcu::takeoff(double rel_alt_m, ResultCallback done) {
+  impl_->enqueue(22, {0, 0, 0, NAN, NAN, NAN, static_cast<float>(rel_alt_m)}, std::move(done));
+}
+
+void Mcu::land(ResultCallback done) { impl_->enqueue(21, {0, 0, 0, NAN, NAN, NAN, NAN}, std::move(done)); }
+
+void Mcu::return_to_launch(ResultCallback done) { impl_->enqueue(20, {0, 0, 0, 0, 0, 0, 0}, std::move(done)); }
+
+void Mcu::set_message_interval(uint32_t msgid, Duration interval, ResultCallback done) {
+  const float us = interval <= Duration() ? -1.0f : static_cast<float>(interval.count_ns() / 1000);
+  impl_->enqueue(511, {static_cast<float>(msgid), us, 0, 0, 0, 0, 0}, std::move(done));
+}
+
+void Mcu::command_long(uint16_t command, const std::array<float, 7>& params, ResultCallback done) {
+  impl_->enqueue(command, params, std::move(done));
+}
+
+namespace {
+mavlink::SetPositionTargetGlobalInt position_target(const Mcu::Options& o, double lat, double lon, double alt, uint8_t frame,
+                                                    SimTime now) {
+  mavlink::SetPositionTargetGlobalInt t{};
+  t.time_boot_ms = now.millis();
+  t.lat_int = static_cast<int32_t>(std::lround(lat * 1e7));
+  t.lon_int = static_cast<int32_t>(std::lround(lon * 1e7));
+  t.alt = static_cast<float>(alt);
+  t.type_mask = 0x0DF8;  // position only (velocity, acceleration, yaw, yaw rate ignored)
+  t.target_system = o.target_sysid;
+  t.target_component = o.target_compid;
+  t.coordinate_frame = frame;
+  return t;
+}
+}  // namespace
+
+void Mcu::go_to(const GeoPoint& target) {
+  impl_->send(position_target(impl_->options, target.lat_deg, target.lon_deg, target.alt_m, 5, impl_->now));
+}
+
+void Mcu::go_to_relative(double lat_deg, double lon_deg, double rel_alt_m) {
+  impl_->send(position_target(impl_->options, lat_deg, lon_deg, rel_alt_m, 6, impl_->now));
+}
+
+}  // namespace skyweave::agent

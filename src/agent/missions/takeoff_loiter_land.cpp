@@ -1,0 +1,140 @@
+// The paper's "takeoff, loiter and land" mission. A MAV waits (unless it is the first), arms, climbs to
+// altitude_m, flies east_m/north_m from where it started, loiters loiter_s while telling MAV `notify`
+// once a second, then lands. A waiting MAV starts when it first hears from another MAV.
+#include "takeoff_loiter_land.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace skyweave::agent {
+namespace {
+
+class TakeoffLoiterLand final : public Agent {
+ public:
+  explicit TakeoffLoiterLand(const Settings& p)
+      : altitude_m_(p.get_double_in("altitude_m", 5.0, 1.0, 500.0)),
+        east_m_(p.get_double("east_m", 5.0)),
+        north_m_(p.get_double("north_m", 0.0)),
+        loiter_s_(p.get_double_in("loiter_s", 20.0, 0.0, 1e6)),
+        wait_for_message_(p.get_bool("wait_for_message", false)),
+        notify_(static_cast<int>(p.get_int("notify", -1))),
+        reach_tolerance_m_(p.get_double_in("reach_tolerance_m", 0.5, 0.05, 50.0)),
+        message_(p.get_string("message", "hello")) {}
+
+  void on_start(AgentContext& ctx) override {
+    if (notify_ < 0) notify_ = ctx.id() + 1;
+    if (!wait_for_message_) begin(ctx, "start");
+    else ctx.lu().log("waiting", "for a message from another MAV");
+  }
+
+  void on_packet(AgentContext& ctx, const ReceivedPacket& p) override {
+    if (phase_ == Phase::Waiting && wait_for_message_) begin(ctx, "message from MAV " + std::to_string(p.src));
+  }
+
+  void on_tick(AgentContext& ctx) override {
+    const Telemetry& t = ctx.mcu().telemetry();
+    switch (phase_) {
+      case Phase::Climbing:
+        if (t.relative_alt_m >= altitude_m_ - 0.25) {
+          phase_ = Phase::Transit;
+          ctx.lu().log("reached_altitude", fmt_m(t.relative_alt_m));
+          const GeoPoint target = LocalFrame(origin_).to_geo(Vec3(north_m_, east_m_, 0.0));
+          target_ = target;
+          ctx.mcu().go_to_relative(target.lat_deg, target.lon_deg, altitude_m_);
+        }
+        break;
+      case Phase::Transit: {
+        const Vec3 d = LocalFrame(target_).to_ned(GeoPoint{t.position.lat_deg, t.position.lon_deg, target_.alt_m});
+        if (std::hypot(d.x(), d.y()) <= reach_tolerance_m_) {
+          phase_ = Phase::Loiter;
+          ctx.lu().log("loiter_start", fmt_m(std::hypot(d.x(), d.y())));
+          notify_once(ctx);
+          ctx.schedule_after(Duration::from_seconds(loiter_s_), [this, &ctx] { land(ctx); });
+        }
+        break;
+      }
+      case Phase::Loiter:
+        if (ctx.now() >= next_notify_) notify_once(ctx);
+        break;
+      case Phase::Landing:
+        if (ctx.mcu().state().connected && !ctx.mcu().state().armed) {
+          phase_ = Phase::Done;
+          ctx.finish("completed");
+        }
+        break;
+      default:
+        break;
+    }
+  }
+
+ private:
+  enum class Phase { Waiting, Arming, Climbing, Transit, Loiter, Landing, Done };
+
+  static std::string fmt_m(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f m", v);
+    return buf;
+  }
+
+  void begin(AgentContext& ctx, const std::string& why) {
+    phase_ = Phase::Arming;
+    ctx.lu().log("mission_start", why);
+    const Telemetry& t = ctx.mcu().telemetry();
+    origin_ = t.has_position ? GeoPoint{t.position.lat_deg, t.position.lon_deg, t.position.alt_m} : GeoPoint{};
+    ctx.mcu().set_mode(CopterMode::Guided, [this, &ctx](CommandResult r) { check(ctx, "set GUIDED", r); });
+    ctx.mcu().arm([this, &ctx](CommandResult r) {
+      if (!check(ctx, "arm", r)) return;
+      ctx.mcu().takeoff(altitude_m_, [this, &ctx](CommandResult r2) {
+        if (!check(ctx, "takeoff", r2)) return;
+        if (!ctx.mcu().telemetry().has_position) {
+          ctx.finish("failed: no position telemetry");
+          return;
+        }
+        if (origin_.lat_deg == 0.0 && origin_.lon_deg == 0.0) origin_ = ctx.mcu().telemetry().position;
+        phase_ = Phase::Climbing;
+      });
+    });
+  }
+
+  bool check(AgentContext& ctx, const char* what, CommandResult r) {
+    if (r == CommandResult::Accepted) return true;
+    ctx.lu().log("command_failed", std::string(what) + ": " + to_string(r));
+    phase_ = Phase::Done;
+    ctx.finish(std::string("failed: ") + what + " " + to_string(r));
+    return false;
+  }
+
+  void notify_once(AgentContext& ctx) {
+    next_notify_ = ctx.now() + Duration::s(1);
+    if (notify_ <= 0) return;
+    ctx.ncu().send(static_cast<MavId>(notify_), message_);
+  }
+
+  void land(AgentContext& ctx) {
+    if (phase_ != Phase::Loiter) return;
+    phase_ = Phase::Landing;
+    ctx.lu().log("loiter_end");
+    ctx.mcu().land([this, &ctx](CommandResult r) { check(ctx, "land", r); });
+  }
+
+  double altitude_m_, east_m_, north_m_, loiter_s_;
+  bool wait_for_message_;
+  int notify_;
+  double reach_tolerance_m_;
+  std::string message_;
+  Phase phase_ = Phase::Waiting;
+  GeoPoint origin_;
+  GeoPoint target_;
+  SimTime next_notify_;
+};
+
+}  // namespace
+
+void register_takeoff_loiter_land(MissionRegistry& r) {
+  r.add("takeoff-loiter-land",
+        "The paper's mission: take off to altitude_m, fly east_m, loiter loiter_s while messaging MAV `notify` "
+        "each second, land. wait_for_message: true starts it when another MAV is first heard.",
+        [](const Settings& p) { return std::make_unique<TakeoffLoiterLand>(p); });
+}
+
+}  // namespace skyweave::agent

@@ -1,0 +1,73 @@
+#pragma once
+// Writes a run's outputs as the run goes: events.csv, telemetry.csv, packets.csv (flushed every
+// simulated second, so a crash loses at most the last moments) and summary.json at the end.
+// Number formatting is fixed-precision printf, so identical runs give byte-identical files.
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "skyweave/core/geo.hpp"
+#include "skyweave/core/ids.hpp"
+#include "skyweave/core/time.hpp"
+#include "skyweave/net/network_model.hpp"
+
+namespace skyweave::engine {
+
+struct TelemetryRow {
+  MavId mav = 0;
+  GeoPoint position;
+  double rel_alt_m = 0;
+  Vec3 velocity_ned_m_s = Vec3::Zero();
+  double roll_deg = 0, pitch_deg = 0, yaw_deg = 0;
+  std::string mode;
+  bool armed = false;
+};
+
+class CsvFile {
+ public:
+  CsvFile(const std::string& path, const char* header);
+  ~CsvFile();
+  CsvFile(const CsvFile&) = delete;
+  CsvFile& operator=(const CsvFile&) = delete;
+  std::FILE* get() { return f_; }
+  void flush() { std::fflush(f_); }
+
+ private:
+  std::FILE* f_ = nullptr;
+};
+
+class Recorder {
+ public:
+  explicit Recorder(const std::string& out_dir);
+
+  void event(SimTime t, MavId mav, const std::string& kind, const std::string& detail);
+  void telemetry(SimTime t, const TelemetryRow& row);
+  void packet(const net::PacketRecord& r);
+  /// Called once per tick; flushes files once per simulated second.
+  void maybe_flush(SimTime t);
+  void flush_all();
+
+  struct MavSummary {
+    std::map<std::string, std::vector<double>> event_times_s;  // kind -> times
+    double flight_time_s = 0.0;
+    std::string outcome;
+  };
+  std::map<MavId, MavSummary>& mav_summaries() { return mavs_; }
+  uint64_t packets_recorded() const { return packet_rows_; }
+  uint64_t packets_delivered() const { return delivered_rows_; }
+
+ private:
+  CsvFile events_;
+  CsvFile telemetry_;
+  CsvFile packets_;
+  SimTime last_flush_;
+  std::map<MavId, MavSummary> mavs_;
+  uint64_t packet_rows_ = 0;
+  uint64_t delivered_rows_ = 0;
+};
+
+/// Quotes a CSV field when it contains a comma, quote or newline.
+std::string csv_field(const std::string& s);
+
+}  // namespace skyweave::engine

@@ -1,0 +1,340 @@
+// Scenario YAML -> ScenarioConfig. Every error names file, line and field; unknown keys are errors so
+// typos never pass silently.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "skyweave/engine/scenario.hpp"
+
+namespace skyweave::engine {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  std::string where(const YAML::Node& n) const {
+    const auto m = n.Mark();
+    if (m.line < 0) return file_;
+    return file_ + ":" + std::to_string(m.line + 1);
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& problem) const {
+    throw ConfigError(where(n) + ": field '" + field + "': " + problem);
+  }
+  void require_map(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsMap()) fail(n, field, "expected a mapping (key: value lines)");
+  }
+  void check_keys(const YAML::Node& map, const std::string& ctx, const std::set<std::string>& allowed) const {
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, ctx.empty() ? key : ctx + "." + key, "unknown field; expected one of: " + list);
+      }
+    }
+  }
+  std::string scalar(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar()) fail(n, field, "expected a single value");
+    return n.Scalar();
+  }
+  double number(const YAML::Node& n, const std::string& field) const {
+    const std::string s = scalar(n, field);
+    char* end = nullptr;
+    const double d = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || !std::isfinite(d)) fail(n, field, "expected a number, got '" + s + "'");
+    return d;
+  }
+  double number_in(const YAML::Node& n, const std::string& field, double lo, double hi) const {
+    const double d = number(n, field);
+    if (d < lo || d > hi) {
+      std::ostringstream os;
+      os << "value " << d << " is outside [" << lo << ", " << hi << "]";
+      fail(n, field, os.str());
+    }
+    return d;
+  }
+  long long integer(const YAML::Node& n, const std::string& field, long long lo, long long hi) const {
+    const std::string s = scalar(n, field);
+    char* end = nullptr;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (s.empty() || *end != '\0') fail(n, field, "expected an integer, got '" + s + "'");
+    if (v < lo || v > hi) fail(n, field, "value " + s + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  }
+  bool boolean(const YAML::Node& n, const std::string& field) const {
+    const std::string s = scalar(n, field);
+    if (s == "true" || s == "yes" || s == "on") return true;
+    if (s == "false" || s == "no" || s == "off") return false;
+    fail(n, field, "expected true or false, got '" + s + "'");
+  }
+  // nested mapping -> flat dotted Settings keys, remembering each value's line
+  void flatten(const YAML::Node& n, const std::string& prefix, Settings& out) const {
+    if (n.IsMap()) {
+      for (const auto& kv : n) {
+        const std::string key = kv.first.as<std::string>();
+        flatten(kv.second, prefix.empty() ? key : prefix + "." + key, out);
+      }
+    } else if (n.IsSequence()) {
+      size_t i = 0;
+      for (const auto& item : n) flatten(item, prefix + "." + std::to_string(i++), out);
+    } else if (n.IsScalar()) {
+      out.set(prefix, n.Scalar(), where(n));
+    } else if (n.IsNull()) {
+      out.set(prefix, "", where(n));
+    }
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+void apply_override(YAML::Node root, const Override& o, const std::string& file) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream is(o.key);
+  while (std::getline(is, part, '.')) parts.push_back(part);
+  if (parts.empty() || o.key.empty()) throw ConfigError("--set " + o.key + "=" + o.value + ": empty key");
+  YAML::Node node = root;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    const std::string& p = parts[i];
+    if (node.IsSequence()) {
+      char* end = nullptr;
+      const long idx = std::strtol(p.c_str(), &end, 10);
+      if (*end != '\0' || idx < 0 || static_cast<size_t>(idx) >= node.size())
+        throw ConfigError("--set " + o.key + ": '" + p + "' is not an index of the list in " + file);
+      node.reset(node[static_cast<size_t>(idx)]);
+    } else {
+      if (node[p].IsDefined() && !node[p].IsMap() && !node[p].IsSequence())
+        throw ConfigError("--set " + o.key + ": '" + p + "' is a single value in " + file + ", it has no fields");
+      if (!node[p].IsDefined()) node[p] = YAML::Node(YAML::NodeType::Map);
+      node.reset(node[p]);
+    }
+  }
+  YAML::Node value = YAML::Load(o.value);
+  if (node.IsSequence()) {
+    char* end = nullptr;
+    const long idx = std::strtol(parts.back().c_str(), &end, 10);
+    if (*end != '\0' || idx < 0 || static_cast<size_t>(idx) >= node.size())
+      throw ConfigError("--set " + o.key + ": bad list index '" + parts.back() + "'");
+    node[static_cast<size_t>(idx)] = value;
+  } else {
+    node[parts.back()] = value;
+  }
+}
+
+std::vector<std::pair<std::string, double>> parse_autopilot_map(const Reader& r, const YAML::Node& n, const std::string& field) {
+  r.require_map(n, field);
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& kv : n) {
+    const std::string name = kv.first.as<std::string>();
+    out.emplace_back(name, r.number(kv.second, field + "." + name));
+  }
+  return out;
+}
+
+std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, size_t index, MavId next_id,
+                                         const std::string& base_dir) {
+  const std::string ctx = "vehicles." + std::to_string(index);
+  r.require_map(v, ctx);
+  r.check_keys(v, ctx, {"id", "count", "north_m", "east_m", "yaw_deg", "spacing_north_m", "spacing_east_m", "columns",
+                        "mission", "params", "start_s", "autopilot", "defaults"});
+  const long long count = v["count"] ? r.integer(v["count"], ctx + ".count", 1, 65000) : 1;
+  const long long first_id = v["id"] ? r.integer(v["id"], ctx + ".id", 1, 65534) : next_id;
+  VehicleConfig base;
+  base.where = r.where(v);
+  base.north_m = v["north_m"] ? r.number(v["north_m"], ctx + ".north_m") : 0.0;
+  base.east_m = v["east_m"] ? r.number(v["east_m"], ctx + ".east_m") : 0.0;
+  base.yaw_deg = v["yaw_deg"] ? r.number_in(v["yaw_deg"], ctx + ".yaw_deg", -360, 360) : 0.0;
+  base.mission = v["mission"] ? r.scalar(v["mission"], ctx + ".mission") : "";
+  if (v["start_s"]) base.start_delay = Duration::from_seconds(r.number_in(v["start_s"], ctx + ".start_s", 0, 1e9));
+  if (v["defaults"]) {
+    std::string path = r.scalar(v["defaults"], ctx + ".defaults");
+    if (!path.empty() && path[0] != '/') path = base_dir + path;
+    try {
+      base.autopilot_params = load_parm_file(path);
+    } catch (const ConfigError& e) {
+      r.fail(v["defaults"], ctx + ".defaults", e.what());
+    }
+  }
+  if (v["autopilot"]) {
+    auto extra = parse_autopilot_map(r, v["autopilot"], ctx + ".autopilot");
+    base.autopilot_params.insert(base.autopilot_params.end(), extra.begin(), extra.end());
+  }
+  const double sn = v["spacing_north_m"] ? r.number(v["spacing_north_m"], ctx + ".spacing_north_m") : (count > 1 ? 9.0 : 0.0);
+  const double se = v["spacing_east_m"] ? r.number(v["spacing_east_m"], ctx + ".spacing_east_m") : 0.0;
+  const long long columns = v["columns"] ? r.integer(v["columns"], ctx + ".columns", 1, 65000) : count;
+  if (first_id + count - 1 > 65534) r.fail(v, ctx + ".count", "ids would exceed 65534");
+
+  std::vector<VehicleConfig> out;
+  for (long long k = 0; k < count; ++k) {
+    VehicleConfig c = base;
+    c.id = static_cast<MavId>(first_id + k);
+    c.north_m = base.north_m + sn * static_cast<double>(k / columns);
+    c.east_m = base.east_m + se * static_cast<double>(k % columns);
+    if (columns == count) {  // a line: spacing applies along both axes
+      c.north_m = base.north_m + sn * static_cast<double>(k);
+      c.east_m = base.east_m + se * static_cast<double>(k);
+    }
+    c.mission_params = Settings("vehicle " + std::to_string(c.id) + " mission '" + c.mission + "' params");
+    if (v["params"]) {
+      r.require_map(v["params"], ctx + ".params");
+      r.flatten(v["params"], "", c.mission_params);
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::string& base_dir) {
+  ScenarioConfig sc;
+  sc.source_path = r.file();
+  if (!root.IsMap()) throw ConfigError(r.file() + ": the scenario must be a YAML mapping (name:, vehicles:, ...)");
+  r.check_keys(root, "", {"name", "description", "seed", "duration_s", "stop_when_done", "home", "loop_rate_hz",
+                          "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults"});
+  if (!root["name"]) throw ConfigError(r.file() + ": missing required field 'name'");
+  sc.name = r.scalar(root["name"], "name");
+  if (sc.name.empty() || sc.name.find('/') != std::string::npos) r.fail(root["name"], "name", "must be non-empty and contain no '/'");
+  if (root["description"]) sc.description = r.scalar(root["description"], "description");
+  if (root["seed"]) sc.seed = static_cast<uint64_t>(r.integer(root["seed"], "seed", 0, INT64_MAX));
+  if (root["duration_s"]) {
+    const auto& d = root["duration_s"];
+    if (d.IsScalar() && (d.Scalar() == "none" || d.Scalar() == "unlimited")) {
+      sc.duration.reset();
+    } else {
+      sc.duration = Duration::from_seconds(r.number_in(d, "duration_s", 0.001, 1e7));
+    }
+  } else {
+    sc.duration = Duration::s(600);
+  }
+  if (root["stop_when_done"]) sc.stop_when_done = r.boolean(root["stop_when_done"], "stop_when_done");
+  if (root["home"]) {
+    const auto& h = root["home"];
+    r.require_map(h, "home");
+    r.check_keys(h, "home", {"lat_deg", "lon_deg", "alt_m"});
+    if (h["lat_deg"]) sc.home.lat_deg = r.number_in(h["lat_deg"], "home.lat_deg", -89.9, 89.9);
+    if (h["lon_deg"]) sc.home.lon_deg = r.number_in(h["lon_deg"], "home.lon_deg", -180, 180);
+    if (h["alt_m"]) sc.home.alt_m = r.number_in(h["alt_m"], "home.alt_m", -500, 9000);
+  }
+  if (root["loop_rate_hz"]) sc.loop_rate_hz = r.number_in(root["loop_rate_hz"], "loop_rate_hz", 50, 2000);
+  if (root["telemetry_rate_hz"]) sc.telemetry_rate_hz = r.number_in(root["telemetry_rate_hz"], "telemetry_rate_hz", 0.1, 400);
+  if (root["network"]) {
+    const auto& n = root["network"];
+    r.require_map(n, "network");
+    r.flatten(n, "", sc.network);
+    sc.network_model = sc.network.get_string("model", "range");
+  }
+  std::vector<std::pair<std::string, double>> common;
+  if (root["defaults"]) {
+    std::string path = r.scalar(root["defaults"], "defaults");
+    if (!path.empty() && path[0] != '/') path = base_dir + path;
+    try {
+      common = load_parm_file(path);
+    } catch (const ConfigError& e) {
+      r.fail(root["defaults"], "defaults", e.what());
+    }
+  }
+  if (root["autopilot"]) {
+    auto extra = parse_autopilot_map(r, root["autopilot"], "autopilot");
+    common.insert(common.end(), extra.begin(), extra.end());
+  }
+  if (!root["vehicles"] || !root["vehicles"].IsSequence() || root["vehicles"].size() == 0)
+    throw ConfigError(r.where(root["vehicles"] ? root["vehicles"] : root) + ": field 'vehicles': expected a non-empty list");
+  MavId next_id = 1;
+  std::set<MavId> seen;
+  size_t index = 0;
+  for (const auto& v : root["vehicles"]) {
+    for (auto& c : parse_vehicle(r, v, index, next_id, base_dir)) {
+      if (!seen.insert(c.id).second) r.fail(v, "vehicles." + std::to_string(index) + ".id", "duplicate vehicle id " + std::to_string(c.id));
+      c.autopilot_params.insert(c.autopilot_params.begin(), common.begin(), common.end());
+      next_id = static_cast<MavId>(c.id + 1);
+      sc.vehicles.push_back(std::move(c));
+    }
+    ++index;
+  }
+  std::sort(sc.vehicles.begin(), sc.vehicles.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  return sc;
+}
+
+ScenarioConfig parse_node(YAML::Node root, const std::string& file, const std::string& base_dir,
+                          const std::vector<Override>& overrides, std::optional<uint64_t> seed_override) {
+  for (const auto& o : overrides) apply_override(root, o, file);
+  Reader r(file);
+  ScenarioConfig sc = parse_root(root, r, base_dir);
+  if (seed_override) sc.seed = *seed_override;
+  return sc;
+}
+
+}  // namespace
+
+ScenarioConfig parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
+                              const std::vector<Override>& overrides, std::optional<uint64_t> seed_override) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(name_for_errors + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  try {
+    return parse_node(root, name_for_errors, "", overrides, seed_override);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(name_for_errors + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+ScenarioConfig load_scenario(const std::string& path, const std::vector<Override>& overrides,
+                             std::optional<uint64_t> seed_override) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const auto slash = path.find_last_of('/');
+  const std::string base_dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  YAML::Node root;
+  try {
+    root = YAML::Load(ss.str());
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  try {
+    return parse_node(root, path, base_dir, overrides, seed_override);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+std::vector<std::pair<std::string, double>> load_parm_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open parameter file");
+  std::vector<std::pair<std::string, double>> out;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::replace(line.begin(), line.end(), '\t', ' ');
+    std::istringstream ls(line);
+    std::string name, value, extra;
+    if (!(ls >> name)) continue;
+    const std::string where = path + ":" + std::to_string(lineno);
+    if (!(ls >> value)) throw ConfigError(where + ": parameter '" + name + "' has no value (expected NAME VALUE)");
+    if (ls >> extra) throw ConfigError(where + ": parameter '" + name + "': unexpected text '" + extra + "'");
+    char* end = nullptr;
+    const double d = std::strtod(value.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(d)) throw ConfigError(where + ": parameter '" + name + "': '" + value + "' is not a number");
+    for (char c : name)
+      if (!(std::isupper(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_'))
+        throw ConfigError(where + ": '" + name + "' is not an ArduPilot parameter name");
+    out.emplace_back(name, d);
+  }
+  return out;
+}
+
+}  // namespace skyweave::engine

@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "skyweave/engine/scenario.hpp"
+
+namespace skyweave::engine {
+namespace {
+
+const char* kGood = R"(name: t
+seed: 7
+duration_s: 60
+home: {lat_deg: 43.0, lon_deg: -78.0, alt_m: 100}
+network:
+  model: range
+  range_m: 50
+vehicles:
+  - id: 1
+    mission: takeoff-loiter-land
+    params: {altitude_m: 5}
+  - count: 3
+    north_m: 9
+    spacing_north_m: 9
+    mission: takeoff-loiter-land
+    params: {wait_for_message: true}
+)";
+
+std::string error_of(const std::string& yaml, const std::vector<Override>& o = {}) {
+  try {
+    (void)parse_scenario(yaml, "s.yaml", o);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioLoader, ParsesVehiclesCountShorthandAndNetwork) {
+  const ScenarioConfig sc = parse_scenario(kGood, "s.yaml");
+  EXPECT_EQ(sc.name, "t");
+  EXPECT_EQ(sc.seed, 7u);
+  ASSERT_TRUE(sc.duration);
+  EXPECT_EQ(*sc.duration, Duration::s(60));
+  ASSERT_EQ(sc.vehicles.size(), 4u);
+  EXPECT_EQ(sc.vehicles[1].id, 2);
+  EXPECT_DOUBLE_EQ(sc.vehicles[1].north_m, 9.0);
+  EXPECT_DOUBLE_EQ(sc.vehicles[3].north_m, 27.0);
+  EXPECT_EQ(sc.vehicles[3].id, 4);
+  EXPECT_EQ(sc.vehicles[3].mission_params.get_string("wait_for_message", ""), "true");
+  EXPECT_EQ(sc.network_model, "range");
+  EXPECT_DOUBLE_EQ(sc.network.get_double("range_m", 0), 50.0);
+}
+
+TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
+  EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    nrth_m: 3\n"),
+            "s.yaml:4: field 'vehicles.0.nrth_m': unknown field; expected one of: autopilot, columns, count, defaults, "
+            "east_m, id, mission, north_m, params, spacing_east_m, spacing_north_m, start_s, yaw_deg");
+  EXPECT_EQ(error_of("name: t\nseed: abc\nvehicles: [{id: 1}]\n"), "s.yaml:2: field 'seed': expected an integer, got 'abc'");
+  EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n  - id: 1\n"), "s.yaml:4: field 'vehicles.1.id': duplicate vehicle id 1");
+  EXPECT_EQ(error_of("name: t\nhome: {lat_deg: 95}\nvehicles: [{id: 1}]\n"),
+            "s.yaml:2: field 'home.lat_deg': value 95 is outside [-89.9, 89.9]");
+  EXPECT_NE(error_of("name: t\nvehicles: [\n").find("s.yaml:"), std::string::npos);  // syntax error has a line
+  EXPECT_EQ(error_of("name: t\n"), "s.yaml:1: field 'vehicles': expected a non-empty list");
+}
+
+TEST(ScenarioLoader, OverridesAndSeed) {
+  const ScenarioConfig sc = parse_scenario(kGood, "s.yaml", {{"network.range_m", "80"}, {"vehicles.0.params.altitude_m", "7"},
+                                                            {"network.latency_ms", "3"}},
+                                           99);
+  EXPECT_DOUBLE_EQ(sc.network.get_double("range_m", 0), 80.0);
+  EXPECT_DOUBLE_EQ(sc.network.get_double("latency_ms", 0), 3.0);
+  EXPECT_DOUBLE_EQ(sc.vehicles[0].mission_params.get_double("altitude_m", 0), 7.0);
+  EXPECT_EQ(sc.seed, 99u);
+  EXPECT_NE(error_of(kGood, {{"vehicles.9.id", "3"}}), "");
+  EXPECT_NE(error_of(kGood, {{"seed.x", "3"}}), "");
+}
+
+TEST(ScenarioLoader, ParmFiles) {
+  const std::string path = ::testing::TempDir() + "/t.parm";
+  {
+    std::ofstream f(path);
+    f << "# comment\nWPNAV_SPEED 500\nRTL_ALT,2000  # trailing\n\n";
+  }
+  const auto p = load_parm_file(path);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].first, "WPNAV_SPEED");
+  EXPECT_DOUBLE_EQ(p[1].second, 2000);
+  {
+    std::ofstream f(path);
+    f << "WPNAV_SPEED fast\n";
+  }
+  try {
+    (void)load_parm_file(path);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.parm:1"), std::string::npos);
+  }
+}
+
+TEST(ScenarioLoader, ShippedScenariosLoad) {
+  const char* src = std::getenv("SKYWEAVE_SOURCE_DIR");
+  ASSERT_NE(src, nullptr);
+  const ScenarioConfig sc = load_scenario(std::string(src) + "/scenarios/three-mav.yaml");
+  EXPECT_EQ(sc.vehicles.size(), 3u);
+  EXPECT_DOUBLE_EQ(sc.vehicles[2].north_m, 18.0);
+}
+
+}  // namespace
+}  // namespace skyweave::engine

@@ -1,0 +1,333 @@
+#include "skyweave/engine/simulation.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "agent_host.hpp"
+#include "recorder.hpp"
+#include "skyweave/agent/agent.hpp"
+#include "skyweave/autopilot/copter.hpp"
+#include "skyweave/core/assert.hpp"
+#include "skyweave/core/event_queue.hpp"
+#include "skyweave/core/rng.hpp"
+#include "skyweave/mavlink/tlog.hpp"
+#include "skyweave/net/registry.hpp"
+
+namespace skyweave::engine {
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+}
+
+/// The paper's MAV object: one flight controller, one agent, and the MAVLink link between them.
+class MavObject {
+ public:
+  MavObject(const VehicleConfig& cfg, const LocalFrame& scenario_frame, std::unique_ptr<AgentHost> host,
+            const autopilot::CopterConfig& copter_cfg)
+      : config_(cfg),
+        home_offset_ned_(cfg.north_m, cfg.east_m, 0.0),
+        frame_(copter_cfg.home),
+        copter_(copter_cfg),
+        host_(std::move(host)) {
+    (void)scenario_frame;
+    agent_channel_ = copter_.open_channel();
+  }
+
+  const VehicleConfig& config() const { return config_; }
+  autopilot::Copter& copter() { return copter_; }
+  AgentHost& host() { return *host_; }
+  autopilot::Copter::ChannelId agent_channel() const { return agent_channel_; }
+  Vec3 position_scenario_ned() const { return home_offset_ned_ + copter_.truth().position_ned_m; }
+  const LocalFrame& frame() const { return frame_; }
+  std::unique_ptr<mavlink::TlogWriter> tlog;
+  bool was_airborne = false;
+  SimTime airborne_since;
+  double flight_time_s = 0.0;
+
+ private:
+  VehicleConfig config_;
+  Vec3 home_offset_ned_;
+  LocalFrame frame_;
+  autopilot::Copter copter_;
+  std::unique_ptr<AgentHost> host_;
+  autopilot::Copter::ChannelId agent_channel_ = 0;
+};
+
+struct Simulation::Core {
+  Core(const ScenarioConfig& sc, const std::string& out_dir)
+      : streams(sc.seed), frame(sc.home), recorder(out_dir) {}
+  RngStreams streams;
+  LocalFrame frame;
+  EventQueue events;
+  Recorder recorder;
+  std::unique_ptr<net::NetworkModel> network;
+  std::vector<std::unique_ptr<MavObject>> mavs;  // sorted by id
+  std::map<MavId, MavObject*> by_id;
+  struct Outgoing {
+    uint64_t id;
+    MavId src, dst;
+    net::Payload payload;
+  };
+  std::vector<Outgoing> outgoing;
+  std::vector<net::Delivery> deliveries;
+  std::vector<net::PacketRecord> records;
+  uint64_t next_packet_id = 1;
+  uint64_t packets_sent = 0;
+  uint64_t packets_delivered = 0;
+  Duration telemetry_period;
+  SimTime next_telemetry;
+  std::string network_name;
+};
+
+Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegistry& missions,
+                       const net::NetworkRegistry& networks, RunOptions options)
+    : scenario_(scenario), options_(std::move(options)), tick_(Duration::from_hz(scenario.loop_rate_hz)) {
+  std::filesystem::create_directories(options_.out_dir);
+  core_ = std::make_unique<Core>(scenario_, options_.out_dir);
+  Core& c = *core_;
+  c.telemetry_period = Duration::from_hz(scenario_.telemetry_rate_hz);
+  c.next_telemetry = SimTime() + c.telemetry_period;
+
+  // network model first: its settings errors should surface before anything flies
+  Settings net_settings = scenario_.network;
+  (void)net_settings.get_string("model", "range");
+  if (!net_settings.has("pcap_dir")) net_settings.set("pcap_dir", options_.out_dir, "engine");
+  c.network = networks.create(scenario_.network_model, net::ModelContext{net_settings, c.streams});
+  c.network_name = c.network->name();
+
+  for (const VehicleConfig& v : scenario_.vehicles) {
+    std::unique_ptr<agent::Agent> mission;
+    if (!v.mission.empty()) {
+      mission = missions.create(v.mission, v.mission_params);
+      v.mission_params.reject_unused();
+    } else {
+      v.mission_params.reject_unused();
+    }
+    autopilot::CopterConfig cc;
+    cc.sysid = static_cast<uint8_t>(v.id <= 255 ? v.id : 1 + (v.id - 1) % 255);
+    cc.home = c.frame.to_geo(Vec3(v.north_m, v.east_m, 0.0));
+    cc.home.alt_m = scenario_.home.alt_m;
+    cc.initial_yaw_deg = v.yaw_deg;
+    cc.loop_rate_hz = scenario_.loop_rate_hz;
+    cc.param_overrides = v.autopilot_params;
+    AgentHost::Services services{c.events, now_,
+                                 [this](MavId src, MavId dst, std::span<const uint8_t> payload) {
+                                   Core& k = *core_;
+                                   const uint64_t id = k.next_packet_id++;
+                                   k.outgoing.push_back(
+                                       {id, src, dst, std::make_shared<const std::vector<uint8_t>>(payload.begin(), payload.end())});
+                                   return id;
+                                 },
+                                 c.recorder};
+    auto host = std::make_unique<AgentHost>(v.id, cc.sysid, std::move(mission), v.start_delay, services);
+    auto mav = std::make_unique<MavObject>(v, c.frame, std::move(host), cc);
+    if (options_.write_tlogs)
+      mav->tlog = std::make_unique<mavlink::TlogWriter>(options_.out_dir + "/mav-" + std::to_string(v.id) + ".tlog");
+    c.by_id[v.id] = mav.get();
+    c.mavs.push_back(std::move(mav));
+  }
+  for (auto& m : c.mavs) {
+    net::NodeState s;
+    s.position_ned_m = m->position_scenario_ned();
+    c.network->add_node(m->config().id, s);
+    m->host().schedule_start();
+    c.recorder.mav_summaries()[m->config().id];
+  }
+}
+
+Simulation::~Simulation() = default;
+
+const std::string& Simulation::network_name() const { return core_->network_name; }
+
+std::vector<MavId> Simulation::vehicle_ids() const {
+  std::vector<MavId> ids;
+  for (const auto& m : core_->mavs) ids.push_back(m->config().id);
+  return ids;
+}
+
+autopilot::Copter& Simulation::copter(MavId id) {
+  auto it = core_->by_id.find(id);
+  SKYWEAVE_ASSERT(it != core_->by_id.end(), "unknown vehicle id");
+  return it->second->copter();
+}
+
+bool Simulation::finished_condition() const {
+  if (stop_requested_) return true;
+  if (scenario_.duration && now_ - SimTime() >= *scenario_.duration) return true;
+  if (!scenario_.stop_when_done) return false;
+  bool any_mission = false;
+  for (const auto& m : core_->mavs) {
+    if (!m->host().has_mission()) continue;
+    any_mission = true;
+    if (!m->host().finished() || m->copter().truth().armed) return false;
+  }
+  return any_mission;
+}
+
+bool Simulation::step() {
+  if (finished_condition()) return false;
+  Core& c = *core_;
+  const SimTime t = now_ + tick_;
+  const SimTime previous = now_;
+
+  // 1. deliver: everything the network model has due by t becomes an event at its receive time
+  c.deliveries.clear();
+  c.records.clear();
+  c.network->advance_to(t, c.deliveries, c.records);
+  for (const net::Delivery& d : c.deliveries) {
+    auto it = c.by_id.find(d.dst);
+    if (it == c.by_id.end()) continue;
+    MavObject* mav = it->second;
+    const SimTime at = std::max(d.rx_time, previous);
+    c.events.schedule(at, [mav, d] { mav->host().deliver(d); });
+  }
+  for (const auto& r : c.records) {
+    c.recorder.packet(r);
+    if (r.delivered()) ++c.packets_delivered;
+  }
+
+  // 2. agents: timers and deliveries in time order, then each MCU reads last tick's telemetry
+  c.events.run_until(t, now_);
+  now_ = t;
+  for (auto& m : c.mavs) {
+    mavlink::FrameBuffer& from_fc = m->copter().outbox(m->agent_channel());
+    if (m->tlog) from_fc.for_each_frame([&](std::span<const uint8_t> f) { m->tlog->write(kSimEpochUnixUs + t.micros(), f); });
+    m->host().from_flight_controller(from_fc.bytes());
+    from_fc.clear();
+  }
+  for (LiveLink* l : live_links_) l->exchange(t);
+
+  // 3. autopilot: commands in, one control + physics step
+  for (auto& m : c.mavs) {
+    mavlink::FrameBuffer& to_fc = m->host().to_flight_controller();
+    if (!to_fc.empty()) {
+      if (m->tlog) to_fc.for_each_frame([&](std::span<const uint8_t> f) { m->tlog->write(kSimEpochUnixUs + t.micros(), f); });
+      m->copter().receive(m->agent_channel(), to_fc.bytes());
+      to_fc.clear();
+    }
+    m->copter().step(t);
+  }
+
+  // 4. network: true positions, then this tick's packets (tx time t)
+  for (auto& m : c.mavs) {
+    net::NodeState s;
+    s.position_ned_m = m->position_scenario_ned();
+    s.velocity_ned_m_s = m->copter().truth().velocity_ned_m_s;
+    c.network->update_node(m->config().id, s);
+  }
+  for (auto& o : c.outgoing) {
+    net::Packet p;
+    p.id = o.id;
+    p.src = o.src;
+    p.dst = o.dst;
+    p.payload = std::move(o.payload);
+    p.tx_time = t;
+    c.network->submit(p);
+    ++c.packets_sent;
+  }
+  c.outgoing.clear();
+
+  // 5. record
+  for (auto& m : c.mavs) {
+    auto& events = m->copter().events();
+    for (const auto& e : events) c.recorder.event(e.time, m->config().id, e.kind, e.detail);
+    events.clear();
+    const auto& truth = m->copter().truth();
+    if (truth.airborne && !m->was_airborne) m->airborne_since = t;
+    if (!truth.airborne && m->was_airborne) m->flight_time_s += (t - m->airborne_since).seconds();
+    m->was_airborne = truth.airborne;
+  }
+  if (t >= c.next_telemetry) {
+    for (auto& m : c.mavs) {
+      const auto& truth = m->copter().truth();
+      TelemetryRow row;
+      row.mav = m->config().id;
+      row.position = m->frame().to_geo(truth.position_ned_m);
+      row.rel_alt_m = -truth.position_ned_m.z();
+      row.velocity_ned_m_s = truth.velocity_ned_m_s;
+      row.roll_deg = truth.roll_rad * kRadToDeg;
+      row.pitch_deg = truth.pitch_rad * kRadToDeg;
+      row.yaw_deg = truth.yaw_rad * kRadToDeg;
+      row.mode = truth.mode_name;
+      row.armed = truth.armed;
+      c.recorder.telemetry(t, row);
+    }
+    c.next_telemetry = c.next_telemetry + c.telemetry_period;
+  }
+  c.recorder.maybe_flush(t);
+  return true;
+}
+
+Progress Simulation::progress() const {
+  Progress p;
+  p.now = now_;
+  p.duration = scenario_.duration;
+  p.vehicles = core_->mavs.size();
+  for (const auto& m : core_->mavs) {
+    const auto& t = m->copter().truth();
+    p.airborne += t.airborne ? 1 : 0;
+    p.armed += t.armed ? 1 : 0;
+    if (m->host().has_mission()) {
+      ++p.agents_total;
+      p.agents_finished += m->host().finished() ? 1 : 0;
+    }
+  }
+  p.packets_sent = core_->packets_sent;
+  p.packets_delivered = core_->packets_delivered;
+  return p;
+}
+
+void Simulation::finish(double wall_seconds) {
+  Core& c = *core_;
+  c.records.clear();
+  c.network->finish(now_, c.records);
+  for (const auto& r : c.records) {
+    c.recorder.packet(r);
+    if (r.delivered()) ++c.packets_delivered;
+  }
+  for (auto& m : c.mavs) {
+    if (m->was_airborne) m->flight_time_s += (now_ - m->airborne_since).seconds();
+    if (m->tlog) m->tlog->flush();
+  }
+  c.recorder.flush_all();
+
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario_.name;
+  j["scenario_file"] = scenario_.source_path;
+  j["seed"] = scenario_.seed;
+  j["network_model"] = c.network_name;
+  j["loop_rate_hz"] = scenario_.loop_rate_hz;
+  j["sim_time_s"] = now_.seconds();
+  j["wall_time_s"] = wall_seconds;
+  j["speed_x_real_time"] = wall_seconds > 0 ? now_.seconds() / wall_seconds : 0.0;
+  j["packets_sent"] = c.packets_sent;
+  j["packet_records"] = c.recorder.packets_recorded();
+  j["packet_records_delivered"] = c.recorder.packets_delivered();
+  bool all_done = true;
+  auto& mavs = j["mavs"];
+  for (auto& m : c.mavs) {
+    const MavId id = m->config().id;
+    auto& s = c.recorder.mav_summaries()[id];
+    nlohmann::ordered_json mj;
+    mj["id"] = id;
+    mj["mission"] = m->config().mission;
+    mj["outcome"] = m->host().outcome();
+    mj["mission_finished"] = m->host().finished();
+    mj["flight_time_s"] = m->flight_time_s;
+    nlohmann::ordered_json ev = nlohmann::ordered_json::object();
+    for (const auto& [kind, times] : s.event_times_s) ev[kind] = times;
+    mj["events"] = ev;
+    if (m->host().has_mission() && !m->host().finished()) all_done = false;
+    mavs.push_back(mj);
+  }
+  j["all_missions_finished"] = all_done;
+  std::FILE* f = std::fopen((options_.out_dir + "/summary.json").c_str(), "w");
+  if (f) {
+    const std::string text = j.dump(2);
+    std::fputs(text.c_str(), f);
+    std::fputc('\n', f);
+    std::fclose(f);
+  }
+}
+
+}  // namespace skyweave::engine
