@@ -11,6 +11,7 @@
 
 #include "registries.hpp"
 #include "skyweave/engine/simulation.hpp"
+#include "skyweave/io/gcs_links.hpp"
 #include "skyweave/io/pacer.hpp"
 
 namespace skyweave::apps {
@@ -63,6 +64,10 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--set", a.sets, "Override a scenario field: key=value (e.g. network.range_m=80); repeatable");
   cmd.add_flag("--quiet", a.quiet, "No progress line");
   cmd.add_flag("--no-tlog", a.no_tlog, "Do not write mav-<id>.tlog files");
+  cmd.add_option("--gcs", a.gcs_udp, "Also share one UDP link with a ground station: udp:HOST:PORT (QGroundControl: udp:127.0.0.1:14550)");
+  cmd.add_option("--gcs-tcp-port", a.gcs_tcp_port, "TCP base port: MAV i listens on BASE + 10*(i-1) (default 5760, as ArduPilot SITL)");
+  cmd.add_option("--gcs-bind", a.gcs_bind, "Address the ground-station TCP ports bind to (default 127.0.0.1)");
+  cmd.add_flag("--no-gcs", a.no_gcs, "No ground-station links even when paced");
 }
 
 int run_scenario(const RunArgs& a) {
@@ -74,6 +79,13 @@ int run_scenario(const RunArgs& a) {
       std::cerr << "skyweave: --speed: expected 'max' or a positive factor, got '" << a.speed << "'\n";
       return 2;
     }
+  }
+  const bool gcs_asked = !a.gcs_udp.empty() || a.gcs_tcp_port.has_value();
+  if (gcs_asked && factor == 0.0) {
+    std::cerr << "skyweave: ground-station links (--gcs, --gcs-tcp-port) need a paced run: add --speed 1 (real time) or\n"
+                 "another finite factor such as --speed 2. With --speed max simulated time runs far ahead of any person\n"
+                 "or ground station, whose heartbeats and commands would arrive seconds of simulated time apart.\n";
+    return 2;
   }
   try {
     const Registries reg = make_registries();
@@ -88,6 +100,21 @@ int run_scenario(const RunArgs& a) {
     const bool tty = isatty(STDERR_FILENO) && !a.quiet;
     std::cerr << "skyweave: running " << sc.name << " (" << sc.vehicles.size() << " MAVs, network " << sim.network_name()
               << ", seed " << sc.seed << ", speed " << a.speed << ")\n";
+    std::unique_ptr<io::GcsLinks> gcs;
+    if (factor > 0.0 && !a.no_gcs) {
+      io::GcsOptions go;
+      go.bind_address = a.gcs_bind;
+      go.tcp_base_port = a.gcs_tcp_port.value_or(5760);
+      if (!a.gcs_udp.empty()) go.udp_target = io::parse_gcs_udp_spec(a.gcs_udp);
+      gcs = std::make_unique<io::GcsLinks>(sim, go);
+      sim.add_live_link(gcs.get());
+      const auto ids = sim.vehicle_ids();
+      std::cerr << "skyweave: ground stations: MAV " << ids.front() << " on tcp:" << go.bind_address << ":"
+                << gcs->tcp_port_of(ids.front());
+      if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
+      if (go.udp_target) std::cerr << "; all MAVs on udp:" << *go.udp_target;
+      std::cerr << "\n";
+    }
     io::Stopwatch wall;
     std::optional<io::WallClockPacer> pacer;
     if (factor > 0) pacer.emplace(factor);
@@ -118,6 +145,13 @@ int run_scenario(const RunArgs& a) {
 }
 
 int validate_scenario(const std::string& path) {
+  const bool gcs_asked = !a.gcs_udp.empty() || a.gcs_tcp_port.has_value();
+  if (gcs_asked && factor == 0.0) {
+    std::cerr << "skyweave: ground-station links (--gcs, --gcs-tcp-port) need a paced run: add --speed 1 (real time) or\n"
+                 "another finite factor such as --speed 2. With --speed max simulated time runs far ahead of any person\n"
+                 "or ground station, whose heartbeats and commands would arrive seconds of simulated time apart.\n";
+    return 2;
+  }
   try {
     const Registries reg = make_registries();
     const engine::ScenarioConfig sc = engine::load_scenario(path);

@@ -1,6 +1,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,10 @@ struct RunArgs {
   std::vector<std::string> sets;
   bool quiet = false;
   bool no_tlog = false;
+  std::string gcs_udp;            // --gcs udp:HOST:PORT
+  std::optional<int> gcs_tcp_port; // --gcs-tcp-port BASE
+  std::string gcs_bind = "127.0.0.1";
+  bool no_gcs = false;
 };
 
 void add_run_options(CLI::App& cmd, RunArgs& args);

@@ -1,3 +1,10 @@
+set(io_sources pacer.cpp)
+if(TARGET skyweave_engine)
+  list(APPEND io_sources gcs_links.cpp)
+endif()
 skyweave_add_component(io
-  SOURCES pacer.cpp
+  SOURCES ${io_sources}
   PUBLIC_DEPS skyweave::core Threads::Threads)
+if(TARGET skyweave_engine)
+  target_link_libraries(skyweave_io PUBLIC skyweave::engine)
+endif()

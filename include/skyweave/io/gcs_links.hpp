@@ -1,0 +1,40 @@
+#pragma once
+// Ground-station links: the live edge between real MAVLink tools (QGroundControl, MAVProxy, MAVSDK,
+// pymavlink) and the emulated flight controllers. Each MAV listens on TCP base_port + 10*(id-1) like
+// ArduPilot SITL; optionally all MAVs share one UDP link to a ground station (QGroundControl listens on
+// 14550). Sockets are polled without blocking once per tick from the simulation thread, so they never
+// change what the simulation computes except through the MAVLink bytes they carry.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "skyweave/engine/simulation.hpp"
+
+namespace skyweave::io {
+
+struct GcsOptions {
+  std::string bind_address = "127.0.0.1";
+  int tcp_base_port = 5760;            // MAV id i listens on tcp_base_port + 10 * (i - 1); 0 = no TCP
+  std::optional<std::string> udp_target;  // "127.0.0.1:14550": one shared UDP link to a ground station
+};
+
+/// Parses "udp:HOST:PORT" (as given to --gcs). Throws ConfigError on bad text.
+std::string parse_gcs_udp_spec(const std::string& spec);
+
+class GcsLinks final : public engine::LiveLink {
+ public:
+  /// Opens the sockets; throws ConfigError naming the port when one cannot be bound.
+  GcsLinks(engine::Simulation& sim, const GcsOptions& options);
+  ~GcsLinks() override;
+  void exchange(SimTime now) override;
+  /// Connected TCP clients, all MAVs together (for progress displays and tests).
+  size_t client_count() const;
+  int tcp_port_of(MavId id) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skyweave::io

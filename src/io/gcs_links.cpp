@@ -1,0 +1,176 @@
+#include "skyweave/io/gcs_links.hpp"
+
+#include <asio.hpp>
+#include <deque>
+#include <map>
+#include <vector>
+
+#include "skyweave/autopilot/copter.hpp"
+#include "skyweave/core/settings.hpp"
+
+namespace skyweave::io {
+namespace {
+
+using asio::ip::tcp;
+using asio::ip::udp;
+
+struct TcpClient {
+  tcp::socket socket;
+  autopilot::Copter::ChannelId channel;
+  bool open = true;
+};
+
+struct MavServer {
+  MavId id = 0;
+  autopilot::Copter* copter = nullptr;
+  std::unique_ptr<tcp::acceptor> acceptor;
+  std::vector<std::unique_ptr<TcpClient>> clients;
+  autopilot::Copter::ChannelId udp_channel = -1;
+  int port = 0;
+};
+
+}  // namespace
+
+std::string parse_gcs_udp_spec(const std::string& spec) {
+  const std::string prefix = "udp:";
+  if (spec.compare(0, prefix.size(), prefix) != 0 || spec.find(':', prefix.size()) == std::string::npos)
+    throw ConfigError("--gcs " + spec + ": expected udp:HOST:PORT, e.g. udp:127.0.0.1:14550");
+  return spec.substr(prefix.size());
+}
+
+struct GcsLinks::Impl {
+  asio::io_context io;
+  std::vector<MavServer> mavs;
+  std::unique_ptr<udp::socket> udp_socket;
+  udp::endpoint udp_peer;
+  std::array<uint8_t, 2048> buf{};
+
+  void accept_pending(MavServer& m) {
+    if (!m.acceptor) return;
+    for (;;) {
+      asio::error_code ec;
+      tcp::socket s(io);
+      m.acceptor->accept(s, ec);
+      if (ec) return;  // would_block: nobody waiting
+      s.non_blocking(true);
+      s.set_option(tcp::no_delay(true), ec);
+      m.clients.push_back(std::make_unique<TcpClient>(TcpClient{std::move(s), m.copter->open_channel(), true}));
+    }
+  }
+
+  void pump_tcp(MavServer& m) {
+    for (auto& c : m.clients) {
+      if (!c->open) continue;
+      // inbound: everything the client sent since the last tick
+      for (;;) {
+        asio::error_code ec;
+        const size_t n = c->socket.read_some(asio::buffer(buf), ec);
+        if (ec == asio::error::would_block) break;
+        if (ec || n == 0) {
+          c->open = false;
+          break;
+        }
+        m.copter->receive(c->channel, std::span<const uint8_t>(buf.data(), n));
+      }
+      // outbound: the frames the flight controller produced for this client
+      auto& out = m.copter->outbox(c->channel);
+      if (c->open && !out.empty()) {
+        asio::error_code ec;
+        // blocking write keeps frames whole; loopback clients drain fast
+        c->socket.non_blocking(false);
+        asio::write(c->socket, asio::buffer(out.bytes().data(), out.bytes().size()), ec);
+        c->socket.non_blocking(true);
+        if (ec) c->open = false;
+      }
+      out.clear();
+      if (!c->open) {
+        m.copter->close_channel(c->channel);
+        asio::error_code ignored;
+        c->socket.close(ignored);
+      }
+    }
+    std::erase_if(m.clients, [](const auto& c) { return !c->open; });
+  }
+
+  void pump_udp() {
+    if (!udp_socket) return;
+    for (;;) {
+      asio::error_code ec;
+      udp::endpoint from;
+      const size_t n = udp_socket->receive_from(asio::buffer(buf), from, 0, ec);
+      if (ec) break;
+      udp_peer = from;  // reply to whoever talks to us, as ArduPilot does
+      for (auto& m : mavs) m.copter->receive(m.udp_channel, std::span<const uint8_t>(buf.data(), n));
+    }
+    for (auto& m : mavs) {
+      auto& out = m.copter->outbox(m.udp_channel);
+      out.for_each_frame([&](std::span<const uint8_t> f) {
+        asio::error_code ec;
+        udp_socket->send_to(asio::buffer(f.data(), f.size()), udp_peer, 0, ec);
+      });
+      out.clear();
+    }
+  }
+};
+
+GcsLinks::GcsLinks(engine::Simulation& sim, const GcsOptions& o) : impl_(std::make_unique<Impl>()) {
+  Impl& k = *impl_;
+  const auto address = asio::ip::make_address(o.bind_address);
+  for (MavId id : sim.vehicle_ids()) {
+    MavServer m;
+    m.id = id;
+    m.copter = &sim.copter(id);
+    if (o.tcp_base_port > 0) {
+      m.port = o.tcp_base_port + 10 * (id - 1);
+      if (m.port > 65535) throw ConfigError("ground-station TCP port for MAV " + std::to_string(id) + " exceeds 65535");
+      asio::error_code ec;
+      m.acceptor = std::make_unique<tcp::acceptor>(k.io);
+      tcp::endpoint ep(address, static_cast<uint16_t>(m.port));
+      m.acceptor->open(ep.protocol(), ec);
+      if (!ec) m.acceptor->set_option(tcp::acceptor::reuse_address(true), ec);
+      if (!ec) m.acceptor->bind(ep, ec);
+      if (!ec) m.acceptor->listen(8, ec);
+      if (ec)
+        throw ConfigError("cannot listen on " + o.bind_address + ":" + std::to_string(m.port) + " for MAV " +
+                          std::to_string(id) + ": " + ec.message());
+      m.acceptor->non_blocking(true);
+    }
+    k.mavs.push_back(std::move(m));
+  }
+  if (o.udp_target) {
+    const std::string& t = *o.udp_target;
+    const auto colon = t.rfind(':');
+    asio::error_code ec;
+    const auto host = asio::ip::make_address(t.substr(0, colon), ec);
+    const int port = std::atoi(t.substr(colon + 1).c_str());
+    if (ec || port <= 0 || port > 65535) throw ConfigError("--gcs udp:" + t + ": bad address (expected HOST:PORT)");
+    k.udp_peer = udp::endpoint(host, static_cast<uint16_t>(port));
+    k.udp_socket = std::make_unique<udp::socket>(k.io, udp::endpoint(udp::v4(), 0));
+    k.udp_socket->non_blocking(true);
+    for (auto& m : k.mavs) m.udp_channel = m.copter->open_channel();
+  }
+}
+
+GcsLinks::~GcsLinks() = default;
+
+void GcsLinks::exchange(SimTime) {
+  for (auto& m : impl_->mavs) {
+    impl_->accept_pending(m);
+    impl_->pump_tcp(m);
+  }
+  impl_->pump_udp();
+}
+
+size_t GcsLinks::client_count() const {
+  size_t n = 0;
+  for (const auto& m : impl_->mavs) n += m.clients.size();
+  return n;
+}
+
+int GcsLinks::tcp_port_of(MavId id) const {
+  for (const auto& m : impl_->mavs)
+    if (m.id == id) return m.port;
+  return 0;
+}
+
+}  // namespace skyweave::io
