@@ -312,3 +312,16 @@ void Mcu::go_to_relative(double lat_deg, double lon_deg, double rel_alt_m) {
 }
 
 }  // namespace skyweave::agent
+
+namespace skyweave::agent {
+
+void Mcu::go_to_relative_with_velocity(double lat_deg, double lon_deg, double rel_alt_m, const Vec3& v) {
+  auto t = position_target(impl_->options, lat_deg, lon_deg, rel_alt_m, 6, impl_->now);
+  t.vx = static_cast<float>(v.x());
+  t.vy = static_cast<float>(v.y());
+  t.vz = static_cast<float>(v.z());
+  t.type_mask = 0x0DC0;  // position + velocity (acceleration, yaw, yaw rate ignored)
+  impl_->send(t);
+}
+
+}  // namespace skyweave::agent

@@ -111,6 +111,8 @@ class Mcu {
   void go_to(const GeoPoint& target_amsl);
   /// Same, with altitude relative to home.
   void go_to_relative(double lat_deg, double lon_deg, double rel_alt_m);
+  /// Guided position target with velocity feed-forward (m/s, NED): smooth path following.
+  void go_to_relative_with_velocity(double lat_deg, double lon_deg, double rel_alt_m, const Vec3& velocity_ned_m_s);
   /// SET_MESSAGE_INTERVAL for one message id (interval <= 0 disables, per MAVLink).
   void set_message_interval(uint32_t msgid, Duration interval, ResultCallback done = {});
   /// A raw COMMAND_LONG for anything without a helper.

@@ -1,9 +1,15 @@
 #include "skyweave/agent/builtin_missions.hpp"
 
+#include "link_probe.hpp"
+#include "relay_circle.hpp"
 #include "takeoff_loiter_land.hpp"
 
 namespace skyweave::agent {
 
-void register_builtin_missions(MissionRegistry& registry) { register_takeoff_loiter_land(registry); }
+void register_builtin_missions(MissionRegistry& registry) {
+  register_takeoff_loiter_land(registry);
+  register_link_probe(registry);
+  register_relay_circle(registry);
+}
 
 }  // namespace skyweave::agent

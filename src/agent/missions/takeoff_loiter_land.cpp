@@ -3,6 +3,8 @@
 // once a second, then lands. A waiting MAV starts when it first hears from another MAV.
 #include "takeoff_loiter_land.hpp"
 
+#include "mission_steps.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -37,17 +39,16 @@ class TakeoffLoiterLand final : public Agent {
       case Phase::Climbing:
         if (t.relative_alt_m >= altitude_m_ - 0.25) {
           phase_ = Phase::Transit;
-          ctx.lu().log("reached_altitude", fmt_m(t.relative_alt_m));
-          const GeoPoint target = LocalFrame(origin_).to_geo(Vec3(north_m_, east_m_, 0.0));
-          target_ = target;
-          ctx.mcu().go_to_relative(target.lat_deg, target.lon_deg, altitude_m_);
+          ctx.lu().log("reached_altitude", steps::metres(t.relative_alt_m));
+          target_ = steps::offset(origin_, north_m_, east_m_);
+          ctx.mcu().go_to_relative(target_.lat_deg, target_.lon_deg, altitude_m_);
         }
         break;
       case Phase::Transit: {
-        const Vec3 d = LocalFrame(target_).to_ned(GeoPoint{t.position.lat_deg, t.position.lon_deg, target_.alt_m});
-        if (std::hypot(d.x(), d.y()) <= reach_tolerance_m_) {
+        const double off_m = steps::horizontal_distance_m(target_, t.position);
+        if (off_m <= reach_tolerance_m_) {
           phase_ = Phase::Loiter;
-          ctx.lu().log("loiter_start", fmt_m(std::hypot(d.x(), d.y())));
+          ctx.lu().log("loiter_start", steps::metres(off_m));
           notify_once(ctx);
           ctx.schedule_after(Duration::from_seconds(loiter_s_), [this, &ctx] { land(ctx); });
         }
@@ -70,38 +71,24 @@ class TakeoffLoiterLand final : public Agent {
  private:
   enum class Phase { Waiting, Arming, Climbing, Transit, Loiter, Landing, Done };
 
-  static std::string fmt_m(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f m", v);
-    return buf;
-  }
-
   void begin(AgentContext& ctx, const std::string& why) {
     phase_ = Phase::Arming;
     ctx.lu().log("mission_start", why);
-    const Telemetry& t = ctx.mcu().telemetry();
-    origin_ = t.has_position ? GeoPoint{t.position.lat_deg, t.position.lon_deg, t.position.alt_m} : GeoPoint{};
-    ctx.mcu().set_mode(CopterMode::Guided, [this, &ctx](CommandResult r) { check(ctx, "set GUIDED", r); });
-    ctx.mcu().arm([this, &ctx](CommandResult r) {
-      if (!check(ctx, "arm", r)) return;
-      ctx.mcu().takeoff(altitude_m_, [this, &ctx](CommandResult r2) {
-        if (!check(ctx, "takeoff", r2)) return;
-        if (!ctx.mcu().telemetry().has_position) {
-          ctx.finish("failed: no position telemetry");
-          return;
-        }
-        if (origin_.lat_deg == 0.0 && origin_.lon_deg == 0.0) origin_ = ctx.mcu().telemetry().position;
-        phase_ = Phase::Climbing;
-      });
-    });
+    steps::guided_takeoff(
+        ctx, altitude_m_,
+        [this, &ctx] {
+          if (!ctx.mcu().telemetry().has_position) return fail(ctx, "no position telemetry");
+          origin_ = ctx.mcu().telemetry().position;
+          phase_ = Phase::Climbing;
+        },
+        [this, &ctx](const std::string& why_failed) { fail(ctx, why_failed); });
   }
 
-  bool check(AgentContext& ctx, const char* what, CommandResult r) {
-    if (r == CommandResult::Accepted) return true;
-    ctx.lu().log("command_failed", std::string(what) + ": " + to_string(r));
+  void fail(AgentContext& ctx, const std::string& why) {
+    if (phase_ == Phase::Done) return;
+    ctx.lu().log("command_failed", why);
     phase_ = Phase::Done;
-    ctx.finish(std::string("failed: ") + what + " " + to_string(r));
-    return false;
+    ctx.finish("failed: " + why);
   }
 
   void notify_once(AgentContext& ctx) {
@@ -114,7 +101,9 @@ class TakeoffLoiterLand final : public Agent {
     if (phase_ != Phase::Loiter) return;
     phase_ = Phase::Landing;
     ctx.lu().log("loiter_end");
-    ctx.mcu().land([this, &ctx](CommandResult r) { check(ctx, "land", r); });
+    ctx.mcu().land([this, &ctx](CommandResult r) {
+      if (r != CommandResult::Accepted) fail(ctx, std::string("land ") + to_string(r));
+    });
   }
 
   double altitude_m_, east_m_, north_m_, loiter_s_;

@@ -1,0 +1,23 @@
+#pragma once
+// Building blocks the built-in missions share: the GUIDED arm-and-take-off sequence and small geodesy.
+#include <functional>
+#include <string>
+
+#include "skyweave/agent/agent.hpp"
+
+namespace skyweave::agent::steps {
+
+/// GUIDED -> arm -> NAV_TAKEOFF(alt). `accepted` runs once the takeoff is accepted; `failed` gets a reason.
+void guided_takeoff(AgentContext& ctx, double altitude_m, std::function<void()> accepted,
+                    std::function<void(const std::string&)> failed);
+
+/// The point `north_m`/`east_m` from `origin` (same altitude).
+GeoPoint offset(const GeoPoint& origin, double north_m, double east_m);
+
+/// Horizontal distance in metres between two points.
+double horizontal_distance_m(const GeoPoint& a, const GeoPoint& b);
+
+/// "12.34 m"
+std::string metres(double v);
+
+}  // namespace skyweave::agent::steps
