@@ -1,12 +1,8 @@
 // skyweave command line: run | validate | list. Exit status 0 ok, 2 bad input, 1 other failure.
 #include <CLI/CLI.hpp>
 
-#include <csignal>
-#include <cstdio>
-#include <ctime>
-#include <iostream>
-#include <unistd.h>
 
+#include "analyze_command.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -27,9 +23,12 @@ int main(int argc, char** argv) {
   validate->add_option("scenario", validate_path, "Scenario YAML file")->required();
 
   auto* list = app.add_subcommand("list", "List built-in missions and network models");
+  skyweave::apps::add_analyze_command(app);
 
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
@@ -37,5 +36,5 @@ int main(int argc, char** argv) {
   if (*run) return skyweave::apps::run_scenario(run_args);
   if (*validate) return skyweave::apps::validate_scenario(validate_path);
   if (*list) return skyweave::apps::list_registered();
-  return 2;
+  return 0;  // analyze ran in its callback
 }

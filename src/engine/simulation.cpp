@@ -258,6 +258,20 @@ bool Simulation::step() {
   return true;
 }
 
+void Simulation::write_traffic_counters() {
+  Core& c = *core_;
+  bool any = false;
+  for (const auto& m : c.mavs) any = any || c.network->counters(m->config().id).has_value();
+  if (!any) return;
+  CsvFile f(options_.out_dir + "/traffic.csv", "mav,data_tx_bytes,routing_tx_bytes,data_tx_packets,routing_tx_packets");
+  for (const auto& m : c.mavs) {
+    const auto k = c.network->counters(m->config().id).value_or(net::TrafficCounters{});
+    std::fprintf(f.get(), "%u,%llu,%llu,%llu,%llu\n", static_cast<unsigned>(m->config().id),
+                 static_cast<unsigned long long>(k.data_tx_bytes), static_cast<unsigned long long>(k.routing_tx_bytes),
+                 static_cast<unsigned long long>(k.data_tx_packets), static_cast<unsigned long long>(k.routing_tx_packets));
+  }
+}
+
 Progress Simulation::progress() const {
   Progress p;
   p.now = now_;
@@ -290,12 +304,16 @@ void Simulation::finish(double wall_seconds) {
     if (m->tlog) m->tlog->flush();
   }
   c.recorder.flush_all();
+  write_traffic_counters();
 
   nlohmann::ordered_json j;
   j["scenario"] = scenario_.name;
   j["scenario_file"] = scenario_.source_path;
   j["seed"] = scenario_.seed;
   j["network_model"] = c.network_name;
+  nlohmann::ordered_json net = nlohmann::ordered_json::object();
+  for (const auto& [key, value] : scenario_.network.values()) net[key] = value.text;
+  j["network"] = net;
   j["loop_rate_hz"] = scenario_.loop_rate_hz;
   j["sim_time_s"] = now_.seconds();
   j["wall_time_s"] = wall_seconds;

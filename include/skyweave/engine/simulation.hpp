@@ -91,6 +91,7 @@ class Simulation {
 
  private:
   bool finished_condition() const;
+  void write_traffic_counters();
 
   ScenarioConfig scenario_;
   RunOptions options_;

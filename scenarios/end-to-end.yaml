@@ -1,0 +1,45 @@
+# The UB-ANC paper's end-to-end experiment (Table 5, Figures 11, 13, 14). Seven MAVs take off from a
+# column of homes 9 m apart, fly to stations on a line 40 m apart (so MAV 1 reaches MAV 7 only through
+# relays), and circle 20 times at 5 m/s on 10 m circles (adjacent circles turn opposite ways, so link
+# distances swing between 20 and 60 m). MAV 1 sends 64-byte UDP datagrams to MAV 7 while it circles.
+# Run the four cases (1 and 100 packets/s, OLSR and AODV) with scripts/end-to-end, which also writes the
+# tables and plots. Needs the ns-3 backend (routing).
+name: end-to-end
+description: Paper's seven-MAV relay chain over ns-3 with OLSR or AODV
+seed: 1
+duration_s: 900
+home: {lat_deg: 43.000755, lon_deg: -78.776023, alt_m: 180.0}
+network:
+  model: ns3
+  rate: 11               # DSSS Mb/s
+  routing: olsr          # olsr | aodv | dsdv | none
+  pcap: false
+vehicles:
+  - id: 1
+    north_m: 0
+    mission: relay-circle
+    params: {station_north_m: 0, station_east_m: 0, radius_m: 10, speed_m_s: 5, laps: 20, direction: cw, send_to: 7, rate_hz: 1, packet_bytes: 64}
+  - id: 2
+    north_m: 9
+    mission: relay-circle
+    params: {station_north_m: -9, station_east_m: 40, radius_m: 10, speed_m_s: 5, laps: 20, direction: ccw}
+  - id: 3
+    north_m: 18
+    mission: relay-circle
+    params: {station_north_m: -18, station_east_m: 80, radius_m: 10, speed_m_s: 5, laps: 20, direction: cw}
+  - id: 4
+    north_m: 27
+    mission: relay-circle
+    params: {station_north_m: -27, station_east_m: 120, radius_m: 10, speed_m_s: 5, laps: 20, direction: ccw}
+  - id: 5
+    north_m: 36
+    mission: relay-circle
+    params: {station_north_m: -36, station_east_m: 160, radius_m: 10, speed_m_s: 5, laps: 20, direction: cw}
+  - id: 6
+    north_m: 45
+    mission: relay-circle
+    params: {station_north_m: -45, station_east_m: 200, radius_m: 10, speed_m_s: 5, laps: 20, direction: ccw}
+  - id: 7
+    north_m: 54
+    mission: relay-circle
+    params: {station_north_m: -54, station_east_m: 240, radius_m: 10, speed_m_s: 5, laps: 20, direction: cw}

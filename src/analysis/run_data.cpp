@@ -1,0 +1,112 @@
+#include "skyweave/analysis/run_data.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace skyweave::analysis {
+namespace {
+
+template <class F>
+void read_csv(const std::string& path, size_t min_columns, F&& on_row, bool required = true) {
+  std::ifstream in(path);
+  if (!in) {
+    if (required) throw ConfigError(path + ": cannot open (is this a skyweave run folder?)");
+    return;
+  }
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (lineno == 1 || line.empty()) continue;  // header
+    auto cols = split_csv_line(line);
+    if (cols.size() < min_columns)
+      throw ConfigError(path + ":" + std::to_string(lineno) + ": expected " + std::to_string(min_columns) + " columns, got " +
+                        std::to_string(cols.size()));
+    try {
+      on_row(cols);
+    } catch (const std::exception& e) {
+      throw ConfigError(path + ":" + std::to_string(lineno) + ": malformed row (" + e.what() + ")");
+    }
+  }
+}
+
+std::optional<double> opt_double(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  return std::stod(s);
+}
+
+}  // namespace
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(std::move(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(std::move(cur));
+  return out;
+}
+
+RunData load_run(const std::string& dir) {
+  RunData r;
+  r.dir = dir;
+  {
+    const std::string path = dir + "/summary.json";
+    std::ifstream in(path);
+    if (!in) throw ConfigError(path + ": cannot open (is this a finished skyweave run folder?)");
+    try {
+      const auto j = nlohmann::json::parse(in);
+      r.scenario = j.value("scenario", "");
+      r.sim_time_s = j.value("sim_time_s", 0.0);
+      if (j.contains("network"))
+        for (const auto& [k, v] : j["network"].items()) r.network[k] = v.get<std::string>();
+    } catch (const nlohmann::json::exception& e) {
+      throw ConfigError(path + ": malformed JSON: " + e.what());
+    }
+  }
+  read_csv(dir + "/events.csv", 4, [&](const std::vector<std::string>& c) {
+    r.events.push_back({std::stod(c[0]), static_cast<MavId>(std::stoul(c[1])), c[2], c[3]});
+  });
+  read_csv(dir + "/packets.csv", 8, [&](const std::vector<std::string>& c) {
+    PacketRow p;
+    p.packet_id = std::stoull(c[0]);
+    p.src = static_cast<MavId>(std::stoul(c[1]));
+    p.dst = static_cast<MavId>(std::stoul(c[2]));
+    p.size_bytes = std::stoul(c[3]);
+    p.tx_time_s = std::stod(c[4]);
+    p.rx_time_s = opt_double(c[5]);
+    p.distance_m = std::stod(c[7]);
+    if (c.size() > 8) p.rss_dbm = opt_double(c[8]);
+    if (c.size() > 10 && !c[10].empty()) p.hops = std::stoi(c[10]);
+    r.packets.push_back(p);
+  });
+  read_csv(
+      dir + "/traffic.csv", 5,
+      [&](const std::vector<std::string>& c) {
+        r.traffic.push_back({static_cast<MavId>(std::stoul(c[0])), std::stoull(c[1]), std::stoull(c[2]), std::stoull(c[3]),
+                             std::stoull(c[4])});
+      },
+      false);
+  return r;
+}
+
+}  // namespace skyweave::analysis
