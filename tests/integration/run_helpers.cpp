@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "skyweave/agent/builtin_missions.hpp"
 #include "skyweave/engine/simulation.hpp"
@@ -31,7 +32,8 @@ std::string run_scenario(const std::string& rel, const std::string& run_name, co
 #endif
   const auto sc = engine::load_scenario(source_dir() + "/" + rel, overrides);
   engine::RunOptions o;
-  o.out_dir = ::testing::TempDir() + "/skyweave-it/" + run_name;
+  // one folder per process: ctest runs test cases of one binary in parallel processes
+  o.out_dir = ::testing::TempDir() + "/skyweave-it-" + std::to_string(getpid()) + "/" + run_name;
   std::filesystem::remove_all(o.out_dir);
   {
     engine::Simulation sim(sc, missions, networks, o);
