@@ -32,9 +32,9 @@ struct MessageInfo {
 };
 
 /// Registry lookup; nullptr for ids skyweave does not know.
-const MessageInfo* find_message(uint32_t msgid);
+[[nodiscard]] const MessageInfo* find_message(uint32_t msgid);
 /// Every known message, sorted by id.
-std::span<const MessageInfo> all_messages();
+[[nodiscard]] std::span<const MessageInfo> all_messages();
 
 /// Compile-time facts about message M (computed from M::fields()).
 template <Message M>
@@ -61,7 +61,7 @@ size_t encode(const M& msg, const Header& h, std::span<uint8_t, kMaxFrameBytes> 
 
 /// Convenience overload for tests and tools (allocates).
 template <Message M>
-std::vector<uint8_t> encode(const M& msg, const Header& h) {
+[[nodiscard]] std::vector<uint8_t> encode(const M& msg, const Header& h) {
   std::array<uint8_t, kMaxFrameBytes> buf;
   const size_t n = encode(msg, h, std::span<uint8_t, kMaxFrameBytes>(buf));
   return std::vector<uint8_t>(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(n));
@@ -81,7 +81,7 @@ size_t encode_v1(const M& msg, const Header& h, std::span<uint8_t, kMaxFrameByte
 
 /// Decodes a payload (any length: short ones are zero-filled, extra bytes ignored).
 template <Message M>
-M decode_payload(std::span<const uint8_t> payload) {
+[[nodiscard]] M decode_payload(std::span<const uint8_t> payload) {
   using L = detail::Layout<M>;
   std::array<uint8_t, L::kFullLen> buf{};
   std::copy_n(payload.data(), std::min(payload.size(), L::kFullLen), buf.data());
@@ -92,7 +92,7 @@ M decode_payload(std::span<const uint8_t> payload) {
 
 /// Decodes a parsed frame; nullopt if it carries a different message id.
 template <Message M>
-std::optional<M> decode(const Frame& f) {
+[[nodiscard]] std::optional<M> decode(const Frame& f) {
   if (f.msgid != M::kId) return std::nullopt;
   return decode_payload<M>(std::span<const uint8_t>(f.payload.data(), f.len));
 }

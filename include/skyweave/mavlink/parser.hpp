@@ -56,6 +56,6 @@ class Parser {
 
 /// Parses exactly one complete frame (as produced by encode or found in a FrameBuffer/tlog). nullopt if the bytes are
 /// not exactly one valid frame of a known message.
-std::optional<Frame> parse_frame(std::span<const uint8_t> bytes);
+[[nodiscard]] std::optional<Frame> parse_frame(std::span<const uint8_t> bytes);
 
 }  // namespace skyweave::mavlink

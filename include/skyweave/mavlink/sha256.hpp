@@ -26,6 +26,6 @@ class Sha256 {
 };
 
 /// One-shot digest.
-Sha256::Digest sha256(std::span<const uint8_t> data);
+[[nodiscard]] Sha256::Digest sha256(std::span<const uint8_t> data);
 
 }  // namespace skyweave::mavlink

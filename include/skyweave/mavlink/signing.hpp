@@ -31,7 +31,7 @@ constexpr uint64_t signing_timestamp(uint64_t unix_us) {
 
 /// The 6-byte signature over `signed_part` = a signed frame's bytes up to and including the timestamp
 /// (i.e. everything except the last 6 bytes).
-std::array<uint8_t, 6> compute_signature(const SigningKey& key, std::span<const uint8_t> signed_part);
+[[nodiscard]] std::array<uint8_t, 6> compute_signature(const SigningKey& key, std::span<const uint8_t> signed_part);
 
 /// Signs an unsigned v2 frame held in `frame[0..len)`: sets the signed incompat flag, recomputes the checksum
 /// (which covers that flag) and appends link_id, timestamp (48 bit) and signature. Returns the new length, or 0 if
@@ -57,7 +57,7 @@ class SignatureVerifier {
 
   /// `local_timestamp_10us` is the receiver's current time in signing units (from sim time). On Ok the stream's
   /// timestamp advances; on any rejection state is unchanged.
-  VerifyResult verify(const Frame& frame, uint64_t local_timestamp_10us);
+  [[nodiscard]] VerifyResult verify(const Frame& frame, uint64_t local_timestamp_10us);
 
   /// Newest accepted timestamp of a stream, 0 if none.
   uint64_t last_timestamp(uint8_t sysid, uint8_t compid, uint8_t link_id) const;

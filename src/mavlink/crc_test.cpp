@@ -1,0 +1,35 @@
+#include "skyweave/mavlink/crc.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace skyweave::mavlink {
+namespace {
+
+TEST(Crc, CheckValueOf123456789) {
+  EXPECT_EQ(crc16(std::string_view("123456789")), 0x6F91);
+  const std::array<uint8_t, 9> digits = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+  EXPECT_EQ(crc16(digits), 0x6F91);
+}
+
+TEST(Crc, EmptyInputIsInitialValue) { EXPECT_EQ(crc16(std::span<const uint8_t>{}), kCrcInit); }
+
+TEST(Crc, AccumulatingInPiecesEqualsWhole) {
+  const std::array<uint8_t, 9> digits = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+  uint16_t crc = kCrcInit;
+  crc = crc_accumulate(std::span<const uint8_t>(digits.data(), 4), crc);
+  for (size_t i = 4; i < digits.size(); ++i) crc = crc_accumulate(digits[i], crc);
+  EXPECT_EQ(crc, 0x6F91);
+}
+
+TEST(Crc, SingleBitChangesChecksum) {
+  std::array<uint8_t, 9> digits = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+  digits[3] ^= 0x01;
+  EXPECT_NE(crc16(digits), 0x6F91);
+}
+
+}  // namespace
+}  // namespace skyweave::mavlink
