@@ -96,7 +96,7 @@ struct Mcu::Impl {
   SimTime last_heartbeat_tx;
   bool heartbeat_sent = false;
   SimTime last_heartbeat_rx;
-  uint64_t frames_ok = 0;
+  std::vector<FrameListener> listeners;
 
   template <class M>
   void send(const M& msg) {
@@ -142,6 +142,10 @@ struct Mcu::Impl {
 
 Mcu::Mcu(MavlinkTransport& transport, Options options) : impl_(std::make_unique<Impl>(transport, options)) {}
 Mcu::~Mcu() = default;
+
+void Mcu::add_frame_listener(FrameListener listener) { impl_->listeners.push_back(std::move(listener)); }
+MavlinkTransport& Mcu::transport() { return impl_->transport; }
+const Mcu::Options& Mcu::options() const { return impl_->options; }
 
 uint64_t Mcu::frames_received() const { return impl_->parser.stats().frames_ok; }
 uint64_t Mcu::frames_dropped() const {
@@ -226,6 +230,7 @@ void Mcu::on_bytes(std::span<const uint8_t> bytes, SimTime now) {
       default:
         break;
     }
+    for (auto& l : m.listeners) l(f, now);
   });
   if (!(before == state_) && state_cb_) state_cb_(before, state_);
 }

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "skyweave/core/geo.hpp"
+#include "skyweave/mavlink/frame.hpp"
 #include "skyweave/core/time.hpp"
 
 namespace skyweave::agent {
@@ -97,6 +98,13 @@ class Mcu {
   /// Call regularly (the runtime does, every tick): heartbeats to the autopilot, retries, timeouts.
   void poll(SimTime now);
   void on_state_change(StateCallback cb) { state_cb_ = std::move(cb); }
+  /// Every frame from the flight controller (after the MCU's own handling): for protocol clients
+  /// (missions, parameters) that share this link.
+  using FrameListener = std::function<void(const mavlink::Frame&, SimTime now)>;
+  void add_frame_listener(FrameListener listener);
+  /// The transport and identity, for protocol clients that share this link.
+  MavlinkTransport& transport();
+  const Options& options() const;
 
   // Commands. Each is queued; `done` (optional) receives the COMMAND_ACK result.
   void arm(ResultCallback done = {});
