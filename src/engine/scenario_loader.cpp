@@ -186,6 +186,9 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
       r.require_map(v["params"], ctx + ".params");
       r.flatten(v["params"], "", c.mission_params);
     }
+    // where relative file parameters (e.g. a mission plan) are resolved; optional for every mission
+    c.mission_params.set("scenario_dir", base_dir, "engine");
+    (void)c.mission_params.get_string("scenario_dir", "");
     out.push_back(std::move(c));
   }
   return out;
