@@ -1,1 +1,14 @@
-# (component not yet built)
+skyweave_add_component(autopilot
+  SOURCES
+    dynamics/quad_dynamics.cpp
+    control/shaping.cpp control/pid.cpp control/motors.cpp control/attitude_controller.cpp
+    control/position_controller.cpp
+    params.cpp params_apply.cpp mode_numbers.cpp land_detector.cpp vehicle.cpp
+    modes/mode.cpp modes/modes.cpp modes/takeoff.cpp modes/mode_stabilize.cpp modes/mode_guided.cpp
+    modes/mode_land.cpp
+    telemetry_streams.cpp telemetry_messages.cpp telemetry_extra.cpp command_handler.cpp guided_targets.cpp
+    copter.cpp
+  PUBLIC_DEPS skyweave::core skyweave::mavlink
+  TESTS
+    dynamics/quad_dynamics_test.cpp control/shaping_test.cpp control/control_stack_test.cpp
+    copter_test.cpp)

@@ -1,0 +1,79 @@
+#pragma once
+// skyweave's built-in ArduCopter-compatible flight controller: one simulated quadcopter (SITL "+" physics),
+// its cascaded controllers and flight modes, and a MAVLink server. It is commanded and observed ONLY through
+// MAVLink frames on its channels (agent, ground stations); truth() is for the engine's logs and the network model.
+// Time comes only from step(now); there is no wall clock, no thread and no randomness.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "skyweave/core/geo.hpp"
+#include "skyweave/core/time.hpp"
+#include "skyweave/mavlink/frame.hpp"
+
+namespace skyweave::autopilot {
+
+/// Something that happened to the vehicle, for the event log.
+/// kind: ARM, DISARM, TAKEOFF (lift-off), LAND (touchdown), MODE (detail = new mode name), FAILSAFE (detail = which).
+struct FlightEvent {
+  SimTime time;
+  std::string kind;
+  std::string detail;
+};
+
+/// Ground truth of the simulated vehicle (not what its sensors report).
+struct VehicleTruth {
+  Vec3 position_ned_m = Vec3::Zero();    // relative to CopterConfig::home (z = 0 is the ground)
+  Vec3 velocity_ned_m_s = Vec3::Zero();
+  double roll_rad = 0.0, pitch_rad = 0.0, yaw_rad = 0.0;
+  bool armed = false;
+  bool airborne = false;
+  uint32_t custom_mode = 0;              // ArduCopter mode number
+  std::string mode_name;                 // e.g. "GUIDED"
+  double current_a = 0.0;
+  double battery_voltage_v = 0.0;
+};
+
+struct CopterConfig {
+  uint8_t sysid = 1;
+  GeoPoint home;                  // the vehicle's start position (ground level, AMSL)
+  double initial_yaw_deg = 0.0;
+  double loop_rate_hz = 400.0;    // controller and physics rate; step() is called at this rate
+  std::vector<std::pair<std::string, double>> param_overrides;  // ArduPilot names, applied at boot
+};
+
+class Copter {
+ public:
+  /// Throws ConfigError for an unknown parameter name in param_overrides or a non-positive loop rate.
+  explicit Copter(const CopterConfig&);
+  ~Copter();
+  Copter(Copter&&) noexcept;
+  Copter& operator=(Copter&&) noexcept;
+  Copter(const Copter&) = delete;
+  Copter& operator=(const Copter&) = delete;
+
+  using ChannelId = int;
+  /// Opens a MAVLink link (agent or a ground-station client); ids are never reused.
+  ChannelId open_channel();
+  /// Closes a link; its unread outbox is dropped. Unknown ids are ignored.
+  void close_channel(ChannelId);
+  /// Raw bytes from the client (any framing, split frames fine); parsed at the next step().
+  void receive(ChannelId, std::span<const uint8_t> bytes);
+  /// One loop period at simulated time `now`: received frames, modes, control, physics, telemetry out.
+  void step(SimTime now);
+  /// Frames produced for that client since the caller last cleared it.
+  mavlink::FrameBuffer& outbox(ChannelId);
+  const VehicleTruth& truth() const;
+  /// Events since the engine last drained (cleared) this list.
+  std::vector<FlightEvent>& events();
+  Duration loop_period() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skyweave::autopilot

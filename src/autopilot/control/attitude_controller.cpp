@@ -1,0 +1,102 @@
+#include "control/attitude_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/shaping.hpp"
+
+namespace skyweave::autopilot {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double wrap_pi(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+
+}  // namespace
+
+void AttitudeController::reset_to(const QuadState& s) {
+  target_euler_ = euler_from_quaternion(s.attitude);
+  target_euler_rate_ = Vec3::Zero();
+}
+
+void AttitudeController::reset_rate_integrators() {
+  rate_roll_.reset();
+  rate_pitch_.reset();
+  rate_yaw_.reset();
+}
+
+void AttitudeController::shape_axis(int axis, double desired_angle, double accel_max, double dt_s) {
+  // angular velocity that closes the error with limited angular acceleration, reached at no more than accel_max
+  const double error = axis == 2 ? wrap_pi(desired_angle - target_euler_[axis]) : desired_angle - target_euler_[axis];
+  const double desired_rate = sqrt_controller(error, 1.0 / std::max(params_.input_tc_s, 0.01), accel_max, dt_s);
+  const double max_delta = accel_max * dt_s;
+  target_euler_rate_[axis] += clamp(desired_rate - target_euler_rate_[axis], -max_delta, max_delta);
+}
+
+void AttitudeController::input_euler_angle_roll_pitch_yaw(double roll_rad, double pitch_rad, double yaw_rad,
+                                                          bool slew_yaw, double dt_s) {
+  const double lim = params_.angle_max_rad;
+  shape_axis(0, clamp(roll_rad, -lim, lim), params_.accel_roll_max_rad_s2, dt_s);
+  shape_axis(1, clamp(pitch_rad, -lim, lim), params_.accel_pitch_max_rad_s2, dt_s);
+  shape_axis(2, yaw_rad, params_.accel_yaw_max_rad_s2, dt_s);
+  if (slew_yaw) {
+    target_euler_rate_[2] = clamp(target_euler_rate_[2], -params_.slew_yaw_rad_s, params_.slew_yaw_rad_s);
+  }
+  target_euler_ += target_euler_rate_ * dt_s;
+  target_euler_[2] = wrap_pi(target_euler_[2]);
+}
+
+void AttitudeController::input_euler_angle_roll_pitch_euler_rate_yaw(double roll_rad, double pitch_rad,
+                                                                     double yaw_rate_rad_s, double dt_s) {
+  const double lim = params_.angle_max_rad;
+  shape_axis(0, clamp(roll_rad, -lim, lim), params_.accel_roll_max_rad_s2, dt_s);
+  shape_axis(1, clamp(pitch_rad, -lim, lim), params_.accel_pitch_max_rad_s2, dt_s);
+  const double max_delta = params_.accel_yaw_max_rad_s2 * dt_s;
+  target_euler_rate_[2] += clamp(yaw_rate_rad_s - target_euler_rate_[2], -max_delta, max_delta);
+  target_euler_ += target_euler_rate_ * dt_s;
+  target_euler_[2] = wrap_pi(target_euler_[2]);
+}
+
+RateOutputs AttitudeController::update(const QuadState& s, const MotorLimits& limits, double dt_s) {
+  // attitude error as a body-frame rotation vector (small-angle exact enough for 30 deg leans)
+  const Eigen::Quaterniond q_target = quaternion_from_euler(target_euler_.x(), target_euler_.y(), target_euler_.z());
+  Eigen::Quaterniond q_err = s.attitude.conjugate() * q_target;
+  if (q_err.w() < 0.0) q_err.coeffs() = -q_err.coeffs();
+  const Vec3 err_body = 2.0 * q_err.vec();
+
+  // Euler-rate feed-forward converted to body rates at the target attitude
+  const double sr = std::sin(target_euler_.x()), cr = std::cos(target_euler_.x());
+  const double sp = std::sin(target_euler_.y()), cp = std::cos(target_euler_.y());
+  const Vec3& er = target_euler_rate_;
+  const Vec3 ff_body(er.x() - sp * er.z(), cr * er.y() + sr * cp * er.z(), -sr * er.y() + cr * cp * er.z());
+
+  const Vec3 rate_target(ff_body.x() + params_.angle_p_roll * err_body.x(),
+                         ff_body.y() + params_.angle_p_pitch * err_body.y(),
+                         ff_body.z() + params_.angle_p_yaw * err_body.z());
+  const Vec3& gyro = s.gyro_body_rad_s;
+  RateOutputs out;
+  out.roll = rate_roll_.update(rate_target.x(), gyro.x(), dt_s, limits.roll_pitch);
+  out.pitch = rate_pitch_.update(rate_target.y(), gyro.y(), dt_s, limits.roll_pitch);
+  out.yaw = rate_yaw_.update(rate_target.z(), gyro.z(), dt_s, limits.yaw);
+  out.roll = clamp(out.roll, -1.0, 1.0);
+  out.pitch = clamp(out.pitch, -1.0, 1.0);
+  out.yaw = clamp(out.yaw, -1.0, 1.0);
+  return out;
+}
+
+double AttitudeController::boosted_throttle(double throttle, const QuadState& s) {
+  // cos(tilt) is the NED z component of the body z axis
+  const Eigen::Matrix3d r = s.attitude.toRotationMatrix();
+  const double cos_tilt = r(2, 2);
+  const double inverted_factor = clamp(2.0 * cos_tilt, 0.0, 1.0);
+  const double boost = 1.0 / clamp(cos_tilt, 0.5, 1.0);
+  return throttle * inverted_factor * boost;
+}
+
+}  // namespace skyweave::autopilot

@@ -1,0 +1,76 @@
+#pragma once
+// Attitude control after ArduPilot AC_AttitudeControl_Multi: the Euler target is shaped (sqrt controller with
+// ATC_INPUT_TC and angular-acceleration limits), the attitude error (quaternion) goes through an angle P to a
+// body-rate target, and rate PIDs give normalised roll/pitch/yaw thrust demands for the motor mixer.
+// Angles in radians, NED/FRD. Pure: dt is passed in.
+#include <Eigen/Geometry>
+
+#include "control/motors.hpp"
+#include "control/pid.hpp"
+#include "dynamics/quad_dynamics.hpp"
+
+namespace skyweave::autopilot {
+
+struct AttitudeParams {
+  double angle_p_roll = 4.5, angle_p_pitch = 4.5, angle_p_yaw = 4.5;      // ATC_ANG_*_P
+  PidGains rate_roll{0.135, 0.135, 0.0036, 0.0, 0.5, 0.0, 20.0};          // ATC_RAT_RLL_*
+  PidGains rate_pitch{0.135, 0.135, 0.0036, 0.0, 0.5, 0.0, 20.0};         // ATC_RAT_PIT_*
+  PidGains rate_yaw{0.18, 0.018, 0.0, 0.0, 0.5, 2.5, 0.0};                // ATC_RAT_YAW_*
+  double input_tc_s = 0.15;                                               // ATC_INPUT_TC
+  double accel_roll_max_rad_s2 = 1100.0 * 3.14159265358979323846 / 180.0;   // ATC_ACCEL_R_MAX 110000 cdeg/s^2
+  double accel_pitch_max_rad_s2 = 1100.0 * 3.14159265358979323846 / 180.0;  // ATC_ACCEL_P_MAX
+  double accel_yaw_max_rad_s2 = 270.0 * 3.14159265358979323846 / 180.0;     // ATC_ACCEL_Y_MAX 27000
+  double slew_yaw_rad_s = 60.0 * 3.14159265358979323846 / 180.0;            // ATC_SLEW_YAW 6000 cdeg/s
+  double angle_max_rad = 30.0 * 3.14159265358979323846 / 180.0;             // ANGLE_MAX 3000 cdeg
+};
+
+/// Normalised thrust demands for Motors::set_roll_pitch_yaw.
+struct RateOutputs {
+  double roll = 0.0;
+  double pitch = 0.0;
+  double yaw = 0.0;
+};
+
+class AttitudeController {
+ public:
+  explicit AttitudeController(const AttitudeParams& params = {}) : params_(params), rate_roll_(params.rate_roll),
+      rate_pitch_(params.rate_pitch), rate_yaw_(params.rate_yaw) {}
+
+  /// Sets the target to the current attitude with zero rates (used on the ground and at mode entry).
+  void reset_to(const QuadState& s);
+  /// Replaces the rate PID gains (integrators are kept).
+  void set_rate_gains(const PidGains& roll, const PidGains& pitch, const PidGains& yaw) {
+    rate_roll_.gains() = roll;
+    rate_pitch_.gains() = pitch;
+    rate_yaw_.gains() = yaw;
+  }
+  /// Zeroes the rate integrators (ArduPilot's "relax" while landed).
+  void reset_rate_integrators();
+
+  /// Roll/pitch angle targets plus a heading target; the heading is slewed at ATC_SLEW_YAW when `slew_yaw`.
+  void input_euler_angle_roll_pitch_yaw(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw, double dt_s);
+  /// Roll/pitch angle targets plus a heading rate (pilot yaw stick, CONDITION_YAW rate).
+  void input_euler_angle_roll_pitch_euler_rate_yaw(double roll_rad, double pitch_rad, double yaw_rate_rad_s, double dt_s);
+
+  /// Runs the angle and rate loops against the measured state; `limits` freeze integrators when saturated.
+  RateOutputs update(const QuadState& s, const MotorLimits& limits, double dt_s);
+
+  double target_roll_rad() const { return target_euler_.x(); }
+  double target_pitch_rad() const { return target_euler_.y(); }
+  double target_yaw_rad() const { return target_euler_.z(); }
+  const AttitudeParams& params() const { return params_; }
+  AttitudeParams& mutable_params() { return params_; }
+
+  /// Throttle with ArduPilot's angle boost (1/cos tilt, cut when close to inverted).
+  static double boosted_throttle(double throttle, const QuadState& s);
+
+ private:
+  void shape_axis(int axis, double desired_angle, double accel_max, double dt_s);
+
+  AttitudeParams params_;
+  Pid rate_roll_, rate_pitch_, rate_yaw_;
+  Vec3 target_euler_ = Vec3::Zero();       // roll, pitch, yaw target
+  Vec3 target_euler_rate_ = Vec3::Zero();  // shaped Euler rates (feed-forward)
+};
+
+}  // namespace skyweave::autopilot

@@ -1,0 +1,38 @@
+#pragma once
+// The vehicle's inner loop as one object: attitude/rate control -> motor mixer -> rigid-body physics, run once per
+// control period with `physics_substeps` physics steps (SITL: 400 Hz control, 1200 Hz physics). Flight modes set
+// the attitude and throttle targets (usually through the PositionController) before each run().
+#include "control/attitude_controller.hpp"
+#include "control/motors.hpp"
+#include "control/position_controller.hpp"
+#include "dynamics/quad_dynamics.hpp"
+
+namespace skyweave::autopilot {
+
+struct ControlStack {
+  QuadDynamics dynamics;
+  Motors motors;
+  AttitudeController attitude;
+  PositionController position;
+  int physics_substeps = 3;
+  /// Throttle demand (thrust fraction) set by the mode for this period; angle boost is applied in run().
+  double throttle = 0.0;
+  bool angle_boost = true;
+
+  ControlStack() = default;
+  ControlStack(const QuadParams& quad, const MotorsParams& mot) : dynamics(quad), motors(mot) {}
+
+  const QuadState& state() const { return dynamics.state(); }
+
+  /// Rate loops, motor output and physics for one control period of dt_s.
+  void run(double dt_s, const Vec3& wind_ned_m_s = Vec3::Zero()) {
+    const RateOutputs rpy = attitude.update(dynamics.state(), motors.limits(), dt_s);
+    motors.set_roll_pitch_yaw(rpy.roll, rpy.pitch, rpy.yaw);
+    motors.set_throttle(angle_boost ? AttitudeController::boosted_throttle(throttle, dynamics.state()) : throttle);
+    const MotorCommands cmd = motors.output(dt_s);
+    const double sub_dt = dt_s / physics_substeps;
+    for (int i = 0; i < physics_substeps; ++i) dynamics.step(cmd, sub_dt, wind_ned_m_s);
+  }
+};
+
+}  // namespace skyweave::autopilot

@@ -1,0 +1,81 @@
+// Closed-loop step responses of the cascaded controllers on the SITL "+" quad model.
+#include "control/control_stack.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace skyweave::autopilot {
+namespace {
+
+constexpr double kDt = 0.0025;  // 400 Hz
+
+struct Flight {
+  ControlStack stack;
+  explicit Flight(double alt_m) {
+    stack.dynamics.reset(Vec3(0, 0, -alt_m), 0.0);
+    stack.motors.set_armed(true);
+    stack.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+    for (int i = 0; i < 400; ++i) stack.motors.output(kDt);  // fully spooled
+    stack.position.init_xy(stack.state(), 0, 0);
+    stack.position.init_z(stack.state(), 0.39, 0.39);
+    stack.attitude.reset_to(stack.state());
+    stack.position.set_max_speed_accel_xy(10.0, 2.5);
+    stack.position.set_max_speed_accel_z(1.5, 2.5, 1.0);
+  }
+  void step_to(const Vec2& ne, double alt) {
+    stack.position.input_pos_xy(ne, kDt);
+    stack.position.input_pos_vel_z(alt, 0.0, kDt);
+    const Vec2 rp = stack.position.update_xy(stack.state(), 0.0, kDt);
+    stack.throttle = stack.position.update_z(stack.state(), stack.motors.limits(), 0.39, kDt);
+    stack.attitude.input_euler_angle_roll_pitch_yaw(rp.x(), rp.y(), 0.0, true, kDt);
+    stack.run(kDt);
+  }
+  double alt() const { return -stack.state().position_ned_m.z(); }
+  double east() const { return stack.state().position_ned_m.y(); }
+};
+
+TEST(ControlStack, HoverHoldsPosition) {
+  Flight f(5.0);
+  for (int i = 0; i < 400 * 10; ++i) f.step_to(Vec2::Zero(), 5.0);
+  EXPECT_NEAR(f.alt(), 5.0, 0.01);
+  EXPECT_NEAR(f.stack.state().position_ned_m.head<2>().norm(), 0.0, 0.01);
+}
+
+TEST(ControlStack, AltitudeStepFiveMetres) {
+  Flight f(2.0);
+  double peak = 0, settled_at = -1, peak_climb = 0;
+  for (int i = 0; i < 400 * 15; ++i) {
+    f.step_to(Vec2::Zero(), 7.0);
+    const double t = (i + 1) * kDt;
+    peak = std::max(peak, f.alt());
+    peak_climb = std::max(peak_climb, -f.stack.state().velocity_ned_m_s.z());
+    if (std::fabs(f.alt() - 7.0) > 0.1) settled_at = -1;
+    else if (settled_at < 0) settled_at = t;
+  }
+  EXPECT_LT(peak - 7.0, 0.2);      // overshoot
+  EXPECT_GT(settled_at, 2.0);      // it takes time: 1 m/s^2, 2.5 m/s limits
+  EXPECT_LT(settled_at, 7.0);      // within 0.1 m
+  EXPECT_LE(peak_climb, 2.5 + 0.05);
+  EXPECT_NEAR(f.alt(), 7.0, 0.02);
+}
+
+TEST(ControlStack, HorizontalStepFiveMetres) {
+  Flight f(5.0);
+  double peak = 0, within = -1;
+  for (int i = 0; i < 400 * 10; ++i) {
+    f.step_to(Vec2(0.0, 5.0), 5.0);
+    const double t = (i + 1) * kDt;
+    peak = std::max(peak, f.east());
+    if (within < 0 && std::fabs(f.east() - 5.0) < 0.5) within = t;
+    EXPECT_LT(std::fabs(f.stack.dynamics.roll_rad()), 0.5236 + 0.02);  // ANGLE_MAX
+  }
+  EXPECT_LT(peak - 5.0, 0.3);
+  EXPECT_GT(within, 1.5);
+  EXPECT_LT(within, 4.0);
+  EXPECT_NEAR(f.east(), 5.0, 0.05);
+  EXPECT_NEAR(f.alt(), 5.0, 0.05);
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot

@@ -1,0 +1,186 @@
+#include "control/motors.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skyweave::autopilot {
+namespace {
+
+// "+" frame factors, normalised to +-0.5 as ArduPilot does: M1 right, M2 left, M3 front, M4 back
+constexpr std::array<double, 4> kRollFactor{-0.5, 0.5, 0.0, 0.0};
+constexpr std::array<double, 4> kPitchFactor{0.0, 0.0, 0.5, -0.5};
+constexpr std::array<double, 4> kYawFactor{0.5, 0.5, -0.5, -0.5};  // CCW +, CW -
+constexpr double kYawHeadroom = 0.2;  // MOT_YAW_HEADROOM 200
+
+double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+
+}  // namespace
+
+void Motors::set_armed(bool armed) {
+  armed_ = armed;
+  if (!armed) {
+    desired_ = DesiredSpool::ShutDown;
+    state_ = SpoolState::ShutDown;
+    spin_up_ratio_ = 0.0;
+    throttle_thrust_max_ = 0.0;
+  }
+}
+
+double Motors::thrust_to_command(double t) const {
+  const double e = params_.thrust_expo;
+  t = clamp(t, 0.0, 1.0);
+  if (e <= 0.0) return t;
+  // invert (1 - e) c + e c^2 = t
+  const double b = 1.0 - e;
+  return (-b + std::sqrt(b * b + 4.0 * e * t)) / (2.0 * e);
+}
+
+void Motors::update_spool(double dt_s) {
+  const double step = params_.spool_time_s > 0.0 ? dt_s / params_.spool_time_s : 1.0;
+  if (!armed_) {
+    state_ = SpoolState::ShutDown;
+    return;
+  }
+  switch (state_) {
+    case SpoolState::ShutDown:
+      spin_up_ratio_ = 0.0;
+      throttle_thrust_max_ = 0.0;
+      if (desired_ != DesiredSpool::ShutDown) state_ = SpoolState::GroundIdle;
+      break;
+    case SpoolState::GroundIdle:
+      throttle_thrust_max_ = 0.0;
+      if (desired_ == DesiredSpool::ShutDown) {
+        spin_up_ratio_ -= step;
+        if (spin_up_ratio_ <= 0.0) {
+          spin_up_ratio_ = 0.0;
+          state_ = SpoolState::ShutDown;
+        }
+      } else {
+        spin_up_ratio_ = std::min(1.0, spin_up_ratio_ + step);
+        if (desired_ == DesiredSpool::ThrottleUnlimited && spin_up_ratio_ >= 1.0) state_ = SpoolState::SpoolingUp;
+      }
+      break;
+    case SpoolState::SpoolingUp:
+      if (desired_ != DesiredSpool::ThrottleUnlimited) {
+        state_ = SpoolState::SpoolingDown;
+        break;
+      }
+      throttle_thrust_max_ += step;
+      if (throttle_thrust_max_ >= 1.0) {
+        throttle_thrust_max_ = 1.0;
+        state_ = SpoolState::ThrottleUnlimited;
+      }
+      break;
+    case SpoolState::ThrottleUnlimited:
+      throttle_thrust_max_ = 1.0;
+      if (desired_ != DesiredSpool::ThrottleUnlimited) state_ = SpoolState::SpoolingDown;
+      break;
+    case SpoolState::SpoolingDown:
+      if (desired_ == DesiredSpool::ThrottleUnlimited) {
+        state_ = SpoolState::SpoolingUp;
+        break;
+      }
+      throttle_thrust_max_ -= step;
+      if (throttle_thrust_max_ <= 0.0) {
+        throttle_thrust_max_ = 0.0;
+        state_ = SpoolState::GroundIdle;
+      }
+      break;
+  }
+}
+
+void Motors::mix(std::array<double, 4>& out) {
+  limits_ = MotorLimits{};
+  double throttle = throttle_in_;
+  if (throttle <= 0.0) {
+    throttle = 0.0;
+    limits_.throttle_lower = true;
+  }
+  if (throttle >= throttle_thrust_max_) {
+    throttle = throttle_thrust_max_;
+    limits_.throttle_upper = true;
+  }
+
+  // roll and pitch first; scale down when they alone exceed the output range
+  double roll = roll_, pitch = pitch_;
+  std::array<double, 4> rp{};
+  double rp_low = 0.0, rp_high = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    rp[i] = roll * kRollFactor[i] + pitch * kPitchFactor[i];
+    rp_low = std::min(rp_low, rp[i]);
+    rp_high = std::max(rp_high, rp[i]);
+  }
+  const double rp_range = rp_high - rp_low;
+  if (rp_range > 1.0) {
+    const double s = 1.0 / rp_range;
+    for (double& v : rp) v *= s;
+    rp_low *= s;
+    rp_high *= s;
+    limits_.roll_pitch = true;
+  }
+
+  // yaw gets what headroom is left around the best throttle for attitude control
+  const double thr_best = std::min(0.5, throttle);
+  double yaw_allowed = 1.0;
+  for (int i = 0; i < 4; ++i) {
+    const double room = (yaw_ * kYawFactor[i] > 0.0) ? 1.0 - (thr_best + rp[i]) : thr_best + rp[i];
+    yaw_allowed = std::min(yaw_allowed, std::max(room, 0.0) / 0.5);
+  }
+  yaw_allowed = std::max(yaw_allowed, kYawHeadroom);
+  double yaw = yaw_;
+  if (std::fabs(yaw) > yaw_allowed) {
+    yaw = std::copysign(yaw_allowed, yaw);
+    limits_.yaw = true;
+  }
+
+  double low = 1.0, high = -1.0;
+  for (int i = 0; i < 4; ++i) {
+    out[i] = rp[i] + yaw * kYawFactor[i];
+    low = std::min(low, out[i]);
+    high = std::max(high, out[i]);
+  }
+  // shift throttle so attitude demands fit in [0, 1]; attitude wins over throttle
+  double thr = throttle;
+  if (high - low > 1.0) {
+    const double s = 1.0 / (high - low);
+    for (double& v : out) v *= s;
+    low *= s;
+    high *= s;
+    limits_.roll_pitch = true;
+    limits_.yaw = true;
+  }
+  if (thr + low < 0.0) thr = -low;
+  if (thr + high > 1.0) {
+    thr = 1.0 - high;
+    limits_.throttle_upper = true;
+  }
+  for (double& v : out) v = clamp(v + thr, 0.0, 1.0);
+  throttle_out_ = thr;
+}
+
+MotorCommands Motors::output(double dt_s) {
+  update_spool(dt_s);
+  MotorCommands cmd;
+  switch (state_) {
+    case SpoolState::ShutDown:
+      limits_ = MotorLimits{true, true, true, true};
+      throttle_out_ = 0.0;
+      cmd.pwm.fill(0.0);
+      break;
+    case SpoolState::GroundIdle:
+      limits_ = MotorLimits{true, true, true, true};
+      throttle_out_ = 0.0;
+      cmd.pwm.fill(params_.spin_arm * spin_up_ratio_);
+      break;
+    default: {
+      std::array<double, 4> thrust{};
+      mix(thrust);
+      const double span = params_.spin_max - params_.spin_min;
+      for (int i = 0; i < 4; ++i) cmd.pwm[i] = params_.spin_min + span * thrust_to_command(thrust[i]);
+      break;
+    }
+  }
+  return cmd;
+}
+
+}  // namespace skyweave::autopilot

@@ -1,0 +1,134 @@
+#include "control/position_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skyweave::autopilot {
+namespace {
+
+double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+
+}  // namespace
+
+PositionController::PositionController(const PositionParams& params)
+    : params_(params), vel_x_(params.vel_xy), vel_y_(params.vel_xy), vel_z_(params.vel_z), accel_z_pid_(params.accel_z) {}
+
+void PositionController::set_max_speed_accel_xy(double speed_m_s, double accel_m_s2) {
+  speed_xy_ = std::max(speed_m_s, 0.1);
+  accel_xy_ = std::max(accel_m_s2, 0.1);
+}
+
+void PositionController::set_max_speed_accel_z(double speed_down_m_s, double speed_up_m_s, double accel_m_s2) {
+  speed_down_ = std::max(std::fabs(speed_down_m_s), 0.05);
+  speed_up_ = std::max(std::fabs(speed_up_m_s), 0.05);
+  accel_z_ = std::max(accel_m_s2, 0.1);
+}
+
+void PositionController::init_xy(const QuadState& s, double lean_roll_rad, double lean_pitch_rad) {
+  pos_desired_xy_ = s.position_ned_m.head<2>();
+  vel_desired_xy_ = s.velocity_ned_m_s.head<2>();
+  // acceleration implied by the current lean, so the hand-over does not jerk the vehicle
+  const double g = 9.80665;
+  const double yaw = euler_from_quaternion(s.attitude).z();
+  const double fwd = -g * std::tan(lean_pitch_rad);
+  const double right = g * std::tan(lean_roll_rad) / std::max(std::cos(lean_pitch_rad), 0.1);
+  accel_desired_xy_ = Vec2(fwd * std::cos(yaw) - right * std::sin(yaw), fwd * std::sin(yaw) + right * std::cos(yaw));
+  if (accel_desired_xy_.norm() > accel_xy_) accel_desired_xy_ *= accel_xy_ / accel_desired_xy_.norm();
+  vel_x_.reset();
+  vel_y_.reset();
+  xy_active_ = true;
+}
+
+void PositionController::init_z(const QuadState& s, double throttle, double hover_throttle) {
+  alt_desired_ = -s.position_ned_m.z();
+  vel_desired_z_ = -s.velocity_ned_m_s.z();
+  accel_desired_z_ = clamp(-s.accel_ned_m_s2.z(), -accel_z_, accel_z_);
+  accel_target_z_ = accel_desired_z_;
+  vel_z_.reset();
+  accel_z_pid_.reset();
+  accel_z_pid_.set_integrator(throttle - hover_throttle);
+}
+
+void PositionController::input_pos_xy(const Vec2& pos_ne_m, double dt_s, const Vec2& vel_ne_m_s) {
+  update_pos_vel_accel(pos_desired_xy_, vel_desired_xy_, accel_desired_xy_, dt_s);
+  shape_pos_vel_accel(pos_ne_m, vel_ne_m_s, Vec2::Zero(), pos_desired_xy_, vel_desired_xy_, accel_desired_xy_,
+                      speed_xy_, accel_xy_, params_.jerk_xy_m_s3, dt_s, false);
+}
+
+void PositionController::input_vel_accel_xy(const Vec2& vel_ne_m_s, const Vec2& accel_ne_m_s2, double dt_s) {
+  update_pos_vel_accel(pos_desired_xy_, vel_desired_xy_, accel_desired_xy_, dt_s);
+  Vec2 vel = vel_ne_m_s;
+  if (vel.norm() > speed_xy_) vel *= speed_xy_ / vel.norm();
+  shape_vel_accel(vel, accel_ne_m_s2, vel_desired_xy_, accel_desired_xy_, accel_xy_, params_.jerk_xy_m_s3, dt_s, false);
+}
+
+void PositionController::input_pos_vel_z(double alt_m, double vel_up_m_s, double dt_s) {
+  update_pos_vel_accel(alt_desired_, vel_desired_z_, accel_desired_z_, dt_s);
+  shape_pos_vel_accel(alt_m, vel_up_m_s, 0.0, alt_desired_, vel_desired_z_, accel_desired_z_, -speed_down_, speed_up_,
+                      -accel_z_, accel_z_, params_.jerk_z_m_s3, dt_s, false);
+}
+
+void PositionController::input_vel_z(double vel_up_m_s, double dt_s) {
+  update_pos_vel_accel(alt_desired_, vel_desired_z_, accel_desired_z_, dt_s);
+  shape_vel_accel(clamp(vel_up_m_s, -speed_down_, speed_up_), 0.0, vel_desired_z_, accel_desired_z_, -accel_z_,
+                  accel_z_, params_.jerk_z_m_s3, dt_s, false);
+}
+
+void PositionController::set_pos_target_z_from_climb_rate(double vel_up_m_s, double dt_s) {
+  input_vel_z(vel_up_m_s, dt_s);
+}
+
+void PositionController::relax_z_target(const QuadState& s) {
+  alt_desired_ = -s.position_ned_m.z();
+  vel_desired_z_ = 0.0;
+  accel_desired_z_ = 0.0;
+}
+
+Vec2 PositionController::update_xy(const QuadState& s, double yaw_rad, double dt_s) {
+  const Vec2 pos = s.position_ned_m.head<2>();
+  const Vec2 vel = s.velocity_ned_m_s.head<2>();
+  const Vec2 vel_target = sqrt_controller(Vec2(pos_desired_xy_ - pos), params_.pos_xy_p, accel_xy_, dt_s) + vel_desired_xy_;
+  const double g = 9.80665;
+  const double accel_limit = g * std::tan(params_.angle_max_rad);
+  // the integrator stops growing while the lean limit was active in the previous step
+  Vec2 accel(vel_x_.update(vel_target.x(), vel.x(), dt_s, xy_accel_limited_),
+             vel_y_.update(vel_target.y(), vel.y(), dt_s, xy_accel_limited_));
+  accel += accel_desired_xy_;
+  xy_accel_limited_ = accel.norm() > accel_limit;
+  if (xy_accel_limited_) accel *= accel_limit / accel.norm();
+  // acceleration NE -> lean angles for the heading
+  const double cy = std::cos(yaw_rad), sy = std::sin(yaw_rad);
+  const double fwd = accel.x() * cy + accel.y() * sy;
+  const double right = -accel.x() * sy + accel.y() * cy;
+  const double pitch = std::atan(-fwd / g);
+  const double roll = std::atan(right * std::cos(pitch) / g);
+  return {roll, pitch};
+}
+
+double PositionController::update_z(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s) {
+  const double alt = -s.position_ned_m.z();
+  const double climb = -s.velocity_ned_m_s.z();
+  const double vel_target = sqrt_controller(alt_desired_ - alt, params_.pos_z_p, accel_z_, dt_s) + vel_desired_z_;
+  accel_target_z_ = vel_z_.update(vel_target, climb, dt_s) + accel_desired_z_;
+  const double accel_up = -s.accel_ned_m_s2.z();
+  const double err = accel_target_z_ - accel_up;
+  const bool limit = (limits.throttle_lower && err < 0.0) || (limits.throttle_upper && err > 0.0);
+  return hover_throttle + accel_z_pid_.update(accel_target_z_, accel_up, dt_s, limit);
+}
+
+Vec2 PositionController::stopping_point_xy(const QuadState& s) const {
+  const Vec2 pos = s.position_ned_m.head<2>();
+  const Vec2 vel = s.velocity_ned_m_s.head<2>();
+  const double speed = vel.norm();
+  if (speed <= 1e-6) return pos;
+  const double dist = inv_sqrt_controller(speed, params_.pos_xy_p, accel_xy_);
+  return pos + vel * (dist / speed);
+}
+
+double PositionController::stopping_point_z(const QuadState& s) const {
+  const double alt = -s.position_ned_m.z();
+  const double climb = -s.velocity_ned_m_s.z();
+  return alt + inv_sqrt_controller(climb, params_.pos_z_p, accel_z_);
+}
+
+}  // namespace skyweave::autopilot

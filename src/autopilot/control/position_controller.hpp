@@ -1,0 +1,93 @@
+#pragma once
+// Position control after ArduPilot AC_PosControl. A kinematic target (position, velocity, acceleration) is shaped
+// with jerk and acceleration limits; the vehicle tracks it with position P (sqrt controller) -> velocity PID ->
+// acceleration, which becomes lean angles (horizontal) or throttle around the hover throttle (vertical).
+// Horizontal axes are NE metres; vertical is altitude UP in metres (alt = -z_ned). Pure: dt is passed in.
+#include "control/motors.hpp"
+#include "control/pid.hpp"
+#include "control/shaping.hpp"
+#include "dynamics/quad_dynamics.hpp"
+
+namespace skyweave::autopilot {
+
+struct PositionParams {
+  double pos_xy_p = 1.0;                                   // PSC_POSXY_P
+  PidGains vel_xy{2.0, 1.0, 0.5, 0.0, 10.0, 5.0, 5.0};     // PSC_VELXY_P/I/D, IMAX 1000 cm/s^2, FLTE/FLTD 5 Hz
+  double pos_z_p = 1.0;                                    // PSC_POSZ_P
+  PidGains vel_z{5.0, 0.0, 0.0, 0.0, 10.0, 5.0, 0.0};      // PSC_VELZ_P, FLTE 5 Hz
+  // PSC_ACCZ_P 0.5, I 1.0, IMAX 800 in ArduPilot's throttle-per-mille per cm/s^2, here throttle per m/s^2
+  PidGains accel_z{0.05, 0.1, 0.0, 0.0, 0.8, 20.0, 0.0};
+  double jerk_xy_m_s3 = 5.0;                               // PSC_JERK_XY
+  double jerk_z_m_s3 = 5.0;                                // PSC_JERK_Z
+  double angle_max_rad = 30.0 * 3.14159265358979323846 / 180.0;
+};
+
+class PositionController {
+ public:
+  explicit PositionController(const PositionParams& params = {});
+
+  // limits (SI): horizontal speed and acceleration; vertical speeds down/up (positive numbers) and acceleration
+  void set_max_speed_accel_xy(double speed_m_s, double accel_m_s2);
+  void set_max_speed_accel_z(double speed_down_m_s, double speed_up_m_s, double accel_m_s2);
+  double max_speed_xy() const { return speed_xy_; }
+  double max_accel_xy() const { return accel_xy_; }
+  double max_speed_up() const { return speed_up_; }
+  double max_speed_down() const { return speed_down_; }
+  double max_accel_z() const { return accel_z_; }
+
+  /// Starts horizontal control from the current state (target = position, velocity, acceleration now).
+  void init_xy(const QuadState& s, double lean_roll_rad, double lean_pitch_rad);
+  /// Starts vertical control from the current state; the integrator takes over `throttle` - hover.
+  void init_z(const QuadState& s, double throttle, double hover_throttle);
+  bool xy_active() const { return xy_active_; }
+
+  /// Shapes the kinematic target towards a NE position (metres from the start point), optionally moving at
+  /// `vel_ne_m_s` (the caller then advances the position itself).
+  void input_pos_xy(const Vec2& pos_ne_m, double dt_s, const Vec2& vel_ne_m_s = Vec2::Zero());
+  /// Shapes towards a velocity (and feed-forward acceleration); the position target follows.
+  void input_vel_accel_xy(const Vec2& vel_ne_m_s, const Vec2& accel_ne_m_s2, double dt_s);
+  /// Shapes towards an altitude above home (metres, up) with an optional velocity feed-forward.
+  void input_pos_vel_z(double alt_m, double vel_up_m_s, double dt_s);
+  /// Shapes towards a climb rate (m/s, up).
+  void input_vel_z(double vel_up_m_s, double dt_s);
+  /// Moves the altitude target by climb_rate*dt without shaping (used when landing into the ground).
+  void set_pos_target_z_from_climb_rate(double vel_up_m_s, double dt_s);
+  /// Keeps the target where it is (used for "stop" and after completing a move).
+  void relax_z_target(const QuadState& s);
+
+  /// Tracks the horizontal target; returns (roll, pitch) lean targets in radians for heading `yaw_rad`.
+  Vec2 update_xy(const QuadState& s, double yaw_rad, double dt_s);
+  /// Tracks the vertical target; returns throttle (thrust fraction, before angle boost).
+  double update_z(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
+
+  const Vec2& pos_target_xy() const { return pos_desired_xy_; }
+  const Vec2& vel_desired_xy() const { return vel_desired_xy_; }
+  double pos_target_z() const { return alt_desired_; }
+  double vel_desired_z() const { return vel_desired_z_; }
+  double accel_target_z() const { return accel_target_z_; }
+  /// Stopping point from the current target motion (for BRAKE/LOITER entry and mode changes).
+  Vec2 stopping_point_xy(const QuadState& s) const;
+  double stopping_point_z(const QuadState& s) const;
+  PositionParams& mutable_params() { return params_; }
+  /// Copies the PID gains from mutable_params() into the controllers (integrators are kept).
+  void apply_gains() {
+    vel_x_.gains() = params_.vel_xy;
+    vel_y_.gains() = params_.vel_xy;
+    vel_z_.gains() = params_.vel_z;
+    accel_z_pid_.gains() = params_.accel_z;
+  }
+
+ private:
+  PositionParams params_;
+  Pid vel_x_, vel_y_, vel_z_, accel_z_pid_;
+  double speed_xy_ = 10.0, accel_xy_ = 2.5;
+  double speed_up_ = 2.5, speed_down_ = 1.5, accel_z_ = 1.0;
+  bool xy_active_ = false;
+  bool xy_accel_limited_ = false;
+  // shaped kinematic targets
+  Vec2 pos_desired_xy_ = Vec2::Zero(), vel_desired_xy_ = Vec2::Zero(), accel_desired_xy_ = Vec2::Zero();
+  double alt_desired_ = 0.0, vel_desired_z_ = 0.0, accel_desired_z_ = 0.0;
+  double accel_target_z_ = 0.0;
+};
+
+}  // namespace skyweave::autopilot

@@ -1,0 +1,44 @@
+#pragma once
+// Kinematic input shaping after ArduPilot's AP_Math/control: a square-root controller (linear near the target,
+// constant-deceleration far away) and jerk-limited shaping of a (position, velocity, acceleration) target.
+// All functions are pure; units are whatever the caller uses consistently (here metres and seconds).
+#include <Eigen/Core>
+
+namespace skyweave::autopilot {
+
+using Vec2 = Eigen::Vector2d;
+
+/// Rate that closes `error`: p * error near zero, sqrt(2 a |error|) beyond a / p^2 (a = second_order_limit).
+/// With dt > 0 the result never overshoots the error within one step.
+double sqrt_controller(double error, double p, double second_order_limit, double dt);
+Vec2 sqrt_controller(const Vec2& error, double p, double second_order_limit, double dt);
+/// Inverse of sqrt_controller: the error that yields `output`; with output = speed it is the stopping distance.
+double inv_sqrt_controller(double output, double p, double second_order_limit);
+
+/// Moves `accel` towards `accel_target` by at most jerk_max * dt.
+void shape_accel(double accel_target, double& accel, double jerk_max, double dt);
+void shape_accel(const Vec2& accel_target, Vec2& accel, double jerk_max, double dt);
+
+/// Jerk-limited acceleration that brings velocity `vel` to `vel_target` (plus feed-forward accel).
+void shape_vel_accel(double vel_target, double accel_ff, double vel, double& accel, double accel_min,
+                     double accel_max, double jerk_max, double dt, bool limit_total);
+void shape_vel_accel(const Vec2& vel_target, const Vec2& accel_ff, const Vec2& vel, Vec2& accel,
+                     double accel_max, double jerk_max, double dt, bool limit_total);
+
+/// Jerk-limited acceleration that brings (pos, vel) to (pos_target, vel_target) within the speed limits
+/// vel_min <= v <= vel_max (vel_min <= 0) and acceleration limits accel_min < 0 < accel_max.
+void shape_pos_vel_accel(double pos_target, double vel_target, double accel_ff, double pos, double vel,
+                         double& accel, double vel_min, double vel_max, double accel_min, double accel_max,
+                         double jerk_max, double dt, bool limit_total);
+void shape_pos_vel_accel(const Vec2& pos_target, const Vec2& vel_target, const Vec2& accel_ff, const Vec2& pos,
+                         const Vec2& vel, Vec2& accel, double vel_max, double accel_max, double jerk_max,
+                         double dt, bool limit_total);
+
+/// Integrates a kinematic target forward by dt (constant acceleration over the step).
+void update_pos_vel_accel(double& pos, double& vel, double accel, double dt);
+void update_pos_vel_accel(Vec2& pos, Vec2& vel, const Vec2& accel, double dt);
+
+/// Limits |accel| to accel_max, giving braking along `vel` priority over the cross-track part.
+void limit_accel_braking_first(const Vec2& vel, Vec2& accel, double accel_max);
+
+}  // namespace skyweave::autopilot

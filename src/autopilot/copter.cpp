@@ -1,0 +1,184 @@
+// The Copter shell: MAVLink channels around the Vehicle. Per step(): parse what each client sent (in channel-id
+// order, frames in arrival order), run one loop period of the vehicle, then emit STATUSTEXTs, the extra HEARTBEAT
+// after a mode/arming change, and each channel's due telemetry.
+#include "skyweave/autopilot/copter.hpp"
+
+#include <algorithm>
+
+#include "copter_impl.hpp"
+#include "modes/modes.hpp"
+#include "skyweave/core/assert.hpp"
+
+namespace skyweave::autopilot {
+
+Channel* Copter::Impl::channel(int id) {
+  for (auto& ch : channels) {
+    if (ch->id == id) return ch.get();
+  }
+  return nullptr;
+}
+
+bool Copter::Impl::addressed_to_us(uint8_t target_system, uint8_t target_component) const {
+  return (target_system == 0 || target_system == vehicle.sysid()) && (target_component == 0 || target_component == 1);
+}
+
+void Copter::Impl::handle_frame(Channel& ch, const mavlink::Frame& f) {
+  ch.peer_sysid = f.sysid;
+  ch.peer_compid = f.compid;
+  switch (f.msgid) {
+    case mavlink::CommandLong::kId: {
+      const auto m = mavlink::decode<mavlink::CommandLong>(f);
+      if (!addressed_to_us(m->target_system, m->target_component)) return;
+      CommandRequest c;
+      c.command = m->command;
+      c.param1 = m->param1;
+      c.param2 = m->param2;
+      c.param3 = m->param3;
+      c.param4 = m->param4;
+      c.x = m->param5;
+      c.y = m->param6;
+      c.z = m->param7;
+      c.is_int = false;
+      handle_command(CommandSource{ch, f.sysid, f.compid}, c);
+      return;
+    }
+    case mavlink::CommandInt::kId: {
+      const auto m = mavlink::decode<mavlink::CommandInt>(f);
+      if (!addressed_to_us(m->target_system, m->target_component)) return;
+      CommandRequest c;
+      c.command = m->command;
+      c.param1 = m->param1;
+      c.param2 = m->param2;
+      c.param3 = m->param3;
+      c.param4 = m->param4;
+      c.x = m->x * 1e-7;
+      c.y = m->y * 1e-7;
+      c.z = m->z;
+      c.frame = m->frame;
+      c.is_int = true;
+      handle_command(CommandSource{ch, f.sysid, f.compid}, c);
+      return;
+    }
+    case mavlink::SetMode::kId: {
+      const auto m = mavlink::decode<mavlink::SetMode>(f);
+      if (m->target_system != vehicle.sysid()) return;
+      // only custom modes are honoured (no ACK for SET_MODE)
+      if (m->base_mode & 1) vehicle.set_mode(m->custom_mode, ModeReason::Gcs);
+      return;
+    }
+    case mavlink::SetPositionTargetGlobalInt::kId: {
+      const auto m = mavlink::decode<mavlink::SetPositionTargetGlobalInt>(f);
+      if (addressed_to_us(m->target_system, m->target_component)) handle_set_position_target_global(*m);
+      return;
+    }
+    case mavlink::SetPositionTargetLocalNed::kId: {
+      const auto m = mavlink::decode<mavlink::SetPositionTargetLocalNed>(f);
+      if (addressed_to_us(m->target_system, m->target_component)) handle_set_position_target_local(*m);
+      return;
+    }
+    case mavlink::RequestDataStream::kId: {
+      const auto m = mavlink::decode<mavlink::RequestDataStream>(f);
+      if (!addressed_to_us(m->target_system, m->target_component)) return;
+      ch.streams.request_stream(m->req_stream_id, m->req_message_rate, m->start_stop != 0, vehicle.now());
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+void Copter::Impl::send_statustexts() {
+  auto& texts = vehicle.texts();
+  for (const StatusText& t : texts) {
+    mavlink::Statustext m;
+    m.severity = static_cast<uint8_t>(t.severity);
+    mavlink::set_string(m.text, t.text);
+    broadcast(m);
+  }
+  texts.clear();
+}
+
+void Copter::Impl::update_truth() {
+  const QuadState& s = vehicle.state();
+  const Vec3 e = euler_from_quaternion(s.attitude);
+  truth.position_ned_m = s.position_ned_m;
+  truth.velocity_ned_m_s = s.velocity_ned_m_s;
+  truth.roll_rad = e.x();
+  truth.pitch_rad = e.y();
+  truth.yaw_rad = e.z();
+  truth.armed = vehicle.armed();
+  truth.airborne = vehicle.airborne();
+  truth.custom_mode = vehicle.mode_number();
+  if (truth.mode_name != vehicle.current_mode_name()) truth.mode_name = vehicle.current_mode_name();
+  truth.current_a = vehicle.current_a();
+  truth.battery_voltage_v = vehicle.voltage_v();
+}
+
+void Copter::Impl::step(SimTime now) {
+  cache.invalidate();
+  // commands use the time of this step; the vehicle's clock moves before any frame is handled
+  vehicle.update_clock(now);
+  for (auto& ch : channels) {
+    if (ch->inbox.empty()) continue;
+    Channel& c = *ch;
+    c.parser.feed(std::span<const uint8_t>(c.inbox), [&](const mavlink::Frame& f) { handle_frame(c, f); });
+    c.inbox.clear();
+  }
+  vehicle.update(now);
+  cache.invalidate();
+
+  send_statustexts();
+  if (vehicle.take_state_changed()) broadcast(make_heartbeat(vehicle));
+  if (guided != nullptr && guided->take_arrival() && &vehicle.mode() == guided) {
+    mavlink::MissionItemReached r;
+    r.seq = 0;
+    broadcast(r);
+  }
+  for (auto& ch : channels) {
+    Channel& c = *ch;
+    for (uint32_t id : c.queued) send_telemetry(id, vehicle, cache, c.sender, c.outbox);
+    c.queued.clear();
+    c.streams.poll(now, [&](uint32_t id) { send_telemetry(id, vehicle, cache, c.sender, c.outbox); });
+  }
+  update_truth();
+}
+
+// --- public API ---
+
+Copter::Copter(const CopterConfig& config) : impl_(std::make_unique<Impl>(config)) {
+  impl_->guided = dynamic_cast<ModeGuided*>(impl_->vehicle.find_mode(static_cast<uint32_t>(ModeNumber::Guided)));
+  impl_->update_truth();
+}
+Copter::~Copter() = default;
+Copter::Copter(Copter&&) noexcept = default;
+Copter& Copter::operator=(Copter&&) noexcept = default;
+
+Copter::ChannelId Copter::open_channel() {
+  const int id = impl_->next_channel_id++;
+  impl_->channels.push_back(std::make_unique<Channel>(id, impl_->vehicle.sysid()));
+  return id;
+}
+
+void Copter::close_channel(ChannelId id) {
+  auto& chs = impl_->channels;
+  chs.erase(std::remove_if(chs.begin(), chs.end(), [id](const auto& c) { return c->id == id; }), chs.end());
+}
+
+void Copter::receive(ChannelId id, std::span<const uint8_t> bytes) {
+  Channel* ch = impl_->channel(id);
+  if (ch != nullptr) ch->inbox.insert(ch->inbox.end(), bytes.begin(), bytes.end());
+}
+
+void Copter::step(SimTime now) { impl_->step(now); }
+
+mavlink::FrameBuffer& Copter::outbox(ChannelId id) {
+  Channel* ch = impl_->channel(id);
+  SKYWEAVE_ASSERT(ch != nullptr, "outbox() of a channel that is not open");
+  return ch->outbox;
+}
+
+const VehicleTruth& Copter::truth() const { return impl_->truth; }
+std::vector<FlightEvent>& Copter::events() { return impl_->vehicle.events(); }
+Duration Copter::loop_period() const { return impl_->loop_period; }
+
+}  // namespace skyweave::autopilot

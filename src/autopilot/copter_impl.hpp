@@ -1,0 +1,84 @@
+#pragma once
+// Internals of the Copter shell shared by the protocol files (command_handler.cpp, guided_targets.cpp, ...):
+// the per-client channel and the Impl that owns the Vehicle and the channels. Not a public header.
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "skyweave/autopilot/copter.hpp"
+#include "skyweave/mavlink/codec.hpp"
+#include "skyweave/mavlink/parser.hpp"
+#include "telemetry_messages.hpp"
+#include "telemetry_streams.hpp"
+#include "vehicle.hpp"
+
+namespace skyweave::autopilot {
+
+class ModeGuided;
+
+/// One MAVLink client link.
+struct Channel {
+  Channel(int channel_id, uint8_t sysid) : id(channel_id), sender(sysid, 1) {}
+  int id;
+  mavlink::Parser parser;
+  mavlink::Sender sender;
+  mavlink::FrameBuffer outbox;
+  std::vector<uint8_t> inbox;           // raw bytes received since the last step
+  TelemetryStreams streams;
+  std::vector<uint32_t> queued;         // messages requested (REQUEST_MESSAGE) to send this step
+  uint8_t peer_sysid = 0, peer_compid = 0;
+};
+
+/// Where a command came from, for COMMAND_ACK.
+struct CommandSource {
+  Channel& channel;
+  uint8_t sysid;
+  uint8_t compid;
+};
+
+/// COMMAND_LONG and COMMAND_INT in one shape (COMMAND_LONG's param5/6 land in x/y as plain floats).
+struct CommandRequest {
+  uint16_t command = 0;
+  float param1 = 0, param2 = 0, param3 = 0, param4 = 0;
+  double x = 0, y = 0;  // COMMAND_INT: degrees (from degE7); COMMAND_LONG: param5/param6
+  float z = 0;          // COMMAND_INT z / COMMAND_LONG param7
+  uint8_t frame = 0;
+  bool is_int = false;
+};
+
+struct Copter::Impl {
+  explicit Impl(const CopterConfig& cfg) : config(cfg), vehicle(cfg), loop_period(Duration::from_hz(cfg.loop_rate_hz)) {}
+
+  Channel* channel(int id);
+  void step(SimTime now);
+  void handle_frame(Channel& ch, const mavlink::Frame& f);
+  bool addressed_to_us(uint8_t target_system, uint8_t target_component) const;
+  /// Sends `msg` on every open channel.
+  template <class M>
+  void broadcast(const M& msg) {
+    for (auto& ch : channels) ch->sender.send(msg, ch->outbox);
+  }
+  void send_statustexts();
+  /// Messages REQUEST_MESSAGE may ask for.
+  static bool can_send_on_request(uint32_t msgid) { return telemetry_supported(msgid); }
+  void update_truth();
+
+  // command_handler.cpp
+  void handle_command(const CommandSource& src, const CommandRequest& cmd);
+  uint8_t run_command(const CommandSource& src, const CommandRequest& cmd);
+  // guided_targets.cpp
+  uint8_t run_reposition(const CommandRequest& cmd);
+  void handle_set_position_target_global(const mavlink::SetPositionTargetGlobalInt& m);
+  void handle_set_position_target_local(const mavlink::SetPositionTargetLocalNed& m);
+
+  CopterConfig config;
+  Vehicle vehicle;
+  Duration loop_period;
+  std::vector<std::unique_ptr<Channel>> channels;  // in id order
+  int next_channel_id = 0;
+  TelemetryCache cache;
+  VehicleTruth truth;
+  ModeGuided* guided = nullptr;
+};
+
+}  // namespace skyweave::autopilot

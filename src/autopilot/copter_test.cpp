@@ -1,0 +1,388 @@
+// The Copter driven purely through MAVLink frames, as a ground station or the agent would: encode with
+// mavlink::Sender, feed receive(), step(), parse the outbox with mavlink::Parser.
+#include "skyweave/autopilot/copter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "skyweave/mavlink/codec.hpp"
+#include "skyweave/mavlink/parser.hpp"
+
+namespace skyweave::autopilot {
+namespace {
+
+const GeoPoint kHome{-35.363261, 149.165230, 584.0};
+
+struct Gcs {
+  Copter copter;
+  Copter::ChannelId ch;
+  mavlink::Sender tx{255, 190};
+  mavlink::Parser rx;
+  SimTime now;
+  std::optional<mavlink::Heartbeat> heartbeat;
+  std::optional<mavlink::GlobalPositionInt> position;
+  std::optional<mavlink::ExtendedSysState> ess;
+  std::vector<mavlink::CommandAck> acks;
+  std::vector<std::string> texts;
+  std::vector<uint32_t> msgids;  // every message id received, in order
+  std::vector<uint8_t> all_bytes;
+
+  explicit Gcs(CopterConfig cfg = make_config()) : copter(cfg), ch(copter.open_channel()) {}
+  static CopterConfig make_config() {
+    CopterConfig c;
+    c.sysid = 1;
+    c.home = kHome;
+    return c;
+  }
+
+  template <class M>
+  void send(const M& m) {
+    mavlink::FrameBuffer fb;
+    tx.send(m, fb);
+    copter.receive(ch, fb.bytes());
+  }
+  void step() {
+    now += copter.loop_period();
+    copter.step(now);
+    mavlink::FrameBuffer& ob = copter.outbox(ch);
+    all_bytes.insert(all_bytes.end(), ob.bytes().begin(), ob.bytes().end());
+    rx.feed(ob.bytes(), [&](const mavlink::Frame& f) { on_frame(f); });
+    ob.clear();
+  }
+  void on_frame(const mavlink::Frame& f) {
+    msgids.push_back(f.msgid);
+    if (auto m = mavlink::decode<mavlink::Heartbeat>(f)) heartbeat = *m;
+    if (auto m = mavlink::decode<mavlink::GlobalPositionInt>(f)) position = *m;
+    if (auto m = mavlink::decode<mavlink::ExtendedSysState>(f)) ess = *m;
+    if (auto m = mavlink::decode<mavlink::CommandAck>(f)) acks.push_back(*m);
+    if (auto m = mavlink::decode<mavlink::Statustext>(f)) texts.push_back(mavlink::get_string(m->text));
+  }
+  void run(double seconds) {
+    const int n = static_cast<int>(std::lround(seconds / copter.loop_period().seconds()));
+    for (int i = 0; i < n; ++i) step();
+  }
+  /// Steps until pred() holds; returns the simulated seconds it took, or -1 after max_s.
+  double run_until(const std::function<bool()>& pred, double max_s) {
+    const SimTime start = now;
+    while ((now - start).seconds() < max_s) {
+      step();
+      if (pred()) return (now - start).seconds();
+    }
+    return -1.0;
+  }
+  /// Sends COMMAND_LONG and returns the result of its COMMAND_ACK (-1 if none within 0.1 s).
+  int command(uint16_t cmd, float p1 = 0, float p2 = 0, float p3 = 0, float p4 = 0, float p5 = 0, float p6 = 0,
+              float p7 = 0) {
+    mavlink::CommandLong c;
+    c.target_system = 1;
+    c.target_component = 1;
+    c.command = cmd;
+    c.param1 = p1; c.param2 = p2; c.param3 = p3; c.param4 = p4; c.param5 = p5; c.param6 = p6; c.param7 = p7;
+    return await_ack(c, cmd);
+  }
+  template <class M>
+  int await_ack(const M& m, uint16_t cmd) {
+    acks.clear();
+    send(m);
+    for (int i = 0; i < 40; ++i) {
+      step();
+      for (const auto& a : acks) {
+        if (a.command == cmd) {
+          EXPECT_EQ(acks.size(), 1u) << "exactly one ACK per command";
+          EXPECT_EQ(a.target_system, 255);
+          EXPECT_EQ(a.target_component, 190);
+          return a.result;
+        }
+      }
+    }
+    return -1;
+  }
+  int set_mode(uint32_t mode) { return command(176, 1.0f, static_cast<float>(mode)); }
+  int arm() { return command(400, 1.0f); }
+  int takeoff(float alt) { return command(22, 0, 0, 0, 0, 0, 0, alt); }
+  double rel_alt() const { return position ? position->relative_alt / 1000.0 : 0.0; }
+  bool has_text(const std::string& t) const {
+    for (const auto& s : texts) {
+      if (s == t) return true;
+    }
+    return false;
+  }
+  void go_to_relative(double north_m, double east_m, float alt_rel_m) {
+    LocalFrame f(kHome);
+    const GeoPoint g = f.to_geo(Vec3(north_m, east_m, 0.0));
+    mavlink::SetPositionTargetGlobalInt t;
+    t.target_system = 1;
+    t.target_component = 1;
+    t.coordinate_frame = 6;  // GLOBAL_RELATIVE_ALT_INT
+    t.type_mask = 0x0FF8;    // position only
+    t.lat_int = static_cast<int32_t>(std::llround(g.lat_deg * 1e7));
+    t.lon_int = static_cast<int32_t>(std::llround(g.lon_deg * 1e7));
+    t.alt = alt_rel_m;
+    send(t);
+  }
+};
+
+constexpr int kAccepted = 0, kDenied = 2, kUnsupported = 3, kFailed = 4;
+
+TEST(Copter, BootHeartbeatIsStabilizeStandby) {
+  Gcs g;
+  g.run(1.1);
+  ASSERT_TRUE(g.heartbeat);
+  EXPECT_EQ(g.heartbeat->type, 2);
+  EXPECT_EQ(g.heartbeat->autopilot, 3);
+  EXPECT_EQ(g.heartbeat->base_mode, 81);
+  EXPECT_EQ(g.heartbeat->custom_mode, 0u);
+  EXPECT_EQ(g.heartbeat->system_status, 3);
+  EXPECT_EQ(g.heartbeat->mavlink_version, 3);
+  ASSERT_TRUE(g.position);
+  EXPECT_NEAR(g.position->lat * 1e-7, kHome.lat_deg, 1e-7);
+  EXPECT_NEAR(g.position->alt / 1000.0, kHome.alt_m, 0.01);
+  EXPECT_EQ(g.copter.truth().mode_name, "STABILIZE");
+}
+
+TEST(Copter, DefaultTelemetryRates) {
+  Gcs g;
+  g.run(10.0);
+  auto count = [&](uint32_t id) { return std::count(g.msgids.begin(), g.msgids.end(), id); };
+  EXPECT_NEAR(count(0), 10, 1);    // HEARTBEAT 1 Hz
+  EXPECT_NEAR(count(33), 100, 1);  // GLOBAL_POSITION_INT 10 Hz
+  EXPECT_NEAR(count(30), 100, 1);  // ATTITUDE 10 Hz
+  EXPECT_NEAR(count(74), 40, 1);   // VFR_HUD 4 Hz
+  EXPECT_NEAR(count(1), 20, 1);    // SYS_STATUS 2 Hz
+  EXPECT_NEAR(count(24), 20, 1);   // GPS_RAW_INT 2 Hz
+  EXPECT_NEAR(count(245), 10, 1);  // EXTENDED_SYS_STATE 1 Hz
+  EXPECT_EQ(count(32), 0);         // LOCAL_POSITION_NED only on request
+}
+
+TEST(Copter, StreamRequestsChangeRates) {
+  Gcs g;
+  mavlink::RequestDataStream r;
+  r.target_system = 1;
+  r.target_component = 1;
+  r.req_stream_id = 6;  // POSITION: GLOBAL_POSITION_INT + LOCAL_POSITION_NED
+  r.req_message_rate = 2;
+  r.start_stop = 1;
+  g.send(r);
+  EXPECT_EQ(g.command(511, 30.0f, 200000.0f), kAccepted);  // ATTITUDE at 5 Hz
+  EXPECT_EQ(g.command(511, 30.0f, 1000.0f, 1.0f), kDenied);  // p3 != 0
+  EXPECT_EQ(g.command(511, 9999.0f, 1000.0f), kDenied);      // unknown message
+  g.msgids.clear();
+  g.run(10.0);
+  auto count = [&](uint32_t id) { return std::count(g.msgids.begin(), g.msgids.end(), id); };
+  EXPECT_NEAR(count(33), 20, 1);
+  EXPECT_NEAR(count(32), 20, 1);
+  EXPECT_NEAR(count(30), 50, 1);
+  EXPECT_EQ(g.command(511, 30.0f, -1.0f), kAccepted);  // stop ATTITUDE
+  g.msgids.clear();
+  g.run(2.0);
+  EXPECT_EQ(count(30), 0);
+  EXPECT_EQ(g.command(512, 148.0f), kAccepted);  // REQUEST_MESSAGE AUTOPILOT_VERSION
+  EXPECT_EQ(count(148), 1);
+  EXPECT_EQ(g.command(512, 9999.0f), kFailed);
+}
+
+TEST(Copter, TakeoffWhileDisarmedFails) {
+  Gcs g;
+  EXPECT_EQ(g.set_mode(4), kAccepted);
+  EXPECT_EQ(g.takeoff(5.0f), kFailed);
+  EXPECT_FALSE(g.copter.truth().armed);
+}
+
+TEST(Copter, UnknownCommandUnsupported) {
+  Gcs g;
+  EXPECT_EQ(g.command(31337), kUnsupported);
+  EXPECT_EQ(g.command(400, 3.0f), kUnsupported);  // ARM_DISARM p1 other than 0/1
+  EXPECT_EQ(g.command(192, 0, 1), kUnsupported);  // DO_REPOSITION needs COMMAND_INT
+}
+
+TEST(Copter, ModeChangeRules) {
+  Gcs g;
+  EXPECT_EQ(g.command(176, 0.0f, 4.0f), kDenied);  // no CUSTOM_MODE_ENABLED
+  EXPECT_EQ(g.set_mode(8), kFailed);               // not a mode
+  EXPECT_EQ(g.set_mode(9), kAccepted);             // LAND while disarmed is fine
+  g.run(0.1);
+  EXPECT_EQ(g.heartbeat->custom_mode, 9u);  // extra heartbeat after the change
+  EXPECT_EQ(g.heartbeat->base_mode, 81);
+  // SET_MODE message, no ACK
+  mavlink::SetMode sm;
+  sm.target_system = 1;
+  sm.base_mode = 1;
+  sm.custom_mode = 4;
+  g.acks.clear();
+  g.send(sm);
+  g.run(0.1);
+  EXPECT_TRUE(g.acks.empty());
+  EXPECT_EQ(g.heartbeat->custom_mode, 4u);
+  EXPECT_EQ(g.heartbeat->base_mode, 89);
+  EXPECT_EQ(g.copter.truth().mode_name, "GUIDED");
+}
+
+TEST(Copter, ArmRefusedInLand) {
+  Gcs g;
+  EXPECT_EQ(g.set_mode(9), kAccepted);
+  EXPECT_EQ(g.arm(), kFailed);
+  EXPECT_TRUE(g.has_text("Arm: Mode not armable"));
+  EXPECT_FALSE(g.copter.truth().armed);
+}
+
+TEST(Copter, ArmInGuidedThenAutoDisarmAfterDelay) {
+  Gcs g;
+  EXPECT_EQ(g.set_mode(4), kAccepted);
+  const SimTime armed_at = g.now;
+  EXPECT_EQ(g.arm(), kAccepted);
+  EXPECT_TRUE(g.has_text("Arming motors"));
+  g.run(0.05);
+  EXPECT_EQ(g.heartbeat->base_mode, 217);     // armed, guided
+  EXPECT_EQ(g.heartbeat->system_status, 3);   // STANDBY: landed
+  EXPECT_EQ(g.arm(), kAccepted);              // already armed
+  const double t = g.run_until([&] { return !g.copter.truth().armed; }, 15.0);
+  ASSERT_GT(t, 0.0);
+  EXPECT_NEAR((g.now - armed_at).seconds(), 10.0, 0.1);  // DISARM_DELAY
+  EXPECT_TRUE(g.has_text("Disarming motors"));
+  g.run(0.05);
+  EXPECT_EQ(g.heartbeat->base_mode, 89);
+  const auto& ev = g.copter.events();
+  ASSERT_GE(ev.size(), 3u);
+  EXPECT_EQ(ev[ev.size() - 2].kind, "ARM");
+  EXPECT_EQ(ev.back().kind, "DISARM");
+  EXPECT_EQ(ev.back().detail, "DISARM_DELAY");
+}
+
+// The paper's single-MAV GUIDED mission with the §12 timings.
+TEST(Copter, GuidedTakeoffGotoLand) {
+  Gcs g;
+  g.run(1.0);
+  EXPECT_EQ(g.set_mode(4), kAccepted);
+  const SimTime arm_sent = g.now;
+  ASSERT_EQ(g.arm(), kAccepted);
+  const SimTime arm_acked = g.now;
+  ASSERT_EQ(g.takeoff(5.0f), kAccepted);
+  const double liftoff = g.run_until([&] { return g.rel_alt() > 0.2; }, 10.0);
+  ASSERT_GT(liftoff, 0.0);
+  const double arm_to_liftoff = (g.now - arm_acked).seconds();
+  const SimTime liftoff_at = g.now;
+  EXPECT_EQ(g.ess->landed_state, 3);  // TAKEOFF
+  double peak_climb = 0;
+  const double to_4_5 = g.run_until([&] {
+    peak_climb = std::max(peak_climb, -g.position->vz / 100.0);
+    return g.rel_alt() >= 4.5;
+  }, 10.0);
+  ASSERT_GT(to_4_5, 0.0);
+  const double liftoff_to_4_5 = (g.now - liftoff_at).seconds();
+  // settled: |climb| <= 0.1 m/s for 1 s
+  SimTime calm_since = g.now;
+  double max_alt = 0;
+  const double settle = g.run_until([&] {
+    peak_climb = std::max(peak_climb, -g.position->vz / 100.0);
+    max_alt = std::max(max_alt, g.rel_alt());
+    if (std::fabs(g.position->vz / 100.0) > 0.1) calm_since = g.now;
+    return (g.now - calm_since).seconds() >= 1.0;
+  }, 15.0);
+  ASSERT_GT(settle, 0.0);
+  const double liftoff_to_settled = (g.now - liftoff_at).seconds();
+  g.run(2.0);
+  EXPECT_EQ(g.heartbeat->system_status, 4);  // ACTIVE in flight
+  EXPECT_EQ(g.ess->landed_state, 2);         // IN_AIR
+  EXPECT_NEAR(g.rel_alt(), 5.0, 0.1);
+
+  // go to 5 m east
+  const SimTime goto_at = g.now;
+  g.go_to_relative(0.0, 5.0, 5.0);
+  LocalFrame frame(kHome);
+  auto east = [&] { return frame.to_ned({g.position->lat * 1e-7, g.position->lon * 1e-7, 0}).y(); };
+  const double within = g.run_until([&] { return std::fabs(east() - 5.0) < 0.5; }, 10.0);
+  ASSERT_GT(within, 0.0);
+  const double goto_time = (g.now - goto_at).seconds();
+  double max_east = 0, max_err = 0;
+  for (int i = 0; i < 400 * 20; ++i) {
+    g.step();
+    max_east = std::max(max_east, east());
+    if (i > 400 * 5) max_err = std::max(max_err, (g.copter.truth().position_ned_m - Vec3(0, 5, -5)).norm());
+  }
+  EXPECT_LT(max_err, 0.5);  // hold error
+
+  // land
+  const SimTime land_at = g.now;
+  ASSERT_EQ(g.command(21), kAccepted);  // NAV_LAND
+  const double touchdown = g.run_until([&] { return g.rel_alt() < 0.2; }, 30.0);
+  ASSERT_GT(touchdown, 0.0);
+  const double land_to_touchdown = (g.now - land_at).seconds();
+  const SimTime touchdown_at = g.now;
+  double min_vz = 0;
+  const double disarm = g.run_until([&] { return !g.copter.truth().armed; }, 10.0);
+  ASSERT_GT(disarm, 0.0);
+  (void)min_vz;
+  const double touchdown_to_disarm = (g.now - touchdown_at).seconds();
+  const double mission = (g.now - arm_sent).seconds();
+  g.run(1.5);
+  EXPECT_EQ(g.ess->landed_state, 1);
+  EXPECT_EQ(g.heartbeat->system_status, 3);
+  EXPECT_EQ(g.heartbeat->base_mode, 81);  // LAND, disarmed
+
+  std::printf("timings: arm->liftoff %.2f  liftoff->4.5m %.2f  liftoff->settled %.2f  peak climb %.2f  overshoot %.3f\n"
+              "         goto within 0.5 m %.2f  overshoot %.3f  hold err %.3f  land->touchdown %.2f  touchdown->disarm %.2f"
+              "  mission %.1f\n",
+              arm_to_liftoff, liftoff_to_4_5, liftoff_to_settled, peak_climb, max_alt - 5.0, goto_time, max_east - 5.0,
+              max_err, land_to_touchdown, touchdown_to_disarm, mission);
+  // arducopter.md §12 (SITL): 4.0 (incl. script delay) / 3.1 / 5.3 / 1.8 / 0.03; 2.9 / 0.16; 10.0; 2.6
+  EXPECT_GT(arm_to_liftoff, 1.5);
+  EXPECT_LT(arm_to_liftoff, 4.0);
+  EXPECT_NEAR(liftoff_to_4_5, 3.1, 0.6);
+  EXPECT_NEAR(liftoff_to_settled, 5.3, 1.0);
+  EXPECT_NEAR(peak_climb, 1.8, 0.4);
+  EXPECT_LT(max_alt - 5.0, 0.15);
+  EXPECT_NEAR(goto_time, 2.9, 0.5);
+  EXPECT_LT(max_east - 5.0, 0.3);
+  EXPECT_NEAR(land_to_touchdown, 10.0, 1.0);
+  EXPECT_NEAR(touchdown_to_disarm, 2.6, 0.7);
+
+  std::vector<std::string> kinds;
+  for (const auto& e : g.copter.events()) kinds.push_back(e.kind);
+  const std::vector<std::string> expected{"MODE", "ARM", "TAKEOFF", "MODE", "LAND", "DISARM"};
+  EXPECT_EQ(kinds, expected);
+}
+
+TEST(Copter, DisarmInFlightNeedsForce) {
+  Gcs g;
+  g.set_mode(4);
+  g.arm();
+  g.takeoff(5.0f);
+  g.run(6.0);
+  ASSERT_GT(g.rel_alt(), 3.0);
+  EXPECT_EQ(g.command(400, 0.0f), kFailed);
+  EXPECT_TRUE(g.copter.truth().armed);
+  EXPECT_EQ(g.command(400, 0.0f, 21196.0f), kAccepted);
+  EXPECT_FALSE(g.copter.truth().armed);
+  // motors off: it falls
+  g.run(1.0);
+  EXPECT_LT(g.copter.truth().position_ned_m.z(), 0.0 + 1e-9);
+  EXPECT_GT(g.copter.truth().velocity_ned_m_s.z(), 1.0);
+}
+
+TEST(Copter, SameInputsTwiceByteIdenticalOutbox) {
+  auto fly = [] {
+    Gcs g;
+    g.set_mode(4);
+    g.arm();
+    g.takeoff(5.0f);
+    g.run(8.0);
+    g.go_to_relative(3.0, 4.0, 6.0);
+    g.run(6.0);
+    g.command(21);
+    g.run(15.0);
+    return g.all_bytes;
+  };
+  const auto a = fly();
+  const auto b = fly();
+  ASSERT_GT(a.size(), 10000u);
+  EXPECT_EQ(a, b);
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot

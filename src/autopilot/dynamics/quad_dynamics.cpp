@@ -1,0 +1,149 @@
+#include "dynamics/quad_dynamics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skyweave::autopilot {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kMaxGyroRadS = 2000.0 * kPi / 180.0;
+
+double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+
+}  // namespace
+
+Vec3 euler_from_quaternion(const Eigen::Quaterniond& q) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+  const double pitch = std::asin(clamp(2.0 * (w * y - z * x), -1.0, 1.0));
+  const double yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+  return {roll, pitch, yaw};
+}
+
+Eigen::Quaterniond quaternion_from_euler(double roll_rad, double pitch_rad, double yaw_rad) {
+  const double cr = std::cos(roll_rad * 0.5), sr = std::sin(roll_rad * 0.5);
+  const double cp = std::cos(pitch_rad * 0.5), sp = std::sin(pitch_rad * 0.5);
+  const double cy = std::cos(yaw_rad * 0.5), sy = std::sin(yaw_rad * 0.5);
+  return Eigen::Quaterniond(cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+                            cr * cp * sy - sr * sp * cy);
+}
+
+QuadDynamics::QuadDynamics(const QuadParams& params) : params_(params) {
+  const double weight_n = params_.mass_kg * params_.gravity_m_s2;
+  max_thrust_n_ = weight_n / (4.0 * params_.hover_thrust_fraction);
+  // momentum theory: T = 0.5 rho A v_out^2, so at full thrust v_out^2 = T / (0.5 rho A) per rotor
+  inflow_ref_m_s2_ = 0.5 * params_.air_density_kg_m3 * params_.disc_area_m2 / 4.0;
+  const double r = params_.diagonal_m * 0.5;
+  const double ixx = 0.25 * params_.mass_kg * r * r;
+  const double izz = 0.5 * params_.mass_kg * r * r;
+  inertia_ = Eigen::Vector3d(ixx, ixx, izz).asDiagonal();
+  inertia_inv_ = Vec3(1.0 / ixx, 1.0 / ixx, 1.0 / izz);
+  // "+" layout: M1 +90 deg CCW, M2 -90 deg CCW, M3 0 deg CW, M4 180 deg CW (angles from the nose, clockwise)
+  const std::array<double, 4> angle_deg{90.0, -90.0, 0.0, 180.0};
+  for (int i = 0; i < 4; ++i) {
+    const double a = angle_deg[i] * kPi / 180.0;
+    arm_body_m_[i] = Vec3(r * std::cos(a), r * std::sin(a), 0.0);
+  }
+  // CCW props push the body clockwise (positive NED yaw)
+  yaw_sign_ = {1.0, 1.0, -1.0, -1.0};
+  reset(Vec3::Zero(), 0.0);
+}
+
+void QuadDynamics::reset(const Vec3& position_ned_m, double yaw_rad) {
+  state_ = QuadState{};
+  state_.position_ned_m = position_ned_m;
+  state_.attitude = quaternion_from_euler(0.0, 0.0, yaw_rad);
+  state_.on_ground = position_ned_m.z() >= 0.0;
+}
+
+void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s) {
+  QuadState& s = state_;
+  const Eigen::Matrix3d r_body_to_ned = s.attitude.toRotationMatrix();
+  const Vec3 air_vel_ned = s.velocity_ned_m_s - wind_ned_m_s;
+  const Vec3 air_vel_body = r_body_to_ned.transpose() * air_vel_ned;
+
+  // motors: slew-limited command -> thrust with the expo curve, less the inflow loss when climbing
+  const double max_change = params_.motor_slew_per_s * dt_s;
+  const double span = params_.pwm_thrust_max - params_.pwm_thrust_min;
+  const double climb_in_m_s = -air_vel_body.z();  // air entering the disc from above
+  const double inflow_loss_n = inflow_ref_m_s2_ * climb_in_m_s * std::fabs(climb_in_m_s);
+  double total_thrust_n = 0.0;
+  Vec3 torque_body = Vec3::Zero();
+  for (int i = 0; i < 4; ++i) {
+    const double demand = clamp(cmd.pwm[i], 0.0, 1.0);
+    s.motor_pwm[i] = clamp(demand, s.motor_pwm[i] - max_change, s.motor_pwm[i] + max_change);
+    const double c = clamp((s.motor_pwm[i] - params_.pwm_thrust_min) / span, 0.0, 1.0);
+    const double fraction = (1.0 - params_.thrust_expo) * c + params_.thrust_expo * c * c;
+    double thrust = fraction > 0.0 ? max_thrust_n_ * fraction - inflow_loss_n : 0.0;
+    thrust = std::max(thrust, 0.0);
+    s.motor_thrust_n[i] = thrust;
+    total_thrust_n += thrust;
+    // thrust acts along -z body at the arm: torque = r x (0, 0, -T)
+    const Vec3& arm = arm_body_m_[i];
+    torque_body.x() += -arm.y() * thrust;
+    torque_body.y() += arm.x() * thrust;
+    torque_body.z() += yaw_sign_[i] * params_.yaw_torque_per_n_m * thrust;
+  }
+
+  // rotational dynamics with SITL's angular damping
+  const Vec3& w = s.gyro_body_rad_s;
+  const Vec3 gyroscopic = w.cross(inertia_ * w);
+  Vec3 ang_accel = (torque_body - gyroscopic).cwiseProduct(inertia_inv_);
+  ang_accel -= w * ((400.0 * kPi / 180.0) / (params_.ref_rot_rate_deg_s * kPi / 180.0));
+  s.gyro_body_rad_s += ang_accel * dt_s;
+  for (int k = 0; k < 3; ++k) s.gyro_body_rad_s[k] = clamp(s.gyro_body_rad_s[k], -kMaxGyroRadS, kMaxGyroRadS);
+
+  // attitude: q <- q * (1, w dt / 2), renormalised
+  const Vec3 half = s.gyro_body_rad_s * (0.5 * dt_s);
+  s.attitude = s.attitude * Eigen::Quaterniond(1.0, half.x(), half.y(), half.z());
+  s.attitude.normalize();
+
+  // forces: thrust, momentum drag of the rotors (horizontal body), body drag in the air frame
+  Vec3 force_body(0.0, 0.0, -total_thrust_n);
+  const double mom = params_.momentum_drag * std::sqrt(total_thrust_n);
+  force_body.x() -= mom * air_vel_body.x();
+  force_body.y() -= mom * air_vel_body.y();
+  Vec3 accel_body = force_body / params_.mass_kg;
+  const double kMaxAccel = 64.0 * params_.gravity_m_s2;
+  for (int k = 0; k < 3; ++k) accel_body[k] = clamp(accel_body[k], -kMaxAccel, kMaxAccel);
+  const Vec3 drag_ned = air_vel_ned * (-0.5 * params_.air_density_kg_m3 * params_.area_cd_m2 * air_vel_ned.norm());
+  Vec3 accel_ned = r_body_to_ned * accel_body + drag_ned / params_.mass_kg;
+  accel_ned.z() += params_.gravity_m_s2;
+
+  s.velocity_ned_m_s += accel_ned * dt_s;
+  s.position_ned_m += s.velocity_ned_m_s * dt_s;
+  s.accel_ned_m_s2 = accel_ned;
+  apply_ground_contact();
+}
+
+void QuadDynamics::apply_ground_contact() {
+  QuadState& s = state_;
+  if (s.position_ned_m.z() < 0.0) {
+    s.on_ground = false;
+    return;
+  }
+  // resting on the ground: no sinking, no sliding, level, not rotating (SITL GROUND_BEHAVIOR_NO_MOVEMENT)
+  s.on_ground = true;
+  s.position_ned_m.z() = 0.0;
+  s.velocity_ned_m_s = Vec3::Zero();
+  s.accel_ned_m_s2 = Vec3::Zero();
+  s.gyro_body_rad_s = Vec3::Zero();
+  s.attitude = quaternion_from_euler(0.0, 0.0, yaw_rad());
+}
+
+double QuadDynamics::total_current_a(double voltage_v) const {
+  const double hover_thrust_n = params_.mass_kg * params_.gravity_m_s2 / 4.0;
+  double power_w = 0.0;
+  for (double t : state_.motor_thrust_n) {
+    const double ratio = t / hover_thrust_n;
+    power_w += 0.25 * params_.hover_power_w * ratio * std::sqrt(ratio);
+  }
+  return voltage_v > 0.0 ? power_w / voltage_v : 0.0;
+}
+
+double QuadDynamics::roll_rad() const { return euler_from_quaternion(state_.attitude).x(); }
+double QuadDynamics::pitch_rad() const { return euler_from_quaternion(state_.attitude).y(); }
+double QuadDynamics::yaw_rad() const { return euler_from_quaternion(state_.attitude).z(); }
+
+}  // namespace skyweave::autopilot

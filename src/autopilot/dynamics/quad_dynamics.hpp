@@ -1,0 +1,103 @@
+#pragma once
+// Rigid-body quadcopter after ArduPilot SITL's multicopter model, frame "+" (arducopter.md §10).
+// Frames: earth NED in metres relative to the vehicle's home (z = 0 is the ground), body FRD.
+// Integration: explicit Euler (rates, then attitude, then velocity, then position), called at the physics rate.
+// Pure library: no clock, no I/O; step() is a function of the state and the motor commands.
+#include <array>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "skyweave/core/geo.hpp"
+
+namespace skyweave::autopilot {
+
+/// Airframe constants. Defaults are SITL's "+" quad (3 kg, 0.35 m diagonal, hover at 39 % thrust).
+struct QuadParams {
+  double mass_kg = 3.0;
+  double diagonal_m = 0.35;
+  /// Fraction of maximum thrust that holds the vehicle in hover (SITL hover_throttle / MOT_THST_HOVER).
+  double hover_thrust_fraction = 0.39;
+  /// Thrust curve: thrust fraction = (1 - e) c + e c^2 for normalised motor command c (MOT_THST_EXPO).
+  double thrust_expo = 0.65;
+  /// Normalised PWM (0 = 1000 us, 1 = 2000 us) where thrust starts and where it saturates (MOT_SPIN_MIN/MAX).
+  double pwm_thrust_min = 0.15;
+  double pwm_thrust_max = 0.95;
+  /// Motor command slew limit, full range per second.
+  double motor_slew_per_s = 150.0;
+  double air_density_kg_m3 = 1.157;
+  /// Body drag area x coefficient, applied to the air-relative velocity (F = -0.5 rho CdA |v| v).
+  double area_cd_m2 = 0.174;
+  /// Rotor momentum drag: horizontal body-frame force -k sqrt(total thrust) v_body.
+  double momentum_drag = 0.2;
+  /// Disc area of all rotors together; sets the inflow loss of thrust when climbing.
+  double disc_area_m2 = 0.385;
+  /// Rotor reaction torque per newton of thrust (SITL: 0.05 x diagonal).
+  double yaw_torque_per_n_m = 0.05 * 0.35;
+  /// Angular damping: terminal rotation rate (SITL refRotRate).
+  double ref_rot_rate_deg_s = 120.0;
+  /// Electrical power in hover (SITL reference: 12.09 V x 29.3 A); power scales with thrust^1.5.
+  double hover_power_w = 12.09 * 29.3;
+  double gravity_m_s2 = 9.80665;
+};
+
+/// Per-motor normalised PWM, 0 = 1000 us (stopped), 1 = 2000 us. Order: M1 right, M2 left, M3 front, M4 back ("+").
+struct MotorCommands {
+  std::array<double, 4> pwm{};
+};
+
+/// Complete dynamic state: copyable, hashable by value.
+struct QuadState {
+  Vec3 position_ned_m = Vec3::Zero();
+  Vec3 velocity_ned_m_s = Vec3::Zero();
+  /// Kinematic acceleration (dv/dt) of the last physics step, gravity included.
+  Vec3 accel_ned_m_s2 = Vec3::Zero();
+  /// Rotation body -> NED.
+  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();
+  Vec3 gyro_body_rad_s = Vec3::Zero();
+  /// Slew-limited normalised PWM actually applied to each motor.
+  std::array<double, 4> motor_pwm{};
+  std::array<double, 4> motor_thrust_n{};
+  bool on_ground = true;
+};
+
+class QuadDynamics {
+ public:
+  explicit QuadDynamics(const QuadParams& params = {});
+
+  /// Places the vehicle at rest on the ground (or at `position_ned_m`) with heading `yaw_rad`.
+  void reset(const Vec3& position_ned_m, double yaw_rad);
+  /// Advances the model by dt_s with the given motor commands. Wind is the air velocity in NED.
+  void step(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s = Vec3::Zero());
+
+  const QuadState& state() const { return state_; }
+  QuadState& mutable_state() { return state_; }
+  const QuadParams& params() const { return params_; }
+
+  /// Electrical current drawn by all motors at the current thrust, amperes at `voltage_v`.
+  double total_current_a(double voltage_v = 12.6) const;
+  /// Euler angles (ZYX) of the current attitude.
+  double roll_rad() const;
+  double pitch_rad() const;
+  double yaw_rad() const;
+  /// Maximum static thrust of one motor, newtons.
+  double max_thrust_per_motor_n() const { return max_thrust_n_; }
+
+ private:
+  void apply_ground_contact();
+
+  QuadParams params_;
+  QuadState state_;
+  double max_thrust_n_ = 0.0;       // per motor
+  double inflow_ref_m_s2_ = 0.0;    // squared outflow speed at full thrust
+  Eigen::Matrix3d inertia_ = Eigen::Matrix3d::Identity();
+  Vec3 inertia_inv_ = Vec3::Ones();
+  std::array<Vec3, 4> arm_body_m_{};
+  std::array<double, 4> yaw_sign_{};
+};
+
+/// Euler angles (roll, pitch, yaw; ZYX convention) of a body -> NED rotation.
+Vec3 euler_from_quaternion(const Eigen::Quaterniond& q);
+Eigen::Quaterniond quaternion_from_euler(double roll_rad, double pitch_rad, double yaw_rad);
+
+}  // namespace skyweave::autopilot

@@ -1,0 +1,111 @@
+#include "dynamics/quad_dynamics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace skyweave::autopilot {
+namespace {
+
+// normalised PWM that gives thrust fraction t on every motor (inverse of the expo curve)
+double pwm_for_thrust(const QuadParams& p, double t) {
+  const double e = p.thrust_expo, b = 1.0 - e;
+  const double c = (-b + std::sqrt(b * b + 4.0 * e * t)) / (2.0 * e);
+  return p.pwm_thrust_min + (p.pwm_thrust_max - p.pwm_thrust_min) * c;
+}
+
+MotorCommands all(double pwm) {
+  MotorCommands c;
+  c.pwm.fill(pwm);
+  return c;
+}
+
+TEST(QuadDynamics, HoverThrottleHoldsLevelHover) {
+  QuadDynamics d;
+  d.reset(Vec3(0, 0, -10), 0.3);
+  const MotorCommands hover = all(pwm_for_thrust(d.params(), d.params().hover_thrust_fraction));
+  d.mutable_state().motor_pwm = hover.pwm;  // already spinning at hover
+  for (int i = 0; i < 1200 * 5; ++i) d.step(hover, 1.0 / 1200);
+  const QuadState& s = d.state();
+  EXPECT_NEAR(s.position_ned_m.z(), -10.0, 0.01);
+  EXPECT_NEAR(s.velocity_ned_m_s.norm(), 0.0, 0.01);
+  EXPECT_NEAR(d.roll_rad(), 0.0, 1e-9);
+  EXPECT_NEAR(d.pitch_rad(), 0.0, 1e-9);
+  EXPECT_NEAR(d.yaw_rad(), 0.3, 1e-9);  // yaw torques of the CW and CCW pairs cancel
+  EXPECT_FALSE(s.on_ground);
+  // SITL reference: about 29 A in hover at 12 V
+  EXPECT_NEAR(d.total_current_a(12.09), 29.3, 0.5);
+}
+
+TEST(QuadDynamics, FreeFallAcceleratesAtG) {
+  QuadDynamics d;
+  d.reset(Vec3(0, 0, -100), 0.0);
+  for (int i = 0; i < 120; ++i) d.step(all(0.0), 1.0 / 1200);
+  // 0.1 s of free fall: drag is still negligible
+  EXPECT_NEAR(d.state().velocity_ned_m_s.z(), 0.980665, 0.002);
+  EXPECT_NEAR(d.state().accel_ned_m_s2.z(), 9.80665, 0.05);
+  EXPECT_NEAR(d.state().position_ned_m.z(), -100 + 0.5 * 9.80665 * 0.01, 0.002);
+  // later body drag (CdA 0.174 m^2) slows the fall below g t
+  for (int i = 0; i < 1080; ++i) d.step(all(0.0), 1.0 / 1200);
+  EXPECT_LT(d.state().velocity_ned_m_s.z(), 9.80665);
+  EXPECT_GT(d.state().velocity_ned_m_s.z(), 8.0);
+}
+
+TEST(QuadDynamics, GroundContactNoSinkingNoSliding) {
+  QuadDynamics d;
+  d.reset(Vec3(0, 0, -0.5), 0.0);
+  d.mutable_state().velocity_ned_m_s = Vec3(3.0, 1.0, 0.0);
+  for (int i = 0; i < 1200 * 2; ++i) d.step(all(0.0), 1.0 / 1200);
+  const QuadState& s = d.state();
+  EXPECT_TRUE(s.on_ground);
+  EXPECT_DOUBLE_EQ(s.position_ned_m.z(), 0.0);
+  EXPECT_DOUBLE_EQ(s.velocity_ned_m_s.norm(), 0.0);
+  const double x = s.position_ned_m.x();
+  for (int i = 0; i < 1200; ++i) d.step(all(0.1), 1.0 / 1200);  // idle spin: no lift
+  EXPECT_DOUBLE_EQ(d.state().position_ned_m.x(), x);
+  EXPECT_TRUE(d.state().on_ground);
+}
+
+TEST(QuadDynamics, ThrustAboveWeightLiftsOff) {
+  QuadDynamics d;
+  d.reset(Vec3::Zero(), 0.0);
+  const MotorCommands climb = all(pwm_for_thrust(d.params(), 0.5));
+  for (int i = 0; i < 1200; ++i) d.step(climb, 1.0 / 1200);
+  EXPECT_FALSE(d.state().on_ground);
+  // a = g (0.5/0.39 - 1) = 2.77 m/s^2 minus inflow loss; after 1 s about 1.3 m up
+  EXPECT_LT(d.state().position_ned_m.z(), -1.0);
+  EXPECT_GT(d.state().position_ned_m.z(), -1.5);
+}
+
+TEST(QuadDynamics, DifferentialThrustRollsRightAndYaws) {
+  QuadDynamics d;
+  d.reset(Vec3(0, 0, -20), 0.0);
+  const double h = pwm_for_thrust(d.params(), 0.39);
+  MotorCommands roll = all(h);
+  roll.pwm[1] = pwm_for_thrust(d.params(), 0.45);  // left motor up -> roll right (positive)
+  for (int i = 0; i < 120; ++i) d.step(roll, 1.0 / 1200);
+  EXPECT_GT(d.state().gyro_body_rad_s.x(), 0.1);
+  d.reset(Vec3(0, 0, -20), 0.0);
+  MotorCommands yaw = all(h);
+  yaw.pwm[0] = yaw.pwm[1] = pwm_for_thrust(d.params(), 0.42);  // CCW pair up -> yaw clockwise (positive)
+  for (int i = 0; i < 120; ++i) d.step(yaw, 1.0 / 1200);
+  EXPECT_GT(d.state().gyro_body_rad_s.z(), 0.01);
+  EXPECT_NEAR(d.state().gyro_body_rad_s.x(), 0.0, 1e-9);
+}
+
+TEST(QuadDynamics, SameInputsSameState) {
+  QuadDynamics a, b;
+  a.reset(Vec3(0, 0, -5), 0.1);
+  b.reset(Vec3(0, 0, -5), 0.1);
+  MotorCommands c;
+  c.pwm = {0.5, 0.45, 0.48, 0.52};
+  for (int i = 0; i < 5000; ++i) {
+    a.step(c, 1.0 / 1200);
+    b.step(c, 1.0 / 1200);
+  }
+  EXPECT_EQ(a.state().position_ned_m, b.state().position_ned_m);
+  EXPECT_EQ(a.state().attitude.coeffs(), b.state().attitude.coeffs());
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot

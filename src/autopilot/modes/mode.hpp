@@ -1,0 +1,60 @@
+#pragma once
+// Flight-mode interface (after ArduCopter's Mode class) and the helpers modes share: ground handling, landing
+// control, position hold. One mode per file (mode_<name>.cpp); modes.hpp declares the concrete classes.
+#include <string>
+
+#include "mode_numbers.hpp"
+#include "vehicle.hpp"
+
+namespace skyweave::autopilot {
+
+class Mode {
+ public:
+  explicit Mode(Vehicle& v) : v_(v) {}
+  virtual ~Mode() = default;
+  Mode(const Mode&) = delete;
+  Mode& operator=(const Mode&) = delete;
+
+  virtual ModeNumber number() const = 0;
+  virtual const char* name() const = 0;
+  /// Prepares the mode; false (with `reason` for the STATUSTEXT) refuses the mode change.
+  virtual bool init(bool ignore_checks, std::string& reason) = 0;
+  /// One loop period: sets targets on the ControlStack (throttle, attitude, spool).
+  virtual void run() = 0;
+  virtual void exit() {}
+
+  virtual bool allows_arming(ArmMethod) const { return false; }
+  virtual bool requires_position() const { return true; }
+  virtual bool has_manual_throttle() const { return false; }
+  /// Sets MAV_MODE_FLAG_GUIDED_ENABLED in HEARTBEAT.base_mode (ArduCopter: the horizontal position modes).
+  virtual bool guided_flag() const { return false; }
+  /// MAV_CMD_NAV_TAKEOFF is possible in this mode (must_navigate: horizontal position is held by the autopilot).
+  virtual bool has_user_takeoff(bool /*must_navigate*/) const { return false; }
+  /// Starts a takeoff to `alt_m` above home; only called when has_user_takeoff().
+  virtual bool do_user_takeoff_start(double /*alt_m*/) { return false; }
+  virtual bool is_landing() const { return false; }
+  virtual bool is_taking_off() const { return false; }
+  /// Mode accepts SET_POSITION_TARGET_* (GUIDED, or AUTO running NAV_GUIDED_ENABLE).
+  virtual bool in_guided_mode() const { return false; }
+
+ protected:
+  /// Disarmed or landed and idle: motors at ground idle (or off), controllers reset to the current state.
+  void make_safe_ground_handling();
+  /// ArduCopter land_run_vertical_control: LAND_SPEED below LAND_ALT_LOW, WPNAV_SPEED_DN (or LAND_SPEED_HIGH) above.
+  void land_run_vertical_control();
+  /// Holds the horizontal position target (or follows the pilot's repositioning) during landing.
+  void land_run_horizontal_control();
+  /// Landing: both of the above plus the attitude targets; disarms on touchdown when `disarm_on_land`.
+  void land_run(bool disarm_on_land);
+  /// Runs the position controllers and feeds the attitude controller with heading `yaw_rad`.
+  void run_position_controllers(double yaw_rad, bool slew_yaw);
+  /// Sets the speed limits the position modes use (WPNAV_*).
+  void set_wpnav_limits();
+  /// Current descent rate for landing at the current height (m/s, positive).
+  double land_descent_rate() const;
+
+  Vehicle& v_;
+  ControlStack& stack() { return v_.stack(); }
+};
+
+}  // namespace skyweave::autopilot

@@ -1,0 +1,13 @@
+#include "modes/modes.hpp"
+
+namespace skyweave::autopilot {
+
+std::vector<std::unique_ptr<Mode>> make_modes(Vehicle& v) {
+  std::vector<std::unique_ptr<Mode>> modes;
+  modes.push_back(std::make_unique<ModeStabilize>(v));
+  modes.push_back(std::make_unique<ModeGuided>(v));
+  modes.push_back(std::make_unique<ModeLand>(v));
+  return modes;
+}
+
+}  // namespace skyweave::autopilot

@@ -1,0 +1,89 @@
+#pragma once
+// The concrete flight modes. Each is implemented in its own mode_<name>.cpp; construction is explicit in
+// make_modes() (vehicle.cpp), in mode-number order.
+#include <memory>
+#include <vector>
+
+#include "modes/mode.hpp"
+#include "modes/takeoff.hpp"
+
+namespace skyweave::autopilot {
+
+/// Manual: pilot sticks -> lean angles and yaw rate, pilot throttle with the hover-centred curve.
+class ModeStabilize : public Mode {
+ public:
+  using Mode::Mode;
+  ModeNumber number() const override { return ModeNumber::Stabilize; }
+  const char* name() const override { return "STABILIZE"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+  bool allows_arming(ArmMethod) const override { return true; }
+  bool requires_position() const override { return false; }
+  bool has_manual_throttle() const override { return true; }
+};
+
+/// GUIDED: takeoff, position / velocity targets from MAVLink, hold otherwise.
+class ModeGuided : public Mode {
+ public:
+  enum class SubMode { TakeOff, Pos, VelAccel, PosVelAccel };
+  using Mode::Mode;
+  ModeNumber number() const override { return ModeNumber::Guided; }
+  const char* name() const override { return "GUIDED"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+  bool allows_arming(ArmMethod m) const override { return m == ArmMethod::Mavlink; }
+  bool guided_flag() const override { return true; }
+  bool has_user_takeoff(bool) const override { return true; }
+  bool do_user_takeoff_start(double alt_m) override;
+  bool is_taking_off() const override { return submode_ == SubMode::TakeOff && !takeoff_.complete(); }
+  bool in_guided_mode() const override { return true; }
+
+  /// Position target: NE metres from the start point and altitude above home (m). Never times out.
+  bool set_destination(const Vec2& ne_m, double alt_above_home_m, bool use_yaw, double yaw_rad);
+  /// Velocity target (NED m/s) with optional position; times out after GUID_TIMEOUT.
+  void set_velocity(const Vec3& vel_ned_m_s, bool use_yaw, double yaw_rad, bool use_yaw_rate, double yaw_rate_rad_s);
+  /// Position + velocity target (NED).
+  void set_destination_posvel(const Vec3& pos_ned_m, const Vec3& vel_ned_m_s, bool use_yaw, double yaw_rad);
+  /// Hold at the current stopping point.
+  void stop();
+  SubMode submode() const { return submode_; }
+  /// Target in NED metres from the start point (position submodes).
+  const Vec3& target_ned_m() const { return target_ned_m_; }
+  /// True once per arrival at a position target (for MISSION_ITEM_REACHED(0)).
+  bool take_arrival();
+
+ private:
+  void takeoff_run();
+  void pos_run();
+  void vel_run();
+  void posvel_run();
+  double auto_yaw(bool moving);
+
+  SubMode submode_ = SubMode::Pos;
+  AutoTakeoff takeoff_;
+  Vec3 target_ned_m_ = Vec3::Zero();
+  Vec3 target_vel_ned_m_s_ = Vec3::Zero();
+  SimTime last_target_time_;
+  bool use_yaw_ = false;
+  double yaw_target_rad_ = 0.0;
+  bool use_yaw_rate_ = false;
+  double yaw_rate_rad_s_ = 0.0;
+  bool arrived_ = false;
+  bool arrival_pending_ = false;
+};
+
+/// LAND: descend at LAND_SPEED (faster above LAND_ALT_LOW), hold position, disarm on touchdown.
+class ModeLand : public Mode {
+ public:
+  using Mode::Mode;
+  ModeNumber number() const override { return ModeNumber::Land; }
+  const char* name() const override { return "LAND"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+  bool is_landing() const override { return true; }
+};
+
+/// Builds every implemented mode for `v`.
+std::vector<std::unique_ptr<Mode>> make_modes(Vehicle& v);
+
+}  // namespace skyweave::autopilot

@@ -1,0 +1,196 @@
+// The less frequent telemetry: HOME_POSITION, AUTOPILOT_VERSION (capabilities), SYSTEM_TIME, BATTERY_STATUS,
+// SCALED_PRESSURE, NAV_CONTROLLER_OUTPUT, POSITION_TARGET_GLOBAL_INT, SERVO_OUTPUT_RAW, RC_CHANNELS,
+// EKF_STATUS_REPORT, VIBRATION. Values follow ArduCopter SITL's conventions (arducopter.md §3).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "modes/mode.hpp"
+#include "telemetry_messages.hpp"
+#include "vehicle.hpp"
+
+namespace skyweave::autopilot {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+// MISSION_FLOAT|PARAM_FLOAT|MISSION_INT|COMMAND_INT|SET_ATTITUDE_TARGET|SET_POSITION_TARGET_LOCAL_NED|
+// SET_POSITION_TARGET_GLOBAL_INT|FLIGHT_TERMINATION|COMPASS_CALIBRATION|MAVLINK2 (no FTP, fence or rally lists)
+constexpr uint64_t kCapabilities = 1 | 2 | 4 | 8 | 64 | 128 | 256 | 2048 | 4096 | 8192;
+// ArduCopter 4.6.3, type OFFICIAL
+constexpr uint32_t kFlightSwVersion = (4u << 24) | (6u << 16) | (3u << 8) | 255u;
+
+int32_t deg_e7(double deg) { return static_cast<int32_t>(std::llround(deg * 1e7)); }
+uint16_t pwm_us(double normalised) { return static_cast<uint16_t>(std::lround(1000.0 + 1000.0 * std::clamp(normalised, 0.0, 1.0))); }
+
+}  // namespace
+
+bool extra_telemetry_supported(uint32_t msgid) {
+  switch (msgid) {
+    case mavlink::HomePosition::kId:
+    case mavlink::AutopilotVersion::kId:
+    case mavlink::SystemTime::kId:
+    case mavlink::BatteryStatus::kId:
+    case mavlink::ScaledPressure::kId:
+    case mavlink::NavControllerOutput::kId:
+    case mavlink::PositionTargetGlobalInt::kId:
+    case mavlink::ServoOutputRaw::kId:
+    case mavlink::RcChannels::kId:
+    case mavlink::EkfStatusReport::kId:
+    case mavlink::Vibration::kId:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool send_extra_telemetry(uint32_t msgid, const Vehicle& v, TelemetryCache& cache, mavlink::Sender& sender,
+                          mavlink::FrameBuffer& out) {
+  const QuadState& s = v.state();
+  switch (msgid) {
+    case mavlink::HomePosition::kId: {
+      if (!v.home().set) return false;
+      mavlink::HomePosition m;
+      m.latitude = deg_e7(v.home().geo.lat_deg);
+      m.longitude = deg_e7(v.home().geo.lon_deg);
+      m.altitude = static_cast<int32_t>(std::lround(v.home().geo.alt_m * 1000.0));
+      m.x = static_cast<float>(v.home().ned_m.x());
+      m.y = static_cast<float>(v.home().ned_m.y());
+      m.z = static_cast<float>(v.home().ned_m.z());
+      const float nan = std::numeric_limits<float>::quiet_NaN();
+      m.q = {nan, nan, nan, nan};
+      m.approach_x = m.approach_y = m.approach_z = 0.0f;
+      m.time_usec = static_cast<uint64_t>((v.now() - v.boot_time()).count_ns() / 1000);
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::AutopilotVersion::kId: {
+      mavlink::AutopilotVersion m;
+      m.capabilities = kCapabilities;
+      m.flight_sw_version = kFlightSwVersion;
+      m.middleware_sw_version = 0;
+      m.os_sw_version = 0;
+      m.board_version = 0;
+      const char hash[8] = {'s', 'k', 'y', 'w', 'e', 'a', 'v', 'e'};
+      std::copy(hash, hash + 8, m.flight_custom_version.begin());
+      m.vendor_id = 0x1209;
+      m.product_id = 0x5740;
+      m.uid = 0x5357000000000000ULL | v.sysid();
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::SystemTime::kId: {
+      mavlink::SystemTime m;
+      m.time_unix_usec = kSimEpochUnixUs + v.now().micros();
+      m.time_boot_ms = v.time_boot_ms();
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::BatteryStatus::kId: {
+      mavlink::BatteryStatus m;
+      m.id = 0;
+      m.battery_function = 0;
+      m.type = 1;  // LIPO
+      m.temperature = std::numeric_limits<int16_t>::max();
+      m.voltages.fill(std::numeric_limits<uint16_t>::max());
+      m.voltages[0] = static_cast<uint16_t>(std::lround(v.voltage_v() * 1000.0));
+      m.current_battery = static_cast<int16_t>(std::lround(v.current_a() * 100.0));
+      m.current_consumed = static_cast<int32_t>(std::lround(v.consumed_mah()));
+      m.energy_consumed = static_cast<int32_t>(std::lround(v.consumed_mah() * 3.6 * v.voltage_v() / 100.0));
+      m.battery_remaining = static_cast<int8_t>(v.battery_remaining_pct());
+      m.time_remaining = 0;
+      m.charge_state = 1;  // OK
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::ScaledPressure::kId: {
+      // ISA atmosphere at the current altitude
+      const double alt_m = cache.position(v).alt_m;
+      const double p_pa = 101325.0 * std::pow(1.0 - 2.25577e-5 * alt_m, 5.25588);
+      mavlink::ScaledPressure m;
+      m.time_boot_ms = v.time_boot_ms();
+      m.press_abs = static_cast<float>(p_pa / 100.0);
+      m.press_diff = 0.0f;
+      m.temperature = 2500;
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::NavControllerOutput::kId: {
+      const ControlStack& st = v.stack();
+      const Vec2 target = st.position.pos_target_xy();
+      const Vec2 to_target = target - s.position_ned_m.head<2>();
+      mavlink::NavControllerOutput m;
+      m.nav_roll = static_cast<float>(st.attitude.target_roll_rad() * kRadToDeg);
+      m.nav_pitch = static_cast<float>(st.attitude.target_pitch_rad() * kRadToDeg);
+      const double bearing = std::atan2(to_target.y(), to_target.x()) * kRadToDeg;
+      m.nav_bearing = static_cast<int16_t>(std::lround(st.attitude.target_yaw_rad() * kRadToDeg));
+      m.target_bearing = static_cast<int16_t>(std::lround(bearing));
+      m.wp_dist = static_cast<uint16_t>(std::min(65535.0, std::round(to_target.norm())));
+      m.alt_error = static_cast<float>(st.position.pos_target_z() + s.position_ned_m.z());
+      m.aspd_error = 0.0f;
+      m.xtrack_error = 0.0f;
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::PositionTargetGlobalInt::kId: {
+      const ControlStack& st = v.stack();
+      const Vec2 t = st.position.pos_target_xy();
+      const GeoPoint g = v.to_geo(Vec3(t.x(), t.y(), -st.position.pos_target_z()));
+      mavlink::PositionTargetGlobalInt m;
+      m.time_boot_ms = v.time_boot_ms();
+      m.coordinate_frame = 5;  // GLOBAL_INT (AMSL)
+      m.type_mask = 0xFFF8;
+      m.lat_int = deg_e7(g.lat_deg);
+      m.lon_int = deg_e7(g.lon_deg);
+      m.alt = static_cast<float>(g.alt_m);
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::ServoOutputRaw::kId: {
+      mavlink::ServoOutputRaw m;
+      m.time_usec = static_cast<uint32_t>(((v.now() - v.boot_time()).count_ns() / 1000) & 0xFFFFFFFF);
+      m.port = 0;
+      m.servo1_raw = pwm_us(s.motor_pwm[0]);
+      m.servo2_raw = pwm_us(s.motor_pwm[1]);
+      m.servo3_raw = pwm_us(s.motor_pwm[2]);
+      m.servo4_raw = pwm_us(s.motor_pwm[3]);
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::RcChannels::kId: {
+      const PilotInput& p = v.pilot();
+      mavlink::RcChannels m;
+      m.time_boot_ms = v.time_boot_ms();
+      m.chancount = 16;
+      auto stick = [](double x) { return static_cast<uint16_t>(std::lround(1500.0 + 400.0 * std::clamp(x, -1.0, 1.0))); };
+      m.chan1_raw = stick(p.roll);
+      m.chan2_raw = stick(-p.pitch);
+      m.chan3_raw = static_cast<uint16_t>(std::lround(1100.0 + 800.0 * std::clamp(p.throttle, 0.0, 1.0)));
+      m.chan4_raw = stick(p.yaw);
+      m.chan5_raw = m.chan6_raw = m.chan7_raw = m.chan8_raw = 1500;
+      m.rssi = p.valid ? 255 : 0;
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::EkfStatusReport::kId: {
+      mavlink::EkfStatusReport m;
+      // attitude, velocity horiz/vert, pos horiz rel/abs, pos vert abs, const pos mode off, pred pos horiz rel/abs
+      m.flags = 0x1 | 0x2 | 0x4 | 0x8 | 0x10 | 0x20 | 0x100 | 0x200;
+      m.velocity_variance = 0.01f;
+      m.pos_horiz_variance = 0.01f;
+      m.pos_vert_variance = 0.01f;
+      m.compass_variance = 0.01f;
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::Vibration::kId: {
+      mavlink::Vibration m;
+      m.time_usec = static_cast<uint64_t>((v.now() - v.boot_time()).count_ns() / 1000);
+      sender.send(m, out);
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+}  // namespace skyweave::autopilot

@@ -1,0 +1,215 @@
+#include "vehicle.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "modes/modes.hpp"
+#include "params_apply.hpp"
+#include "skyweave/core/settings.hpp"
+
+namespace skyweave::autopilot {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kAirborneAltM = 0.2;  // lift-off is counted above this height (arducopter.md §12)
+
+}  // namespace
+
+Vehicle::Vehicle(const CopterConfig& config)
+    : sysid_(config.sysid), frame_(config.home), dt_s_(1.0 / config.loop_rate_hz) {
+  if (!(config.loop_rate_hz > 0.0) || !std::isfinite(config.loop_rate_hz)) {
+    throw ConfigError("copter: loop_rate_hz must be positive");
+  }
+  params_.set_internal(ParamId::SCHED_LOOP_RATE, config.loop_rate_hz);
+  params_.set_internal(ParamId::SYSID_THISMAV, config.sysid);
+  for (const auto& [name, value] : config.param_overrides) {
+    const auto idx = params_.find(name);
+    if (!idx) throw ConfigError("copter: unknown ArduCopter parameter '" + name + "'");
+    if (!params_.set(*idx, value)) throw ConfigError("copter: parameter '" + name + "' is read-only or not finite");
+  }
+  // the physics substeps keep SITL's 1200 Hz at the default 400 Hz loop
+  stack_.physics_substeps = std::max(1, static_cast<int>(std::lround(1200.0 / config.loop_rate_hz)));
+  stack_.dynamics.reset(Vec3::Zero(), config.initial_yaw_deg * kPi / 180.0);
+  stack_.attitude.reset_to(stack_.state());
+  home_.geo = config.home;
+  home_.ned_m = Vec3::Zero();
+  home_.set = true;
+  refresh_tunables();
+  modes_ = make_modes(*this);
+  mode_ = find_mode(static_cast<uint32_t>(ModeNumber::Stabilize));
+}
+
+Vehicle::~Vehicle() = default;
+
+Mode* Vehicle::find_mode(uint32_t number) {
+  for (auto& m : modes_) {
+    if (static_cast<uint32_t>(m->number()) == number) return m.get();
+  }
+  return nullptr;
+}
+
+uint32_t Vehicle::mode_number() const { return static_cast<uint32_t>(mode_->number()); }
+const char* Vehicle::current_mode_name() const { return mode_->name(); }
+
+double Vehicle::yaw_rad() const { return euler_from_quaternion(state().attitude).z(); }
+
+void Vehicle::refresh_tunables() {
+  if (params_generation_ == params_.generation()) return;
+  params_generation_ = params_.generation();
+  apply_params(params_, stack_, tun_);
+}
+
+void Vehicle::send_text(Severity severity, std::string text) { texts_.push_back({severity, std::move(text)}); }
+
+void Vehicle::record_event(std::string kind, std::string detail) {
+  events_.push_back({now_, std::move(kind), std::move(detail)});
+}
+
+void Vehicle::set_land_complete(bool v) { land_.set_land_complete(v); }
+
+bool Vehicle::set_home(const GeoPoint& geo) {
+  const Vec3 ned = frame_.to_ned(geo);
+  if (!std::isfinite(ned.norm()) || ned.head<2>().norm() > 50000.0) return false;
+  home_.geo = geo;
+  home_.ned_m = ned;
+  home_.set = true;
+  return true;
+}
+
+void Vehicle::set_home_to_current() {
+  // home is on the ground under the vehicle: the start point's ground level is z = 0
+  Vec3 p = state().position_ned_m;
+  p.z() = std::min(p.z(), 0.0);
+  home_.ned_m = p;
+  home_.geo = frame_.to_geo(p);
+  home_.set = true;
+}
+
+bool Vehicle::arm(ArmMethod method, bool force) {
+  if (armed()) return true;
+  if (!force && !mode_->allows_arming(method)) {
+    send_text(Severity::Critical, "Arm: Mode not armable");
+    return false;
+  }
+  if (!force && mode_->has_manual_throttle() && pilot_.valid && pilot_.throttle > 0.05) {
+    send_text(Severity::Critical, "Arm: Throttle too high");
+    return false;
+  }
+  // home resets to the current position on arming (arducopter.md §8)
+  set_home_to_current();
+  stack_.motors.set_armed(true);
+  stack_.motors.set_desired_spool(DesiredSpool::GroundIdle);
+  stack_.attitude.reset_to(state());
+  stack_.attitude.reset_rate_integrators();
+  land_.set_land_complete(true);
+  auto_armed_ = false;
+  auto_disarm_begin_ = now_;
+  send_text(Severity::Info, "Arming motors");
+  record_event("ARM", mode_->name());
+  state_changed_ = true;
+  return true;
+}
+
+void Vehicle::disarm(const std::string& reason) {
+  if (!armed()) return;
+  stack_.motors.set_armed(false);
+  stack_.throttle = 0.0;
+  auto_armed_ = false;
+  land_.set_land_complete(true);
+  send_text(Severity::Info, "Disarming motors");
+  record_event("DISARM", reason);
+  state_changed_ = true;
+}
+
+bool Vehicle::set_mode(uint32_t number, ModeReason /*reason*/) {
+  if (number == mode_number()) return true;
+  Mode* next = find_mode(number);
+  if (next == nullptr) {
+    send_text(Severity::Warning, "No such mode");
+    return false;
+  }
+  // disarmed, any mode may be selected; arming checks decide later (ArduCopter ignore_checks)
+  std::string reason;
+  if (!next->init(!armed(), reason)) {
+    send_text(Severity::Warning, std::string("Mode change to ") + next->name() + " failed: " +
+                                     (reason.empty() ? "init failed" : reason));
+    return false;
+  }
+  mode_->exit();
+  mode_ = next;
+  record_event("MODE", mode_->name());
+  state_changed_ = true;
+  return true;
+}
+
+bool Vehicle::throttle_mix_min() const {
+  if (mode_->has_manual_throttle()) return !pilot_.valid || pilot_.throttle <= 0.05;
+  return mode_->is_landing() || stack_.position.vel_desired_z() < 0.0;
+}
+
+int Vehicle::battery_remaining_pct() const {
+  const double cap = params_.get(ParamId::BATT_CAPACITY);
+  if (cap <= 0.0) return -1;
+  return static_cast<int>(std::clamp(std::round(100.0 * (1.0 - consumed_mah_ / cap)), 0.0, 100.0));
+}
+
+void Vehicle::update(SimTime now) {
+  update_clock(now);
+  refresh_tunables();
+  mode_->run();
+  stack_.angle_boost = params_.get_int(ParamId::ATC_ANGLE_BOOST) != 0;
+  stack_.run(dt_s_);
+  update_land_detector();
+  update_auto_disarm();
+  update_battery();
+  update_flight_events();
+}
+
+void Vehicle::update_land_detector() {
+  LandDetectorInputs in;
+  in.armed = armed();
+  in.motor_at_lower_limit = stack_.motors.limits().throttle_lower;
+  in.throttle_mix_at_min = throttle_mix_min();
+  in.taking_off = mode_->is_taking_off();
+  in.throttle_unlimited = stack_.motors.spool_state() == SpoolState::ThrottleUnlimited;
+  in.throttle_out = stack_.motors.throttle_out();
+  in.hover_throttle = tun_.hover_throttle;
+  in.accel_ned_m_s2 = state().accel_ned_m_s2;
+  in.climb_rate_m_s = -state().velocity_ned_m_s.z();
+  land_.update(in, dt_s_);
+}
+
+void Vehicle::update_auto_disarm() {
+  // ArduCopter auto_disarm_check: landed with the throttle low for DISARM_DELAY seconds
+  const double delay_s = tun_.disarm_delay_s;
+  if (!armed() || delay_s <= 0.0) {
+    auto_disarm_begin_ = now_;
+    return;
+  }
+  const bool throttle_low = !pilot_.valid || pilot_.throttle <= 0.05;
+  if (!throttle_low || !land_complete()) {
+    auto_disarm_begin_ = now_;
+    return;
+  }
+  if (now_ - auto_disarm_begin_ >= Duration::from_seconds(delay_s)) disarm("DISARM_DELAY");
+}
+
+void Vehicle::update_battery() {
+  // SITL battery: 12.6 V behind 0.01 ohm, unlimited capacity; the monitor counts mAh against BATT_CAPACITY
+  current_a_ = armed() ? stack_.dynamics.total_current_a(12.6) : 0.0;
+  voltage_v_ = 12.6 - 0.01 * current_a_;
+  consumed_mah_ += current_a_ * dt_s_ * (1000.0 / 3600.0);
+}
+
+void Vehicle::update_flight_events() {
+  const QuadState& s = state();
+  if (!airborne_ && !s.on_ground && -s.position_ned_m.z() > kAirborneAltM) {
+    airborne_ = true;
+    record_event("TAKEOFF", mode_->name());
+  } else if (airborne_ && s.on_ground) {
+    airborne_ = false;
+    record_event("LAND", mode_->name());
+  }
+}
+
+}  // namespace skyweave::autopilot

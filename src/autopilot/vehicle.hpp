@@ -1,0 +1,180 @@
+#pragma once
+// The flight controller without its MAVLink shell: physics + controllers (ControlStack), flight modes, arming,
+// land detection, battery monitor, home, failsafes. The shell (copter.cpp) turns MAVLink into calls on this class
+// and turns its state into telemetry; modes read and drive it through the accessors below.
+// Frames: NED metres relative to the vehicle's start point (CopterConfig::home); altitudes above home are "up".
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/control_stack.hpp"
+#include "land_detector.hpp"
+#include "mode_numbers.hpp"
+#include "params.hpp"
+#include "skyweave/autopilot/copter.hpp"
+#include "skyweave/core/geo.hpp"
+#include "skyweave/core/time.hpp"
+
+namespace skyweave::autopilot {
+
+class Mode;
+
+enum class ArmMethod { Mavlink, Rc, Mission };
+enum class ModeReason { Gcs, Rc, Failsafe, MissionEnd, Fence, Command, Landed };
+
+/// STATUSTEXT severities (MAV_SEVERITY).
+enum class Severity : uint8_t { Emergency = 0, Alert = 1, Critical = 2, Error = 3, Warning = 4, Notice = 5, Info = 6, Debug = 7 };
+
+struct StatusText {
+  Severity severity;
+  std::string text;
+};
+
+/// SI values derived from the parameter table; refreshed only when a parameter changes.
+struct Tunables {
+  double wp_speed_m_s = 10.0, wp_speed_up_m_s = 2.5, wp_speed_dn_m_s = 1.5;
+  double wp_accel_m_s2 = 2.5, wp_accel_z_m_s2 = 1.0, wp_radius_m = 2.0;
+  double loit_speed_m_s = 12.5, loit_accel_m_s2 = 5.0, loit_brk_accel_m_s2 = 2.5;
+  double land_speed_m_s = 0.5, land_speed_high_m_s = 0.0, land_alt_low_m = 10.0;
+  double pilot_speed_up_m_s = 2.5, pilot_speed_dn_m_s = 2.5, pilot_accel_z_m_s2 = 2.5;
+  double angle_max_rad = 0.5235987755982988;
+  double disarm_delay_s = 10.0;
+  double tkoff_slew_time_s = 2.0, tkoff_thr_max = 0.9;
+  double guid_timeout_s = 3.0;
+  double rtl_alt_m = 15.0, rtl_alt_final_m = 0.0, rtl_climb_min_m = 0.0, rtl_speed_m_s = 0.0, rtl_cone_slope = 3.0;
+  double rtl_loit_time_s = 5.0;
+  double hover_throttle = 0.39;
+};
+
+/// Latest pilot stick input (RC_CHANNELS_OVERRIDE / MANUAL_CONTROL), normalised.
+struct PilotInput {
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;  // -1..1
+  double throttle = 0.0;                      // 0..1
+  bool valid = false;
+  SimTime updated;
+};
+
+struct Home {
+  GeoPoint geo;
+  Vec3 ned_m = Vec3::Zero();  // relative to the vehicle's start point
+  bool set = false;
+};
+
+class Vehicle {
+ public:
+  explicit Vehicle(const CopterConfig& config);
+  ~Vehicle();
+  Vehicle(const Vehicle&) = delete;
+  Vehicle& operator=(const Vehicle&) = delete;
+
+  /// One loop period: failsafes, mode, control, physics, land detector, auto-disarm. `now` is the end of the period.
+  void update(SimTime now);
+  /// Moves the clock to `now` before the shell handles this step's frames (commands are stamped with it).
+  void update_clock(SimTime now) {
+    if (!started_) {
+      boot_ = now;
+      started_ = true;
+    }
+    now_ = now;
+  }
+
+  // --- arming and modes (all send ArduCopter's STATUSTEXTs themselves) ---
+  bool arm(ArmMethod method, bool force);
+  /// Disarms; `reason` is the event detail.
+  void disarm(const std::string& reason);
+  /// Switches mode if the target mode accepts; else keeps the current one and says why.
+  bool set_mode(uint32_t number, ModeReason reason);
+  Mode& mode() { return *mode_; }
+  const Mode& mode() const { return *mode_; }
+  Mode* find_mode(uint32_t number);
+  uint32_t mode_number() const;
+  const char* current_mode_name() const;
+
+  // --- state ---
+  SimTime now() const { return now_; }
+  SimTime boot_time() const { return boot_; }
+  uint32_t time_boot_ms() const { return static_cast<uint32_t>((now_ - boot_).count_ns() / 1000000); }
+  double dt() const { return dt_s_; }
+  bool armed() const { return stack_.motors.armed(); }
+  bool land_complete() const { return land_.land_complete(); }
+  bool land_complete_maybe() const { return land_.land_complete_maybe(); }
+  void set_land_complete(bool v);
+  bool auto_armed() const { return auto_armed_; }
+  void set_auto_armed(bool v) { auto_armed_ = v; }
+  bool airborne() const { return airborne_; }
+  uint8_t sysid() const { return sysid_; }
+
+  Params& params() { return params_; }
+  const Params& params() const { return params_; }
+  const Tunables& tun() const { return tun_; }
+  ControlStack& stack() { return stack_; }
+  const ControlStack& stack() const { return stack_; }
+  const QuadState& state() const { return stack_.state(); }
+  PilotInput& pilot() { return pilot_; }
+  const PilotInput& pilot() const { return pilot_; }
+
+  // --- position helpers ---
+  const LocalFrame& frame() const { return frame_; }
+  const Home& home() const { return home_; }
+  /// Sets home to a position (NED relative to the start point); false if it is unreasonably far (> 50 km).
+  bool set_home(const GeoPoint& geo);
+  void set_home_to_current();
+  /// Altitude above home, metres.
+  double alt_above_home_m() const { return -state().position_ned_m.z() + home_.ned_m.z(); }
+  /// Converts a geodetic point to NED relative to the start point.
+  Vec3 to_ned(const GeoPoint& p) const { return frame_.to_ned(p); }
+  GeoPoint to_geo(const Vec3& ned) const { return frame_.to_geo(ned); }
+  double yaw_rad() const;
+
+  // --- outputs for the shell ---
+  void send_text(Severity severity, std::string text);
+  std::vector<StatusText>& texts() { return texts_; }
+  std::vector<FlightEvent>& events() { return events_; }
+  void record_event(std::string kind, std::string detail);
+  /// True once after a mode or arming change (the shell sends an extra HEARTBEAT).
+  bool take_state_changed() { const bool c = state_changed_; state_changed_ = false; return c; }
+  /// Total battery current (A), voltage (V), consumed charge (mAh) and remaining (%; -1 unknown).
+  double current_a() const { return current_a_; }
+  double voltage_v() const { return voltage_v_; }
+  double consumed_mah() const { return consumed_mah_; }
+  int battery_remaining_pct() const;
+  /// Bit set of active failsafes (Failsafe enum bits); HEARTBEAT reports CRITICAL while any is set.
+  uint32_t failsafe_flags() const { return failsafe_flags_; }
+  bool any_failsafe() const { return failsafe_flags_ != 0; }
+  void set_failsafe_flag(uint32_t bit, bool on) { failsafe_flags_ = on ? (failsafe_flags_ | bit) : (failsafe_flags_ & ~bit); }
+  /// Throttle mix is at minimum (used by the land detector): a descent is being demanded or the pilot is at zero.
+  bool throttle_mix_min() const;
+
+ private:
+  void refresh_tunables();
+  void update_land_detector();
+  void update_auto_disarm();
+  void update_battery();
+  void update_flight_events();
+
+  uint8_t sysid_;
+  LocalFrame frame_;
+  Params params_;
+  uint32_t params_generation_ = ~0u;
+  Tunables tun_;
+  ControlStack stack_;
+  LandDetector land_;
+  PilotInput pilot_;
+  Home home_;
+  std::vector<std::unique_ptr<Mode>> modes_;
+  Mode* mode_ = nullptr;
+  SimTime now_, boot_;
+  bool started_ = false;
+  double dt_s_;
+  bool auto_armed_ = false;
+  bool airborne_ = false;
+  bool state_changed_ = false;
+  SimTime auto_disarm_begin_;
+  uint32_t failsafe_flags_ = 0;
+  double current_a_ = 0.0, voltage_v_ = 12.6, consumed_mah_ = 0.0;
+  std::vector<StatusText> texts_;
+  std::vector<FlightEvent> events_;
+};
+
+}  // namespace skyweave::autopilot
