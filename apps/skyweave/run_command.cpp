@@ -145,13 +145,6 @@ int run_scenario(const RunArgs& a) {
 }
 
 int validate_scenario(const std::string& path) {
-  const bool gcs_asked = !a.gcs_udp.empty() || a.gcs_tcp_port.has_value();
-  if (gcs_asked && factor == 0.0) {
-    std::cerr << "skyweave: ground-station links (--gcs, --gcs-tcp-port) need a paced run: add --speed 1 (real time) or\n"
-                 "another finite factor such as --speed 2. With --speed max simulated time runs far ahead of any person\n"
-                 "or ground station, whose heartbeats and commands would arrive seconds of simulated time apart.\n";
-    return 2;
-  }
   try {
     const Registries reg = make_registries();
     const engine::ScenarioConfig sc = engine::load_scenario(path);

@@ -9,7 +9,7 @@ AgentHost::AgentHost(MavId id, uint8_t sysid, std::unique_ptr<agent::Agent> agen
   agent::Mcu::Options o;
   o.own_sysid = sysid;
   o.target_sysid = sysid;
-  mcu_ = std::make_unique<agent::Mcu>(*this, o);
+  mcu_ = std::make_unique<agent::Mcu>(static_cast<agent::MavlinkTransport&>(*this), o);
   mcu_->on_state_change([this](const agent::VehicleState& prev, const agent::VehicleState& cur) {
     if (agent_ && !finished_) agent_->on_vehicle_state(*this, prev, cur);
   });

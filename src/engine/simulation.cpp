@@ -91,7 +91,9 @@ Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegis
   // network model first: its settings errors should surface before anything flies
   Settings net_settings = scenario_.network;
   (void)net_settings.get_string("model", "range");
+  // the run folder, for models that write traces (ns-3 pcap); optional for every model
   if (!net_settings.has("pcap_dir")) net_settings.set("pcap_dir", options_.out_dir, "engine");
+  (void)net_settings.get_string("pcap_dir", "");
   c.network = networks.create(scenario_.network_model, net::ModelContext{net_settings, c.streams});
   c.network_name = c.network->name();
 
