@@ -1,0 +1,23 @@
+# Fails (with the fix in the message) when the interop tests cannot run: no node, or node-mavlink not installed.
+# Invoked by ctest as: cmake -DNODE=<node or empty> -DINTEROP_DIR=<tests/interop> -P check_env.cmake
+if(NOT NODE)
+  message(FATAL_ERROR "interop: 'node' was not found when cmake configured this build. Install Node.js >= 18 "
+                      "(scripts/install-deps installs Debian's nodejs and npm), then re-run cmake.")
+endif()
+execute_process(COMMAND ${NODE} --version OUTPUT_VARIABLE version RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT rc EQUAL 0 OR NOT version MATCHES "^v([0-9]+)\\.")
+  message(FATAL_ERROR "interop: '${NODE} --version' failed (${rc}): ${version}")
+endif()
+if(CMAKE_MATCH_1 LESS 18)
+  message(FATAL_ERROR "interop: node ${version} is too old; node --test needs Node.js >= 18")
+endif()
+set(pkg ${INTEROP_DIR}/node_modules/node-mavlink/package.json)
+if(NOT EXISTS ${pkg})
+  message(FATAL_ERROR "interop: ${pkg} is missing: run scripts/install-test-deps (npm install in tests/interop)")
+endif()
+file(READ ${pkg} pkg_json)
+string(JSON pkg_version GET "${pkg_json}" version)
+if(NOT pkg_version MATCHES "^2\\.")
+  message(FATAL_ERROR "interop: node-mavlink ${pkg_version} installed, the tests need 2.x: run scripts/install-test-deps")
+endif()
+message(STATUS "interop: node ${version}, node-mavlink ${pkg_version}")
