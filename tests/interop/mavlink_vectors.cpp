@@ -8,6 +8,10 @@
 //   skyweave_mavlink_vectors decode FRAMES
 //     Parses a file of concatenated frames (as written by another implementation) with skyweave's streaming parser
 //     and prints every decoded frame's header and field values, plus the parser's error counters, as JSON on stdout.
+//   skyweave_mavlink_vectors sign KEY_HEX LINK_ID TIMESTAMP_10US FRAMES_SIGNED
+//     The same messages and headers as `write`, signed (timestamp + index for message index).
+//   skyweave_mavlink_vectors verify KEY_HEX LOCAL_TIMESTAMP_10US FRAMES
+//     Parses FRAMES and prints, per frame, skyweave's SignatureVerifier result (one verifier for the whole file).
 //
 // 64-bit integers travel as decimal strings (JSON numbers lose precision past 2^53); char arrays as strings.
 #include <cstdint>
@@ -24,6 +28,7 @@
 #include "skyweave/mavlink/codec.hpp"
 #include "skyweave/mavlink/messages.hpp"
 #include "skyweave/mavlink/parser.hpp"
+#include "skyweave/mavlink/signing.hpp"
 
 namespace mav = skyweave::mavlink;
 using nlohmann::json;
@@ -166,6 +171,12 @@ std::string hex(const std::vector<uint8_t>& bytes) {
   return s;
 }
 
+// The header `write` uses for the index-th message type.
+mav::Header header_for(size_t index) {
+  return mav::Header{static_cast<uint8_t>(1 + (index * 7) % 250), static_cast<uint8_t>(1 + (index * 13) % 200),
+                     static_cast<uint8_t>(index * 3)};
+}
+
 int write_vectors(const std::string& v2_path, const std::string& v1_path, const std::string& json_path) {
   std::ofstream v2(v2_path, std::ios::binary);
   std::ofstream v1(v1_path, std::ios::binary);
@@ -179,8 +190,7 @@ int write_vectors(const std::string& v2_path, const std::string& v1_path, const 
     using M = typename decltype(type)::type;
     const M msg = make_filled<M>();
     // a different header per message, so header fields are checked too
-    const mav::Header h{static_cast<uint8_t>(1 + (index * 7) % 250), static_cast<uint8_t>(1 + (index * 13) % 200),
-                        static_cast<uint8_t>(index * 3)};
+    const mav::Header h = header_for(index);
     const std::vector<uint8_t> frame = mav::encode(msg, h);
     write_bytes(v2, frame);
     json j = {{"id", M::kId},
@@ -240,13 +250,58 @@ int decode_file(const std::string& path) {
   return 0;
 }
 
+bool parse_key(const std::string& hex_text, mav::SigningKey& key) {
+  if (hex_text.size() != 64) return false;
+  for (size_t i = 0; i < 32; ++i) {
+    unsigned v = 0;
+    if (std::sscanf(hex_text.c_str() + 2 * i, "%2x", &v) != 1) return false;
+    key.secret[i] = static_cast<uint8_t>(v);
+  }
+  return true;
+}
+
+int sign_vectors(const mav::SigningKey& key, uint8_t link_id, uint64_t ts, const std::string& path) {
+  std::ofstream out(path, std::ios::binary);
+  size_t index = 0;
+  mav::for_each_message_type([&](auto type) {
+    using M = typename decltype(type)::type;
+    std::array<uint8_t, mav::kMaxFrameBytes> buf{};
+    const size_t n = mav::encode_signed(make_filled<M>(), header_for(index), key, link_id, ts + index,
+                                        std::span<uint8_t, mav::kMaxFrameBytes>(buf));
+    out.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(n));
+    ++index;
+  });
+  return out ? 0 : 1;
+}
+
+int verify_file(const mav::SigningKey& key, uint64_t local_ts, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return 1;
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  mav::Parser parser;
+  mav::SignatureVerifier verifier(key);
+  json results = json::array();
+  parser.feed(std::span<const uint8_t>(bytes), [&](const mav::Frame& f) {
+    results.push_back({{"id", f.msgid}, {"result", std::string(mav::to_string(verifier.verify(f, local_ts)))}});
+  });
+  std::cout << json{{"results", results}, {"crc_errors", parser.stats().crc_errors}}.dump() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() == 4 && args[0] == "write") return write_vectors(args[1], args[2], args[3]);
   if (args.size() == 2 && args[0] == "decode") return decode_file(args[1]);
+  mav::SigningKey key;
+  if (args.size() == 5 && args[0] == "sign" && parse_key(args[1], key)) {
+    return sign_vectors(key, static_cast<uint8_t>(std::stoul(args[2])), std::stoull(args[3]), args[4]);
+  }
+  if (args.size() == 4 && args[0] == "verify" && parse_key(args[1], key)) return verify_file(key, std::stoull(args[2]), args[3]);
   std::cerr << "usage: skyweave_mavlink_vectors write FRAMES_V2 FRAMES_V1 EXPECTED_JSON\n"
-               "       skyweave_mavlink_vectors decode FRAMES\n";
+               "       skyweave_mavlink_vectors decode FRAMES\n"
+               "       skyweave_mavlink_vectors sign KEY_HEX LINK_ID TIMESTAMP_10US FRAMES_SIGNED\n"
+               "       skyweave_mavlink_vectors verify KEY_HEX LOCAL_TIMESTAMP_10US FRAMES\n";
   return 2;
 }

@@ -8,7 +8,7 @@ import os from 'node:os'
 import path from 'node:path'
 import { after, before, test } from 'node:test'
 
-import { encodeV1, encodeV2, make, parseBytes, decodePacket, REGISTRY, NODE_MAVLINK_VERSION } from './lib/mav.mjs'
+import { encodeV1, encodeV2, make, mavlink, parseBytes, decodePacket, REGISTRY, NODE_MAVLINK_VERSION } from './lib/mav.mjs'
 
 const vectorsBin = process.env.SKYWEAVE_VECTORS
 let dir
@@ -228,4 +228,52 @@ test('skyweave skips garbage and corrupted frames from a stream and keeps every 
   const ids = out.frames.map((f) => f.id)
   assert.deepEqual(ids, msgs.map((m) => m.id), 'exactly the good frames, in order')
   assert.ok(out.stats.crc_errors >= msgs.length, `every corrupted copy counted as a CRC error (got ${out.stats.crc_errors})`)
+})
+
+// ---- MAVLink 2 signing (mavlink.md §3): both sides must hash the same bytes ----
+const KEY = mavlinkKey('skyweave interop')
+const LINK_ID = 7
+const SIGN_TS_MS = Date.UTC(2026, 0, 1) // node-mavlink takes milliseconds since 1970
+const SIGN_TS_10US = (SIGN_TS_MS - Date.UTC(2015, 0, 1)) * 100
+
+function mavlinkKey(passphrase) {
+  return mavlink.MavLinkPacketSignature.key(passphrase) // SHA-256 of the passphrase, as Mission Planner derives keys
+}
+
+test('skyweave-signed frames verify in node-mavlink (signature, link id, timestamp) and decode with equal values', async () => {
+  const file = path.join(dir, 'sw-signed.bin')
+  execFileSync(vectorsBin, ['sign', KEY.toString('hex'), String(LINK_ID), String(SIGN_TS_10US), file])
+  const { packets, stats } = await parseBytes(fs.readFileSync(file))
+  assert.equal(stats.crcErrors.length, 0)
+  assert.equal(packets.length, expected.messages.length)
+  const diffs = []
+  packets.forEach((p, i) => {
+    const msg = expected.messages[i]
+    if (!p.signature) return diffs.push(`${msg.name}: node-mavlink sees no signature`)
+    if (!p.signature.matches(KEY)) diffs.push(`${msg.name}: signature ${p.signature.signature} does not verify in node-mavlink (expected ${p.signature.calculate(KEY)})`)
+    if (p.signature.linkId !== LINK_ID) diffs.push(`${msg.name}: link id ${p.signature.linkId}`)
+    if (p.signature.timestamp !== SIGN_TS_10US + i) diffs.push(`${msg.name}: timestamp ${p.signature.timestamp}, expected ${SIGN_TS_10US + i}`)
+    diffs.push(...diffValues(msg, decodePacket(p).data))
+  })
+  assert.ok(diffs.length === 0, `${diffs.length} differences:\n${diffs.join('\n')}`)
+})
+
+test('node-mavlink-signed frames verify in skyweave; a tampered signature, a wrong key and a replay are rejected', () => {
+  const proto = (m) => new mavlink.MavLinkProtocolV2(m.header.sysid, m.header.compid, mavlink.MavLinkProtocolV2.IFLAG_SIGNED)
+  const signed = expected.messages.map((m, i) => proto(m).sign(proto(m).serialize(nodeMessage(m), m.header.seq), LINK_ID, KEY, SIGN_TS_MS + i))
+  const file = path.join(dir, 'node-signed.bin')
+  fs.writeFileSync(file, Buffer.concat(signed))
+  const verify = (f, key = KEY) => JSON.parse(execFileSync(vectorsBin, ['verify', key.toString('hex'), String(SIGN_TS_10US + 1000), f], { encoding: 'utf8' }))
+  const ok = verify(file)
+  assert.equal(ok.crc_errors, 0)
+  const bad = ok.results.filter((r) => r.result !== 'Ok').map((r) => `${r.id}: ${r.result}`)
+  assert.equal(ok.results.length, expected.messages.length, 'every signed frame parsed')
+  assert.deepEqual(bad, [], 'every node-mavlink signature verifies in skyweave')
+
+  assert.ok(verify(file, mavlinkKey('another key')).results.every((r) => r.result === 'BadSignature'), 'wrong key → BadSignature')
+  const tampered = Buffer.from(signed[0])
+  tampered[tampered.length - 1] ^= 0x40
+  const replay = Buffer.concat([signed[0], signed[0], tampered])
+  fs.writeFileSync(path.join(dir, 'node-replay.bin'), replay)
+  assert.deepEqual(verify(path.join(dir, 'node-replay.bin')).results.map((r) => r.result), ['Ok', 'Replayed', 'BadSignature'])
 })
