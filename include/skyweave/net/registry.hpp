@@ -1,0 +1,43 @@
+#pragma once
+// Explicit registry of network models by name ("range", "wifi", ...). The app calls
+// register_builtin_network_models() (and e.g. the ns-3 backend's own registration) once; no static initialisers.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "skyweave/core/rng.hpp"
+#include "skyweave/core/settings.hpp"
+#include "skyweave/net/network_model.hpp"
+
+namespace skyweave::net {
+
+/// What a model factory gets: the `network:` settings (YAML keys flattened with dots) and the scenario's RNG
+/// streams. Both are borrowed for the duration of the factory call only; models copy what they keep.
+struct ModelContext {
+  const Settings& settings;
+  const RngStreams& streams;
+};
+
+class NetworkRegistry {
+ public:
+  using Factory = std::function<std::unique_ptr<NetworkModel>(const ModelContext&)>;
+
+  /// Registers a factory; registering a name twice is a programming error (asserts).
+  void add(std::string name, Factory factory);
+  /// Builds the named model. Unknown name -> ConfigError listing the known names (with the file:line of the
+  /// `model` setting when there is one). Factories throw ConfigError for bad or unknown settings.
+  std::unique_ptr<NetworkModel> create(const std::string& name, const ModelContext& context) const;
+  /// Registered names, sorted.
+  std::vector<std::string> names() const;
+
+ private:
+  std::map<std::string, Factory> factories_;
+};
+
+/// Adds "range" and "wifi". Each factory marks `model` as used and calls settings.reject_unused() at the end, so a
+/// misspelt key is an error.
+void register_builtin_network_models(NetworkRegistry& registry);
+
+}  // namespace skyweave::net
