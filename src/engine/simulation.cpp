@@ -67,6 +67,7 @@ struct Simulation::Core {
     uint64_t id;
     MavId src, dst;
     net::Payload payload;
+    SimTime tx_time;
   };
   std::vector<Outgoing> outgoing;
   std::vector<net::Delivery> deliveries;
@@ -116,8 +117,12 @@ Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegis
                                  [this](MavId src, MavId dst, std::span<const uint8_t> payload) {
                                    Core& k = *core_;
                                    const uint64_t id = k.next_packet_id++;
-                                   k.outgoing.push_back(
-                                       {id, src, dst, std::make_shared<const std::vector<uint8_t>>(payload.begin(), payload.end())});
+                                   // the radio sends one loop period after the agent's call: sub-tick send
+                                   // times survive (no artificial same-tick collisions), and the model is
+                                   // always handed a time in its future
+                                   k.outgoing.push_back({id, src, dst,
+                                                         std::make_shared<const std::vector<uint8_t>>(payload.begin(), payload.end()),
+                                                         now_ + tick_});
                                    return id;
                                  },
                                  c.recorder};
@@ -223,7 +228,7 @@ bool Simulation::step() {
     p.src = o.src;
     p.dst = o.dst;
     p.payload = std::move(o.payload);
-    p.tx_time = t;
+    p.tx_time = o.tx_time;
     c.network->submit(p);
     ++c.packets_sent;
   }

@@ -7,7 +7,8 @@
 //   2. Agents    events with time <= t run in (time, insertion) order: agent timers, packet deliveries;
 //                then each MCU reads the frames its flight controller produced in the previous tick
 //   3. Autopilot each flight controller reads the agent's (and ground stations') frames and steps
-//   4. Network   true positions pushed to the model; packets sent during phase 2 submitted with tx time t
+//   4. Network   true positions pushed to the model; packets sent during phase 2 submitted with tx time
+//                = the agent's send time + one loop period (the NCU-to-radio latency), always after t
 //   5. Record    telemetry rows, flight events, packet records (read-only)
 // MAVs are visited in id order in every phase, so results never depend on container iteration order.
 #include <functional>
