@@ -82,6 +82,31 @@ void Copter::Impl::handle_frame(Channel& ch, const mavlink::Frame& f) {
       ch.streams.request_stream(m->req_stream_id, m->req_message_rate, m->start_stop != 0, vehicle.now());
       return;
     }
+    case mavlink::ParamRequestList::kId: {
+      const auto m = mavlink::decode<mavlink::ParamRequestList>(f);
+      if (addressed_to_us(m->target_system, m->target_component)) handle_param_request_list(ch);
+      return;
+    }
+    case mavlink::ParamRequestRead::kId: {
+      const auto m = mavlink::decode<mavlink::ParamRequestRead>(f);
+      if (addressed_to_us(m->target_system, m->target_component)) handle_param_request_read(ch, *m);
+      return;
+    }
+    case mavlink::ParamSet::kId: {
+      const auto m = mavlink::decode<mavlink::ParamSet>(f);
+      if (addressed_to_us(m->target_system, m->target_component)) handle_param_set(*m);
+      return;
+    }
+    case mavlink::RcChannelsOverride::kId: {
+      const auto m = mavlink::decode<mavlink::RcChannelsOverride>(f);
+      if (addressed_to_us(m->target_system, m->target_component)) handle_rc_override(*m);
+      return;
+    }
+    case mavlink::ManualControl::kId: {
+      const auto m = mavlink::decode<mavlink::ManualControl>(f);
+      if (m->target == vehicle.sysid()) handle_manual_control(*m);
+      return;
+    }
     default:
       return;
   }
@@ -124,6 +149,7 @@ void Copter::Impl::step(SimTime now) {
     c.parser.feed(std::span<const uint8_t>(c.inbox), [&](const mavlink::Frame& f) { handle_frame(c, f); });
     c.inbox.clear();
   }
+  expire_pilot_input();
   vehicle.update(now);
   cache.invalidate();
 
@@ -134,6 +160,7 @@ void Copter::Impl::step(SimTime now) {
     r.seq = 0;
     broadcast(r);
   }
+  pump_param_lists();
   for (auto& ch : channels) {
     Channel& c = *ch;
     for (uint32_t id : c.queued) send_telemetry(id, vehicle, cache, c.sender, c.outbox);

@@ -3,6 +3,8 @@
 // the per-client channel and the Impl that owns the Vehicle and the channels. Not a public header.
 #include <deque>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "skyweave/autopilot/copter.hpp"
@@ -27,6 +29,8 @@ struct Channel {
   TelemetryStreams streams;
   std::vector<uint32_t> queued;         // messages requested (REQUEST_MESSAGE) to send this step
   uint8_t peer_sysid = 0, peer_compid = 0;
+  bool param_sending = false;           // a PARAM_REQUEST_LIST download is in progress
+  size_t param_next = 0;
 };
 
 /// Where a command came from, for COMMAND_ACK.
@@ -66,6 +70,17 @@ struct Copter::Impl {
   // command_handler.cpp
   void handle_command(const CommandSource& src, const CommandRequest& cmd);
   uint8_t run_command(const CommandSource& src, const CommandRequest& cmd);
+  // param_protocol.cpp
+  mavlink::ParamValue param_value(size_t index, bool broadcast_index) const;
+  void handle_param_request_list(Channel& ch);
+  void handle_param_request_read(Channel& ch, const mavlink::ParamRequestRead& m);
+  void handle_param_set(const mavlink::ParamSet& m);
+  void apply_stream_param(const std::string& name, double value);
+  void pump_param_lists();
+  // rc_input.cpp
+  void handle_rc_override(const mavlink::RcChannelsOverride& m);
+  void handle_manual_control(const mavlink::ManualControl& m);
+  void expire_pilot_input();
   // guided_targets.cpp
   uint8_t run_reposition(const CommandRequest& cmd);
   void handle_set_position_target_global(const mavlink::SetPositionTargetGlobalInt& m);

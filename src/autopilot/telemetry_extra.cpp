@@ -163,7 +163,7 @@ bool send_extra_telemetry(uint32_t msgid, const Vehicle& v, TelemetryCache& cach
       m.chancount = 16;
       auto stick = [](double x) { return static_cast<uint16_t>(std::lround(1500.0 + 400.0 * std::clamp(x, -1.0, 1.0))); };
       m.chan1_raw = stick(p.roll);
-      m.chan2_raw = stick(-p.pitch);
+      m.chan2_raw = stick(p.pitch);
       m.chan3_raw = static_cast<uint16_t>(std::lround(1100.0 + 800.0 * std::clamp(p.throttle, 0.0, 1.0)));
       m.chan4_raw = stick(p.yaw);
       m.chan5_raw = m.chan6_raw = m.chan7_raw = m.chan8_raw = 1500;

@@ -15,7 +15,8 @@ PositionController::PositionController(const PositionParams& params)
 
 void PositionController::set_max_speed_accel_xy(double speed_m_s, double accel_m_s2) {
   speed_xy_ = std::max(speed_m_s, 0.1);
-  accel_xy_ = std::max(accel_m_s2, 0.1);
+  // never shape more acceleration than the lean limit can give
+  accel_xy_ = std::clamp(accel_m_s2, 0.1, 9.80665 * std::tan(params_.angle_max_rad));
 }
 
 void PositionController::set_max_speed_accel_z(double speed_down_m_s, double speed_up_m_s, double accel_m_s2) {

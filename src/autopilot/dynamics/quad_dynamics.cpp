@@ -32,8 +32,18 @@ Eigen::Quaterniond quaternion_from_euler(double roll_rad, double pitch_rad, doub
 QuadDynamics::QuadDynamics(const QuadParams& params) : params_(params) {
   const double weight_n = params_.mass_kg * params_.gravity_m_s2;
   max_thrust_n_ = weight_n / (4.0 * params_.hover_thrust_fraction);
-  // momentum theory: T = 0.5 rho A v_out^2, so at full thrust v_out^2 = T / (0.5 rho A) per rotor
-  inflow_ref_m_s2_ = 0.5 * params_.air_density_kg_m3 * params_.disc_area_m2 / 4.0;
+  // momentum theory: T = 0.5 rho A (v_out^2 - v_in^2) with T_max = 0.5 rho A v_max^2
+  inflow_ref_m_s2_ = max_thrust_n_ / (params_.outflow_max_m_s * params_.outflow_max_m_s);
+  // momentum drag k so that ref_speed at ref_angle is level unaccelerated flight (horizontal balance; the drag acts
+  // on the body-x component v cos(a) and its earth-x part is cos(a) of that):
+  // m g tan(a) = 0.5 rho CdA v^2 + k v cos(a)^2 sqrt(m g / cos(a))
+  {
+    const double a = params_.ref_angle_deg * kPi / 180.0, v = params_.ref_speed_m_s;
+    const double body = 0.5 * params_.air_density_kg_m3 * params_.area_cd_m2 * v * v;
+    // (thrust in that state is weight / cos(a); the inflow loss is made up by the motors)
+    momentum_drag_ =
+        std::max(0.0, (weight_n * std::tan(a) - body) / (v * std::cos(a) * std::cos(a) * std::sqrt(weight_n / std::cos(a))));
+  }
   const double r = params_.diagonal_m * 0.5;
   const double ixx = 0.25 * params_.mass_kg * r * r;
   const double izz = 0.5 * params_.mass_kg * r * r;
@@ -67,7 +77,7 @@ void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_
   const double max_change = params_.motor_slew_per_s * dt_s;
   const double span = params_.pwm_thrust_max - params_.pwm_thrust_min;
   const double climb_in_m_s = -air_vel_body.z();  // air entering the disc from above
-  const double inflow_loss_n = inflow_ref_m_s2_ * climb_in_m_s * std::fabs(climb_in_m_s);
+  const double inflow_loss = inflow_loss_n(climb_in_m_s);
   double total_thrust_n = 0.0;
   Vec3 torque_body = Vec3::Zero();
   for (int i = 0; i < 4; ++i) {
@@ -75,7 +85,7 @@ void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_
     s.motor_pwm[i] = clamp(demand, s.motor_pwm[i] - max_change, s.motor_pwm[i] + max_change);
     const double c = clamp((s.motor_pwm[i] - params_.pwm_thrust_min) / span, 0.0, 1.0);
     const double fraction = (1.0 - params_.thrust_expo) * c + params_.thrust_expo * c * c;
-    double thrust = fraction > 0.0 ? max_thrust_n_ * fraction - inflow_loss_n : 0.0;
+    double thrust = fraction > 0.0 ? max_thrust_n_ * fraction - inflow_loss : 0.0;
     thrust = std::max(thrust, 0.0);
     s.motor_thrust_n[i] = thrust;
     total_thrust_n += thrust;
@@ -101,7 +111,7 @@ void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_
 
   // forces: thrust, momentum drag of the rotors (horizontal body), body drag in the air frame
   Vec3 force_body(0.0, 0.0, -total_thrust_n);
-  const double mom = params_.momentum_drag * std::sqrt(total_thrust_n);
+  const double mom = momentum_drag_ * std::sqrt(total_thrust_n);
   force_body.x() -= mom * air_vel_body.x();
   force_body.y() -= mom * air_vel_body.y();
   Vec3 accel_body = force_body / params_.mass_kg;

@@ -4,6 +4,7 @@
 // Integration: explicit Euler (rates, then attitude, then velocity, then position), called at the physics rate.
 // Pure library: no clock, no I/O; step() is a function of the state and the motor commands.
 #include <array>
+#include <cmath>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -28,10 +29,13 @@ struct QuadParams {
   double air_density_kg_m3 = 1.157;
   /// Body drag area x coefficient, applied to the air-relative velocity (F = -0.5 rho CdA |v| v).
   double area_cd_m2 = 0.174;
-  /// Rotor momentum drag: horizontal body-frame force -k sqrt(total thrust) v_body.
-  double momentum_drag = 0.2;
-  /// Disc area of all rotors together; sets the inflow loss of thrust when climbing.
-  double disc_area_m2 = 0.385;
+  /// SITL reference point: this speed is the steady state at this lean angle. The rotor momentum drag
+  /// (horizontal body-frame force -k sqrt(total thrust) v_body) is calibrated from it together with area_cd_m2.
+  double ref_speed_m_s = 15.08;
+  double ref_angle_deg = 45.0;
+  /// Rotor outflow speed at full thrust (SITL v_max); air entering the discs at v_in costs
+  /// T_max (v_in / v_max)^2 of thrust per motor (momentum theory, SITL Motor).
+  double outflow_max_m_s = 38.6;
   /// Rotor reaction torque per newton of thrust (SITL: 0.05 x diagonal).
   double yaw_torque_per_n_m = 0.05 * 0.35;
   /// Angular damping: terminal rotation rate (SITL refRotRate).
@@ -82,6 +86,8 @@ class QuadDynamics {
   double yaw_rad() const;
   /// Maximum static thrust of one motor, newtons.
   double max_thrust_per_motor_n() const { return max_thrust_n_; }
+  /// Thrust one motor loses to an inflow of v_in m/s (positive: air entering from above).
+  double inflow_loss_n(double v_in_m_s) const { return inflow_ref_m_s2_ * v_in_m_s * std::fabs(v_in_m_s); }
 
  private:
   void apply_ground_contact();
@@ -89,7 +95,8 @@ class QuadDynamics {
   QuadParams params_;
   QuadState state_;
   double max_thrust_n_ = 0.0;       // per motor
-  double inflow_ref_m_s2_ = 0.0;    // squared outflow speed at full thrust
+  double inflow_ref_m_s2_ = 0.0;    // thrust lost per (m/s)^2 of inflow, per motor
+  double momentum_drag_ = 0.0;      // k of the momentum drag
   Eigen::Matrix3d inertia_ = Eigen::Matrix3d::Identity();
   Vec3 inertia_inv_ = Vec3::Ones();
   std::array<Vec3, 4> arm_body_m_{};

@@ -109,3 +109,28 @@ TEST(QuadDynamics, SameInputsSameState) {
 
 }  // namespace
 }  // namespace skyweave::autopilot
+
+namespace skyweave::autopilot {
+namespace {
+
+TEST(QuadDynamics, ReferenceSpeedIsSteadyAtReferenceLean) {
+  // SITL's frame reference: 15.08 m/s at 45 degrees of lean in level flight
+  QuadDynamics d;
+  d.reset(Vec3(0, 0, -50), 0.0);
+  QuadState& s = d.mutable_state();
+  s.attitude = quaternion_from_euler(0.0, -45.0 * 3.14159265358979323846 / 180.0, 0.0);
+  s.velocity_ned_m_s = Vec3(15.08, 0.0, 0.0);
+  s.on_ground = false;
+  // thrust for level flight plus what the inflow through the tilted discs costs
+  const double a = 45.0 * 3.14159265358979323846 / 180.0;
+  const double per_motor_n = 3.0 * 9.80665 / std::cos(a) / 4.0 + d.inflow_loss_n(15.08 * std::sin(a));
+  const MotorCommands c = all(pwm_for_thrust(d.params(), per_motor_n / d.max_thrust_per_motor_n()));
+  s.motor_pwm = c.pwm;
+  d.step(c, 1.0 / 1200);
+  EXPECT_NEAR(d.state().accel_ned_m_s2.x(), 0.0, 0.05);
+  // (the momentum drag also lifts a little along the tilted body x axis; the altitude controller trims that)
+  EXPECT_LT(d.state().accel_ned_m_s2.z(), 0.0);
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot

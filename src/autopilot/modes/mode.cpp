@@ -62,6 +62,85 @@ void Mode::land_run(bool disarm_on_land) {
   s.attitude.input_euler_angle_roll_pitch_yaw(rp.x(), rp.y(), s.attitude.target_yaw_rad(), false, v_.dt());
 }
 
+double Mode::pilot_climb_rate() const {
+  const PilotInput& p = v_.pilot();
+  if (!p.valid) return 0.0;
+  constexpr double kDeadzone = 0.1;  // THR_DZ 100 of 1000
+  const double t = std::clamp(p.throttle, 0.0, 1.0);
+  if (t > 0.5 + kDeadzone) return (t - 0.5 - kDeadzone) / (0.5 - kDeadzone) * v_.tun().pilot_speed_up_m_s;
+  if (t < 0.5 - kDeadzone) return (t - 0.5 + kDeadzone) / (0.5 - kDeadzone) * v_.tun().pilot_speed_dn_m_s;
+  return 0.0;
+}
+
+void Mode::pilot_lean_and_yaw(double& roll, double& pitch, double& yaw_rate) const {
+  const PilotInput& p = v_.pilot();
+  const double angle_max = v_.tun().angle_max_rad;
+  roll = std::clamp(p.roll, -1.0, 1.0) * angle_max;
+  pitch = std::clamp(p.pitch, -1.0, 1.0) * angle_max;
+  yaw_rate = std::clamp(p.yaw, -1.0, 1.0) * v_.params().get(ParamId::PILOT_Y_RATE) * 3.14159265358979323846 / 180.0;
+}
+
+bool Mode::start_user_takeoff(double alt_m) {
+  user_takeoff_active_ = true;
+  user_takeoff_alt_m_ = alt_m;
+  return true;
+}
+
+bool Mode::manual_altitude_ground_logic(double climb_rate) {
+  ControlStack& s = stack();
+  const Tunables& t = v_.tun();
+  if (!v_.armed()) {
+    user_takeoff_active_ = false;
+    make_safe_ground_handling();
+    return false;
+  }
+  if (!v_.land_complete()) return true;
+  const bool taking_off = user_takeoff_active_ || climb_rate > 0.0;
+  const bool throttle_zero = !v_.pilot().valid || v_.pilot().throttle <= 0.05;
+  if (!taking_off) {
+    make_safe_ground_handling();
+    s.motors.set_desired_spool(throttle_zero ? DesiredSpool::GroundIdle : DesiredSpool::ThrottleUnlimited);
+    return false;
+  }
+  // take off: full spool, then slew the throttle until the vehicle moves (as AutoTakeoff phases 1-2)
+  s.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+  if (s.motors.spool_state() != SpoolState::ThrottleUnlimited) {
+    s.throttle = 0.0;
+    s.position.init_z(s.state(), 0.0, t.hover_throttle);
+    s.attitude.reset_to(s.state());
+    s.attitude.reset_rate_integrators();
+    return false;
+  }
+  s.throttle = std::clamp(s.throttle + v_.dt() / std::max(t.tkoff_slew_time_s, 0.01), 0.0, 1.0);
+  s.position.init_xy(s.state(), 0.0, 0.0);
+  s.position.init_z(s.state(), s.throttle, t.hover_throttle);
+  s.attitude.reset_rate_integrators();
+  s.attitude.input_euler_angle_roll_pitch_euler_rate_yaw(0.0, 0.0, 0.0, v_.dt());
+  if (s.throttle >= std::min(t.tkoff_thr_max, 0.9) || -s.state().accel_ned_m_s2.z() >= 0.5 * s.position.max_accel_z()) {
+    v_.set_land_complete(false);
+    v_.set_auto_armed(true);
+  }
+  return false;
+}
+
+void Mode::manual_altitude_vertical(double climb_rate) {
+  ControlStack& s = stack();
+  const Tunables& t = v_.tun();
+  s.position.set_max_speed_accel_z(t.pilot_speed_dn_m_s, t.pilot_speed_up_m_s, t.pilot_accel_z_m_s2);
+  if (user_takeoff_active_) {
+    const double target_up = user_takeoff_alt_m_ - v_.home().ned_m.z();
+    s.position.input_pos_vel_z(target_up, 0.0, v_.dt());
+    // the pilot takes over by moving the throttle out of the deadzone, or the climb ends at the target
+    if (climb_rate != 0.0 || (std::fabs(s.position.pos_target_z() - target_up) < 0.01 &&
+                              std::fabs(s.position.vel_desired_z()) < 0.05)) {
+      user_takeoff_active_ = false;
+    }
+  } else {
+    s.position.input_vel_z(climb_rate, v_.dt());
+  }
+  s.throttle = s.position.update_z(s.state(), s.motors.limits(), t.hover_throttle, v_.dt());
+}
+
 void Mode::run_position_controllers(double yaw_rad, bool slew_yaw) {
   ControlStack& s = stack();
   const Vec2 rp = s.position.update_xy(s.state(), v_.yaw_rad(), v_.dt());

@@ -52,6 +52,20 @@ class Mode {
   void set_wpnav_limits();
   /// Current descent rate for landing at the current height (m/s, positive).
   double land_descent_rate() const;
+  /// Pilot climb-rate demand from the throttle stick (10 % deadzone around mid), m/s up.
+  double pilot_climb_rate() const;
+  /// Pilot lean targets from the sticks (radians) and yaw rate (rad/s).
+  void pilot_lean_and_yaw(double& roll, double& pitch, double& yaw_rate) const;
+  /// Ground logic of the pilot-altitude modes (ALT_HOLD, LOITER): disarmed, landed, spooling and the throttle slew
+  /// of a pilot or NAV_TAKEOFF lift-off. Returns true when the vehicle is flying and the mode should fly.
+  bool manual_altitude_ground_logic(double climb_rate);
+  /// Vertical control of the pilot-altitude modes: a NAV_TAKEOFF target first, then the pilot's climb rate.
+  void manual_altitude_vertical(double climb_rate);
+  /// NAV_TAKEOFF in a pilot-altitude mode: climb to this altitude above home after lift-off.
+  bool start_user_takeoff(double alt_m);
+
+  bool user_takeoff_active_ = false;
+  double user_takeoff_alt_m_ = 0.0;
 
   Vehicle& v_;
   ControlStack& stack() { return v_.stack(); }

@@ -83,6 +83,71 @@ class ModeLand : public Mode {
   bool is_landing() const override { return true; }
 };
 
+/// ALT_HOLD: pilot lean and yaw rate, the autopilot holds altitude; throttle stick commands a climb rate.
+class ModeAltHold : public Mode {
+ public:
+  using Mode::Mode;
+  ModeNumber number() const override { return ModeNumber::AltHold; }
+  const char* name() const override { return "ALT_HOLD"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+  bool allows_arming(ArmMethod) const override { return true; }
+  bool requires_position() const override { return false; }
+  bool has_user_takeoff(bool must_navigate) const override { return !must_navigate; }
+  bool do_user_takeoff_start(double alt_m) override { return start_user_takeoff(alt_m); }
+  bool is_taking_off() const override { return user_takeoff_active_; }
+};
+
+/// LOITER: position and altitude hold; sticks command horizontal speed (LOIT_SPEED) and climb rate.
+class ModeLoiter : public Mode {
+ public:
+  using Mode::Mode;
+  ModeNumber number() const override { return ModeNumber::Loiter; }
+  const char* name() const override { return "LOITER"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+  bool allows_arming(ArmMethod) const override { return true; }
+  bool guided_flag() const override { return true; }
+  bool has_user_takeoff(bool) const override { return true; }
+  bool do_user_takeoff_start(double alt_m) override { return start_user_takeoff(alt_m); }
+  bool is_taking_off() const override { return user_takeoff_active_; }
+};
+
+/// BRAKE: stop as fast as possible (7.5 m/s^2) and hold position and altitude.
+class ModeBrake : public Mode {
+ public:
+  using Mode::Mode;
+  ModeNumber number() const override { return ModeNumber::Brake; }
+  const char* name() const override { return "BRAKE"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+  bool guided_flag() const override { return true; }
+};
+
+/// RTL: climb to RTL_ALT (cone-limited near home), return, loiter RTL_LOIT_TIME, land (or hold RTL_ALT_FINAL).
+class ModeRtl : public Mode {
+ public:
+  enum class State { Climb, Return, Loiter, FinalDescent, Land };
+  using Mode::Mode;
+  ModeNumber number() const override { return ModeNumber::Rtl; }
+  const char* name() const override { return "RTL"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+  bool guided_flag() const override { return true; }
+  bool is_landing() const override { return state_ == State::Land; }
+  State state() const { return state_; }
+  double return_alt_m() const { return return_alt_m_; }
+
+ private:
+  bool target_reached(const Vec2& ne, double up_m) const;
+  void set_rtl_limits();
+  State state_ = State::Climb;
+  double return_alt_m_ = 15.0;  // above home
+  Vec2 climb_ne_m_ = Vec2::Zero();
+  SimTime loiter_start_;
+  double yaw_hold_rad_ = 0.0;
+};
+
 /// Builds every implemented mode for `v`.
 std::vector<std::unique_ptr<Mode>> make_modes(Vehicle& v);
 

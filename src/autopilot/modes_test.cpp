@@ -1,0 +1,178 @@
+// Mode behaviour over MAVLink: RTL phases and timing, LOITER / ALT_HOLD / STABILIZE with RC overrides, BRAKE.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "copter_test_support.hpp"
+
+namespace skyweave::autopilot {
+namespace {
+
+using namespace testing;
+
+TEST(Modes, RtlClimbsReturnsLoitersLandsDisarms) {
+  Gcs g;
+  g.take_off_guided(5.0f);
+  g.go_to_relative(20.0, 0.0, 5.0f);
+  g.run(12.0);
+  ASSERT_NEAR(g.pos().x(), 20.0, 0.5);
+  const SimTime rtl_at = g.now;
+  ASSERT_EQ(g.command(20), kAccepted);  // NAV_RETURN_TO_LAUNCH
+  EXPECT_EQ(g.copter.truth().mode_name, "RTL");
+  // climb first: 20 m from home, RTL_ALT 15 m is inside the cone (20 x 3)
+  double max_alt = 0;
+  const double climbed = g.run_until([&] {
+    max_alt = std::max(max_alt, -g.pos().z());
+    return -g.pos().z() > 14.5;
+  }, 20.0);
+  ASSERT_GT(climbed, 0.0);
+  EXPECT_NEAR(g.pos().x(), 20.0, 0.5);  // still above the climb point
+  const double back = g.run_until([&] { return g.pos().head<2>().norm() < 0.5; }, 30.0);
+  ASSERT_GT(back, 0.0);
+  EXPECT_NEAR(-g.pos().z(), 15.0, 0.3);
+  // loiter RTL_LOIT_TIME 5 s before descending
+  const SimTime home_at = g.now;
+  const double descent = g.run_until([&] { return -g.pos().z() < 14.5; }, 20.0);
+  ASSERT_GT(descent, 0.0);
+  EXPECT_GT((g.now - home_at).seconds(), 4.5);
+  const double landed = g.run_until([&] { return !g.copter.truth().armed; }, 60.0);
+  ASSERT_GT(landed, 0.0);
+  EXPECT_LT(g.pos().head<2>().norm(), 0.5);
+  std::printf("RTL from 20 m at 5 m: climb %.1f s, return %.1f s, total to disarm %.1f s\n", climbed, back,
+              (g.now - rtl_at).seconds());
+  // 15 m descent: 5 m at 1.5 m/s (above LAND_ALT_LOW) + 10 m at 0.5 m/s, plus 5 s loiter
+  EXPECT_NEAR((g.now - home_at).seconds(), 5.0 + 5.0 / 1.5 + 10.0 / 0.5 + 3.0, 3.0);
+}
+
+TEST(Modes, RtlConeLimitsClimbNearHome) {
+  Gcs g;
+  g.take_off_guided(5.0f);
+  g.go_to_relative(2.0, 0.0, 5.0f);
+  g.run(6.0);
+  ASSERT_EQ(g.set_mode(6), kAccepted);
+  double max_alt = 0;
+  g.run_until([&] {
+    max_alt = std::max(max_alt, -g.pos().z());
+    return !g.copter.truth().armed;
+  }, 60.0);
+  // 2 m from home x slope 3 = 6 m, at least current + 2.5 m = 7.5 m: far below RTL_ALT 15 m
+  EXPECT_NEAR(max_alt, 7.5, 0.3);
+}
+
+TEST(Modes, LoiterHoldsAndFollowsSticks) {
+  Gcs g;
+  g.take_off_guided(5.0f);
+  ASSERT_EQ(g.set_mode(5), kAccepted);
+  g.run(5.0);
+  const Vec3 start = g.pos();
+  EXPECT_LT((g.pos() - start).norm(), 0.1);
+  // pitch forward (low PWM on channel 2 = nose down), throttle mid
+  for (int i = 0; i < 40; ++i) {
+    g.rc(1500, 1100, 1500, 1500);
+    g.run(0.1);
+  }
+  EXPECT_GT(g.pos().x() - start.x(), 5.0);  // flew north (heading 0)
+  EXPECT_NEAR(-g.pos().z(), 5.0, 0.3);
+  g.rc(1500, 1500, 1500, 1500);
+  g.run(9.0);
+  const Vec3 stopped = g.pos();
+  g.run(2.0);
+  EXPECT_LT((g.pos() - stopped).norm(), 0.1);  // holds after braking
+  // climb with the throttle stick
+  for (int i = 0; i < 20; ++i) {
+    g.rc(1500, 1500, 1900, 1500);
+    g.run(0.1);
+  }
+  EXPECT_GT(-g.pos().z(), 7.5);
+}
+
+TEST(Modes, AltHoldArmTakeoffWithThrottleStick) {
+  Gcs g;
+  ASSERT_EQ(g.set_mode(2), kAccepted);
+  g.rc(1500, 1500, 1100, 1500);
+  g.step();
+  ASSERT_EQ(g.arm(), kAccepted);
+  for (int i = 0; i < 50; ++i) {
+    g.rc(1500, 1500, 1800, 1500);
+    g.run(0.1);
+  }
+  EXPECT_GT(-g.pos().z(), 2.0);
+  // mid stick holds the altitude
+  for (int i = 0; i < 30; ++i) {
+    g.rc(1500, 1500, 1500, 1500);
+    g.run(0.1);
+  }
+  const double alt = -g.pos().z();
+  for (int i = 0; i < 30; ++i) {
+    g.rc(1500, 1500, 1500, 1500);
+    g.run(0.1);
+  }
+  EXPECT_NEAR(-g.pos().z(), alt, 0.1);
+  // ALT_HOLD refuses NAV_TAKEOFF unless the pilot navigates (param3 != 0) — and it is flying anyway
+  EXPECT_EQ(g.takeoff(10.0f), kFailed);
+}
+
+TEST(Modes, StabilizeManualFlight) {
+  Gcs g;
+  g.rc(1500, 1500, 1100, 1500);
+  g.step();
+  ASSERT_EQ(g.arm(), kAccepted);  // STABILIZE is armable
+  g.run(1.0);
+  EXPECT_FALSE(g.copter.truth().airborne);
+  for (int i = 0; i < 30; ++i) {
+    g.rc(1500, 1500, 1700, 1500);  // above hover
+    g.run(0.1);
+  }
+  EXPECT_TRUE(g.copter.truth().airborne);
+  EXPECT_GT(-g.pos().z(), 1.0);
+  // roll right with the stick
+  for (int i = 0; i < 5; ++i) {
+    g.rc(1700, 1500, 1500, 1500);
+    g.run(0.1);
+  }
+  EXPECT_GT(g.copter.truth().roll_rad, 0.1);
+}
+
+TEST(Modes, ArmThrottleTooHighInStabilize) {
+  Gcs g;
+  g.rc(1500, 1500, 1600, 1500);
+  g.step();
+  EXPECT_EQ(g.arm(), kFailed);
+  EXPECT_TRUE(g.has_text("Arm: Throttle too high"));
+}
+
+TEST(Modes, BrakeStopsQuickly) {
+  Gcs g;
+  g.take_off_guided(5.0f);
+  g.go_to_relative(60.0, 0.0, 5.0f);
+  g.run(6.0);
+  const double speed = g.copter.truth().velocity_ned_m_s.norm();
+  ASSERT_GT(speed, 5.0);
+  ASSERT_EQ(g.set_mode(17), kAccepted);
+  const double x0 = g.pos().x();
+  const double stop = g.run_until([&] { return g.copter.truth().velocity_ned_m_s.norm() < 0.2; }, 10.0);
+  ASSERT_GT(stop, 0.0);
+  // jerk-limited (5 m/s^3) reversal from full forward lean, then 30 deg of braking lean
+  EXPECT_LT(stop, 7.0);
+  EXPECT_LT(g.pos().x() - x0, 40.0);
+  EXPECT_EQ(g.arm(), kAccepted);  // already armed
+  EXPECT_EQ(g.takeoff(20.0f), kFailed);  // BRAKE has no takeoff (and it is flying)
+}
+
+TEST(Modes, NotArmableModes) {
+  for (uint32_t mode : {6u, 9u, 17u}) {
+    Gcs g;
+    ASSERT_EQ(g.set_mode(mode), kAccepted);
+    EXPECT_EQ(g.arm(), kFailed) << mode;
+  }
+  Gcs g;
+  ASSERT_EQ(g.set_mode(5), kAccepted);
+  EXPECT_EQ(g.arm(), kAccepted);
+  EXPECT_EQ(g.takeoff(5.0f), kAccepted);  // LOITER supports NAV_TAKEOFF
+  g.run(10.0);
+  EXPECT_NEAR(-g.pos().z(), 5.0, 0.3);
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot
