@@ -87,9 +87,17 @@ test('ARM_DISARM in GUIDED: arm → ACCEPTED and armed; disarm on the ground →
   expectResult(await g.commandLong(MAV_CMD.COMPONENT_ARM_DISARM, [2]), MAV_RESULT.UNSUPPORTED, 'ARM_DISARM p1 = 2')
 })
 
-test('parameter checks: MISSION_START p1 ≠ 0 → DENIED; NAV_TAKEOFF COMMAND_INT frame 0 → DENIED; DO_CHANGE_SPEED p2 ≤ 0 → DENIED', T, async () => {
+test('MISSION_START with p1 ≠ 0 → DENIED', T, async () => {
   const g = await sky.connect(2)
   expectResult(await g.commandLong(MAV_CMD.MISSION_START, [1, 0]), MAV_RESULT.DENIED, 'MISSION_START p1 = 1')
+})
+
+test('NAV_TAKEOFF by COMMAND_INT with a frame other than GLOBAL_RELATIVE_ALT → DENIED', T, async () => {
+  const g = await sky.connect(2)
   expectResult(await g.commandInt(MAV_CMD.NAV_TAKEOFF, { frame: MAV_FRAME.GLOBAL, z: 10 }), MAV_RESULT.DENIED, 'NAV_TAKEOFF COMMAND_INT frame GLOBAL')
+})
+
+test('DO_CHANGE_SPEED with speed ≤ 0 → DENIED', T, async () => {
+  const g = await sky.connect(2)
   expectResult(await g.commandLong(MAV_CMD.DO_CHANGE_SPEED, [1, -2]), MAV_RESULT.DENIED, 'DO_CHANGE_SPEED p2 = -2')
 })

@@ -190,6 +190,33 @@ test('MAV 2: GUIDED → arm → NAV_TAKEOFF → AUTO in the air: every waypoint 
   await flyAndWatch(g, 2, from)
 })
 
+test('MAV 3 (no mission): GUIDED → arm → NAV_TAKEOFF 5 m → NAV_LAND command: climbs, lands in LAND, disarms', { timeout: 60000 }, async () => {
+  // QGC's guided "Takeoff" then "Land" actions
+  const g = await sky.connect(3)
+  await prepare(g)
+  await g.setMode(MODE.GUIDED)
+  const from = g.mark()
+  await arm(g)
+  const tk = await g.commandLong(MAV_CMD.NAV_TAKEOFF, [0, 0, 0, NaN, NaN, NaN, 5])
+  assert.equal(tk.data.result, MAV_RESULT.ACCEPTED, `NAV_TAKEOFF: ${name(tk.data.result)}`)
+  const up = await g.waitFor('GLOBAL_POSITION_INT', (d) => d.relative_alt > 4700, { from: tk.index, timeoutMs: simMs(30), what: 'climb to 4.7 m' })
+  await g.waitFor('HEARTBEAT', vehicleHeartbeat((d) => isArmed(d) && d.system_status === MAV_STATE.ACTIVE), { from: tk.index, timeoutMs: 3000, what: 'armed ACTIVE heartbeat in flight' })
+  await sleep(simMs(5, 0))
+  const hover = g.since(up.index, 'GLOBAL_POSITION_INT').map((m) => m.data.relative_alt / 1000)
+  assert.ok(Math.max(...hover) < 6 && Math.min(...hover) > 4, `holds about 5 m after the takeoff (${Math.min(...hover)}..${Math.max(...hover)} m)`)
+  const land = await g.commandLong(MAV_CMD.NAV_LAND, [0, 0, 0, NaN, 0, 0, 0])
+  assert.equal(land.data.result, MAV_RESULT.ACCEPTED, `NAV_LAND: ${name(land.data.result)}`)
+  await g.waitFor('HEARTBEAT', vehicleHeartbeat((d) => d.custom_mode === MODE.LAND), { from: land.index, timeoutMs: 3000, what: 'LAND mode' })
+  await g.waitFor('HEARTBEAT', vehicleHeartbeat((d) => !isArmed(d)), { from: land.index, timeoutMs: simMs(40), what: 'disarm after landing' })
+  const last = g.since(from, 'GLOBAL_POSITION_INT').at(-1).data
+  assert.ok(Math.abs(last.relative_alt) < 500, `on the ground after disarm (${last.relative_alt} mm)`)
+  const home = vehicleHome(3)
+  assert.ok(distanceM(last.lat / 1e7, last.lon / 1e7, home.lat, home.lon) < 2, 'landed where it took off')
+  const states = new Set(g.since(from, 'EXTENDED_SYS_STATE').map((m) => m.data.landed_state))
+  assert.ok(states.has(2), `EXTENDED_SYS_STATE reported IN_AIR (saw ${[...states]})`)
+  assert.equal(g.since(from, 'EXTENDED_SYS_STATE').at(-1).data.landed_state, 1, 'ON_GROUND at the end')
+})
+
 test('the vehicle requests upload items with MISSION_REQUEST (40), as ArduPilot does, not MISSION_REQUEST_INT', () => {
   for (const id of [1, 2]) {
     assert.ok(uploads[id], `MAV ${id} upload did not complete`)
