@@ -30,6 +30,14 @@ constexpr uint16_t kSetMessageInterval = 511;
 constexpr uint16_t kRequestMessage = 512;
 constexpr uint16_t kRequestAutopilotCapabilities = 520;
 
+constexpr uint16_t kConditionYaw = 115;
+constexpr uint16_t kDoChangeSpeed = 178;
+constexpr uint16_t kDoSetHome = 179;
+constexpr uint16_t kDoLandStart = 189;
+constexpr uint16_t kDoPauseContinue = 193;
+constexpr uint16_t kDoSetMissionCurrent = 224;
+constexpr uint16_t kMissionStart = 300;
+
 constexpr float kForceArm = 2989.0f;
 constexpr float kForceArmDisarm = 21196.0f;
 constexpr uint8_t kFrameGlobalRelativeAlt = 3;
@@ -96,6 +104,72 @@ uint8_t Copter::Impl::run_command(const CommandSource& src, const CommandRequest
       // a location command needs a frame: not over COMMAND_LONG
       if (!cmd.is_int) return kUnsupported;
       return run_reposition(cmd);
+    case kDoChangeSpeed: {
+      const int type = static_cast<int>(cmd.param1);
+      if (!(cmd.param2 > 0.0f) || type < 0 || type > 3) return kDenied;
+      // only the modes that fly the waypoint controller take a new speed
+      const uint32_t m = v.mode_number();
+      if (m != static_cast<uint32_t>(ModeNumber::Guided) && m != static_cast<uint32_t>(ModeNumber::Auto) &&
+          m != static_cast<uint32_t>(ModeNumber::Rtl)) {
+        return kFailed;
+      }
+      if (type <= 1) v.speed_override_xy = cmd.param2;
+      if (type == 2) v.speed_override_up = cmd.param2;
+      if (type == 3) v.speed_override_dn = cmd.param2;
+      return kAccepted;
+    }
+    case kMissionStart: {
+      if (cmd.param1 != 0.0f || cmd.param2 != 0.0f) return kDenied;
+      if (!v.set_mode(static_cast<uint32_t>(ModeNumber::Auto), ModeReason::Command)) return kFailed;
+      v.set_auto_armed(true);
+      return kAccepted;
+    }
+    case kDoSetMissionCurrent:
+      if (auto_mode == nullptr || !auto_mode->set_current(static_cast<uint16_t>(cmd.param1))) return kFailed;
+      return kAccepted;
+    case kDoSetHome: {
+      if (cmd.param1 == 1.0f) {
+        v.set_home_to_current();
+        v.home_changed = true;
+        return kAccepted;
+      }
+      // COMMAND_LONG: lat/lon in param5/6 (already in x/y), alt AMSL in param7
+      if (cmd.x == 0.0 && cmd.y == 0.0) return kFailed;
+      if (std::fabs(cmd.x) > 90.0 || std::fabs(cmd.y) > 180.0) return kFailed;
+      double alt = cmd.z;
+      if (cmd.is_int && (cmd.frame == 3 || cmd.frame == 6)) alt = v.home().geo.alt_m + cmd.z;
+      if (!v.set_home(GeoPoint{cmd.x, cmd.y, alt})) return kFailed;
+      v.home_changed = true;
+      return kAccepted;
+    }
+    case kConditionYaw: {
+      if (cmd.param1 < 0.0f || cmd.param1 > 360.0f || (cmd.param4 != 0.0f && cmd.param4 != 1.0f)) return kFailed;
+      if (&v.mode() == guided) {
+        const double dir = cmd.param3 < 0.0f ? -1.0 : 1.0;
+        const double deg = cmd.param4 == 1.0f ? v.yaw_rad() * 180.0 / 3.14159265358979323846 + dir * cmd.param1
+                                              : cmd.param1;
+        guided->set_yaw(deg * 3.14159265358979323846 / 180.0);
+      }
+      return kAccepted;
+    }
+    case kDoPauseContinue: {
+      const bool in_auto = &v.mode() == auto_mode;
+      const bool in_guided = &v.mode() == guided;
+      if (cmd.param1 == 0.0f) {
+        if (in_auto) return auto_mode->pause() ? kAccepted : kFailed;
+        if (in_guided) return guided->pause() ? kAccepted : kFailed;
+        return kFailed;
+      }
+      if (cmd.param1 == 1.0f) {
+        if (in_auto) return auto_mode->resume() ? kAccepted : kFailed;
+        if (in_guided) return guided->resume() ? kAccepted : kFailed;
+        return kFailed;
+      }
+      return kDenied;
+    }
+    case kDoLandStart:
+      // AUTO_RTL (DO_LAND_START missions) is not implemented
+      return v.set_mode(static_cast<uint32_t>(ModeNumber::AutoRtl), ModeReason::Command) ? kAccepted : kFailed;
     case kRunPrearmChecks:
       return v.armed() ? kTemporarilyRejected : kAccepted;
     case kSetMessageInterval: {

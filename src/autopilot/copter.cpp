@@ -26,6 +26,22 @@ void Copter::Impl::handle_frame(Channel& ch, const mavlink::Frame& f) {
   ch.peer_sysid = f.sysid;
   ch.peer_compid = f.compid;
   switch (f.msgid) {
+    case mavlink::Heartbeat::kId:
+      if (f.sysid == vehicle.params().get_int(ParamId::SYSID_MYGCS)) vehicle.gcs_heartbeat();
+      return;
+    case mavlink::Timesync::kId: {
+      // tc1 = 0 is a request: answer with our time in tc1 and echo ts1
+      const auto m = mavlink::decode<mavlink::Timesync>(f);
+      if (m->tc1 == 0) {
+        mavlink::Timesync r;
+        r.tc1 = vehicle.now().count_ns();
+        r.ts1 = m->ts1;
+        r.target_system = f.sysid;
+        r.target_component = f.compid;
+        ch.sender.send(r, ch.outbox);
+      }
+      return;
+    }
     case mavlink::CommandLong::kId: {
       const auto m = mavlink::decode<mavlink::CommandLong>(f);
       if (!addressed_to_us(m->target_system, m->target_component)) return;
@@ -108,6 +124,7 @@ void Copter::Impl::handle_frame(Channel& ch, const mavlink::Frame& f) {
       return;
     }
     default:
+      handle_mission_frame(ch, f);
       return;
   }
 }
@@ -153,8 +170,23 @@ void Copter::Impl::step(SimTime now) {
   vehicle.update(now);
   cache.invalidate();
 
+  update_mission_upload();
   send_statustexts();
   if (vehicle.take_state_changed()) broadcast(make_heartbeat(vehicle));
+  for (uint16_t seq : vehicle.reached_items) {
+    mavlink::MissionItemReached r;
+    r.seq = seq;
+    broadcast(r);
+  }
+  vehicle.reached_items.clear();
+  if (vehicle.mission_current_changed) {
+    vehicle.mission_current_changed = false;
+    for (auto& ch : channels) send_telemetry(mavlink::MissionCurrent::kId, vehicle, cache, ch->sender, ch->outbox);
+  }
+  if (vehicle.home_changed) {
+    vehicle.home_changed = false;
+    for (auto& ch : channels) ch->queued.push_back(mavlink::HomePosition::kId);
+  }
   if (guided != nullptr && guided->take_arrival() && &vehicle.mode() == guided) {
     mavlink::MissionItemReached r;
     r.seq = 0;
@@ -174,6 +206,7 @@ void Copter::Impl::step(SimTime now) {
 
 Copter::Copter(const CopterConfig& config) : impl_(std::make_unique<Impl>(config)) {
   impl_->guided = dynamic_cast<ModeGuided*>(impl_->vehicle.find_mode(static_cast<uint32_t>(ModeNumber::Guided)));
+  impl_->auto_mode = dynamic_cast<ModeAuto*>(impl_->vehicle.find_mode(static_cast<uint32_t>(ModeNumber::Auto)));
   impl_->update_truth();
 }
 Copter::~Copter() = default;

@@ -17,6 +17,17 @@
 namespace skyweave::autopilot {
 
 class ModeGuided;
+class ModeAuto;
+
+/// A mission upload in progress (one at a time, from one sender).
+struct Upload {
+  bool active = false;
+  int channel = -1;
+  uint8_t sysid = 0, compid = 0;
+  uint16_t count = 0, next = 0;
+  SimTime last_rx, last_request;
+  std::vector<MissionItem> items;
+};
 
 /// One MAVLink client link.
 struct Channel {
@@ -29,6 +40,7 @@ struct Channel {
   TelemetryStreams streams;
   std::vector<uint32_t> queued;         // messages requested (REQUEST_MESSAGE) to send this step
   uint8_t peer_sysid = 0, peer_compid = 0;
+  bool legacy_request_warned = false;   // the one-time MISSION_REQUEST hint was sent
   bool param_sending = false;           // a PARAM_REQUEST_LIST download is in progress
   size_t param_next = 0;
 };
@@ -77,6 +89,16 @@ struct Copter::Impl {
   void handle_param_set(const mavlink::ParamSet& m);
   void apply_stream_param(const std::string& name, double value);
   void pump_param_lists();
+  // mission_protocol.cpp
+  void handle_mission_frame(Channel& ch, const mavlink::Frame& f);
+  void handle_mission_count(Channel& ch, uint8_t sysid, uint8_t compid, const mavlink::MissionCount& m);
+  void handle_mission_item(Channel& ch, uint8_t sysid, uint8_t compid, uint16_t seq, uint8_t mission_type,
+                           const MissionItem& item);
+  void handle_mission_request(Channel& ch, uint8_t sysid, uint8_t compid, uint16_t seq, uint8_t type, bool as_int);
+  void send_mission_item(Channel& ch, uint8_t sysid, uint8_t compid, uint16_t seq, bool as_int);
+  void send_mission_ack(Channel& ch, uint8_t sysid, uint8_t compid, uint8_t result, uint8_t type);
+  void request_next_item(SimTime now);
+  void update_mission_upload();
   // rc_input.cpp
   void handle_rc_override(const mavlink::RcChannelsOverride& m);
   void handle_manual_control(const mavlink::ManualControl& m);
@@ -94,6 +116,8 @@ struct Copter::Impl {
   TelemetryCache cache;
   VehicleTruth truth;
   ModeGuided* guided = nullptr;
+  ModeAuto* auto_mode = nullptr;
+  Upload upload;
 };
 
 }  // namespace skyweave::autopilot

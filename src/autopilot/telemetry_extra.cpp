@@ -37,6 +37,7 @@ bool extra_telemetry_supported(uint32_t msgid) {
     case mavlink::RcChannels::kId:
     case mavlink::EkfStatusReport::kId:
     case mavlink::Vibration::kId:
+    case mavlink::MissionCurrent::kId:
       return true;
     default:
       return false;
@@ -185,6 +186,27 @@ bool send_extra_telemetry(uint32_t msgid, const Vehicle& v, TelemetryCache& cach
     case mavlink::Vibration::kId: {
       mavlink::Vibration m;
       m.time_usec = static_cast<uint64_t>((v.now() - v.boot_time()).count_ns() / 1000);
+      sender.send(m, out);
+      return true;
+    }
+    case mavlink::MissionCurrent::kId: {
+      const Mission& mi = v.mission();
+      mavlink::MissionCurrent m;
+      m.seq = mi.current;
+      m.total = static_cast<uint16_t>(mi.count() - 1);
+      const bool in_auto = v.mode_number() == static_cast<uint32_t>(ModeNumber::Auto);
+      if (mi.count() <= 1) {
+        m.mission_state = 1;  // NO_MISSION
+      } else if (mi.complete) {
+        m.mission_state = 5;  // COMPLETE
+      } else if (in_auto && mi.started) {
+        m.mission_state = 3;  // ACTIVE
+      } else if (mi.started) {
+        m.mission_state = 4;  // PAUSED
+      } else {
+        m.mission_state = 2;  // NOT_STARTED
+      }
+      m.mission_mode = in_auto ? 1 : 0;
       sender.send(m, out);
       return true;
     }

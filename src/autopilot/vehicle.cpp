@@ -97,6 +97,7 @@ bool Vehicle::arm(ArmMethod method, bool force) {
   }
   // home resets to the current position on arming (arducopter.md §8)
   set_home_to_current();
+  home_changed = true;
   stack_.motors.set_armed(true);
   stack_.motors.set_desired_spool(DesiredSpool::GroundIdle);
   stack_.attitude.reset_to(state());
@@ -114,6 +115,7 @@ void Vehicle::disarm(const std::string& reason) {
   if (!armed()) return;
   stack_.motors.set_armed(false);
   stack_.throttle = 0.0;
+  speed_override_xy = speed_override_up = speed_override_dn = 0.0;
   auto_armed_ = false;
   land_.set_land_complete(true);
   send_text(Severity::Info, "Disarming motors");
@@ -156,6 +158,7 @@ int Vehicle::battery_remaining_pct() const {
 void Vehicle::update(SimTime now) {
   update_clock(now);
   refresh_tunables();
+  update_failsafes();
   mode_->run();
   stack_.angle_boost = params_.get_int(ParamId::ATC_ANGLE_BOOST) != 0;
   stack_.run(dt_s_);

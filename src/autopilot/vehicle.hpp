@@ -5,11 +5,13 @@
 // Frames: NED metres relative to the vehicle's start point (CopterConfig::home); altitudes above home are "up".
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "control/control_stack.hpp"
 #include "land_detector.hpp"
+#include "mission.hpp"
 #include "mode_numbers.hpp"
 #include "params.hpp"
 #include "skyweave/autopilot/copter.hpp"
@@ -113,6 +115,14 @@ class Vehicle {
   const QuadState& state() const { return stack_.state(); }
   PilotInput& pilot() { return pilot_; }
   const PilotInput& pilot() const { return pilot_; }
+  Mission& mission() { return mission_; }
+  const Mission& mission() const { return mission_; }
+  /// DO_CHANGE_SPEED overrides (m/s, 0 = none) of the horizontal, climb and descent speeds.
+  double speed_override_xy = 0.0, speed_override_up = 0.0, speed_override_dn = 0.0;
+  /// Messages the shell should broadcast after this step (e.g. MISSION_ITEM_REACHED, MISSION_CURRENT).
+  std::vector<uint16_t> reached_items;
+  bool mission_current_changed = false;
+  bool home_changed = false;
 
   // --- position helpers ---
   const LocalFrame& frame() const { return frame_; }
@@ -139,6 +149,9 @@ class Vehicle {
   double voltage_v() const { return voltage_v_; }
   double consumed_mah() const { return consumed_mah_; }
   int battery_remaining_pct() const;
+  static constexpr uint32_t kFailsafeBatteryLow = 1, kFailsafeBatteryCritical = 2, kFailsafeGcs = 4, kFailsafeFence = 8;
+  /// A HEARTBEAT from the ground station (SYSID_MYGCS) arrived now.
+  void gcs_heartbeat() { last_gcs_heartbeat_ = now_; }
   /// Bit set of active failsafes (Failsafe enum bits); HEARTBEAT reports CRITICAL while any is set.
   uint32_t failsafe_flags() const { return failsafe_flags_; }
   bool any_failsafe() const { return failsafe_flags_ != 0; }
@@ -152,6 +165,9 @@ class Vehicle {
   void update_auto_disarm();
   void update_battery();
   void update_flight_events();
+  // failsafe.cpp
+  void update_failsafes();
+  void failsafe_action(int action, const char* what);
 
   uint8_t sysid_;
   LocalFrame frame_;
@@ -161,6 +177,7 @@ class Vehicle {
   ControlStack stack_;
   LandDetector land_;
   PilotInput pilot_;
+  Mission mission_;
   Home home_;
   std::vector<std::unique_ptr<Mode>> modes_;
   Mode* mode_ = nullptr;
@@ -172,6 +189,8 @@ class Vehicle {
   bool state_changed_ = false;
   SimTime auto_disarm_begin_;
   uint32_t failsafe_flags_ = 0;
+  std::optional<SimTime> last_gcs_heartbeat_;
+  std::optional<SimTime> batt_low_voltage_since_;
   double current_a_ = 0.0, voltage_v_ = 12.6, consumed_mah_ = 0.0;
   std::vector<StatusText> texts_;
   std::vector<FlightEvent> events_;

@@ -20,6 +20,7 @@ bool ModeGuided::init(bool /*ignore_checks*/, std::string& /*reason*/) {
   takeoff_.stop();
   arrived_ = false;
   arrival_pending_ = false;
+  paused_ = false;
   return true;
 }
 
@@ -70,6 +71,29 @@ void ModeGuided::set_destination_posvel(const Vec3& pos_ned_m, const Vec3& vel_n
 }
 
 void ModeGuided::stop() { set_velocity(Vec3::Zero(), false, 0.0, false, 0.0); }
+
+bool ModeGuided::pause() {
+  if (submode_ == SubMode::TakeOff && !takeoff_.complete()) return false;
+  if (paused_) return true;
+  paused_ = true;
+  paused_submode_ = submode_;
+  paused_target_ned_m_ = target_ned_m_;
+  const bool keep_yaw = use_yaw_;
+  stop();
+  use_yaw_ = keep_yaw;
+  return true;
+}
+
+bool ModeGuided::resume() {
+  if (!paused_) return false;
+  paused_ = false;
+  if (paused_submode_ == SubMode::Pos) {
+    submode_ = SubMode::Pos;
+    target_ned_m_ = paused_target_ned_m_;
+    arrived_ = false;
+  }
+  return true;
+}
 
 bool ModeGuided::take_arrival() {
   const bool a = arrival_pending_;

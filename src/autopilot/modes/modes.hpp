@@ -46,6 +46,14 @@ class ModeGuided : public Mode {
   void set_destination_posvel(const Vec3& pos_ned_m, const Vec3& vel_ned_m_s, bool use_yaw, double yaw_rad);
   /// Hold at the current stopping point.
   void stop();
+  /// CONDITION_YAW: face this heading.
+  void set_yaw(double yaw_rad) {
+    use_yaw_ = true;
+    yaw_target_rad_ = yaw_rad;
+  }
+  /// DO_PAUSE_CONTINUE: hold position, then return to the previous target.
+  bool pause();
+  bool resume();
   SubMode submode() const { return submode_; }
   /// Target in NED metres from the start point (position submodes).
   const Vec3& target_ned_m() const { return target_ned_m_; }
@@ -70,6 +78,9 @@ class ModeGuided : public Mode {
   double yaw_rate_rad_s_ = 0.0;
   bool arrived_ = false;
   bool arrival_pending_ = false;
+  bool paused_ = false;
+  SubMode paused_submode_ = SubMode::Pos;
+  Vec3 paused_target_ned_m_ = Vec3::Zero();
 };
 
 /// LAND: descend at LAND_SPEED (faster above LAND_ALT_LOW), hold position, disarm on touchdown.
@@ -146,6 +157,51 @@ class ModeRtl : public Mode {
   Vec2 climb_ne_m_ = Vec2::Zero();
   SimTime loiter_start_;
   double yaw_hold_rad_ = 0.0;
+};
+
+/// AUTO: runs the stored mission (NAV_TAKEOFF, NAV_WAYPOINT, NAV_LAND, NAV_RETURN_TO_LAUNCH, NAV_LOITER_TIME,
+/// NAV_LOITER_UNLIM, NAV_LOITER_TURNS, DO_CHANGE_SPEED, DO_JUMP) with ArduCopter's feedback and mission-end rules.
+class ModeAuto : public Mode {
+ public:
+  enum class Step { Idle, Takeoff, Waypoint, Land, Rtl, LoiterTime, LoiterUnlim, LoiterTurns, Done };
+  explicit ModeAuto(Vehicle& v) : Mode(v), rtl_(v) {}
+  ModeNumber number() const override { return ModeNumber::Auto; }
+  const char* name() const override { return "AUTO"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+  bool allows_arming(ArmMethod) const override { return (v_.params().get_int(ParamId::AUTO_OPTIONS) & 1) != 0; }
+  bool guided_flag() const override { return true; }
+  bool is_landing() const override { return step_ == Step::Land || (step_ == Step::Rtl && rtl_.is_landing()); }
+  bool is_taking_off() const override { return step_ == Step::Takeoff && !takeoff_.complete(); }
+  /// Restarts the mission at item `seq` (MISSION_SET_CURRENT / DO_SET_MISSION_CURRENT).
+  bool set_current(uint16_t seq);
+  /// Pause holds position; resume continues the current item (DO_PAUSE_CONTINUE).
+  bool pause();
+  bool resume();
+  Step step() const { return step_; }
+
+ private:
+  void start_item(uint16_t seq);
+  void advance();
+  void item_complete();
+  Vec3 item_target_ned(const MissionItem& it, bool& has_latlon) const;
+  bool fly_to(const Vec3& target_ned, double radius_m, bool stop_at_target);
+  void hold_position();
+
+  ModeRtl rtl_;
+  AutoTakeoff takeoff_;
+  Step step_ = Step::Idle;
+  uint32_t mission_generation_ = ~0u;
+  Vec3 target_ned_m_ = Vec3::Zero();
+  bool reached_ = false;
+  SimTime reached_at_;
+  double hold_s_ = 0.0;
+  double yaw_rad_ = 0.0;
+  bool paused_ = false;
+  bool land_moving_ = false;  // NAV_LAND with a location: fly there first
+  // NAV_LOITER_TURNS
+  Vec2 circle_center_ = Vec2::Zero();
+  double circle_radius_m_ = 0.0, circle_angle_rad_ = 0.0, circle_total_rad_ = 0.0, circle_done_rad_ = 0.0;
 };
 
 /// Builds every implemented mode for `v`.

@@ -1,0 +1,140 @@
+// Failsafes after ArduCopter (arducopter.md §9, issue 3): battery (BATT_LOW_VOLT for BATT_LOW_TIMER, or
+// BATT_LOW_MAH / BATT_CRT_MAH left; action BATT_FS_LOW_ACT / BATT_FS_CRT_ACT), ground-station heartbeat loss
+// (FS_GCS_ENABLE, FS_GCS_TIMEOUT, FS_OPTIONS bit 4 keeps pilot-controlled modes flying) and the cylinder fence
+// (FENCE_ENABLE, FENCE_TYPE alt/circle, FENCE_RADIUS, FENCE_ALT_MAX, FENCE_ACTION). Landed and armed, a failsafe
+// disarms; in the air it switches mode. While any is active HEARTBEAT reports CRITICAL.
+#include <cmath>
+#include <cstdio>
+
+#include "modes/mode.hpp"
+#include "vehicle.hpp"
+
+namespace skyweave::autopilot {
+namespace {
+
+std::string format_voltage(double v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+}  // namespace
+
+void Vehicle::failsafe_action(int action, const char* what) {
+  record_event("FAILSAFE", what);
+  state_changed_ = true;
+  if (!armed()) return;
+  if (land_complete()) {
+    disarm(std::string("FAILSAFE_") + what);
+    return;
+  }
+  auto rtl_or_land = [&] {
+    if (!set_mode(static_cast<uint32_t>(ModeNumber::Rtl), ModeReason::Failsafe)) {
+      set_mode(static_cast<uint32_t>(ModeNumber::Land), ModeReason::Failsafe);
+    }
+  };
+  switch (action) {
+    case 1:  // land (battery) / RTL (GCS, fence)
+      if (std::string(what) == "BATTERY") {
+        set_mode(static_cast<uint32_t>(ModeNumber::Land), ModeReason::Failsafe);
+      } else {
+        rtl_or_land();
+      }
+      break;
+    case 2:  // RTL
+    case 3:  // SmartRTL or RTL
+    case 6:  // DO_LAND_START or RTL
+      rtl_or_land();
+      break;
+    case 4:  // SmartRTL or land
+    case 5:  // land (GCS) / terminate (battery)
+      if (action == 5 && std::string(what) == "BATTERY") {
+        disarm("FAILSAFE_TERMINATE");
+      } else {
+        set_mode(static_cast<uint32_t>(ModeNumber::Land), ModeReason::Failsafe);
+      }
+      break;
+    case 7:  // brake or land
+      if (!set_mode(static_cast<uint32_t>(ModeNumber::Brake), ModeReason::Failsafe)) {
+        set_mode(static_cast<uint32_t>(ModeNumber::Land), ModeReason::Failsafe);
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+void Vehicle::update_failsafes() {
+  using P = ParamId;
+  // --- battery ---
+  const double capacity = params_.get(P::BATT_CAPACITY);
+  const double left_mah = capacity - consumed_mah_;
+  const double low_volt = params_.get(P::BATT_LOW_VOLT);
+  if (low_volt > 0.0 && voltage_v_ < low_volt) {
+    if (!batt_low_voltage_since_) batt_low_voltage_since_ = now_;
+  } else {
+    batt_low_voltage_since_.reset();
+  }
+  const bool low_by_volt =
+      batt_low_voltage_since_ && now_ - *batt_low_voltage_since_ >= Duration::from_seconds(params_.get(P::BATT_LOW_TIMER));
+  const bool low_by_mah = params_.get(P::BATT_LOW_MAH) > 0.0 && left_mah < params_.get(P::BATT_LOW_MAH);
+  const bool crit_by_mah = params_.get(P::BATT_CRT_MAH) > 0.0 && left_mah < params_.get(P::BATT_CRT_MAH);
+  const double crt_volt = params_.get(P::BATT_CRT_VOLT);
+  const bool crit_by_volt = crt_volt > 0.0 && voltage_v_ < crt_volt && low_by_volt;
+  if (params_.get_int(P::BATT_MONITOR) != 0) {
+    if ((crit_by_mah || crit_by_volt) && !(failsafe_flags_ & kFailsafeBatteryCritical)) {
+      failsafe_flags_ |= kFailsafeBatteryCritical | kFailsafeBatteryLow;
+      send_text(Severity::Critical, "Battery 1 is critical " + format_voltage(voltage_v_) + "V used " +
+                                        std::to_string(static_cast<long>(consumed_mah_)) + " mAh");
+      failsafe_action(params_.get_int(P::BATT_FS_CRT_ACT), "BATTERY");
+    } else if ((low_by_mah || low_by_volt) && !(failsafe_flags_ & kFailsafeBatteryLow)) {
+      failsafe_flags_ |= kFailsafeBatteryLow;
+      send_text(Severity::Critical, "Battery 1 is low " + format_voltage(voltage_v_) + "V used " +
+                                        std::to_string(static_cast<long>(consumed_mah_)) + " mAh");
+      failsafe_action(params_.get_int(P::BATT_FS_LOW_ACT), "BATTERY");
+    }
+  }
+
+  // --- ground station heartbeat ---
+  const int gcs_action = params_.get_int(P::FS_GCS_ENABLE);
+  const bool gcs_lost = gcs_action != 0 && last_gcs_heartbeat_ &&
+                        now_ - *last_gcs_heartbeat_ > Duration::from_seconds(params_.get(P::FS_GCS_TIMEOUT));
+  if (gcs_lost && !(failsafe_flags_ & kFailsafeGcs)) {
+    failsafe_flags_ |= kFailsafeGcs;
+    send_text(Severity::Warning, "GCS Failsafe");
+    const bool continue_manual = (params_.get_int(P::FS_OPTIONS) & 16) != 0 && mode_->has_manual_throttle();
+    if (armed() && !continue_manual) failsafe_action(gcs_action == 5 ? 5 : (gcs_action == 7 ? 7 : 2), "GCS");
+  } else if (!gcs_lost && (failsafe_flags_ & kFailsafeGcs)) {
+    failsafe_flags_ &= ~kFailsafeGcs;
+    send_text(Severity::Warning, "GCS Failsafe Cleared");
+    state_changed_ = true;
+  }
+
+  // --- fence: altitude ceiling and a cylinder around home ---
+  if (params_.get_int(P::FENCE_ENABLE) != 0 && armed() && !land_complete()) {
+    const int type = params_.get_int(P::FENCE_TYPE);
+    const double dist = (state().position_ned_m.head<2>() - home_.ned_m.head<2>()).norm();
+    const bool alt_breach = (type & 1) && alt_above_home_m() > params_.get(P::FENCE_ALT_MAX);
+    const bool circle_breach = (type & 2) && dist > params_.get(P::FENCE_RADIUS);
+    const uint32_t m = mode_number();
+    const bool returning = m == static_cast<uint32_t>(ModeNumber::Rtl) || m == static_cast<uint32_t>(ModeNumber::Land);
+    if ((alt_breach || circle_breach) && !(failsafe_flags_ & kFailsafeFence)) {
+      failsafe_flags_ |= kFailsafeFence;
+      send_text(Severity::Critical, circle_breach ? "Fence Breach: Circle" : "Fence Breach: Alt");
+      const int action = params_.get_int(P::FENCE_ACTION);
+      if (action != 0 && !returning) failsafe_action(action == 2 ? 5 : (action == 4 ? 7 : 2), "FENCE");
+    } else if (!alt_breach && !circle_breach && (failsafe_flags_ & kFailsafeFence)) {
+      const double margin = params_.get(P::FENCE_MARGIN);
+      const bool well_inside = (!(type & 2) || dist < params_.get(P::FENCE_RADIUS) - margin) &&
+                               (!(type & 1) || alt_above_home_m() < params_.get(P::FENCE_ALT_MAX) - margin);
+      if (well_inside) {
+        failsafe_flags_ &= ~kFailsafeFence;
+        state_changed_ = true;
+      }
+    }
+  } else if (failsafe_flags_ & kFailsafeFence) {
+    failsafe_flags_ &= ~kFailsafeFence;
+  }
+}
+
+}  // namespace skyweave::autopilot
