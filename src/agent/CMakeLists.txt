@@ -3,7 +3,9 @@ if(NOT TARGET skyweave_mavlink)
   return()
 endif()
 skyweave_add_component(agent
-  SOURCES mcu.cpp mission_registry.cpp missions/builtin_missions.cpp missions/mission_steps.cpp
-          missions/takeoff_loiter_land.cpp missions/link_probe.cpp missions/relay_circle.cpp
-  PUBLIC_DEPS skyweave::core skyweave::mavlink
-  TESTS mcu_test.cpp)
+  SOURCES mcu.cpp mcu_mission.cpp mcu_params.cpp mission_registry.cpp missions/builtin_missions.cpp
+          missions/mission_steps.cpp missions/takeoff_loiter_land.cpp missions/link_probe.cpp missions/relay_circle.cpp
+          missions/fly_mission.cpp
+  PUBLIC_DEPS skyweave::core skyweave::mavlink skyweave::mission
+  TEST_DEPS yaml-cpp
+  TESTS mcu_test.cpp mission_client_test.cpp param_client_test.cpp missions/fly_mission_test.cpp)

@@ -1,0 +1,428 @@
+// MissionClient against a scripted autopilot: only MAVLink frames cross the transport.
+#include "skyweave/agent/mission_client.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "protocol_test_support.hpp"
+
+namespace skyweave::agent {
+namespace {
+
+using mission::MissionItem;
+using test::from_autopilot;
+using test::of_type;
+
+mission::MissionPlan square_plan() {
+  mission::MissionPlan p;
+  p.items.push_back(mission::make_home_item(43.000755, -78.776023, 180.0));
+  p.items.push_back(mission::make_item(mission::kCmdNavTakeoff, 3, 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
+  p.items.push_back(mission::make_item(mission::kCmdNavWaypoint, 3, 43.0011151, -78.776023, 10.0, {2, 0, 0, NAN}));
+  p.items.push_back(mission::make_item(mission::kCmdNavWaypoint, 3, 43.0011151, -78.7755324, 10.0));
+  p.items.push_back(mission::make_item(mission::kCmdNavLand, 3, 43.000755, -78.776023, 0.0));
+  mission::renumber(p.items);
+  return p;
+}
+
+struct Rig {
+  test::WireCapture wire;
+  MissionClient client{wire, MissionClient::Options{}};
+  SimTime now;
+  std::vector<MissionResult> results;
+
+  MissionClient::ResultCallback record() {
+    return [this](const MissionResult& r) { results.push_back(r); };
+  }
+  template <class M>
+  void deliver(const M& m) {
+    client.on_frame(from_autopilot(m), now);
+  }
+  /// Advances time in 100 ms ticks, polling the client.
+  void advance(Duration d) {
+    const SimTime end = now + d;
+    while (now < end) {
+      now += Duration::ms(100);
+      client.poll(now);
+    }
+  }
+};
+
+mavlink::MissionRequest request(uint16_t seq) {
+  mavlink::MissionRequest r{};
+  r.target_system = 1;
+  r.target_component = 191;
+  r.seq = seq;
+  return r;
+}
+
+mavlink::MissionRequestInt request_int(uint16_t seq) {
+  mavlink::MissionRequestInt r{};
+  r.target_system = 1;
+  r.target_component = 191;
+  r.seq = seq;
+  return r;
+}
+
+mavlink::MissionAck ack(uint8_t type, uint8_t mission_type = 0) {
+  mavlink::MissionAck a{};
+  a.target_system = 1;
+  a.target_component = 191;
+  a.type = type;
+  a.mission_type = mission_type;
+  return a;
+}
+
+MissionItem as_item(const mavlink::MissionItemInt& m) {
+  MissionItem it;
+  it.seq = m.seq;
+  it.frame = m.frame;
+  it.command = m.command;
+  it.current = m.current;
+  it.autocontinue = m.autocontinue;
+  it.param1 = m.param1;
+  it.param2 = m.param2;
+  it.param3 = m.param3;
+  it.param4 = m.param4;
+  it.x = m.x;
+  it.y = m.y;
+  it.z = m.z;
+  it.mission_type = m.mission_type;
+  return it;
+}
+
+TEST(MissionClient, UploadAnswersEachRequestWithItemInt) {
+  Rig rig;
+  const auto plan = square_plan();
+  rig.client.upload(plan, rig.record());
+  auto sent = rig.wire.drain();
+  const auto counts = of_type<mavlink::MissionCount>(sent);
+  ASSERT_EQ(counts.size(), 1u);
+  EXPECT_EQ(counts[0].count, 5);
+  EXPECT_EQ(counts[0].target_system, 1);
+  EXPECT_EQ(counts[0].target_component, 1);
+  EXPECT_EQ(counts[0].mission_type, 0);
+
+  // ArduPilot asks with the legacy MISSION_REQUEST; other autopilots with _INT: both get MISSION_ITEM_INT
+  for (uint16_t seq = 0; seq < 5; ++seq) {
+    rig.now += Duration::ms(20);
+    if (seq % 2 == 0) rig.deliver(request(seq));
+    else rig.deliver(request_int(seq));
+    sent = rig.wire.drain();
+    const auto items = of_type<mavlink::MissionItemInt>(sent);
+    ASSERT_EQ(items.size(), 1u) << "seq " << seq;
+    EXPECT_TRUE(of_type<mavlink::MissionItem>(sent).empty());
+    EXPECT_EQ(items[0].target_system, 1);
+    EXPECT_EQ(items[0].target_component, 1);
+    EXPECT_EQ(as_item(items[0]), plan.items[seq]);
+  }
+  EXPECT_TRUE(rig.results.empty());
+  rig.deliver(ack(0));
+  ASSERT_EQ(rig.results.size(), 1u);
+  EXPECT_TRUE(rig.results[0].ok()) << to_string(rig.results[0]);
+  EXPECT_FALSE(rig.client.busy());
+  // nothing more is sent afterwards
+  rig.advance(Duration::s(20));
+  EXPECT_TRUE(rig.wire.drain().empty());
+  EXPECT_EQ(rig.results.size(), 1u);
+}
+
+TEST(MissionClient, LostRequestIsReRequestedByTheVehicle) {
+  Rig rig;
+  const auto plan = square_plan();
+  rig.client.upload(plan, rig.record());
+  rig.wire.drain();
+  rig.deliver(request(0));
+  ASSERT_EQ(of_type<mavlink::MissionItemInt>(rig.wire.drain()).size(), 1u);
+  // the vehicle's MISSION_REQUEST 1 is lost; it re-requests after 1000 ms (ArduPilot) and the client waits quietly
+  rig.advance(Duration::ms(1000));
+  EXPECT_TRUE(rig.wire.drain().empty());
+  rig.deliver(request(1));
+  auto items = of_type<mavlink::MissionItemInt>(rig.wire.drain());
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0].seq, 1);
+  // and a lost item: the vehicle asks for seq 2 again
+  rig.deliver(request(2));
+  rig.wire.drain();
+  rig.advance(Duration::ms(1000));
+  rig.deliver(request(2));
+  items = of_type<mavlink::MissionItemInt>(rig.wire.drain());
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(as_item(items[0]), plan.items[2]);
+  for (uint16_t seq = 3; seq < 5; ++seq) rig.deliver(request(seq));
+  rig.deliver(ack(0));
+  ASSERT_EQ(rig.results.size(), 1u);
+  EXPECT_TRUE(rig.results[0].ok()) << to_string(rig.results[0]);
+  EXPECT_EQ(of_type<mavlink::MissionCount>(rig.wire.all()).size(), 1u);  // never re-sent
+}
+
+TEST(MissionClient, WrongSeqIsAnsweredWithTheItemAskedFor) {
+  Rig rig;
+  const auto plan = square_plan();
+  rig.client.upload(plan, rig.record());
+  rig.wire.drain();
+  for (uint16_t seq : {0, 2, 1, 1, 0, 3, 4}) {
+    rig.deliver(request_int(seq));
+    const auto items = of_type<mavlink::MissionItemInt>(rig.wire.drain());
+    ASSERT_EQ(items.size(), 1u);
+    EXPECT_EQ(items[0].seq, seq);
+    EXPECT_EQ(as_item(items[0]), plan.items[seq]);
+  }
+  rig.deliver(ack(0));
+  ASSERT_EQ(rig.results.size(), 1u);
+  EXPECT_TRUE(rig.results[0].ok());
+}
+
+TEST(MissionClient, AckErrorIsSurfaced) {
+  Rig rig;
+  rig.client.upload(square_plan(), rig.record());
+  rig.deliver(ack(4));  // NO_SPACE
+  ASSERT_EQ(rig.results.size(), 1u);
+  EXPECT_EQ(rig.results[0].code, MissionResult::Code::Rejected);
+  EXPECT_EQ(rig.results[0].ack, 4);
+  EXPECT_NE(to_string(rig.results[0]).find("NoSpace"), std::string::npos) << to_string(rig.results[0]);
+
+  // mid-transfer error (the vehicle saw an item it did not ask for)
+  rig.client.upload(square_plan(), rig.record());
+  rig.deliver(request(0));
+  rig.deliver(request(1));
+  rig.deliver(ack(13));  // INVALID_SEQUENCE
+  ASSERT_EQ(rig.results.size(), 2u);
+  EXPECT_EQ(rig.results[1].code, MissionResult::Code::Rejected);
+  EXPECT_EQ(rig.results[1].ack, 13);
+  EXPECT_FALSE(rig.client.busy());
+
+  // an ACCEPTED before every item was requested is a protocol error, not a success
+  rig.client.upload(square_plan(), rig.record());
+  rig.deliver(request(0));
+  rig.deliver(ack(0));
+  ASSERT_EQ(rig.results.size(), 3u);
+  EXPECT_EQ(rig.results[2].code, MissionResult::Code::ProtocolError);
+}
+
+TEST(MissionClient, UploadRepeatsCountThenTimesOut) {
+  Rig rig;
+  rig.client.upload(square_plan(), rig.record());
+  rig.advance(Duration::ms(8900));
+  EXPECT_TRUE(rig.results.empty());
+  rig.advance(Duration::ms(400));
+  ASSERT_EQ(rig.results.size(), 1u);
+  EXPECT_EQ(rig.results[0].code, MissionResult::Code::Timeout);
+  const auto sent = rig.wire.all();
+  EXPECT_EQ(of_type<mavlink::MissionCount>(sent).size(), 6u);  // 1 + 5 retries, 1.5 s apart
+  const auto acks = of_type<mavlink::MissionAck>(sent);
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].type, 15);  // OPERATION_CANCELLED tells the vehicle to stop waiting
+}
+
+TEST(MissionClient, VehicleSilentAfterItemTimesOut) {
+  Rig rig;
+  rig.client.upload(square_plan(), rig.record());
+  rig.deliver(request(0));
+  rig.deliver(request(1));
+  rig.advance(Duration::s(10));
+  ASSERT_EQ(rig.results.size(), 1u);
+  EXPECT_EQ(rig.results[0].code, MissionResult::Code::Timeout);
+  EXPECT_NE(rig.results[0].detail.find("after item 1"), std::string::npos) << rig.results[0].detail;
+  EXPECT_EQ(of_type<mavlink::MissionItemInt>(rig.wire.all()).size(), 2u);  // nothing unsolicited
+}
+
+TEST(MissionClient, RequestBeyondCountIsProtocolError) {
+  Rig rig;
+  rig.client.upload(square_plan(), rig.record());
+  rig.deliver(request(7));
+  ASSERT_EQ(rig.results.size(), 1u);
+  EXPECT_EQ(rig.results[0].code, MissionResult::Code::ProtocolError);
+  const auto acks = of_type<mavlink::MissionAck>(rig.wire.all());
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].type, 15);
+}
+
+TEST(MissionClient, IgnoresFramesForOthers) {
+  Rig rig;
+  rig.client.upload(square_plan(), rig.record());
+  rig.wire.drain();
+  auto other = request(0);
+  other.target_component = 190;  // a ground station's request
+  rig.deliver(other);
+  rig.client.on_frame(from_autopilot(request(0), 2, 1), rig.now);  // another vehicle
+  auto fence = request(0);
+  fence.mission_type = 1;
+  rig.deliver(fence);
+  EXPECT_TRUE(rig.wire.drain().empty());
+  rig.deliver(request(0));
+  EXPECT_EQ(of_type<mavlink::MissionItemInt>(rig.wire.drain()).size(), 1u);
+}
+
+TEST(MissionClient, BusyWhileATransferRuns) {
+  Rig rig;
+  rig.client.upload(square_plan(), rig.record());
+  rig.client.clear(rig.record());
+  ASSERT_EQ(rig.results.size(), 1u);
+  EXPECT_EQ(rig.results[0].code, MissionResult::Code::Busy);
+  EXPECT_TRUE(rig.client.busy());
+  rig.client.cancel();
+  ASSERT_EQ(rig.results.size(), 2u);
+  EXPECT_EQ(rig.results[1].code, MissionResult::Code::Cancelled);
+  EXPECT_FALSE(rig.client.busy());
+}
+
+TEST(MissionClient, UploadsFenceItemsWithTheirType) {
+  Rig rig;
+  mission::GeoFence fence;
+  fence.circles.push_back({{43.0, -78.7}, 100.0, true});
+  rig.client.upload_items(mission::fence_items(fence), mission::kTypeFence, rig.record());
+  const auto counts = of_type<mavlink::MissionCount>(rig.wire.drain());
+  ASSERT_EQ(counts.size(), 1u);
+  EXPECT_EQ(counts[0].mission_type, 1);
+  auto r = request_int(0);
+  r.mission_type = 1;
+  rig.deliver(r);
+  const auto items = of_type<mavlink::MissionItemInt>(rig.wire.drain());
+  ASSERT_EQ(items.size(), 1u);
+  EXPECT_EQ(items[0].mission_type, 1);
+  EXPECT_EQ(items[0].command, mission::kCmdNavFenceCircleInclusion);
+  rig.deliver(ack(0, 1));
+  ASSERT_EQ(rig.results.size(), 1u);
+  EXPECT_TRUE(rig.results[0].ok());
+}
+
+mavlink::MissionItemInt wire_item(const MissionItem& it) {
+  mavlink::MissionItemInt m{};
+  m.target_system = 1;
+  m.target_component = 191;
+  m.seq = it.seq;
+  m.frame = it.frame;
+  m.command = it.command;
+  m.current = it.current;
+  m.autocontinue = it.autocontinue;
+  m.param1 = it.param1;
+  m.param2 = it.param2;
+  m.param3 = it.param3;
+  m.param4 = it.param4;
+  m.x = it.x;
+  m.y = it.y;
+  m.z = it.z;
+  return m;
+}
+
+TEST(MissionClient, DownloadRequestsEachItemAndRecoversALostOne) {
+  Rig rig;
+  const auto plan = square_plan();
+  std::vector<MissionResult> results;
+  std::vector<MissionItem> got;
+  rig.client.download([&](const MissionResult& r, std::vector<MissionItem> items) {
+    results.push_back(r);
+    got = std::move(items);
+  });
+  ASSERT_EQ(of_type<mavlink::MissionRequestList>(rig.wire.drain()).size(), 1u);
+  // the COUNT is lost: REQUEST_LIST is repeated after 1.5 s
+  rig.advance(Duration::ms(1600));
+  ASSERT_EQ(of_type<mavlink::MissionRequestList>(rig.wire.drain()).size(), 1u);
+  mavlink::MissionCount c{};
+  c.target_system = 1;
+  c.target_component = 191;
+  c.count = 5;
+  rig.deliver(c);
+  for (uint16_t seq = 0; seq < 5; ++seq) {
+    auto reqs = of_type<mavlink::MissionRequestInt>(rig.wire.drain());
+    ASSERT_EQ(reqs.size(), 1u);
+    EXPECT_EQ(reqs[0].seq, seq);
+    if (seq == 2) {  // this item is lost: the client asks again
+      rig.advance(Duration::ms(1600));
+      reqs = of_type<mavlink::MissionRequestInt>(rig.wire.drain());
+      ASSERT_EQ(reqs.size(), 1u);
+      EXPECT_EQ(reqs[0].seq, 2);
+    }
+    rig.deliver(wire_item(plan.items[seq]));
+    if (seq == 3) rig.deliver(wire_item(plan.items[3]));  // a duplicate is ignored
+  }
+  const auto acks = of_type<mavlink::MissionAck>(rig.wire.drain());
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].type, 0);
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_TRUE(results[0].ok()) << to_string(results[0]);
+  EXPECT_EQ(got, plan.items);
+}
+
+TEST(MissionClient, DownloadOfEmptyMissionAndVehicleError) {
+  Rig rig;
+  std::vector<MissionResult> results;
+  auto cb = [&](const MissionResult& r, std::vector<MissionItem> items) {
+    results.push_back(r);
+    EXPECT_TRUE(items.empty());
+  };
+  rig.client.download(cb);
+  mavlink::MissionCount c{};
+  c.target_system = 1;
+  c.target_component = 191;
+  rig.deliver(c);
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_TRUE(results[0].ok());
+  EXPECT_EQ(of_type<mavlink::MissionAck>(rig.wire.drain()).size(), 1u);
+
+  rig.client.download(cb);
+  rig.deliver(ack(14));  // DENIED (an upload is in progress on the vehicle)
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(results[1].code, MissionResult::Code::Rejected);
+  EXPECT_EQ(results[1].ack, 14);
+}
+
+TEST(MissionClient, ClearAndSetCurrent) {
+  Rig rig;
+  rig.client.clear(rig.record());
+  ASSERT_EQ(of_type<mavlink::MissionClearAll>(rig.wire.drain()).size(), 1u);
+  rig.advance(Duration::ms(1600));  // lost: repeated
+  ASSERT_EQ(of_type<mavlink::MissionClearAll>(rig.wire.drain()).size(), 1u);
+  rig.deliver(ack(0));
+  ASSERT_EQ(rig.results.size(), 1u);
+  EXPECT_TRUE(rig.results[0].ok());
+
+  rig.client.set_current(3, rig.record());
+  const auto sets = of_type<mavlink::MissionSetCurrent>(rig.wire.drain());
+  ASSERT_EQ(sets.size(), 1u);
+  EXPECT_EQ(sets[0].seq, 3);
+  mavlink::MissionCurrent mc{};
+  mc.seq = 1;  // an old report does not complete it
+  rig.deliver(mc);
+  EXPECT_EQ(rig.results.size(), 1u);
+  mc.seq = 3;
+  rig.deliver(mc);
+  ASSERT_EQ(rig.results.size(), 2u);
+  EXPECT_TRUE(rig.results[1].ok());
+
+  rig.client.set_current(9, rig.record());  // the vehicle never moves there
+  rig.advance(Duration::s(10));
+  ASSERT_EQ(rig.results.size(), 3u);
+  EXPECT_EQ(rig.results[2].code, MissionResult::Code::Timeout);
+  EXPECT_EQ(of_type<mavlink::MissionSetCurrent>(rig.wire.all()).size(), 7u);
+}
+
+TEST(MissionClient, TracksCurrentAndReached) {
+  Rig rig;
+  std::vector<uint16_t> current, reached;
+  rig.client.on_current([&](uint16_t s) { current.push_back(s); });
+  rig.client.on_item_reached([&](uint16_t s) { reached.push_back(s); });
+  EXPECT_FALSE(rig.client.current_seq().has_value());
+  mavlink::MissionCurrent mc{};
+  mc.seq = 1;
+  mc.total = 6;
+  mc.mission_state = 3;
+  rig.deliver(mc);
+  rig.deliver(mc);  // repeats do not call back
+  mc.seq = 2;
+  rig.deliver(mc);
+  mavlink::MissionItemReached r{};
+  r.seq = 1;
+  rig.deliver(r);
+  rig.client.on_frame(from_autopilot(r, 3, 1), rig.now);  // another vehicle's
+  EXPECT_EQ(current, (std::vector<uint16_t>{1, 2}));
+  EXPECT_EQ(reached, (std::vector<uint16_t>{1}));
+  EXPECT_EQ(rig.client.current_seq(), 2);
+  EXPECT_EQ(rig.client.total(), 6);
+  EXPECT_EQ(rig.client.mission_state(), 3);
+  EXPECT_EQ(rig.client.last_reached(), 1);
+}
+
+}  // namespace
+}  // namespace skyweave::agent
