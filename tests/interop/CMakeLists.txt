@@ -41,6 +41,7 @@ set(interop_tests
   connect:150
   commands:120
   clients:120
+  tlog:120
   mission_flight:240)
 foreach(entry IN LISTS interop_tests)
   string(REPLACE ":" ";" parts ${entry})

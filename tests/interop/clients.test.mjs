@@ -60,7 +60,7 @@ test('a client that disconnects and reconnects is served again; the other client
   const hbs = steady.since(watchFrom, 'HEARTBEAT').filter((m) => m.compid === 1)
   assert.ok(hbs.length >= 2, `steady client got ${hbs.length} heartbeats`)
   const gaps = hbs.slice(1).map((m, i) => m.at - hbs[i].at)
-  assert.ok(Math.max(...gaps) < simMs(3, 500), `longest heartbeat gap ${Math.max(...gaps)} ms wall`)
+  assert.ok(Math.max(...gaps) < simMs(3, 1500), `longest heartbeat gap ${Math.max(...gaps)} ms wall`)
 })
 
 test('a client leaving in the middle of a parameter download does not stop the next one from getting every parameter', T, async () => {

@@ -101,11 +101,13 @@ async function uploadTest(id) {
 async function flyAndWatch(g, id, from, { timeoutMs = simMs(240, 5000) } = {}) {
   const home = vehicleHome(id)
   // landed and disarmed: heartbeat without the armed bit after the vehicle has been airborne
-  await g.waitFor('HEARTBEAT', vehicleHeartbeat((d) => !isArmed(d)), {
+  const disarmed = await g.waitFor('HEARTBEAT', vehicleHeartbeat((d) => !isArmed(d)), {
     from: (await g.waitFor('GLOBAL_POSITION_INT', (d) => d.relative_alt > 3000, { from, timeoutMs: simMs(40), what: 'climbing above 3 m' })).index,
     timeoutMs,
     what: 'disarm at mission end',
   })
+  // the first EXTENDED_SYS_STATE (1 Hz) after the disarm tells the landed state
+  const landed = await g.waitFor('EXTENDED_SYS_STATE', () => true, { from: disarmed.index, timeoutMs: simMs(2), what: 'EXTENDED_SYS_STATE after the disarm' })
   const pos = g.since(from, 'GLOBAL_POSITION_INT').map((m) => ({ at: m.index, ...m.data }))
   const reached = g.since(from, 'MISSION_ITEM_REACHED').map((m) => ({ at: m.index, seq: m.data.seq }))
   const problems = []
@@ -115,12 +117,14 @@ async function flyAndWatch(g, id, from, { timeoutMs = simMs(240, 5000) } = {}) {
   if (order.join() !== [...new Set(order)].sort((a, b) => a - b).join()) problems.push(`MISSION_ITEM_REACHED order ${seqs.join(',')}`)
   const maxAlt = Math.max(...pos.map((p) => p.relative_alt)) / 1000
   if (!(maxAlt > ALT_M - 1 && maxAlt < ALT_M + 1.5)) problems.push(`max altitude ${maxAlt.toFixed(2)} m, mission altitude ${ALT_M} m`)
+  const approach = []
   WAYPOINTS_NE.forEach((ne, i) => {
     const seq = 2 + i
     const wp = offsetDeg(home.lat, home.lon, ...ne)
     const r = reached.find((x) => x.seq === seq)
     const before = pos.filter((p) => !r || p.at <= r.at)
     const closest = Math.min(...before.map((p) => distanceM(p.lat / 1e7, p.lon / 1e7, wp.lat, wp.lon)))
+    approach.push(closest.toFixed(2))
     if (!(closest < 5)) problems.push(`waypoint ${seq}: closest approach before it was reported reached ${closest.toFixed(1)} m`)
   })
   const last = pos.at(-1)
@@ -134,8 +138,11 @@ async function flyAndWatch(g, id, from, { timeoutMs = simMs(240, 5000) } = {}) {
   const airborne = g.since(from, 'HEARTBEAT').filter((m) => m.compid === 1 && isArmed(m.data))
   if (!airborne.some((m) => m.data.custom_mode === MODE.AUTO)) problems.push('never in AUTO while armed')
   if (!airborne.some((m) => m.data.system_status === MAV_STATE.ACTIVE)) problems.push('system_status never ACTIVE in flight')
-  const landed = g.since(from, 'EXTENDED_SYS_STATE').at(-1)
-  if (!landed || landed.data.landed_state !== 1) problems.push(`EXTENDED_SYS_STATE at the end: ${JSON.stringify(landed?.data)}`)
+  if (landed.data.landed_state !== 1) problems.push(`EXTENDED_SYS_STATE after the disarm: ${JSON.stringify(landed.data)}`)
+  const times = g.since(from, 'SYSTEM_TIME')
+  const flightS = times.length > 1 ? (times.at(-1).data.time_boot_ms - times[0].data.time_boot_ms) / 1000 : NaN
+  console.log(`MAV ${id}: reached ${seqs.join(',')}; max alt ${maxAlt.toFixed(2)} m; closest approach to waypoints ${approach.join(', ')} m; ` +
+    `landed ${landErr.toFixed(2)} m from the NAV_LAND point; ${flightS.toFixed(1)} s simulated`)
   assert.ok(problems.length === 0, `MAV ${id}:\n${problems.join('\n')}\nreceived: ${g.summary(from)}`)
 }
 
@@ -207,14 +214,15 @@ test('MAV 3 (no mission): GUIDED → arm → NAV_TAKEOFF 5 m → NAV_LAND comman
   const land = await g.commandLong(MAV_CMD.NAV_LAND, [0, 0, 0, NaN, 0, 0, 0])
   assert.equal(land.data.result, MAV_RESULT.ACCEPTED, `NAV_LAND: ${name(land.data.result)}`)
   await g.waitFor('HEARTBEAT', vehicleHeartbeat((d) => d.custom_mode === MODE.LAND), { from: land.index, timeoutMs: 3000, what: 'LAND mode' })
-  await g.waitFor('HEARTBEAT', vehicleHeartbeat((d) => !isArmed(d)), { from: land.index, timeoutMs: simMs(40), what: 'disarm after landing' })
+  const disarmed = await g.waitFor('HEARTBEAT', vehicleHeartbeat((d) => !isArmed(d)), { from: land.index, timeoutMs: simMs(40), what: 'disarm after landing' })
+  const ess = await g.waitFor('EXTENDED_SYS_STATE', () => true, { from: disarmed.index, timeoutMs: simMs(2), what: 'EXTENDED_SYS_STATE after the disarm' })
   const last = g.since(from, 'GLOBAL_POSITION_INT').at(-1).data
   assert.ok(Math.abs(last.relative_alt) < 500, `on the ground after disarm (${last.relative_alt} mm)`)
   const home = vehicleHome(3)
   assert.ok(distanceM(last.lat / 1e7, last.lon / 1e7, home.lat, home.lon) < 2, 'landed where it took off')
   const states = new Set(g.since(from, 'EXTENDED_SYS_STATE').map((m) => m.data.landed_state))
   assert.ok(states.has(2), `EXTENDED_SYS_STATE reported IN_AIR (saw ${[...states]})`)
-  assert.equal(g.since(from, 'EXTENDED_SYS_STATE').at(-1).data.landed_state, 1, 'ON_GROUND at the end')
+  assert.equal(ess.data.landed_state, 1, 'ON_GROUND after the disarm')
 })
 
 test('the vehicle requests upload items with MISSION_REQUEST (40), as ArduPilot does, not MISSION_REQUEST_INT', () => {

@@ -20,7 +20,7 @@ before(() => {
   dir = fs.mkdtempSync(path.join(os.tmpdir(), 'skyweave-vectors-'))
   execFileSync(vectorsBin, ['write', path.join(dir, 'v2.bin'), path.join(dir, 'v1.bin'), path.join(dir, 'expected.json')])
   expected = JSON.parse(fs.readFileSync(path.join(dir, 'expected.json'), 'utf8'))
-  console.log(`# node-mavlink ${NODE_MAVLINK_VERSION}; skyweave defines ${expected.message_count} message types`)
+  console.log(`node-mavlink ${NODE_MAVLINK_VERSION}; skyweave defines ${expected.message_count} message types`)
 })
 after(() => dir && fs.rmSync(dir, { recursive: true, force: true }))
 
