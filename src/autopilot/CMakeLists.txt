@@ -12,4 +12,4 @@ skyweave_add_component(autopilot
   PUBLIC_DEPS skyweave::core skyweave::mavlink
   TESTS
     dynamics/quad_dynamics_test.cpp control/shaping_test.cpp control/control_stack_test.cpp
-    copter_test.cpp modes_test.cpp param_protocol_test.cpp)
+    copter_test.cpp modes_test.cpp param_protocol_test.cpp mission_test.cpp commands_failsafe_test.cpp)

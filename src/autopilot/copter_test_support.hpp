@@ -101,6 +101,55 @@ struct Gcs {
     run(12.0);
   }
   Vec3 pos() const { return copter.truth().position_ned_m; }
+
+  /// A mission item in GLOBAL_RELATIVE_ALT at (north, east) metres from home.
+  mavlink::MissionItemInt item(uint16_t seq, uint16_t command, double north_m, double east_m, float alt_m,
+                               float p1 = 0, float p2 = 0, float p3 = 0) const {
+    LocalFrame f(kHome);
+    const GeoPoint gp = f.to_geo(Vec3(north_m, east_m, 0.0));
+    mavlink::MissionItemInt m;
+    m.target_system = 1;
+    m.target_component = 1;
+    m.seq = seq;
+    m.frame = 6;
+    m.command = command;
+    m.autocontinue = 1;
+    m.param1 = p1;
+    m.param2 = p2;
+    m.param3 = p3;
+    m.x = (north_m == 0.0 && east_m == 0.0 && command != 16) ? 0 : static_cast<int32_t>(std::llround(gp.lat_deg * 1e7));
+    m.y = (north_m == 0.0 && east_m == 0.0 && command != 16) ? 0 : static_cast<int32_t>(std::llround(gp.lon_deg * 1e7));
+    m.z = alt_m;
+    return m;
+  }
+  /// Uploads items (seq 0 = home placeholder is added) answering each MISSION_REQUEST; returns the MISSION_ACK type.
+  int upload(std::vector<mavlink::MissionItemInt> items) {
+    mavlink::MissionItemInt home = item(0, 16, 0, 0, 0);
+    items.insert(items.begin(), home);
+    for (uint16_t i = 0; i < items.size(); ++i) items[i].seq = i;
+    const bool keep = keep_frames;
+    keep_frames = true;
+    frames.clear();
+    mavlink::MissionCount c;
+    c.target_system = 1;
+    c.target_component = 1;
+    c.count = static_cast<uint16_t>(items.size());
+    send(c);
+    size_t handled = 0;
+    for (int i = 0; i < 4000; ++i) {
+      step();
+      for (; handled < frames.size(); ++handled) {
+        const auto& fr = frames[handled];
+        if (auto r = mavlink::decode<mavlink::MissionRequest>(fr)) send(items.at(r->seq));
+        if (auto a = mavlink::decode<mavlink::MissionAck>(fr)) {
+          keep_frames = keep;
+          return a->type;
+        }
+      }
+    }
+    keep_frames = keep;
+    return -1;
+  }
   void run(double seconds) {
     const int n = static_cast<int>(std::lround(seconds / copter.loop_period().seconds()));
     for (int i = 0; i < n; ++i) step();
