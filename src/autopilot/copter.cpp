@@ -142,7 +142,7 @@ void Copter::Impl::send_statustexts() {
 
 void Copter::Impl::update_truth() {
   const QuadState& s = vehicle.state();
-  const Vec3 e = euler_from_quaternion(s.attitude);
+  const Vec3& e = vehicle.euler();
   truth.position_ned_m = s.position_ned_m;
   truth.velocity_ned_m_s = s.velocity_ned_m_s;
   truth.roll_rad = e.x();

@@ -82,7 +82,7 @@ uint8_t landed_state(const Vehicle& v) {
 bool send_telemetry(uint32_t msgid, const Vehicle& v, TelemetryCache& cache, mavlink::Sender& sender,
                     mavlink::FrameBuffer& out) {
   const QuadState& s = v.state();
-  const Vec3 euler = euler_from_quaternion(s.attitude);
+  const Vec3& euler = v.euler();
   const double yaw_deg = wrap_360(euler.z() * kRadToDeg);
   switch (msgid) {
     case mavlink::Heartbeat::kId:

@@ -31,6 +31,7 @@ Vehicle::Vehicle(const CopterConfig& config)
   stack_.physics_substeps = std::max(1, static_cast<int>(std::lround(1200.0 / config.loop_rate_hz)));
   stack_.dynamics.reset(Vec3::Zero(), config.initial_yaw_deg * kPi / 180.0);
   stack_.attitude.reset_to(stack_.state());
+  euler_ = euler_from_quaternion(stack_.state().attitude);
   home_.geo = config.home;
   home_.ned_m = Vec3::Zero();
   home_.set = true;
@@ -51,7 +52,6 @@ Mode* Vehicle::find_mode(uint32_t number) {
 uint32_t Vehicle::mode_number() const { return static_cast<uint32_t>(mode_->number()); }
 const char* Vehicle::current_mode_name() const { return mode_->name(); }
 
-double Vehicle::yaw_rad() const { return euler_from_quaternion(state().attitude).z(); }
 
 void Vehicle::refresh_tunables() {
   if (params_generation_ == params_.generation()) return;
@@ -162,6 +162,7 @@ void Vehicle::update(SimTime now) {
   mode_->run();
   stack_.angle_boost = params_.get_int(ParamId::ATC_ANGLE_BOOST) != 0;
   stack_.run(dt_s_);
+  euler_ = euler_from_quaternion(stack_.state().attitude);
   update_land_detector();
   update_auto_disarm();
   update_battery();

@@ -135,7 +135,9 @@ class Vehicle {
   /// Converts a geodetic point to NED relative to the start point.
   Vec3 to_ned(const GeoPoint& p) const { return frame_.to_ned(p); }
   GeoPoint to_geo(const Vec3& ned) const { return frame_.to_geo(ned); }
-  double yaw_rad() const;
+  /// Euler angles (roll, pitch, yaw) of the current attitude, computed once per loop.
+  const Vec3& euler() const { return euler_; }
+  double yaw_rad() const { return euler_.z(); }
 
   // --- outputs for the shell ---
   void send_text(Severity severity, std::string text);
@@ -188,6 +190,7 @@ class Vehicle {
   bool airborne_ = false;
   bool state_changed_ = false;
   SimTime auto_disarm_begin_;
+  Vec3 euler_ = Vec3::Zero();
   uint32_t failsafe_flags_ = 0;
   std::optional<SimTime> last_gcs_heartbeat_;
   std::optional<SimTime> batt_low_voltage_since_;

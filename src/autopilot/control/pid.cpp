@@ -20,10 +20,17 @@ double Pid::update(double target, double measurement, double dt_s, bool limit) {
     error_ = raw_error;
     derivative_ = 0.0;
   } else {
+    if (dt_s != alpha_dt_ || gains_.filt_error_hz != alpha_e_hz_ || gains_.filt_d_hz != alpha_d_hz_) {
+      alpha_dt_ = dt_s;
+      alpha_e_hz_ = gains_.filt_error_hz;
+      alpha_d_hz_ = gains_.filt_d_hz;
+      alpha_e_ = lowpass_alpha(gains_.filt_error_hz, dt_s);
+      alpha_d_ = lowpass_alpha(gains_.filt_d_hz, dt_s);
+    }
     const double prev = error_;
-    error_ += lowpass_alpha(gains_.filt_error_hz, dt_s) * (raw_error - error_);
+    error_ += alpha_e_ * (raw_error - error_);
     const double d = (error_ - prev) / dt_s;
-    derivative_ += lowpass_alpha(gains_.filt_d_hz, dt_s) * (d - derivative_);
+    derivative_ += alpha_d_ * (d - derivative_);
   }
   if (gains_.ki > 0.0 && dt_s > 0.0) {
     const double delta = error_ * gains_.ki * dt_s;

@@ -34,6 +34,9 @@ class Pid {
   double derivative_ = 0.0;
   double integrator_ = 0.0;
   bool reset_filter_ = true;
+  // filter coefficients cached for the last (dt, cut-off) seen: the loop rate is fixed
+  double alpha_dt_ = -1.0, alpha_e_hz_ = -1.0, alpha_d_hz_ = -1.0;
+  double alpha_e_ = 1.0, alpha_d_ = 1.0;
 };
 
 }  // namespace skyweave::autopilot

@@ -13,10 +13,18 @@ double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), 
 PositionController::PositionController(const PositionParams& params)
     : params_(params), vel_x_(params.vel_xy), vel_y_(params.vel_xy), vel_z_(params.vel_z), accel_z_pid_(params.accel_z) {}
 
+double PositionController::lean_accel_limit() {
+  if (params_.angle_max_rad != tan_angle_for_) {
+    tan_angle_for_ = params_.angle_max_rad;
+    accel_lean_limit_ = 9.80665 * std::tan(params_.angle_max_rad);
+  }
+  return accel_lean_limit_;
+}
+
 void PositionController::set_max_speed_accel_xy(double speed_m_s, double accel_m_s2) {
   speed_xy_ = std::max(speed_m_s, 0.1);
   // never shape more acceleration than the lean limit can give
-  accel_xy_ = std::clamp(accel_m_s2, 0.1, 9.80665 * std::tan(params_.angle_max_rad));
+  accel_xy_ = std::clamp(accel_m_s2, 0.1, lean_accel_limit());
 }
 
 void PositionController::set_max_speed_accel_z(double speed_down_m_s, double speed_up_m_s, double accel_m_s2) {
@@ -90,7 +98,7 @@ Vec2 PositionController::update_xy(const QuadState& s, double yaw_rad, double dt
   const Vec2 vel = s.velocity_ned_m_s.head<2>();
   const Vec2 vel_target = sqrt_controller(Vec2(pos_desired_xy_ - pos), params_.pos_xy_p, accel_xy_, dt_s) + vel_desired_xy_;
   const double g = 9.80665;
-  const double accel_limit = g * std::tan(params_.angle_max_rad);
+  const double accel_limit = lean_accel_limit();
   // the integrator stops growing while the lean limit was active in the previous step
   Vec2 accel(vel_x_.update(vel_target.x(), vel.x(), dt_s, xy_accel_limited_),
              vel_y_.update(vel_target.y(), vel.y(), dt_s, xy_accel_limited_));

@@ -84,6 +84,8 @@ class PositionController {
   double speed_up_ = 2.5, speed_down_ = 1.5, accel_z_ = 1.0;
   bool xy_active_ = false;
   bool xy_accel_limited_ = false;
+  double tan_angle_for_ = -1.0, accel_lean_limit_ = 0.0;  // g tan(angle_max), cached
+  double lean_accel_limit();
   // shaped kinematic targets
   Vec2 pos_desired_xy_ = Vec2::Zero(), vel_desired_xy_ = Vec2::Zero(), accel_desired_xy_ = Vec2::Zero();
   double alt_desired_ = 0.0, vel_desired_z_ = 0.0, accel_desired_z_ = 0.0;
