@@ -1,5 +1,6 @@
 #include "skyweave/agent/builtin_missions.hpp"
 
+#include "fly_mission.hpp"
 #include "link_probe.hpp"
 #include "relay_circle.hpp"
 #include "takeoff_loiter_land.hpp"
@@ -10,6 +11,7 @@ void register_builtin_missions(MissionRegistry& registry) {
   register_takeoff_loiter_land(registry);
   register_link_probe(registry);
   register_relay_circle(registry);
+  register_fly_mission(registry);
 }
 
 }  // namespace skyweave::agent
