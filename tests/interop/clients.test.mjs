@@ -92,7 +92,10 @@ test('garbage bytes and an abrupt reset on one connection leave the vehicle answ
   }
   const g = await sky.connect(1, { label: 'noisy' })
   g.sendRaw(junk)
-  // a real command right after the junk must still be understood
+  // The junk may end inside a candidate frame whose length byte claims up to 280 bytes; like every MAVLink parser,
+  // skyweave's waits for them. A line going idle (zeros, no magic byte) completes and discards such a candidate.
+  g.sendRaw(Buffer.alloc(280))
+  // a real command after the junk must still be understood
   const ack = await g.commandLong(MAV_CMD.REQUEST_MESSAGE, [148], { timeoutMs: 5000 })
   assert.equal(ack.data.result, MAV_RESULT.ACCEPTED)
 

@@ -5,15 +5,17 @@
 //     carrying deterministic non-zero values in every field (extensions and every array element included), plus a
 //     JSON file with the values, the frame headers and skyweave's layout of each message (wire offsets, lengths,
 //     CRC_EXTRA), so the other implementation can be checked against all of it.
-//   skyweave_mavlink_vectors decode FRAMES
+//   skyweave_mavlink_vectors decode FRAMES [CHUNK]
 //     Parses a file of concatenated frames (as written by another implementation) with skyweave's streaming parser
 //     and prints every decoded frame's header and field values, plus the parser's error counters, as JSON on stdout.
+//     With CHUNK, the bytes are fed to the parser CHUNK bytes at a time (as a socket delivers them).
 //   skyweave_mavlink_vectors sign KEY_HEX LINK_ID TIMESTAMP_10US FRAMES_SIGNED
 //     The same messages and headers as `write`, signed (timestamp + index for message index).
 //   skyweave_mavlink_vectors verify KEY_HEX LOCAL_TIMESTAMP_10US FRAMES
 //     Parses FRAMES and prints, per frame, skyweave's SignatureVerifier result (one verifier for the whole file).
 //
 // 64-bit integers travel as decimal strings (JSON numbers lose precision past 2^53); char arrays as strings.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -217,7 +219,7 @@ int write_vectors(const std::string& v2_path, const std::string& v1_path, const 
   return js ? 0 : 1;
 }
 
-int decode_file(const std::string& path) {
+int decode_file(const std::string& path, size_t chunk) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::cerr << "skyweave_mavlink_vectors: cannot read " << path << "\n";
@@ -226,7 +228,7 @@ int decode_file(const std::string& path) {
   const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   mav::Parser parser;
   json frames = json::array();
-  parser.feed(std::span<const uint8_t>(bytes), [&](const mav::Frame& f) {
+  const auto on_frame = [&](const mav::Frame& f) {
     json j = {{"id", f.msgid},   {"version", f.version}, {"len", f.len},  {"sysid", f.sysid},
               {"compid", f.compid}, {"seq", f.seq},       {"signed", f.is_signed}};
     const bool known = mav::visit(f, [&](const auto& msg) {
@@ -235,7 +237,12 @@ int decode_file(const std::string& path) {
     });
     if (!known) j["name"] = nullptr;
     frames.push_back(std::move(j));
-  });
+  };
+  // chunk > 0 feeds the bytes in pieces of that size, as a socket would deliver them
+  const size_t step = chunk == 0 ? std::max<size_t>(bytes.size(), 1) : chunk;
+  for (size_t off = 0; off < bytes.size(); off += step) {
+    parser.feed(std::span<const uint8_t>(bytes).subspan(off, std::min(step, bytes.size() - off)), on_frame);
+  }
   const auto& s = parser.stats();
   std::cout << json{{"frames", frames},
                     {"stats",
@@ -293,14 +300,15 @@ int verify_file(const mav::SigningKey& key, uint64_t local_ts, const std::string
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() == 4 && args[0] == "write") return write_vectors(args[1], args[2], args[3]);
-  if (args.size() == 2 && args[0] == "decode") return decode_file(args[1]);
+  if (args.size() == 2 && args[0] == "decode") return decode_file(args[1], 0);
+  if (args.size() == 3 && args[0] == "decode") return decode_file(args[1], std::stoul(args[2]));
   mav::SigningKey key;
   if (args.size() == 5 && args[0] == "sign" && parse_key(args[1], key)) {
     return sign_vectors(key, static_cast<uint8_t>(std::stoul(args[2])), std::stoull(args[3]), args[4]);
   }
   if (args.size() == 4 && args[0] == "verify" && parse_key(args[1], key)) return verify_file(key, std::stoull(args[2]), args[3]);
   std::cerr << "usage: skyweave_mavlink_vectors write FRAMES_V2 FRAMES_V1 EXPECTED_JSON\n"
-               "       skyweave_mavlink_vectors decode FRAMES\n"
+               "       skyweave_mavlink_vectors decode FRAMES [CHUNK]\n"
                "       skyweave_mavlink_vectors sign KEY_HEX LINK_ID TIMESTAMP_10US FRAMES_SIGNED\n"
                "       skyweave_mavlink_vectors verify KEY_HEX LOCAL_TIMESTAMP_10US FRAMES\n";
   return 2;

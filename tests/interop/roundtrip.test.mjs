@@ -161,8 +161,9 @@ test('skyweave v1 frames carry exactly the base payload node-mavlink writes for 
   assert.ok(diffs.length === 0, `${diffs.length} differences:\n${diffs.join('\n')}`)
 })
 
-function skyweaveDecode(file) {
-  return JSON.parse(execFileSync(vectorsBin, ['decode', file], { encoding: 'utf8', maxBuffer: 64 << 20 }))
+function skyweaveDecode(file, chunk) {
+  const args = chunk ? ['decode', file, String(chunk)] : ['decode', file]
+  return JSON.parse(execFileSync(vectorsBin, args, { encoding: 'utf8', maxBuffer: 64 << 20 }))
 }
 
 for (const version of [2, 1]) {
@@ -228,6 +229,12 @@ test('skyweave skips garbage and corrupted frames from a stream and keeps every 
   const ids = out.frames.map((f) => f.id)
   assert.deepEqual(ids, msgs.map((m) => m.id), 'exactly the good frames, in order')
   assert.ok(out.stats.crc_errors >= msgs.length, `every corrupted copy counted as a CRC error (got ${out.stats.crc_errors})`)
+  // a socket delivers the same bytes in arbitrary pieces: the parser's output must not depend on them
+  for (const chunk of [1, 13, 280]) {
+    const again = skyweaveDecode(file, chunk)
+    assert.deepEqual(again.frames, out.frames, `frames differ when fed ${chunk} bytes at a time`)
+    assert.deepEqual(again.stats, out.stats, `parser counters differ when fed ${chunk} bytes at a time`)
+  }
 })
 
 // ---- MAVLink 2 signing (mavlink.md §3): both sides must hash the same bytes ----
