@@ -276,3 +276,27 @@ TEST(Copter, SameInputsTwiceByteIdenticalOutbox) {
 
 }  // namespace
 }  // namespace skyweave::autopilot
+
+namespace skyweave::autopilot {
+namespace {
+
+using namespace testing;
+
+TEST(Copter, GotoDuringTakeoffClimbTakesOver) {
+  Gcs g;
+  g.set_mode(4);
+  g.arm();
+  g.takeoff(5.0f);
+  // sent while still on the ground: refused (the takeoff continues)
+  g.go_to_relative(0.0, 5.0, 5.0f);
+  g.run_until([&] { return g.rel_alt() > 4.0; }, 10.0);
+  EXPECT_NEAR(g.pos().y(), 0.0, 0.05);
+  // sent during the climb: the vehicle goes there
+  g.go_to_relative(0.0, 5.0, 5.0f);
+  g.run(8.0);
+  EXPECT_NEAR(g.pos().y(), 5.0, 0.2);
+  EXPECT_NEAR(-g.pos().z(), 5.0, 0.2);
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot

@@ -35,8 +35,9 @@ bool ModeGuided::do_user_takeoff_start(double alt_m) {
 }
 
 bool ModeGuided::set_destination(const Vec2& ne_m, double alt_above_home_m, bool use_yaw, double yaw_rad) {
-  // a takeoff in progress is not interrupted by a position target (ArduCopter rejects it while taking off)
-  if (submode_ == SubMode::TakeOff && !takeoff_.complete()) return false;
+  // once airborne a position target ends the takeoff climb at once (as in ArduCopter); before lift-off it would
+  // put the vehicle back into ground handling, so it is refused until the vehicle has left the ground
+  if (taking_off_on_ground()) return false;
   submode_ = SubMode::Pos;
   target_ned_m_ = Vec3(ne_m.x(), ne_m.y(), v_.home().ned_m.z() - alt_above_home_m);
   use_yaw_ = use_yaw;
@@ -49,7 +50,7 @@ bool ModeGuided::set_destination(const Vec2& ne_m, double alt_above_home_m, bool
 
 void ModeGuided::set_velocity(const Vec3& vel_ned_m_s, bool use_yaw, double yaw_rad, bool use_yaw_rate,
                               double yaw_rate_rad_s) {
-  if (submode_ == SubMode::TakeOff && !takeoff_.complete()) return;
+  if (taking_off_on_ground()) return;
   submode_ = SubMode::VelAccel;
   target_vel_ned_m_s_ = vel_ned_m_s;
   use_yaw_ = use_yaw;
@@ -60,7 +61,7 @@ void ModeGuided::set_velocity(const Vec3& vel_ned_m_s, bool use_yaw, double yaw_
 }
 
 void ModeGuided::set_destination_posvel(const Vec3& pos_ned_m, const Vec3& vel_ned_m_s, bool use_yaw, double yaw_rad) {
-  if (submode_ == SubMode::TakeOff && !takeoff_.complete()) return;
+  if (taking_off_on_ground()) return;
   submode_ = SubMode::PosVelAccel;
   target_ned_m_ = pos_ned_m;
   target_vel_ned_m_s_ = vel_ned_m_s;
@@ -73,7 +74,7 @@ void ModeGuided::set_destination_posvel(const Vec3& pos_ned_m, const Vec3& vel_n
 void ModeGuided::stop() { set_velocity(Vec3::Zero(), false, 0.0, false, 0.0); }
 
 bool ModeGuided::pause() {
-  if (submode_ == SubMode::TakeOff && !takeoff_.complete()) return false;
+  if (taking_off_on_ground()) return false;
   if (paused_) return true;
   paused_ = true;
   paused_submode_ = submode_;

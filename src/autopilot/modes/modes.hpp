@@ -61,6 +61,7 @@ class ModeGuided : public Mode {
   bool take_arrival();
 
  private:
+  bool taking_off_on_ground() const { return submode_ == SubMode::TakeOff && !takeoff_.complete() && v_.land_complete(); }
   void takeoff_run();
   void pos_run();
   void vel_run();
