@@ -68,6 +68,7 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--gcs-tcp-port", a.gcs_tcp_port, "TCP base port: MAV i listens on BASE + 10*(i-1) (default 5760, as ArduPilot SITL)");
   cmd.add_option("--gcs-bind", a.gcs_bind, "Address the ground-station TCP ports bind to (default 127.0.0.1)");
   cmd.add_flag("--no-gcs", a.no_gcs, "No ground-station links even when paced");
+  cmd.add_option("--defaults", a.defaults, "ArduPilot .parm file (NAME VALUE or NAME,VALUE) applied to every vehicle; repeatable");
 }
 
 int run_scenario(const RunArgs& a) {
@@ -89,7 +90,11 @@ int run_scenario(const RunArgs& a) {
   }
   try {
     const Registries reg = make_registries();
-    const engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets), a.seed);
+    engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets), a.seed);
+    for (const auto& file : a.defaults) {
+      const auto params = engine::load_parm_file(file);  // command-line files override the scenario's values
+      for (auto& v : sc.vehicles) v.autopilot_params.insert(v.autopilot_params.end(), params.begin(), params.end());
+    }
     engine::RunOptions opts;
     opts.out_dir = a.out_dir.empty() ? default_out_dir(sc.name) : a.out_dir;
     opts.write_tlogs = !a.no_tlog;

@@ -19,6 +19,7 @@ struct RunArgs {
   std::optional<int> gcs_tcp_port; // --gcs-tcp-port BASE
   std::string gcs_bind = "127.0.0.1";
   bool no_gcs = false;
+  std::vector<std::string> defaults;  // --defaults FILE: ArduPilot .parm files for every vehicle
 };
 
 void add_run_options(CLI::App& cmd, RunArgs& args);
