@@ -1,6 +1,9 @@
 // The MCU speaks plain MAVLink v2 to whatever flight controller sits on the other end of the transport.
 #include "skyweave/agent/mcu.hpp"
 
+#include "skyweave/agent/mission_client.hpp"
+#include "skyweave/agent/param_client.hpp"
+
 #include <cmath>
 #include <deque>
 
@@ -76,7 +79,23 @@ CommandResult from_mav_result(uint8_t r) {
 }  // namespace
 
 struct Mcu::Impl {
-  Impl(MavlinkTransport& t, Options o) : transport(t), options(o), sender(o.own_sysid, o.own_compid) {}
+  Impl(MavlinkTransport& t, Options o)
+      : transport(t),
+        options(o),
+        sender(o.own_sysid, o.own_compid),
+        missions(t, MissionClient::Options{o.own_sysid, o.own_compid, o.target_sysid, o.target_compid, Duration::ms(1500), 5,
+                                           &sender}),
+        params(t, make_param_options(o, &sender)) {}
+
+  static ParamClient::Options make_param_options(const Options& o, mavlink::Sender* shared) {
+    ParamClient::Options p;
+    p.shared_sender = shared;
+    p.own_sysid = o.own_sysid;
+    p.own_compid = o.own_compid;
+    p.target_sysid = o.target_sysid;
+    p.target_compid = o.target_compid;
+    return p;
+  }
 
   struct Pending {
     mavlink::CommandLong cmd;
@@ -86,6 +105,8 @@ struct Mcu::Impl {
   MavlinkTransport& transport;
   Options options;
   mavlink::Sender sender;
+  MissionClient missions;  // share `sender`, so the link keeps one sequence counter
+  ParamClient params;
   mavlink::Parser parser;
   mavlink::FrameBuffer scratch;
   std::deque<Pending> queue;  // front is in flight when in_flight
@@ -123,15 +144,15 @@ struct Mcu::Impl {
     if (!queue.empty() && !in_flight) send_front();
   }
 
-  void enqueue(uint16_t command, const std::array<float, 7>& params, ResultCallback done) {
+  void enqueue(uint16_t command, const std::array<float, 7>& p, ResultCallback done) {
     mavlink::CommandLong c{};
-    c.param1 = params[0];
-    c.param2 = params[1];
-    c.param3 = params[2];
-    c.param4 = params[3];
-    c.param5 = params[4];
-    c.param6 = params[5];
-    c.param7 = params[6];
+    c.param1 = p[0];
+    c.param2 = p[1];
+    c.param3 = p[2];
+    c.param4 = p[3];
+    c.param5 = p[4];
+    c.param6 = p[5];
+    c.param7 = p[6];
     c.command = command;
     c.target_system = options.target_sysid;
     c.target_component = options.target_compid;
@@ -144,6 +165,8 @@ Mcu::Mcu(MavlinkTransport& transport, Options options) : impl_(std::make_unique<
 Mcu::~Mcu() = default;
 
 void Mcu::add_frame_listener(FrameListener listener) { impl_->listeners.push_back(std::move(listener)); }
+MissionClient& Mcu::missions() { return impl_->missions; }
+ParamClient& Mcu::params() { return impl_->params; }
 MavlinkTransport& Mcu::transport() { return impl_->transport; }
 const Mcu::Options& Mcu::options() const { return impl_->options; }
 
@@ -230,6 +253,8 @@ void Mcu::on_bytes(std::span<const uint8_t> bytes, SimTime now) {
       default:
         break;
     }
+    m.missions.on_frame(f, now);
+    m.params.on_frame(f, now);
     for (auto& l : m.listeners) l(f, now);
   });
   if (!(before == state_) && state_cb_) state_cb_(before, state_);
@@ -238,6 +263,8 @@ void Mcu::on_bytes(std::span<const uint8_t> bytes, SimTime now) {
 void Mcu::poll(SimTime now) {
   Impl& m = *impl_;
   m.now = now;
+  m.missions.poll(now);
+  m.params.poll(now);
   if (!m.heartbeat_sent || now - m.last_heartbeat_tx >= kHeartbeatPeriod) {
     mavlink::Heartbeat hb{};
     hb.type = 18;       // MAV_TYPE_ONBOARD_CONTROLLER

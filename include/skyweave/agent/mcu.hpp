@@ -74,6 +74,9 @@ class MavlinkTransport {
   virtual void write(std::span<const uint8_t> frame) = 0;
 };
 
+class MissionClient;
+class ParamClient;
+
 class Mcu {
  public:
   using ResultCallback = std::function<void(CommandResult)>;
@@ -102,6 +105,10 @@ class Mcu {
   /// (missions, parameters) that share this link.
   using FrameListener = std::function<void(const mavlink::Frame&, SimTime now)>;
   void add_frame_listener(FrameListener listener);
+  /// The mission-protocol client on this link (upload/download/clear, MISSION_CURRENT, ITEM_REACHED).
+  MissionClient& missions();
+  /// The parameter-protocol client on this link (list, read, set).
+  ParamClient& params();
   /// The transport and identity, for protocol clients that share this link.
   MavlinkTransport& transport();
   const Options& options() const;

@@ -58,20 +58,11 @@ class FlyMission final : public Agent {
 
   void on_start(AgentContext& ctx) override {
     started_at_ = ctx.now();
-    const Mcu::Options& o = ctx.mcu().options();
-    link_ = std::make_shared<Link>(ctx.mcu().transport(),
-                                   MissionClient::Options{o.own_sysid, o.own_compid, o.target_sysid, o.target_compid});
-    link_->owner = this;
-    link_->ctx = &ctx;
-    // the Mcu may outlive this agent, so its listener holds only a weak reference
-    ctx.mcu().add_frame_listener([w = std::weak_ptr<Link>(link_)](const mavlink::Frame& f, SimTime now) {
-      if (auto l = w.lock()) {
-        l->client.on_frame(f, now);
-        l->owner->on_frame(*l->ctx, f);
-      }
-    });
-    link_->client.on_item_reached([this, &ctx](uint16_t seq) { item_reached(ctx, seq); });
-    link_->client.on_current([this, &ctx](uint16_t seq) {
+    // the MCU owns the mission client; its host destroys the MCU (and these callbacks) before the agent
+    mission_client_ = &ctx.mcu().missions();
+    ctx.mcu().add_frame_listener([this, &ctx](const mavlink::Frame& f, SimTime) { on_frame(ctx, f); });
+    ctx.mcu().missions().on_item_reached([this, &ctx](uint16_t seq) { item_reached(ctx, seq); });
+    ctx.mcu().missions().on_current([this, &ctx](uint16_t seq) {
       if (phase_ == Phase::Running) ctx.lu().log("mission_current", describe(seq));
     });
     ctx.lu().log("plan_loaded", path_ + " (" + std::to_string(plan_.items.size() - 1) + " items after home)");
@@ -81,8 +72,7 @@ class FlyMission final : public Agent {
   }
 
   void on_tick(AgentContext& ctx) override {
-    if (phase_ == Phase::Done || !link_) return;
-    link_->client.poll(ctx.now());
+    if (phase_ == Phase::Done) return;
     if (phase_ == Phase::WaitLink) {
       if (ctx.mcu().state().connected) upload(ctx);
       else if (ctx.now() - started_at_ > kLinkWait) fail(ctx, "no heartbeat from the flight controller");
@@ -109,13 +99,6 @@ class FlyMission final : public Agent {
  private:
   enum class Phase { WaitLink, Uploading, Starting, WaitAuto, Running, Done };
 
-  struct Link {
-    Link(MavlinkTransport& t, MissionClient::Options o) : client(t, o) {}
-    MissionClient client;
-    FlyMission* owner = nullptr;
-    AgentContext* ctx = nullptr;
-  };
-
   // "seq 3 NAV_WAYPOINT (of 6)" (appends only: GCC 12 warns falsely on some string operator+ chains)
   std::string describe(uint16_t seq) const {
     std::string s = "seq ";
@@ -134,7 +117,7 @@ class FlyMission final : public Agent {
 
   void upload(AgentContext& ctx) {
     phase_ = Phase::Uploading;
-    link_->client.upload(plan_, [this, &ctx](const MissionResult& r) {
+    mission_client_->upload(plan_, [this, &ctx](const MissionResult& r) {
       if (phase_ == Phase::Done) return;
       if (!r.ok()) return fail(ctx, "mission upload " + to_string(r));
       ctx.lu().log("plan_uploaded", std::to_string(plan_.items.size()) + " items incl. home");
@@ -209,10 +192,10 @@ class FlyMission final : public Agent {
 
   void ended_disarmed(AgentContext& ctx, const VehicleState& cur) {
     const uint16_t last = static_cast<uint16_t>(plan_.items.size() - 1);
-    const auto current = link_->client.current_seq();
+    const auto current = mission_client_->current_seq();
     // ArduCopter keeps a final LAND current and disarms once landed, so "at the last item" is the end
     const bool at_end = reached_.count(last) != 0 || (current && *current == last) ||
-                        link_->client.mission_state() == kMissionStateComplete;
+                        mission_client_->mission_state() == kMissionStateComplete;
     if (at_end && cur.custom_mode == kModeAuto) return finish(ctx, "completed");
     std::string where = current ? describe(*current) : "an unknown item";
     fail(ctx, "disarmed at " + where + " in " + copter_mode_name(cur.custom_mode) +
@@ -230,7 +213,7 @@ class FlyMission final : public Agent {
     if (phase_ == Phase::Done) return;
     ctx.lu().log("command_failed", why);
     phase_ = Phase::Done;
-    if (link_ && link_->client.busy()) link_->client.cancel();
+    if (mission_client_ && mission_client_->busy()) mission_client_->cancel();
     ctx.finish("failed: " + why);
   }
 
@@ -240,7 +223,7 @@ class FlyMission final : public Agent {
   mission::MissionPlan plan_;
   bool first_nav_is_takeoff_ = false;
   bool ends_on_ground_ = false;
-  std::shared_ptr<Link> link_;
+  MissionClient* mission_client_ = nullptr;  // the MCU's
   Phase phase_ = Phase::WaitLink;
   SimTime started_at_;
   SimTime arm_since_;
