@@ -22,14 +22,12 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 /// The paper's MAV object: one flight controller, one agent, and the MAVLink link between them.
 class MavObject {
  public:
-  MavObject(const VehicleConfig& cfg, const LocalFrame& scenario_frame, std::unique_ptr<AgentHost> host,
-            const autopilot::CopterConfig& copter_cfg)
+  MavObject(const VehicleConfig& cfg, std::unique_ptr<AgentHost> host, const autopilot::CopterConfig& copter_cfg)
       : config_(cfg),
         home_offset_ned_(cfg.north_m, cfg.east_m, 0.0),
         frame_(copter_cfg.home),
         copter_(copter_cfg),
         host_(std::move(host)) {
-    (void)scenario_frame;
     agent_channel_ = copter_.open_channel();
   }
 
@@ -113,6 +111,7 @@ Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegis
     cc.initial_yaw_deg = v.yaw_deg;
     cc.loop_rate_hz = scenario_.loop_rate_hz;
     cc.param_overrides = v.autopilot_params;
+    cc.signing_key = scenario_.signing_key;  // checked on ground-station links only (io/gcs_links.cpp)
     AgentHost::Services services{c.events, now_,
                                  [this](MavId src, MavId dst, std::span<const uint8_t> payload) {
                                    Core& k = *core_;
@@ -127,7 +126,7 @@ Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegis
                                  },
                                  c.recorder};
     auto host = std::make_unique<AgentHost>(v.id, cc.sysid, std::move(mission), v.start_delay, services);
-    auto mav = std::make_unique<MavObject>(v, c.frame, std::move(host), cc);
+    auto mav = std::make_unique<MavObject>(v, std::move(host), cc);
     if (options_.write_tlogs)
       mav->tlog = std::make_unique<mavlink::TlogWriter>(options_.out_dir + "/mav-" + std::to_string(v.id) + ".tlog");
     c.by_id[v.id] = mav.get();
