@@ -68,6 +68,9 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--gcs-tcp-port", a.gcs_tcp_port, "TCP base port: MAV i listens on BASE + 10*(i-1) (default 5760, as ArduPilot SITL)");
   cmd.add_option("--gcs-bind", a.gcs_bind, "Address the ground-station TCP ports bind to (default 127.0.0.1)");
   cmd.add_flag("--no-gcs", a.no_gcs, "No ground-station links even when paced");
+  cmd.add_option("--signing-key", a.signing_key,
+                 "MAVLink 2 signing key, 64 hex digits (overrides the scenario's signing_key): ground-station links "
+                 "then accept only frames signed with it");
   cmd.add_option("--defaults", a.defaults, "ArduPilot .parm file (NAME VALUE or NAME,VALUE) applied to every vehicle; repeatable");
 }
 
@@ -95,6 +98,10 @@ int run_scenario(const RunArgs& a) {
       const auto params = engine::load_parm_file(file);  // command-line files override the scenario's values
       for (auto& v : sc.vehicles) v.autopilot_params.insert(v.autopilot_params.end(), params.begin(), params.end());
     }
+    if (!a.signing_key.empty()) {
+      sc.signing_key = engine::parse_signing_key_hex(a.signing_key);
+      if (!sc.signing_key) throw ConfigError("--signing-key: expected 64 hex digits (a 32-byte MAVLink signing key)");
+    }
     engine::RunOptions opts;
     opts.out_dir = a.out_dir.empty() ? default_out_dir(sc.name) : a.out_dir;
     opts.write_tlogs = !a.no_tlog;
@@ -118,6 +125,7 @@ int run_scenario(const RunArgs& a) {
                 << gcs->tcp_port_of(ids.front());
       if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
       if (go.udp_target) std::cerr << "; all MAVs on udp:" << *go.udp_target;
+      if (sc.signing_key) std::cerr << "; MAVLink 2 signing required";
       std::cerr << "\n";
     }
     io::Stopwatch wall;

@@ -7,9 +7,10 @@ skyweave_add_component(autopilot
     modes/mode.cpp modes/modes.cpp modes/takeoff.cpp modes/mode_stabilize.cpp modes/mode_guided.cpp
     modes/mode_land.cpp modes/mode_althold.cpp modes/mode_loiter.cpp modes/mode_brake.cpp modes/mode_rtl.cpp modes/mode_auto.cpp
     telemetry_streams.cpp telemetry_messages.cpp telemetry_extra.cpp command_handler.cpp guided_targets.cpp
-    param_protocol.cpp rc_input.cpp mission_protocol.cpp
+    param_protocol.cpp rc_input.cpp mission_protocol.cpp link_signing.cpp
     copter.cpp
   PUBLIC_DEPS skyweave::core skyweave::mavlink
   TESTS
     dynamics/quad_dynamics_test.cpp control/shaping_test.cpp control/control_stack_test.cpp
-    copter_test.cpp modes_test.cpp param_protocol_test.cpp mission_test.cpp commands_failsafe_test.cpp)
+    copter_test.cpp modes_test.cpp param_protocol_test.cpp mission_test.cpp commands_failsafe_test.cpp
+    link_signing_test.cpp)

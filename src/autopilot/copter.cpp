@@ -1,6 +1,7 @@
 // The Copter shell: MAVLink channels around the Vehicle. Per step(): parse what each client sent (in channel-id
 // order, frames in arrival order), run one loop period of the vehicle, then emit STATUSTEXTs, the extra HEARTBEAT
-// after a mode/arming change, and each channel's due telemetry.
+// after a mode/arming change, and each channel's due telemetry; finally hand each channel's frames to its link
+// (signed where the link signs, link_signing.cpp).
 #include "skyweave/autopilot/copter.hpp"
 
 #include <algorithm>
@@ -160,10 +161,15 @@ void Copter::Impl::step(SimTime now) {
   cache.invalidate();
   // commands use the time of this step; the vehicle's clock moves before any frame is handled
   vehicle.update_clock(now);
+  if (signing_key) {
+    signing_clock_10us = std::max(signing_clock_10us, mavlink::signing_timestamp(kSimEpochUnixUs + now.micros()));
+  }
   for (auto& ch : channels) {
     if (ch->inbox.empty()) continue;
     Channel& c = *ch;
-    c.parser.feed(std::span<const uint8_t>(c.inbox), [&](const mavlink::Frame& f) { handle_frame(c, f); });
+    c.parser.feed(std::span<const uint8_t>(c.inbox), [&](const mavlink::Frame& f) {
+      if (accept_signed(c, f)) handle_frame(c, f);
+    });
     c.inbox.clear();
   }
   expire_pilot_input();
@@ -198,6 +204,7 @@ void Copter::Impl::step(SimTime now) {
     for (uint32_t id : c.queued) send_telemetry(id, vehicle, cache, c.sender, c.outbox);
     c.queued.clear();
     c.streams.poll(now, [&](uint32_t id) { send_telemetry(id, vehicle, cache, c.sender, c.outbox); });
+    flush_outbox(c);
   }
   update_truth();
 }
@@ -207,16 +214,29 @@ void Copter::Impl::step(SimTime now) {
 Copter::Copter(const CopterConfig& config) : impl_(std::make_unique<Impl>(config)) {
   impl_->guided = dynamic_cast<ModeGuided*>(impl_->vehicle.find_mode(static_cast<uint32_t>(ModeNumber::Guided)));
   impl_->auto_mode = dynamic_cast<ModeAuto*>(impl_->vehicle.find_mode(static_cast<uint32_t>(ModeNumber::Auto)));
+  if (config.signing_key) {
+    impl_->signing_key = mavlink::SigningKey{*config.signing_key};
+    impl_->verifier.emplace(*impl_->signing_key);
+  }
   impl_->update_truth();
 }
 Copter::~Copter() = default;
 Copter::Copter(Copter&&) noexcept = default;
 Copter& Copter::operator=(Copter&&) noexcept = default;
 
-Copter::ChannelId Copter::open_channel() {
+Copter::ChannelId Copter::open_channel(const ChannelOptions& options) {
+  SKYWEAVE_ASSERT(!options.require_signing || impl_->signing_key, "a signing channel needs CopterConfig::signing_key");
   const int id = impl_->next_channel_id++;
   impl_->channels.push_back(std::make_unique<Channel>(id, impl_->vehicle.sysid()));
+  impl_->channels.back()->require_signing = options.require_signing;
   return id;
+}
+
+bool Copter::has_signing_key() const { return impl_->signing_key.has_value(); }
+
+SigningStats Copter::signing_stats(ChannelId id) const {
+  const Channel* ch = impl_->channel(id);
+  return ch != nullptr ? ch->signing : SigningStats{};
 }
 
 void Copter::close_channel(ChannelId id) {
@@ -234,7 +254,7 @@ void Copter::step(SimTime now) { impl_->step(now); }
 mavlink::FrameBuffer& Copter::outbox(ChannelId id) {
   Channel* ch = impl_->channel(id);
   SKYWEAVE_ASSERT(ch != nullptr, "outbox() of a channel that is not open");
-  return ch->outbox;
+  return ch->wire;
 }
 
 const VehicleTruth& Copter::truth() const { return impl_->truth; }

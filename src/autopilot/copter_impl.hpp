@@ -10,6 +10,7 @@
 #include "skyweave/autopilot/copter.hpp"
 #include "skyweave/mavlink/codec.hpp"
 #include "skyweave/mavlink/parser.hpp"
+#include "skyweave/mavlink/signing.hpp"
 #include "telemetry_messages.hpp"
 #include "telemetry_streams.hpp"
 #include "vehicle.hpp"
@@ -35,7 +36,8 @@ struct Channel {
   int id;
   mavlink::Parser parser;
   mavlink::Sender sender;
-  mavlink::FrameBuffer outbox;
+  mavlink::FrameBuffer outbox;          // frames produced during step(); moved (signed if need be) to `wire` at its end
+  mavlink::FrameBuffer wire;            // what Copter::outbox() hands to the link
   std::vector<uint8_t> inbox;           // raw bytes received since the last step
   TelemetryStreams streams;
   std::vector<uint32_t> queued;         // messages requested (REQUEST_MESSAGE) to send this step
@@ -43,6 +45,12 @@ struct Channel {
   bool legacy_request_warned = false;   // the one-time MISSION_REQUEST hint was sent
   bool param_sending = false;           // a PARAM_REQUEST_LIST download is in progress
   size_t param_next = 0;
+  // signing (link_signing.cpp)
+  bool require_signing = false;
+  bool sign_outgoing = false;           // set by the first validly signed frame received
+  uint8_t sign_link_id = 0;             // link id of the newest validly signed frame received
+  uint64_t sign_last_10us = 0;          // timestamp of the last frame we signed (strictly increasing)
+  SigningStats signing;
 };
 
 /// Where a command came from, for COMMAND_ACK.
@@ -103,6 +111,11 @@ struct Copter::Impl {
   void handle_rc_override(const mavlink::RcChannelsOverride& m);
   void handle_manual_control(const mavlink::ManualControl& m);
   void expire_pilot_input();
+  // link_signing.cpp
+  /// On a signing channel: checks `f` and counts it; false = drop. Always true elsewhere.
+  bool accept_signed(Channel& ch, const mavlink::Frame& f);
+  /// Moves this step's frames from ch.outbox to ch.wire, signing them once the channel signs.
+  void flush_outbox(Channel& ch);
   // guided_targets.cpp
   uint8_t run_reposition(const CommandRequest& cmd);
   void handle_set_position_target_global(const mavlink::SetPositionTargetGlobalInt& m);
@@ -118,6 +131,10 @@ struct Copter::Impl {
   ModeGuided* guided = nullptr;
   ModeAuto* auto_mode = nullptr;
   Upload upload;
+  // signing: one replay table and one clock for the whole vehicle, as in the MAVLink C library ArduPilot uses
+  std::optional<mavlink::SigningKey> signing_key;
+  std::optional<mavlink::SignatureVerifier> verifier;
+  uint64_t signing_clock_10us = 0;  // max(simulated time, newest accepted incoming timestamp)
 };
 
 }  // namespace skyweave::autopilot

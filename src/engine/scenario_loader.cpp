@@ -199,7 +199,7 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   sc.source_path = r.file();
   if (!root.IsMap()) throw ConfigError(r.file() + ": the scenario must be a YAML mapping (name:, vehicles:, ...)");
   r.check_keys(root, "", {"name", "description", "seed", "duration_s", "stop_when_done", "home", "loop_rate_hz",
-                          "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults"});
+                          "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults", "signing_key"});
   if (!root["name"]) throw ConfigError(r.file() + ": missing required field 'name'");
   sc.name = r.scalar(root["name"], "name");
   if (sc.name.empty() || sc.name.find('/') != std::string::npos) r.fail(root["name"], "name", "must be non-empty and contain no '/'");
@@ -226,6 +226,10 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   }
   if (root["loop_rate_hz"]) sc.loop_rate_hz = r.number_in(root["loop_rate_hz"], "loop_rate_hz", 50, 2000);
   if (root["telemetry_rate_hz"]) sc.telemetry_rate_hz = r.number_in(root["telemetry_rate_hz"], "telemetry_rate_hz", 0.1, 400);
+  if (root["signing_key"]) {
+    sc.signing_key = parse_signing_key_hex(r.scalar(root["signing_key"], "signing_key"));
+    if (!sc.signing_key) r.fail(root["signing_key"], "signing_key", "expected 64 hex digits (a 32-byte MAVLink signing key)");
+  }
   if (root["network"]) {
     const auto& n = root["network"];
     r.require_map(n, "network");
@@ -309,6 +313,23 @@ ScenarioConfig load_scenario(const std::string& path, const std::vector<Override
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
+}
+
+std::optional<std::array<uint8_t, 32>> parse_signing_key_hex(const std::string& hex) {
+  if (hex.size() != 64) return std::nullopt;
+  auto nibble = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  };
+  std::array<uint8_t, 32> key{};
+  for (size_t i = 0; i < key.size(); ++i) {
+    const int hi = nibble(hex[2 * i]), lo = nibble(hex[2 * i + 1]);
+    if (hi < 0 || lo < 0) return std::nullopt;
+    key[i] = static_cast<uint8_t>(hi * 16 + lo);
+  }
+  return key;
 }
 
 std::vector<std::pair<std::string, double>> load_parm_file(const std::string& path) {

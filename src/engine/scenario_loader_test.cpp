@@ -105,5 +105,30 @@ TEST(ScenarioLoader, ShippedScenariosLoad) {
   EXPECT_DOUBLE_EQ(sc.vehicles[2].north_m, 18.0);
 }
 
+TEST(ScenarioLoader, SigningKey) {
+  const std::string hex = "00112233445566778899aabbccddeeffFFEEDDCCBBAA99887766554433221100";
+  const ScenarioConfig sc = parse_scenario("name: t\nsigning_key: " + hex + "\nvehicles: [{id: 1}]\n", "s.yaml");
+  ASSERT_TRUE(sc.signing_key);
+  EXPECT_EQ((*sc.signing_key)[0], 0x00);
+  EXPECT_EQ((*sc.signing_key)[1], 0x11);
+  EXPECT_EQ((*sc.signing_key)[15], 0xFF);
+  EXPECT_EQ((*sc.signing_key)[16], 0xFF);
+  EXPECT_EQ((*sc.signing_key)[31], 0x00);
+  EXPECT_FALSE(parse_scenario("name: t\nvehicles: [{id: 1}]\n", "s.yaml").signing_key);
+  // all digits stays text (not a YAML number), and --set can supply the key
+  const std::string digits(64, '7');
+  const auto over = parse_scenario("name: t\nvehicles: [{id: 1}]\n", "s.yaml", {{"signing_key", digits}});
+  ASSERT_TRUE(over.signing_key);
+  EXPECT_EQ((*over.signing_key)[5], 0x77);
+
+  const std::string expected = "s.yaml:2: field 'signing_key': expected 64 hex digits (a 32-byte MAVLink signing key)";
+  EXPECT_EQ(error_of("name: t\nsigning_key: " + hex.substr(1) + "\nvehicles: [{id: 1}]\n"), expected);  // 63 digits
+  EXPECT_EQ(error_of("name: t\nsigning_key: " + hex + "0\nvehicles: [{id: 1}]\n"), expected);          // 65 digits
+  EXPECT_EQ(error_of("name: t\nsigning_key: " + hex.substr(0, 63) + "g\nvehicles: [{id: 1}]\n"), expected);
+  EXPECT_EQ(error_of("name: t\nsigning_key: [1, 2]\nvehicles: [{id: 1}]\n"),
+            "s.yaml:2: field 'signing_key': expected a single value");
+  EXPECT_FALSE(parse_signing_key_hex("0x" + hex.substr(2)));
+}
+
 }  // namespace
 }  // namespace skyweave::engine

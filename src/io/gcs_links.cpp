@@ -2,6 +2,7 @@
 
 #include <asio.hpp>
 #include <deque>
+#include <iostream>
 #include <map>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct TcpClient {
   tcp::socket socket;
   autopilot::Copter::ChannelId channel;
   bool open = true;
+  bool warned = false;  // the one-time "dropping unsigned frames" hint was printed
 };
 
 struct MavServer {
@@ -26,8 +28,25 @@ struct MavServer {
   std::unique_ptr<tcp::acceptor> acceptor;
   std::vector<std::unique_ptr<TcpClient>> clients;
   autopilot::Copter::ChannelId udp_channel = -1;
+  bool udp_warned = false;
   int port = 0;
 };
+
+/// With a signing key every ground-station link requires signatures (the agent's link never does, see copter.hpp).
+autopilot::ChannelOptions gcs_channel_options(const autopilot::Copter& copter) {
+  return autopilot::ChannelOptions{.require_signing = copter.has_signing_key()};
+}
+
+/// Says once per link that frames are being dropped, since a ground station without the key only sees silence.
+void warn_if_dropping(const MavServer& m, autopilot::Copter::ChannelId ch, bool& warned, const char* link) {
+  if (warned) return;
+  const autopilot::SigningStats s = m.copter->signing_stats(ch);
+  if (s.dropped() == 0) return;
+  warned = true;
+  std::cerr << "skyweave: MAV " << m.id << " " << link << ": dropping MAVLink frames that are not signed with the signing key ("
+            << s.unsigned_dropped << " unsigned, " << s.bad_signature << " bad signature, " << s.replayed << " replayed, "
+            << s.too_old << " too old so far); give the ground station the same key\n";
+}
 
 }  // namespace
 
@@ -54,7 +73,8 @@ struct GcsLinks::Impl {
       if (ec) return;  // would_block: nobody waiting
       s.non_blocking(true);
       s.set_option(tcp::no_delay(true), ec);
-      m.clients.push_back(std::make_unique<TcpClient>(TcpClient{std::move(s), m.copter->open_channel(), true}));
+      m.clients.push_back(
+          std::make_unique<TcpClient>(TcpClient{std::move(s), m.copter->open_channel(gcs_channel_options(*m.copter)), true}));
     }
   }
 
@@ -73,6 +93,7 @@ struct GcsLinks::Impl {
         m.copter->receive(c->channel, std::span<const uint8_t>(buf.data(), n));
       }
       // outbound: the frames the flight controller produced for this client
+      warn_if_dropping(m, c->channel, c->warned, "TCP client");
       auto& out = m.copter->outbox(c->channel);
       if (c->open && !out.empty()) {
         asio::error_code ec;
@@ -103,6 +124,7 @@ struct GcsLinks::Impl {
       for (auto& m : mavs) m.copter->receive(m.udp_channel, std::span<const uint8_t>(buf.data(), n));
     }
     for (auto& m : mavs) {
+      warn_if_dropping(m, m.udp_channel, m.udp_warned, "UDP link");
       auto& out = m.copter->outbox(m.udp_channel);
       out.for_each_frame([&](std::span<const uint8_t> f) {
         asio::error_code ec;
@@ -147,7 +169,7 @@ GcsLinks::GcsLinks(engine::Simulation& sim, const GcsOptions& o) : impl_(std::ma
     k.udp_peer = udp::endpoint(host, static_cast<uint16_t>(port));
     k.udp_socket = std::make_unique<udp::socket>(k.io, udp::endpoint(udp::v4(), 0));
     k.udp_socket->non_blocking(true);
-    for (auto& m : k.mavs) m.udp_channel = m.copter->open_channel();
+    for (auto& m : k.mavs) m.udp_channel = m.copter->open_channel(gcs_channel_options(*m.copter));
   }
 }
 

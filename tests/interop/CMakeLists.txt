@@ -42,7 +42,8 @@ set(interop_tests
   commands:120
   clients:120
   tlog:120
-  mission_flight:240)
+  mission_flight:240
+  signing:120)
 foreach(entry IN LISTS interop_tests)
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)

@@ -3,8 +3,10 @@
 // its cascaded controllers and flight modes, and a MAVLink server. It is commanded and observed ONLY through
 // MAVLink frames on its channels (agent, ground stations); truth() is for the engine's logs and the network model.
 // Time comes only from step(now); there is no wall clock, no thread and no randomness.
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -43,6 +45,29 @@ struct CopterConfig {
   double initial_yaw_deg = 0.0;
   double loop_rate_hz = 400.0;    // controller and physics rate; step() is called at this rate
   std::vector<std::pair<std::string, double>> param_overrides;  // ArduPilot names, applied at boot
+  /// MAVLink 2 signing secret (mavlink.md §3), checked on channels opened with require_signing; none = no signing.
+  std::optional<std::array<uint8_t, 32>> signing_key;
+};
+
+/// How one MAVLink link treats message signing (ArduPilot's behaviour with a signing key loaded).
+struct ChannelOptions {
+  /// Needs CopterConfig::signing_key. Incoming frames must carry a valid signature with a fresh timestamp: unsigned
+  /// (except RADIO_STATUS, which radios inject unsigned), wrongly signed, replayed and too old frames are dropped and
+  /// counted. Once a valid signed frame has arrived, everything sent on the link is signed with its link id.
+  /// Ground-station links set this when a key is configured. The agent's link does not: it models the companion MCU
+  /// wired to the flight controller inside the airframe (a serial port no third party can inject into), and the
+  /// agent's code must keep working unchanged against autopilots that do not sign.
+  bool require_signing = false;
+};
+
+/// Per-channel signing counters (all zero on a channel that does not require signing).
+struct SigningStats {
+  uint64_t accepted = 0;          // validly signed frames handled
+  uint64_t unsigned_dropped = 0;  // unsigned frames (v1 or v2) dropped
+  uint64_t bad_signature = 0;
+  uint64_t replayed = 0;          // timestamp not newer than the last one of that (sysid, compid, link id)
+  uint64_t too_old = 0;           // timestamp more than a minute behind the vehicle's signing clock
+  uint64_t dropped() const { return unsigned_dropped + bad_signature + replayed + too_old; }
 };
 
 class Copter {
@@ -56,8 +81,12 @@ class Copter {
   Copter& operator=(const Copter&) = delete;
 
   using ChannelId = int;
-  /// Opens a MAVLink link (agent or a ground-station client); ids are never reused.
-  ChannelId open_channel();
+  /// Opens a MAVLink link (agent or a ground-station client); ids are never reused. require_signing without a
+  /// signing key in the config is a programming error (asserts).
+  ChannelId open_channel(const ChannelOptions& options = {});
+  bool has_signing_key() const;
+  /// Signing counters of an open channel (zeros for unknown ids).
+  SigningStats signing_stats(ChannelId) const;
   /// Closes a link; its unread outbox is dropped. Unknown ids are ignored.
   void close_channel(ChannelId);
   /// Raw bytes from the client (any framing, split frames fine); parsed at the next step().

@@ -1,5 +1,6 @@
 #pragma once
 // The typed scenario: parsed and validated once from YAML (see docs/scenario-format.md), immutable after.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -38,6 +39,9 @@ struct ScenarioConfig {
   std::string network_model = "range";
   Settings network{"network"};
   std::vector<VehicleConfig> vehicles;  // sorted by id, ids unique
+  /// MAVLink 2 signing secret for every vehicle (`signing_key: <64 hex digits>`): ground-station links then accept
+  /// only frames signed with it. None = no signing.
+  std::optional<std::array<uint8_t, 32>> signing_key;
 };
 
 /// `--set key=value` overrides, applied to the YAML tree before validation ("network.range_m=80",
@@ -54,6 +58,8 @@ ScenarioConfig load_scenario(const std::string& path, const std::vector<Override
 ScenarioConfig parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
                               const std::vector<Override>& overrides = {},
                               std::optional<uint64_t> seed_override = std::nullopt);
+/// 64 hex digits (either case) -> the 32-byte signing key they spell; nullopt for any other text.
+std::optional<std::array<uint8_t, 32>> parse_signing_key_hex(const std::string& hex);
 /// Reads an ArduPilot .parm file ("NAME VALUE" or "NAME,VALUE", '#' comments).
 std::vector<std::pair<std::string, double>> load_parm_file(const std::string& path);
 
