@@ -17,9 +17,11 @@ vehicles:
     north_m: 0
     mission: takeoff-loiter-land
     params: {altitude_m: 5, east_m: 5, loiter_s: 20, notify: 2}
-  - count: 2             # MAVs 2 and 3: same mission, started by the previous MAV's message
-    id: 2
+  - id: 2
     north_m: 9
-    spacing_north_m: 9
     mission: takeoff-loiter-land
-    params: {altitude_m: 5, east_m: 5, loiter_s: 20, wait_for_message: true}
+    params: {altitude_m: 5, east_m: 5, loiter_s: 20, wait_for_message: true, notify: 3}
+  - id: 3
+    north_m: 18
+    mission: takeoff-loiter-land
+    params: {altitude_m: 5, east_m: 5, loiter_s: 20, wait_for_message: true, notify: 0}   # the last MAV tells no one

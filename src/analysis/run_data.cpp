@@ -1,5 +1,6 @@
 #include "skyweave/analysis/run_data.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -94,7 +95,7 @@ RunData load_run(const std::string& dir) {
     p.size_bytes = std::stoul(c[3]);
     p.tx_time_s = std::stod(c[4]);
     p.rx_time_s = opt_double(c[5]);
-    p.distance_m = std::stod(c[7]);
+    p.distance_m = c[7].empty() ? NAN : std::stod(c[7]);
     if (c.size() > 8) p.rss_dbm = opt_double(c[8]);
     if (c.size() > 10 && !c[10].empty()) p.hops = std::stoi(c[10]);
     r.packets.push_back(p);

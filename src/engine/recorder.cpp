@@ -61,7 +61,9 @@ void Recorder::packet(const net::PacketRecord& r) {
   std::fprintf(f, "%" PRIu64 ",%u,%u,%zu,%.6f,", r.packet_id, static_cast<unsigned>(r.src), static_cast<unsigned>(r.dst),
                r.size_bytes, r.tx_time.seconds());
   if (r.rx_time) std::fprintf(f, "%.6f", r.rx_time->seconds());
-  std::fprintf(f, ",%d,%.3f,", r.delivered() ? 1 : 0, r.distance_m);
+  std::fprintf(f, ",%d,", r.delivered() ? 1 : 0);
+  put_optional_double(f, r.distance_m, "%.3f");  // NaN when the destination is not in the scenario
+  std::fputc(',', f);
   put_optional_double(f, r.rss_dbm, "%.2f");
   std::fputc(',', f);
   put_optional_double(f, r.snr_db, "%.2f");

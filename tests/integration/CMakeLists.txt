@@ -1,7 +1,7 @@
 if(NOT TARGET skyweave_engine)
   return()
 endif()
-add_executable(skyweave_integration_tests run_helpers.cpp three_mav_test.cpp)
+add_executable(skyweave_integration_tests run_helpers.cpp three_mav_test.cpp fly_mission_test.cpp)
 skyweave_target_defaults(skyweave_integration_tests)
 target_link_libraries(skyweave_integration_tests PRIVATE skyweave::engine skyweave::analysis GTest::gtest_main)
 if(TARGET skyweave_net_ns3)

@@ -75,8 +75,11 @@ TEST_F(ThreeMav, ClimbDescentAndLoiterTimesAreArduCopterLike) {
     const double loiter_start = first_event(*run_, m, "loiter_start");
     const double loiter_end = first_event(*run_, m, "loiter_end");
     EXPECT_NEAR(loiter_end - loiter_start, 20.0, 0.2);
-    for (const auto& [t, a] : alt[m])
-      if (t > loiter_start && t < loiter_end) ASSERT_NEAR(a, 5.0, 0.5) << "t=" << t;
+    for (const auto& [t, a] : alt[m]) {
+      if (t > loiter_start && t < loiter_end) {
+        ASSERT_NEAR(a, 5.0, 0.5) << "t=" << t;
+      }
+    }
 
     const double touchdown = first_event(*run_, m, "LAND");
     EXPECT_GE(touchdown - loiter_end, 9.0);
