@@ -54,7 +54,7 @@ void BM_SwarmHover(benchmark::State& state) {
   }
   state.counters["x_real_time"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
   state.counters["mav_steps_per_s"] = benchmark::Counter(sim_s * 400.0 * n, benchmark::Counter::kIsRate);
-  state.counters["MiB_per_mav"] = (after_setup - before) / n;
+  state.counters["KiB_per_mav"] = (after_setup - before) * 1024.0 / n;
   state.counters["airborne"] = static_cast<double>(sim.progress().airborne);
   std::filesystem::remove_all(o.out_dir);
 }
