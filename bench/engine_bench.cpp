@@ -34,6 +34,7 @@ engine::ScenarioConfig swarm(int n, const std::string& network) {
 
 void BM_SwarmHover(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  const unsigned threads = static_cast<unsigned>(state.range(1));
   agent::MissionRegistry missions;
   agent::register_builtin_missions(missions);
   net::NetworkRegistry networks;
@@ -41,6 +42,7 @@ void BM_SwarmHover(benchmark::State& state) {
   engine::RunOptions o;
   o.out_dir = std::filesystem::temp_directory_path().string() + "/skyweave-bench-" + std::to_string(getpid());
   o.write_tlogs = false;
+  o.threads = threads;
   const double before = rss_mib();
   engine::Simulation sim(swarm(n, "range"), missions, networks, o);
   // fly everyone up first so the measured part is steady flight with telemetry
@@ -58,6 +60,13 @@ void BM_SwarmHover(benchmark::State& state) {
   state.counters["airborne"] = static_cast<double>(sim.progress().airborne);
   std::filesystem::remove_all(o.out_dir);
 }
-BENCHMARK(BM_SwarmHover)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SwarmHover)
+    ->ArgNames({"mavs", "threads"})
+    ->Args({10, 1})
+    ->Args({100, 1})
+    ->Args({100, 2})
+    ->Args({1000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

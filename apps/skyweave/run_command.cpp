@@ -8,6 +8,7 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "registries.hpp"
 #include "skyweave/engine/simulation.hpp"
@@ -64,6 +65,8 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--set", a.sets, "Override a scenario field: key=value (e.g. network.range_m=80); repeatable");
   cmd.add_flag("--quiet", a.quiet, "No progress line");
   cmd.add_flag("--no-tlog", a.no_tlog, "Do not write mav-<id>.tlog files");
+  cmd.add_option("--threads", a.threads, "Threads for stepping flight controllers: auto or N (results are identical)")
+      ->default_val("1");
   cmd.add_option("--gcs", a.gcs_udp, "Also share one UDP link with a ground station: udp:HOST:PORT (QGroundControl: udp:127.0.0.1:14550)");
   cmd.add_option("--gcs-tcp-port", a.gcs_tcp_port, "TCP base port: MAV i listens on BASE + 10*(i-1) (default 5760, as ArduPilot SITL)");
   cmd.add_option("--gcs-bind", a.gcs_bind, "Address the ground-station TCP ports bind to (default 127.0.0.1)");
@@ -105,6 +108,14 @@ int run_scenario(const RunArgs& a) {
     engine::RunOptions opts;
     opts.out_dir = a.out_dir.empty() ? default_out_dir(sc.name) : a.out_dir;
     opts.write_tlogs = !a.no_tlog;
+    if (a.threads == "auto") {
+      opts.threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+    } else {
+      char* end = nullptr;
+      const long n = std::strtol(a.threads.c_str(), &end, 10);
+      if (*end != '\0' || n < 1 || n > 64) throw ConfigError("--threads: expected auto or 1..64, got '" + a.threads + "'");
+      opts.threads = static_cast<unsigned>(n);
+    }
     engine::Simulation sim(sc, reg.missions, reg.networks, opts);
 
     std::signal(SIGINT, on_signal);

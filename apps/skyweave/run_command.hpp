@@ -15,6 +15,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   bool quiet = false;
   bool no_tlog = false;
+  std::string threads = "1";
   std::string gcs_udp;            // --gcs udp:HOST:PORT
   std::optional<int> gcs_tcp_port; // --gcs-tcp-port BASE
   std::string gcs_bind = "127.0.0.1";

@@ -5,7 +5,7 @@ foreach(dep skyweave_agent skyweave_net skyweave_autopilot skyweave_mavlink)
   endif()
 endforeach()
 skyweave_add_component(engine
-  SOURCES scenario_loader.cpp simulation.cpp agent_host.cpp recorder.cpp
+  SOURCES scenario_loader.cpp simulation.cpp agent_host.cpp recorder.cpp worker_pool.cpp
   PUBLIC_DEPS skyweave::core skyweave::agent skyweave::net skyweave::autopilot skyweave::mavlink
-  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json
-  TESTS scenario_loader_test.cpp)
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
+  TESTS scenario_loader_test.cpp simulation_threads_test.cpp)

@@ -6,6 +6,7 @@
 
 #include "agent_host.hpp"
 #include "recorder.hpp"
+#include "worker_pool.hpp"
 #include "skyweave/agent/agent.hpp"
 #include "skyweave/autopilot/copter.hpp"
 #include "skyweave/core/assert.hpp"
@@ -17,6 +18,8 @@
 namespace skyweave::engine {
 namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
+// below this many MAVs a tick's autopilot work is too small to pay for waking threads
+constexpr size_t kParallelMinMavs = 16;
 }
 
 /// The paper's MAV object: one flight controller, one agent, and the MAVLink link between them.
@@ -132,6 +135,7 @@ Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegis
     c.by_id[v.id] = mav.get();
     c.mavs.push_back(std::move(mav));
   }
+  if (options_.threads > 1 && c.mavs.size() >= kParallelMinMavs) pool_ = std::make_unique<WorkerPool>(options_.threads);
   for (auto& m : c.mavs) {
     net::NodeState s;
     s.position_ned_m = m->position_scenario_ned();
@@ -203,15 +207,23 @@ bool Simulation::step() {
   }
   for (LiveLink* l : live_links_) l->exchange(t);
 
-  // 3. autopilot: commands in, one control + physics step
-  for (auto& m : c.mavs) {
-    mavlink::FrameBuffer& to_fc = m->host().to_flight_controller();
-    if (!to_fc.empty()) {
-      if (m->tlog) to_fc.for_each_frame([&](std::span<const uint8_t> f) { m->tlog->write(kSimEpochUnixUs + t.micros(), f); });
-      m->copter().receive(m->agent_channel(), to_fc.bytes());
-      to_fc.clear();
+  // 3. autopilot: commands in, one control + physics step (each MAV touches only its own state)
+  auto step_range = [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      MavObject& m = *c.mavs[i];
+      mavlink::FrameBuffer& to_fc = m.host().to_flight_controller();
+      if (!to_fc.empty()) {
+        if (m.tlog) to_fc.for_each_frame([&](std::span<const uint8_t> f) { m.tlog->write(kSimEpochUnixUs + t.micros(), f); });
+        m.copter().receive(m.agent_channel(), to_fc.bytes());
+        to_fc.clear();
+      }
+      m.copter().step(t);
     }
-    m->copter().step(t);
+  };
+  if (pool_) {
+    pool_->run(c.mavs.size(), step_range);
+  } else {
+    step_range(0, c.mavs.size());
   }
 
   // 4. network: true positions, then this tick's packets (tx time t)

@@ -11,6 +11,7 @@
 //                = the agent's send time + one loop period (the NCU-to-radio latency), always after t
 //   5. Record    telemetry rows, flight events, packet records (read-only)
 // MAVs are visited in id order in every phase, so results never depend on container iteration order.
+// Phase 3 alone may run on several threads (RunOptions::threads): each MAV writes only its own state.
 #include <functional>
 #include <map>
 #include <memory>
@@ -36,6 +37,7 @@ namespace skyweave::engine {
 struct RunOptions {
   std::string out_dir;     // run folder; created if missing
   bool write_tlogs = true;
+  unsigned threads = 1;    // threads for the autopilot phase (results are identical for any count)
 };
 
 /// A snapshot for progress displays.
@@ -62,6 +64,7 @@ class LiveLink {
 
 class MavObject;
 class Recorder;
+class WorkerPool;
 
 class Simulation {
  public:
@@ -102,6 +105,7 @@ class Simulation {
   struct Core;
   std::unique_ptr<Core> core_;
   std::vector<LiveLink*> live_links_;
+  std::unique_ptr<WorkerPool> pool_;
 };
 
 }  // namespace skyweave::engine

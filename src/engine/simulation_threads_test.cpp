@@ -1,0 +1,71 @@
+// The autopilot phase on several threads gives byte-identical outputs to one thread.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "skyweave/agent/builtin_missions.hpp"
+#include "skyweave/engine/simulation.hpp"
+#include "skyweave/net/registry.hpp"
+#include "worker_pool.hpp"
+
+namespace skyweave::engine {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string run(unsigned threads) {
+  agent::MissionRegistry missions;
+  agent::register_builtin_missions(missions);
+  net::NetworkRegistry networks;
+  net::register_builtin_network_models(networks);
+  const auto sc = parse_scenario(
+      "name: t\nseed: 3\nduration_s: 20\nnetwork: {model: range, range_m: 30}\nvehicles:\n"
+      "  - count: 24\n    spacing_north_m: 6\n    spacing_east_m: 6\n    columns: 6\n    mission: takeoff-loiter-land\n"
+      "    params: {altitude_m: 4, east_m: 3, loiter_s: 5}\n",
+      "t.yaml");
+  RunOptions o;
+  o.out_dir = ::testing::TempDir() + "/sw-threads-" + std::to_string(getpid()) + "-" + std::to_string(threads);
+  std::filesystem::remove_all(o.out_dir);
+  o.threads = threads;
+  Simulation sim(sc, missions, networks, o);
+  while (sim.step()) {
+  }
+  sim.finish(0.0);
+  EXPECT_GT(sim.progress().packets_sent, 0u);
+  return o.out_dir;
+}
+
+TEST(SimulationThreads, TwoThreadsGiveTheSameBytesAsOne) {
+  const std::string one = run(1), two = run(2), three = run(3);
+  for (const char* f : {"events.csv", "telemetry.csv", "packets.csv", "mav-7.tlog"}) {
+    const std::string a = slurp(one + "/" + f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, slurp(two + "/" + f)) << f;
+    EXPECT_EQ(a, slurp(three + "/" + f)) << f;
+  }
+}
+
+TEST(WorkerPool, CoversEveryIndexExactlyOnce) {
+  for (unsigned threads : {1u, 2u, 4u}) {
+    WorkerPool pool(threads);
+    for (size_t n : {0u, 1u, 3u, 100u}) {
+      std::vector<int> hits(n, 0);
+      for (int rep = 0; rep < 50; ++rep)
+        pool.run(n, [&](size_t b, size_t e) {
+          for (size_t i = b; i < e; ++i) ++hits[i];
+        });
+      for (size_t i = 0; i < n; ++i) ASSERT_EQ(hits[i], 50) << "threads " << threads << " n " << n << " i " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace skyweave::engine
