@@ -17,6 +17,7 @@ using testing::ms;
 
 // 200 broadcasts 1 -> 2, 20 ms apart (a 1 Mb/s frame lasts 8.8 ms), counted at node 2
 size_t received_of_200(WifiConfig c, uint64_t seed, double distance_m = 1.0) {
+  c.header_bytes = 0;  // the reference tables count 1014-byte UDP payloads
   Harness h(make_wifi_model(c, RngStreams(seed)));
   h.add(1, Vec3(0, 0, 0));
   h.add(2, Vec3(distance_m, 0, 0));

@@ -38,6 +38,10 @@ WifiConfig wifi_config_from_settings(const Settings& s) {
   if (!parsed) s.fail("rate", "'" + rate + "' is not an 802.11b DSSS rate (1, 2, 5.5, 11 or DsssRate1Mbps ... DsssRate11Mbps)");
   c.rate = *parsed;
 
+  const long long header = s.get_int("header_bytes", static_cast<long long>(c.header_bytes));
+  if (header < 0 || header > 65000) s.fail("header_bytes", "must be in [0, 65000]");
+  c.header_bytes = static_cast<size_t>(header);
+
   c.preamble_detection = s.get_bool("preamble_detection", c.preamble_detection);
   c.preamble_min_rssi_dbm = s.get_double_in("preamble_min_rssi_dbm", c.preamble_min_rssi_dbm, -300.0, 100.0);
   c.preamble_snr_threshold_db = s.get_double_in("preamble_snr_threshold_db", c.preamble_snr_threshold_db, -100.0, 100.0);

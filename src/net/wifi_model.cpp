@@ -1,6 +1,8 @@
 // NetworkModel interface of the built-in 802.11b model: nodes, submits, the event loop and packet records.
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "skyweave/core/assert.hpp"
 #include "wifi_model_impl.hpp"
@@ -12,6 +14,36 @@ std::unique_ptr<NetworkModel> make_wifi_model(const WifiConfig& config, const Rn
 }
 
 namespace detail {
+namespace {
+
+// Sorts by a key that is unique within the batch (each (packet, receiver) is final once), so an unstable
+// sort of (key, index) pairs gives exactly the stable order, without moving the large rows around more than
+// once. `keys` and `out` are scratch buffers kept between calls.
+template <class Row, class Key, class KeyOf>
+void sort_rows(std::vector<Row>& rows, std::vector<std::pair<Key, size_t>>& keys, std::vector<Row>& out, KeyOf key_of) {
+  if (rows.size() < 2) return;
+  keys.clear();
+  bool sorted = true;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    keys.emplace_back(key_of(rows[i]), i);
+    sorted = sorted && (i == 0 || !(keys[i].first < keys[i - 1].first));
+  }
+  if (sorted) return;
+  std::sort(keys.begin(), keys.end());
+  out.clear();
+  for (const auto& [key, i] : keys) out.push_back(rows[i]);
+  rows.swap(out);
+}
+
+}  // namespace
+
+void WifiModel::sort_deliveries(std::vector<Delivery>& v) {
+  sort_rows(v, delivery_keys_, delivery_scratch_, [](const Delivery& d) { return std::tuple(d.rx_time, d.packet_id, d.dst); });
+}
+
+void WifiModel::sort_records(std::vector<PacketRecord>& v) {
+  sort_rows(v, record_keys_, record_scratch_, [](const PacketRecord& r) { return std::pair(r.packet_id, r.dst); });
+}
 
 WifiModel::WifiModel(const WifiConfig& config, const RngStreams& streams)
     : config_(config),
@@ -19,11 +51,12 @@ WifiModel::WifiModel(const WifiConfig& config, const RngStreams& streams)
       noise_w_(noise_floor_w(config.noise_bandwidth_hz, config.noise_figure_db)),
       drop_below_dbm_(config.rx_sensitivity_dbm + ratio_to_db(22.0 / 20.0)),
       cca_ed_w_(dbm_to_w(config.cca_ed_threshold_dbm)),
-      cca_sensitivity_w_(dbm_to_w(config.cca_sensitivity_dbm)) {}
+      cca_sensitivity_w_(dbm_to_w(config.cca_sensitivity_dbm)),
+      undetectable_below_w_(dbm_to_w(config.preamble_min_rssi_dbm) * (1.0 - 1e-9)) {}
 
 void WifiModel::add_node(MavId id, const NodeState& initial) {
-  if (auto it = index_.find(id); it != index_.end()) {
-    nodes_[it->second].state = initial;
+  if (const NodeIndex i = index_of(id); i != kNoNode) {
+    nodes_[i].state = initial;
     return;
   }
   Node node;
@@ -33,43 +66,47 @@ void WifiModel::add_node(MavId id, const NodeState& initial) {
   node.backoff_rng = streams_.derive("net/wifi/backoff", id);
   node.rx_rng = streams_.derive("net/wifi/rx", id);
   index_[id] = static_cast<NodeIndex>(nodes_.size());
+  if (slot_of_id_.size() <= id) slot_of_id_.resize(id + 1u, kNoNode);
+  slot_of_id_[id] = static_cast<NodeIndex>(nodes_.size());
   nodes_.push_back(std::move(node));
+  // rank of each node among all ids, for finding broadcast targets without a search
+  NodeIndex rank = 0;
+  for (const auto& [mav, idx] : index_) nodes_[idx].rank = rank++;
 }
 
 void WifiModel::update_node(MavId id, const NodeState& state) {
   // positions take effect for transmissions that start from now on
-  if (auto it = index_.find(id); it != index_.end()) nodes_[it->second].state = state;
+  if (const NodeIndex i = index_of(id); i != kNoNode) nodes_[i].state = state;
 }
 
 void WifiModel::submit(const Packet& packet) {
   Track track;
   track.packet = packet;
-  auto src = index_.find(packet.src);
-  auto add_target = [&](MavId dst) {
-    auto rx = index_.find(dst);
+  const NodeIndex src = index_of(packet.src);
+  auto add_target = [&](MavId dst, NodeIndex rx) {
     double distance_m = NAN;
-    if (src != index_.end() && rx != index_.end())
-      distance_m = (nodes_[rx->second].state.position_ned_m - nodes_[src->second].state.position_ned_m).norm();
+    if (src != kNoNode && rx != kNoNode) distance_m = (nodes_[rx].state.position_ned_m - nodes_[src].state.position_ned_m).norm();
     track.targets.push_back(Target{dst, distance_m});
   };
   if (packet.dst == kBroadcastId) {
+    track.targets.reserve(index_.size());
     for (const auto& [id, idx] : index_)
-      if (id != packet.src) add_target(id);
+      if (id != packet.src) add_target(id, idx);
   } else {
-    add_target(packet.dst);
+    add_target(packet.dst, index_of(packet.dst));
   }
   track.open = track.targets.size();
   const uint64_t id = packet.id;
-  SKYWEAVE_ASSERT(!tracks_.count(id), "packet ids must be unique");
-  tracks_.emplace(id, std::move(track));
+  auto [it, inserted] = tracks_.emplace(id, std::move(track));
+  SKYWEAVE_ASSERT(inserted, "packet ids must be unique");
 
   // unknown sender or receiver, or a packet to oneself: never on the air, lost at once
-  const bool unicast_ok = packet.dst == kBroadcastId || (index_.count(packet.dst) && packet.dst != packet.src);
-  if (src == index_.end() || !unicast_ok || tracks_.at(id).targets.empty()) {
+  const bool unicast_ok = packet.dst == kBroadcastId || (index_of(packet.dst) != kNoNode && packet.dst != packet.src);
+  if (src == kNoNode || !unicast_ok || it->second.targets.empty()) {
     lose_packet(id);
     return;
   }
-  push(std::max(packet.tx_time, now_), EventKind::Enqueue, src->second, id);
+  push(std::max(packet.tx_time, now_), EventKind::Enqueue, src, id);
 }
 
 void WifiModel::advance_to(SimTime until, std::vector<Delivery>& deliveries, std::vector<PacketRecord>& records) {
@@ -81,14 +118,8 @@ void WifiModel::advance_to(SimTime until, std::vector<Delivery>& deliveries, std
   }
   if (until > now_) now_ = until;
   // events already run in time order; ties by (packet id, receiver) for a stable documented order
-  std::stable_sort(out_deliveries_.begin(), out_deliveries_.end(), [](const Delivery& x, const Delivery& y) {
-    if (x.rx_time != y.rx_time) return x.rx_time < y.rx_time;
-    if (x.packet_id != y.packet_id) return x.packet_id < y.packet_id;
-    return x.dst < y.dst;
-  });
-  std::stable_sort(out_records_.begin(), out_records_.end(), [](const PacketRecord& x, const PacketRecord& y) {
-    return x.packet_id != y.packet_id ? x.packet_id < y.packet_id : x.dst < y.dst;
-  });
+  sort_deliveries(out_deliveries_);
+  sort_records(out_records_);
   deliveries.insert(deliveries.end(), out_deliveries_.begin(), out_deliveries_.end());
   records.insert(records.end(), out_records_.begin(), out_records_.end());
   out_deliveries_.clear();
@@ -100,19 +131,19 @@ void WifiModel::finish(SimTime, std::vector<PacketRecord>& records) {
   std::vector<uint64_t> open;
   for (const auto& [id, track] : tracks_) open.push_back(id);
   for (uint64_t id : open) lose_packet(id);
-  std::stable_sort(out_records_.begin(), out_records_.end(), [](const PacketRecord& x, const PacketRecord& y) {
-    return x.packet_id != y.packet_id ? x.packet_id < y.packet_id : x.dst < y.dst;
-  });
+  sort_records(out_records_);
   records.insert(records.end(), out_records_.begin(), out_records_.end());
   out_records_.clear();
   out_deliveries_.clear();
 }
 
 std::optional<TrafficCounters> WifiModel::counters(MavId id) const {
-  auto it = index_.find(id);
-  if (it == index_.end()) return std::nullopt;
-  return nodes_[it->second].counters;
+  const NodeIndex i = index_of(id);
+  if (i == kNoNode) return std::nullopt;
+  return nodes_[i].counters;
 }
+
+WifiModel::NodeIndex WifiModel::index_of(MavId id) const { return id < slot_of_id_.size() ? slot_of_id_[id] : kNoNode; }
 
 void WifiModel::push(SimTime at, EventKind kind, NodeIndex node, uint64_t a, uint64_t b) {
   events_.push(Event{at, next_seq_++, kind, node, a, b});
@@ -144,29 +175,33 @@ void WifiModel::finalize_target(uint64_t packet_id, MavId dst, std::optional<Sim
   Track& track = it->second;
   Target* t = find_target(track, dst);
   if (!t || t->done) return;
-  t->done = true;
+  emit_record(track, *t, rx_time);
+  if (track.open == 0) tracks_.erase(it);
+}
+
+void WifiModel::emit_record(Track& track, Target& t, std::optional<SimTime> rx_time) {
+  t.done = true;
   PacketRecord r;
-  r.packet_id = packet_id;
+  r.packet_id = track.packet.id;
   r.src = track.packet.src;
-  r.dst = dst;
+  r.dst = t.dst;
   r.size_bytes = track.packet.size_bytes();
   r.tx_time = track.packet.tx_time;
   r.rx_time = rx_time;
-  r.distance_m = t->distance_m;
-  r.rss_dbm = t->rss_dbm;
-  r.snr_db = t->snr_db;
+  r.distance_m = t.distance_m;
+  r.rss_dbm = t.rss_dbm;
+  r.snr_db = t.snr_db;
   r.hops = rx_time ? 1 : -1;
   out_records_.push_back(r);
-  if (--track.open == 0) tracks_.erase(it);
+  --track.open;
 }
 
 void WifiModel::lose_packet(uint64_t packet_id) {
   auto it = tracks_.find(packet_id);
   if (it == tracks_.end()) return;
-  std::vector<MavId> open;
-  for (const Target& t : it->second.targets)
-    if (!t.done) open.push_back(t.dst);
-  for (MavId dst : open) finalize_target(packet_id, dst, std::nullopt);
+  for (Target& t : it->second.targets)
+    if (!t.done) emit_record(it->second, t, std::nullopt);
+  tracks_.erase(it);
 }
 
 void WifiModel::deliver(NodeIndex rx, const Frame& frame, const Reception& r) {

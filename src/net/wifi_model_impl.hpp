@@ -2,10 +2,13 @@
 // Internal: the 802.11b discrete-event simulator behind make_wifi_model(). Split over three sources:
 // wifi_model.cpp (NetworkModel interface, event loop, records), wifi_phy.cpp (channel, signals, reception),
 // wifi_mac.cpp (DCF). Events run in (time, insertion seq) order; nothing iterates an unordered container.
+#include <algorithm>
 #include <deque>
 #include <map>
 #include <optional>
-#include <queue>
+#include <tuple>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "skyweave/net/wifi_airtime.hpp"
@@ -27,6 +30,7 @@ class WifiModel final : public NetworkModel {
 
  private:
   using NodeIndex = uint32_t;
+  static constexpr NodeIndex kNoNode = UINT32_MAX;
 
   enum class EventKind : uint8_t { Enqueue, Access, TxEnd, SignalStart, SignalEnd, DetectEnd, HeaderEnd, AckTimeout, SendAck, NavEnd };
   struct Event {
@@ -37,8 +41,46 @@ class WifiModel final : public NetworkModel {
     uint64_t a;  // meaning per kind: packet id, frame uid, generation counter
     uint64_t b;
   };
-  struct Later {
-    bool operator()(const Event& x, const Event& y) const { return x.time != y.time ? x.time > y.time : x.seq > y.seq; }
+  // Min-queue on (time, seq): a 4-ary heap (fewer levels than std::priority_queue's binary heap). (time, seq)
+  // is a total order, so any correct heap pops events in exactly the same order.
+  class EventQueue {
+   public:
+    bool empty() const { return heap_.empty(); }
+    const Event& top() const { return heap_.front(); }
+    void push(const Event& e) {
+      size_t i = heap_.size();
+      heap_.push_back(e);
+      while (i > 0) {
+        const size_t parent = (i - 1) / 4;
+        if (!before(e, heap_[parent])) break;
+        heap_[i] = heap_[parent];
+        i = parent;
+      }
+      heap_[i] = e;
+    }
+    void pop() {
+      const Event last = heap_.back();
+      heap_.pop_back();
+      const size_t n = heap_.size();
+      if (n == 0) return;
+      size_t i = 0;
+      for (;;) {
+        const size_t first = 4 * i + 1;
+        if (first >= n) break;
+        size_t best = first;
+        const size_t end = std::min(first + 4, n);
+        for (size_t c = first + 1; c < end; ++c)
+          if (before(heap_[c], heap_[best])) best = c;
+        if (!before(heap_[best], last)) break;
+        heap_[i] = heap_[best];
+        i = best;
+      }
+      heap_[i] = last;
+    }
+
+   private:
+    static bool before(const Event& x, const Event& y) { return x.time != y.time ? x.time < y.time : x.seq < y.seq; }
+    std::vector<Event> heap_;
   };
 
   // --- channel ---
@@ -47,6 +89,8 @@ class WifiModel final : public NetworkModel {
     NodeIndex node;
     double power_w;
     double rss_dbm;
+    SimTime end;       // when it has passed that node
+    uint64_t end_seq;  // the SignalEnd event's sequence number, reserved at transmission start
   };
   struct Frame {
     FrameKind kind = FrameKind::Data;
@@ -92,6 +136,7 @@ class WifiModel final : public NetworkModel {
 
   struct Node {
     MavId id = 0;
+    NodeIndex rank = 0;  // position of id among all node ids (broadcast targets are in id order)
     NodeState state;
     // PHY
     bool transmitting = false;
@@ -138,7 +183,11 @@ class WifiModel final : public NetworkModel {
   void dispatch(const Event& e);
   Target* find_target(Track& track, MavId dst);
   void finalize_target(uint64_t packet_id, MavId dst, std::optional<SimTime> rx_time);
+  void emit_record(Track& track, Target& target, std::optional<SimTime> rx_time);  // marks it done
   void lose_packet(uint64_t packet_id);  // every open target of the packet
+  NodeIndex index_of(MavId id) const;    // kNoNode if unknown
+  void sort_deliveries(std::vector<Delivery>& v);
+  void sort_records(std::vector<PacketRecord>& v);
   void deliver(NodeIndex rx, const Frame& frame, const Reception& r);
 
   // wifi_phy.cpp
@@ -154,7 +203,8 @@ class WifiModel final : public NetworkModel {
   void refresh_energy(Node& node);
   void release_signal(uint64_t uid);
   bool is_busy(const Node& node) const;
-  double rss_dbm(const Node& from, const Node& to) const;
+  double rss_at_dbm(double distance_m) const;
+  Target* target_at(Track& track, const Node& tx, const Node& rx);
 
   // wifi_mac.cpp
   void medium_changed(NodeIndex n);
@@ -178,17 +228,24 @@ class WifiModel final : public NetworkModel {
   double drop_below_dbm_;  // rx sensitivity + 10 log10(22/20), as YansWifiChannel
   double cca_ed_w_;
   double cca_sensitivity_w_;
+  double undetectable_below_w_;  // a hair under the preamble gate's minimum RSSI (no rounding-edge cases)
 
   SimTime now_;
   uint64_t next_seq_ = 0;
   uint64_t next_frame_uid_ = 1;
-  std::priority_queue<Event, std::vector<Event>, Later> events_;
+  EventQueue events_;
   std::vector<Node> nodes_;
-  std::map<MavId, NodeIndex> index_;
-  std::map<uint64_t, Frame> frames_;
+  std::map<MavId, NodeIndex> index_;     // in id order
+  std::vector<NodeIndex> slot_of_id_;     // MavId -> index (kNoNode), for lookups
+  std::unordered_map<uint64_t, Frame> frames_;  // by uid; looked up, never iterated
   std::map<uint64_t, Track> tracks_;
   std::vector<Delivery> out_deliveries_;
   std::vector<PacketRecord> out_records_;
+  // scratch for sorting the outputs
+  std::vector<std::pair<std::tuple<SimTime, uint64_t, MavId>, size_t>> delivery_keys_;
+  std::vector<std::pair<std::pair<uint64_t, MavId>, size_t>> record_keys_;
+  std::vector<Delivery> delivery_scratch_;
+  std::vector<PacketRecord> record_scratch_;
 };
 
 }  // namespace skyweave::net::detail

@@ -20,6 +20,7 @@ using testing::us;
 WifiConfig config(DsssRate rate) {
   WifiConfig c;
   c.rate = rate;
+  c.header_bytes = 0;  // packet sizes below are UDP payloads (1014 -> 1078-byte MPDU)
   return c;
 }
 
@@ -48,6 +49,21 @@ TEST(WifiModel, BroadcastOnIdleMediumTimingAndFields) {
   EXPECT_NEAR(h.records[1].rss_dbm, 16.0206 - 46.6777 - 30.0 * std::log10(20.0), 1e-9);
   EXPECT_EQ(h.model().counters(1)->data_tx_packets, 1u);
   EXPECT_EQ(h.model().counters(1)->data_tx_bytes, 1014u);
+}
+
+TEST(WifiModel, DefaultHeaderIsTheNs3WireHeader) {
+  // by default a 992-byte packet is a 1014-byte UDP payload (22-byte wire header), as the ns-3 backend sends it
+  WifiConfig c;
+  c.rate = DsssRate::k11Mbps;
+  EXPECT_EQ(wifi_config_from_settings(Settings("network")).header_bytes, 22u);
+  Harness h = make(c);
+  h.add(1, Vec3(0, 0, 0));
+  h.add(2, Vec3(10, 0, 0));
+  h.send(ms(0), 1, kBroadcastId, 992);
+  h.run_until(ms(5));
+  ASSERT_EQ(h.deliveries.size(), 1u);
+  EXPECT_EQ(h.deliveries[0].rx_time, SimTime() + kDifs + dsss_frame_duration(1078, DsssRate::k11Mbps) + propagation_delay(10.0));
+  EXPECT_EQ(h.deliveries[0].payload->size(), 992u);
 }
 
 TEST(WifiModel, UnicastIsAckedAndSentOnce) {

@@ -29,10 +29,19 @@ Duration overlap(SimTime a0, SimTime a1, SimTime b0, SimTime b1) {
 
 }  // namespace
 
-double WifiModel::rss_dbm(const Node& from, const Node& to) const {
+double WifiModel::rss_at_dbm(double distance_m) const {
   if (config_.fixed_rss_dbm) return *config_.fixed_rss_dbm + config_.rx_gain_db;
-  const double d = (to.state.position_ned_m - from.state.position_ned_m).norm();
-  return config_.tx_power_dbm + config_.tx_gain_db + config_.rx_gain_db - path_loss_db(config_.propagation, d);
+  return config_.tx_power_dbm + config_.tx_gain_db + config_.rx_gain_db - path_loss_db(config_.propagation, distance_m);
+}
+
+WifiModel::Target* WifiModel::target_at(Track& track, const Node& tx, const Node& rx) {
+  // broadcast targets are every other node in id order: try the rank first, search if nodes came later
+  const bool broadcast = track.packet.dst == kBroadcastId;
+  if (broadcast) {
+    const size_t i = rx.rank - (rx.rank > tx.rank ? 1 : 0);
+    if (i < track.targets.size() && track.targets[i].dst == rx.id) return &track.targets[i];
+  }
+  return find_target(track, rx.id);
 }
 
 void WifiModel::start_tx(NodeIndex n, Frame frame) {
@@ -48,15 +57,16 @@ void WifiModel::start_tx(NodeIndex n, Frame frame) {
   }
   for (NodeIndex m = 0; m < nodes_.size(); ++m) {
     if (m == n) continue;
-    const double rss = rss_dbm(tx, nodes_[m]);
-    if (track)
-      if (Target* t = find_target(*track, nodes_[m].id); t && !t->done) t->rss_dbm = rss;
-    if (rss < drop_below_dbm_) continue;  // too weak to process: not even interference (YansWifiChannel)
     const double d = (nodes_[m].state.position_ned_m - tx.state.position_ned_m).norm();
+    const double rss = rss_at_dbm(d);
+    if (track)
+      if (Target* t = target_at(*track, tx, nodes_[m]); t && !t->done) t->rss_dbm = rss;
+    if (rss < drop_below_dbm_) continue;  // too weak to process: not even interference (YansWifiChannel)
     const SimTime arrive = now_ + propagation_delay(d);
     push(arrive, EventKind::SignalStart, m, uid, frame.plans.size());
-    push(arrive + frame.duration, EventKind::SignalEnd, m, uid);
-    frame.plans.push_back(SignalPlan{m, dbm_to_w(rss), rss});
+    // the end goes into the queue when the signal starts (a smaller heap); its sequence number is taken now,
+    // so events run in exactly the order they would have with an immediate push
+    frame.plans.push_back(SignalPlan{m, dbm_to_w(rss), rss, arrive + frame.duration, next_seq_++});
     frame.open_signals++;
   }
   push(now_ + frame.duration, EventKind::TxEnd, n, uid);
@@ -78,10 +88,14 @@ void WifiModel::on_signal_start(NodeIndex n, uint64_t uid, size_t plan) {
   Node& node = nodes_[n];
   const Frame& frame = frames_.at(uid);
   const SignalPlan& p = frame.plans.at(plan);
+  events_.push(Event{p.end, p.end_seq, EventKind::SignalEnd, n, uid, 0});
   close_chunk(node);
   node.signals.push_back(Signal{uid, p.power_w});
   refresh_energy(node);
-  if (!node.transmitting) {
+  // a signal clearly below the gate's minimum RSSI would fail detection whatever else arrives, and a stronger
+  // preamble replaces it within the window anyway: skip its detection (saves an event per far receiver)
+  const bool detectable = !config_.preamble_detection || p.power_w >= undetectable_below_w_;
+  if (!node.transmitting && detectable) {
     // an idle PHY starts detecting; during detection a stronger preamble takes over (ns-3 "packet switch")
     if (!node.rx || (node.rx->detecting && p.power_w > node.rx->power_w)) begin_detection(n, uid, frame, p.power_w, p.rss_dbm);
   }

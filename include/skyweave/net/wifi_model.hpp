@@ -28,6 +28,10 @@ struct WifiConfig {
   double noise_figure_db = 7.0;         // noise_figure_db
   double noise_bandwidth_hz = 20e6;     // noise_bandwidth_mhz: 20 = ns-3.37, 22 = Pei-Henderson convention
   DsssRate rate = DsssRate::k1Mbps;     // rate: 1, 2, 5.5, 11 or DsssRate11Mbps...; data and broadcast rate
+  // header_bytes: bytes in front of the application payload in each UDP datagram. 22 = the ns-3 backend's wire
+  // header (src/net_ns3/README.md), so a packet goes on the air as the same frame with either model; 0 = the
+  // packet size is the UDP payload (as in the Pei-Henderson tables).
+  size_t header_bytes = 22;
   bool preamble_detection = true;       // preamble_detection: ns-3 threshold model on/off
   double preamble_min_rssi_dbm = -82.0; // preamble_min_rssi_dbm
   double preamble_snr_threshold_db = 4.0;  // preamble_snr_threshold_db
