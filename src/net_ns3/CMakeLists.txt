@@ -3,12 +3,12 @@
 set(NET_NS3_SOURCES ns3_network_model.cpp ns3_topology.cpp ns3_attributes.cpp ns3_config.cpp frame_classifier.cpp
     wire_header.cpp)
 set(NET_NS3_TESTS wire_header_test.cpp ns3_config_test.cpp ns3_network_model_test.cpp ns3_routing_test.cpp
-    ns3_calibration_test.cpp)
+    ns3_calibration_test.cpp ns3_arp_test.cpp)
 set(NET_NS3_PUBLIC_DEPS skyweave::core)
 # register_ns3_network_model() needs the registry, which lives in the net component
 if(TARGET skyweave_net)
   list(APPEND NET_NS3_SOURCES ns3_registration.cpp)
-  list(APPEND NET_NS3_TESTS ns3_registration_test.cpp)
+  list(APPEND NET_NS3_TESTS ns3_registration_test.cpp cross_model_calibration_test.cpp)  # the last needs both models
   list(APPEND NET_NS3_PUBLIC_DEPS skyweave::net)
 else()
   message(STATUS "skyweave: net_ns3 built without register_ns3_network_model() until skyweave_net exists")

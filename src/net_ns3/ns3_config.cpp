@@ -76,6 +76,8 @@ std::string typed_value(const Settings& s, const TypedAttribute& t) {
 void reject_unsupported(const Settings& s) {
   if (s.has("noise_bandwidth_mhz") && s.get_double("noise_bandwidth_mhz", 20.0) != 20.0)
     s.fail("noise_bandwidth_mhz", "ns-3.37 always computes DSSS noise over 20 MHz");
+  if (s.has("header_bytes") && s.get_int("header_bytes", 22) != 22)
+    s.fail("header_bytes", "the ns-3 backend always sends skyweave's 22-byte wire header");
   for (const char* k : {"cw_min", "cw_max"})
     if (s.has(k)) s.fail(k, "ns-3.37 takes the contention window from the 802.11b standard (31..1023)");
 }
@@ -98,6 +100,8 @@ Ns3Config parse_ns3_config(const Settings& s) {
   if (routing == "aodv") c.routing = Ns3Routing::Aodv;
   if (routing == "dsdv") c.routing = Ns3Routing::Dsdv;
 
+  const std::string arp = s.get_choice("arp", "auto", {"auto", "static", "dynamic"});
+  c.static_arp = arp == "static" || (arp == "auto" && c.routing == Ns3Routing::None);
   c.pcap = s.get_bool("pcap", false);
   c.pcap_dir = s.get_string("pcap_dir", "");  // always read: the engine passes the run folder
   if (c.pcap && c.pcap_dir.empty()) s.fail("pcap", "pcap: true needs pcap_dir");

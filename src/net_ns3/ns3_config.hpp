@@ -6,6 +6,12 @@
 //   propagation: log-distance|friis|fixed (default log-distance, as YansWifiChannelHelper::Default());
 //     fixed_rss_dbm given => fixed (FixedRssLossModel)
 //   routing: none|olsr|aodv|dsdv (default none: direct links only)
+//   arp: auto|static|dynamic (default auto = static with routing none, dynamic with a routing protocol).
+//     static: every ARP cache holds all MAVs' addresses (no ARP frames, like the built-in model). dynamic:
+//     ns-3's ARP, whose unanswered resolutions mark the neighbour dead and drop every packet to it for
+//     ArpCache::DeadTimeout = 100 s (node-to-node lost whole stops to it); but ns-3's AODV needs it (with
+//     static entries end-to-end AODV delivered 15 of 252 packets instead of 246: it finds broken links
+//     through the ARP cache)
 //   pcap: bool, pcap_dir: path  radiotap pcap files <pcap_dir>/ns3-<node>-0.pcap (pcap_dir required if pcap)
 //   loss_timeout_s: packets not received this long after sending are recorded lost (default 30)
 //   tx_jitter_s: each send is delayed by a uniform [0, tx_jitter_s) draw from stream "net/ns3/jitter"
@@ -14,7 +20,8 @@
 //     tx_power_dbm tx_gain_db rx_gain_db noise_figure_db rx_sensitivity_dbm cca_ed_threshold_dbm
 //     cca_sensitivity_dbm preamble_min_rssi_dbm preamble_snr_threshold_db exponent reference_distance_m
 //     reference_loss_db frequency_hz system_loss min_loss_db fixed_rss_dbm queue_limit_packets
-//     queue_max_delay_ms retry_limit; noise_bandwidth_mhz may only be 20 (ns-3.37's DSSS noise width)
+//     queue_max_delay_ms retry_limit; noise_bandwidth_mhz may only be 20 (ns-3.37's DSSS noise width),
+//     header_bytes only 22 (the wire header, as the built-in model's default)
 //   attributes.<ns3::Type::Attribute>: value   any other construction-time ns-3 attribute default
 #include <string>
 #include <vector>
@@ -39,6 +46,7 @@ struct Ns3Config {
   bool preamble_detection = true;
   Ns3Propagation propagation = Ns3Propagation::LogDistance;
   Ns3Routing routing = Ns3Routing::None;
+  bool static_arp = true;  // arp: auto resolves to static without routing
   bool pcap = false;
   std::string pcap_dir;
   double loss_timeout_s = 30.0;

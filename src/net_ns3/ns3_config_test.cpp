@@ -38,6 +38,7 @@ TEST(Ns3Config, DefaultsLeaveNs3Alone) {
   EXPECT_TRUE(c.preamble_detection);
   EXPECT_EQ(c.propagation, Ns3Propagation::LogDistance);
   EXPECT_EQ(c.routing, Ns3Routing::None);
+  EXPECT_TRUE(c.static_arp);
   EXPECT_FALSE(c.pcap);
   EXPECT_DOUBLE_EQ(c.loss_timeout_s, 30.0);
   EXPECT_DOUBLE_EQ(c.tx_jitter_s, 0.0);
@@ -48,6 +49,7 @@ TEST(Ns3Config, ReadsModelKeys) {
   const Ns3Config c = parse_ns3_config(make({{"rate", "5.5"},
                                              {"preamble_detection", "false"},
                                              {"routing", "aodv"},
+                                             {"arp", "dynamic"},
                                              {"pcap", "true"},
                                              {"pcap_dir", "/tmp/run"},
                                              {"loss_timeout_s", "5"},
@@ -55,6 +57,9 @@ TEST(Ns3Config, ReadsModelKeys) {
   EXPECT_EQ(c.wifi_mode, "DsssRate5_5Mbps");
   EXPECT_FALSE(c.preamble_detection);
   EXPECT_EQ(c.routing, Ns3Routing::Aodv);
+  EXPECT_FALSE(c.static_arp);
+  EXPECT_FALSE(parse_ns3_config(make({{"routing", "olsr"}})).static_arp);  // auto: dynamic with routing
+  EXPECT_TRUE(parse_ns3_config(make({{"routing", "olsr"}, {"arp", "static"}})).static_arp);
   EXPECT_TRUE(c.pcap);
   EXPECT_EQ(c.pcap_dir, "/tmp/run");
   EXPECT_DOUBLE_EQ(c.loss_timeout_s, 5.0);
@@ -122,6 +127,8 @@ TEST(Ns3Config, BadValuesNameTheKeyAndLocation) {
             std::string::npos);
   EXPECT_NE(error_of(make({{"noise_bandwidth_mhz", "22"}})).find("20 MHz"), std::string::npos);
   EXPECT_EQ(error_of(make({{"noise_bandwidth_mhz", "20"}})), "");
+  EXPECT_NE(error_of(make({{"header_bytes", "0"}})).find("22-byte wire header"), std::string::npos);
+  EXPECT_EQ(error_of(make({{"header_bytes", "22"}})), "");
   EXPECT_NE(error_of(make({{"cw_min", "15"}})).find("'cw_min'"), std::string::npos);
 }
 

@@ -11,6 +11,7 @@
 #include <ns3/ipv4-list-routing.h>
 #include <ns3/ipv4-static-routing-helper.h>
 #include <ns3/mobility-helper.h>
+#include <ns3/neighbor-cache-helper.h>
 #include <ns3/olsr-helper.h>
 #include <ns3/propagation-delay-model.h>
 #include <ns3/propagation-loss-model.h>
@@ -139,6 +140,9 @@ Ns3Topology build_topology(const Ns3Config& cfg, const std::vector<MavId>& ids) 
     addresses.SetBase(ns3::Ipv4Address("10.1.0.0"), ns3::Ipv4Mask("255.255.0.0"), ns3::Ipv4Address(ids[i]));
     addresses.Assign(ns3::NetDeviceContainer(t.devices.Get(i)));
   }
+  // permanent ARP entries: no ARP frames, and no neighbour marked dead after unanswered requests (which in
+  // ns-3 drops everything to it for 100 s); the built-in model has no ARP either
+  if (cfg.static_arp) ns3::NeighborCacheHelper().PopulateNeighborCache(t.devices);
   assign_streams(cfg, wifi, t.nodes, t.devices, channel);
 
   ns3::UintegerValue ttl;
