@@ -4,6 +4,11 @@
 # distances swing between 20 and 60 m). MAV 1 sends 64-byte UDP datagrams to MAV 7 while it circles.
 # Run the four cases (1 and 100 packets/s, OLSR and AODV) with scripts/end-to-end, which also writes the
 # tables and plots. Needs the ns-3 backend (routing).
+#
+# Radio: UB-ANC's ns-3 set-up (1 Mb/s, Friis at ns-3's default 5.15 GHz, RxGain -10 dB). With ns-3.37's
+# -82 dBm preamble gate that reaches ~117 m: MAV k always hears k+1 and k+2 (20-100 m), sometimes k+3
+# (100-140 m), and MAV 1 never hears MAV 7 (>= 220 m). ns-3's default log-distance loss at 11 Mb/s reaches
+# only ~51.5 m, so all six 20-60 m links had to be up at once and 2-9 % of the packets arrived.
 name: end-to-end
 description: Paper's seven-MAV relay chain over ns-3 with OLSR or AODV
 seed: 1
@@ -11,7 +16,9 @@ duration_s: 900
 home: {lat_deg: 43.000755, lon_deg: -78.776023, alt_m: 180.0}
 network:
   model: ns3
-  rate: 11               # DSSS Mb/s
+  rate: 1                # DSSS Mb/s
+  propagation: friis
+  rx_gain_db: -10
   routing: olsr          # olsr | aodv | dsdv | none
   pcap: false
 vehicles:

@@ -1,24 +1,44 @@
 # End-to-end: cumulative packets over time (Fig. 11), bytes per MAV (Fig. 13), delay CDF (Fig. 14).
+# One panel per offered load in the time series (1 and 100 packets/s differ a hundredfold), one per case in
+# the overhead figure.
 set datafile separator ','
-set terminal svg size 900,500 dynamic font 'sans,11'
+set terminal svg size 1000,560 dynamic font 'sans,11'
 set grid
-set key outside right
+routings = 'olsr aodv'
+rates = '1 100'
 cases = 'olsr-1 olsr-100 aodv-1 aodv-100'
+
 set output outdir.'/e2e-timeseries.svg'
-set xlabel 'time (s)'; set ylabel 'packets (cumulative)'
-plot for [c in cases] outdir.'/'.c.'-timeseries.csv' using 1:4 with lines title c.' sent', \
-     for [c in cases] outdir.'/'.c.'-timeseries.csv' using 1:5 with lines dashtype 2 title c.' received'
+set multiplot layout 1,2 title 'MAV 1 -> MAV 7: packets sent and received (cumulative)'
+set key top left
+set xlabel 'time (s)'; set ylabel 'packets'
+do for [r in rates] {
+  set title (r.' packet/s')
+  plot for [p in routings] outdir.'/'.p.'-'.r.'-timeseries.csv' every ::1 using 1:4 with lines lw 2 title p.' sent', \
+       for [p in routings] outdir.'/'.p.'-'.r.'-timeseries.csv' every ::1 using 1:5 with lines lw 2 dashtype 2 title p.' received'
+}
+unset multiplot
+
 set output outdir.'/e2e-overhead.svg'
-set xlabel 'MAV'; set ylabel 'bytes transmitted'
-set style data histograms; set style histogram rowstacked; set style fill solid 0.8 border -1; set boxwidth 0.8
-set multiplot layout 1,4
+set multiplot layout 2,2 title 'Bytes put on the air per MAV (incl. retries and forwarding)'
+set style data histograms
+set style histogram rowstacked
+set style fill solid 0.8 border rgb 'black'
+set boxwidth 0.7
+set key top right
+set xlabel 'MAV'; set ylabel 'kB'
+set yrange [0:*]
 do for [c in cases] {
   set title c
-  plot outdir.'/'.c.'-overhead.csv' using 2:xtic(1) title 'data', '' using 3 title 'routing'
+  plot outdir.'/'.c.'-overhead.csv' every ::1 using ($2/1000):xtic(1) title 'data', '' every ::1 using ($3/1000) title 'routing'
 }
 unset multiplot
 unset style data
 set style data lines
+set yrange [*:*]
+
 set output outdir.'/e2e-delay-cdf.svg'
-set xlabel 'end-to-end delay (s)'; set ylabel 'CDF (lost = infinite)'; set logscale x; set yrange [0:1]
-plot for [c in cases] outdir.'/'.c.'-delay_cdf.csv' using 1:2 with steps title c
+set title 'End-to-end delay (lost packets count as infinite: each curve ends at its delivery ratio)'
+set key top left
+set xlabel 'end-to-end delay (s)'; set ylabel 'CDF'; set logscale x; set yrange [0:1]
+plot for [c in cases] outdir.'/'.c.'-delay_cdf.csv' every ::1 using 1:2 with steps lw 2 title c
