@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <malloc.h>
 #include <unistd.h>
 
 #include "skyweave/agent/builtin_missions.hpp"
@@ -17,12 +18,8 @@ namespace {
 
 using namespace skyweave;
 
-double rss_mib() {
-  std::ifstream in("/proc/self/statm");
-  long pages_total = 0, pages_rss = 0;
-  in >> pages_total >> pages_rss;
-  return static_cast<double>(pages_rss) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
+// heap bytes in use (glibc): exact, unlike RSS, which reuses pages freed by earlier benchmarks
+double heap_in_use_kib() { return static_cast<double>(mallinfo2().uordblks) / 1024.0; }
 
 engine::ScenarioConfig swarm(int n, const std::string& network) {
   std::string yaml = "name: bench\nseed: 1\nduration_s: 1e6\nstop_when_done: false\nnetwork: {model: " + network +
@@ -43,11 +40,11 @@ void BM_SwarmHover(benchmark::State& state) {
   o.out_dir = std::filesystem::temp_directory_path().string() + "/skyweave-bench-" + std::to_string(getpid());
   o.write_tlogs = false;
   o.threads = threads;
-  const double before = rss_mib();
+  const double before = heap_in_use_kib();
   engine::Simulation sim(swarm(n, "range"), missions, networks, o);
   // fly everyone up first so the measured part is steady flight with telemetry
   while (sim.now().seconds() < 15.0) sim.step();
-  const double after_setup = rss_mib();
+  const double after_setup = heap_in_use_kib();
   double sim_s = 0;
   for (auto _ : state) {
     const SimTime start = sim.now();
@@ -56,7 +53,7 @@ void BM_SwarmHover(benchmark::State& state) {
   }
   state.counters["x_real_time"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
   state.counters["mav_steps_per_s"] = benchmark::Counter(sim_s * 400.0 * n, benchmark::Counter::kIsRate);
-  state.counters["KiB_per_mav"] = (after_setup - before) * 1024.0 / n;
+  state.counters["KiB_per_mav"] = (after_setup - before) / n;
   state.counters["airborne"] = static_cast<double>(sim.progress().airborne);
   std::filesystem::remove_all(o.out_dir);
 }
@@ -65,6 +62,7 @@ BENCHMARK(BM_SwarmHover)
     ->Args({10, 1})
     ->Args({100, 1})
     ->Args({100, 2})
+    ->Args({1000, 1})
     ->Args({1000, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
