@@ -44,8 +44,8 @@ void Copter::Impl::handle_frame(Channel& ch, const mavlink::Frame& f) {
       return;
     }
     case mavlink::CommandLong::kId: {
-      const auto m = mavlink::decode<mavlink::CommandLong>(f);
-      if (!addressed_to_us(m->target_system, m->target_component)) return;
+      const auto m = decode_addressed<mavlink::CommandLong>(f);
+      if (!m) return;
       CommandRequest c;
       c.command = m->command;
       c.param1 = m->param1;
@@ -60,8 +60,8 @@ void Copter::Impl::handle_frame(Channel& ch, const mavlink::Frame& f) {
       return;
     }
     case mavlink::CommandInt::kId: {
-      const auto m = mavlink::decode<mavlink::CommandInt>(f);
-      if (!addressed_to_us(m->target_system, m->target_component)) return;
+      const auto m = decode_addressed<mavlink::CommandInt>(f);
+      if (!m) return;
       CommandRequest c;
       c.command = m->command;
       c.param1 = m->param1;
@@ -84,39 +84,33 @@ void Copter::Impl::handle_frame(Channel& ch, const mavlink::Frame& f) {
       return;
     }
     case mavlink::SetPositionTargetGlobalInt::kId: {
-      const auto m = mavlink::decode<mavlink::SetPositionTargetGlobalInt>(f);
-      if (addressed_to_us(m->target_system, m->target_component)) handle_set_position_target_global(*m);
+      if (const auto m = decode_addressed<mavlink::SetPositionTargetGlobalInt>(f)) handle_set_position_target_global(*m);
       return;
     }
     case mavlink::SetPositionTargetLocalNed::kId: {
-      const auto m = mavlink::decode<mavlink::SetPositionTargetLocalNed>(f);
-      if (addressed_to_us(m->target_system, m->target_component)) handle_set_position_target_local(*m);
+      if (const auto m = decode_addressed<mavlink::SetPositionTargetLocalNed>(f)) handle_set_position_target_local(*m);
       return;
     }
     case mavlink::RequestDataStream::kId: {
-      const auto m = mavlink::decode<mavlink::RequestDataStream>(f);
-      if (!addressed_to_us(m->target_system, m->target_component)) return;
+      const auto m = decode_addressed<mavlink::RequestDataStream>(f);
+      if (!m) return;
       ch.streams.request_stream(m->req_stream_id, m->req_message_rate, m->start_stop != 0, vehicle.now());
       return;
     }
     case mavlink::ParamRequestList::kId: {
-      const auto m = mavlink::decode<mavlink::ParamRequestList>(f);
-      if (addressed_to_us(m->target_system, m->target_component)) handle_param_request_list(ch);
+      if (const auto m = decode_addressed<mavlink::ParamRequestList>(f)) handle_param_request_list(ch);
       return;
     }
     case mavlink::ParamRequestRead::kId: {
-      const auto m = mavlink::decode<mavlink::ParamRequestRead>(f);
-      if (addressed_to_us(m->target_system, m->target_component)) handle_param_request_read(ch, *m);
+      if (const auto m = decode_addressed<mavlink::ParamRequestRead>(f)) handle_param_request_read(ch, *m);
       return;
     }
     case mavlink::ParamSet::kId: {
-      const auto m = mavlink::decode<mavlink::ParamSet>(f);
-      if (addressed_to_us(m->target_system, m->target_component)) handle_param_set(*m);
+      if (const auto m = decode_addressed<mavlink::ParamSet>(f)) handle_param_set(*m);
       return;
     }
     case mavlink::RcChannelsOverride::kId: {
-      const auto m = mavlink::decode<mavlink::RcChannelsOverride>(f);
-      if (addressed_to_us(m->target_system, m->target_component)) handle_rc_override(*m);
+      if (const auto m = decode_addressed<mavlink::RcChannelsOverride>(f)) handle_rc_override(*m);
       return;
     }
     case mavlink::ManualControl::kId: {

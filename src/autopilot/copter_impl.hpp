@@ -77,6 +77,13 @@ struct Copter::Impl {
   void step(SimTime now);
   void handle_frame(Channel& ch, const mavlink::Frame& f);
   bool addressed_to_us(uint8_t target_system, uint8_t target_component) const;
+  /// `f` decoded as M when it targets this vehicle (its target_system/target_component), else nullopt.
+  template <class M>
+  std::optional<M> decode_addressed(const mavlink::Frame& f) const {
+    auto m = mavlink::decode<M>(f);
+    if (m && !addressed_to_us(m->target_system, m->target_component)) m.reset();
+    return m;
+  }
   /// Sends `msg` on every open channel.
   template <class M>
   void broadcast(const M& msg) {

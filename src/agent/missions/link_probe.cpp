@@ -25,7 +25,7 @@ class LinkReceiver final : public Agent {
   }
 
   void on_tick(AgentContext& ctx) override {
-    if (climbing_ && ctx.mcu().telemetry().relative_alt_m >= altitude_m_ - 0.25) {
+    if (climbing_ && steps::reached_altitude(ctx.mcu().telemetry(), altitude_m_)) {
       climbing_ = false;
       hovering_ = true;
       ctx.lu().log("ready");
@@ -93,7 +93,7 @@ class LinkSender final : public Agent {
     const Telemetry& t = ctx.mcu().telemetry();
     switch (phase_) {
       case Phase::Climbing:
-        if (t.relative_alt_m >= altitude_m_ - 0.25 && t.has_position) {
+        if (steps::reached_altitude(t, altitude_m_) && t.has_position) {
           origin_ = t.position;
           begin_stop(ctx);
         }

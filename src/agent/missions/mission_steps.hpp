@@ -11,6 +11,13 @@ namespace skyweave::agent::steps {
 void guided_takeoff(AgentContext& ctx, double altitude_m, std::function<void()> accepted,
                     std::function<void(const std::string&)> failed);
 
+/// The take-off climb counts as done within this of the requested altitude (ArduCopter ends takeoff
+/// slightly below it too).
+inline constexpr double kAltitudeReachedTolerance_m = 0.25;
+inline bool reached_altitude(const Telemetry& t, double altitude_m) {
+  return t.relative_alt_m >= altitude_m - kAltitudeReachedTolerance_m;
+}
+
 /// The point `north_m`/`east_m` from `origin` (same altitude).
 GeoPoint offset(const GeoPoint& origin, double north_m, double east_m);
 

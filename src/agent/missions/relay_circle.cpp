@@ -43,7 +43,7 @@ class RelayCircle final : public Agent {
     const Telemetry& t = ctx.mcu().telemetry();
     switch (phase_) {
       case Phase::Climbing:
-        if (t.relative_alt_m >= altitude_m_ - 0.25 && t.has_position) {
+        if (steps::reached_altitude(t, altitude_m_) && t.has_position) {
           origin_ = t.position;
           centre_ = steps::offset(origin_, station_north_m_, station_east_m_);
           // enter the circle at its northern point

@@ -37,7 +37,7 @@ class TakeoffLoiterLand final : public Agent {
     const Telemetry& t = ctx.mcu().telemetry();
     switch (phase_) {
       case Phase::Climbing:
-        if (t.relative_alt_m >= altitude_m_ - 0.25) {
+        if (steps::reached_altitude(t, altitude_m_)) {
           phase_ = Phase::Transit;
           ctx.lu().log("reached_altitude", steps::metres(t.relative_alt_m));
           target_ = steps::offset(origin_, north_m_, east_m_);
