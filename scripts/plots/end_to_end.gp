@@ -42,3 +42,15 @@ set title 'End-to-end delay (lost packets count as infinite: each curve ends at 
 set key top left
 set xlabel 'end-to-end delay (s)'; set ylabel 'CDF'; set logscale x; set yrange [0:1]
 plot for [c in cases] outdir.'/'.c.'-delay_cdf.csv' every ::1 using 1:2 with steps lw 2 title c
+
+unset logscale x
+set output outdir.'/e2e-losses.svg'
+set title 'Fate of MAV 1 -> MAV 7 packets (share of those sent; loss reasons from ns-3 drop traces)'
+set style data histograms
+set style histogram rowstacked
+set style fill solid 0.85 border rgb 'black'
+set boxwidth 0.6
+set key outside right noenhanced
+set xlabel ''; set ylabel 'share of packets sent'; set yrange [0:1.02]
+plot outdir.'/loss_shares.csv' using 2:xtic(1) title columnhead(2) lc rgb '#2ca02c', \
+     for [i=3:11] '' using i title columnhead(i)

@@ -93,6 +93,8 @@ EndToEnd analyse_end_to_end(const RunData& run, MavId src, MavId dst) {
       rx_bytes += p.size_bytes;
       e.delays_s.push_back(*p.rx_time_s - p.tx_time_s);
       ++bins[static_cast<long>(std::floor(*p.rx_time_s))].received;
+    } else {
+      ++e.losses[{p.loss.empty() ? "unknown" : p.loss, p.lost_at}];
     }
   }
   if (e.sent == 0)
@@ -135,6 +137,15 @@ void write_end_to_end(const std::string& dir, const std::string& prefix, const E
     std::fprintf(f, "%u,%llu,%llu,%llu,%llu\n", static_cast<unsigned>(t.mav), static_cast<unsigned long long>(t.data_tx_bytes),
                  static_cast<unsigned long long>(t.routing_tx_bytes), static_cast<unsigned long long>(t.data_tx_packets),
                  static_cast<unsigned long long>(t.routing_tx_packets));
+  std::fclose(f);
+
+  f = open_out(dir + "/" + prefix + "losses.csv");
+  std::fprintf(f, "loss,lost_at,packets,share_of_sent\n");
+  for (const auto& [key, n] : e.losses) {
+    std::fprintf(f, "%s,", key.first.c_str());
+    if (key.second != 0) std::fprintf(f, "%u", static_cast<unsigned>(key.second));
+    std::fprintf(f, ",%llu,%.4f\n", static_cast<unsigned long long>(n), static_cast<double>(n) / static_cast<double>(e.sent));
+  }
   std::fclose(f);
 
   // lost packets count as infinite delay: the CDF plateaus at the delivery ratio

@@ -14,7 +14,7 @@ std::string make_run(const std::string& name, const std::string& events, const s
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/summary.json") << R"({"scenario":"x","sim_time_s":100,"network":{"model":"wifi","rate":"11","routing":"aodv"}})";
   std::ofstream(dir + "/events.csv") << "time_s,mav,event,detail\n" << events;
-  std::ofstream(dir + "/packets.csv") << "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops\n"
+  std::ofstream(dir + "/packets.csv") << "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops,loss,lost_at\n"
                                       << packets;
   if (!traffic.empty())
     std::ofstream(dir + "/traffic.csv") << "mav,data_tx_bytes,routing_tx_bytes,data_tx_packets,routing_tx_packets\n" << traffic;
@@ -41,8 +41,8 @@ TEST(LinkAnalysis, GroupsProbesByStop) {
 }
 
 TEST(EndToEndAnalysis, RatesDelaysAndLostAsInfinite) {
-  const auto dir = make_run("e2e", "", "1,1,7,100,10.0,10.05,1,200,,,6\n2,1,7,100,11.0,,0,200,,,\n3,1,7,100,12.0,12.02,1,200,,,6\n"
-                                       "4,1,7,100,13.0,13.5,1,200,,,6\n",
+  const auto dir = make_run("e2e", "", "1,1,7,100,10.0,10.05,1,200,,,6,,\n2,1,7,100,11.0,,0,200,,,,retry_limit,4\n"
+                                       "3,1,7,100,12.0,12.02,1,200,,,6,,\n4,1,7,100,13.0,13.5,1,200,,,6,,\n",
                             "1,1000,50,10,5\n7,0,60,0,6\n");
   const auto e = analyse_end_to_end(load_run(dir), 1, 7);
   EXPECT_EQ(e.sent, 4u);
@@ -53,7 +53,14 @@ TEST(EndToEndAnalysis, RatesDelaysAndLostAsInfinite) {
   EXPECT_DOUBLE_EQ(e.mac_tx_data_bytes_per_s, 250.0);
   ASSERT_EQ(e.delays_s.size(), 3u);
   EXPECT_NEAR(e.delays_s.front(), 0.02, 1e-9);
+  ASSERT_EQ(e.losses.size(), 1u);
+  EXPECT_EQ(e.losses.begin()->first, std::make_pair(std::string("retry_limit"), MavId{4}));
   write_end_to_end(dir, "", e);
+  std::ifstream losses(dir + "/losses.csv");
+  std::string header, row;
+  std::getline(losses, header);
+  std::getline(losses, row);
+  EXPECT_EQ(row, "retry_limit,4,1,0.2500");
   std::ifstream cdf(dir + "/delay_cdf.csv");
   std::string line, last;
   while (std::getline(cdf, line)) last = line;

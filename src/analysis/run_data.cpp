@@ -98,6 +98,8 @@ RunData load_run(const std::string& dir) {
     p.distance_m = c[7].empty() ? NAN : std::stod(c[7]);
     if (c.size() > 8) p.rss_dbm = opt_double(c[8]);
     if (c.size() > 10 && !c[10].empty()) p.hops = std::stoi(c[10]);
+    if (c.size() > 11) p.loss = c[11];
+    if (c.size() > 12 && !c[12].empty()) p.lost_at = static_cast<MavId>(std::stoul(c[12]));
     r.packets.push_back(p);
   });
   read_csv(

@@ -34,7 +34,7 @@ Recorder::Recorder(const std::string& out_dir)
       telemetry_(out_dir + "/telemetry.csv",
                  "time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed"),
       packets_(out_dir + "/packets.csv",
-               "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops") {}
+               "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops,loss,lost_at") {}
 
 void Recorder::event(SimTime t, MavId mav, const std::string& kind, const std::string& detail) {
   std::fprintf(events_.get(), "%.4f,%u,%s,%s\n", t.seconds(), static_cast<unsigned>(mav), csv_field(kind).c_str(),
@@ -69,9 +69,15 @@ void Recorder::packet(const net::PacketRecord& r) {
   put_optional_double(f, r.snr_db, "%.2f");
   std::fputc(',', f);
   if (r.hops >= 0) std::fprintf(f, "%d", r.hops);
+  std::fprintf(f, ",%s,", net::to_string(r.loss));
+  if (r.lost_at != 0) std::fprintf(f, "%u", static_cast<unsigned>(r.lost_at));
   std::fputc('\n', f);
   ++packet_rows_;
-  if (r.delivered()) ++delivered_rows_;
+  if (r.delivered()) {
+    ++delivered_rows_;
+  } else {
+    ++losses_[net::to_string(r.loss == net::LossReason::None ? net::LossReason::Unknown : r.loss)];
+  }
 }
 
 void Recorder::maybe_flush(SimTime t) {

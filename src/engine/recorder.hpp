@@ -56,6 +56,8 @@ class Recorder {
   std::map<MavId, MavSummary>& mav_summaries() { return mavs_; }
   uint64_t packets_recorded() const { return packet_rows_; }
   uint64_t packets_delivered() const { return delivered_rows_; }
+  /// Lost packet records by loss reason name.
+  const std::map<std::string, uint64_t>& losses() const { return losses_; }
 
  private:
   CsvFile events_;
@@ -65,6 +67,7 @@ class Recorder {
   std::map<MavId, MavSummary> mavs_;
   uint64_t packet_rows_ = 0;
   uint64_t delivered_rows_ = 0;
+  std::map<std::string, uint64_t> losses_;
 };
 
 /// Quotes a CSV field when it contains a comma, quote or newline.

@@ -339,6 +339,7 @@ void Simulation::finish(double wall_seconds) {
   j["packets_sent"] = c.packets_sent;
   j["packet_records"] = c.recorder.packets_recorded();
   j["packet_records_delivered"] = c.recorder.packets_delivered();
+  j["packet_losses"] = c.recorder.losses();
   bool all_done = true;
   auto& mavs = j["mavs"];
   for (auto& m : c.mavs) {

@@ -43,13 +43,18 @@ void RangeModel::submit(const Packet& packet) {
     r.size_bytes = packet.size_bytes();
     r.tx_time = packet.tx_time;
     r.distance_m = NAN;
+    r.loss = LossReason::NoSuchNode;
     auto rx = nodes_.find(dst);
     // unknown sender or receiver, or a packet to oneself: lost, distance unknown
     if (src != nodes_.end() && rx != nodes_.end() && dst != packet.src) {
       r.distance_m = (rx->second.state.position_ned_m - src->second.state.position_ned_m).norm();
       bool ok = r.distance_m <= config_.range_m;
+      r.loss = ok ? LossReason::None : LossReason::OutOfRange;
       // draw only for in-range receivers so each receiver's stream advances once per packet it could get
-      if (ok && config_.loss_prob > 0.0) ok = !rx->second.loss_rng.bernoulli(config_.loss_prob);
+      if (ok && config_.loss_prob > 0.0 && rx->second.loss_rng.bernoulli(config_.loss_prob)) {
+        ok = false;
+        r.loss = LossReason::RandomLoss;
+      }
       if (ok) {
         r.rx_time = due;
         r.hops = 1;
@@ -88,6 +93,7 @@ void RangeModel::advance_to(SimTime until, std::vector<Delivery>& deliveries, st
 void RangeModel::finish(SimTime, std::vector<PacketRecord>& records) {
   for (auto& [key, p] : pending_) {
     PacketRecord r = p.record;
+    if (r.delivered()) r.loss = LossReason::InFlight;  // out-of-range ones keep their reason
     r.rx_time.reset();
     r.hops = -1;
     records.push_back(r);

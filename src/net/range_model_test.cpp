@@ -43,6 +43,9 @@ TEST(RangeModel, DeliversWithinRangeAfterLatency) {
   EXPECT_FALSE(h.records[1].delivered());
   EXPECT_NEAR(h.records[1].distance_m, 100.5, 1e-9);
   EXPECT_EQ(h.records[1].hops, -1);
+  EXPECT_EQ(h.records[0].loss, LossReason::None);
+  EXPECT_EQ(h.records[1].loss, LossReason::OutOfRange);
+  EXPECT_STREQ(to_string(h.records[1].loss), "out_of_range");
 }
 
 TEST(RangeModel, UnicastUsesPositionAtSendTime) {
@@ -104,6 +107,7 @@ TEST(RangeModel, IndependentLossFromNamedStream) {
   size_t same_other = 0;
   for (size_t i = 0; i < a.records.size(); ++i) {
     EXPECT_EQ(a.records[i].delivered(), b.records[i].delivered());
+    EXPECT_EQ(a.records[i].loss, a.records[i].delivered() ? LossReason::None : LossReason::RandomLoss);
     same_other += a.records[i].delivered() == other.records[i].delivered();
   }
   EXPECT_LT(same_other, a.records.size());
@@ -123,6 +127,7 @@ TEST(RangeModel, BadAddressesAreLostNotFatal) {
   for (const auto& r : h.records) {
     EXPECT_FALSE(r.delivered());
     EXPECT_TRUE(std::isnan(r.distance_m));
+    EXPECT_EQ(r.loss, LossReason::NoSuchNode);
   }
 }
 
@@ -138,6 +143,7 @@ TEST(RangeModel, FinishReportsInFlightAsLost) {
   ASSERT_EQ(h.records.size(), 2u);
   EXPECT_TRUE(h.records[0].delivered());
   EXPECT_FALSE(h.records[1].delivered());
+  EXPECT_EQ(h.records[1].loss, LossReason::InFlight);
   EXPECT_EQ(h.model().counters(1)->data_tx_packets, 2u);
   EXPECT_EQ(h.model().counters(1)->data_tx_bytes, 8u);
   EXPECT_FALSE(h.model().counters(9).has_value());

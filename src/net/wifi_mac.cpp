@@ -61,7 +61,7 @@ void WifiModel::mac_enqueue(NodeIndex n, uint64_t packet_id) {
   if (it == tracks_.end()) return;
   purge_expired(n);
   if (node.queue.size() + (node.current ? 1 : 0) >= config_.queue_limit_packets) {
-    lose_packet(packet_id);  // WifiMacQueue drop-newest
+    lose_packet(packet_id, LossReason::QueueOverflow, node.id);  // WifiMacQueue drop-newest
     return;
   }
   const bool had_frames = node.current.has_value() || !node.queue.empty();
@@ -87,7 +87,7 @@ void WifiModel::purge_expired(NodeIndex n) {
   while (!node.queue.empty() && now_ > node.queue.front().enqueued + config_.queue_max_delay) {
     const uint64_t id = node.queue.front().packet_id;
     node.queue.pop_front();
-    lose_packet(id);
+    lose_packet(id, LossReason::QueueTimeout, node.id);
   }
 }
 
@@ -191,7 +191,7 @@ void WifiModel::ack_failed(NodeIndex n) {
   SKYWEAVE_ASSERT(node.current.has_value(), "ACK failure without a frame in flight");
   node.current->failures++;
   if (node.current->failures >= config_.retry_limit) {
-    lose_packet(node.current->packet_id);
+    lose_packet(node.current->packet_id, LossReason::RetryLimit, node.id);
     exchange_finished(n);
     return;
   }

@@ -103,7 +103,7 @@ void WifiModel::submit(const Packet& packet) {
   // unknown sender or receiver, or a packet to oneself: never on the air, lost at once
   const bool unicast_ok = packet.dst == kBroadcastId || (index_of(packet.dst) != kNoNode && packet.dst != packet.src);
   if (src == kNoNode || !unicast_ok || it->second.targets.empty()) {
-    lose_packet(id);
+    lose_packet(id, LossReason::NoSuchNode, packet.src);
     return;
   }
   push(std::max(packet.tx_time, now_), EventKind::Enqueue, src, id);
@@ -130,7 +130,7 @@ void WifiModel::finish(SimTime, std::vector<PacketRecord>& records) {
   // whatever is still queued, on the air or unacknowledged never arrived
   std::vector<uint64_t> open;
   for (const auto& [id, track] : tracks_) open.push_back(id);
-  for (uint64_t id : open) lose_packet(id);
+  for (uint64_t id : open) lose_packet(id, LossReason::InFlight, 0);
   sort_records(out_records_);
   records.insert(records.end(), out_records_.begin(), out_records_.end());
   out_records_.clear();
@@ -179,7 +179,7 @@ void WifiModel::finalize_target(uint64_t packet_id, MavId dst, std::optional<Sim
   if (track.open == 0) tracks_.erase(it);
 }
 
-void WifiModel::emit_record(Track& track, Target& t, std::optional<SimTime> rx_time) {
+void WifiModel::emit_record(Track& track, Target& t, std::optional<SimTime> rx_time, LossReason loss, MavId lost_at) {
   t.done = true;
   PacketRecord r;
   r.packet_id = track.packet.id;
@@ -192,15 +192,19 @@ void WifiModel::emit_record(Track& track, Target& t, std::optional<SimTime> rx_t
   r.rss_dbm = t.rss_dbm;
   r.snr_db = t.snr_db;
   r.hops = rx_time ? 1 : -1;
+  if (!rx_time) {
+    r.loss = loss == LossReason::None ? LossReason::Unknown : loss;
+    r.lost_at = lost_at;
+  }
   out_records_.push_back(r);
   --track.open;
 }
 
-void WifiModel::lose_packet(uint64_t packet_id) {
+void WifiModel::lose_packet(uint64_t packet_id, LossReason reason, MavId lost_at) {
   auto it = tracks_.find(packet_id);
   if (it == tracks_.end()) return;
   for (Target& t : it->second.targets)
-    if (!t.done) emit_record(it->second, t, std::nullopt);
+    if (!t.done) emit_record(it->second, t, std::nullopt, reason, lost_at != 0 ? lost_at : t.dst);
   tracks_.erase(it);
 }
 

@@ -183,8 +183,10 @@ class WifiModel final : public NetworkModel {
   void dispatch(const Event& e);
   Target* find_target(Track& track, MavId dst);
   void finalize_target(uint64_t packet_id, MavId dst, std::optional<SimTime> rx_time);
-  void emit_record(Track& track, Target& target, std::optional<SimTime> rx_time);  // marks it done
-  void lose_packet(uint64_t packet_id);  // every open target of the packet
+  void emit_record(Track& track, Target& target, std::optional<SimTime> rx_time, LossReason loss = LossReason::None,
+                   MavId lost_at = 0);  // marks it done
+  // every open target of the packet; lost_at 0 = each receiver itself
+  void lose_packet(uint64_t packet_id, LossReason reason, MavId lost_at);
   NodeIndex index_of(MavId id) const;    // kNoNode if unknown
   void sort_deliveries(std::vector<Delivery>& v);
   void sort_records(std::vector<PacketRecord>& v);

@@ -158,8 +158,24 @@ TEST(WifiModel, UnicastDroppedAfterRetryLimit) {
     for (const auto& r : h.records) {
       EXPECT_FALSE(r.delivered());
       EXPECT_NEAR(r.rss_dbm, -95.0, 1e-12);
+      EXPECT_EQ(r.loss, LossReason::RetryLimit);
+      EXPECT_EQ(r.lost_at, 1);
     }
   }
+}
+
+TEST(WifiModel, UndecodedBroadcastIsNotReceivedAtTheReceiver) {
+  WifiConfig c = config(DsssRate::k11Mbps);
+  c.fixed_rss_dbm = -95.0;
+  c.preamble_detection = false;
+  Harness h = make(c);
+  h.add(1, Vec3(0, 0, 0));
+  h.add(2, Vec3(1, 0, 0));
+  h.send(ms(0), 1, kBroadcastId, 100);
+  h.run_until(ms(50));
+  ASSERT_EQ(h.records.size(), 1u);
+  EXPECT_EQ(h.records[0].loss, LossReason::NotReceived);
+  EXPECT_EQ(h.records[0].lost_at, 2);
 }
 
 // A -- B -- C on a line, 45 m apart: A and C cannot sense each other (-89 dBm < -82 dBm) but both reach B.
@@ -252,10 +268,17 @@ TEST(WifiModel, QueueLimitAndMaxDelay) {
   for (int i = 0; i < 600; ++i) h.send(ms(0), 1, kBroadcastId, 1014);
   h.run_until(ms(1));
   size_t lost_at_once = 0;
-  for (const auto& r : h.records) lost_at_once += !r.delivered();
+  for (const auto& r : h.records) {
+    lost_at_once += !r.delivered();
+    EXPECT_EQ(r.loss, LossReason::QueueOverflow);
+    EXPECT_EQ(r.lost_at, 1);
+  }
   EXPECT_EQ(lost_at_once, 100u);  // queue holds 500
   h.finish(ms(2000));
   ASSERT_EQ(h.records.size(), 600u);
+  size_t too_old = 0;
+  for (const auto& r : h.records) too_old += r.loss == LossReason::QueueTimeout;
+  EXPECT_EQ(too_old + h.deliveries.size() + 100u, 600u);
   // ~9.2 ms per 1 Mb/s frame: only those reaching the head within 500 ms are sent
   EXPECT_GE(h.deliveries.size(), 50u);
   EXPECT_LE(h.deliveries.size(), 56u);
@@ -273,6 +296,7 @@ TEST(WifiModel, BadAddressesAreLost) {
   h.finish(ms(100));
   EXPECT_TRUE(h.deliveries.empty());
   EXPECT_EQ(h.records.size(), 4u);
+  for (const auto& r : h.records) EXPECT_EQ(r.loss, LossReason::NoSuchNode);
   EXPECT_EQ(h.model().counters(1)->data_tx_packets, 0u);
 }
 
@@ -289,6 +313,7 @@ TEST(WifiModel, FinishReportsPendingAsLost) {
   for (const auto& r : h.records) {
     EXPECT_TRUE(seen.insert({r.packet_id, r.dst}).second);
     delivered += r.delivered();
+    EXPECT_EQ(r.loss, r.delivered() ? LossReason::None : LossReason::InFlight);
   }
   EXPECT_EQ(delivered, h.deliveries.size());
   EXPECT_EQ(delivered, 4u);

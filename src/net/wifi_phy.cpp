@@ -237,7 +237,7 @@ void WifiModel::release_signal(uint64_t uid) {
   Frame& frame = it->second;
   if (!frame.tx_done || frame.open_signals > 0) return;
   // every receiver has had its chance: unresolved broadcast targets are lost
-  if (frame.kind == FrameKind::Data && frame.dst == kBroadcastId) lose_packet(frame.packet_id);
+  if (frame.kind == FrameKind::Data && frame.dst == kBroadcastId) lose_packet(frame.packet_id, LossReason::NotReceived, 0);
   frames_.erase(it);
 }
 

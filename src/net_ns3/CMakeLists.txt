@@ -3,7 +3,7 @@
 set(NET_NS3_SOURCES ns3_network_model.cpp ns3_topology.cpp ns3_attributes.cpp ns3_config.cpp frame_classifier.cpp
     wire_header.cpp)
 set(NET_NS3_TESTS wire_header_test.cpp ns3_config_test.cpp ns3_network_model_test.cpp ns3_routing_test.cpp
-    ns3_calibration_test.cpp ns3_arp_test.cpp)
+    ns3_calibration_test.cpp ns3_arp_test.cpp ns3_loss_reason_test.cpp)
 set(NET_NS3_PUBLIC_DEPS skyweave::core)
 # register_ns3_network_model() needs the registry, which lives in the net component
 if(TARGET skyweave_net)
@@ -18,6 +18,6 @@ skyweave_add_component(net_ns3
   SOURCES ${NET_NS3_SOURCES}
   PUBLIC_DEPS ${NET_NS3_PUBLIC_DEPS}
   PRIVATE_DEPS ns3::libcore ns3::libnetwork ns3::libinternet ns3::libwifi ns3::libmobility ns3::libpropagation
-               ns3::libolsr ns3::libaodv ns3::libdsdv
+               ns3::libolsr ns3::libaodv ns3::libdsdv ns3::libtraffic-control
   TESTS ${NET_NS3_TESTS})
 target_compile_definitions(skyweave_net_ns3 PUBLIC SKYWEAVE_HAVE_NS3=1)

@@ -32,6 +32,16 @@ bool is_time(const std::string& text) {
   return false;
 }
 
+// QueueSize(string) aborts unless it is "<count><unit>": packets (p) or bytes (B), optionally k/K/M prefixed.
+bool is_queue_size(const std::string& text) {
+  const auto n = text.find_first_not_of("0123456789");
+  if (n == 0 || n == std::string::npos) return false;
+  const std::string unit = text.substr(n);
+  for (const char* u : {"p", "B", "kp", "Kp", "Mp", "kB", "KB", "MB"})
+    if (unit == u) return true;
+  return false;
+}
+
 // EnumChecker's GetUnderlyingTypeInformation() is "Name1|Name2|..."; an unknown name is UB with asserts off.
 bool is_enum_name(const std::string& text, const std::string& names) {
   std::istringstream iss(names);
@@ -60,10 +70,12 @@ std::string check_value(const std::string& type, const std::string& text, const 
     ok = is_enum_name(text, underlying);
   else if (type == "DataRateValue")
     ok = true;  // one token; DataRate's parser fails cleanly
+  else if (type == "QueueSizeValue")
+    ok = is_queue_size(text);
   else
     return "values of type " + type +
            " cannot be set from settings (Double, Integer, Uinteger, Boolean, Time, "
-           "String, Enum and DataRate can)";
+           "String, Enum, DataRate and QueueSize can)";
   return ok ? "" : "'" + text + "' is not a valid " + type + " (" + underlying + ")";
 }
 

@@ -8,19 +8,29 @@
 //   receiving PHY's MonitorSnifferRx trace (the frame decoded at the same instant is the one delivered:
 //   the PHY fires the trace just before handing the frame up synchronously); hops from the IP TTL
 //   (SetIpRecvTtl); traffic counters from PhyTxBegin, classified by UDP port.
+// - Loss reasons come from ns-3's drop traces (IPv4, ARP, queue disc, WifiMac) and from SendTo failing at the source,
+//   matched to the packet by the wire header inside the dropped bytes; the last drop seen wins.
 // ns-3 time (int64 ns, starting at 0) is used 1:1 as skyweave SimTime.
 #include "skyweave/net_ns3/ns3_network_model.hpp"
 
+#include <ns3/arp-cache.h>
+#include <ns3/arp-l3-protocol.h>
 #include <ns3/config.h>
 #include <ns3/inet-socket-address.h>
 #include <ns3/ipv4-address-generator.h>
+#include <ns3/ipv4-interface.h>
+#include <ns3/ipv4-l3-protocol.h>
 #include <ns3/mac48-address.h>
 #include <ns3/mobility-model.h>
 #include <ns3/nstime.h>
+#include <ns3/queue-disc.h>
+#include <ns3/traffic-control-layer.h>
 #include <ns3/rng-seed-manager.h>
 #include <ns3/simulator.h>
 #include <ns3/socket.h>
 #include <ns3/udp-socket-factory.h>
+#include <ns3/wifi-mac.h>
+#include <ns3/wifi-mpdu.h>
 #include <ns3/wifi-net-device.h>
 #include <ns3/wifi-phy.h>
 
@@ -39,6 +49,7 @@ namespace skyweave::net_ns3 {
 namespace {
 
 using net::Delivery;
+using net::LossReason;
 using net::NetworkModel;
 using net::NodeState;
 using net::Packet;
@@ -118,8 +129,13 @@ class Ns3NetworkModel final : public NetworkModel {
     Pending pending{packet, {}};
     const bool broadcast = packet.dst == kBroadcastId;
     for (size_t i = 0; i < ids_.size(); ++i)
-      if (broadcast ? i != src : ids_[i] == packet.dst) pending.dsts[ids_[i]] = (pos_ned_[i] - pos_ned_[src]).norm();
-    if (!broadcast && pending.dsts.empty()) pending.dsts[packet.dst] = NAN;  // no such MAV: recorded lost
+      if (broadcast ? i != src : ids_[i] == packet.dst) pending.dsts[ids_[i]].distance_m = (pos_ned_[i] - pos_ned_[src]).norm();
+    if (!broadcast && pending.dsts.empty()) {  // no such MAV: recorded lost
+      pending.dsts[packet.dst] = {NAN, LossReason::NoSuchNode, packet.src};
+    } else if (!broadcast && packet.dst == packet.src) {
+      pending.dsts[packet.dst].loss = LossReason::NoSuchNode;  // to itself: never on the air; kept until timeout
+      pending.dsts[packet.dst].lost_at = packet.src;
+    }
     if (!pending.dsts.empty()) pending_.emplace(packet.id, std::move(pending));
 
     // UDP payload = skyweave wire header + application bytes
@@ -135,9 +151,16 @@ class Ns3NetworkModel final : public NetworkModel {
     if (cfg_.tx_jitter_s > 0)
       delay_ns += static_cast<int64_t>(streams_.derive("net/ns3/jitter", packet.id).uniform() * cfg_.tx_jitter_s * 1e9);
     ns3::Ptr<ns3::Socket> socket = sockets_[src];
-    ns3::Simulator::ScheduleWithContext(
-        topo_.nodes.Get(static_cast<uint32_t>(src))->GetId(), ns3::NanoSeconds(delay_ns),
-        [socket, p, to]() { socket->SendTo(p, 0, ns3::InetSocketAddress(to, kDataPort)); });
+    const uint64_t id = packet.id;
+    const MavId from = packet.src;
+    ns3::Simulator::ScheduleWithContext(topo_.nodes.Get(static_cast<uint32_t>(src))->GetId(), ns3::NanoSeconds(delay_ns),
+                                        [this, socket, p, to, id, from]() {
+                                          // UdpSocketImpl asks the routing protocol itself and fails silently
+                                          if (socket->SendTo(p, 0, ns3::InetSocketAddress(to, kDataPort)) < 0)
+                                            note_loss(id, from, socket->GetErrno() == ns3::Socket::ERROR_NOROUTETOHOST
+                                                                    ? LossReason::NoRoute
+                                                                    : LossReason::Unknown);
+                                        });
   }
 
   void advance_to(SimTime until, std::vector<Delivery>& deliveries, std::vector<PacketRecord>& records) override {
@@ -156,7 +179,7 @@ class Ns3NetworkModel final : public NetworkModel {
   }
 
   void finish(SimTime /*end*/, std::vector<PacketRecord>& records) override {
-    for (const auto& [id, p] : pending_) emit_lost(p, records);
+    for (const auto& [id, p] : pending_) emit_lost(p, LossReason::InFlight, records);
     pending_.clear();
   }
 
@@ -167,9 +190,14 @@ class Ns3NetworkModel final : public NetworkModel {
   }
 
  private:
+  struct Target {
+    double distance_m = NAN;  // 3-D distance at send time
+    LossReason loss = LossReason::None;  // the last drop seen on its way, if any
+    MavId lost_at = 0;
+  };
   struct Pending {
     Packet packet;
-    std::map<MavId, double> dsts;  // intended receivers still waiting -> 3-D distance at send time
+    std::map<MavId, Target> dsts;  // intended receivers still waiting
   };
   struct LastRx {
     int64_t at_ns = -1;
@@ -194,6 +222,7 @@ class Ns3NetworkModel final : public NetworkModel {
       topo_.nodes.Get(i)->GetObject<ns3::MobilityModel>()->SetPosition(to_ns3(pos_ned_[i]));
       sockets_.push_back(open_socket(i));
       connect_phy_traces(i);
+      connect_drop_traces(i);
     }
   }
 
@@ -219,6 +248,83 @@ class Ns3NetworkModel final : public NetworkModel {
     phy->TraceConnectWithoutContext("PhyTxBegin",
                                     ns3::Callback<void, ns3::Ptr<const ns3::Packet>, double>(
                                         [this, i](ns3::Ptr<const ns3::Packet> mpdu, double) { count_tx(i, mpdu); }));
+  }
+
+  // Every place ns-3 drops a packet silently for the application, traced back to the skyweave packet.
+  void connect_drop_traces(uint32_t i) {
+    const MavId at = ids_[i];
+    ns3::Ptr<ns3::Node> node = topo_.nodes.Get(i);
+    auto ip_drop = [this, at](const ns3::Ipv4Header& ip, ns3::Ptr<const ns3::Packet> p,
+                              ns3::Ipv4L3Protocol::DropReason why, ns3::Ptr<ns3::Ipv4>, uint32_t) {
+      if (ip.GetProtocol() != 17 || ip.GetFragmentOffset() != 0) return;
+      note_drop(data_header_of(p, Layer::IpOrUdp), at, ip_loss(why));
+    };
+    ns3::Ptr<ns3::Ipv4L3Protocol> ipv4 = node->GetObject<ns3::Ipv4L3Protocol>();
+    ipv4->TraceConnectWithoutContext(
+        "Drop", ns3::Callback<void, const ns3::Ipv4Header&, ns3::Ptr<const ns3::Packet>, ns3::Ipv4L3Protocol::DropReason,
+                              ns3::Ptr<ns3::Ipv4>, uint32_t>(ip_drop));
+    auto arp_drop = [this, at](ns3::Ptr<const ns3::Packet> p) {
+      note_drop(data_header_of(p, Layer::IpOrUdp), at, LossReason::ArpFailed);
+    };
+    // ArpL3Protocol drops when the entry is dead or its pending queue full; ArpCache when a request times out
+    node->GetObject<ns3::ArpL3Protocol>()->TraceConnectWithoutContext(
+        "Drop", ns3::Callback<void, ns3::Ptr<const ns3::Packet>>(arp_drop));
+    for (uint32_t k = 0; k < ipv4->GetNInterfaces(); ++k)
+      if (ns3::Ptr<ns3::ArpCache> cache = ipv4->GetInterface(k)->GetArpCache())
+        cache->TraceConnectWithoutContext("Drop", ns3::Callback<void, ns3::Ptr<const ns3::Packet>>(arp_drop));
+    // Ipv4AddressHelper puts ns-3's default queue disc (FqCoDel) above the MAC queue: it holds what the full
+    // MAC queue refuses, drops when full (before enqueue) and when packets waited too long (CoDel, after dequeue)
+    if (auto tc = node->GetObject<ns3::TrafficControlLayer>())
+      if (auto qdisc = tc->GetRootQueueDiscOnDevice(topo_.devices.Get(i))) {
+        auto qdisc_drop = [this, at](LossReason why) {
+          return ns3::Callback<void, ns3::Ptr<const ns3::QueueDiscItem>, const char*>(
+              [this, at, why](ns3::Ptr<const ns3::QueueDiscItem> item, const char*) {
+                note_drop(data_header_of(item->GetPacket(), Layer::IpOrUdp), at, why);
+              });
+        };
+        qdisc->TraceConnectWithoutContext("DropBeforeEnqueue", qdisc_drop(LossReason::QueueOverflow));
+        qdisc->TraceConnectWithoutContext("DropAfterDequeue", qdisc_drop(LossReason::QueueTimeout));
+      }
+    ns3::Ptr<ns3::WifiMac> mac = ns3::DynamicCast<ns3::WifiNetDevice>(topo_.devices.Get(i))->GetMac();
+    mac->TraceConnectWithoutContext(
+        "DroppedMpdu", ns3::Callback<void, ns3::WifiMacDropReason, ns3::Ptr<const ns3::WifiMpdu>>(
+                           [this, at](ns3::WifiMacDropReason why, ns3::Ptr<const ns3::WifiMpdu> mpdu) {
+                             note_drop(data_header_of(mpdu->GetPacket(), Layer::Msdu), at, mac_loss(why));
+                           }));
+  }
+
+  static LossReason ip_loss(ns3::Ipv4L3Protocol::DropReason why) {
+    switch (why) {
+      case ns3::Ipv4L3Protocol::DROP_TTL_EXPIRED: return LossReason::TtlExpired;
+      // AODV reports its buffer's drops (full, expired, discovery failed) as route errors
+      case ns3::Ipv4L3Protocol::DROP_NO_ROUTE:
+      case ns3::Ipv4L3Protocol::DROP_ROUTE_ERROR: return LossReason::NoRoute;
+      default: return LossReason::Unknown;
+    }
+  }
+
+  static LossReason mac_loss(ns3::WifiMacDropReason why) {
+    switch (why) {
+      case ns3::WIFI_MAC_DROP_FAILED_ENQUEUE: return LossReason::QueueOverflow;
+      case ns3::WIFI_MAC_DROP_EXPIRED_LIFETIME: return LossReason::QueueTimeout;
+      case ns3::WIFI_MAC_DROP_REACHED_RETRY_LIMIT: return LossReason::RetryLimit;
+      default: return LossReason::Unknown;
+    }
+  }
+
+  void note_drop(const std::optional<WireHeader>& h, MavId at, LossReason why) {
+    if (h) note_loss(h->packet_id, h->src, why, at);
+  }
+
+  // A drop of a unicast packet is its fate at its one receiver; broadcasts are dropped per receiver by the
+  // PHY (recorded as not received), so a drop before the air counts for every receiver still waiting.
+  void note_loss(uint64_t packet_id, MavId src, LossReason why, MavId at = 0) {
+    auto it = pending_.find(packet_id);
+    if (it == pending_.end() || it->second.packet.src != src) return;
+    for (auto& [dst, t] : it->second.dsts) {
+      t.loss = why;
+      t.lost_at = at != 0 ? at : src;
+    }
   }
 
   void count_tx(uint32_t i, ns3::Ptr<const ns3::Packet> mpdu) {
@@ -272,7 +378,7 @@ class Ns3NetworkModel final : public NetworkModel {
     del.hops = hops;
     new_deliveries_.push_back(del);
 
-    PacketRecord rec = record_of(p, ids_[i], d->second);
+    PacketRecord rec = record_of(p, ids_[i], d->second.distance_m);
     rec.rx_time = del.rx_time;
     rec.rss_dbm = del.rss_dbm;
     rec.snr_db = del.snr_db;
@@ -294,8 +400,18 @@ class Ns3NetworkModel final : public NetworkModel {
     return r;
   }
 
-  static void emit_lost(const Pending& p, std::vector<PacketRecord>& records) {
-    for (const auto& [dst, distance_m] : p.dsts) records.push_back(record_of(p, dst, distance_m));
+  // `unseen`: the reason for receivers no drop trace accounted for
+  static void emit_lost(const Pending& p, LossReason unseen, std::vector<PacketRecord>& records) {
+    for (const auto& [dst, t] : p.dsts) {
+      PacketRecord r = record_of(p, dst, t.distance_m);
+      r.loss = t.loss;
+      r.lost_at = t.lost_at;
+      if (r.loss == LossReason::None) {
+        r.loss = unseen;
+        if (unseen == LossReason::NotReceived) r.lost_at = dst;
+      }
+      records.push_back(r);
+    }
   }
 
   // packets older than the loss timeout become final as lost, in packet id then dst order
@@ -303,7 +419,9 @@ class Ns3NetworkModel final : public NetworkModel {
     const Duration timeout = Duration::from_seconds(cfg_.loss_timeout_s);
     for (auto it = pending_.begin(); it != pending_.end();) {
       if (it->second.packet.tx_time + timeout <= until) {
-        emit_lost(it->second, records);
+        // a broadcast sent long ago that no drop explains was simply not decoded; a unicast may be anywhere
+        emit_lost(it->second, it->second.packet.dst == kBroadcastId ? LossReason::NotReceived : LossReason::Unknown,
+                  records);
         it = pending_.erase(it);
       } else {
         ++it;

@@ -307,7 +307,12 @@ TEST(Ns3NetworkModel, BadAttributesAreConfigErrorsWithLocation) {
   EXPECT_NE(message("attributes.ns3::dsdv::RoutingProtocol::PeriodicUpdateInterval", "2parsecs"), "");
   EXPECT_NE(message("attributes.ns3::OkumuraHataPropagationLossModel::Environment", "Rural"), "");
   EXPECT_NE(message("attributes.ns3::Ipv4L3Protocol::DefaultTtl", "300"), "");  // out of uint8_t range
-  EXPECT_NE(message("attributes.ns3::WifiMacQueue::MaxSize", "100p").find("cannot be set"), std::string::npos);
+  EXPECT_NE(message("attributes.ns3::RandomWalk2dMobilityModel::Bounds", "0|1|0|1").find("cannot be set"),
+            std::string::npos);
+  EXPECT_EQ(message("attributes.ns3::FqCoDelQueueDisc::MaxSize", "100p"), "");
+  EXPECT_NE(message("attributes.ns3::FqCoDelQueueDisc::MaxSize", "100").find("not a valid QueueSizeValue"),
+            std::string::npos);
+  EXPECT_NE(message("attributes.ns3::FqCoDelQueueDisc::MaxSize", "lots"), "");
   EXPECT_EQ(message("attributes.ns3::OkumuraHataPropagationLossModel::Environment", "SubUrban"), "");
   EXPECT_EQ(message("attributes.ns3::dsdv::RoutingProtocol::PeriodicUpdateInterval", "2500ms"), "");
   // and the rejected defaults do not leak into the next model

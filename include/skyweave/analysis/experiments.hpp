@@ -1,6 +1,8 @@
 #pragma once
 // Figures and tables of the paper's network experiments, computed from finished run folders.
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "skyweave/analysis/run_data.hpp"
@@ -37,10 +39,11 @@ struct EndToEnd {
   };
   std::vector<Bin> per_second;
   std::vector<TrafficRow> traffic;
+  std::map<std::pair<std::string, MavId>, uint64_t> losses;  // (loss reason, MAV where dropped) -> packets
 };
 
 EndToEnd analyse_end_to_end(const RunData& run, MavId src, MavId dst);
-/// Writes throughput.csv, timeseries.csv, overhead.csv and delay_cdf.csv into `dir` (prefix names the case).
+/// Writes throughput.csv, timeseries.csv, overhead.csv, delay_cdf.csv and losses.csv into `dir` (prefix names the case).
 void write_end_to_end(const std::string& dir, const std::string& prefix, const EndToEnd& e);
 
 }  // namespace skyweave::analysis

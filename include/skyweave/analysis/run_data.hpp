@@ -27,6 +27,8 @@ struct PacketRow {
   double distance_m = 0;
   std::optional<double> rss_dbm;
   std::optional<int> hops;
+  std::string loss;  // loss reason name, "" when delivered or not recorded
+  MavId lost_at = 0;
 };
 
 struct TrafficRow {

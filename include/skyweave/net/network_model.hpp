@@ -42,6 +42,26 @@ struct Delivery {
   int hops = -1;         // -1 unknown; 1 = direct
 };
 
+/// Why a packet did not reach an intended receiver, as far as the model can tell (packets.csv `loss`).
+enum class LossReason : uint8_t {
+  None = 0,       // delivered
+  Unknown,        // the model cannot tell (or did not look)
+  NotReceived,    // on the air, but the receiver's radio did not decode it (weak signal, noise, collision)
+  OutOfRange,     // never reachable: beyond the model's range / below the receiver's preamble gate
+  RandomLoss,     // an explicit loss probability (range model)
+  RetryLimit,     // unicast: the MAC gave up after its retries on some hop
+  NoRoute,        // no route to the destination (routing protocol or static table)
+  TtlExpired,     // IP TTL reached zero (a routing loop)
+  QueueOverflow,  // a full queue (MAC, routing-protocol or ARP) dropped it
+  QueueTimeout,   // waited too long in a queue (MAC lifetime, routing buffer)
+  ArpFailed,      // the next hop's address never resolved
+  NoSuchNode,     // the destination is not in the scenario, or a packet to oneself
+  InFlight,       // still travelling when the run or the model's loss timeout ended
+};
+
+/// Stable snake_case name for CSV and JSON ("" for None).
+const char* to_string(LossReason reason);
+
 /// One row of packets.csv: the fate of one packet at one intended receiver.
 struct PacketRecord {
   uint64_t packet_id = 0;
@@ -54,6 +74,8 @@ struct PacketRecord {
   double rss_dbm = NAN;
   double snr_db = NAN;
   int hops = -1;
+  LossReason loss = LossReason::None;  // set by the model when rx_time is empty
+  MavId lost_at = 0;                   // the MAV where it was dropped, 0 when unknown
   bool delivered() const { return rx_time.has_value(); }
 };
 
