@@ -1,6 +1,7 @@
 // The paper's end-to-end experiment, shortened (ns-3 only: it needs routing): AODV, 10 packets/s, MAV 1
 // circles 3 laps and the relays 2, so MAV 1 is still sending when MAV 7 (240 m away, ~117 m radio range)
-// circles at its station. Packets must then arrive over relays, and every MAV must send routing traffic.
+// circles at its station. Packets must then arrive over relays, every MAV must send routing traffic, and
+// every lost packet must carry the reason ns-3 dropped it.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -29,6 +30,14 @@ TEST(EndToEnd, AodvDeliversOverRelaysAndCountsRoutingOverhead) {
     if (p.src != 1 || p.dst != 7) continue;
     ++sent;
     if (p.rx_time_s && p.hops && *p.hops >= 2) ++multi_hop;
+    if (!p.rx_time_s) {  // ns-3's drop traces account for every loss, at a MAV of the chain
+      EXPECT_NE(p.loss, "");
+      EXPECT_NE(p.loss, "unknown") << "packet " << p.packet_id;
+      if (p.loss != "in_flight") {
+        EXPECT_GE(p.lost_at, 1);
+        EXPECT_LE(p.lost_at, 6);
+      }
+    }
     if (p.tx_time_s < chain_from || p.tx_time_s > chain_to) continue;
     EXPECT_GT(p.distance_m, 200.0);  // far beyond one hop
     ++far_sent;
