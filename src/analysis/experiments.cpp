@@ -110,13 +110,26 @@ EndToEnd analyse_end_to_end(const RunData& run, MavId src, MavId dst) {
   return e;
 }
 
+double EndToEnd::delay_quantile_s(double q) const {
+  if (delays_s.empty()) return NAN;
+  const double pos = q * static_cast<double>(delays_s.size() - 1);  // nearest rank below
+  return delays_s[static_cast<size_t>(std::floor(pos))];
+}
+
 void write_end_to_end(const std::string& dir, const std::string& prefix, const EndToEnd& e) {
   std::FILE* f = open_out(dir + "/" + prefix + "throughput.csv");
-  std::fprintf(f, "routing,active_s,sent,received,delivery_ratio,app_tx_bytes_per_s,app_rx_bytes_per_s,mac_tx_data_bytes_per_s\n");
-  std::fprintf(f, "%s,%.1f,%llu,%llu,%.4f,%.2f,%.2f,%.2f\n", e.routing.c_str(), e.active_s,
+  std::fprintf(f,
+               "routing,active_s,sent,received,delivery_ratio,app_tx_bytes_per_s,app_rx_bytes_per_s,mac_tx_data_bytes_per_s,"
+               "delay_p50_s,delay_p90_s,delay_p99_s\n");
+  std::fprintf(f, "%s,%.1f,%llu,%llu,%.4f,%.2f,%.2f,%.2f", e.routing.c_str(), e.active_s,
                static_cast<unsigned long long>(e.sent), static_cast<unsigned long long>(e.received),
                static_cast<double>(e.received) / static_cast<double>(e.sent), e.app_tx_bytes_per_s, e.app_rx_bytes_per_s,
                e.mac_tx_data_bytes_per_s);
+  for (double q : {0.5, 0.9, 0.99}) {
+    std::fputc(',', f);
+    if (!e.delays_s.empty()) std::fprintf(f, "%.6f", e.delay_quantile_s(q));
+  }
+  std::fputc('\n', f);
   std::fclose(f);
 
   f = open_out(dir + "/" + prefix + "timeseries.csv");

@@ -53,6 +53,9 @@ TEST(EndToEndAnalysis, RatesDelaysAndLostAsInfinite) {
   EXPECT_DOUBLE_EQ(e.mac_tx_data_bytes_per_s, 250.0);
   ASSERT_EQ(e.delays_s.size(), 3u);
   EXPECT_NEAR(e.delays_s.front(), 0.02, 1e-9);
+  EXPECT_NEAR(e.delay_quantile_s(0.0), 0.02, 1e-9);
+  EXPECT_NEAR(e.delay_quantile_s(0.5), 0.05, 1e-9);
+  EXPECT_NEAR(e.delay_quantile_s(1.0), 0.5, 1e-9);
   ASSERT_EQ(e.losses.size(), 1u);
   EXPECT_EQ(e.losses.begin()->first, std::make_pair(std::string("retry_limit"), MavId{4}));
   write_end_to_end(dir, "", e);

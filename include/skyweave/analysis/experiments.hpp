@@ -40,6 +40,8 @@ struct EndToEnd {
   std::vector<Bin> per_second;
   std::vector<TrafficRow> traffic;
   std::map<std::pair<std::string, MavId>, uint64_t> losses;  // (loss reason, MAV where dropped) -> packets
+  /// Delay of delivered packets at quantile q in [0, 1] (nearest rank below); NaN when none arrived.
+  double delay_quantile_s(double q) const;
 };
 
 EndToEnd analyse_end_to_end(const RunData& run, MavId src, MavId dst);
