@@ -1,2 +1,3 @@
 add_subdirectory(integration)
 add_subdirectory(interop)
+add_subdirectory(cli)

@@ -116,6 +116,7 @@ int run_scenario(const RunArgs& a) {
       if (*end != '\0' || n < 1 || n > 64) throw ConfigError("--threads: expected auto or 1..64, got '" + a.threads + "'");
       opts.threads = static_cast<unsigned>(n);
     }
+    engine::check_scenario(sc, reg.missions, reg.networks);  // bad input must not leave a half-made run folder
     engine::Simulation sim(sc, reg.missions, reg.networks, opts);
 
     std::signal(SIGINT, on_signal);
@@ -172,12 +173,7 @@ int validate_scenario(const std::string& path) {
   try {
     const Registries reg = make_registries();
     const engine::ScenarioConfig sc = engine::load_scenario(path);
-    for (const auto& v : sc.vehicles) {
-      if (!v.mission.empty()) {
-        auto agent = reg.missions.create(v.mission, v.mission_params);
-        v.mission_params.reject_unused();
-      }
-    }
+    engine::check_scenario(sc, reg.missions, reg.networks);
     std::printf("%s: ok (%zu vehicles, network %s)\n", path.c_str(), sc.vehicles.size(), sc.network_model.c_str());
     return 0;
   } catch (const ConfigError& e) {

@@ -268,10 +268,28 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   return sc;
 }
 
+// yaml-cpp keeps the first of two equal keys without a word; YAML forbids them, and a silently ignored
+// second `range_m:` is exactly the kind of typo users need to hear about.
+void reject_duplicate_keys(const YAML::Node& n, const Reader& r, const std::string& path) {
+  if (n.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      const std::string field = path.empty() ? key : path + "." + key;
+      if (!key.empty() && !seen.insert(key).second) r.fail(kv.first, field, "given twice in the same mapping");
+      reject_duplicate_keys(kv.second, r, field);
+    }
+  } else if (n.IsSequence()) {
+    size_t i = 0;
+    for (const auto& item : n) reject_duplicate_keys(item, r, path + "." + std::to_string(i++));
+  }
+}
+
 ScenarioConfig parse_node(YAML::Node root, const std::string& file, const std::string& base_dir,
                           const std::vector<Override>& overrides, std::optional<uint64_t> seed_override) {
-  for (const auto& o : overrides) apply_override(root, o, file);
   Reader r(file);
+  reject_duplicate_keys(root, r, "");  // before overrides, which address keys by name
+  for (const auto& o : overrides) apply_override(root, o, file);
   ScenarioConfig sc = parse_root(root, r, base_dir);
   if (seed_override) sc.seed = *seed_override;
   return sc;

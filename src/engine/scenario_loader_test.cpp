@@ -61,6 +61,10 @@ TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
             "s.yaml:2: field 'home.lat_deg': value 95 is outside [-89.9, 89.9]");
   EXPECT_NE(error_of("name: t\nvehicles: [\n").find("s.yaml:"), std::string::npos);  // syntax error has a line
   EXPECT_EQ(error_of("name: t\n"), "s.yaml:1: field 'vehicles': expected a non-empty list");
+  EXPECT_EQ(error_of("name: t\nnetwork:\n  range_m: 50\n  range_m: 80\nvehicles: [{id: 1}]\n"),
+            "s.yaml:4: field 'network.range_m': given twice in the same mapping");
+  EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    params: {a: 1, a: 2}\n"),
+            "s.yaml:4: field 'vehicles.0.params.a': given twice in the same mapping");
 }
 
 TEST(ScenarioLoader, OverridesAndSeed) {

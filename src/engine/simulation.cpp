@@ -91,22 +91,11 @@ Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegis
   c.next_telemetry = SimTime() + c.telemetry_period;
 
   // network model first: its settings errors should surface before anything flies
-  Settings net_settings = scenario_.network;
-  (void)net_settings.get_string("model", "range");
-  // the run folder, for models that write traces (ns-3 pcap); optional for every model
-  if (!net_settings.has("pcap_dir")) net_settings.set("pcap_dir", options_.out_dir, "engine");
-  (void)net_settings.get_string("pcap_dir", "");
-  c.network = networks.create(scenario_.network_model, net::ModelContext{net_settings, c.streams});
+  c.network = make_network_model(scenario_, networks, c.streams, options_.out_dir);
   c.network_name = c.network->name();
 
   for (const VehicleConfig& v : scenario_.vehicles) {
-    std::unique_ptr<agent::Agent> mission;
-    if (!v.mission.empty()) {
-      mission = missions.create(v.mission, v.mission_params);
-      v.mission_params.reject_unused();
-    } else {
-      v.mission_params.reject_unused();
-    }
+    std::unique_ptr<agent::Agent> mission = make_mission(v, missions);
     autopilot::CopterConfig cc;
     cc.sysid = static_cast<uint8_t>(v.id <= 255 ? v.id : 1 + (v.id - 1) % 255);
     cc.home = c.frame.to_geo(Vec3(v.north_m, v.east_m, 0.0));
@@ -146,6 +135,30 @@ Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegis
 }
 
 Simulation::~Simulation() = default;
+
+std::unique_ptr<net::NetworkModel> make_network_model(const ScenarioConfig& scenario, const net::NetworkRegistry& networks,
+                                                      const RngStreams& streams, const std::string& out_dir) {
+  Settings net_settings = scenario.network;
+  (void)net_settings.get_string("model", "range");
+  // the run folder, for models that write traces (ns-3 pcap); optional for every model
+  if (!net_settings.has("pcap_dir")) net_settings.set("pcap_dir", out_dir, "engine");
+  (void)net_settings.get_string("pcap_dir", "");
+  return networks.create(scenario.network_model, net::ModelContext{net_settings, streams});
+}
+
+std::unique_ptr<agent::Agent> make_mission(const VehicleConfig& v, const agent::MissionRegistry& missions) {
+  std::unique_ptr<agent::Agent> mission;
+  if (!v.mission.empty()) mission = missions.create(v.mission, v.mission_params);
+  v.mission_params.reject_unused();
+  return mission;
+}
+
+void check_scenario(const ScenarioConfig& scenario, const agent::MissionRegistry& missions,
+                    const net::NetworkRegistry& networks) {
+  const RngStreams streams(scenario.seed);
+  (void)make_network_model(scenario, networks, streams, ".");  // models open trace files only once they run
+  for (const VehicleConfig& v : scenario.vehicles) (void)make_mission(v, missions);
+}
 
 const std::string& Simulation::network_name() const { return core_->network_name; }
 

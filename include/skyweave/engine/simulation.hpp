@@ -18,10 +18,12 @@
 #include <string>
 #include <vector>
 
+#include "skyweave/core/rng.hpp"
 #include "skyweave/core/time.hpp"
 #include "skyweave/engine/scenario.hpp"
 
 namespace skyweave::agent {
+class Agent;
 class MissionRegistry;
 }
 namespace skyweave::net {
@@ -65,6 +67,15 @@ class LiveLink {
 class MavObject;
 class Recorder;
 class WorkerPool;
+
+/// The scenario's network model with its settings checked (ConfigError naming the field otherwise).
+std::unique_ptr<net::NetworkModel> make_network_model(const ScenarioConfig& scenario, const net::NetworkRegistry& networks,
+                                                      const RngStreams& streams, const std::string& out_dir);
+/// The vehicle's mission (null without one); unknown mission names and unused parameters are ConfigErrors.
+std::unique_ptr<agent::Agent> make_mission(const VehicleConfig& vehicle, const agent::MissionRegistry& missions);
+/// Everything `Simulation` checks before it flies, without flying or writing anything (`skyweave validate`).
+void check_scenario(const ScenarioConfig& scenario, const agent::MissionRegistry& missions,
+                    const net::NetworkRegistry& networks);
 
 class Simulation {
  public:
