@@ -9,6 +9,9 @@
 # -82 dBm preamble gate that reaches ~117 m: MAV k always hears k+1 and k+2 (20-100 m), sometimes k+3
 # (100-140 m), and MAV 1 never hears MAV 7 (>= 220 m). ns-3's default log-distance loss at 11 Mb/s reaches
 # only ~51.5 m, so all six 20-60 m links had to be up at once and 2-9 % of the packets arrived.
+# Everything else is ns-3.37's default, as in the paper, including ARP's 100 s dead-neighbour timeout that
+# black-holes AODV at 100 packets/s in some seeds; docs/end-to-end.md compares it with
+# --set 'network.attributes.ns3::ArpCache::DeadTimeout=1s'.
 name: end-to-end
 description: Paper's seven-MAV relay chain over ns-3 with OLSR or AODV
 seed: 1
