@@ -17,6 +17,8 @@ const char* to_string(LossReason reason) {
     case LossReason::QueueOverflow: return "queue_overflow";
     case LossReason::QueueTimeout: return "queue_timeout";
     case LossReason::ArpFailed: return "arp_failed";
+    case LossReason::ChannelBusy: return "channel_busy";
+    case LossReason::FrameTooLong: return "frame_too_long";
     case LossReason::NoSuchNode: return "no_such_node";
     case LossReason::InFlight: return "in_flight";
   }

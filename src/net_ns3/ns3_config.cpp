@@ -37,30 +37,31 @@ struct TypedAttribute {
   Unit unit;
   double lo, hi;
   const char* propagation;  // only read with this propagation ("" = always)
+  bool wifi_only;           // an 802.11 PHY/MAC attribute: rejected with radio: 802.15.4
 };
 constexpr TypedAttribute kTypedAttributes[] = {
-    {"tx_power_dbm", "ns3::WifiPhy::TxPowerStart", Unit::Double, -50, 50, ""},
-    {"tx_power_dbm", "ns3::WifiPhy::TxPowerEnd", Unit::Double, -50, 50, ""},
-    {"tx_gain_db", "ns3::WifiPhy::TxGain", Unit::Double, -100, 100, ""},
-    {"rx_gain_db", "ns3::WifiPhy::RxGain", Unit::Double, -100, 100, ""},
-    {"noise_figure_db", "ns3::WifiPhy::RxNoiseFigure", Unit::Double, 0, 50, ""},
-    {"rx_sensitivity_dbm", "ns3::WifiPhy::RxSensitivity", Unit::Double, -200, 0, ""},
-    {"cca_ed_threshold_dbm", "ns3::WifiPhy::CcaEdThreshold", Unit::Double, -200, 0, ""},
-    {"cca_sensitivity_dbm", "ns3::WifiPhy::CcaSensitivity", Unit::Double, -200, 0, ""},
-    {"preamble_min_rssi_dbm", "ns3::ThresholdPreambleDetectionModel::MinimumRssi", Unit::Double, -200, 0, ""},
-    {"preamble_snr_threshold_db", "ns3::ThresholdPreambleDetectionModel::Threshold", Unit::Double, -50, 50, ""},
-    {"exponent", "ns3::LogDistancePropagationLossModel::Exponent", Unit::Double, 0, 10, "log-distance"},
+    {"tx_power_dbm", "ns3::WifiPhy::TxPowerStart", Unit::Double, -50, 50, "", true},
+    {"tx_power_dbm", "ns3::WifiPhy::TxPowerEnd", Unit::Double, -50, 50, "", true},
+    {"tx_gain_db", "ns3::WifiPhy::TxGain", Unit::Double, -100, 100, "", true},
+    {"rx_gain_db", "ns3::WifiPhy::RxGain", Unit::Double, -100, 100, "", true},
+    {"noise_figure_db", "ns3::WifiPhy::RxNoiseFigure", Unit::Double, 0, 50, "", true},
+    {"rx_sensitivity_dbm", "ns3::WifiPhy::RxSensitivity", Unit::Double, -200, 0, "", true},
+    {"cca_ed_threshold_dbm", "ns3::WifiPhy::CcaEdThreshold", Unit::Double, -200, 0, "", true},
+    {"cca_sensitivity_dbm", "ns3::WifiPhy::CcaSensitivity", Unit::Double, -200, 0, "", true},
+    {"preamble_min_rssi_dbm", "ns3::ThresholdPreambleDetectionModel::MinimumRssi", Unit::Double, -200, 0, "", true},
+    {"preamble_snr_threshold_db", "ns3::ThresholdPreambleDetectionModel::Threshold", Unit::Double, -50, 50, "", true},
+    {"exponent", "ns3::LogDistancePropagationLossModel::Exponent", Unit::Double, 0, 10, "log-distance", false},
     {"reference_distance_m", "ns3::LogDistancePropagationLossModel::ReferenceDistance", Unit::Double, 1e-3, 1e4,
-     "log-distance"},
+     "log-distance", false},
     {"reference_loss_db", "ns3::LogDistancePropagationLossModel::ReferenceLoss", Unit::Double, -100, 300,
-     "log-distance"},
-    {"frequency_hz", "ns3::FriisPropagationLossModel::Frequency", Unit::Double, 1e6, 1e12, "friis"},
-    {"system_loss", "ns3::FriisPropagationLossModel::SystemLoss", Unit::Double, 1, 1e6, "friis"},
-    {"min_loss_db", "ns3::FriisPropagationLossModel::MinLoss", Unit::Double, 0, 300, "friis"},
-    {"fixed_rss_dbm", "ns3::FixedRssLossModel::Rss", Unit::Double, -200, 50, ""},
-    {"queue_limit_packets", "ns3::WifiMacQueue::MaxSize", Unit::Packets, 1, 1e6, ""},
-    {"queue_max_delay_ms", "ns3::WifiMacQueue::MaxDelay", Unit::Milliseconds, 0.001, 1e7, ""},
-    {"retry_limit", "ns3::WifiRemoteStationManager::MaxSsrc", Unit::Count, 1, 1000, ""},
+     "log-distance", false},
+    {"frequency_hz", "ns3::FriisPropagationLossModel::Frequency", Unit::Double, 1e6, 1e12, "friis", false},
+    {"system_loss", "ns3::FriisPropagationLossModel::SystemLoss", Unit::Double, 1, 1e6, "friis", false},
+    {"min_loss_db", "ns3::FriisPropagationLossModel::MinLoss", Unit::Double, 0, 300, "friis", false},
+    {"fixed_rss_dbm", "ns3::FixedRssLossModel::Rss", Unit::Double, -200, 50, "", false},
+    {"queue_limit_packets", "ns3::WifiMacQueue::MaxSize", Unit::Packets, 1, 1e6, "", true},
+    {"queue_max_delay_ms", "ns3::WifiMacQueue::MaxDelay", Unit::Milliseconds, 0.001, 1e7, "", true},
+    {"retry_limit", "ns3::WifiRemoteStationManager::MaxSsrc", Unit::Count, 1, 1000, "", true},
 };
 
 std::string typed_value(const Settings& s, const TypedAttribute& t) {
@@ -84,23 +85,44 @@ void reject_unsupported(const Settings& s) {
 
 }  // namespace
 
+// 802.15.4 (lr-wpan): O-QPSK 250 kb/s at 2.4 GHz on channel 11..26, no IP, so no routing and no ARP.
+static void parse_lrwpan(const Settings& s, Ns3Config& c) {
+  for (const char* k : {"rate", "preamble_detection", "arp"})
+    if (s.has(k)) s.fail(k, "only for radio: wifi (802.15.4 runs at 250 kb/s with its own PHY)");
+  if (s.get_choice("routing", "none", {"none", "olsr", "aodv", "dsdv"}) != "none")
+    s.fail("routing", "radio: 802.15.4 carries skyweave packets in MAC frames without IP: routing must be none");
+  c.lrwpan_channel = static_cast<int>(s.get_int("channel", 11));
+  if (c.lrwpan_channel < 11 || c.lrwpan_channel > 26) s.fail("channel", "802.15.4 channels at 2.4 GHz are 11..26");
+  c.lrwpan_tx_power_dbm = s.get_double_in("tx_power_dbm", 0.0, -50, 30);
+}
+
+double lrwpan_centre_frequency_hz(int channel) { return (2405.0 + 5.0 * (channel - 11)) * 1e6; }
+
 Ns3Config parse_ns3_config(const Settings& s) {
   Ns3Config c;
   (void)s.get_string("model", "");  // the registry's key; harmless when absent
-  c.wifi_mode = dsss_mode(s);
-  c.preamble_detection = s.get_bool("preamble_detection", true);
+  const std::string radio = s.get_choice("radio", "wifi", {"wifi", "802.15.4"});
+  c.radio = radio == "802.15.4" ? Ns3Radio::LrWpan : Ns3Radio::Wifi;
+  const bool wifi = c.radio == Ns3Radio::Wifi;
+  if (wifi) {
+    c.wifi_mode = dsss_mode(s);
+    c.preamble_detection = s.get_bool("preamble_detection", true);
+    if (s.has("channel")) s.fail("channel", "only for radio: 802.15.4");
+  } else {
+    parse_lrwpan(s, c);
+  }
 
   const std::string prop = s.get_choice("propagation", "log-distance", {"log-distance", "friis", "fixed"});
   c.propagation = prop == "friis" ? Ns3Propagation::Friis : Ns3Propagation::LogDistance;
   if (prop == "fixed" && !s.has("fixed_rss_dbm")) s.fail("propagation", "'fixed' needs fixed_rss_dbm");
   if (s.has("fixed_rss_dbm")) c.propagation = Ns3Propagation::Fixed;
 
-  const std::string routing = s.get_choice("routing", "none", {"none", "olsr", "aodv", "dsdv"});
+  const std::string routing = wifi ? s.get_choice("routing", "none", {"none", "olsr", "aodv", "dsdv"}) : "none";
   if (routing == "olsr") c.routing = Ns3Routing::Olsr;
   if (routing == "aodv") c.routing = Ns3Routing::Aodv;
   if (routing == "dsdv") c.routing = Ns3Routing::Dsdv;
 
-  const std::string arp = s.get_choice("arp", "auto", {"auto", "static", "dynamic"});
+  const std::string arp = wifi ? s.get_choice("arp", "auto", {"auto", "static", "dynamic"}) : "static";
   c.static_arp = arp == "static" || (arp == "auto" && c.routing == Ns3Routing::None);
   c.pcap = s.get_bool("pcap", false);
   c.pcap_dir = s.get_string("pcap_dir", "");  // always read: the engine passes the run folder
@@ -112,8 +134,16 @@ Ns3Config parse_ns3_config(const Settings& s) {
   for (const auto& t : kTypedAttributes) {
     // propagation keys of another model stay unread, so reject_unused() reports them
     if (!s.has(t.key) || (t.propagation[0] != '\0' && prop != t.propagation)) continue;
+    if (!wifi && t.wifi_only) {
+      if (std::string(t.key) == "tx_power_dbm") continue;  // the 802.15.4 PHY takes it as a PSD, read above
+      s.fail(t.key, "only for radio: wifi (an 802.11 PHY/MAC setting)");
+    }
     c.defaults.push_back({t.ns3_name, typed_value(s, t), t.key, true});
   }
+  // Friis defaults to 5.15 GHz in ns-3: use the 802.15.4 channel's own frequency unless one is given
+  if (!wifi && c.propagation == Ns3Propagation::Friis && !s.has("frequency_hz"))
+    c.defaults.push_back({"ns3::FriisPropagationLossModel::Frequency",
+                          format_double(lrwpan_centre_frequency_hz(c.lrwpan_channel)), "channel", true});
   const size_t typed_count = c.defaults.size();
   for (const auto& [name, value] : s.subtree("attributes")) {
     const std::string key = "attributes." + name;

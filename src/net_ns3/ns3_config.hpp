@@ -1,6 +1,11 @@
 #pragma once
 // Typed configuration of the ns-3 backend, parsed once from the `network:` settings (no ns-3 here).
 // Keys (all optional; the shared ones mean the same as for the built-in "wifi" model):
+//   radio: wifi|802.15.4 (default wifi). 802.15.4 = ns-3's lr-wpan (2.4 GHz O-QPSK, 250 kb/s, unslotted
+//     CSMA/CA, ACKed unicast with 3 retries) carrying skyweave packets directly in MAC frames: no IP, so
+//     routing must be none and the wifi-only keys (rate, preamble_detection, arp, 802.11 PHY/MAC attributes)
+//     are errors; extra keys channel: 11..26 (default 11) and tx_power_dbm (default 0). Payload + 22-byte
+//     wire header must fit one frame (<= 105 bytes of application data).
 //   rate: 1|2|5.5|11 (or DsssRate1Mbps...)  DSSS rate for data, control and broadcast frames (default 1)
 //   preamble_detection: bool     ns-3's -82 dBm / 4 dB preamble gate (default true, as ns-3's helper)
 //   propagation: log-distance|friis|fixed (default log-distance, as YansWifiChannelHelper::Default());
@@ -30,6 +35,7 @@
 
 namespace skyweave::net_ns3 {
 
+enum class Ns3Radio { Wifi, LrWpan };
 enum class Ns3Routing { None, Olsr, Aodv, Dsdv };
 enum class Ns3Propagation { LogDistance, Friis, Fixed };
 
@@ -42,6 +48,9 @@ struct Ns3Attribute {
 };
 
 struct Ns3Config {
+  Ns3Radio radio = Ns3Radio::Wifi;
+  int lrwpan_channel = 11;            // radio: 802.15.4 only
+  double lrwpan_tx_power_dbm = 0.0;   // radio: 802.15.4 only (LrWpanPhy's default)
   std::string wifi_mode = "DsssRate1Mbps";
   bool preamble_detection = true;
   Ns3Propagation propagation = Ns3Propagation::LogDistance;
@@ -56,5 +65,8 @@ struct Ns3Config {
 
 /// Reads every key above, then calls settings.reject_unused(). Throws ConfigError.
 Ns3Config parse_ns3_config(const Settings& settings);
+
+/// Centre frequency of 2.4 GHz 802.15.4 channel 11..26.
+double lrwpan_centre_frequency_hz(int channel);
 
 }  // namespace skyweave::net_ns3

@@ -1,4 +1,5 @@
-// Ns3NetworkModel: skyweave's NetworkModel on top of ns-3.37, driven in lock-step.
+// Ns3WifiModel: skyweave's NetworkModel on ns-3.37's 802.11b / IPv4 / UDP stack, driven in lock-step
+// (radio: wifi, the default; radio: 802.15.4 is lrwpan_network_model.cpp).
 // - advance_to(t): Simulator::Stop(t - Now) + Run(); the default (non-real-time) simulator only.
 // - submit(): the send is scheduled with the node's context and zero delay (plus the optional tx_jitter_s),
 //   so it runs inside the next Run() at the current time and can never be delivered in the advance_to()
@@ -15,17 +16,13 @@
 
 #include <ns3/arp-cache.h>
 #include <ns3/arp-l3-protocol.h>
-#include <ns3/config.h>
 #include <ns3/inet-socket-address.h>
-#include <ns3/ipv4-address-generator.h>
 #include <ns3/ipv4-interface.h>
 #include <ns3/ipv4-l3-protocol.h>
-#include <ns3/mac48-address.h>
 #include <ns3/mobility-model.h>
 #include <ns3/nstime.h>
 #include <ns3/queue-disc.h>
 #include <ns3/traffic-control-layer.h>
-#include <ns3/rng-seed-manager.h>
 #include <ns3/simulator.h>
 #include <ns3/socket.h>
 #include <ns3/udp-socket-factory.h>
@@ -41,7 +38,10 @@
 #include "frame_classifier.hpp"
 #include "ns3_attributes.hpp"
 #include "ns3_config.hpp"
+#include "lrwpan_network_model.hpp"
+#include "ns3_session.hpp"
 #include "ns3_topology.hpp"
+#include "packet_ledger.hpp"
 #include "skyweave/core/assert.hpp"
 #include "wire_header.hpp"
 
@@ -56,52 +56,14 @@ using net::Packet;
 using net::PacketRecord;
 using net::TrafficCounters;
 
-// ns-3's Simulator, NodeList, attribute defaults and seed are process-global: one model at a time.
-bool g_ns3_model_alive = false;
-
-struct ProcessGuard {
-  ProcessGuard() {
-    SKYWEAVE_ASSERT(!g_ns3_model_alive, "only one ns-3 network model may exist per process at a time");
-    g_ns3_model_alive = true;
-    reset_ns3_globals();
-  }
-  ~ProcessGuard() {
-    reset_ns3_globals();
-    g_ns3_model_alive = false;
-  }
-  ProcessGuard(const ProcessGuard&) = delete;
-  ProcessGuard& operator=(const ProcessGuard&) = delete;
-
-  static void reset_ns3_globals() {
-    ns3::Simulator::Destroy();
-    ns3::Config::Reset();
-    ns3::Ipv4AddressGenerator::Reset();  // else a second model in the process aborts on "address collision"
-    ns3::Mac48Address::ResetAllocationIndex();
-  }
-};
-
-// MRG32k3a seeds must be in [1, m2) with m2 = 4294944443.
-uint32_t ns3_seed(const RngStreams& streams) {
-  constexpr uint64_t kM2 = 4294944443ULL;
-  return static_cast<uint32_t>(1 + streams.derive_seed("net/ns3") % (kM2 - 1));
-}
-
-// skyweave NED (north, east, down) -> ns-3 x = east, y = north, z = up.
-ns3::Vector to_ns3(const Vec3& ned_m) { return ns3::Vector(ned_m.y(), ned_m.x(), -ned_m.z()); }
-
-SimTime now() { return SimTime::from_ns(ns3::Simulator::Now().GetNanoSeconds()); }
-
-class Ns3NetworkModel final : public NetworkModel {
+class Ns3WifiModel final : public NetworkModel {
  public:
-  Ns3NetworkModel(const Settings& settings, const RngStreams& streams)
-      : cfg_(parse_ns3_config(settings)), streams_(streams) {
+  Ns3WifiModel(Ns3Config cfg, const Settings& settings, const RngStreams& streams)
+      : session_(streams), cfg_(std::move(cfg)), streams_(streams) {
     apply_ns3_attributes(cfg_, settings);  // before anything ns-3 is created
-    ns3::RngSeedManager::SetSeed(ns3_seed(streams));
-    ns3::RngSeedManager::SetRun(1);
-    SKYWEAVE_ASSERT(ns3::Simulator::Now().IsZero(), "ns-3 clock must start at t = 0");
   }
 
-  ~Ns3NetworkModel() override {
+  ~Ns3WifiModel() override {
     // dispose of ns-3 (and its trace sinks that point at this object) before our members go
     ns3::Simulator::Destroy();
   }
@@ -110,33 +72,21 @@ class Ns3NetworkModel final : public NetworkModel {
 
   void add_node(MavId id, const NodeState& initial) override {
     SKYWEAVE_ASSERT(!built_, "add_node after the first tick");
-    SKYWEAVE_ASSERT(id != kBroadcastId && index_of_.count(id) == 0, "bad or duplicate MAV id");
-    index_of_[id] = ids_.size();
-    ids_.push_back(id);
-    pos_ned_.push_back(initial.position_ned_m);
+    book_.add(id, initial.position_ned_m);
   }
 
   void update_node(MavId id, const NodeState& state) override {
     ensure_built();
-    const size_t i = index(id);
-    pos_ned_[i] = state.position_ned_m;
-    topo_.nodes.Get(static_cast<uint32_t>(i))->GetObject<ns3::MobilityModel>()->SetPosition(to_ns3(pos_ned_[i]));
+    const size_t i = book_.index(id);
+    book_.set_position(i, state.position_ned_m);
+    topo_.nodes.Get(static_cast<uint32_t>(i))->GetObject<ns3::MobilityModel>()->SetPosition(to_ns3(state.position_ned_m));
   }
 
   void submit(const Packet& packet) override {
     ensure_built();
-    const size_t src = index(packet.src);
-    Pending pending{packet, {}};
+    const size_t src = book_.index(packet.src);
     const bool broadcast = packet.dst == kBroadcastId;
-    for (size_t i = 0; i < ids_.size(); ++i)
-      if (broadcast ? i != src : ids_[i] == packet.dst) pending.dsts[ids_[i]].distance_m = (pos_ned_[i] - pos_ned_[src]).norm();
-    if (!broadcast && pending.dsts.empty()) {  // no such MAV: recorded lost
-      pending.dsts[packet.dst] = {NAN, LossReason::NoSuchNode, packet.src};
-    } else if (!broadcast && packet.dst == packet.src) {
-      pending.dsts[packet.dst].loss = LossReason::NoSuchNode;  // to itself: never on the air; kept until timeout
-      pending.dsts[packet.dst].lost_at = packet.src;
-    }
-    if (!pending.dsts.empty()) pending_.emplace(packet.id, std::move(pending));
+    ledger_.open(packet, book_.receivers(packet));
 
     // UDP payload = skyweave wire header + application bytes
     std::vector<uint8_t> bytes(kWireHeaderBytes + packet.size_bytes());
@@ -147,7 +97,7 @@ class Ns3NetworkModel final : public NetworkModel {
     const ns3::Ipv4Address to = broadcast ? ns3::Ipv4Address::GetBroadcast() : address_of(packet.dst);
 
     // negative delays are not trapped by Debian's ns-3 (asserts off): clamp to now
-    int64_t delay_ns = std::max<int64_t>(0, (packet.tx_time - now()).count_ns());
+    int64_t delay_ns = std::max<int64_t>(0, (packet.tx_time - Ns3Session::now()).count_ns());
     if (cfg_.tx_jitter_s > 0)
       delay_ns += static_cast<int64_t>(streams_.derive("net/ns3/jitter", packet.id).uniform() * cfg_.tx_jitter_s * 1e9);
     ns3::Ptr<ns3::Socket> socket = sockets_[src];
@@ -157,69 +107,47 @@ class Ns3NetworkModel final : public NetworkModel {
                                         [this, socket, p, to, id, from]() {
                                           // UdpSocketImpl asks the routing protocol itself and fails silently
                                           if (socket->SendTo(p, 0, ns3::InetSocketAddress(to, kDataPort)) < 0)
-                                            note_loss(id, from, socket->GetErrno() == ns3::Socket::ERROR_NOROUTETOHOST
-                                                                    ? LossReason::NoRoute
-                                                                    : LossReason::Unknown);
+                                            ledger_.note_loss(id, from,
+                                                              socket->GetErrno() == ns3::Socket::ERROR_NOROUTETOHOST
+                                                                  ? LossReason::NoRoute
+                                                                  : LossReason::Unknown);
                                         });
   }
 
   void advance_to(SimTime until, std::vector<Delivery>& deliveries, std::vector<PacketRecord>& records) override {
     ensure_built();
-    const SimTime t0 = now();
-    SKYWEAVE_ASSERT(until >= t0, "advance_to into the past");
-    ns3::Simulator::Stop(ns3::NanoSeconds((until - t0).count_ns()));
-    ns3::Simulator::Run();
-    SKYWEAVE_ASSERT(now() == until, "ns-3 did not stop at the step boundary");
-
-    deliveries.insert(deliveries.end(), new_deliveries_.begin(), new_deliveries_.end());
-    records.insert(records.end(), new_records_.begin(), new_records_.end());
-    new_deliveries_.clear();
-    new_records_.clear();
-    expire(until, records);
+    Ns3Session::advance_to(until);
+    ledger_.expire(until, Duration::from_seconds(cfg_.loss_timeout_s));
+    ledger_.take(deliveries, records);
   }
 
   void finish(SimTime /*end*/, std::vector<PacketRecord>& records) override {
-    for (const auto& [id, p] : pending_) emit_lost(p, LossReason::InFlight, records);
-    pending_.clear();
+    std::vector<Delivery> none;
+    ledger_.finish();
+    ledger_.take(none, records);
   }
 
   std::optional<TrafficCounters> counters(MavId id) const override {
-    auto it = index_of_.find(id);
-    if (it == index_of_.end() || !built_ || counters_.empty()) return std::nullopt;
-    return counters_[it->second];
+    if (!book_.has(id) || !built_ || counters_.empty()) return std::nullopt;
+    return counters_[book_.index(id)];
   }
 
  private:
-  struct Target {
-    double distance_m = NAN;  // 3-D distance at send time
-    LossReason loss = LossReason::None;  // the last drop seen on its way, if any
-    MavId lost_at = 0;
-  };
-  struct Pending {
-    Packet packet;
-    std::map<MavId, Target> dsts;  // intended receivers still waiting
-  };
   struct LastRx {
     int64_t at_ns = -1;
     double signal_dbm = NAN;
     double noise_dbm = NAN;
   };
 
-  size_t index(MavId id) const {
-    auto it = index_of_.find(id);
-    SKYWEAVE_ASSERT(it != index_of_.end(), "unknown MAV id");
-    return it->second;
-  }
-
   void ensure_built() {
     if (built_) return;
     built_ = true;
-    if (ids_.empty()) return;
-    topo_ = build_topology(cfg_, ids_);
-    counters_.assign(ids_.size(), {});
-    last_rx_.assign(ids_.size(), {});
+    if (book_.size() == 0) return;
+    topo_ = build_topology(cfg_, book_.ids());
+    counters_.assign(book_.size(), {});
+    last_rx_.assign(book_.size(), {});
     for (uint32_t i = 0; i < topo_.nodes.GetN(); ++i) {
-      topo_.nodes.Get(i)->GetObject<ns3::MobilityModel>()->SetPosition(to_ns3(pos_ned_[i]));
+      topo_.nodes.Get(i)->GetObject<ns3::MobilityModel>()->SetPosition(to_ns3(book_.position(i)));
       sockets_.push_back(open_socket(i));
       connect_phy_traces(i);
       connect_drop_traces(i);
@@ -252,7 +180,7 @@ class Ns3NetworkModel final : public NetworkModel {
 
   // Every place ns-3 drops a packet silently for the application, traced back to the skyweave packet.
   void connect_drop_traces(uint32_t i) {
-    const MavId at = ids_[i];
+    const MavId at = book_.id(i);
     ns3::Ptr<ns3::Node> node = topo_.nodes.Get(i);
     auto ip_drop = [this, at](const ns3::Ipv4Header& ip, ns3::Ptr<const ns3::Packet> p,
                               ns3::Ipv4L3Protocol::DropReason why, ns3::Ptr<ns3::Ipv4>, uint32_t) {
@@ -313,18 +241,7 @@ class Ns3NetworkModel final : public NetworkModel {
   }
 
   void note_drop(const std::optional<WireHeader>& h, MavId at, LossReason why) {
-    if (h) note_loss(h->packet_id, h->src, why, at);
-  }
-
-  // A drop of a unicast packet is its fate at its one receiver; broadcasts are dropped per receiver by the
-  // PHY (recorded as not received), so a drop before the air counts for every receiver still waiting.
-  void note_loss(uint64_t packet_id, MavId src, LossReason why, MavId at = 0) {
-    auto it = pending_.find(packet_id);
-    if (it == pending_.end() || it->second.packet.src != src) return;
-    for (auto& [dst, t] : it->second.dsts) {
-      t.loss = why;
-      t.lost_at = at != 0 ? at : src;
-    }
+    if (h) ledger_.note_loss(h->packet_id, h->src, why, at);
   }
 
   void count_tx(uint32_t i, ns3::Ptr<const ns3::Packet> mpdu) {
@@ -355,100 +272,36 @@ class Ns3NetworkModel final : public NetworkModel {
     }
   }
 
-  // One packet arrived at node i's socket: deliver it once per intended receiver, and finalise its record.
+  // One packet arrived at node i's socket; RSS/SNR of the frame the PHY decoded at this very instant.
   void on_arrival(uint32_t i, const WireHeader& h, size_t payload_bytes, int hops) {
-    auto it = pending_.find(h.packet_id);
-    if (it == pending_.end()) return;  // already final (timed out), a duplicate or not ours
-    Pending& p = it->second;
-    if (p.packet.src != h.src || p.packet.size_bytes() != payload_bytes) return;
-    auto d = p.dsts.find(ids_[i]);
-    if (d == p.dsts.end()) return;  // not an intended receiver, or already delivered there
-
-    Delivery del;
-    del.packet_id = p.packet.id;
-    del.src = p.packet.src;
-    del.dst = ids_[i];
-    del.payload = p.packet.payload;
-    del.tx_time = p.packet.tx_time;
-    del.rx_time = now();
-    if (last_rx_[i].at_ns == del.rx_time.count_ns()) {
-      del.rss_dbm = last_rx_[i].signal_dbm;
-      del.snr_db = last_rx_[i].signal_dbm - last_rx_[i].noise_dbm;
+    const SimTime at = Ns3Session::now();
+    ArrivalInfo info;
+    if (last_rx_[i].at_ns == at.count_ns()) {
+      info.rss_dbm = last_rx_[i].signal_dbm;
+      info.snr_db = last_rx_[i].signal_dbm - last_rx_[i].noise_dbm;
     }
-    del.hops = hops;
-    new_deliveries_.push_back(del);
-
-    PacketRecord rec = record_of(p, ids_[i], d->second.distance_m);
-    rec.rx_time = del.rx_time;
-    rec.rss_dbm = del.rss_dbm;
-    rec.snr_db = del.snr_db;
-    rec.hops = del.hops;
-    new_records_.push_back(rec);
-
-    p.dsts.erase(d);
-    if (p.dsts.empty()) pending_.erase(it);
+    info.hops = hops;
+    ledger_.arrive(h.packet_id, h.src, payload_bytes, book_.id(i), at, info);
   }
 
-  static PacketRecord record_of(const Pending& p, MavId dst, double distance_m) {
-    PacketRecord r;
-    r.packet_id = p.packet.id;
-    r.src = p.packet.src;
-    r.dst = dst;
-    r.size_bytes = p.packet.size_bytes();
-    r.tx_time = p.packet.tx_time;
-    r.distance_m = distance_m;
-    return r;
-  }
-
-  // `unseen`: the reason for receivers no drop trace accounted for
-  static void emit_lost(const Pending& p, LossReason unseen, std::vector<PacketRecord>& records) {
-    for (const auto& [dst, t] : p.dsts) {
-      PacketRecord r = record_of(p, dst, t.distance_m);
-      r.loss = t.loss;
-      r.lost_at = t.lost_at;
-      if (r.loss == LossReason::None) {
-        r.loss = unseen;
-        if (unseen == LossReason::NotReceived) r.lost_at = dst;
-      }
-      records.push_back(r);
-    }
-  }
-
-  // packets older than the loss timeout become final as lost, in packet id then dst order
-  void expire(SimTime until, std::vector<PacketRecord>& records) {
-    const Duration timeout = Duration::from_seconds(cfg_.loss_timeout_s);
-    for (auto it = pending_.begin(); it != pending_.end();) {
-      if (it->second.packet.tx_time + timeout <= until) {
-        // a broadcast sent long ago that no drop explains was simply not decoded; a unicast may be anywhere
-        emit_lost(it->second, it->second.packet.dst == kBroadcastId ? LossReason::NotReceived : LossReason::Unknown,
-                  records);
-        it = pending_.erase(it);
-      } else {
-        ++it;
-      }
-    }
-  }
-
-  ProcessGuard guard_;  // first member: resets ns-3's globals after everything below is gone
+  Ns3Session session_;  // first member: resets ns-3's globals after everything below is gone
   Ns3Config cfg_;
   RngStreams streams_;
   bool built_ = false;
-  std::vector<MavId> ids_;  // node index -> MAV id (add order)
-  std::map<MavId, size_t> index_of_;
-  std::vector<Vec3> pos_ned_;
+  NodeBook book_;
   Ns3Topology topo_;
   std::vector<ns3::Ptr<ns3::Socket>> sockets_;
   std::vector<TrafficCounters> counters_;
   std::vector<LastRx> last_rx_;
-  std::map<uint64_t, Pending> pending_;  // by packet id
-  std::vector<Delivery> new_deliveries_;
-  std::vector<PacketRecord> new_records_;
+  PacketLedger ledger_;
 };
 
 }  // namespace
 
 std::unique_ptr<NetworkModel> make_ns3_network_model(const Settings& settings, const RngStreams& streams) {
-  return std::make_unique<Ns3NetworkModel>(settings, streams);
+  Ns3Config cfg = parse_ns3_config(settings);
+  if (cfg.radio == Ns3Radio::LrWpan) return make_lrwpan_network_model(std::move(cfg), settings, streams);
+  return std::make_unique<Ns3WifiModel>(std::move(cfg), settings, streams);
 }
 
 }  // namespace skyweave::net_ns3

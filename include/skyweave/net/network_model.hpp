@@ -55,6 +55,8 @@ enum class LossReason : uint8_t {
   QueueOverflow,  // a full queue (MAC, routing-protocol or ARP) dropped it
   QueueTimeout,   // waited too long in a queue (MAC lifetime, routing buffer)
   ArpFailed,      // the next hop's address never resolved
+  ChannelBusy,    // CSMA/CA gave up: the medium stayed busy (802.15.4)
+  FrameTooLong,   // payload plus headers exceed the radio's largest frame (802.15.4: 127 bytes)
   NoSuchNode,     // the destination is not in the scenario, or a packet to oneself
   InFlight,       // still travelling when the run or the model's loss timeout ended
 };
