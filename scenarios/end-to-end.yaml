@@ -11,7 +11,7 @@
 # only ~51.5 m, so all six 20-60 m links had to be up at once and 2-9 % of the packets arrived.
 # Everything else is ns-3.37's default, as in the paper, including ARP's 100 s dead-neighbour timeout that
 # black-holes AODV at 100 packets/s in some seeds; docs/end-to-end.md compares it with
-# --set 'network.attributes.ns3::ArpCache::DeadTimeout=1s'.
+# --ns3 ns3::ArpCache::DeadTimeout=1s.
 name: end-to-end
 description: Paper's seven-MAV relay chain over ns-3 with OLSR or AODV
 seed: 1

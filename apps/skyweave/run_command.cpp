@@ -21,12 +21,19 @@ namespace {
 std::atomic<bool> g_interrupted{false};
 void on_signal(int) { g_interrupted = true; }
 
-std::vector<engine::Override> parse_sets(const std::vector<std::string>& sets) {
+// --set key=value, then --ns3 NAME=VALUE as network.attributes.NAME (an ns-3 attribute default)
+std::vector<engine::Override> parse_sets(const std::vector<std::string>& sets, const std::vector<std::string>& ns3) {
   std::vector<engine::Override> out;
   for (const auto& s : sets) {
     const auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0) throw ConfigError("--set " + s + ": expected key=value");
     out.push_back({s.substr(0, eq), s.substr(eq + 1)});
+  }
+  for (const auto& s : ns3) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || s.rfind("ns3::", 0) != 0 || s.find("::", 5) > eq)
+      throw ConfigError("--ns3 " + s + ": expected NAME=VALUE with an ns-3 attribute name, e.g. ns3::WifiPhy::RxGain=-10");
+    out.push_back({"network.attributes." + s.substr(0, eq), s.substr(eq + 1)});
   }
   return out;
 }
@@ -63,6 +70,8 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--speed", a.speed, "max (as fast as possible) or a factor of real time, e.g. 1")->default_val("max");
   cmd.add_option("--seed", a.seed, "Override the scenario's seed");
   cmd.add_option("--set", a.sets, "Override a scenario field: key=value (e.g. network.range_m=80); repeatable");
+  cmd.add_option("--ns3", a.ns3,
+                 "Set an ns-3 attribute default for model ns3: NAME=VALUE (e.g. ns3::WifiPhy::RxGain=-10); repeatable");
   cmd.add_flag("--quiet", a.quiet, "No progress line");
   cmd.add_flag("--no-tlog", a.no_tlog, "Do not write mav-<id>.tlog files");
   cmd.add_option("--threads", a.threads, "Threads for stepping flight controllers: auto or N (results are identical)")
@@ -96,7 +105,7 @@ int run_scenario(const RunArgs& a) {
   }
   try {
     const Registries reg = make_registries();
-    engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets), a.seed);
+    engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), a.seed);
     for (const auto& file : a.defaults) {
       const auto params = engine::load_parm_file(file);  // command-line files override the scenario's values
       for (auto& v : sc.vehicles) v.autopilot_params.insert(v.autopilot_params.end(), params.begin(), params.end());

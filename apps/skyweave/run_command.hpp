@@ -13,6 +13,7 @@ struct RunArgs {
   std::string speed = "max";
   std::optional<uint64_t> seed;
   std::vector<std::string> sets;
+  std::vector<std::string> ns3;  // --ns3 NAME=VALUE
   bool quiet = false;
   bool no_tlog = false;
   std::string threads = "1";

@@ -5,13 +5,14 @@ set key outside right
 set grid
 set yrange [0:1.05]
 set ylabel 'packets received / sent'
-models = system("tail -n +2 ".datafile." | cut -d, -f1 | sort -u | tr '\n' ' '")
-rates = '1 2 5.5 11'
+# one curve per (model, PHY mode) present: "wifi:1" ... "ns3:11", "ns3:802.15.4"
+cases = system("tail -n +2 ".datafile." | cut -d, -f1,2 | sort -u | tr ',' ':' | tr '\n' ' '")
+model_of(c) = c[1:strstrt(c, ':') - 1]
+mode_of(c) = c[strstrt(c, ':') + 1:]
+label(c) = mode_of(c) eq '802.15.4' ? model_of(c).' 802.15.4' : model_of(c).' '.mode_of(c).' Mb/s'
 set output outdir.'/link-distance.svg'
 set xlabel '3-D distance (m)'
-plot for [m in models] for [r in rates] datafile using ((strcol(1) eq m && strcol(2) eq r) ? $4 : 1/0):8 \
-  with linespoints title m.' '.r.' Mb/s'
+plot for [c in cases] datafile using ((strcol(1).':'.strcol(2) eq c) ? $4 : 1/0):8 with linespoints title label(c)
 set output outdir.'/link-rss.svg'
 set xlabel 'mean RSS (dBm)'
-plot for [m in models] for [r in rates] datafile using ((strcol(1) eq m && strcol(2) eq r) ? $5 : 1/0):8 \
-  with linespoints title m.' '.r.' Mb/s'
+plot for [c in cases] datafile using ((strcol(1).':'.strcol(2) eq c) ? $5 : 1/0):8 with linespoints title label(c)

@@ -40,7 +40,8 @@ std::vector<LinkStop> analyse_link(const RunData& run) {
   for (const auto& [index, iv] : stops) {
     LinkStop s;
     s.model = setting(run, "model", "range");
-    s.rate = setting(run, "rate", "1");
+    // the PHY mode: the DSSS rate (Mb/s) for 802.11b, the radio's name for 802.15.4 (one rate only)
+    s.rate = setting(run, "radio", "wifi") == "802.15.4" ? "802.15.4" : setting(run, "rate", "1");
     s.stop = index;
     double dist_sum = 0, rss_sum = 0;
     uint64_t rss_n = 0;

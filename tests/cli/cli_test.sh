@@ -38,6 +38,14 @@ if "$bin" list | grep -qx "  ns3"; then
   sed 's/^  pcap: false/  pcap: false\n  attributes:\n    "ns3::WifiPhy::TxGain": loud/' "$src/scenarios/end-to-end.yaml" > "$tmp/bad-ns3.yaml"
   expect 2 "bad-ns3.yaml:[0-9]+.*ns3::WifiPhy::TxGain.*not a valid DoubleValue" "$bin" validate "$tmp/bad-ns3.yaml"
   expect 0 "ok \(7 vehicles, network ns3\)" "$bin" validate "$src/scenarios/end-to-end.yaml"
+  # --ns3 NAME=VALUE reaches ns-3 (a value ns-3 would reject is caught with the attribute's name)
+  expect 2 "ns3::WifiPhy::TxGain.*not a valid DoubleValue" "$bin" run "$src/scenarios/end-to-end.yaml" \
+    --ns3 ns3::WifiPhy::TxGain=loud --out "$tmp/never"
+  expect 2 "--ns3 RxGain=1: expected NAME=VALUE" "$bin" run "$src/scenarios/end-to-end.yaml" --ns3 RxGain=1 --out "$tmp/never"
+  expect 0 "delivered" "$bin" run "$src/scenarios/end-to-end.yaml" --ns3 ns3::ArpCache::DeadTimeout=1s \
+    --set vehicles.0.params.laps=1 --set duration_s=60 --no-tlog --quiet --out "$tmp/ok-ns3"
+  grep -q '"attributes.ns3::ArpCache::DeadTimeout": *"1s"' "$tmp/ok-ns3/summary.json" ||
+    { echo "FAIL: --ns3 attribute not in summary.json network settings"; failures=$((failures + 1)); }
 fi
 
 expect 2 "--speed" "$bin" run "$src/scenarios/three-mav.yaml" --speed abc --out "$tmp/never"
