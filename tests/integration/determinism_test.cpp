@@ -35,6 +35,26 @@ TEST(Determinism, WifiPacketsCsvIsByteIdenticalForTheSameSeed) { expect_determin
 
 #ifdef SKYWEAVE_HAVE_NS3
 TEST(Determinism, Ns3PacketsCsvIsByteIdenticalForTheSameSeed) { expect_deterministic("ns3"); }
+
+// 802.15.4 on its edge (117 and 124 m: 69 % and 11 % delivered), where CSMA/CA backoffs and the error model draw
+TEST(Determinism, LrWpanPacketsCsvIsByteIdenticalForTheSameSeed) {
+  auto run = [](const std::string& seed, const std::string& name) {
+    const std::string dir = run_scenario("scenarios/node-to-node-802154.yaml", name,
+                                         {{"seed", seed},
+                                          {"vehicles.1.east_m", "117"},
+                                          {"vehicles.1.params.stops", "2"},
+                                          {"vehicles.1.params.packets_per_stop", "200"},
+                                          {"vehicles.1.params.rate_hz", "20"}});
+    return read_file(dir + "/packets.csv");
+  };
+  const std::string a = run("1", "lrwpan-seed1-a");
+  const std::string b = run("1", "lrwpan-seed1-b");
+  const std::string c = run("2", "lrwpan-seed2");
+  ASSERT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == b) << "same seed, different packets.csv";
+  EXPECT_FALSE(a == c) << "another seed gave the same packets.csv";
+  EXPECT_NE(a.find("retry_limit"), std::string::npos);  // losses on the edge are attributed
+}
 #endif
 
 }  // namespace
