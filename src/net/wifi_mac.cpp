@@ -111,11 +111,12 @@ void WifiModel::on_access(NodeIndex n, uint64_t gen) {
   f.dst = q.dst;
   f.packet_id = q.packet_id;
   f.rate = config_.rate;
-  f.duration = dsss_frame_duration(mpdu_bytes_for_udp_payload(q.size_bytes + config_.header_bytes), config_.rate);
+  const size_t mpdu_bytes = mpdu_bytes_for_udp_payload(q.size_bytes + config_.header_bytes);
+  f.duration = dsss_frame_duration(mpdu_bytes, config_.rate);
   f.nav = q.dst == kBroadcastId ? Duration() : kSifs + ack_duration(config_.rate, config_.ack_rate);
   node.mac = MacState::Transmitting;
   node.counters.data_tx_packets += 1;
-  node.counters.data_tx_bytes += q.size_bytes;
+  node.counters.data_tx_bytes += mpdu_bytes;  // whole MPDUs, as the ns-3 backend counts them
   start_tx(n, std::move(f));
 }
 

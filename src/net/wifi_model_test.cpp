@@ -48,7 +48,7 @@ TEST(WifiModel, BroadcastOnIdleMediumTimingAndFields) {
   EXPECT_NEAR(h.records[0].distance_m, 10.0, 1e-12);
   EXPECT_NEAR(h.records[1].rss_dbm, 16.0206 - 46.6777 - 30.0 * std::log10(20.0), 1e-9);
   EXPECT_EQ(h.model().counters(1)->data_tx_packets, 1u);
-  EXPECT_EQ(h.model().counters(1)->data_tx_bytes, 1014u);
+  EXPECT_EQ(h.model().counters(1)->data_tx_bytes, 1078u);  // the MPDU: MAC header + LLC/IP/UDP + payload + FCS
 }
 
 TEST(WifiModel, DefaultHeaderIsTheNs3WireHeader) {
@@ -64,6 +64,8 @@ TEST(WifiModel, DefaultHeaderIsTheNs3WireHeader) {
   ASSERT_EQ(h.deliveries.size(), 1u);
   EXPECT_EQ(h.deliveries[0].rx_time, SimTime() + kDifs + dsss_frame_duration(1078, DsssRate::k11Mbps) + propagation_delay(10.0));
   EXPECT_EQ(h.deliveries[0].payload->size(), 992u);
+  // counted as ns-3's PhyTxBegin counts it: 24 MAC + 8 LLC + 20 IP + 8 UDP + 22 wire header + 992 + 4 FCS
+  EXPECT_EQ(h.model().counters(1)->data_tx_bytes, 1078u);
 }
 
 TEST(WifiModel, UnicastIsAckedAndSentOnce) {

@@ -86,7 +86,9 @@ struct NodeState {
   Vec3 velocity_ned_m_s = Vec3::Zero();
 };
 
-/// Per-MAV traffic counters (bytes put on the air), for overhead figures.
+/// Per-MAV traffic counters, for overhead figures: bytes put on the air — whole MPDUs (802.11: MAC header,
+/// LLC, IP, UDP, wire header, payload, FCS; 802.15.4: the PSDU) with every retry and forward, so the built-in
+/// wifi model and the ns-3 backend count the same; the range model (no radio) counts application bytes.
 struct TrafficCounters {
   uint64_t data_tx_bytes = 0;
   uint64_t routing_tx_bytes = 0;
