@@ -1,5 +1,7 @@
 #include "packet_ledger.hpp"
 
+#include <algorithm>
+
 namespace skyweave::net_ns3 {
 
 using net::LossReason;
@@ -15,7 +17,13 @@ void PacketLedger::open(const net::Packet& packet, std::map<MavId, double> recei
     pending.dsts[packet.dst].loss = LossReason::NoSuchNode;  // to itself: never on the air; final at timeout
     pending.dsts[packet.dst].lost_at = packet.src;
   }
-  if (!pending.dsts.empty()) pending_.emplace(packet.id, std::move(pending));
+  if (pending.dsts.empty()) return;
+  if (pending_.emplace(packet.id, std::move(pending)).second) by_tx_time_.emplace(packet.tx_time.count_ns(), packet.id);
+}
+
+void PacketLedger::erase(std::map<uint64_t, Pending>::iterator it) {
+  by_tx_time_.erase({it->second.packet.tx_time.count_ns(), it->first});
+  pending_.erase(it);
 }
 
 void PacketLedger::arrive(uint64_t id, MavId src, size_t payload_bytes, MavId dst, SimTime at, const ArrivalInfo& info) {
@@ -46,7 +54,7 @@ void PacketLedger::arrive(uint64_t id, MavId src, size_t payload_bytes, MavId ds
   records_.push_back(rec);
 
   p.dsts.erase(d);
-  if (p.dsts.empty()) pending_.erase(it);
+  if (p.dsts.empty()) erase(it);
 }
 
 void PacketLedger::note_loss(uint64_t id, MavId src, LossReason why, MavId at) {
@@ -59,20 +67,22 @@ void PacketLedger::note_loss(uint64_t id, MavId src, LossReason why, MavId at) {
 }
 
 void PacketLedger::expire(SimTime now, Duration timeout) {
-  for (auto it = pending_.begin(); it != pending_.end();) {
-    if (it->second.packet.tx_time + timeout <= now) {
-      // a broadcast sent long ago that no drop explains was simply not decoded; a unicast may be anywhere
-      emit_lost(it->second, it->second.packet.dst == kBroadcastId ? LossReason::NotReceived : LossReason::Unknown);
-      it = pending_.erase(it);
-    } else {
-      ++it;
-    }
+  std::vector<uint64_t> due;
+  const int64_t latest_ns = (now - timeout).count_ns();  // sent at or before this: due
+  for (auto t = by_tx_time_.begin(); t != by_tx_time_.end() && t->first <= latest_ns; ++t) due.push_back(t->second);
+  std::sort(due.begin(), due.end());  // records in packet id order
+  for (uint64_t id : due) {
+    auto it = pending_.find(id);
+    // a broadcast sent long ago that no drop explains was simply not decoded; a unicast may be anywhere
+    emit_lost(it->second, it->second.packet.dst == kBroadcastId ? LossReason::NotReceived : LossReason::Unknown);
+    erase(it);
   }
 }
 
 void PacketLedger::finish() {
   for (const auto& [id, p] : pending_) emit_lost(p, LossReason::InFlight);
   pending_.clear();
+  by_tx_time_.clear();
 }
 
 void PacketLedger::take(std::vector<net::Delivery>& deliveries, std::vector<PacketRecord>& records) {

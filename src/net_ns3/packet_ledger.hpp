@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "skyweave/net/network_model.hpp"
@@ -55,7 +57,12 @@ class PacketLedger {
   void emit_lost(const Pending& p, net::LossReason unseen);
   static net::PacketRecord record_of(const Pending& p, MavId dst, double distance_m);
 
+  void erase(std::map<uint64_t, Pending>::iterator it);
+
   std::map<uint64_t, Pending> pending_;  // by packet id
+  // (tx time ns, packet id) of every pending packet: expire() touches only the due ones (a full scan per
+  // tick cost the 100-MAV ns-3 benchmark half its speed with thousands of broadcasts waiting)
+  std::set<std::pair<int64_t, uint64_t>> by_tx_time_;
   std::vector<net::Delivery> deliveries_;
   std::vector<net::PacketRecord> records_;
 };
