@@ -32,6 +32,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "lrwpan_network_model.hpp"
@@ -86,6 +87,10 @@ class Ns3LrWpanModel final : public NetworkModel {
 
   void add_node(MavId id, const NodeState& initial) override {
     SKYWEAVE_ASSERT(!built_, "add_node after the first tick");
+    // 802.15.4 reserves short addresses 0xfffe (none assigned) and 0xffff (broadcast)
+    if (id >= 0xFFFE)
+      throw ConfigError("network: radio 802.15.4 uses the MAV id as short address: MAV id " + std::to_string(id) +
+                        " is reserved (ids up to 65533)");
     book_.add(id, initial.position_ned_m);
   }
 

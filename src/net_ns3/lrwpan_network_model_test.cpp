@@ -132,6 +132,8 @@ TEST(LrWpanModel, WifiOnlySettingsAreRejected) {
   EXPECT_NE(message({{"channel", "15"}}).find("only for radio: 802.15.4"), std::string::npos);
   EXPECT_NE(message({{"radio", "zigbee"}}).find("radio"), std::string::npos);
   EXPECT_EQ(message({{"radio", "802.15.4"}, {"tx_power_dbm", "3"}, {"exponent", "2.5"}}), "");
+  Harness h({{"radio", "802.15.4"}});
+  EXPECT_THROW(h.model->add_node(65534, at(0, 0)), ConfigError);  // 0xfffe: "no short address"
 }
 
 }  // namespace
