@@ -52,5 +52,8 @@ set style fill solid 0.85 border rgb 'black'
 set boxwidth 0.6
 set key outside right noenhanced
 set xlabel ''; set ylabel 'share of packets sent'; set yrange [0:1.02]
+# delivered green, then not_received retry_limit no_route ttl_expired queue_overflow queue_timeout arp_failed
+# in_flight unknown (column order of loss_shares.csv)
+colours = '#9467bd #1f77b4 #ff7f0e #8c564b #e377c2 #d62728 #2f2f2f #bcbd22 #7f7f7f'
 plot outdir.'/loss_shares.csv' using 2:xtic(1) title columnhead(2) lc rgb '#2ca02c', \
-     for [i=3:11] '' using i title columnhead(i)
+     for [i=3:11] '' using i title columnhead(i) lc rgb word(colours, i - 2)
