@@ -1,4 +1,5 @@
-// Mode behaviour over MAVLink: RTL phases and timing, LOITER / ALT_HOLD / STABILIZE with RC overrides, BRAKE.
+// Mode behaviour over MAVLink: RTL phases and timing, LOITER / ALT_HOLD / STABILIZE / POSHOLD with RC overrides,
+// BRAKE, CIRCLE.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@ namespace skyweave::autopilot {
 namespace {
 
 using namespace testing;
+using Vec2 = Eigen::Vector2d;
 
 TEST(Modes, RtlClimbsReturnsLoitersLandsDisarms) {
   Gcs g;
@@ -160,8 +162,92 @@ TEST(Modes, BrakeStopsQuickly) {
   EXPECT_EQ(g.takeoff(20.0f), kFailed);  // BRAKE has no takeoff (and it is flying)
 }
 
+// CIRCLE: centre CIRCLE_RADIUS ahead, clockwise at CIRCLE_RATE, nose to the centre, altitude held.
+TEST(Modes, CircleOrbitsAPointAheadClockwise) {
+  constexpr double kPi = 3.14159265358979323846;
+  Gcs g;
+  g.take_off_guided(5.0f);
+  g.run(2.0);
+  const Vec3 start = g.pos();
+  ASSERT_NEAR(g.copter.truth().yaw_rad, 0.0, 0.05);  // facing north
+  ASSERT_EQ(g.set_mode(7), kAccepted);
+  EXPECT_EQ(g.copter.truth().mode_name, "CIRCLE");
+  const Vec2 center(start.x() + 10.0, start.y());  // CIRCLE_RADIUS 1000 cm ahead
+  g.run(6.0);                                    // ramp up to 20 deg/s (3.5 m/s on 10 m)
+  auto bearing = [&] { return std::atan2(g.pos().y() - center.y(), g.pos().x() - center.x()); };
+  double turned = 0.0, last = bearing();
+  for (int i = 0; i < 90; ++i) {  // 9 s: half a revolution
+    g.run(0.1);
+    const Vec2 d(g.pos().x() - center.x(), g.pos().y() - center.y());
+    EXPECT_NEAR(d.norm(), 10.0, 0.6);
+    EXPECT_NEAR(-g.pos().z(), 5.0, 0.3);
+    const double b = bearing();
+    turned += std::remainder(b - last, 2.0 * kPi);
+    last = b;
+    // nose to the centre: heading = bearing from the centre + 180 deg
+    EXPECT_LT(std::fabs(std::remainder(g.copter.truth().yaw_rad - (b + kPi), 2.0 * kPi)), 0.2);
+  }
+  EXPECT_NEAR(turned * 180.0 / kPi, 180.0, 12.0);  // clockwise (bearing increases) at 20 deg/s
+
+  // a negative rate turns the other way; radius 0 turns in place
+  g.set_param("CIRCLE_RATE", -30.0f);
+  g.run(4.0);
+  last = bearing();
+  turned = 0.0;
+  for (int i = 0; i < 30; ++i) {
+    g.run(0.1);
+    turned += std::remainder(bearing() - last, 2.0 * kPi);
+    last = bearing();
+  }
+  EXPECT_LT(turned, -0.5);
+  EXPECT_EQ(g.takeoff(20.0f), kFailed);  // no takeoff in CIRCLE
+}
+
+TEST(Modes, CircleWithZeroRadiusTurnsInPlace) {
+  constexpr double kPi = 3.14159265358979323846;
+  Gcs g;
+  g.take_off_guided(5.0f);
+  g.run(2.0);
+  g.set_param("CIRCLE_RADIUS", 0.0f);
+  const Vec3 start = g.pos();
+  ASSERT_EQ(g.set_mode(7), kAccepted);
+  g.run(8.0);
+  EXPECT_LT((g.pos() - start).head<2>().norm(), 0.5);
+  const double yaw0 = g.copter.truth().yaw_rad;
+  g.run(2.0);
+  const double turned = std::remainder(g.copter.truth().yaw_rad - yaw0, 2.0 * kPi);
+  EXPECT_NEAR(turned * 180.0 / kPi, 40.0, 4.0);  // 20 deg/s
+}
+
+// POSHOLD: sticks fly lean angles; released, the vehicle brakes and then holds where it stopped.
+TEST(Modes, PosHoldFliesLeanAnglesThenBrakesAndHolds) {
+  Gcs g;
+  g.take_off_guided(5.0f);
+  ASSERT_EQ(g.set_mode(16), kAccepted);
+  EXPECT_EQ(g.copter.truth().mode_name, "POSHOLD");
+  g.run(3.0);
+  const Vec3 start = g.pos();
+  EXPECT_LT((g.pos() - start).norm(), 0.1);  // holds without sticks
+  for (int i = 0; i < 30; ++i) {             // pitch forward for 3 s
+    g.rc(1500, 1100, 1500, 1500);
+    g.run(0.1);
+  }
+  const double speed = g.copter.truth().velocity_ned_m_s.head<2>().norm();
+  EXPECT_GT(speed, 3.0);
+  EXPECT_GT(g.pos().x() - start.x(), 4.0);
+  g.rc(1500, 1500, 1500, 1500);
+  const double stop = g.run_until([&] { return g.copter.truth().velocity_ned_m_s.head<2>().norm() < 0.3; }, 10.0);
+  ASSERT_GT(stop, 0.0);
+  EXPECT_LT(stop, 8.0);
+  g.run(4.0);
+  const Vec3 held = g.pos();
+  g.run(4.0);
+  EXPECT_LT((g.pos() - held).norm(), 0.3);  // holds after braking
+  EXPECT_NEAR(-g.pos().z(), 5.0, 0.4);
+}
+
 TEST(Modes, NotArmableModes) {
-  for (uint32_t mode : {6u, 9u, 17u}) {
+  for (uint32_t mode : {6u, 7u, 9u, 17u}) {
     Gcs g;
     ASSERT_EQ(g.set_mode(mode), kAccepted);
     EXPECT_EQ(g.arm(), kFailed) << mode;
@@ -172,6 +258,12 @@ TEST(Modes, NotArmableModes) {
   EXPECT_EQ(g.takeoff(5.0f), kAccepted);  // LOITER supports NAV_TAKEOFF
   g.run(10.0);
   EXPECT_NEAR(-g.pos().z(), 5.0, 0.3);
+  Gcs h;
+  ASSERT_EQ(h.set_mode(16), kAccepted);
+  EXPECT_EQ(h.arm(), kAccepted);  // POSHOLD is armable, with NAV_TAKEOFF
+  EXPECT_EQ(h.takeoff(5.0f), kAccepted);
+  h.run(10.0);
+  EXPECT_NEAR(-h.pos().z(), 5.0, 0.3);
 }
 
 }  // namespace

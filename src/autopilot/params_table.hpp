@@ -141,6 +141,8 @@
   X(ATC_RAT_YAW_FLTE, "ATC_RAT_YAW_FLTE", 2.5, ParamType::Float, false) \
   X(CIRCLE_RADIUS, "CIRCLE_RADIUS", 1000, ParamType::Float, false) \
   X(CIRCLE_RATE, "CIRCLE_RATE", 20, ParamType::Float, false) \
+  X(PHLD_BRAKE_RATE, "PHLD_BRAKE_RATE", 8, ParamType::Int16, false) \
+  X(PHLD_BRAKE_ANGLE, "PHLD_BRAKE_ANGLE", 3000, ParamType::Int16, false) \
   X(RC1_MIN, "RC1_MIN", 1100, ParamType::Int16, false) \
   X(RC1_MAX, "RC1_MAX", 1900, ParamType::Int16, false) \
   X(RC1_TRIM, "RC1_TRIM", 1500, ParamType::Int16, false) \

@@ -159,14 +159,10 @@ void ModeAuto::start_item(uint16_t seq) {
     case cmd::kNavLoiterTurns: {
       step_ = Step::LoiterTurns;
       target_ned_m_ = item_target_ned(it, has_latlon);
-      circle_center_ = target_ned_m_.head<2>();
-      circle_radius_m_ = std::max(1.0, std::fabs(static_cast<double>(it.param3)));
-      circle_total_rad_ = std::max(0.0f, it.param1) * 2.0 * kPi;
-      circle_done_rad_ = 0.0;
-      circle_angle_rad_ = 0.0;
       // start at the edge nearest to the vehicle
-      const Vec2 d = v_.state().position_ned_m.head<2>() - circle_center_;
-      if (d.norm() > 0.1) circle_angle_rad_ = std::atan2(d.y(), d.x());
+      circle_.start(target_ned_m_.head<2>(), std::max(1.0, std::fabs(static_cast<double>(it.param3))),
+                    v_.state().position_ned_m.head<2>());
+      circle_total_rad_ = std::max(0.0f, it.param1) * 2.0 * kPi;
       break;
     }
     case cmd::kNavLand:
@@ -307,21 +303,18 @@ void ModeAuto::run() {
       break;
     case Step::LoiterTurns: {
       // move the target around the circle at CIRCLE_RATE once on the edge
-      const Vec2 edge = circle_center_ + circle_radius_m_ * Vec2(std::cos(circle_angle_rad_), std::sin(circle_angle_rad_));
+      const Vec2 edge = circle_.point();
       if (!reached_) {
         if (fly_to(Vec3(edge.x(), edge.y(), target_ned_m_.z()), radius, true)) reached_ = true;
         break;
       }
       const double rate = std::clamp(v_.params().get(ParamId::CIRCLE_RATE), -90.0, 90.0) * kPi / 180.0;
       const double step = (rate == 0.0 ? 20.0 * kPi / 180.0 : rate) * v_.dt();
-      circle_angle_rad_ += step;
-      circle_done_rad_ += std::fabs(step);
-      const Vec2 dir(-std::sin(circle_angle_rad_), std::cos(circle_angle_rad_));
-      const Vec2 p = circle_center_ + circle_radius_m_ * Vec2(std::cos(circle_angle_rad_), std::sin(circle_angle_rad_));
-      s.position.input_pos_xy(p, v_.dt(), dir * (circle_radius_m_ * step / v_.dt()));
+      const Vec2 vel = circle_.advance(step, v_.dt());
+      s.position.input_pos_xy(circle_.point(), v_.dt(), vel);
       s.position.input_pos_vel_z(-target_ned_m_.z(), 0.0, v_.dt());
       run_position_controllers(yaw_rad_, true);
-      if (circle_done_rad_ >= circle_total_rad_) item_complete();
+      if (circle_.turned_rad >= circle_total_rad_) item_complete();
       break;
     }
     case Step::Land:

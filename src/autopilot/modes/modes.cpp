@@ -10,7 +10,9 @@ std::vector<std::unique_ptr<Mode>> make_modes(Vehicle& v) {
   modes.push_back(std::make_unique<ModeGuided>(v));
   modes.push_back(std::make_unique<ModeLoiter>(v));
   modes.push_back(std::make_unique<ModeRtl>(v));
+  modes.push_back(std::make_unique<ModeCircle>(v));
   modes.push_back(std::make_unique<ModeLand>(v));
+  modes.push_back(std::make_unique<ModePosHold>(v));
   modes.push_back(std::make_unique<ModeBrake>(v));
   return modes;
 }

@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "modes/circle_path.hpp"
 #include "modes/mode.hpp"
 #include "modes/takeoff.hpp"
 
@@ -125,6 +126,45 @@ class ModeLoiter : public Mode {
   bool is_taking_off() const override { return user_takeoff_active_; }
 };
 
+/// POSHOLD: pilot lean angles while the sticks are out, then brake against the motion, then hold position.
+class ModePosHold : public Mode {
+ public:
+  using Mode::Mode;
+  ModeNumber number() const override { return ModeNumber::PosHold; }
+  const char* name() const override { return "POSHOLD"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+  bool allows_arming(ArmMethod) const override { return true; }
+  bool guided_flag() const override { return true; }
+  bool has_user_takeoff(bool) const override { return true; }
+  bool do_user_takeoff_start(double alt_m) override { return start_user_takeoff(alt_m); }
+  bool is_taking_off() const override { return user_takeoff_active_; }
+
+ private:
+  enum class Phase { Pilot, Brake, Hold };
+  Phase phase_ = Phase::Hold;
+  SimTime brake_since_;
+  double brake_roll_rad_ = 0.0, brake_pitch_rad_ = 0.0;
+};
+
+/// CIRCLE: circle a point CIRCLE_RADIUS ahead at CIRCLE_RATE, nose to the centre, holding altitude.
+class ModeCircle : public Mode {
+ public:
+  using Mode::Mode;
+  ModeNumber number() const override { return ModeNumber::Circle; }
+  const char* name() const override { return "CIRCLE"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+  bool guided_flag() const override { return true; }
+  const CirclePath& path() const { return path_; }
+
+ private:
+  double max_angular_rate_rad_s() const;
+  CirclePath path_;
+  double angular_rate_rad_s_ = 0.0;
+  double hold_alt_m_ = 0.0;
+};
+
 /// BRAKE: stop as fast as possible (7.5 m/s^2) and hold position and altitude.
 class ModeBrake : public Mode {
  public:
@@ -201,8 +241,8 @@ class ModeAuto : public Mode {
   bool paused_ = false;
   bool land_moving_ = false;  // NAV_LAND with a location: fly there first
   // NAV_LOITER_TURNS
-  Vec2 circle_center_ = Vec2::Zero();
-  double circle_radius_m_ = 0.0, circle_angle_rad_ = 0.0, circle_total_rad_ = 0.0, circle_done_rad_ = 0.0;
+  CirclePath circle_;
+  double circle_total_rad_ = 0.0;
 };
 
 /// Builds every implemented mode for `v`.
