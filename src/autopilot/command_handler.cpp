@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "copter_impl.hpp"
+#include "standard_modes.hpp"
 #include "modes/modes.hpp"
 
 namespace skyweave::autopilot {
@@ -186,6 +187,12 @@ uint8_t Copter::Impl::run_command(const CommandSource& src, const CommandRequest
     }
     case kRequestMessage: {
       const uint32_t id = static_cast<uint32_t>(cmd.param1);
+      if (id == mavlink::AvailableModes::kId) {  // param2: 1-based mode index, 0 = all
+        const float index = cmd.param2;
+        if (!(index >= 0.0f) || index != std::floor(index)) return kFailed;
+        return send_available_modes(v, static_cast<uint32_t>(index), src.channel.sender, src.channel.outbox) ? kAccepted
+                                                                                                            : kFailed;
+      }
       if (!can_send_on_request(id)) return kFailed;
       src.channel.queued.push_back(id);
       return kAccepted;

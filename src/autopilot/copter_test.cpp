@@ -77,6 +77,53 @@ TEST(Copter, StreamRequestsChangeRates) {
   EXPECT_EQ(g.command(512, 9999.0f), kFailed);
 }
 
+// Standard modes: what QGC asks at connect to list the modes this flight controller really has.
+TEST(Copter, AvailableModesListsEveryModeAndCurrentMode) {
+  Gcs g;
+  g.keep_frames = true;
+  auto modes = [&] {
+    std::vector<mavlink::AvailableModes> out;
+    for (const auto& f : g.frames)
+      if (auto m = mavlink::decode<mavlink::AvailableModes>(f)) out.push_back(*m);
+    g.frames.clear();
+    return out;
+  };
+  ASSERT_EQ(g.command(512, 435.0f, 0.0f), kAccepted);  // all of them
+  const auto all = modes();
+  ASSERT_EQ(all.size(), 10u);
+  const std::vector<std::pair<uint32_t, std::string>> expected = {
+      {0, "STABILIZE"}, {2, "ALT_HOLD"}, {3, "AUTO"}, {4, "GUIDED"}, {5, "LOITER"},
+      {6, "RTL"},       {7, "CIRCLE"},   {9, "LAND"}, {16, "POSHOLD"}, {17, "BRAKE"}};
+  for (size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(all[i].number_modes, 10);
+    EXPECT_EQ(all[i].mode_index, i + 1);
+    EXPECT_EQ(all[i].custom_mode, expected[i].first);
+    EXPECT_EQ(std::string(all[i].mode_name.data()), expected[i].second);
+  }
+  EXPECT_EQ(all[2].standard_mode, 6);  // AUTO = MISSION
+  EXPECT_EQ(all[0].standard_mode, 0);  // STABILIZE has none
+  ASSERT_EQ(g.command(512, 435.0f, 7.0f), kAccepted);  // one by index, as QGC asks
+  const auto one = modes();
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].custom_mode, 7u);
+  EXPECT_EQ(g.command(512, 435.0f, 11.0f), kFailed);  // past the last
+  EXPECT_TRUE(modes().empty());
+  EXPECT_EQ(g.command(512, 435.0f, 1.5f), kFailed);
+
+  ASSERT_EQ(g.set_mode(5), kAccepted);
+  ASSERT_EQ(g.command(512, 436.0f), kAccepted);  // CURRENT_MODE
+  g.run(0.1);
+  bool seen = false;
+  for (const auto& f : g.frames)
+    if (auto m = mavlink::decode<mavlink::CurrentMode>(f)) {
+      seen = true;
+      EXPECT_EQ(m->custom_mode, 5u);
+      EXPECT_EQ(m->intended_custom_mode, 5u);
+    }
+  EXPECT_TRUE(seen);
+  EXPECT_EQ(g.command(512, 437.0f), kAccepted);  // AVAILABLE_MODES_MONITOR
+}
+
 TEST(Copter, TakeoffWhileDisarmedFails) {
   Gcs g;
   EXPECT_EQ(g.set_mode(4), kAccepted);

@@ -1,11 +1,12 @@
 // The less frequent telemetry: HOME_POSITION, AUTOPILOT_VERSION (capabilities), SYSTEM_TIME, BATTERY_STATUS,
 // SCALED_PRESSURE, NAV_CONTROLLER_OUTPUT, POSITION_TARGET_GLOBAL_INT, SERVO_OUTPUT_RAW, RC_CHANNELS,
-// EKF_STATUS_REPORT, VIBRATION. Values follow ArduCopter SITL's conventions (arducopter.md §3).
+// EKF_STATUS_REPORT, VIBRATION, CURRENT_MODE, AVAILABLE_MODES_MONITOR. Values follow ArduCopter SITL's conventions (arducopter.md §3).
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "modes/mode.hpp"
+#include "standard_modes.hpp"
 #include "telemetry_messages.hpp"
 #include "vehicle.hpp"
 
@@ -38,6 +39,8 @@ bool extra_telemetry_supported(uint32_t msgid) {
     case mavlink::EkfStatusReport::kId:
     case mavlink::Vibration::kId:
     case mavlink::MissionCurrent::kId:
+    case mavlink::CurrentMode::kId:
+    case mavlink::AvailableModesMonitor::kId:
       return true;
     default:
       return false;
@@ -183,6 +186,12 @@ bool send_extra_telemetry(uint32_t msgid, const Vehicle& v, TelemetryCache& cach
       sender.send(m, out);
       return true;
     }
+    case mavlink::CurrentMode::kId:
+      sender.send(make_current_mode(v), out);
+      return true;
+    case mavlink::AvailableModesMonitor::kId:
+      sender.send(make_available_modes_monitor(), out);
+      return true;
     case mavlink::Vibration::kId: {
       mavlink::Vibration m;
       m.time_usec = static_cast<uint64_t>((v.now() - v.boot_time()).count_ns() / 1000);

@@ -90,6 +90,8 @@ class Vehicle {
   Mode& mode() { return *mode_; }
   const Mode& mode() const { return *mode_; }
   Mode* find_mode(uint32_t number);
+  /// Every mode this vehicle has, in mode-number order (AVAILABLE_MODES).
+  const std::vector<std::unique_ptr<Mode>>& modes() const { return modes_; }
   uint32_t mode_number() const;
   const char* current_mode_name() const;
 

@@ -45,6 +45,33 @@ test('heartbeat at 1 Hz of simulated time', T, async () => {
   assert.ok(rate > 0.8 && rate < 1.25, `heartbeat rate ${rate.toFixed(2)} Hz over ${sims.toFixed(1)} s simulated`)
 })
 
+test('REQUEST_MESSAGE(AVAILABLE_MODES, i) as QGC asks: one per index with ArduCopter names, FAILED past the last', T, async () => {
+  const g = await sky.connect(1)
+  const modes = []
+  let total = 0
+  for (let i = 1; i <= 12; i++) {
+    const from = g.mark()
+    const ack = await g.commandLong(MAV_CMD.REQUEST_MESSAGE, [435, i])
+    if (total && i > total) {
+      assert.equal(ack.data.result, MAV_RESULT.FAILED, `index ${i} past ${total} answered ${resultName(ack.data.result)}`)
+      break
+    }
+    assert.equal(ack.data.result, MAV_RESULT.ACCEPTED, `REQUEST_MESSAGE(435, ${i}) answered ${resultName(ack.data.result)}`)
+    const m = await g.waitFor('AVAILABLE_MODES', (d) => d.mode_index === i, { from, timeoutMs: 1500, what: `AVAILABLE_MODES ${i}` })
+    total = m.data.number_modes
+    modes.push(`${m.data.custom_mode}:${String(m.data.mode_name).replace(/\0+$/, '')}`)
+  }
+  assert.equal(total, 10)
+  assert.deepEqual(modes, ['0:STABILIZE', '2:ALT_HOLD', '3:AUTO', '4:GUIDED', '5:LOITER', '6:RTL', '7:CIRCLE', '9:LAND',
+    '16:POSHOLD', '17:BRAKE'])
+  const from = g.mark()
+  assert.equal((await g.commandLong(MAV_CMD.REQUEST_MESSAGE, [436])).data.result, MAV_RESULT.ACCEPTED)
+  const cm = await g.waitFor('CURRENT_MODE', () => true, { from, timeoutMs: 1500 })
+  const hb = await g.waitFor('HEARTBEAT', vehicleHeartbeat(), { timeoutMs: 5000 })
+  assert.equal(cm.data.custom_mode, hb.data.custom_mode, 'CURRENT_MODE agrees with HEARTBEAT')
+  g.close()
+})
+
 test('REQUEST_MESSAGE(AUTOPILOT_VERSION): one COMMAND_ACK ACCEPTED to the sender, then AUTOPILOT_VERSION with capabilities', T, async () => {
   const g = await sky.connect(1)
   const from = g.mark()

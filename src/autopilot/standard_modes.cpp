@@ -1,0 +1,58 @@
+#include "standard_modes.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "modes/mode.hpp"
+#include "vehicle.hpp"
+
+namespace skyweave::autopilot {
+namespace {
+
+// MAV_STANDARD_MODE for ArduCopter's modes that have one (ArduPilot Copter mode.h)
+uint8_t standard_mode(ModeNumber m) {
+  switch (m) {
+    case ModeNumber::PosHold: return 1;  // POSITION_HOLD
+    case ModeNumber::Circle: return 2;   // ORBIT
+    case ModeNumber::AltHold: return 4;  // ALTITUDE_HOLD
+    case ModeNumber::Rtl: return 5;      // SAFE_RECOVERY
+    case ModeNumber::Auto: return 6;     // MISSION
+    case ModeNumber::Land: return 7;     // LAND
+    default: return 0;                   // NON_STANDARD
+  }
+}
+
+mavlink::AvailableModes available_mode(const Vehicle& v, size_t i) {
+  const Mode& mode = *v.modes()[i];
+  mavlink::AvailableModes m;
+  m.number_modes = static_cast<uint8_t>(v.modes().size());
+  m.mode_index = static_cast<uint8_t>(i + 1);
+  m.standard_mode = standard_mode(mode.number());
+  m.custom_mode = static_cast<uint32_t>(mode.number());
+  m.properties = 0;  // every mode is user-selectable and none is "advanced"
+  std::strncpy(m.mode_name.data(), mode.name(), m.mode_name.size() - 1);
+  return m;
+}
+
+}  // namespace
+
+bool send_available_modes(const Vehicle& v, uint32_t index, mavlink::Sender& sender, mavlink::FrameBuffer& out) {
+  const size_t n = v.modes().size();
+  if (index > n) return false;
+  if (index == 0) {
+    for (size_t i = 0; i < n; ++i) sender.send(available_mode(v, i), out);
+  } else {
+    sender.send(available_mode(v, index - 1), out);
+  }
+  return true;
+}
+
+mavlink::CurrentMode make_current_mode(const Vehicle& v) {
+  mavlink::CurrentMode m;
+  m.custom_mode = v.mode_number();
+  m.intended_custom_mode = v.mode_number();
+  m.standard_mode = standard_mode(static_cast<ModeNumber>(v.mode_number()));
+  return m;
+}
+
+}  // namespace skyweave::autopilot
