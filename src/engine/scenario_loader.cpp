@@ -152,6 +152,7 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
   base.east_m = v["east_m"] ? r.number(v["east_m"], ctx + ".east_m") : 0.0;
   base.yaw_deg = v["yaw_deg"] ? r.number_in(v["yaw_deg"], ctx + ".yaw_deg", -360, 360) : 0.0;
   base.mission = v["mission"] ? r.scalar(v["mission"], ctx + ".mission") : "";
+  if (v["mission"]) base.mission_where = r.where(v["mission"]) + ": field '" + ctx + ".mission'";
   if (v["start_s"]) base.start_delay = Duration::from_seconds(r.number_in(v["start_s"], ctx + ".start_s", 0, 1e9));
   if (v["defaults"]) {
     std::string path = r.scalar(v["defaults"], ctx + ".defaults");

@@ -148,6 +148,12 @@ std::unique_ptr<net::NetworkModel> make_network_model(const ScenarioConfig& scen
 
 std::unique_ptr<agent::Agent> make_mission(const VehicleConfig& v, const agent::MissionRegistry& missions) {
   std::unique_ptr<agent::Agent> mission;
+  if (!v.mission.empty() && !missions.has(v.mission)) {
+    std::string known;
+    for (const auto& [name, description] : missions.list()) known += (known.empty() ? "" : ", ") + name;
+    throw ConfigError((v.mission_where.empty() ? v.where : v.mission_where) + ": unknown mission '" + v.mission +
+                      "'; known missions: " + known);
+  }
   if (!v.mission.empty()) mission = missions.create(v.mission, v.mission_params);
   v.mission_params.reject_unused();
   return mission;

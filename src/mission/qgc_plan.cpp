@@ -59,6 +59,16 @@ class PlanReader {
       if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
       throw ConfigError(source_ + ":" + std::to_string(detail::line_at_offset(text_, e.byte == 0 ? 0 : e.byte - 1)) +
                         ": invalid JSON: " + what);
+    } catch (const json::exception& e) {
+      // out_of_range 406: a number too large for a double ("number overflow parsing '1e999'"); no offset given,
+      // so find the quoted token in the text (found by fuzzing: it escaped as a non-ConfigError before)
+      std::string what = e.what();
+      if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+      size_t offset = 0;
+      const auto q1 = what.find('\''), q2 = what.rfind('\'');
+      if (q1 != std::string::npos && q2 > q1)
+        if (const auto at = text_.find(what.substr(q1 + 1, q2 - q1 - 1)); at != std::string_view::npos) offset = at;
+      throw ConfigError(source_ + ":" + std::to_string(detail::line_at_offset(text_, offset)) + ": invalid JSON: " + what);
     }
     lines_.emplace(text_);
     if (!root.is_object()) fail("", "a .plan file must be a JSON object");

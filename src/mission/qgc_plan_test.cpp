@@ -185,6 +185,9 @@ TEST(QgcPlan, MalformedFilesGiveClearErrors) {
   expect_config_error([] { parse_qgc_plan("{\n  \"fileType\": \"Plan\",\n  \"version\": 1,,\n}", "bad.plan"); },
                       {"bad.plan:3:", "invalid JSON"});
   expect_config_error([] { parse_qgc_plan("[1, 2]", "arr.plan"); }, {"arr.plan:1:", "must be a JSON object"});
+  // a number beyond double range is nlohmann's out_of_range, not a parse error: still a ConfigError with the line
+  expect_config_error([] { parse_qgc_plan("{\"fileType\": \"Plan\",\n \"version\": 1e999}", "big.plan"); },
+                      {"big.plan:2:", "invalid JSON", "1e999"});
   expect_config_error([] { parse_qgc_plan("{\"fileType\": \"Mission\", \"version\": 1}", "x.plan"); },
                       {"x.plan:1:", "field 'fileType'", "expected \"Plan\""});
   expect_config_error([] { parse_qgc_plan("{\"fileType\": \"Plan\", \"version\": 2, \"mission\": {}}", "x.plan"); },

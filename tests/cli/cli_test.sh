@@ -31,7 +31,7 @@ sed 's/^  model: range/  model: range\n  range_m: 80/' "$src/scenarios/three-mav
 expect 2 "twice.yaml:[0-9]+: field 'network.range_m': given twice" "$bin" validate "$tmp/twice.yaml"
 
 sed 's/mission: takeoff-loiter-land/mission: no-such-mission/' "$src/scenarios/three-mav.yaml" > "$tmp/bad-mission.yaml"
-expect 2 "no-such-mission" "$bin" validate "$tmp/bad-mission.yaml"
+expect 2 "bad-mission.yaml:[0-9]+: field 'vehicles.0.mission': unknown mission 'no-such-mission'" "$bin" validate "$tmp/bad-mission.yaml"
 
 if "$bin" list | grep -qx "  ns3"; then
   # settings only the ns-3 model itself checks must fail validate too, not only run

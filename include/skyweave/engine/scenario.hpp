@@ -24,6 +24,7 @@ struct VehicleConfig {
   Duration start_delay;  // agent start time
   std::vector<std::pair<std::string, double>> autopilot_params;  // ArduPilot NAME -> value
   std::string where;     // "file:line" of the vehicle entry
+  std::string mission_where;  // "file:line: field 'vehicles.N.mission'", for errors about the mission name
 };
 
 struct ScenarioConfig {
