@@ -131,29 +131,31 @@ struct MissionClient::Impl {
 
   void touch(SimTime now) { deadline = now + options.timeout; }
 
+  // A mission-protocol message addressed to the flight controller, for the current list type.
+  template <class M>
+  M addressed() const {
+    M m{};
+    m.target_system = options.target_sysid;
+    m.target_component = options.target_compid;
+    if constexpr (requires { m.mission_type; }) m.mission_type = type;
+    return m;
+  }
+
   void send_ack(uint8_t result) {
-    mavlink::MissionAck a{};
-    a.target_system = options.target_sysid;
-    a.target_component = options.target_compid;
+    auto a = addressed<mavlink::MissionAck>();
     a.type = result;
-    a.mission_type = type;
     send(a);
   }
 
   void send_count() {
-    mavlink::MissionCount c{};
-    c.target_system = options.target_sysid;
-    c.target_component = options.target_compid;
+    auto c = addressed<mavlink::MissionCount>();
     c.count = count;
-    c.mission_type = type;
     send(c);
   }
 
   void send_item(uint16_t seq) {
     const MissionItem& it = items[seq];
-    mavlink::MissionItemInt m{};
-    m.target_system = options.target_sysid;
-    m.target_component = options.target_compid;
+    auto m = addressed<mavlink::MissionItemInt>();
     m.seq = seq;
     m.frame = it.frame;
     m.command = it.command;
@@ -166,39 +168,21 @@ struct MissionClient::Impl {
     m.x = it.x;
     m.y = it.y;
     m.z = it.z;
-    m.mission_type = type;
     send(m);
   }
 
-  void send_request_list() {
-    mavlink::MissionRequestList r{};
-    r.target_system = options.target_sysid;
-    r.target_component = options.target_compid;
-    r.mission_type = type;
-    send(r);
-  }
+  void send_request_list() { send(addressed<mavlink::MissionRequestList>()); }
 
   void send_request(uint16_t seq) {
-    mavlink::MissionRequestInt r{};
-    r.target_system = options.target_sysid;
-    r.target_component = options.target_compid;
+    auto r = addressed<mavlink::MissionRequestInt>();
     r.seq = seq;
-    r.mission_type = type;
     send(r);
   }
 
-  void send_clear() {
-    mavlink::MissionClearAll c{};
-    c.target_system = options.target_sysid;
-    c.target_component = options.target_compid;
-    c.mission_type = type;
-    send(c);
-  }
+  void send_clear() { send(addressed<mavlink::MissionClearAll>()); }
 
   void send_set_current() {
-    mavlink::MissionSetCurrent s{};
-    s.target_system = options.target_sysid;
-    s.target_component = options.target_compid;
+    auto s = addressed<mavlink::MissionSetCurrent>();
     s.seq = target_seq;
     send(s);
   }

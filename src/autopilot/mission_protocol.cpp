@@ -131,42 +131,33 @@ void Copter::Impl::send_mission_item(Channel& ch, uint8_t sysid, uint8_t compid,
   } else {
     it = mission.items[seq];
   }
-  const uint8_t current = seq == mission.current ? 1 : 0;
-  if (as_int) {
-    mavlink::MissionItemInt m;
+  // MISSION_ITEM_INT and legacy MISSION_ITEM share every field but the coordinates' encoding
+  auto fill = [&](auto& m) {
     m.target_system = sysid;
     m.target_component = compid;
     m.seq = seq;
     m.frame = it.frame;
     m.command = it.command;
-    m.current = current;
+    m.current = seq == mission.current ? 1 : 0;
     m.autocontinue = it.autocontinue;
     m.param1 = it.param1;
     m.param2 = it.param2;
     m.param3 = it.param3;
     m.param4 = it.param4;
-    m.x = static_cast<int32_t>(std::llround(it.x * 1e7));
-    m.y = static_cast<int32_t>(std::llround(it.y * 1e7));
     m.z = it.z;
     m.mission_type = 0;
+  };
+  if (as_int) {
+    mavlink::MissionItemInt m;
+    fill(m);
+    m.x = static_cast<int32_t>(std::llround(it.x * 1e7));
+    m.y = static_cast<int32_t>(std::llround(it.y * 1e7));
     ch.sender.send(m, ch.outbox);
   } else {
     mavlink::MissionItem m;
-    m.target_system = sysid;
-    m.target_component = compid;
-    m.seq = seq;
-    m.frame = it.frame;
-    m.command = it.command;
-    m.current = current;
-    m.autocontinue = it.autocontinue;
-    m.param1 = it.param1;
-    m.param2 = it.param2;
-    m.param3 = it.param3;
-    m.param4 = it.param4;
+    fill(m);
     m.x = static_cast<float>(it.x);
     m.y = static_cast<float>(it.y);
-    m.z = it.z;
-    m.mission_type = 0;
     ch.sender.send(m, ch.outbox);
   }
 }

@@ -76,8 +76,15 @@ void Recorder::packet(const net::PacketRecord& r) {
   if (r.delivered()) {
     ++delivered_rows_;
   } else {
-    ++losses_[net::to_string(r.loss == net::LossReason::None ? net::LossReason::Unknown : r.loss)];
+    ++losses_[static_cast<size_t>(r.loss == net::LossReason::None ? net::LossReason::Unknown : r.loss)];
   }
+}
+
+std::map<std::string, uint64_t> Recorder::losses() const {
+  std::map<std::string, uint64_t> named;
+  for (size_t i = 0; i < losses_.size(); ++i)
+    if (losses_[i] > 0) named[net::to_string(static_cast<net::LossReason>(i))] = losses_[i];
+  return named;
 }
 
 void Recorder::maybe_flush(SimTime t) {

@@ -2,6 +2,7 @@
 // Writes a run's outputs as the run goes: events.csv, telemetry.csv, packets.csv (flushed every
 // simulated second, so a crash loses at most the last moments) and summary.json at the end.
 // Number formatting is fixed-precision printf, so identical runs give byte-identical files.
+#include <array>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -56,8 +57,8 @@ class Recorder {
   std::map<MavId, MavSummary>& mav_summaries() { return mavs_; }
   uint64_t packets_recorded() const { return packet_rows_; }
   uint64_t packets_delivered() const { return delivered_rows_; }
-  /// Lost packet records by loss reason name.
-  const std::map<std::string, uint64_t>& losses() const { return losses_; }
+  /// Lost packet records by loss reason name (reasons that occurred only).
+  std::map<std::string, uint64_t> losses() const;
 
  private:
   CsvFile events_;
@@ -67,7 +68,7 @@ class Recorder {
   std::map<MavId, MavSummary> mavs_;
   uint64_t packet_rows_ = 0;
   uint64_t delivered_rows_ = 0;
-  std::map<std::string, uint64_t> losses_;
+  std::array<uint64_t, net::kLossReasonCount> losses_{};  // by LossReason: counted per record, named at the end
 };
 
 /// Quotes a CSV field when it contains a comma, quote or newline.

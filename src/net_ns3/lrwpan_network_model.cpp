@@ -36,8 +36,7 @@
 #include <vector>
 
 #include "lrwpan_network_model.hpp"
-#include "ns3_attributes.hpp"
-#include "ns3_session.hpp"
+#include "ns3_model_base.hpp"
 #include "packet_ledger.hpp"
 #include "skyweave/core/assert.hpp"
 #include "wire_header.hpp"
@@ -74,32 +73,11 @@ LossReason confirm_loss(ns3::LrWpanMcpsDataConfirmStatus status) {
   }
 }
 
-class Ns3LrWpanModel final : public NetworkModel {
+class Ns3LrWpanModel final : public Ns3ModelBase {
  public:
-  Ns3LrWpanModel(Ns3Config cfg, const Settings& settings, const RngStreams& streams)
-      : session_(streams), cfg_(std::move(cfg)), streams_(streams) {
-    apply_ns3_attributes(cfg_, settings);  // before anything ns-3 is created
-  }
+  using Ns3ModelBase::Ns3ModelBase;
 
   ~Ns3LrWpanModel() override { ns3::Simulator::Destroy(); }  // trace sinks point at this object
-
-  std::string name() const override { return "ns3"; }
-
-  void add_node(MavId id, const NodeState& initial) override {
-    SKYWEAVE_ASSERT(!built_, "add_node after the first tick");
-    // 802.15.4 reserves short addresses 0xfffe (none assigned) and 0xffff (broadcast)
-    if (id >= 0xFFFE)
-      throw ConfigError("network: radio 802.15.4 uses the MAV id as short address: MAV id " + std::to_string(id) +
-                        " is reserved (ids up to 65533)");
-    book_.add(id, initial.position_ned_m);
-  }
-
-  void update_node(MavId id, const NodeState& state) override {
-    ensure_built();
-    const size_t i = book_.index(id);
-    book_.set_position(i, state.position_ned_m);
-    mobility_[i]->SetPosition(to_ns3(state.position_ned_m));
-  }
 
   void submit(const Packet& packet) override {
     ensure_built();
@@ -111,10 +89,7 @@ class Ns3LrWpanModel final : public NetworkModel {
       ledger_.note_loss(packet.id, packet.src, LossReason::FrameTooLong);
       return;
     }
-    std::vector<uint8_t> bytes(kWireHeaderBytes + packet.size_bytes());
-    encode_wire_header({packet.src, packet.id, packet.tx_time}, bytes.data());
-    if (packet.size_bytes() > 0) std::copy(packet.payload->begin(), packet.payload->end(), bytes.begin() + kWireHeaderBytes);
-    ns3::Ptr<ns3::Packet> p = ns3::Create<ns3::Packet>(bytes.data(), static_cast<uint32_t>(bytes.size()));
+    ns3::Ptr<ns3::Packet> p = wire_packet(packet);  // the MSDU
 
     ns3::McpsDataRequestParams params;
     params.m_srcAddrMode = ns3::SHORT_ADDR;
@@ -124,35 +99,14 @@ class Ns3LrWpanModel final : public NetworkModel {
     params.m_msduHandle = static_cast<uint8_t>(packet.id & 0xff);
     params.m_txOptions = broadcast ? ns3::TX_OPTION_NONE : ns3::TX_OPTION_ACK;
 
-    int64_t delay_ns = std::max<int64_t>(0, (packet.tx_time - Ns3Session::now()).count_ns());
-    if (cfg_.tx_jitter_s > 0)
-      delay_ns += static_cast<int64_t>(streams_.derive("net/ns3/jitter", packet.id).uniform() * cfg_.tx_jitter_s * 1e9);
     ns3::Ptr<ns3::LrWpanMac> mac = devices_[src]->GetMac();
     const uint64_t id = packet.id;
-    ns3::Simulator::ScheduleWithContext(nodes_.Get(static_cast<uint32_t>(src))->GetId(), ns3::NanoSeconds(delay_ns),
+    ns3::Simulator::ScheduleWithContext(nodes_.Get(static_cast<uint32_t>(src))->GetId(), ns3::NanoSeconds(send_delay_ns(packet)),
                                         [this, src, mac, params, p, id]() {
                                           // confirms come back per handle in request order
                                           awaiting_confirm_[src][params.m_msduHandle].push_back(id);
                                           mac->McpsDataRequest(params, p);
                                         });
-  }
-
-  void advance_to(SimTime until, std::vector<Delivery>& deliveries, std::vector<PacketRecord>& records) override {
-    ensure_built();
-    Ns3Session::advance_to(until);
-    ledger_.expire(until, Duration::from_seconds(cfg_.loss_timeout_s));
-    ledger_.take(deliveries, records);
-  }
-
-  void finish(SimTime /*end*/, std::vector<PacketRecord>& records) override {
-    std::vector<Delivery> none;
-    ledger_.finish();
-    ledger_.take(none, records);
-  }
-
-  std::optional<TrafficCounters> counters(MavId id) const override {
-    if (!book_.has(id) || !built_ || counters_.empty()) return std::nullopt;
-    return counters_[book_.index(id)];
   }
 
  private:
@@ -161,11 +115,15 @@ class Ns3LrWpanModel final : public NetworkModel {
     double sinr = NAN;  // linear
   };
 
-  void ensure_built() {
-    if (built_) return;
-    built_ = true;
+  // 802.15.4 reserves short addresses 0xfffe (none assigned) and 0xffff (broadcast)
+  void add_checked_node(MavId id) override {
+    if (id >= 0xFFFE)
+      throw ConfigError("network: radio 802.15.4 uses the MAV id as short address: MAV id " + std::to_string(id) +
+                        " is reserved (ids up to 65533)");
+  }
+
+  void build() override {
     const uint32_t n = static_cast<uint32_t>(book_.size());
-    if (n == 0) return;
     nodes_.Create(n);
     ns3::MobilityHelper mobility;
     mobility.SetMobilityModel("ns3::ConstantPositionMobilityModel");
@@ -182,14 +140,12 @@ class Ns3LrWpanModel final : public NetworkModel {
     helper_->AssignStreams(devices, 0);  // CSMA/CA backoffs and the error model: explicit streams
 
     ns3::LrWpanSpectrumValueHelper psd;
-    counters_.assign(n, {});
     last_rx_.assign(n, {});
     awaiting_confirm_.assign(n, {});
     for (uint32_t i = 0; i < n; ++i) {
       auto dev = ns3::DynamicCast<ns3::LrWpanNetDevice>(devices.Get(i));
       devices_.push_back(dev);
       mobility_.push_back(nodes_.Get(i)->GetObject<ns3::MobilityModel>());
-      mobility_[i]->SetPosition(to_ns3(book_.position(i)));
       configure_device(i, dev, psd);
     }
     if (cfg_.pcap) helper_->EnablePcap(cfg_.pcap_dir + "/ns3", devices, false);
@@ -261,20 +217,12 @@ class Ns3LrWpanModel final : public NetworkModel {
       ledger_.note_loss(id, book_.id(i), confirm_loss(params.m_status), book_.id(i));
   }
 
-  Ns3Session session_;  // first member: resets ns-3's globals after everything below is gone
-  Ns3Config cfg_;
-  RngStreams streams_;
-  bool built_ = false;
-  NodeBook book_;
   std::unique_ptr<ns3::LrWpanHelper> helper_;
   ns3::NodeContainer nodes_;
   std::vector<ns3::Ptr<ns3::LrWpanNetDevice>> devices_;
-  std::vector<ns3::Ptr<ns3::MobilityModel>> mobility_;
   ns3::Ptr<ns3::PropagationLossModel> loss_;
-  std::vector<TrafficCounters> counters_;
   std::vector<LastRx> last_rx_;
   std::vector<std::map<uint8_t, std::deque<uint64_t>>> awaiting_confirm_;  // node -> MSDU handle -> packet ids
-  PacketLedger ledger_;
 };
 
 }  // namespace

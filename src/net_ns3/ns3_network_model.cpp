@@ -36,10 +36,9 @@
 #include <vector>
 
 #include "frame_classifier.hpp"
-#include "ns3_attributes.hpp"
 #include "ns3_config.hpp"
 #include "lrwpan_network_model.hpp"
-#include "ns3_session.hpp"
+#include "ns3_model_base.hpp"
 #include "ns3_topology.hpp"
 #include "packet_ledger.hpp"
 #include "skyweave/core/assert.hpp"
@@ -56,30 +55,13 @@ using net::Packet;
 using net::PacketRecord;
 using net::TrafficCounters;
 
-class Ns3WifiModel final : public NetworkModel {
+class Ns3WifiModel final : public Ns3ModelBase {
  public:
-  Ns3WifiModel(Ns3Config cfg, const Settings& settings, const RngStreams& streams)
-      : session_(streams), cfg_(std::move(cfg)), streams_(streams) {
-    apply_ns3_attributes(cfg_, settings);  // before anything ns-3 is created
-  }
+  using Ns3ModelBase::Ns3ModelBase;
 
   ~Ns3WifiModel() override {
     // dispose of ns-3 (and its trace sinks that point at this object) before our members go
     ns3::Simulator::Destroy();
-  }
-
-  std::string name() const override { return "ns3"; }
-
-  void add_node(MavId id, const NodeState& initial) override {
-    SKYWEAVE_ASSERT(!built_, "add_node after the first tick");
-    book_.add(id, initial.position_ned_m);
-  }
-
-  void update_node(MavId id, const NodeState& state) override {
-    ensure_built();
-    const size_t i = book_.index(id);
-    book_.set_position(i, state.position_ned_m);
-    topo_.nodes.Get(static_cast<uint32_t>(i))->GetObject<ns3::MobilityModel>()->SetPosition(to_ns3(state.position_ned_m));
   }
 
   void submit(const Packet& packet) override {
@@ -88,22 +70,13 @@ class Ns3WifiModel final : public NetworkModel {
     const bool broadcast = packet.dst == kBroadcastId;
     ledger_.open(packet, book_.receivers(packet));
 
-    // UDP payload = skyweave wire header + application bytes
-    std::vector<uint8_t> bytes(kWireHeaderBytes + packet.size_bytes());
-    encode_wire_header({packet.src, packet.id, packet.tx_time}, bytes.data());
-    if (packet.size_bytes() > 0)
-      std::copy(packet.payload->begin(), packet.payload->end(), bytes.begin() + kWireHeaderBytes);
-    ns3::Ptr<ns3::Packet> p = ns3::Create<ns3::Packet>(bytes.data(), static_cast<uint32_t>(bytes.size()));
+    ns3::Ptr<ns3::Packet> p = wire_packet(packet);  // the UDP payload
     const ns3::Ipv4Address to = broadcast ? ns3::Ipv4Address::GetBroadcast() : address_of(packet.dst);
 
-    // negative delays are not trapped by Debian's ns-3 (asserts off): clamp to now
-    int64_t delay_ns = std::max<int64_t>(0, (packet.tx_time - Ns3Session::now()).count_ns());
-    if (cfg_.tx_jitter_s > 0)
-      delay_ns += static_cast<int64_t>(streams_.derive("net/ns3/jitter", packet.id).uniform() * cfg_.tx_jitter_s * 1e9);
     ns3::Ptr<ns3::Socket> socket = sockets_[src];
     const uint64_t id = packet.id;
     const MavId from = packet.src;
-    ns3::Simulator::ScheduleWithContext(topo_.nodes.Get(static_cast<uint32_t>(src))->GetId(), ns3::NanoSeconds(delay_ns),
+    ns3::Simulator::ScheduleWithContext(topo_.nodes.Get(static_cast<uint32_t>(src))->GetId(), ns3::NanoSeconds(send_delay_ns(packet)),
                                         [this, socket, p, to, id, from]() {
                                           // UdpSocketImpl asks the routing protocol itself and fails silently
                                           if (socket->SendTo(p, 0, ns3::InetSocketAddress(to, kDataPort)) < 0)
@@ -114,24 +87,6 @@ class Ns3WifiModel final : public NetworkModel {
                                         });
   }
 
-  void advance_to(SimTime until, std::vector<Delivery>& deliveries, std::vector<PacketRecord>& records) override {
-    ensure_built();
-    Ns3Session::advance_to(until);
-    ledger_.expire(until, Duration::from_seconds(cfg_.loss_timeout_s));
-    ledger_.take(deliveries, records);
-  }
-
-  void finish(SimTime /*end*/, std::vector<PacketRecord>& records) override {
-    std::vector<Delivery> none;
-    ledger_.finish();
-    ledger_.take(none, records);
-  }
-
-  std::optional<TrafficCounters> counters(MavId id) const override {
-    if (!book_.has(id) || !built_ || counters_.empty()) return std::nullopt;
-    return counters_[book_.index(id)];
-  }
-
  private:
   struct LastRx {
     int64_t at_ns = -1;
@@ -139,15 +94,11 @@ class Ns3WifiModel final : public NetworkModel {
     double noise_dbm = NAN;
   };
 
-  void ensure_built() {
-    if (built_) return;
-    built_ = true;
-    if (book_.size() == 0) return;
+  void build() override {
     topo_ = build_topology(cfg_, book_.ids());
-    counters_.assign(book_.size(), {});
     last_rx_.assign(book_.size(), {});
     for (uint32_t i = 0; i < topo_.nodes.GetN(); ++i) {
-      topo_.nodes.Get(i)->GetObject<ns3::MobilityModel>()->SetPosition(to_ns3(book_.position(i)));
+      mobility_.push_back(topo_.nodes.Get(i)->GetObject<ns3::MobilityModel>());
       sockets_.push_back(open_socket(i));
       connect_phy_traces(i);
       connect_drop_traces(i);
@@ -284,16 +235,9 @@ class Ns3WifiModel final : public NetworkModel {
     ledger_.arrive(h.packet_id, h.src, payload_bytes, book_.id(i), at, info);
   }
 
-  Ns3Session session_;  // first member: resets ns-3's globals after everything below is gone
-  Ns3Config cfg_;
-  RngStreams streams_;
-  bool built_ = false;
-  NodeBook book_;
   Ns3Topology topo_;
   std::vector<ns3::Ptr<ns3::Socket>> sockets_;
-  std::vector<TrafficCounters> counters_;
   std::vector<LastRx> last_rx_;
-  PacketLedger ledger_;
 };
 
 }  // namespace

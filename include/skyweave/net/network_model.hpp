@@ -60,6 +60,7 @@ enum class LossReason : uint8_t {
   NoSuchNode,     // the destination is not in the scenario, or a packet to oneself
   InFlight,       // still travelling when the run or the model's loss timeout ended
 };
+inline constexpr size_t kLossReasonCount = static_cast<size_t>(LossReason::InFlight) + 1;
 
 /// Stable snake_case name for CSV and JSON ("" for None).
 const char* to_string(LossReason reason);

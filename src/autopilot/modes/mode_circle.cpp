@@ -56,17 +56,10 @@ void ModeCircle::run() {
   angular_rate_rad_s_ += std::clamp(target - angular_rate_rad_s_, -accel * dt, accel * dt);
   const double step = angular_rate_rad_s_ * dt;
 
-  double yaw = 0.0;
-  if (path_.radius_m > 0.0) {
-    const Vec2 vel = path_.advance(step, dt);
-    s.position.input_pos_xy(path_.point(), dt, vel);
-    yaw = path_.angle_rad + kPi;  // nose to the centre
-  } else {
-    path_.angle_rad += step;
-    path_.turned_rad += std::fabs(step);
-    s.position.input_pos_xy(path_.center_ne_m, dt);
-    yaw = path_.angle_rad;
-  }
+  // radius 0: the point is the centre, its "angle" the heading
+  const Vec2 vel = path_.advance(step, dt);
+  s.position.input_pos_xy(path_.point(), dt, vel);
+  const double yaw = path_.radius_m > 0.0 ? path_.angle_rad + kPi : path_.angle_rad;  // nose to the centre
 
   const PilotInput& p = v_.pilot();
   const double climb = pilot_climb_rate();

@@ -111,14 +111,10 @@ class ModeAltHold : public Mode {
   bool is_taking_off() const override { return user_takeoff_active_; }
 };
 
-/// LOITER: position and altitude hold; sticks command horizontal speed (LOIT_SPEED) and climb rate.
-class ModeLoiter : public Mode {
+/// The pilot-flown position-hold modes (LOITER, POSHOLD): armable, GPS-held, NAV_TAKEOFF as in ALT_HOLD.
+class PilotPositionMode : public Mode {
  public:
   using Mode::Mode;
-  ModeNumber number() const override { return ModeNumber::Loiter; }
-  const char* name() const override { return "LOITER"; }
-  bool init(bool ignore_checks, std::string& reason) override;
-  void run() override;
   bool allows_arming(ArmMethod) const override { return true; }
   bool guided_flag() const override { return true; }
   bool has_user_takeoff(bool) const override { return true; }
@@ -126,19 +122,24 @@ class ModeLoiter : public Mode {
   bool is_taking_off() const override { return user_takeoff_active_; }
 };
 
-/// POSHOLD: pilot lean angles while the sticks are out, then brake against the motion, then hold position.
-class ModePosHold : public Mode {
+/// LOITER: position and altitude hold; sticks command horizontal speed (LOIT_SPEED) and climb rate.
+class ModeLoiter : public PilotPositionMode {
  public:
-  using Mode::Mode;
+  using PilotPositionMode::PilotPositionMode;
+  ModeNumber number() const override { return ModeNumber::Loiter; }
+  const char* name() const override { return "LOITER"; }
+  bool init(bool ignore_checks, std::string& reason) override;
+  void run() override;
+};
+
+/// POSHOLD: pilot lean angles while the sticks are out, then brake against the motion, then hold position.
+class ModePosHold : public PilotPositionMode {
+ public:
+  using PilotPositionMode::PilotPositionMode;
   ModeNumber number() const override { return ModeNumber::PosHold; }
   const char* name() const override { return "POSHOLD"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
-  bool allows_arming(ArmMethod) const override { return true; }
-  bool guided_flag() const override { return true; }
-  bool has_user_takeoff(bool) const override { return true; }
-  bool do_user_takeoff_start(double alt_m) override { return start_user_takeoff(alt_m); }
-  bool is_taking_off() const override { return user_takeoff_active_; }
 
  private:
   enum class Phase { Pilot, Brake, Hold };
