@@ -6,21 +6,28 @@
 #include <cmath>
 
 #include "protocol_test_support.hpp"
+#include "skyweave/mavlink/enums.hpp"
 
 namespace skyweave::agent {
 namespace {
 
+using mavlink::MavMissionResult;
+using mavlink::MavMissionType;
+using mavlink::to_wire;
 using mission::MissionItem;
 using test::from_autopilot;
 using test::of_type;
 
+constexpr uint8_t kRelAlt = to_wire(mavlink::MavFrame::GlobalRelativeAlt);
+constexpr uint8_t kOwnCompid = MissionClient::Options{}.own_compid;  // the client's identity on the link
+
 mission::MissionPlan square_plan() {
   mission::MissionPlan p;
   p.items.push_back(mission::make_home_item(43.000755, -78.776023, 180.0));
-  p.items.push_back(mission::make_item(mission::kCmdNavTakeoff, 3, 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
-  p.items.push_back(mission::make_item(mission::kCmdNavWaypoint, 3, 43.0011151, -78.776023, 10.0, {2, 0, 0, NAN}));
-  p.items.push_back(mission::make_item(mission::kCmdNavWaypoint, 3, 43.0011151, -78.7755324, 10.0));
-  p.items.push_back(mission::make_item(mission::kCmdNavLand, 3, 43.000755, -78.776023, 0.0));
+  p.items.push_back(mission::make_item(mission::kCmdNavTakeoff, kRelAlt, 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
+  p.items.push_back(mission::make_item(mission::kCmdNavWaypoint, kRelAlt, 43.0011151, -78.776023, 10.0, {2, 0, 0, NAN}));
+  p.items.push_back(mission::make_item(mission::kCmdNavWaypoint, kRelAlt, 43.0011151, -78.7755324, 10.0));
+  p.items.push_back(mission::make_item(mission::kCmdNavLand, kRelAlt, 43.000755, -78.776023, 0.0));
   mission::renumber(p.items);
   return p;
 }
@@ -51,7 +58,7 @@ struct Rig {
 mavlink::MissionRequest request(uint16_t seq) {
   mavlink::MissionRequest r{};
   r.target_system = 1;
-  r.target_component = 191;
+  r.target_component = kOwnCompid;
   r.seq = seq;
   return r;
 }
@@ -59,17 +66,17 @@ mavlink::MissionRequest request(uint16_t seq) {
 mavlink::MissionRequestInt request_int(uint16_t seq) {
   mavlink::MissionRequestInt r{};
   r.target_system = 1;
-  r.target_component = 191;
+  r.target_component = kOwnCompid;
   r.seq = seq;
   return r;
 }
 
-mavlink::MissionAck ack(uint8_t type, uint8_t mission_type = 0) {
+mavlink::MissionAck ack(MavMissionResult result, MavMissionType mission_type = MavMissionType::Mission) {
   mavlink::MissionAck a{};
   a.target_system = 1;
-  a.target_component = 191;
-  a.type = type;
-  a.mission_type = mission_type;
+  a.target_component = kOwnCompid;
+  a.type = to_wire(result);
+  a.mission_type = to_wire(mission_type);
   return a;
 }
 
@@ -101,7 +108,7 @@ TEST(MissionClient, UploadAnswersEachRequestWithItemInt) {
   EXPECT_EQ(counts[0].count, 5);
   EXPECT_EQ(counts[0].target_system, 1);
   EXPECT_EQ(counts[0].target_component, 1);
-  EXPECT_EQ(counts[0].mission_type, 0);
+  EXPECT_EQ(counts[0].mission_type, to_wire(MavMissionType::Mission));
 
   // ArduPilot asks with the legacy MISSION_REQUEST; other autopilots with _INT: both get MISSION_ITEM_INT
   for (uint16_t seq = 0; seq < 5; ++seq) {
@@ -117,7 +124,7 @@ TEST(MissionClient, UploadAnswersEachRequestWithItemInt) {
     EXPECT_EQ(as_item(items[0]), plan.items[seq]);
   }
   EXPECT_TRUE(rig.results.empty());
-  rig.deliver(ack(0));
+  rig.deliver(ack(MavMissionResult::Accepted));
   ASSERT_EQ(rig.results.size(), 1u);
   EXPECT_TRUE(rig.results[0].ok()) << to_string(rig.results[0]);
   EXPECT_FALSE(rig.client.busy());
@@ -150,7 +157,7 @@ TEST(MissionClient, LostRequestIsReRequestedByTheVehicle) {
   ASSERT_EQ(items.size(), 1u);
   EXPECT_EQ(as_item(items[0]), plan.items[2]);
   for (uint16_t seq = 3; seq < 5; ++seq) rig.deliver(request(seq));
-  rig.deliver(ack(0));
+  rig.deliver(ack(MavMissionResult::Accepted));
   ASSERT_EQ(rig.results.size(), 1u);
   EXPECT_TRUE(rig.results[0].ok()) << to_string(rig.results[0]);
   EXPECT_EQ(of_type<mavlink::MissionCount>(rig.wire.all()).size(), 1u);  // never re-sent
@@ -168,7 +175,7 @@ TEST(MissionClient, WrongSeqIsAnsweredWithTheItemAskedFor) {
     EXPECT_EQ(items[0].seq, seq);
     EXPECT_EQ(as_item(items[0]), plan.items[seq]);
   }
-  rig.deliver(ack(0));
+  rig.deliver(ack(MavMissionResult::Accepted));
   ASSERT_EQ(rig.results.size(), 1u);
   EXPECT_TRUE(rig.results[0].ok());
 }
@@ -176,43 +183,45 @@ TEST(MissionClient, WrongSeqIsAnsweredWithTheItemAskedFor) {
 TEST(MissionClient, AckErrorIsSurfaced) {
   Rig rig;
   rig.client.upload(square_plan(), rig.record());
-  rig.deliver(ack(4));  // NO_SPACE
+  rig.deliver(ack(MavMissionResult::NoSpace));
   ASSERT_EQ(rig.results.size(), 1u);
   EXPECT_EQ(rig.results[0].code, MissionResult::Code::Rejected);
-  EXPECT_EQ(rig.results[0].ack, 4);
+  EXPECT_EQ(rig.results[0].ack, to_wire(MavMissionResult::NoSpace));
   EXPECT_NE(to_string(rig.results[0]).find("NoSpace"), std::string::npos) << to_string(rig.results[0]);
 
   // mid-transfer error (the vehicle saw an item it did not ask for)
   rig.client.upload(square_plan(), rig.record());
   rig.deliver(request(0));
   rig.deliver(request(1));
-  rig.deliver(ack(13));  // INVALID_SEQUENCE
+  rig.deliver(ack(MavMissionResult::InvalidSequence));
   ASSERT_EQ(rig.results.size(), 2u);
   EXPECT_EQ(rig.results[1].code, MissionResult::Code::Rejected);
-  EXPECT_EQ(rig.results[1].ack, 13);
+  EXPECT_EQ(rig.results[1].ack, to_wire(MavMissionResult::InvalidSequence));
   EXPECT_FALSE(rig.client.busy());
 
   // an ACCEPTED before every item was requested is a protocol error, not a success
   rig.client.upload(square_plan(), rig.record());
   rig.deliver(request(0));
-  rig.deliver(ack(0));
+  rig.deliver(ack(MavMissionResult::Accepted));
   ASSERT_EQ(rig.results.size(), 3u);
   EXPECT_EQ(rig.results[2].code, MissionResult::Code::ProtocolError);
 }
 
 TEST(MissionClient, UploadRepeatsCountThenTimesOut) {
   Rig rig;
+  const MissionClient::Options o;
+  const Duration give_up = o.timeout * (o.max_retries + 1);  // each of 1 + max_retries sends waits one timeout
   rig.client.upload(square_plan(), rig.record());
-  rig.advance(Duration::ms(8900));
+  rig.advance(give_up - Duration::ms(200));
   EXPECT_TRUE(rig.results.empty());
   rig.advance(Duration::ms(400));
   ASSERT_EQ(rig.results.size(), 1u);
   EXPECT_EQ(rig.results[0].code, MissionResult::Code::Timeout);
   const auto sent = rig.wire.all();
-  EXPECT_EQ(of_type<mavlink::MissionCount>(sent).size(), 6u);  // 1 + 5 retries, 1.5 s apart
+  EXPECT_EQ(of_type<mavlink::MissionCount>(sent).size(), static_cast<size_t>(1 + o.max_retries));
   const auto acks = of_type<mavlink::MissionAck>(sent);
   ASSERT_EQ(acks.size(), 1u);
-  EXPECT_EQ(acks[0].type, 15);  // OPERATION_CANCELLED tells the vehicle to stop waiting
+  EXPECT_EQ(acks[0].type, to_wire(MavMissionResult::OperationCancelled));  // tells the vehicle to stop waiting
 }
 
 TEST(MissionClient, VehicleSilentAfterItemTimesOut) {
@@ -235,7 +244,7 @@ TEST(MissionClient, RequestBeyondCountIsProtocolError) {
   EXPECT_EQ(rig.results[0].code, MissionResult::Code::ProtocolError);
   const auto acks = of_type<mavlink::MissionAck>(rig.wire.all());
   ASSERT_EQ(acks.size(), 1u);
-  EXPECT_EQ(acks[0].type, 15);
+  EXPECT_EQ(acks[0].type, to_wire(MavMissionResult::OperationCancelled));
 }
 
 TEST(MissionClient, IgnoresFramesForOthers) {
@@ -243,11 +252,11 @@ TEST(MissionClient, IgnoresFramesForOthers) {
   rig.client.upload(square_plan(), rig.record());
   rig.wire.drain();
   auto other = request(0);
-  other.target_component = 190;  // a ground station's request
+  other.target_component = to_wire(mavlink::MavComponent::MissionPlanner);  // a ground station's request
   rig.deliver(other);
   rig.client.on_frame(from_autopilot(request(0), 2, 1), rig.now);  // another vehicle
   auto fence = request(0);
-  fence.mission_type = 1;
+  fence.mission_type = to_wire(MavMissionType::Fence);
   rig.deliver(fence);
   EXPECT_TRUE(rig.wire.drain().empty());
   rig.deliver(request(0));
@@ -261,10 +270,19 @@ TEST(MissionClient, BusyWhileATransferRuns) {
   ASSERT_EQ(rig.results.size(), 1u);
   EXPECT_EQ(rig.results[0].code, MissionResult::Code::Busy);
   EXPECT_TRUE(rig.client.busy());
+  rig.wire.drain();
   rig.client.cancel();
   ASSERT_EQ(rig.results.size(), 2u);
   EXPECT_EQ(rig.results[1].code, MissionResult::Code::Cancelled);
   EXPECT_FALSE(rig.client.busy());
+  const auto acks = of_type<mavlink::MissionAck>(rig.wire.drain());  // the vehicle is told to stop waiting
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].type, to_wire(MavMissionResult::OperationCancelled));
+  EXPECT_EQ(acks[0].target_system, 1);
+  EXPECT_EQ(acks[0].target_component, to_wire(mavlink::MavComponent::Autopilot1));
+  rig.advance(Duration::s(20));  // and nothing of the abandoned upload is repeated
+  EXPECT_TRUE(rig.wire.drain().empty());
+  EXPECT_EQ(rig.results.size(), 2u);
 }
 
 TEST(MissionClient, UploadsFenceItemsWithTheirType) {
@@ -274,15 +292,15 @@ TEST(MissionClient, UploadsFenceItemsWithTheirType) {
   rig.client.upload_items(mission::fence_items(fence), mission::kTypeFence, rig.record());
   const auto counts = of_type<mavlink::MissionCount>(rig.wire.drain());
   ASSERT_EQ(counts.size(), 1u);
-  EXPECT_EQ(counts[0].mission_type, 1);
+  EXPECT_EQ(counts[0].mission_type, to_wire(MavMissionType::Fence));
   auto r = request_int(0);
-  r.mission_type = 1;
+  r.mission_type = to_wire(MavMissionType::Fence);
   rig.deliver(r);
   const auto items = of_type<mavlink::MissionItemInt>(rig.wire.drain());
   ASSERT_EQ(items.size(), 1u);
-  EXPECT_EQ(items[0].mission_type, 1);
+  EXPECT_EQ(items[0].mission_type, to_wire(MavMissionType::Fence));
   EXPECT_EQ(items[0].command, mission::kCmdNavFenceCircleInclusion);
-  rig.deliver(ack(0, 1));
+  rig.deliver(ack(MavMissionResult::Accepted, MavMissionType::Fence));
   ASSERT_EQ(rig.results.size(), 1u);
   EXPECT_TRUE(rig.results[0].ok());
 }
@@ -290,7 +308,7 @@ TEST(MissionClient, UploadsFenceItemsWithTheirType) {
 mavlink::MissionItemInt wire_item(const MissionItem& it) {
   mavlink::MissionItemInt m{};
   m.target_system = 1;
-  m.target_component = 191;
+  m.target_component = kOwnCompid;
   m.seq = it.seq;
   m.frame = it.frame;
   m.command = it.command;
@@ -321,7 +339,7 @@ TEST(MissionClient, DownloadRequestsEachItemAndRecoversALostOne) {
   ASSERT_EQ(of_type<mavlink::MissionRequestList>(rig.wire.drain()).size(), 1u);
   mavlink::MissionCount c{};
   c.target_system = 1;
-  c.target_component = 191;
+  c.target_component = kOwnCompid;
   c.count = 5;
   rig.deliver(c);
   for (uint16_t seq = 0; seq < 5; ++seq) {
@@ -339,7 +357,7 @@ TEST(MissionClient, DownloadRequestsEachItemAndRecoversALostOne) {
   }
   const auto acks = of_type<mavlink::MissionAck>(rig.wire.drain());
   ASSERT_EQ(acks.size(), 1u);
-  EXPECT_EQ(acks[0].type, 0);
+  EXPECT_EQ(acks[0].type, to_wire(MavMissionResult::Accepted));
   ASSERT_EQ(results.size(), 1u);
   EXPECT_TRUE(results[0].ok()) << to_string(results[0]);
   EXPECT_EQ(got, plan.items);
@@ -355,17 +373,20 @@ TEST(MissionClient, DownloadOfEmptyMissionAndVehicleError) {
   rig.client.download(cb);
   mavlink::MissionCount c{};
   c.target_system = 1;
-  c.target_component = 191;
+  c.target_component = kOwnCompid;
   rig.deliver(c);
   ASSERT_EQ(results.size(), 1u);
   EXPECT_TRUE(results[0].ok());
-  EXPECT_EQ(of_type<mavlink::MissionAck>(rig.wire.drain()).size(), 1u);
+  const auto acks = of_type<mavlink::MissionAck>(rig.wire.drain());  // the download is closed with ACCEPTED
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].type, to_wire(MavMissionResult::Accepted));
+  EXPECT_TRUE(of_type<mavlink::MissionRequestInt>(rig.wire.all()).empty());  // nothing to request
 
   rig.client.download(cb);
-  rig.deliver(ack(14));  // DENIED (an upload is in progress on the vehicle)
+  rig.deliver(ack(MavMissionResult::Denied));  // e.g. an upload is in progress on the vehicle
   ASSERT_EQ(results.size(), 2u);
   EXPECT_EQ(results[1].code, MissionResult::Code::Rejected);
-  EXPECT_EQ(results[1].ack, 14);
+  EXPECT_EQ(results[1].ack, to_wire(MavMissionResult::Denied));
 }
 
 TEST(MissionClient, ClearAndSetCurrent) {
@@ -374,7 +395,7 @@ TEST(MissionClient, ClearAndSetCurrent) {
   ASSERT_EQ(of_type<mavlink::MissionClearAll>(rig.wire.drain()).size(), 1u);
   rig.advance(Duration::ms(1600));  // lost: repeated
   ASSERT_EQ(of_type<mavlink::MissionClearAll>(rig.wire.drain()).size(), 1u);
-  rig.deliver(ack(0));
+  rig.deliver(ack(MavMissionResult::Accepted));
   ASSERT_EQ(rig.results.size(), 1u);
   EXPECT_TRUE(rig.results[0].ok());
 
@@ -391,11 +412,14 @@ TEST(MissionClient, ClearAndSetCurrent) {
   ASSERT_EQ(rig.results.size(), 2u);
   EXPECT_TRUE(rig.results[1].ok());
 
+  rig.wire.drain();
   rig.client.set_current(9, rig.record());  // the vehicle never moves there
   rig.advance(Duration::s(10));
   ASSERT_EQ(rig.results.size(), 3u);
   EXPECT_EQ(rig.results[2].code, MissionResult::Code::Timeout);
-  EXPECT_EQ(of_type<mavlink::MissionSetCurrent>(rig.wire.all()).size(), 7u);
+  const auto sets_9 = of_type<mavlink::MissionSetCurrent>(rig.wire.drain());
+  EXPECT_EQ(sets_9.size(), static_cast<size_t>(1 + MissionClient::Options{}.max_retries));
+  for (const auto& m : sets_9) EXPECT_EQ(m.seq, 9);
 }
 
 TEST(MissionClient, TracksCurrentAndReached) {
@@ -407,7 +431,7 @@ TEST(MissionClient, TracksCurrentAndReached) {
   mavlink::MissionCurrent mc{};
   mc.seq = 1;
   mc.total = 6;
-  mc.mission_state = 3;
+  mc.mission_state = to_wire(mavlink::MissionState::Active);
   rig.deliver(mc);
   rig.deliver(mc);  // repeats do not call back
   mc.seq = 2;
@@ -420,7 +444,7 @@ TEST(MissionClient, TracksCurrentAndReached) {
   EXPECT_EQ(reached, (std::vector<uint16_t>{1}));
   EXPECT_EQ(rig.client.current_seq(), 2);
   EXPECT_EQ(rig.client.total(), 6);
-  EXPECT_EQ(rig.client.mission_state(), 3);
+  EXPECT_EQ(rig.client.mission_state(), to_wire(mavlink::MissionState::Active));
   EXPECT_EQ(rig.client.last_reached(), 1);
 }
 

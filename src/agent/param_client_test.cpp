@@ -4,21 +4,27 @@
 #include <gtest/gtest.h>
 
 #include "protocol_test_support.hpp"
+#include "skyweave/mavlink/enums.hpp"
 
 namespace skyweave::agent {
 namespace {
 
+using mavlink::MavParamType;
+using mavlink::to_wire;
 using test::from_autopilot;
 using test::of_type;
+
+constexpr uint16_t kNoIndex = 65535;  // PARAM_VALUE.param_index of a set echo (ArduPilot): index not given
 
 const char* kNames[10] = {"SYSID_THISMAV", "WPNAV_SPEED", "WPNAV_RADIUS", "RTL_ALT", "LAND_SPEED",
                           "ANGLE_MAX", "DISARM_DELAY", "FS_GCS_ENABLE", "PILOT_TKOFF_ALT", "BATT_LOW_VOLT"};
 
-mavlink::ParamValue value(const std::string& name, float v, uint16_t index, uint16_t count = 10, uint8_t type = 9) {
+mavlink::ParamValue value(const std::string& name, float v, uint16_t index, uint16_t count = 10,
+                          MavParamType type = MavParamType::Real32) {
   mavlink::ParamValue p{};
   mavlink::set_string(p.param_id, name);
   p.param_value = v;
-  p.param_type = type;
+  p.param_type = to_wire(type);
   p.param_index = index;
   p.param_count = count;
   return p;
@@ -67,7 +73,7 @@ TEST(ParamClient, ListCollectsEveryIndexAndReReadsMissingOnes) {
     if (i == 4 || i == 7) continue;  // lost on the link
     rig.now += Duration::ms(10);
     rig.deliver(indexed(i));
-    if (i == 5) rig.deliver(value("RTL_ALT", 2500.0f, 65535));  // someone's set echo: not a list entry
+    if (i == 5) rig.deliver(value("RTL_ALT", 2500.0f, kNoIndex));  // someone's set echo: not a list entry
   }
   rig.advance(Duration::ms(2900));
   EXPECT_TRUE(of_type<mavlink::ParamRequestRead>(rig.wire.drain()).empty());  // still within the 3 s gap
@@ -103,10 +109,13 @@ TEST(ParamClient, ListCollectsEveryIndexAndReReadsMissingOnes) {
 TEST(ParamClient, ListRequestRepeatedWhenSilentThenTimesOut) {
   Rig rig;
   std::vector<ParamResult> results;
+  const ParamClient::Options o;
   rig.client.request_list([&](const ParamResult& r, const std::vector<ParamEntry>&) { results.push_back(r); });
-  rig.advance(Duration::ms(24900));
+  rig.advance(o.list_timeout * (o.list_retries + 1) - Duration::ms(200));
   EXPECT_TRUE(results.empty());
-  EXPECT_EQ(of_type<mavlink::ParamRequestList>(rig.wire.all()).size(), 5u);  // 1 + 4 repeats, 5 s apart
+  const auto lists = of_type<mavlink::ParamRequestList>(rig.wire.all());
+  EXPECT_EQ(lists.size(), static_cast<size_t>(1 + o.list_retries));
+  for (const auto& l : lists) EXPECT_EQ(l.target_component, to_wire(mavlink::MavComponent::Autopilot1));
   rig.advance(Duration::ms(400));
   ASSERT_EQ(results.size(), 1u);
   EXPECT_EQ(results[0].code, ParamResult::Code::Timeout);
@@ -126,7 +135,7 @@ TEST(ParamClient, ListGivesUpOnIndexAfterFiveReads) {
   EXPECT_EQ(results[0].code, ParamResult::Code::Incomplete);
   EXPECT_NE(results[0].detail.find("index 6"), std::string::npos) << results[0].detail;
   const auto reads = of_type<mavlink::ParamRequestRead>(rig.wire.all());
-  EXPECT_EQ(reads.size(), 5u);
+  EXPECT_EQ(reads.size(), static_cast<size_t>(ParamClient::Options{}.missing_tries));
   for (const auto& r : reads) EXPECT_EQ(r.param_index, 6);
 }
 
@@ -163,11 +172,11 @@ TEST(ParamClient, ReadByName) {
   EXPECT_EQ(reads[0].param_index, -1);
   rig.deliver(value("RTL_ALT", 1500.0f, 3));  // unrelated
   EXPECT_TRUE(got.empty());
-  rig.deliver(value("WPNAV_SPEED", 1000.0f, 1, 10, 4));
+  rig.deliver(value("WPNAV_SPEED", 1000.0f, 1, 10, MavParamType::Uint16));
   ASSERT_EQ(got.size(), 1u);
   EXPECT_TRUE(got[0].first.ok());
   EXPECT_FLOAT_EQ(got[0].second.value, 1000.0f);
-  EXPECT_EQ(got[0].second.type, 4);
+  EXPECT_EQ(got[0].second.type, to_wire(MavParamType::Uint16));
   EXPECT_EQ(got[0].second.index, 1);
   EXPECT_FLOAT_EQ(rig.client.get("WPNAV_SPEED")->value, 1000.0f);
   EXPECT_FALSE(rig.client.get("NOPE").has_value());
@@ -175,18 +184,18 @@ TEST(ParamClient, ReadByName) {
 
 TEST(ParamClient, SetWaitsForTheEchoAndRetries) {
   Rig rig;
-  rig.deliver(value("RTL_ALT", 1500.0f, 3, 10, 6));  // cached: INT32
+  rig.deliver(value("RTL_ALT", 1500.0f, 3, 10, MavParamType::Int32));  // cached type
   std::vector<std::pair<ParamResult, ParamEntry>> got;
   rig.client.set("RTL_ALT", 2000.0f, [&](const ParamResult& r, const ParamEntry& e) { got.emplace_back(r, e); });
   auto sets = of_type<mavlink::ParamSet>(rig.wire.drain());
   ASSERT_EQ(sets.size(), 1u);
   EXPECT_EQ(mavlink::get_string(sets[0].param_id), "RTL_ALT");
   EXPECT_FLOAT_EQ(sets[0].param_value, 2000.0f);
-  EXPECT_EQ(sets[0].param_type, 6);  // the cached type
+  EXPECT_EQ(sets[0].param_type, to_wire(MavParamType::Int32));  // the cached type
   rig.advance(Duration::ms(1100));   // no echo (lost): repeated after 1000 ms (timer armed at the first poll)
   sets = of_type<mavlink::ParamSet>(rig.wire.drain());
   ASSERT_EQ(sets.size(), 1u);
-  rig.deliver(value("RTL_ALT", 2000.0f, 65535, 10, 6));  // ArduPilot's echo has no index
+  rig.deliver(value("RTL_ALT", 2000.0f, kNoIndex, 10, MavParamType::Int32));  // ArduPilot's echo has no index
   ASSERT_EQ(got.size(), 1u);
   EXPECT_TRUE(got[0].first.ok()) << to_string(got[0].first);
   EXPECT_EQ(rig.client.get("RTL_ALT")->index, 3);  // index kept from the earlier value
@@ -204,7 +213,7 @@ TEST(ParamClient, SetOfUnknownNameTimesOutAfterTwoRetries) {
   rig.advance(Duration::ms(200));
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].code, ParamResult::Code::Timeout);
-  EXPECT_EQ(of_type<mavlink::ParamSet>(rig.wire.all()).size(), 3u);  // 1 + 2 retries
+  EXPECT_EQ(of_type<mavlink::ParamSet>(rig.wire.all()).size(), static_cast<size_t>(1 + ParamClient::Options{}.set_retries));
   // the queued read goes out next
   EXPECT_EQ(of_type<mavlink::ParamRequestRead>(rig.wire.all()).size(), 1u);
   rig.deliver(value("RTL_ALT", 1500.0f, 3));
@@ -218,7 +227,7 @@ TEST(ParamClient, SetOfReadOnlyParameterIsRejected) {
   rig.client.set("SYSID_THISMAV", 7.0f, [&](const ParamResult& r, const ParamEntry& e) { got.emplace_back(r, e); });
   rig.deliver(value("SYSID_THISMAV", 1.0f, 0));  // a stale list value: not conclusive
   EXPECT_TRUE(got.empty());
-  rig.deliver(value("SYSID_THISMAV", 1.0f, 65535));  // the echo keeps the old value
+  rig.deliver(value("SYSID_THISMAV", 1.0f, kNoIndex));  // the echo keeps the old value
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].first.code, ParamResult::Code::Rejected);
   EXPECT_FLOAT_EQ(got[0].second.value, 1.0f);

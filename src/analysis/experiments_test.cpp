@@ -2,23 +2,40 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 namespace skyweave::analysis {
 namespace {
 
+constexpr const char* kWifiAodv = R"({"model":"wifi","rate":"11","routing":"aodv"})";
+
+/// A run folder with the given file contents (below the header rows); summary.json names `network_json`.
 std::string make_run(const std::string& name, const std::string& events, const std::string& packets,
-                     const std::string& traffic = "") {
-  const std::string dir = ::testing::TempDir() + "/" + name;
+                     const std::string& traffic = "", const std::string& network_json = kWifiAodv) {
+  const std::string dir = ::testing::TempDir() + "/sw-analysis-" + std::to_string(getpid()) + "-" + name;
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "/summary.json") << R"({"scenario":"x","sim_time_s":100,"network":{"model":"wifi","rate":"11","routing":"aodv"}})";
+  std::ofstream(dir + "/summary.json") << R"({"scenario":"x","sim_time_s":100,"network":)" << network_json << "}";
   std::ofstream(dir + "/events.csv") << "time_s,mav,event,detail\n" << events;
   std::ofstream(dir + "/packets.csv") << "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops,loss,lost_at\n"
                                       << packets;
   if (!traffic.empty())
     std::ofstream(dir + "/traffic.csv") << "mav,data_tx_bytes,routing_tx_bytes,data_tx_packets,routing_tx_packets\n" << traffic;
   return dir;
+}
+
+/// The lines of a file after its header.
+std::vector<std::string> rows_of(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  std::string line;
+  if (!std::getline(in, line)) ADD_FAILURE() << path << ": missing or empty";
+  while (std::getline(in, line)) out.push_back(line);
+  return out;
 }
 
 TEST(LinkAnalysis, GroupsProbesByStop) {
@@ -30,14 +47,53 @@ TEST(LinkAnalysis, GroupsProbesByStop) {
                             "5,2,1,7,6.0,6.01,1,10.0,-70.0,,1\n");
   const auto rows = analyse_link(load_run(dir));
   ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].model, "wifi");
+  EXPECT_EQ(rows[0].rate, "11");
+  EXPECT_EQ(rows[0].stop, 0);
   EXPECT_EQ(rows[0].sent, 2u);
   EXPECT_EQ(rows[0].received, 1u);
+  EXPECT_DOUBLE_EQ(rows[0].distance_m, 5.0);
   EXPECT_DOUBLE_EQ(rows[0].mean_rss_dbm, -61.0);
+  EXPECT_EQ(rows[1].stop, 1);
+  EXPECT_EQ(rows[1].sent, 2u);
   EXPECT_EQ(rows[1].received, 2u);
   EXPECT_DOUBLE_EQ(rows[1].distance_m, 10.0);
+  EXPECT_DOUBLE_EQ(rows[1].mean_rss_dbm, -70.0);
   EXPECT_EQ(rows[1].rate, "11");
   write_link_csv(dir + "/link.csv", rows);
-  EXPECT_TRUE(std::filesystem::exists(dir + "/link.csv"));
+  EXPECT_EQ(rows_of(dir + "/link.csv"),
+            (std::vector<std::string>{"wifi,11,0,5.00,-61.00,2,1,0.5000", "wifi,11,1,10.00,-70.00,2,2,1.0000"}));
+}
+
+TEST(LinkAnalysis, StopsAreHalfOpenAndAnOpenStopRunsToTheEnd) {
+  // stop 0 is [10, 20); stop 1 never logged its end, so it lasts until sim_time_s (100)
+  const auto dir = make_run("link-open", "10.0,3,stop_begin,0\n20.0,3,stop_end,0\n30.0,3,stop_begin,1\n",
+                            "1,3,4,50,10.0,10.1,1,4.0,,,\n"
+                            "2,3,4,50,19.9,,0,6.0,,,\n"
+                            "3,3,4,50,20.0,20.1,1,50.0,,,\n"  // between the stops: in neither
+                            "4,3,4,50,99.5,99.6,1,80.0,-90.5,,\n"
+                            "5,3,4,50,60.0,,0,70.0,-91.5,,\n",
+                            "", R"({"model":"range","radio":"802.15.4"})");
+  const auto rows = analyse_link(load_run(dir));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].model, "range");
+  EXPECT_EQ(rows[0].rate, "802.15.4");  // one PHY rate: the radio names it
+  EXPECT_EQ(rows[0].sent, 2u);
+  EXPECT_EQ(rows[0].received, 1u);
+  EXPECT_DOUBLE_EQ(rows[0].distance_m, 5.0);  // mean over every probe sent, lost ones included
+  EXPECT_TRUE(std::isnan(rows[0].mean_rss_dbm));  // no probe carried an RSS
+  EXPECT_EQ(rows[1].sent, 2u);
+  EXPECT_EQ(rows[1].received, 1u);
+  EXPECT_DOUBLE_EQ(rows[1].distance_m, 75.0);
+  EXPECT_DOUBLE_EQ(rows[1].mean_rss_dbm, -91.0);
+  write_link_csv(dir + "/link.csv", rows);
+  EXPECT_EQ(rows_of(dir + "/link.csv"), (std::vector<std::string>{"range,802.15.4,0,5.00,,2,1,0.5000",
+                                                                   "range,802.15.4,1,75.00,-91.00,2,1,0.5000"}));
+}
+
+TEST(LinkAnalysis, RunWithoutStopsIsAConfigError) {
+  const auto dir = make_run("link-none", "1.0,1,ARM,\n", "1,1,2,10,1.0,1.1,1,3.0,,,\n");
+  EXPECT_THROW((void)analyse_link(load_run(dir)), ConfigError);
 }
 
 TEST(EndToEndAnalysis, RatesDelaysAndLostAsInfinite) {
@@ -58,16 +114,62 @@ TEST(EndToEndAnalysis, RatesDelaysAndLostAsInfinite) {
   EXPECT_NEAR(e.delay_quantile_s(1.0), 0.5, 1e-9);
   ASSERT_EQ(e.losses.size(), 1u);
   EXPECT_EQ(e.losses.begin()->first, std::make_pair(std::string("retry_limit"), MavId{4}));
+  EXPECT_EQ(e.routing, "aodv");
   write_end_to_end(dir, "", e);
-  std::ifstream losses(dir + "/losses.csv");
-  std::string header, row;
-  std::getline(losses, header);
-  std::getline(losses, row);
-  EXPECT_EQ(row, "retry_limit,4,1,0.2500");
-  std::ifstream cdf(dir + "/delay_cdf.csv");
-  std::string line, last;
-  while (std::getline(cdf, line)) last = line;
-  EXPECT_EQ(last, "0.500000,0.750000");  // plateau at the delivery ratio
+  EXPECT_EQ(rows_of(dir + "/throughput.csv"),
+            (std::vector<std::string>{"aodv,4.0,4,3,0.7500,100.00,75.00,250.00,0.050000,0.050000,0.050000"}));
+  EXPECT_EQ(rows_of(dir + "/timeseries.csv"), (std::vector<std::string>{"10,1,1,1,1", "11,1,0,2,1", "12,1,1,3,2", "13,1,1,4,3"}));
+  EXPECT_EQ(rows_of(dir + "/overhead.csv"), (std::vector<std::string>{"1,1000,50,10,5", "7,0,60,0,6"}));
+  EXPECT_EQ(rows_of(dir + "/losses.csv"), (std::vector<std::string>{"retry_limit,4,1,0.2500"}));
+  // lost packets count as infinite delay: the CDF plateaus at the delivery ratio
+  EXPECT_EQ(rows_of(dir + "/delay_cdf.csv"),
+            (std::vector<std::string>{"0.020000,0.250000", "0.050000,0.500000", "0.500000,0.750000"}));
+}
+
+TEST(EndToEndAnalysis, OnlyThePairCountsAndArrivalsAreBinnedByTheirOwnSecond) {
+  const auto dir = make_run("e2e-bins", "",
+                            "1,2,5,64,0.5,1.2,1,30,,,2,,\n"
+                            "2,5,2,64,0.6,0.7,1,30,,,2,,\n"  // the reverse direction: not this pair
+                            "3,2,5,64,0.9,0.95,1,30,,,1,,\n"
+                            "4,2,6,64,1.0,1.1,1,30,,,1,,\n"  // another destination
+                            "5,2,5,64,2.1,,0,30,,,,,\n",     // lost without a recorded reason
+                            "", R"({"model":"range"})");
+  const auto e = analyse_end_to_end(load_run(dir), 2, 5);
+  EXPECT_EQ(e.routing, "none");
+  EXPECT_EQ(e.sent, 3u);
+  EXPECT_EQ(e.received, 2u);
+  EXPECT_NEAR(e.active_s, 2.6, 1e-12);  // first to last send, plus one second
+  EXPECT_NEAR(e.app_tx_bytes_per_s, 3 * 64 / 2.6, 1e-9);
+  EXPECT_NEAR(e.app_rx_bytes_per_s, 2 * 64 / 2.6, 1e-9);
+  EXPECT_EQ(e.mac_tx_data_bytes_per_s, 0.0);  // no traffic.csv: unknown
+  EXPECT_TRUE(e.traffic.empty());
+  ASSERT_EQ(e.per_second.size(), 3u);
+  EXPECT_EQ(e.per_second[0].t_s, 0.0);
+  EXPECT_EQ(e.per_second[0].sent, 2u);
+  EXPECT_EQ(e.per_second[0].received, 1u);  // 0.95; the 1.2 arrival belongs to second 1
+  EXPECT_EQ(e.per_second[1].sent, 0u);
+  EXPECT_EQ(e.per_second[1].received, 1u);
+  EXPECT_EQ(e.per_second[2].sent, 1u);
+  EXPECT_EQ(e.per_second[2].received, 0u);
+  ASSERT_EQ(e.delays_s.size(), 2u);
+  EXPECT_NEAR(e.delays_s[0], 0.05, 1e-9);  // sorted
+  EXPECT_NEAR(e.delays_s[1], 0.7, 1e-9);
+  write_end_to_end(dir, "case-", e);
+  EXPECT_EQ(rows_of(dir + "/case-losses.csv"), (std::vector<std::string>{"unknown,,1,0.3333"}));
+  EXPECT_EQ(rows_of(dir + "/case-timeseries.csv"), (std::vector<std::string>{"0,2,1,2,1", "1,0,1,2,2", "2,1,0,3,2"}));
+  EXPECT_TRUE(rows_of(dir + "/case-overhead.csv").empty());
+}
+
+TEST(EndToEndAnalysis, NoPacketsForThePairIsAConfigErrorAndNoDelaysIsNaN) {
+  const auto dir = make_run("e2e-none", "", "1,1,2,10,1.0,,0,5,,,,no_route,1\n");
+  EXPECT_THROW((void)analyse_end_to_end(load_run(dir), 2, 1), ConfigError);
+  const auto e = analyse_end_to_end(load_run(dir), 1, 2);
+  EXPECT_DOUBLE_EQ(e.active_s, 1.0);  // a single packet still spans one second
+  EXPECT_TRUE(std::isnan(e.delay_quantile_s(0.5)));
+  write_end_to_end(dir, "", e);
+  EXPECT_EQ(rows_of(dir + "/throughput.csv"), (std::vector<std::string>{"aodv,1.0,1,0,0.0000,10.00,0.00,0.00,,,"}));
+  EXPECT_TRUE(rows_of(dir + "/delay_cdf.csv").empty());
+  EXPECT_EQ(rows_of(dir + "/losses.csv"), (std::vector<std::string>{"no_route,1,1,1.0000"}));
 }
 
 TEST(RunData, MalformedRowsNameFileAndLine) {

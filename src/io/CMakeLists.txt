@@ -4,7 +4,8 @@ if(TARGET skyweave_engine)
 endif()
 skyweave_add_component(io
   SOURCES ${io_sources}
-  PUBLIC_DEPS skyweave::core Threads::Threads)
+  PUBLIC_DEPS skyweave::core Threads::Threads
+  TESTS pacer_test.cpp gcs_links_test.cpp)
 if(TARGET skyweave_engine)
   target_link_libraries(skyweave_io PUBLIC skyweave::engine)
 endif()

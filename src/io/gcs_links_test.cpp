@@ -1,0 +1,426 @@
+// Ground-station links over loopback: real TCP/UDP sockets on 127.0.0.1, a simulation the test steps itself, and
+// clients that speak only MAVLink v2 (as QGroundControl or pymavlink would). Every wait is bounded in both
+// simulated and wall time, so a broken link fails the test instead of hanging it.
+#include "skyweave/io/gcs_links.hpp"
+
+#include <gtest/gtest.h>
+
+#include <asio.hpp>
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <random>
+#include <thread>
+#include <unistd.h>
+
+#include "skyweave/agent/builtin_missions.hpp"
+#include "skyweave/core/settings.hpp"
+#include "skyweave/mavlink/codec.hpp"
+#include "skyweave/mavlink/enums.hpp"
+#include "skyweave/mavlink/messages.hpp"
+#include "skyweave/mavlink/parser.hpp"
+#include "skyweave/net/registry.hpp"
+
+namespace skyweave::io {
+namespace {
+
+using asio::ip::tcp;
+using asio::ip::udp;
+using mavlink::MavCmd;
+using mavlink::MavResult;
+using mavlink::to_wire;
+
+constexpr auto kWallLimit = std::chrono::seconds(20);  // far beyond what loopback needs; only a hang reaches it
+constexpr auto kDrainTime = std::chrono::milliseconds(500);  // for bytes still in the kernel after the last step
+
+/// A port nobody listens on right now (the kernel's pick for port 0). Another process may take it before we bind;
+/// callers retry with a fresh one when the bind fails.
+int probe_free_tcp_port() {
+  asio::io_context io;
+  tcp::acceptor a(io, tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  return a.local_endpoint().port();
+}
+
+/// A simulation of `vehicles` MAVs on the ground (no mission, no time limit) with ground-station links opened.
+class Rig {
+ public:
+  explicit Rig(int vehicles, std::optional<std::string> udp_target = std::nullopt, bool tcp = true) {
+    agent::register_builtin_missions(missions_);
+    net::register_builtin_network_models(networks_);
+    const auto scenario = engine::parse_scenario(
+        "name: gcs-test\nseed: 1\nduration_s: none\nnetwork: {model: range, range_m: 100}\nvehicles:\n  - count: " +
+            std::to_string(vehicles) + "\n    spacing_north_m: 9\n",
+        "gcs-test.yaml");
+    engine::RunOptions run;
+    run.out_dir = ::testing::TempDir() + "/sw-gcs-" + std::to_string(getpid()) + "-" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    run.write_tlogs = false;
+    std::filesystem::remove_all(run.out_dir);
+    sim_ = std::make_unique<engine::Simulation>(scenario, missions_, networks_, run);
+    GcsOptions o;
+    o.udp_target = std::move(udp_target);
+    o.tcp_base_port = 0;
+    for (int attempt = 0; tcp && attempt < 20 && !links_; ++attempt) {
+      o.tcp_base_port = probe_free_tcp_port();
+      if (o.tcp_base_port + 10 * (vehicles - 1) > 65535) continue;
+      try {
+        links_ = std::make_unique<GcsLinks>(*sim_, o);
+      } catch (const ConfigError&) {  // the port (or base + 10 for MAV 2) was taken meanwhile: try another
+      }
+    }
+    if (!tcp) links_ = std::make_unique<GcsLinks>(*sim_, o);
+    if (!links_) throw std::runtime_error("no free loopback TCP port found");
+    sim_->add_live_link(links_.get());
+  }
+  ~Rig() { std::filesystem::remove_all(sim_->out_dir()); }
+
+  GcsLinks& links() { return *links_; }
+  engine::Simulation& sim() { return *sim_; }
+
+  /// Steps the simulation (at most `sim_limit` of simulated time) and calls `poll` after every step until `done`;
+  /// past the simulated limit it keeps polling for bytes still in flight until the wall-clock limit. True if done.
+  bool run_until(const std::function<bool()>& done, Duration sim_limit, const std::function<void()>& poll) {
+    const SimTime end = sim_->now() + sim_limit;
+    const auto wall_end = std::chrono::steady_clock::now() + kWallLimit;
+    std::optional<std::chrono::steady_clock::time_point> drain_end;  // set once the simulated limit is reached
+    while (!done()) {
+      const auto wall_now = std::chrono::steady_clock::now();
+      if (wall_now > wall_end || (drain_end && wall_now > *drain_end)) return false;
+      if (sim_->now() < end) {
+        sim_->step();
+      } else {
+        if (!drain_end) drain_end = wall_now + kDrainTime;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+      poll();
+    }
+    return true;
+  }
+  /// Steps the simulation for `d` of simulated time, polling after every step.
+  void run_for(Duration d, const std::function<void()>& poll) {
+    const SimTime end = sim_->now() + d;
+    while (sim_->now() < end) {
+      sim_->step();
+      poll();
+    }
+  }
+
+ private:
+  agent::MissionRegistry missions_;
+  net::NetworkRegistry networks_;
+  std::unique_ptr<engine::Simulation> sim_;
+  std::unique_ptr<GcsLinks> links_;
+};
+
+/// What a ground station sees of its link: every frame received, decoded by the real parser.
+struct Inbox {
+  mavlink::Parser parser;
+  std::vector<mavlink::Frame> frames;
+
+  void feed(std::span<const uint8_t> bytes) {
+    parser.feed(bytes, [&](const mavlink::Frame& f) { frames.push_back(f); });
+  }
+  template <class M>
+  std::vector<M> all() const {
+    std::vector<M> out;
+    for (const auto& f : frames)
+      if (auto m = mavlink::decode<M>(f)) out.push_back(*m);
+    return out;
+  }
+  template <class M>
+  size_t count() const {
+    return all<M>().size();
+  }
+  /// COMMAND_ACKs for `command`.
+  std::vector<mavlink::CommandAck> acks_for(MavCmd command) const {
+    std::vector<mavlink::CommandAck> out;
+    for (const auto& a : all<mavlink::CommandAck>())
+      if (a.command == to_wire(command)) out.push_back(a);
+    return out;
+  }
+};
+
+/// A TCP ground station (sysid, MAV_COMP_ID_MISSIONPLANNER) connected to one vehicle's port.
+class TcpGcs {
+ public:
+  TcpGcs(int port, uint8_t sysid) : socket_(io_), sysid_(sysid) {
+    socket_.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), static_cast<uint16_t>(port)));
+    socket_.non_blocking(true);
+  }
+  /// Reads whatever has arrived (never blocks).
+  void poll() {
+    std::array<uint8_t, 4096> buf{};
+    for (;;) {
+      asio::error_code ec;
+      const size_t n = socket_.read_some(asio::buffer(buf), ec);
+      if (ec == asio::error::would_block) return;
+      if (ec || n == 0) {
+        eof_ = true;
+        return;
+      }
+      inbox.feed(std::span<const uint8_t>(buf.data(), n));
+    }
+  }
+  void send_bytes(std::span<const uint8_t> bytes) {
+    socket_.non_blocking(false);
+    asio::write(socket_, asio::buffer(bytes.data(), bytes.size()));
+    socket_.non_blocking(true);
+  }
+  template <class M>
+  void send(const M& msg) {
+    send_bytes(mavlink::encode(msg, mavlink::Header{sysid_, to_wire(mavlink::MavComponent::MissionPlanner), seq_++}));
+  }
+  /// Drops the connection abruptly (RST, as a killed ground station would).
+  void abort() {
+    socket_.set_option(asio::socket_base::linger(true, 0));
+    socket_.close();
+  }
+  uint8_t sysid() const { return sysid_; }
+  bool eof() const { return eof_; }
+  Inbox inbox;
+
+ private:
+  asio::io_context io_;
+  tcp::socket socket_;
+  uint8_t sysid_;
+  uint8_t seq_ = 0;
+  bool eof_ = false;
+};
+
+mavlink::CommandLong command(MavCmd cmd, uint8_t target_sysid, float param1 = 0, float param2 = 0) {
+  mavlink::CommandLong c{};
+  c.target_system = target_sysid;
+  c.target_component = to_wire(mavlink::MavComponent::Autopilot1);
+  c.command = to_wire(cmd);
+  c.param1 = param1;
+  c.param2 = param2;
+  return c;
+}
+
+/// SET_MESSAGE_INTERVAL for GLOBAL_POSITION_INT: -1 us stops it (MAVLink spec), so it tells the links apart.
+mavlink::CommandLong stop_position_stream(uint8_t target_sysid) {
+  return command(MavCmd::SetMessageInterval, target_sysid, static_cast<float>(mavlink::GlobalPositionInt::kId), -1.0f);
+}
+
+TEST(GcsLinks, TcpClientReceivesEachVehiclesHeartbeatOnItsPort) {
+  Rig rig(2);
+  const int port1 = rig.links().tcp_port_of(1);
+  EXPECT_EQ(rig.links().tcp_port_of(2), port1 + 10);  // ArduPilot SITL's layout: base + 10 * (id - 1)
+  EXPECT_EQ(rig.links().tcp_port_of(3), 0);
+  TcpGcs to1(port1, 255), to2(port1 + 10, 255);
+  const auto poll = [&] {
+    to1.poll();
+    to2.poll();
+  };
+  ASSERT_TRUE(rig.run_until([&] { return to1.inbox.count<mavlink::Heartbeat>() && to2.inbox.count<mavlink::Heartbeat>(); },
+                            Duration::s(3), poll));
+  EXPECT_EQ(rig.links().client_count(), 2u);
+  for (auto* gcs : {&to1, &to2}) {
+    for (const auto& f : gcs->inbox.frames) {
+      EXPECT_EQ(f.sysid, gcs == &to1 ? 1 : 2) << "frame " << f.msgid;  // each port carries its own vehicle only
+      EXPECT_EQ(f.compid, to_wire(mavlink::MavComponent::Autopilot1));
+    }
+    const auto hb = gcs->inbox.all<mavlink::Heartbeat>().front();
+    EXPECT_EQ(hb.type, to_wire(mavlink::MavType::Quadrotor));
+    EXPECT_EQ(hb.autopilot, to_wire(mavlink::MavAutopilot::Ardupilotmega));
+    EXPECT_FALSE(mavlink::has_flag(hb.base_mode, mavlink::MavModeFlag::SafetyArmed));  // waits on the ground
+  }
+}
+
+TEST(GcsLinks, TwoClientsBothGetTelemetryAndEachGetsItsOwnAcks) {
+  Rig rig(1);
+  const int port = rig.links().tcp_port_of(1);
+  TcpGcs a(port, 255), b(port, 254);
+  const auto poll = [&] {
+    a.poll();
+    b.poll();
+  };
+  ASSERT_TRUE(rig.run_until([&] { return a.inbox.count<mavlink::GlobalPositionInt>() && b.inbox.count<mavlink::GlobalPositionInt>(); },
+                            Duration::s(3), poll));
+  EXPECT_EQ(rig.links().client_count(), 2u);
+
+  // A stops its position stream: the ACK comes back to A alone, and only A's link goes quiet
+  a.send(stop_position_stream(1));
+  ASSERT_TRUE(rig.run_until([&] { return !a.inbox.acks_for(MavCmd::SetMessageInterval).empty(); }, Duration::s(2), poll));
+  const auto ack = a.inbox.acks_for(MavCmd::SetMessageInterval).front();
+  EXPECT_EQ(ack.result, to_wire(MavResult::Accepted));
+  EXPECT_EQ(ack.target_system, a.sysid());
+  EXPECT_EQ(ack.target_component, to_wire(mavlink::MavComponent::MissionPlanner));
+  rig.run_for(Duration::ms(200), poll);  // anything already queued drains
+  const size_t a_before = a.inbox.count<mavlink::GlobalPositionInt>(), b_before = b.inbox.count<mavlink::GlobalPositionInt>();
+  rig.run_for(Duration::s(2), poll);
+  EXPECT_EQ(a.inbox.count<mavlink::GlobalPositionInt>(), a_before);
+  EXPECT_GE(b.inbox.count<mavlink::GlobalPositionInt>(), b_before + 15);  // 10 Hz default profile for 2 s
+
+  // B commands too: its ACK goes to B, and A never sees it
+  b.send(command(MavCmd::RequestMessage, 1, static_cast<float>(mavlink::AutopilotVersion::kId)));
+  ASSERT_TRUE(rig.run_until([&] { return !b.inbox.acks_for(MavCmd::RequestMessage).empty() && b.inbox.count<mavlink::AutopilotVersion>(); },
+                            Duration::s(2), poll));
+  EXPECT_EQ(b.inbox.acks_for(MavCmd::RequestMessage).front().result, to_wire(MavResult::Accepted));
+  EXPECT_EQ(b.inbox.acks_for(MavCmd::RequestMessage).front().target_system, b.sysid());
+  EXPECT_TRUE(b.inbox.acks_for(MavCmd::SetMessageInterval).empty());
+  rig.run_for(Duration::ms(200), poll);
+  EXPECT_TRUE(a.inbox.acks_for(MavCmd::RequestMessage).empty());
+  EXPECT_EQ(a.inbox.count<mavlink::AutopilotVersion>(), 0u);
+}
+
+TEST(GcsLinks, ClientLeavingMidStreamLeavesTheOtherWorking) {
+  Rig rig(1);
+  const int port = rig.links().tcp_port_of(1);
+  auto leaving = std::make_unique<TcpGcs>(port, 255);
+  TcpGcs staying(port, 254);
+  const auto poll = [&] {
+    if (leaving) leaving->poll();
+    staying.poll();
+  };
+  ASSERT_TRUE(rig.run_until([&] { return leaving->inbox.count<mavlink::Heartbeat>() && staying.inbox.count<mavlink::Heartbeat>(); },
+                            Duration::s(3), poll));
+  // one ground station half-way through a command, then gone while telemetry is streaming to it
+  const auto half = mavlink::encode(command(MavCmd::RequestMessage, 1, static_cast<float>(mavlink::AutopilotVersion::kId)), mavlink::Header{255, 190, 0});
+  leaving->send_bytes(std::span<const uint8_t>(half.data(), half.size() / 2));
+  leaving->abort();
+  leaving.reset();
+  ASSERT_TRUE(rig.run_until([&] { return rig.links().client_count() == 1; }, Duration::s(2), poll));
+
+  const size_t heartbeats = staying.inbox.count<mavlink::Heartbeat>();
+  staying.send(command(MavCmd::RequestMessage, 1, static_cast<float>(mavlink::AutopilotVersion::kId)));
+  ASSERT_TRUE(rig.run_until([&] { return !staying.inbox.acks_for(MavCmd::RequestMessage).empty(); }, Duration::s(2), poll));
+  EXPECT_EQ(staying.inbox.acks_for(MavCmd::RequestMessage).front().result, to_wire(MavResult::Accepted));
+  rig.run_for(Duration::s(3), poll);
+  EXPECT_GE(staying.inbox.count<mavlink::Heartbeat>(), heartbeats + 2);
+  EXPECT_FALSE(staying.eof());
+
+  // and the port still takes new clients
+  TcpGcs late(port, 253);
+  ASSERT_TRUE(rig.run_until([&] { return late.inbox.count<mavlink::Heartbeat>() > 0; }, Duration::s(3), [&] {
+    poll();
+    late.poll();
+  }));
+  EXPECT_EQ(rig.links().client_count(), 2u);
+}
+
+/// Random bytes, v2 magics with absurd lengths, truncated frames and frames with a broken CRC.
+std::vector<uint8_t> garbage(std::mt19937& gen) {
+  std::vector<uint8_t> out;
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (int i = 0; i < 3000; ++i) out.push_back(static_cast<uint8_t>(byte(gen)));
+  for (int i = 0; i < 20; ++i) {
+    const auto frame = mavlink::encode(command(MavCmd::ComponentArmDisarm, 1, 1.0f), mavlink::Header{255, 190, 0});
+    std::vector<uint8_t> cut(frame.begin(), frame.begin() + 1 + static_cast<long>(gen() % (frame.size() - 1)));
+    out.insert(out.end(), cut.begin(), cut.end());
+    std::vector<uint8_t> bad_crc = frame;
+    bad_crc.back() ^= 0x5A;
+    out.insert(out.end(), bad_crc.begin(), bad_crc.end());
+    out.insert(out.end(), {0xFD, 0xFF, 0x00, 0x00, 0x07, 0xFF, 0xBE, 0xFF, 0xFF, 0xFF});
+  }
+  return out;
+}
+
+TEST(GcsLinks, GarbageBytesNeitherCrashNorStopTheLink) {
+  Rig rig(1);
+  TcpGcs gcs(rig.links().tcp_port_of(1), 255);
+  const auto poll = [&] { gcs.poll(); };
+  ASSERT_TRUE(rig.run_until([&] { return gcs.inbox.count<mavlink::Heartbeat>() > 0; }, Duration::s(3), poll));
+  std::mt19937 gen(8);
+  for (int burst = 0; burst < 5; ++burst) {
+    gcs.send_bytes(garbage(gen));
+    rig.run_for(Duration::ms(50), poll);
+  }
+  // none of it was taken for a command: the broken-CRC ARM frames must not arm the vehicle
+  EXPECT_TRUE(gcs.inbox.acks_for(MavCmd::ComponentArmDisarm).empty());
+  // a parser still inside a bogus frame may swallow the next good one, so repeat the request as a ground station does
+  const auto heartbeats = gcs.inbox.count<mavlink::Heartbeat>();
+  SimTime next_send = rig.sim().now();
+  ASSERT_TRUE(rig.run_until(
+      [&] { return !gcs.inbox.acks_for(MavCmd::RequestMessage).empty(); }, Duration::s(5), [&] {
+        poll();
+        if (rig.sim().now() >= next_send) {
+          gcs.send(command(MavCmd::RequestMessage, 1, static_cast<float>(mavlink::AutopilotVersion::kId)));
+          next_send = rig.sim().now() + Duration::ms(250);
+        }
+      }));
+  rig.run_for(Duration::s(2), poll);
+  EXPECT_GT(gcs.inbox.count<mavlink::Heartbeat>(), heartbeats);
+  EXPECT_EQ(rig.links().client_count(), 1u);
+  EXPECT_FALSE(gcs.eof());
+  for (const auto& hb : gcs.inbox.all<mavlink::Heartbeat>())
+    EXPECT_FALSE(mavlink::has_flag(hb.base_mode, mavlink::MavModeFlag::SafetyArmed));
+}
+
+TEST(GcsLinks, UdpLinkSendsToItsPeerAndAnswersIt) {
+  asio::io_context io;
+  udp::socket peer(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));  // the kernel's free port: no collisions
+  peer.non_blocking(true);
+  Rig rig(2, "127.0.0.1:" + std::to_string(peer.local_endpoint().port()), /*tcp=*/false);
+  EXPECT_EQ(rig.links().tcp_port_of(1), 0);
+  Inbox inbox;
+  udp::endpoint vehicle_side;
+  const auto poll = [&] {
+    std::array<uint8_t, 2048> buf{};
+    for (;;) {
+      asio::error_code ec;
+      udp::endpoint from;
+      const size_t n = peer.receive_from(asio::buffer(buf), from, 0, ec);
+      if (ec) return;
+      vehicle_side = from;
+      inbox.feed(std::span<const uint8_t>(buf.data(), n));
+    }
+  };
+  const auto heartbeat_from = [&](uint8_t sysid) {
+    for (const auto& f : inbox.frames)
+      if (f.msgid == mavlink::Heartbeat::kId && f.sysid == sysid) return true;
+    return false;
+  };
+  // both vehicles share the one UDP link
+  ASSERT_TRUE(rig.run_until([&] { return heartbeat_from(1) && heartbeat_from(2); }, Duration::s(3), poll));
+
+  const auto bytes = mavlink::encode(command(MavCmd::RequestMessage, 2, static_cast<float>(mavlink::AutopilotVersion::kId)),
+                                     mavlink::Header{255, 190, 0});
+  peer.send_to(asio::buffer(bytes), vehicle_side);
+  ASSERT_TRUE(rig.run_until([&] { return !inbox.acks_for(MavCmd::RequestMessage).empty(); }, Duration::s(2), poll));
+  bool ack_from_2 = false;
+  for (const auto& f : inbox.frames)
+    if (auto a = mavlink::decode<mavlink::CommandAck>(f); a && a->command == to_wire(MavCmd::RequestMessage)) {
+      EXPECT_EQ(f.sysid, 2) << "only the addressed vehicle answers";
+      EXPECT_EQ(a->result, to_wire(MavResult::Accepted));
+      ack_from_2 = true;
+    }
+  EXPECT_TRUE(ack_from_2);
+}
+
+TEST(GcsLinks, BadOptionsAreConfigErrors) {
+  EXPECT_EQ(parse_gcs_udp_spec("udp:127.0.0.1:14550"), "127.0.0.1:14550");
+  EXPECT_THROW(parse_gcs_udp_spec("tcp:127.0.0.1:14550"), ConfigError);
+  EXPECT_THROW(parse_gcs_udp_spec("udp:localhost"), ConfigError);
+  EXPECT_THROW(Rig(1, "not-an-address:14550", false), ConfigError);
+  EXPECT_THROW(Rig(1, "127.0.0.1:70000", false), ConfigError);
+}
+
+TEST(GcsLinks, PortInUseNamesThePort) {
+  // hold a listener on a free port, then ask the links for exactly that port
+  asio::io_context io;
+  tcp::acceptor holder(io, tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  const int port = holder.local_endpoint().port();
+  agent::MissionRegistry missions;
+  agent::register_builtin_missions(missions);
+  net::NetworkRegistry networks;
+  net::register_builtin_network_models(networks);
+  const auto scenario = engine::parse_scenario(
+      "name: t\nseed: 1\nduration_s: none\nnetwork: {model: range, range_m: 100}\nvehicles:\n  - count: 1\n", "t.yaml");
+  engine::RunOptions run;
+  run.out_dir = ::testing::TempDir() + "/sw-gcs-port-" + std::to_string(getpid());
+  run.write_tlogs = false;
+  engine::Simulation sim(scenario, missions, networks, run);
+  GcsOptions o;
+  o.tcp_base_port = port;
+  try {
+    GcsLinks links(sim, o);
+    FAIL() << "bound a port that is in use";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(port)), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(run.out_dir);
+}
+
+}  // namespace
+}  // namespace skyweave::io
