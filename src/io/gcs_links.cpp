@@ -15,12 +15,36 @@ namespace {
 using asio::ip::tcp;
 using asio::ip::udp;
 
+// A ground station that stops reading must not stall the simulation: frames wait in a bounded per-client backlog
+// written without blocking, and when it is full new frames are dropped whole (ArduPilot likewise skips a message
+// when the port has no room for it, GCS_MAVLINK::txspace()).
+constexpr size_t kMaxBacklogBytes = 64 * 1024;
+
 struct TcpClient {
   tcp::socket socket;
   autopilot::Copter::ChannelId channel;
   bool open = true;
   bool warned = false;  // the one-time "dropping unsigned frames" hint was printed
+  std::vector<uint8_t> backlog{};  // whole frames (the first maybe partly written) the socket has not taken yet
 };
+
+void queue_frames(TcpClient& c, const mavlink::FrameBuffer& out) {
+  out.for_each_frame([&](std::span<const uint8_t> f) {
+    if (c.backlog.size() + f.size() <= kMaxBacklogBytes) c.backlog.insert(c.backlog.end(), f.begin(), f.end());
+  });
+}
+
+/// Writes as much of the backlog as the socket takes now; false when the connection is broken.
+bool flush_backlog(TcpClient& c) {
+  while (!c.backlog.empty()) {
+    asio::error_code ec;
+    const size_t n = c.socket.write_some(asio::buffer(c.backlog), ec);
+    if (ec == asio::error::would_block || ec == asio::error::try_again) return true;
+    if (ec) return false;
+    c.backlog.erase(c.backlog.begin(), c.backlog.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+  return true;
+}
 
 struct MavServer {
   MavId id = 0;
@@ -95,13 +119,9 @@ struct GcsLinks::Impl {
       // outbound: the frames the flight controller produced for this client
       warn_if_dropping(m, c->channel, c->warned, "TCP client");
       auto& out = m.copter->outbox(c->channel);
-      if (c->open && !out.empty()) {
-        asio::error_code ec;
-        // blocking write keeps frames whole; loopback clients drain fast
-        c->socket.non_blocking(false);
-        asio::write(c->socket, asio::buffer(out.bytes().data(), out.bytes().size()), ec);
-        c->socket.non_blocking(true);
-        if (ec) c->open = false;
+      if (c->open) {
+        queue_frames(*c, out);
+        if (!flush_backlog(*c)) c->open = false;
       }
       out.clear();
       if (!c->open) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <asio.hpp>
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -143,7 +144,10 @@ struct Inbox {
 /// A TCP ground station (sysid, MAV_COMP_ID_MISSIONPLANNER) connected to one vehicle's port.
 class TcpGcs {
  public:
-  TcpGcs(int port, uint8_t sysid) : socket_(io_), sysid_(sysid) {
+  /// `receive_buffer_bytes` > 0 shrinks the kernel's receive buffer (set before connecting, so the window follows).
+  TcpGcs(int port, uint8_t sysid, int receive_buffer_bytes = 0) : socket_(io_), sysid_(sysid) {
+    socket_.open(tcp::v4());
+    if (receive_buffer_bytes > 0) socket_.set_option(asio::socket_base::receive_buffer_size(receive_buffer_bytes));
     socket_.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), static_cast<uint16_t>(port)));
     socket_.non_blocking(true);
   }
@@ -175,6 +179,9 @@ class TcpGcs {
     socket_.set_option(asio::socket_base::linger(true, 0));
     socket_.close();
   }
+  /// Closes the connection in order (FIN, as a ground station that quits does); the vehicle keeps writing to it
+  /// until it notices.
+  void close() { socket_.close(); }
   uint8_t sysid() const { return sysid_; }
   bool eof() const { return eof_; }
   Inbox inbox;
@@ -267,19 +274,25 @@ TEST(GcsLinks, TwoClientsBothGetTelemetryAndEachGetsItsOwnAcks) {
 TEST(GcsLinks, ClientLeavingMidStreamLeavesTheOtherWorking) {
   Rig rig(1);
   const int port = rig.links().tcp_port_of(1);
-  auto leaving = std::make_unique<TcpGcs>(port, 255);
+  auto killed = std::make_unique<TcpGcs>(port, 255);
+  auto quitting = std::make_unique<TcpGcs>(port, 252);
   TcpGcs staying(port, 254);
   const auto poll = [&] {
-    if (leaving) leaving->poll();
+    if (killed) killed->poll();
+    if (quitting) quitting->poll();
     staying.poll();
   };
-  ASSERT_TRUE(rig.run_until([&] { return leaving->inbox.count<mavlink::Heartbeat>() && staying.inbox.count<mavlink::Heartbeat>(); },
+  ASSERT_TRUE(rig.run_until([&] { return killed->inbox.count<mavlink::Heartbeat>() && staying.inbox.count<mavlink::Heartbeat>(); },
                             Duration::s(3), poll));
-  // one ground station half-way through a command, then gone while telemetry is streaming to it
-  const auto half = mavlink::encode(command(MavCmd::RequestMessage, 1, static_cast<float>(mavlink::AutopilotVersion::kId)), mavlink::Header{255, 190, 0});
-  leaving->send_bytes(std::span<const uint8_t>(half.data(), half.size() / 2));
-  leaving->abort();
-  leaving.reset();
+  ASSERT_EQ(rig.links().client_count(), 3u);
+  // one ground station dies half-way through a command, another quits, while telemetry streams to both
+  const auto half = mavlink::encode(command(MavCmd::RequestMessage, 1, static_cast<float>(mavlink::AutopilotVersion::kId)),
+                                    mavlink::Header{255, 190, 0});
+  killed->send_bytes(std::span<const uint8_t>(half.data(), half.size() / 2));
+  killed->abort();
+  killed.reset();
+  quitting->close();
+  quitting.reset();
   ASSERT_TRUE(rig.run_until([&] { return rig.links().client_count() == 1; }, Duration::s(2), poll));
 
   const size_t heartbeats = staying.inbox.count<mavlink::Heartbeat>();
@@ -296,6 +309,50 @@ TEST(GcsLinks, ClientLeavingMidStreamLeavesTheOtherWorking) {
     poll();
     late.poll();
   }));
+  EXPECT_EQ(rig.links().client_count(), 2u);
+}
+
+TEST(GcsLinks, AClientThatStopsReadingStallsNeitherTheSimulationNorTheOthers) {
+  Rig rig(1);
+  const int port = rig.links().tcp_port_of(1);
+  TcpGcs stuck(port, 250, 4096), staying(port, 254);
+  ASSERT_TRUE(rig.run_until([&] { return staying.inbox.count<mavlink::Heartbeat>() > 0 && rig.links().client_count() == 2; },
+                            Duration::s(3), [&] { staying.poll(); }));
+  // the stuck client asks for every stream as fast as the vehicle can send, then never reads again (a frozen GCS)
+  mavlink::RequestDataStream all{};
+  all.target_system = 1;
+  all.target_component = to_wire(mavlink::MavComponent::Autopilot1);
+  all.req_stream_id = to_wire(mavlink::MavDataStream::All);
+  all.req_message_rate = 400;
+  all.start_stop = 1;
+  stuck.send(all);
+
+  // watchdog: if the simulation blocks on the stuck socket, drain that socket from here so the test ends (and fails)
+  std::atomic<bool> finished{false}, rescued{false};
+  std::thread watchdog([&] {
+    const auto deadline = std::chrono::steady_clock::now() + kWallLimit;
+    while (!finished && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    while (!finished) {
+      rescued = true;
+      stuck.poll();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
+  const size_t heartbeats = staying.inbox.count<mavlink::Heartbeat>();
+  rig.run_for(Duration::s(30), [&] { staying.poll(); });  // megabytes for the stuck client, far beyond its buffers
+  finished = true;
+  watchdog.join();
+  EXPECT_FALSE(rescued) << "the simulation blocked writing to a ground station that does not read";
+  EXPECT_GE(staying.inbox.count<mavlink::Heartbeat>(), heartbeats + 25);
+  // the other client's stream is whole: every frame parsed, none torn by the stuck one's backlog
+  EXPECT_EQ(staying.inbox.parser.stats().crc_errors, 0u);
+  EXPECT_EQ(staying.inbox.parser.stats().bytes_dropped, 0u);
+  // the stuck client wakes up: it is still connected, and what was dropped for it was dropped as whole frames
+  rig.run_for(Duration::s(1), [&] { stuck.poll(); });
+  EXPECT_GT(stuck.inbox.count<mavlink::Heartbeat>(), 0u);
+  EXPECT_EQ(stuck.inbox.parser.stats().crc_errors, 0u);
+  EXPECT_EQ(stuck.inbox.parser.stats().bytes_dropped, 0u);
+  EXPECT_FALSE(stuck.eof());
   EXPECT_EQ(rig.links().client_count(), 2u);
 }
 
