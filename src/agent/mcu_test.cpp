@@ -138,7 +138,7 @@ TEST(Mcu, LinkIsLostWithoutHeartbeatsAndRegained) {
   EXPECT_EQ(changes.size(), 3u);
 }
 
-TEST(Mcu, TelemetryIsConvertedFromMavlinkUnits) {
+TEST(Mcu, PositionIsConvertedFromMavlinkUnits) {
   Rig rig;
   EXPECT_FALSE(rig.mcu.telemetry().has_position);
   rig.now = SimTime::from_seconds(2.5);
@@ -166,7 +166,11 @@ TEST(Mcu, TelemetryIsConvertedFromMavlinkUnits) {
   g.hdg = UINT16_MAX;  // "unknown" per the spec: the last heading stays
   rig.from_autopilot(g);
   EXPECT_NEAR(rig.mcu.telemetry().heading_deg, 270.5, 1e-9);
+}
 
+TEST(Mcu, AttitudeAndHudAreReported) {
+  Rig rig;
+  const Telemetry& t = rig.mcu.telemetry();
   mavlink::Attitude att{};
   att.roll = 0.1f;
   att.pitch = -0.2f;
@@ -182,7 +186,12 @@ TEST(Mcu, TelemetryIsConvertedFromMavlinkUnits) {
   rig.from_autopilot(hud);
   EXPECT_NEAR(t.groundspeed_m_s, 4.5, 1e-6);
   EXPECT_NEAR(t.climb_m_s, -1.25, 1e-6);
+}
 
+TEST(Mcu, BatteryIsConvertedFromSysStatusUnits) {
+  Rig rig;
+  const Telemetry& t = rig.mcu.telemetry();
+  EXPECT_EQ(t.battery_remaining_pct, -1);  // unknown until reported
   mavlink::SysStatus s{};
   s.voltage_battery = 12600;  // mV
   s.current_battery = 1530;   // cA
@@ -194,7 +203,11 @@ TEST(Mcu, TelemetryIsConvertedFromMavlinkUnits) {
   s.current_battery = -1;  // "not measured" per the spec
   rig.from_autopilot(s);
   EXPECT_EQ(t.battery_current_a, 0.0);
+}
 
+TEST(Mcu, PressureGpsAndHomeAreReported) {
+  Rig rig;
+  const Telemetry& t = rig.mcu.telemetry();
   mavlink::ScaledPressure p{};
   p.press_abs = 1001.5f;  // hPa
   p.temperature = 2150;   // cdegC
@@ -250,7 +263,7 @@ mavlink::CommandLong sent_by(Rig& rig, const std::function<void(Mcu&)>& issue) {
   return cmds[0];
 }
 
-TEST(Mcu, CommandHelpersSendWhatTheSpecDefines) {
+TEST(Mcu, ArmAndDisarmSendWhatTheSpecDefines) {
   Mcu::Options o;
   o.target_sysid = 3;
   o.own_sysid = 3;
@@ -273,6 +286,11 @@ TEST(Mcu, CommandHelpersSendWhatTheSpecDefines) {
   EXPECT_EQ(c.param2, 0.0f);
   c = sent_by(rig, [](Mcu& m) { m.disarm({}, true); });
   EXPECT_EQ(c.param2, 21196.0f);  // the spec's "force" magic number (also ArduPilot's)
+}
+
+TEST(Mcu, FlightCommandsSendWhatTheSpecDefines) {
+  Rig rig;
+  mavlink::CommandLong c;
 
   c = sent_by(rig, [](Mcu& m) { m.set_mode(CopterMode::Loiter); });
   EXPECT_EQ(c.command, to_wire(MavCmd::DoSetMode));
@@ -290,6 +308,13 @@ TEST(Mcu, CommandHelpersSendWhatTheSpecDefines) {
 
   c = sent_by(rig, [](Mcu& m) { m.return_to_launch(); });
   EXPECT_EQ(c.command, to_wire(MavCmd::NavReturnToLaunch));
+}
+
+TEST(Mcu, MessageIntervalAndRawCommandsSendWhatTheSpecDefines) {
+  Mcu::Options o;
+  o.target_sysid = 4;
+  Rig rig(o);
+  mavlink::CommandLong c;
 
   c = sent_by(rig, [](Mcu& m) { m.set_message_interval(mavlink::GlobalPositionInt::kId, Duration::ms(250)); });
   EXPECT_EQ(c.command, to_wire(MavCmd::SetMessageInterval));
@@ -299,7 +324,8 @@ TEST(Mcu, CommandHelpersSendWhatTheSpecDefines) {
   EXPECT_EQ(c.param2, -1.0f);  // -1 disables the message
 
   c = sent_by(rig, [](Mcu& m) { m.command_long(to_wire(MavCmd::ConditionYaw), {90, 20, 1, 0, 0, 0, 0}); });
-  addressed(c);
+  EXPECT_EQ(c.target_system, 4);
+  EXPECT_EQ(c.confirmation, 0);
   EXPECT_EQ(c.command, to_wire(MavCmd::ConditionYaw));
   EXPECT_EQ(c.param1, 90.0f);
   EXPECT_EQ(c.param2, 20.0f);

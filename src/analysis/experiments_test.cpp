@@ -13,8 +13,15 @@ namespace {
 
 constexpr const char* kWifiAodv = R"({"model":"wifi","rate":"11","routing":"aodv"})";
 
+/// A run folder under the test temp dir, removed when the test ends.
+struct RunDir {
+  std::string path;
+  ~RunDir() { std::filesystem::remove_all(path); }
+  operator const std::string&() const { return path; }
+};
+
 /// A run folder with the given file contents (below the header rows); summary.json names `network_json`.
-std::string make_run(const std::string& name, const std::string& events, const std::string& packets,
+RunDir make_run(const std::string& name, const std::string& events, const std::string& packets,
                      const std::string& traffic = "", const std::string& network_json = kWifiAodv) {
   const std::string dir = ::testing::TempDir() + "/sw-analysis-" + std::to_string(getpid()) + "-" + name;
   std::filesystem::remove_all(dir);
@@ -25,7 +32,7 @@ std::string make_run(const std::string& name, const std::string& events, const s
                                       << packets;
   if (!traffic.empty())
     std::ofstream(dir + "/traffic.csv") << "mav,data_tx_bytes,routing_tx_bytes,data_tx_packets,routing_tx_packets\n" << traffic;
-  return dir;
+  return RunDir{dir};
 }
 
 /// The lines of a file after its header.
@@ -60,8 +67,8 @@ TEST(LinkAnalysis, GroupsProbesByStop) {
   EXPECT_DOUBLE_EQ(rows[1].distance_m, 10.0);
   EXPECT_DOUBLE_EQ(rows[1].mean_rss_dbm, -70.0);
   EXPECT_EQ(rows[1].rate, "11");
-  write_link_csv(dir + "/link.csv", rows);
-  EXPECT_EQ(rows_of(dir + "/link.csv"),
+  write_link_csv(dir.path + "/link.csv", rows);
+  EXPECT_EQ(rows_of(dir.path + "/link.csv"),
             (std::vector<std::string>{"wifi,11,0,5.00,-61.00,2,1,0.5000", "wifi,11,1,10.00,-70.00,2,2,1.0000"}));
 }
 
@@ -86,8 +93,8 @@ TEST(LinkAnalysis, StopsAreHalfOpenAndAnOpenStopRunsToTheEnd) {
   EXPECT_EQ(rows[1].received, 1u);
   EXPECT_DOUBLE_EQ(rows[1].distance_m, 75.0);
   EXPECT_DOUBLE_EQ(rows[1].mean_rss_dbm, -91.0);
-  write_link_csv(dir + "/link.csv", rows);
-  EXPECT_EQ(rows_of(dir + "/link.csv"), (std::vector<std::string>{"range,802.15.4,0,5.00,,2,1,0.5000",
+  write_link_csv(dir.path + "/link.csv", rows);
+  EXPECT_EQ(rows_of(dir.path + "/link.csv"), (std::vector<std::string>{"range,802.15.4,0,5.00,,2,1,0.5000",
                                                                    "range,802.15.4,1,75.00,-91.00,2,1,0.5000"}));
 }
 
@@ -116,13 +123,13 @@ TEST(EndToEndAnalysis, RatesDelaysAndLostAsInfinite) {
   EXPECT_EQ(e.losses.begin()->first, std::make_pair(std::string("retry_limit"), MavId{4}));
   EXPECT_EQ(e.routing, "aodv");
   write_end_to_end(dir, "", e);
-  EXPECT_EQ(rows_of(dir + "/throughput.csv"),
+  EXPECT_EQ(rows_of(dir.path + "/throughput.csv"),
             (std::vector<std::string>{"aodv,4.0,4,3,0.7500,100.00,75.00,250.00,0.050000,0.050000,0.050000"}));
-  EXPECT_EQ(rows_of(dir + "/timeseries.csv"), (std::vector<std::string>{"10,1,1,1,1", "11,1,0,2,1", "12,1,1,3,2", "13,1,1,4,3"}));
-  EXPECT_EQ(rows_of(dir + "/overhead.csv"), (std::vector<std::string>{"1,1000,50,10,5", "7,0,60,0,6"}));
-  EXPECT_EQ(rows_of(dir + "/losses.csv"), (std::vector<std::string>{"retry_limit,4,1,0.2500"}));
+  EXPECT_EQ(rows_of(dir.path + "/timeseries.csv"), (std::vector<std::string>{"10,1,1,1,1", "11,1,0,2,1", "12,1,1,3,2", "13,1,1,4,3"}));
+  EXPECT_EQ(rows_of(dir.path + "/overhead.csv"), (std::vector<std::string>{"1,1000,50,10,5", "7,0,60,0,6"}));
+  EXPECT_EQ(rows_of(dir.path + "/losses.csv"), (std::vector<std::string>{"retry_limit,4,1,0.2500"}));
   // lost packets count as infinite delay: the CDF plateaus at the delivery ratio
-  EXPECT_EQ(rows_of(dir + "/delay_cdf.csv"),
+  EXPECT_EQ(rows_of(dir.path + "/delay_cdf.csv"),
             (std::vector<std::string>{"0.020000,0.250000", "0.050000,0.500000", "0.500000,0.750000"}));
 }
 
@@ -155,9 +162,9 @@ TEST(EndToEndAnalysis, OnlyThePairCountsAndArrivalsAreBinnedByTheirOwnSecond) {
   EXPECT_NEAR(e.delays_s[0], 0.05, 1e-9);  // sorted
   EXPECT_NEAR(e.delays_s[1], 0.7, 1e-9);
   write_end_to_end(dir, "case-", e);
-  EXPECT_EQ(rows_of(dir + "/case-losses.csv"), (std::vector<std::string>{"unknown,,1,0.3333"}));
-  EXPECT_EQ(rows_of(dir + "/case-timeseries.csv"), (std::vector<std::string>{"0,2,1,2,1", "1,0,1,2,2", "2,1,0,3,2"}));
-  EXPECT_TRUE(rows_of(dir + "/case-overhead.csv").empty());
+  EXPECT_EQ(rows_of(dir.path + "/case-losses.csv"), (std::vector<std::string>{"unknown,,1,0.3333"}));
+  EXPECT_EQ(rows_of(dir.path + "/case-timeseries.csv"), (std::vector<std::string>{"0,2,1,2,1", "1,0,1,2,2", "2,1,0,3,2"}));
+  EXPECT_TRUE(rows_of(dir.path + "/case-overhead.csv").empty());
 }
 
 TEST(EndToEndAnalysis, NoPacketsForThePairIsAConfigErrorAndNoDelaysIsNaN) {
@@ -167,9 +174,9 @@ TEST(EndToEndAnalysis, NoPacketsForThePairIsAConfigErrorAndNoDelaysIsNaN) {
   EXPECT_DOUBLE_EQ(e.active_s, 1.0);  // a single packet still spans one second
   EXPECT_TRUE(std::isnan(e.delay_quantile_s(0.5)));
   write_end_to_end(dir, "", e);
-  EXPECT_EQ(rows_of(dir + "/throughput.csv"), (std::vector<std::string>{"aodv,1.0,1,0,0.0000,10.00,0.00,0.00,,,"}));
-  EXPECT_TRUE(rows_of(dir + "/delay_cdf.csv").empty());
-  EXPECT_EQ(rows_of(dir + "/losses.csv"), (std::vector<std::string>{"no_route,1,1,1.0000"}));
+  EXPECT_EQ(rows_of(dir.path + "/throughput.csv"), (std::vector<std::string>{"aodv,1.0,1,0,0.0000,10.00,0.00,0.00,,,"}));
+  EXPECT_TRUE(rows_of(dir.path + "/delay_cdf.csv").empty());
+  EXPECT_EQ(rows_of(dir.path + "/losses.csv"), (std::vector<std::string>{"no_route,1,1,1.0000"}));
 }
 
 TEST(RunData, MalformedRowsNameFileAndLine) {

@@ -61,19 +61,34 @@ class Rig {
     GcsOptions o;
     o.udp_target = std::move(udp_target);
     o.tcp_base_port = 0;
+    std::string last_error = "no port probed";
     for (int attempt = 0; tcp && attempt < 20 && !links_; ++attempt) {
       o.tcp_base_port = probe_free_tcp_port();
       if (o.tcp_base_port + 10 * (vehicles - 1) > 65535) continue;
       try {
         links_ = std::make_unique<GcsLinks>(*sim_, o);
-      } catch (const ConfigError&) {  // the port (or base + 10 for MAV 2) was taken meanwhile: try another
+      } catch (const ConfigError& e) {  // the port (or base + 10 for MAV 2) was taken meanwhile: try another
+        last_error = e.what();
       }
     }
-    if (!tcp) links_ = std::make_unique<GcsLinks>(*sim_, o);
-    if (!links_) throw std::runtime_error("no free loopback TCP port found");
+    try {
+      if (!tcp) links_ = std::make_unique<GcsLinks>(*sim_, o);
+    } catch (const ConfigError&) {  // the destructor does not run for a constructor that throws
+      sim_.reset();
+      std::filesystem::remove_all(run.out_dir);
+      throw;
+    }
+    if (!links_) throw std::runtime_error("no free loopback TCP port found: " + last_error);
     sim_->add_live_link(links_.get());
   }
-  ~Rig() { std::filesystem::remove_all(sim_->out_dir()); }
+  ~Rig() {
+    const std::string dir = sim_->out_dir();
+    links_.reset();
+    sim_.reset();
+    std::filesystem::remove_all(dir);
+  }
+  Rig(const Rig&) = delete;
+  Rig& operator=(const Rig&) = delete;
 
   GcsLinks& links() { return *links_; }
   engine::Simulation& sim() { return *sim_; }
