@@ -458,6 +458,33 @@ TEST(GcsLinks, UdpLinkSendsToItsPeerAndAnswersIt) {
       ack_from_2 = true;
     }
   EXPECT_TRUE(ack_from_2);
+
+  // a ground station that talks from another port becomes the peer (ArduPilot replies to the last sender)
+  udp::socket other(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  other.non_blocking(true);
+  mavlink::Heartbeat gcs_hb{};
+  gcs_hb.type = to_wire(mavlink::MavType::Gcs);
+  gcs_hb.autopilot = to_wire(mavlink::MavAutopilot::Invalid);
+  other.send_to(asio::buffer(mavlink::encode(gcs_hb, mavlink::Header{255, 190, 0})), vehicle_side);
+  Inbox other_inbox;
+  const auto poll_other = [&] {
+    std::array<uint8_t, 2048> buf{};
+    for (;;) {
+      asio::error_code ec;
+      udp::endpoint from;
+      const size_t n = other.receive_from(asio::buffer(buf), from, 0, ec);
+      if (ec) return;
+      other_inbox.feed(std::span<const uint8_t>(buf.data(), n));
+    }
+  };
+  ASSERT_TRUE(rig.run_until([&] { return other_inbox.count<mavlink::Heartbeat>() >= 2; }, Duration::s(3), poll_other));
+  poll();
+  const size_t first_peer_frames = inbox.frames.size();
+  rig.run_for(Duration::s(2), [&] {
+    poll();
+    poll_other();
+  });
+  EXPECT_EQ(inbox.frames.size(), first_peer_frames);  // the first peer no longer gets anything
 }
 
 TEST(GcsLinks, BadOptionsAreConfigErrors) {
