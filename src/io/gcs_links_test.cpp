@@ -419,72 +419,78 @@ TEST(GcsLinks, GarbageBytesNeitherCrashNorStopTheLink) {
     EXPECT_FALSE(mavlink::has_flag(hb.base_mode, mavlink::MavModeFlag::SafetyArmed));
 }
 
-TEST(GcsLinks, UdpLinkSendsToItsPeerAndAnswersIt) {
-  asio::io_context io;
-  udp::socket peer(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));  // the kernel's free port: no collisions
-  peer.non_blocking(true);
-  Rig rig(2, "127.0.0.1:" + std::to_string(peer.local_endpoint().port()), /*tcp=*/false);
-  EXPECT_EQ(rig.links().tcp_port_of(1), 0);
-  Inbox inbox;
-  udp::endpoint vehicle_side;
-  const auto poll = [&] {
+/// A UDP ground station on a port the kernel picked (no collisions); it learns the vehicles' address from their frames.
+class UdpGcs {
+ public:
+  UdpGcs() : socket_(io_, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0)) { socket_.non_blocking(true); }
+  std::string address() const { return "127.0.0.1:" + std::to_string(socket_.local_endpoint().port()); }
+  /// Reads every datagram that has arrived (never blocks).
+  void poll() {
     std::array<uint8_t, 2048> buf{};
     for (;;) {
       asio::error_code ec;
       udp::endpoint from;
-      const size_t n = peer.receive_from(asio::buffer(buf), from, 0, ec);
+      const size_t n = socket_.receive_from(asio::buffer(buf), from, 0, ec);
       if (ec) return;
-      vehicle_side = from;
+      vehicles_ = from;
       inbox.feed(std::span<const uint8_t>(buf.data(), n));
     }
-  };
-  const auto heartbeat_from = [&](uint8_t sysid) {
+  }
+  /// Sends to the vehicles' socket, as learnt by `poll` or taken from another ground station.
+  template <class M>
+  void send(const M& msg, const udp::endpoint& to) {
+    socket_.send_to(asio::buffer(mavlink::encode(msg, mavlink::Header{255, 190, seq_++})), to);
+  }
+  const udp::endpoint& vehicles() const { return vehicles_; }
+  bool heard_heartbeat_of(uint8_t sysid) const {
     for (const auto& f : inbox.frames)
       if (f.msgid == mavlink::Heartbeat::kId && f.sysid == sysid) return true;
     return false;
-  };
-  // both vehicles share the one UDP link
-  ASSERT_TRUE(rig.run_until([&] { return heartbeat_from(1) && heartbeat_from(2); }, Duration::s(3), poll));
+  }
+  Inbox inbox;
 
-  const auto bytes = mavlink::encode(command(MavCmd::RequestMessage, 2, static_cast<float>(mavlink::AutopilotVersion::kId)),
-                                     mavlink::Header{255, 190, 0});
-  peer.send_to(asio::buffer(bytes), vehicle_side);
-  ASSERT_TRUE(rig.run_until([&] { return !inbox.acks_for(MavCmd::RequestMessage).empty(); }, Duration::s(2), poll));
-  bool ack_from_2 = false;
-  for (const auto& f : inbox.frames)
+ private:
+  asio::io_context io_;
+  udp::socket socket_;
+  udp::endpoint vehicles_;
+  uint8_t seq_ = 0;
+};
+
+TEST(GcsLinks, UdpLinkSendsToItsPeerAndAnswersIt) {
+  UdpGcs gcs;
+  Rig rig(2, gcs.address(), /*tcp=*/false);
+  EXPECT_EQ(rig.links().tcp_port_of(1), 0);
+  const auto poll = [&] { gcs.poll(); };
+  // both vehicles share the one UDP link
+  ASSERT_TRUE(rig.run_until([&] { return gcs.heard_heartbeat_of(1) && gcs.heard_heartbeat_of(2); }, Duration::s(3), poll));
+
+  gcs.send(command(MavCmd::RequestMessage, 2, static_cast<float>(mavlink::AutopilotVersion::kId)), gcs.vehicles());
+  ASSERT_TRUE(rig.run_until([&] { return !gcs.inbox.acks_for(MavCmd::RequestMessage).empty(); }, Duration::s(2), poll));
+  for (const auto& f : gcs.inbox.frames)
     if (auto a = mavlink::decode<mavlink::CommandAck>(f); a && a->command == to_wire(MavCmd::RequestMessage)) {
       EXPECT_EQ(f.sysid, 2) << "only the addressed vehicle answers";
       EXPECT_EQ(a->result, to_wire(MavResult::Accepted));
-      ack_from_2 = true;
     }
-  EXPECT_TRUE(ack_from_2);
+}
 
-  // a ground station that talks from another port becomes the peer (ArduPilot replies to the last sender)
-  udp::socket other(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
-  other.non_blocking(true);
-  mavlink::Heartbeat gcs_hb{};
-  gcs_hb.type = to_wire(mavlink::MavType::Gcs);
-  gcs_hb.autopilot = to_wire(mavlink::MavAutopilot::Invalid);
-  other.send_to(asio::buffer(mavlink::encode(gcs_hb, mavlink::Header{255, 190, 0})), vehicle_side);
-  Inbox other_inbox;
-  const auto poll_other = [&] {
-    std::array<uint8_t, 2048> buf{};
-    for (;;) {
-      asio::error_code ec;
-      udp::endpoint from;
-      const size_t n = other.receive_from(asio::buffer(buf), from, 0, ec);
-      if (ec) return;
-      other_inbox.feed(std::span<const uint8_t>(buf.data(), n));
-    }
-  };
-  ASSERT_TRUE(rig.run_until([&] { return other_inbox.count<mavlink::Heartbeat>() >= 2; }, Duration::s(3), poll_other));
-  poll();
-  const size_t first_peer_frames = inbox.frames.size();
+TEST(GcsLinks, UdpLinkFollowsAGroundStationThatTalksFromAnotherPort) {
+  UdpGcs first, second;
+  Rig rig(1, first.address(), /*tcp=*/false);
+  ASSERT_TRUE(rig.run_until([&] { return first.heard_heartbeat_of(1); }, Duration::s(3), [&] { first.poll(); }));
+  // ArduPilot replies to the last sender
+  mavlink::Heartbeat hb{};
+  hb.type = to_wire(mavlink::MavType::Gcs);
+  hb.autopilot = to_wire(mavlink::MavAutopilot::Invalid);
+  second.send(hb, first.vehicles());
+  ASSERT_TRUE(rig.run_until([&] { return second.inbox.count<mavlink::Heartbeat>() >= 2; }, Duration::s(3), [&] { second.poll(); }));
+  first.poll();
+  const size_t first_frames = first.inbox.frames.size();
   rig.run_for(Duration::s(2), [&] {
-    poll();
-    poll_other();
+    first.poll();
+    second.poll();
   });
-  EXPECT_EQ(inbox.frames.size(), first_peer_frames);  // the first peer no longer gets anything
+  EXPECT_EQ(first.inbox.frames.size(), first_frames);  // the first peer no longer gets anything
+  EXPECT_GE(second.inbox.count<mavlink::Heartbeat>(), 3u);
 }
 
 TEST(GcsLinks, BadOptionsAreConfigErrors) {
