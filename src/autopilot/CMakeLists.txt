@@ -7,8 +7,9 @@ skyweave_add_component(autopilot
     modes/mode.cpp modes/modes.cpp modes/takeoff.cpp modes/mode_stabilize.cpp modes/mode_guided.cpp
     modes/mode_land.cpp modes/mode_althold.cpp modes/mode_loiter.cpp modes/mode_brake.cpp modes/mode_rtl.cpp modes/mode_auto.cpp
     modes/mode_circle.cpp modes/mode_poshold.cpp
-    telemetry_streams.cpp telemetry_messages.cpp telemetry_extra.cpp command_handler.cpp guided_targets.cpp
-    param_protocol.cpp rc_input.cpp mission_protocol.cpp link_signing.cpp standard_modes.cpp
+    channel.cpp message_router.cpp command_service.cpp flight_commands.cpp
+    telemetry_streams.cpp telemetry_messages.cpp telemetry_extra.cpp telemetry_service.cpp standard_modes.cpp
+    guided_targets.cpp param_protocol.cpp rc_input.cpp mission_protocol.cpp link_signing.cpp time_sync.cpp
     copter.cpp
   PUBLIC_DEPS skyweave::core skyweave::mavlink
   TESTS

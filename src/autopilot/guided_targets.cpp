@@ -1,8 +1,8 @@
-// Guided-mode targets from MAVLink: SET_POSITION_TARGET_GLOBAL_INT / _LOCAL_NED (type_mask dispatch, frames,
-// arducopter.md §5) and MAV_CMD_DO_REPOSITION (COMMAND_INT). Targets are ignored outside a guided mode.
+#include "guided_targets.hpp"
+
 #include <cmath>
 
-#include "copter_impl.hpp"
+#include "mode_lookup.hpp"
 #include "modes/modes.hpp"
 
 namespace skyweave::autopilot {
@@ -20,9 +20,11 @@ bool valid_latlon(int32_t lat_e7, int32_t lon_e7) {
   return lat_e7 >= -900000000 && lat_e7 <= 900000000 && lon_e7 >= -1800000000 && lon_e7 <= 1800000000;
 }
 
-}  // namespace
+// MAV_CMD
+constexpr uint16_t kConditionYaw = 115;
+constexpr uint16_t kDoReposition = 192;
 
-namespace {
+constexpr double kPi = 3.14159265358979323846;
 
 // Altitude above home for a global frame (0/5 AMSL, 3/6 relative, 10/11 terrain = relative over flat ground).
 bool global_alt_above_home(const Vehicle& v, uint8_t frame, double alt_m, double& out) {
@@ -44,9 +46,32 @@ bool global_alt_above_home(const Vehicle& v, uint8_t frame, double alt_m, double
 
 }  // namespace
 
-void Copter::Impl::handle_set_position_target_global(const mavlink::SetPositionTargetGlobalInt& m) {
-  Vehicle& v = vehicle;
-  if (!v.mode().in_guided_mode() || guided == nullptr || &v.mode() != guided) return;
+GuidedTargets::GuidedTargets(Vehicle& vehicle, MessageRouter& router, CommandService& commands) : vehicle_(vehicle) {
+  router.on_addressed<mavlink::SetPositionTargetGlobalInt>(
+      [this](Channel&, const mavlink::Frame&, const mavlink::SetPositionTargetGlobalInt& m) {
+        set_position_target_global(m);
+      });
+  router.on_addressed<mavlink::SetPositionTargetLocalNed>(
+      [this](Channel&, const mavlink::Frame&, const mavlink::SetPositionTargetLocalNed& m) {
+        set_position_target_local(m);
+      });
+  commands.add(kDoReposition, [this](const CommandSource&, const CommandRequest& cmd) {
+    // a location command needs a frame: not over COMMAND_LONG
+    return cmd.is_int ? reposition(cmd) : MavResult::Unsupported;
+  });
+  commands.add(kConditionYaw, [this](const CommandSource&, const CommandRequest& cmd) { return condition_yaw(cmd); });
+}
+
+bool GuidedTargets::take_arrival() {
+  // take_arrival() runs every step so an arrival flagged before a mode change is not reported later
+  ModeGuided* guided = find_mode_as<ModeGuided>(vehicle_, ModeNumber::Guided);
+  return guided != nullptr && guided->take_arrival() && &vehicle_.mode() == guided;
+}
+
+void GuidedTargets::set_position_target_global(const mavlink::SetPositionTargetGlobalInt& m) {
+  Vehicle& v = vehicle_;
+  ModeGuided* guided = active_mode_as<ModeGuided>(v, ModeNumber::Guided);
+  if (!v.mode().in_guided_mode() || guided == nullptr) return;
   const uint16_t mask = m.type_mask;
   const bool pos_ignore = (mask & kIgnorePos) != 0;
   const bool vel_ignore = (mask & kIgnoreVel) != 0;
@@ -76,9 +101,10 @@ void Copter::Impl::handle_set_position_target_global(const mavlink::SetPositionT
   }
 }
 
-void Copter::Impl::handle_set_position_target_local(const mavlink::SetPositionTargetLocalNed& m) {
-  Vehicle& v = vehicle;
-  if (!v.mode().in_guided_mode() || guided == nullptr || &v.mode() != guided) return;
+void GuidedTargets::set_position_target_local(const mavlink::SetPositionTargetLocalNed& m) {
+  Vehicle& v = vehicle_;
+  ModeGuided* guided = active_mode_as<ModeGuided>(v, ModeNumber::Guided);
+  if (!v.mode().in_guided_mode() || guided == nullptr) return;
   const uint8_t frame = m.coordinate_frame;
   if (frame != 1 && frame != 7 && frame != 8 && frame != 9) return;  // LOCAL_NED, LOCAL_OFFSET_NED, BODY_NED, BODY_OFFSET_NED
   const uint16_t mask = m.type_mask;
@@ -112,21 +138,32 @@ void Copter::Impl::handle_set_position_target_local(const mavlink::SetPositionTa
   }
 }
 
-uint8_t Copter::Impl::run_reposition(const CommandRequest& cmd) {
-  constexpr uint8_t kAccepted = 0, kDenied = 2, kFailed = 4;
-  Vehicle& v = vehicle;
-  const bool change_mode = (static_cast<int32_t>(cmd.param2) & 1) != 0;
-  const bool in_guided = &v.mode() == guided;
-  if (!in_guided && !change_mode) return kDenied;
+MavResult GuidedTargets::reposition(const CommandRequest& cmd) {
+  Vehicle& v = vehicle_;
+  const bool change_mode = (static_cast<int32_t>(cmd.param2) & 1) != 0;  // MAV_DO_REPOSITION_FLAGS_CHANGE_MODE
+  const bool in_guided = active_mode_as<ModeGuided>(v, ModeNumber::Guided) != nullptr;
+  if (!in_guided && !change_mode) return MavResult::Denied;
   const int32_t lat_e7 = static_cast<int32_t>(std::llround(cmd.x * 1e7));
   const int32_t lon_e7 = static_cast<int32_t>(std::llround(cmd.y * 1e7));
-  if (!valid_latlon(lat_e7, lon_e7) || (lat_e7 == 0 && lon_e7 == 0)) return kDenied;
+  if (!valid_latlon(lat_e7, lon_e7) || (lat_e7 == 0 && lon_e7 == 0)) return MavResult::Denied;
   double alt_above_home = v.alt_above_home_m();
-  if (std::isfinite(cmd.z) && !global_alt_above_home(v, cmd.frame, cmd.z, alt_above_home)) return kDenied;
+  if (std::isfinite(cmd.z) && !global_alt_above_home(v, cmd.frame, cmd.z, alt_above_home)) return MavResult::Denied;
   const Vec3 ned = v.to_ned(GeoPoint{cmd.x, cmd.y, v.home().geo.alt_m});
-  if (!in_guided && !v.set_mode(static_cast<uint32_t>(ModeNumber::Guided), ModeReason::Command)) return kFailed;
-  if (!guided->set_destination(ned.head<2>(), alt_above_home, false, 0.0)) return kFailed;
-  return kAccepted;
+  if (!in_guided && !v.set_mode(static_cast<uint32_t>(ModeNumber::Guided), ModeReason::Command)) return MavResult::Failed;
+  ModeGuided* guided = find_mode_as<ModeGuided>(v, ModeNumber::Guided);
+  if (guided == nullptr || !guided->set_destination(ned.head<2>(), alt_above_home, false, 0.0)) return MavResult::Failed;
+  return MavResult::Accepted;
+}
+
+MavResult GuidedTargets::condition_yaw(const CommandRequest& cmd) {
+  // param1 angle (deg), param3 direction (-1 ccw), param4 1 = relative to the current heading
+  if (cmd.param1 < 0.0f || cmd.param1 > 360.0f || (cmd.param4 != 0.0f && cmd.param4 != 1.0f)) return MavResult::Failed;
+  if (ModeGuided* guided = active_mode_as<ModeGuided>(vehicle_, ModeNumber::Guided)) {
+    const double dir = cmd.param3 < 0.0f ? -1.0 : 1.0;
+    const double deg = cmd.param4 == 1.0f ? vehicle_.yaw_rad() * 180.0 / kPi + dir * cmd.param1 : cmd.param1;
+    guided->set_yaw(deg * kPi / 180.0);
+  }
+  return MavResult::Accepted;
 }
 
 }  // namespace skyweave::autopilot

@@ -1,60 +1,80 @@
-// MAVLink 2 signing on the Copter's links, as ArduPilot does it with a key loaded (mavlink.md §3).
-// Incoming: on a channel that requires signing, only frames with a valid signature and a fresh timestamp reach the
-// protocol code; RADIO_STATUS is also accepted unsigned (ArduPilot's accept_unsigned_callback). One replay table
-// serves all channels, so a frame captured on one link cannot be replayed on another.
-// Outgoing: after the first valid signed frame, the channel signs everything with that frame's link id.
-// The vehicle's signing clock is simulated time (kSimEpochUnixUs + now, from step()) raised to the newest accepted
-// incoming timestamp, like the C library's signing->timestamp: a ground station that signs with its wall clock
-// (ahead of the simulated 2026-01-01 epoch) then accepts our replies instead of finding them a minute too old.
+#include "link_signing.hpp"
+
 #include <algorithm>
-#include <array>
 #include <span>
 #include <utility>
 
-#include "copter_impl.hpp"
 #include "skyweave/core/assert.hpp"
 
 namespace skyweave::autopilot {
 
-bool Copter::Impl::accept_signed(Channel& ch, const mavlink::Frame& f) {
-  if (!ch.require_signing) return true;
-  if (!f.is_signed && f.msgid == mavlink::RadioStatus::kId) return true;
-  switch (verifier->verify(f, signing_clock_10us)) {
-    case mavlink::VerifyResult::Ok: break;
-    case mavlink::VerifyResult::NotSigned: ++ch.signing.unsigned_dropped; return false;
-    case mavlink::VerifyResult::BadSignature: ++ch.signing.bad_signature; return false;
-    case mavlink::VerifyResult::Replayed: ++ch.signing.replayed; return false;
-    case mavlink::VerifyResult::TooOld: ++ch.signing.too_old; return false;
+LinkSigning::LinkSigning(const std::optional<std::array<uint8_t, 32>>& secret) {
+  if (!secret) return;
+  key_ = mavlink::SigningKey{*secret};
+  verifier_.emplace(*key_);
+}
+
+void LinkSigning::open(int channel_id, bool require_signing) {
+  SKYWEAVE_ASSERT(!require_signing || key_, "a signing channel needs CopterConfig::signing_key");
+  links_.open(channel_id).require_signing = require_signing;
+}
+
+SigningStats LinkSigning::stats(int channel_id) const {
+  const Link* link = links_.find(channel_id);
+  return link != nullptr ? link->stats : SigningStats{};
+}
+
+void LinkSigning::advance_clock(SimTime now) {
+  if (key_) clock_10us_ = std::max(clock_10us_, mavlink::signing_timestamp(kSimEpochUnixUs + now.micros()));
+}
+
+bool LinkSigning::count_rejection(Link& link, mavlink::VerifyResult result) {
+  switch (result) {
+    case mavlink::VerifyResult::Ok: return false;
+    case mavlink::VerifyResult::NotSigned: ++link.stats.unsigned_dropped; return true;
+    case mavlink::VerifyResult::BadSignature: ++link.stats.bad_signature; return true;
+    case mavlink::VerifyResult::Replayed: ++link.stats.replayed; return true;
+    case mavlink::VerifyResult::TooOld: ++link.stats.too_old; return true;
   }
-  ++ch.signing.accepted;
-  const uint8_t link_id = f.signature[0];
-  signing_clock_10us = std::max(signing_clock_10us, verifier->last_timestamp(f.sysid, f.compid, link_id));
-  ch.sign_outgoing = true;
-  ch.sign_link_id = link_id;
   return true;
 }
 
-void Copter::Impl::flush_outbox(Channel& ch) {
+bool LinkSigning::accept(const Channel& ch, const mavlink::Frame& f) {
+  Link* link = links_.find(ch.id);
+  if (link == nullptr || !link->require_signing) return true;
+  if (!f.is_signed && f.msgid == mavlink::RadioStatus::kId) return true;
+  if (count_rejection(*link, verifier_->verify(f, clock_10us_))) return false;
+  ++link->stats.accepted;
+  const uint8_t link_id = f.signature[0];
+  clock_10us_ = std::max(clock_10us_, verifier_->last_timestamp(f.sysid, f.compid, link_id));
+  link->sign_outgoing = true;
+  link->link_id = link_id;
+  return true;
+}
+
+void LinkSigning::flush(Channel& ch) {
   if (ch.outbox.empty()) return;
-  if (!ch.sign_outgoing) {
-    if (ch.wire.empty()) {
-      std::swap(ch.outbox, ch.wire);  // the common case: no copy, both buffers keep their capacity
-    } else {
-      ch.outbox.for_each_frame([&](std::span<const uint8_t> frame) { ch.wire.append(frame); });
-      ch.outbox.clear();
-    }
-    return;
+  Link* link = links_.find(ch.id);
+  if (link != nullptr && link->sign_outgoing) {
+    sign_into_wire(ch, *link);
+  } else if (ch.wire.empty()) {
+    std::swap(ch.outbox, ch.wire);  // the common case: no copy, both buffers keep their capacity
+  } else {
+    ch.outbox.for_each_frame([&](std::span<const uint8_t> frame) { ch.wire.append(frame); });
   }
+  ch.outbox.clear();
+}
+
+void LinkSigning::sign_into_wire(Channel& ch, Link& link) {
   ch.outbox.for_each_frame([&](std::span<const uint8_t> frame) {
     std::array<uint8_t, mavlink::kMaxFrameBytes> buf{};
     std::copy(frame.begin(), frame.end(), buf.begin());
     // strictly increasing per channel, so a receiver's replay check never drops two frames of one step
-    ch.sign_last_10us = std::max(ch.sign_last_10us + 1, signing_clock_10us);
-    const size_t n = mavlink::sign_frame(buf, frame.size(), *signing_key, ch.sign_link_id, ch.sign_last_10us);
+    link.last_signed_10us = std::max(link.last_signed_10us + 1, clock_10us_);
+    const size_t n = mavlink::sign_frame(buf, frame.size(), *key_, link.link_id, link.last_signed_10us);
     SKYWEAVE_ASSERT(n != 0, "the Copter produced a frame sign_frame cannot sign");
     ch.wire.append(std::span<const uint8_t>(buf.data(), n));
   });
-  ch.outbox.clear();
 }
 
 }  // namespace skyweave::autopilot

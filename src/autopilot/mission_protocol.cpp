@@ -1,12 +1,10 @@
-// The mission protocol as ArduPilot speaks it (arducopter.md §6): seq 0 is home; uploads are pulled item by item
-// with MISSION_REQUEST (re-requested after 1 s, cancelled after 8 s of silence); downloads answer REQUEST_INT with
-// ITEM_INT (and legacy REQUEST with ITEM plus a one-time hint); CLEAR_ALL and SET_CURRENT. Only mission type 0
-// (fence and rally lists are not advertised in AUTOPILOT_VERSION).
-#include <algorithm>
+#include "mission_protocol.hpp"
+
 #include <cmath>
 
-#include "copter_impl.hpp"
+#include "mode_lookup.hpp"
 #include "modes/modes.hpp"
+#include "vehicle.hpp"
 
 namespace skyweave::autopilot {
 namespace {
@@ -18,6 +16,8 @@ constexpr uint8_t kMissionNoSpace = 4;
 constexpr uint8_t kMissionInvalidSequence = 13;
 constexpr uint8_t kMissionDenied = 14;
 constexpr uint8_t kMissionCancelled = 15;
+
+constexpr uint16_t kDoSetMissionCurrent = 224;  // MAV_CMD
 
 MissionItem from_wire(uint16_t command, uint8_t frame, float p1, float p2, float p3, float p4, double x, double y,
                       float z, uint8_t autocontinue) {
@@ -35,106 +35,181 @@ MissionItem from_wire(uint16_t command, uint8_t frame, float p1, float p2, float
   return it;
 }
 
-}  // namespace
-
-void Copter::Impl::send_mission_ack(Channel& ch, uint8_t sysid, uint8_t compid, uint8_t result, uint8_t type) {
-  mavlink::MissionAck a;
-  a.target_system = sysid;
-  a.target_component = compid;
-  a.type = result;
-  a.mission_type = type;
-  ch.sender.send(a, ch.outbox);
+/// MISSION_ITEM_INT carries degE7 for global frames and metres * 1e4 for local ones.
+MissionItem from_item_int(const mavlink::MissionItemInt& m) {
+  const uint8_t frame = normalise_frame(m.frame);
+  const bool global = frame == 0 || frame == 3 || frame == 10;
+  const double x = global ? m.x * 1e-7 : m.x * 1e-4;
+  const double y = global ? m.y * 1e-7 : m.y * 1e-4;
+  return from_wire(m.command, m.frame, m.param1, m.param2, m.param3, m.param4, x, y, m.z, m.autocontinue);
 }
 
-void Copter::Impl::request_next_item(SimTime now) {
-  Channel* ch = channel(upload.channel);
+}  // namespace
+
+MissionProtocol::MissionProtocol(Vehicle& vehicle, MessageRouter& router, CommandService& commands,
+                                 ChannelSet& channels)
+    : vehicle_(vehicle), channels_(channels) {
+  register_upload(router);
+  register_download(router);
+  register_current(router, commands);
+}
+
+void MissionProtocol::register_upload(MessageRouter& router) {
+  router.on_addressed<mavlink::MissionCount>([this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionCount& m) {
+    handle_count(Peer{ch, f.sysid, f.compid}, m);
+  });
+  router.on_addressed<mavlink::MissionItemInt>(
+      [this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionItemInt& m) {
+        handle_item(Peer{ch, f.sysid, f.compid}, m.seq, m.mission_type, from_item_int(m));
+      });
+  router.on_addressed<mavlink::MissionItem>([this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionItem& m) {
+    handle_item(Peer{ch, f.sysid, f.compid}, m.seq, m.mission_type,
+                from_wire(m.command, m.frame, m.param1, m.param2, m.param3, m.param4, m.x, m.y, m.z, m.autocontinue));
+  });
+  router.on_addressed<mavlink::MissionClearAll>(
+      [this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionClearAll& m) {
+        handle_clear_all(Peer{ch, f.sysid, f.compid}, m);
+      });
+}
+
+void MissionProtocol::register_download(MessageRouter& router) {
+  router.on_addressed<mavlink::MissionRequestList>(
+      [this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionRequestList& m) {
+        handle_request_list(Peer{ch, f.sysid, f.compid}, m);
+      });
+  router.on_addressed<mavlink::MissionRequestInt>(
+      [this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionRequestInt& m) {
+        handle_request(Peer{ch, f.sysid, f.compid}, m.seq, m.mission_type, true);
+      });
+  router.on_addressed<mavlink::MissionRequest>(
+      [this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionRequest& m) {
+        handle_request(Peer{ch, f.sysid, f.compid}, m.seq, m.mission_type, false);
+      });
+}
+
+void MissionProtocol::register_current(MessageRouter& router, CommandService& commands) {
+  router.on_addressed<mavlink::MissionSetCurrent>(
+      [this](Channel&, const mavlink::Frame&, const mavlink::MissionSetCurrent& m) {
+        if (auto* auto_mode = find_mode_as<ModeAuto>(vehicle_, ModeNumber::Auto)) auto_mode->set_current(m.seq);
+        vehicle_.note_mission_current_changed();
+      });
+  commands.add(kDoSetMissionCurrent, [this](const CommandSource&, const CommandRequest& cmd) {
+    auto* auto_mode = find_mode_as<ModeAuto>(vehicle_, ModeNumber::Auto);
+    const bool ok = auto_mode != nullptr && auto_mode->set_current(static_cast<uint16_t>(cmd.param1));
+    return ok ? MavResult::Accepted : MavResult::Failed;
+  });
+}
+
+void MissionProtocol::send_ack(const Peer& to, uint8_t result, uint8_t type) const {
+  mavlink::MissionAck a;
+  a.target_system = to.sysid;
+  a.target_component = to.compid;
+  a.type = result;
+  a.mission_type = type;
+  to.channel.send(a);
+}
+
+void MissionProtocol::request_next_item(SimTime now) {
+  Channel* ch = channels_.find(upload_.channel);
   if (ch == nullptr) {
-    upload.active = false;
+    upload_.active = false;  // the uploading link closed
     return;
   }
   mavlink::MissionRequest r;
-  r.target_system = upload.sysid;
-  r.target_component = upload.compid;
-  r.seq = upload.next;
+  r.target_system = upload_.sysid;
+  r.target_component = upload_.compid;
+  r.seq = upload_.next;
   r.mission_type = 0;
-  ch->sender.send(r, ch->outbox);
-  upload.last_request = now;
+  ch->send(r);
+  upload_.last_request = now;
 }
 
-void Copter::Impl::handle_mission_count(Channel& ch, uint8_t sysid, uint8_t compid, const mavlink::MissionCount& m) {
-  if (m.mission_type != 0) {
-    send_mission_ack(ch, sysid, compid, kMissionUnsupported, m.mission_type);
-    return;
-  }
-  if (upload.active && (upload.channel != ch.id || upload.sysid != sysid || upload.compid != compid)) {
-    send_mission_ack(ch, sysid, compid, kMissionDenied, 0);
-    return;
-  }
-  if (m.count > Mission::kMaxItems) {
-    send_mission_ack(ch, sysid, compid, kMissionNoSpace, 0);
-    return;
-  }
+void MissionProtocol::handle_count(const Peer& from, const mavlink::MissionCount& m) {
+  if (m.mission_type != 0) return send_ack(from, kMissionUnsupported, m.mission_type);
+  if (upload_.active && !upload_.from(from)) return send_ack(from, kMissionDenied, 0);
+  if (m.count > Mission::kMaxItems) return send_ack(from, kMissionNoSpace, 0);
   if (m.count == 0) {
-    vehicle.mission().clear();
-    upload.active = false;
-    send_mission_ack(ch, sysid, compid, kMissionAccepted, 0);
-    vehicle.mission_current_changed = true;
+    vehicle_.mission().clear();
+    upload_.active = false;
+    send_ack(from, kMissionAccepted, 0);
+    vehicle_.note_mission_current_changed();
     return;
   }
-  upload = Upload{};
-  upload.active = true;
-  upload.channel = ch.id;
-  upload.sysid = sysid;
-  upload.compid = compid;
-  upload.count = m.count;
-  upload.next = 0;
-  upload.last_rx = vehicle.now();
-  upload.items.reserve(m.count);
-  request_next_item(vehicle.now());
+  upload_ = Upload{};
+  upload_.active = true;
+  upload_.channel = from.channel.id;
+  upload_.sysid = from.sysid;
+  upload_.compid = from.compid;
+  upload_.count = m.count;
+  upload_.next = 0;
+  upload_.last_rx = vehicle_.now();
+  upload_.items.reserve(m.count);
+  request_next_item(vehicle_.now());
 }
 
-void Copter::Impl::handle_mission_item(Channel& ch, uint8_t sysid, uint8_t compid, uint16_t seq, uint8_t mission_type,
-                                       const MissionItem& item) {
-  if (mission_type != 0 || !upload.active) return;
-  if (upload.channel != ch.id || upload.sysid != sysid || upload.compid != compid) {
-    send_mission_ack(ch, sysid, compid, kMissionDenied, 0);
-    return;
-  }
-  upload.last_rx = vehicle.now();
-  if (seq != upload.next) {
+void MissionProtocol::handle_item(const Peer& from, uint16_t seq, uint8_t mission_type, const MissionItem& item) {
+  if (mission_type != 0 || !upload_.active) return;
+  if (!upload_.from(from)) return send_ack(from, kMissionDenied, 0);
+  upload_.last_rx = vehicle_.now();
+  if (seq != upload_.next) {
     // a repeat of an item we already have is harmless; anything else is out of order
-    if (seq >= upload.next) send_mission_ack(ch, sysid, compid, kMissionInvalidSequence, 0);
+    if (seq >= upload_.next) send_ack(from, kMissionInvalidSequence, 0);
     return;
   }
-  upload.items.push_back(item);
-  ++upload.next;
-  if (upload.next < upload.count) {
-    request_next_item(vehicle.now());
-    return;
-  }
-  // complete: item 0 is home and is not stored from the upload
-  Mission& mission = vehicle.mission();
-  mission.clear();
-  for (size_t i = 1; i < upload.items.size(); ++i) mission.items.push_back(upload.items[i]);
-  mission.jump_done.assign(mission.items.size(), 0);
-  upload.active = false;
-  send_mission_ack(ch, sysid, compid, kMissionAccepted, 0);
-  vehicle.mission_current_changed = true;
+  upload_.items.push_back(item);
+  ++upload_.next;
+  if (upload_.next < upload_.count) return request_next_item(vehicle_.now());
+  store_upload(from);
 }
 
-void Copter::Impl::send_mission_item(Channel& ch, uint8_t sysid, uint8_t compid, uint16_t seq, bool as_int) {
-  const Mission& mission = vehicle.mission();
+void MissionProtocol::store_upload(const Peer& from) {
+  // item 0 is home and is not stored from the upload
+  Mission& mission = vehicle_.mission();
+  mission.clear();
+  for (size_t i = 1; i < upload_.items.size(); ++i) mission.items.push_back(upload_.items[i]);
+  mission.jump_done.assign(mission.items.size(), 0);
+  upload_.active = false;
+  send_ack(from, kMissionAccepted, 0);
+  vehicle_.note_mission_current_changed();
+}
+
+void MissionProtocol::handle_request_list(const Peer& from, const mavlink::MissionRequestList& m) const {
+  if (upload_.active && m.mission_type == 0) return send_ack(from, kMissionDenied, 0);
+  mavlink::MissionCount c;
+  c.target_system = from.sysid;
+  c.target_component = from.compid;
+  c.count = m.mission_type == 0 ? vehicle_.mission().count() : 0;
+  c.mission_type = m.mission_type;
+  from.channel.send(c);
+}
+
+void MissionProtocol::handle_request(const Peer& from, uint16_t seq, uint8_t type, bool as_int) {
+  if (type != 0) return;
+  if (seq >= vehicle_.mission().count()) return send_ack(from, kMissionInvalidSequence, 0);
+  Link* link = links_.find(from.channel.id);
+  if (!as_int && link != nullptr && !link->legacy_hint_sent) {
+    link->legacy_hint_sent = true;
+    mavlink::Statustext t;
+    t.severity = static_cast<uint8_t>(Severity::Warning);
+    mavlink::set_string(t.text, "got MISSION_REQUEST; use MISSION_REQUEST_INT!");
+    from.channel.send(t);
+  }
+  send_item(from, seq, as_int);
+}
+
+void MissionProtocol::send_item(const Peer& to, uint16_t seq, bool as_int) const {
+  const Mission& mission = vehicle_.mission();
   MissionItem it;
   if (seq == 0) {
-    const GeoPoint& h = vehicle.home().geo;
+    const GeoPoint& h = vehicle_.home().geo;
     it = from_wire(cmd::kNavWaypoint, 0, 0, 0, 0, 0, h.lat_deg, h.lon_deg, static_cast<float>(h.alt_m), 1);
   } else {
     it = mission.items[seq];
   }
   // MISSION_ITEM_INT and legacy MISSION_ITEM share every field but the coordinates' encoding
   auto fill = [&](auto& m) {
-    m.target_system = sysid;
-    m.target_component = compid;
+    m.target_system = to.sysid;
+    m.target_component = to.compid;
     m.seq = seq;
     m.frame = it.frame;
     m.command = it.command;
@@ -152,123 +227,33 @@ void Copter::Impl::send_mission_item(Channel& ch, uint8_t sysid, uint8_t compid,
     fill(m);
     m.x = static_cast<int32_t>(std::llround(it.x * 1e7));
     m.y = static_cast<int32_t>(std::llround(it.y * 1e7));
-    ch.sender.send(m, ch.outbox);
+    to.channel.send(m);
   } else {
     mavlink::MissionItem m;
     fill(m);
     m.x = static_cast<float>(it.x);
     m.y = static_cast<float>(it.y);
-    ch.sender.send(m, ch.outbox);
+    to.channel.send(m);
   }
 }
 
-void Copter::Impl::handle_mission_request(Channel& ch, uint8_t sysid, uint8_t compid, uint16_t seq, uint8_t type,
-                                          bool as_int) {
-  if (type != 0) return;
-  if (seq >= vehicle.mission().count()) {
-    send_mission_ack(ch, sysid, compid, kMissionInvalidSequence, 0);
+void MissionProtocol::handle_clear_all(const Peer& from, const mavlink::MissionClearAll& m) {
+  if (m.mission_type != 0) return send_ack(from, kMissionUnsupported, m.mission_type);
+  vehicle_.mission().clear();
+  upload_.active = false;
+  send_ack(from, kMissionAccepted, 0);
+  vehicle_.note_mission_current_changed();
+}
+
+void MissionProtocol::update() {
+  if (!upload_.active) return;
+  const SimTime now = vehicle_.now();
+  if (now - upload_.last_rx >= Duration::ms(8000)) {
+    if (Channel* ch = channels_.find(upload_.channel)) send_ack(Peer{*ch, upload_.sysid, upload_.compid}, kMissionCancelled, 0);
+    upload_.active = false;
     return;
   }
-  if (!as_int && !ch.legacy_request_warned) {
-    ch.legacy_request_warned = true;
-    mavlink::Statustext t;
-    t.severity = static_cast<uint8_t>(Severity::Warning);
-    mavlink::set_string(t.text, "got MISSION_REQUEST; use MISSION_REQUEST_INT!");
-    ch.sender.send(t, ch.outbox);
-  }
-  send_mission_item(ch, sysid, compid, seq, as_int);
-}
-
-void Copter::Impl::handle_mission_frame(Channel& ch, const mavlink::Frame& f) {
-  switch (f.msgid) {
-    case mavlink::MissionCount::kId: {
-      const auto m = mavlink::decode<mavlink::MissionCount>(f);
-      if (addressed_to_us(m->target_system, m->target_component)) handle_mission_count(ch, f.sysid, f.compid, *m);
-      return;
-    }
-    case mavlink::MissionItemInt::kId: {
-      const auto m = mavlink::decode<mavlink::MissionItemInt>(f);
-      if (!addressed_to_us(m->target_system, m->target_component)) return;
-      const bool global = normalise_frame(m->frame) == 0 || normalise_frame(m->frame) == 3 || normalise_frame(m->frame) == 10;
-      const double x = global ? m->x * 1e-7 : m->x * 1e-4;
-      const double y = global ? m->y * 1e-7 : m->y * 1e-4;
-      handle_mission_item(ch, f.sysid, f.compid, m->seq, m->mission_type,
-                          from_wire(m->command, m->frame, m->param1, m->param2, m->param3, m->param4, x, y, m->z,
-                                    m->autocontinue));
-      return;
-    }
-    case mavlink::MissionItem::kId: {
-      const auto m = mavlink::decode<mavlink::MissionItem>(f);
-      if (!addressed_to_us(m->target_system, m->target_component)) return;
-      handle_mission_item(ch, f.sysid, f.compid, m->seq, m->mission_type,
-                          from_wire(m->command, m->frame, m->param1, m->param2, m->param3, m->param4, m->x, m->y, m->z,
-                                    m->autocontinue));
-      return;
-    }
-    case mavlink::MissionRequestList::kId: {
-      const auto m = mavlink::decode<mavlink::MissionRequestList>(f);
-      if (!addressed_to_us(m->target_system, m->target_component)) return;
-      if (upload.active && m->mission_type == 0) {
-        send_mission_ack(ch, f.sysid, f.compid, kMissionDenied, 0);
-        return;
-      }
-      mavlink::MissionCount c;
-      c.target_system = f.sysid;
-      c.target_component = f.compid;
-      c.count = m->mission_type == 0 ? vehicle.mission().count() : 0;
-      c.mission_type = m->mission_type;
-      ch.sender.send(c, ch.outbox);
-      return;
-    }
-    case mavlink::MissionRequestInt::kId: {
-      const auto m = mavlink::decode<mavlink::MissionRequestInt>(f);
-      if (addressed_to_us(m->target_system, m->target_component)) {
-        handle_mission_request(ch, f.sysid, f.compid, m->seq, m->mission_type, true);
-      }
-      return;
-    }
-    case mavlink::MissionRequest::kId: {
-      const auto m = mavlink::decode<mavlink::MissionRequest>(f);
-      if (addressed_to_us(m->target_system, m->target_component)) {
-        handle_mission_request(ch, f.sysid, f.compid, m->seq, m->mission_type, false);
-      }
-      return;
-    }
-    case mavlink::MissionClearAll::kId: {
-      const auto m = mavlink::decode<mavlink::MissionClearAll>(f);
-      if (!addressed_to_us(m->target_system, m->target_component)) return;
-      if (m->mission_type != 0) {
-        send_mission_ack(ch, f.sysid, f.compid, kMissionUnsupported, m->mission_type);
-        return;
-      }
-      vehicle.mission().clear();
-      upload.active = false;
-      send_mission_ack(ch, f.sysid, f.compid, kMissionAccepted, 0);
-      vehicle.mission_current_changed = true;
-      return;
-    }
-    case mavlink::MissionSetCurrent::kId: {
-      const auto m = mavlink::decode<mavlink::MissionSetCurrent>(f);
-      if (!addressed_to_us(m->target_system, m->target_component)) return;
-      if (auto_mode != nullptr) auto_mode->set_current(m->seq);
-      vehicle.mission_current_changed = true;
-      return;
-    }
-    default:
-      return;
-  }
-}
-
-void Copter::Impl::update_mission_upload() {
-  if (!upload.active) return;
-  const SimTime now = vehicle.now();
-  if (now - upload.last_rx >= Duration::ms(8000)) {
-    Channel* ch = channel(upload.channel);
-    if (ch != nullptr) send_mission_ack(*ch, upload.sysid, upload.compid, kMissionCancelled, 0);
-    upload.active = false;
-    return;
-  }
-  if (now - upload.last_request >= Duration::ms(1000)) request_next_item(now);
+  if (now - upload_.last_request >= Duration::ms(1000)) request_next_item(now);
 }
 
 }  // namespace skyweave::autopilot

@@ -1,10 +1,9 @@
-// Pilot input from MAVLink: RC_CHANNELS_OVERRIDE (RCMAP/RCn_MIN/MAX/TRIM scaling) and MANUAL_CONTROL (a ground
-// station's virtual joystick). Overrides expire after RC_OVERRIDE_TIME, after which the sticks read as released
-// (centred, throttle low), like SITL without a transmitter.
+#include "rc_input.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "copter_impl.hpp"
+#include "vehicle.hpp"
 
 namespace skyweave::autopilot {
 namespace {
@@ -16,8 +15,17 @@ double stick(double pwm, double lo, double trim, double hi) {
 
 }  // namespace
 
-void Copter::Impl::handle_rc_override(const mavlink::RcChannelsOverride& m) {
-  const Params& p = vehicle.params();
+RcInput::RcInput(Vehicle& vehicle, MessageRouter& router) : vehicle_(vehicle) {
+  router.on_addressed<mavlink::RcChannelsOverride>(
+      [this](Channel&, const mavlink::Frame&, const mavlink::RcChannelsOverride& m) { rc_override(m); });
+  // MANUAL_CONTROL names only a target system, and must name ours
+  router.on<mavlink::ManualControl>([this](Channel&, const mavlink::Frame&, const mavlink::ManualControl& m) {
+    if (m.target == vehicle_.sysid()) manual_control(m);
+  });
+}
+
+void RcInput::rc_override(const mavlink::RcChannelsOverride& m) {
+  const Params& p = vehicle_.params();
   using P = ParamId;
   const uint16_t raw[8] = {m.chan1_raw, m.chan2_raw, m.chan3_raw, m.chan4_raw,
                            m.chan5_raw, m.chan6_raw, m.chan7_raw, m.chan8_raw};
@@ -26,7 +34,7 @@ void Copter::Impl::handle_rc_override(const mavlink::RcChannelsOverride& m) {
     const uint16_t v = raw[map - 1];
     return (v == 0 || v == 65535) ? 0.0 : static_cast<double>(v);  // 0 releases, UINT16_MAX ignores
   };
-  PilotInput& in = vehicle.pilot();
+  PilotInput& in = vehicle_.pilot();
   const double r = channel_pwm(p.get_int(P::RCMAP_ROLL));
   const double pi = channel_pwm(p.get_int(P::RCMAP_PITCH));
   const double t = channel_pwm(p.get_int(P::RCMAP_THROTTLE));
@@ -40,11 +48,11 @@ void Copter::Impl::handle_rc_override(const mavlink::RcChannelsOverride& m) {
   if (t > 0.0) in.throttle = std::clamp((t - p.get(P::RC3_MIN)) / (p.get(P::RC3_MAX) - p.get(P::RC3_MIN)), 0.0, 1.0);
   if (y > 0.0) in.yaw = stick(y, p.get(P::RC4_MIN), p.get(P::RC4_TRIM), p.get(P::RC4_MAX));
   in.valid = true;
-  in.updated = vehicle.now();
+  in.updated = vehicle_.now();
 }
 
-void Copter::Impl::handle_manual_control(const mavlink::ManualControl& m) {
-  PilotInput& in = vehicle.pilot();
+void RcInput::manual_control(const mavlink::ManualControl& m) {
+  PilotInput& in = vehicle_.pilot();
   // x forward (nose down), y right, z throttle 0..1000, r yaw right; INT16_MAX marks an unused axis
   auto axis = [](int16_t v) { return v == INT16_MAX ? 0.0 : std::clamp(v / 1000.0, -1.0, 1.0); };
   in.pitch = -axis(m.x);
@@ -52,13 +60,13 @@ void Copter::Impl::handle_manual_control(const mavlink::ManualControl& m) {
   in.throttle = m.z == INT16_MAX ? 0.0 : std::clamp(m.z / 1000.0, 0.0, 1.0);
   in.yaw = axis(m.r);
   in.valid = true;
-  in.updated = vehicle.now();
+  in.updated = vehicle_.now();
 }
 
-void Copter::Impl::expire_pilot_input() {
-  PilotInput& in = vehicle.pilot();
-  const double timeout_s = vehicle.params().get(ParamId::RC_OVERRIDE_TIME);
-  if (in.valid && timeout_s > 0.0 && vehicle.now() - in.updated > Duration::from_seconds(timeout_s)) {
+void RcInput::expire() {
+  PilotInput& in = vehicle_.pilot();
+  const double timeout_s = vehicle_.params().get(ParamId::RC_OVERRIDE_TIME);
+  if (in.valid && timeout_s > 0.0 && vehicle_.now() - in.updated > Duration::from_seconds(timeout_s)) {
     in = PilotInput{};
   }
 }

@@ -1,6 +1,7 @@
 #include "standard_modes.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "modes/mode.hpp"
@@ -53,6 +54,19 @@ mavlink::CurrentMode make_current_mode(const Vehicle& v) {
   m.intended_custom_mode = v.mode_number();
   m.standard_mode = standard_mode(static_cast<ModeNumber>(v.mode_number()));
   return m;
+}
+
+StandardModes::StandardModes(const Vehicle& vehicle, TelemetryService& telemetry) : vehicle_(vehicle) {
+  telemetry.add_responder(mavlink::AvailableModes::kId, [this](Channel& ch, const CommandRequest& cmd) {
+    return request_available_modes(ch, cmd);
+  });
+}
+
+MavResult StandardModes::request_available_modes(Channel& ch, const CommandRequest& cmd) const {
+  const float index = cmd.param2;
+  if (!(index >= 0.0f) || index != std::floor(index)) return MavResult::Failed;
+  const bool sent = send_available_modes(vehicle_, static_cast<uint32_t>(index), ch.sender, ch.outbox);
+  return sent ? MavResult::Accepted : MavResult::Failed;
 }
 
 }  // namespace skyweave::autopilot

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "skyweave/mavlink/codec.hpp"
+#include "telemetry_service.hpp"
 
 namespace skyweave::autopilot {
 
@@ -16,5 +17,20 @@ bool send_available_modes(const Vehicle& v, uint32_t index, mavlink::Sender& sen
 mavlink::CurrentMode make_current_mode(const Vehicle& v);
 /// The set of modes never changes at run time, so the monitor's sequence number stays 0.
 inline mavlink::AvailableModesMonitor make_available_modes_monitor() { return {}; }
+
+/// The service: answers REQUEST_MESSAGE(AVAILABLE_MODES, index) (CURRENT_MODE and AVAILABLE_MODES_MONITOR are
+/// ordinary telemetry built with the functions above).
+class StandardModes {
+ public:
+  StandardModes(const Vehicle& vehicle, TelemetryService& telemetry);
+  StandardModes(const StandardModes&) = delete;
+  StandardModes& operator=(const StandardModes&) = delete;
+
+ private:
+  /// REQUEST_MESSAGE param2: the 1-based mode index, 0 = all modes.
+  MavResult request_available_modes(Channel& ch, const CommandRequest& cmd) const;
+
+  const Vehicle& vehicle_;
+};
 
 }  // namespace skyweave::autopilot

@@ -1,7 +1,9 @@
 #pragma once
 // Builds the telemetry messages from the vehicle's state (the simulated EKF is perfect: values are truth),
-// with ArduCopter's field conventions (arducopter.md §1, §3; units per mavlink.md §6).
+// with ArduCopter's field conventions (arducopter.md §1, §3; units per mavlink.md §6). One sender per message id,
+// in a table (telemetry_messages.cpp: the stream messages; telemetry_extra.cpp: the less frequent ones).
 #include <cstdint>
+#include <span>
 
 #include "skyweave/core/geo.hpp"
 #include "skyweave/core/time.hpp"
@@ -22,6 +24,23 @@ class TelemetryCache {
   GeoPoint geo_;
 };
 
+/// Where one channel's telemetry goes.
+struct TelemetryOut {
+  mavlink::Sender& sender;
+  mavlink::FrameBuffer& out;
+  template <class M>
+  bool send(const M& msg) {
+    sender.send(msg, out);
+    return true;
+  }
+};
+
+/// One message's sender: encodes it for the vehicle now; false if it cannot be produced now (nothing sent).
+struct TelemetryEntry {
+  uint32_t msgid;
+  bool (*send)(const Vehicle&, TelemetryCache&, TelemetryOut&);
+};
+
 mavlink::Heartbeat make_heartbeat(const Vehicle& v);
 /// MAV_LANDED_STATE as ArduCopter reports it.
 uint8_t landed_state(const Vehicle& v);
@@ -33,9 +52,7 @@ bool telemetry_supported(uint32_t msgid);
 bool send_telemetry(uint32_t msgid, const Vehicle& v, TelemetryCache& cache, mavlink::Sender& sender,
                     mavlink::FrameBuffer& out);
 
-// telemetry_extra.cpp: the less frequent messages (HOME_POSITION, AUTOPILOT_VERSION, BATTERY_STATUS, ...)
-bool extra_telemetry_supported(uint32_t msgid);
-bool send_extra_telemetry(uint32_t msgid, const Vehicle& v, TelemetryCache& cache, mavlink::Sender& sender,
-                          mavlink::FrameBuffer& out);
+/// telemetry_extra.cpp: HOME_POSITION, AUTOPILOT_VERSION, BATTERY_STATUS, MISSION_CURRENT, ...
+std::span<const TelemetryEntry> extra_telemetry_entries();
 
 }  // namespace skyweave::autopilot

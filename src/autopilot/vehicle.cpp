@@ -97,7 +97,7 @@ bool Vehicle::arm(ArmMethod method, bool force) {
   }
   // home resets to the current position on arming (arducopter.md §8)
   set_home_to_current();
-  home_changed = true;
+  note_home_changed();
   stack_.motors.set_armed(true);
   stack_.motors.set_desired_spool(DesiredSpool::GroundIdle);
   stack_.attitude.reset_to(state());
@@ -115,7 +115,7 @@ void Vehicle::disarm(const std::string& reason) {
   if (!armed()) return;
   stack_.motors.set_armed(false);
   stack_.throttle = 0.0;
-  speed_override_xy = speed_override_up = speed_override_dn = 0.0;
+  speed_overrides_ = SpeedOverrides{};
   auto_armed_ = false;
   land_.set_land_complete(true);
   send_text(Severity::Info, "Disarming motors");

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/control_stack.hpp"
@@ -17,6 +18,7 @@
 #include "skyweave/autopilot/copter.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/core/time.hpp"
+#include "vehicle_notices.hpp"
 
 namespace skyweave::autopilot {
 
@@ -119,12 +121,14 @@ class Vehicle {
   const PilotInput& pilot() const { return pilot_; }
   Mission& mission() { return mission_; }
   const Mission& mission() const { return mission_; }
-  /// DO_CHANGE_SPEED overrides (m/s, 0 = none) of the horizontal, climb and descent speeds.
-  double speed_override_xy = 0.0, speed_override_up = 0.0, speed_override_dn = 0.0;
-  /// Messages the shell should broadcast after this step (e.g. MISSION_ITEM_REACHED, MISSION_CURRENT).
-  std::vector<uint16_t> reached_items;
-  bool mission_current_changed = false;
-  bool home_changed = false;
+  /// DO_CHANGE_SPEED: a positive speed for one axis (cleared on disarm).
+  void set_speed_override(SpeedAxis axis, double speed_m_s) { speed_overrides_.set(axis, speed_m_s); }
+  const SpeedOverrides& speed_overrides() const { return speed_overrides_; }
+  /// Notices for the shell (vehicle_notices.hpp), drained once per step.
+  void note_item_reached(uint16_t seq) { notices_.reached_items.push_back(seq); }
+  void note_mission_current_changed() { notices_.mission_current_changed = true; }
+  void note_home_changed() { notices_.home_changed = true; }
+  VehicleNotices take_notices() { return std::exchange(notices_, VehicleNotices{}); }
 
   // --- position helpers ---
   const LocalFrame& frame() const { return frame_; }
@@ -199,6 +203,8 @@ class Vehicle {
   double current_a_ = 0.0, voltage_v_ = 12.6, consumed_mah_ = 0.0;
   std::vector<StatusText> texts_;
   std::vector<FlightEvent> events_;
+  SpeedOverrides speed_overrides_;
+  VehicleNotices notices_;
 };
 
 }  // namespace skyweave::autopilot

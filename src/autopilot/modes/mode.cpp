@@ -17,9 +17,9 @@ void Mode::make_safe_ground_handling() {
 
 void Mode::set_wpnav_limits() {
   const Tunables& t = v_.tun();
-  const double xy = v_.speed_override_xy > 0.0 ? v_.speed_override_xy : t.wp_speed_m_s;
-  const double up = v_.speed_override_up > 0.0 ? v_.speed_override_up : t.wp_speed_up_m_s;
-  const double dn = v_.speed_override_dn > 0.0 ? v_.speed_override_dn : t.wp_speed_dn_m_s;
+  const double xy = v_.speed_overrides().xy_m_s > 0.0 ? v_.speed_overrides().xy_m_s : t.wp_speed_m_s;
+  const double up = v_.speed_overrides().up_m_s > 0.0 ? v_.speed_overrides().up_m_s : t.wp_speed_up_m_s;
+  const double dn = v_.speed_overrides().dn_m_s > 0.0 ? v_.speed_overrides().dn_m_s : t.wp_speed_dn_m_s;
   stack().position.set_max_speed_accel_xy(xy, t.wp_accel_m_s2);
   stack().position.set_max_speed_accel_z(dn, up, t.wp_accel_z_m_s2);
 }

@@ -65,7 +65,7 @@ bool ModeAuto::set_current(uint16_t seq) {
   if (seq >= m.count()) return false;
   m.current = seq;
   m.complete = false;
-  v_.mission_current_changed = true;
+  v_.note_mission_current_changed();
   if (&v_.mode() == this && m.started) start_item(std::max<uint16_t>(seq, 1));
   return true;
 }
@@ -103,7 +103,7 @@ void ModeAuto::start_item(uint16_t seq) {
   while (seq < m.count()) {
     const MissionItem& it = m.items[seq];
     m.current = seq;
-    v_.mission_current_changed = true;
+    v_.note_mission_current_changed();
     v_.send_text(Severity::Info, "Mission: " + std::to_string(seq) + " " + command_name(it.command));
     if (is_nav_command(it.command)) break;
     if (it.command == cmd::kDoJump) {
@@ -117,9 +117,9 @@ void ModeAuto::start_item(uint16_t seq) {
     } else if (it.command == cmd::kDoChangeSpeed) {
       const int type = static_cast<int>(it.param1);
       if (it.param2 > 0.0f) {
-        if (type == 0 || type == 1) v_.speed_override_xy = it.param2;
-        if (type == 2) v_.speed_override_up = it.param2;
-        if (type == 3) v_.speed_override_dn = it.param2;
+        if (type == 0 || type == 1) v_.set_speed_override(SpeedAxis::Horizontal, it.param2);
+        if (type == 2) v_.set_speed_override(SpeedAxis::Climb, it.param2);
+        if (type == 3) v_.set_speed_override(SpeedAxis::Descent, it.param2);
       }
     }
     ++seq;
@@ -127,7 +127,7 @@ void ModeAuto::start_item(uint16_t seq) {
   if (seq >= m.count()) {
     step_ = Step::Done;
     m.complete = true;
-    v_.mission_current_changed = true;
+    v_.note_mission_current_changed();
     return;
   }
   const MissionItem& it = m.items[seq];
@@ -192,7 +192,7 @@ void ModeAuto::item_complete() {
   Mission& m = v_.mission();
   const uint16_t seq = m.current;
   v_.send_text(Severity::Info, "Reached command #" + std::to_string(seq));
-  v_.reached_items.push_back(seq);
+  v_.note_item_reached(seq);
   advance();
 }
 

@@ -1,0 +1,30 @@
+#pragma once
+// Guided-mode targets from MAVLink: SET_POSITION_TARGET_GLOBAL_INT / _LOCAL_NED (type_mask dispatch, frames,
+// arducopter.md §5), MAV_CMD_DO_REPOSITION (COMMAND_INT only) and MAV_CMD_CONDITION_YAW. Targets are ignored
+// outside GUIDED. Also reports GUIDED's arrival at a position target (MISSION_ITEM_REACHED seq 0, as ArduCopter).
+#include "command_service.hpp"
+#include "message_router.hpp"
+
+namespace skyweave::autopilot {
+
+class Vehicle;
+
+class GuidedTargets {
+ public:
+  GuidedTargets(Vehicle& vehicle, MessageRouter& router, CommandService& commands);
+  GuidedTargets(const GuidedTargets&) = delete;
+  GuidedTargets& operator=(const GuidedTargets&) = delete;
+
+  /// True once when GUIDED, still the current mode, reached its position target this step.
+  bool take_arrival();
+
+ private:
+  void set_position_target_global(const mavlink::SetPositionTargetGlobalInt& m);
+  void set_position_target_local(const mavlink::SetPositionTargetLocalNed& m);
+  MavResult reposition(const CommandRequest& cmd);
+  MavResult condition_yaw(const CommandRequest& cmd);
+
+  Vehicle& vehicle_;
+};
+
+}  // namespace skyweave::autopilot
