@@ -39,9 +39,10 @@ CommandRequest from_int(const mavlink::CommandInt& m) {
 }  // namespace
 
 CommandService::CommandService(MessageRouter& router) {
-  router.on_addressed<mavlink::CommandLong>([this](Channel& ch, const mavlink::Frame& f, const mavlink::CommandLong& m) {
-    handle(CommandSource{ch, f.sysid, f.compid}, from_long(m));
-  });
+  router.on_addressed<mavlink::CommandLong>(
+      [this](Channel& ch, const mavlink::Frame& f, const mavlink::CommandLong& m) {
+        handle(CommandSource{ch, f.sysid, f.compid}, from_long(m));
+      });
   router.on_addressed<mavlink::CommandInt>([this](Channel& ch, const mavlink::Frame& f, const mavlink::CommandInt& m) {
     handle(CommandSource{ch, f.sysid, f.compid}, from_int(m));
   });

@@ -30,8 +30,7 @@ MavResult accepted_if(bool ok) { return ok ? MavResult::Accepted : MavResult::Fa
 
 }  // namespace
 
-FlightCommands::FlightCommands(Vehicle& vehicle, MessageRouter& router, CommandService& commands)
-    : vehicle_(vehicle) {
+FlightCommands::FlightCommands(Vehicle& vehicle, MessageRouter& router, CommandService& commands) : vehicle_(vehicle) {
   register_mode_commands(commands);
   register_vehicle_commands(commands);
   router.on<mavlink::Heartbeat>([this](Channel&, const mavlink::Frame& f, const mavlink::Heartbeat&) {
@@ -61,11 +60,13 @@ void FlightCommands::register_mode_commands(CommandService& commands) {
   // AUTO_RTL (DO_LAND_START missions) is not implemented, so this fails like a refused mode change
   commands.add(kDoLandStart, to_mode(ModeNumber::AutoRtl));
   commands.add(kMissionStart, [this](const CommandSource&, const CommandRequest& cmd) { return mission_start(cmd); });
-  commands.add(kDoPauseContinue, [this](const CommandSource&, const CommandRequest& cmd) { return pause_continue(cmd); });
+  commands.add(kDoPauseContinue,
+               [this](const CommandSource&, const CommandRequest& cmd) { return pause_continue(cmd); });
 }
 
 void FlightCommands::register_vehicle_commands(CommandService& commands) {
-  commands.add(kComponentArmDisarm, [this](const CommandSource&, const CommandRequest& cmd) { return arm_disarm(cmd); });
+  commands.add(kComponentArmDisarm,
+               [this](const CommandSource&, const CommandRequest& cmd) { return arm_disarm(cmd); });
   commands.add(kNavTakeoff, [this](const CommandSource&, const CommandRequest& cmd) { return takeoff(cmd); });
   commands.add(kDoChangeSpeed, [this](const CommandSource&, const CommandRequest& cmd) { return change_speed(cmd); });
   commands.add(kDoSetHome, [this](const CommandSource&, const CommandRequest& cmd) { return set_home(cmd); });
@@ -154,7 +155,9 @@ MavResult FlightCommands::pause_continue(const CommandRequest& cmd) {
   // param1: 0 pause (hold position), 1 continue; only AUTO and GUIDED can pause
   if (cmd.param1 != 0.0f && cmd.param1 != 1.0f) return MavResult::Denied;
   const bool pause = cmd.param1 == 0.0f;
-  if (auto* m = active_mode_as<ModeAuto>(vehicle_, ModeNumber::Auto)) return accepted_if(pause ? m->pause() : m->resume());
+  if (auto* m = active_mode_as<ModeAuto>(vehicle_, ModeNumber::Auto)) {
+    return accepted_if(pause ? m->pause() : m->resume());
+  }
   if (auto* m = active_mode_as<ModeGuided>(vehicle_, ModeNumber::Guided)) {
     return accepted_if(pause ? m->pause() : m->resume());
   }

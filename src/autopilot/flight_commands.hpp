@@ -1,8 +1,8 @@
 #pragma once
-// The commands that fly the vehicle, with ArduCopter's MAV_RESULT for each case (arducopter.md §4): arm/disarm,
-// takeoff, mode changes (DO_SET_MODE, NAV_LAND/RTL/LOITER_UNLIM, MISSION_START, DO_LAND_START), DO_CHANGE_SPEED,
-// DO_SET_HOME, DO_PAUSE_CONTINUE, RUN_PREARM_CHECKS; plus the two messages that steer it without a command:
-// SET_MODE and the ground station's HEARTBEAT (SYSID_MYGCS, for the GCS failsafe).
+// The commands that fly the vehicle, with ArduCopter's MAV_RESULT for each case (ArduCopter GCS_Mavlink.cpp):
+// arm/disarm, takeoff, mode changes (DO_SET_MODE, NAV_LAND/RTL/LOITER_UNLIM, MISSION_START, DO_LAND_START),
+// DO_CHANGE_SPEED, DO_SET_HOME, DO_PAUSE_CONTINUE, RUN_PREARM_CHECKS; plus the two messages that steer it without a
+// command: SET_MODE and the ground station's HEARTBEAT (SYSID_MYGCS, for the GCS failsafe).
 #include "command_service.hpp"
 #include "message_router.hpp"
 #include "vehicle.hpp"

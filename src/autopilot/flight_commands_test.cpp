@@ -33,14 +33,14 @@ TEST(FlightCommands, SetModeMessageNeedsCustomFlagAndOurSystem) {
 
 TEST(FlightCommands, ModeCommandsReportTheModesAnswer) {
   Gcs g;
-  EXPECT_EQ(g.command(176, 0.0f, 5.0f), kDenied);   // DO_SET_MODE without the custom-mode flag
-  EXPECT_EQ(g.command(176, 1.0f, 8.0f), kFailed);   // 8 is no mode
-  EXPECT_EQ(g.command(189), kFailed);               // DO_LAND_START: AUTO_RTL is not implemented
-  EXPECT_EQ(g.command(17), kAccepted);              // NAV_LOITER_UNLIM
+  EXPECT_EQ(g.command(176, 0.0f, 5.0f), kDenied);  // DO_SET_MODE without the custom-mode flag
+  EXPECT_EQ(g.command(176, 1.0f, 8.0f), kFailed);  // 8 is no mode
+  EXPECT_EQ(g.command(189), kFailed);              // DO_LAND_START: AUTO_RTL is not implemented
+  EXPECT_EQ(g.command(17), kAccepted);             // NAV_LOITER_UNLIM
   EXPECT_EQ(g.copter.truth().mode_name, "LOITER");
-  EXPECT_EQ(g.command(300, 1.0f), kDenied);         // MISSION_START with a first item
-  EXPECT_EQ(g.command(178, 1.0f, 5.0f), kFailed);   // DO_CHANGE_SPEED in LOITER
-  EXPECT_EQ(g.command(178, 4.0f, 5.0f), kDenied);   // unknown speed type
+  EXPECT_EQ(g.command(300, 1.0f), kDenied);        // MISSION_START with a first item
+  EXPECT_EQ(g.command(178, 1.0f, 5.0f), kFailed);  // DO_CHANGE_SPEED in LOITER
+  EXPECT_EQ(g.command(178, 4.0f, 5.0f), kDenied);  // unknown speed type
   ASSERT_EQ(g.set_mode(4), kAccepted);
   EXPECT_EQ(g.command(178, 1.0f, 5.0f), kAccepted);
 }

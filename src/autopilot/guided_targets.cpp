@@ -30,17 +30,12 @@ constexpr double kPi = 3.14159265358979323846;
 bool global_alt_above_home(const Vehicle& v, uint8_t frame, double alt_m, double& out) {
   switch (frame) {
     case 0:
-    case 5:
-      out = alt_m - v.home().geo.alt_m;
-      return true;
+    case 5: out = alt_m - v.home().geo.alt_m; return true;
     case 3:
     case 6:
     case 10:
-    case 11:
-      out = alt_m;
-      return true;
-    default:
-      return false;
+    case 11: out = alt_m; return true;
+    default: return false;
   }
 }
 
@@ -106,7 +101,8 @@ void GuidedTargets::set_position_target_local(const mavlink::SetPositionTargetLo
   ModeGuided* guided = active_mode_as<ModeGuided>(v, ModeNumber::Guided);
   if (!v.mode().in_guided_mode() || guided == nullptr) return;
   const uint8_t frame = m.coordinate_frame;
-  if (frame != 1 && frame != 7 && frame != 8 && frame != 9) return;  // LOCAL_NED, LOCAL_OFFSET_NED, BODY_NED, BODY_OFFSET_NED
+  // LOCAL_NED, LOCAL_OFFSET_NED, BODY_NED, BODY_OFFSET_NED
+  if (frame != 1 && frame != 7 && frame != 8 && frame != 9) return;
   const uint16_t mask = m.type_mask;
   const bool pos_ignore = (mask & kIgnorePos) != 0;
   const bool vel_ignore = (mask & kIgnoreVel) != 0;
@@ -149,9 +145,13 @@ MavResult GuidedTargets::reposition(const CommandRequest& cmd) {
   double alt_above_home = v.alt_above_home_m();
   if (std::isfinite(cmd.z) && !global_alt_above_home(v, cmd.frame, cmd.z, alt_above_home)) return MavResult::Denied;
   const Vec3 ned = v.to_ned(GeoPoint{cmd.x, cmd.y, v.home().geo.alt_m});
-  if (!in_guided && !v.set_mode(static_cast<uint32_t>(ModeNumber::Guided), ModeReason::Command)) return MavResult::Failed;
+  if (!in_guided && !v.set_mode(static_cast<uint32_t>(ModeNumber::Guided), ModeReason::Command)) {
+    return MavResult::Failed;
+  }
   ModeGuided* guided = find_mode_as<ModeGuided>(v, ModeNumber::Guided);
-  if (guided == nullptr || !guided->set_destination(ned.head<2>(), alt_above_home, false, 0.0)) return MavResult::Failed;
+  if (guided == nullptr || !guided->set_destination(ned.head<2>(), alt_above_home, false, 0.0)) {
+    return MavResult::Failed;
+  }
   return MavResult::Accepted;
 }
 

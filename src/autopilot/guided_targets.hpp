@@ -1,7 +1,8 @@
 #pragma once
-// Guided-mode targets from MAVLink: SET_POSITION_TARGET_GLOBAL_INT / _LOCAL_NED (type_mask dispatch, frames,
-// arducopter.md §5), MAV_CMD_DO_REPOSITION (COMMAND_INT only) and MAV_CMD_CONDITION_YAW. Targets are ignored
-// outside GUIDED. Also reports GUIDED's arrival at a position target (MISSION_ITEM_REACHED seq 0, as ArduCopter).
+// Guided-mode targets from MAVLink: SET_POSITION_TARGET_GLOBAL_INT / _LOCAL_NED (type_mask dispatch, frames, as
+// ArduCopter GCS_Mavlink.cpp handle_message_set_position_target_*), MAV_CMD_DO_REPOSITION (COMMAND_INT only) and
+// MAV_CMD_CONDITION_YAW. Targets are ignored outside GUIDED. Also reports GUIDED's arrival at a position target
+// (MISSION_ITEM_REACHED seq 0, as ArduCopter).
 #include "command_service.hpp"
 #include "message_router.hpp"
 

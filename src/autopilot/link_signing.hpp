@@ -1,5 +1,5 @@
 #pragma once
-// MAVLink 2 signing on the Copter's links, as ArduPilot does it with a key loaded (mavlink.md §3).
+// MAVLink 2 signing on the Copter's links, as ArduPilot does it with a key loaded (MAVLink 2 message signing spec).
 // Incoming: on a channel that requires signing, only frames with a valid signature and a fresh timestamp reach the
 // protocol services; RADIO_STATUS is also accepted unsigned (ArduPilot's accept_unsigned_callback). One replay
 // table serves all channels, so a frame captured on one link cannot be replayed on another.
@@ -39,8 +39,8 @@ class LinkSigning {
  private:
   struct Link {
     bool require_signing = false;
-    bool sign_outgoing = false;   // set by the first validly signed frame received
-    uint8_t link_id = 0;          // link id of the newest validly signed frame received
+    bool sign_outgoing = false;     // set by the first validly signed frame received
+    uint8_t link_id = 0;            // link id of the newest validly signed frame received
     uint64_t last_signed_10us = 0;  // timestamp of the last frame we signed (strictly increasing)
     SigningStats stats;
   };

@@ -55,14 +55,16 @@ MissionProtocol::MissionProtocol(Vehicle& vehicle, MessageRouter& router, Comman
 }
 
 void MissionProtocol::register_upload(MessageRouter& router) {
-  router.on_addressed<mavlink::MissionCount>([this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionCount& m) {
-    handle_count(Peer{ch, f.sysid, f.compid}, m);
-  });
+  router.on_addressed<mavlink::MissionCount>(
+      [this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionCount& m) {
+        handle_count(Peer{ch, f.sysid, f.compid}, m);
+      });
   router.on_addressed<mavlink::MissionItemInt>(
       [this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionItemInt& m) {
         handle_item(Peer{ch, f.sysid, f.compid}, m.seq, m.mission_type, from_item_int(m));
       });
-  router.on_addressed<mavlink::MissionItem>([this](Channel& ch, const mavlink::Frame& f, const mavlink::MissionItem& m) {
+  router.on_addressed<mavlink::MissionItem>([this](Channel& ch, const mavlink::Frame& f,
+                                                   const mavlink::MissionItem& m) {
     handle_item(Peer{ch, f.sysid, f.compid}, m.seq, m.mission_type,
                 from_wire(m.command, m.frame, m.param1, m.param2, m.param3, m.param4, m.x, m.y, m.z, m.autocontinue));
   });
@@ -249,7 +251,9 @@ void MissionProtocol::update() {
   if (!upload_.active) return;
   const SimTime now = vehicle_.now();
   if (now - upload_.last_rx >= Duration::ms(8000)) {
-    if (Channel* ch = channels_.find(upload_.channel)) send_ack(Peer{*ch, upload_.sysid, upload_.compid}, kMissionCancelled, 0);
+    if (Channel* ch = channels_.find(upload_.channel)) {
+      send_ack(Peer{*ch, upload_.sysid, upload_.compid}, kMissionCancelled, 0);
+    }
     upload_.active = false;
     return;
   }

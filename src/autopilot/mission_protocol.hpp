@@ -1,7 +1,7 @@
 #pragma once
-// The mission protocol as ArduPilot speaks it (arducopter.md §6): seq 0 is home; uploads are pulled item by item
-// with MISSION_REQUEST (re-requested after 1 s, cancelled after 8 s of silence); downloads answer REQUEST_INT with
-// ITEM_INT (and legacy REQUEST with ITEM plus a one-time hint per link); CLEAR_ALL, SET_CURRENT and
+// The mission protocol as ArduPilot speaks it (ArduPilot MissionItemProtocol.cpp): seq 0 is home; uploads are pulled
+// item by item with MISSION_REQUEST (re-requested after 1 s, cancelled after 8 s of silence); downloads answer
+// REQUEST_INT with ITEM_INT (and legacy REQUEST with ITEM plus a one-time hint per link); CLEAR_ALL, SET_CURRENT and
 // MAV_CMD_DO_SET_MISSION_CURRENT. Only mission type 0 (fence and rally lists are not advertised in
 // AUTOPILOT_VERSION).
 #include <cstdint>

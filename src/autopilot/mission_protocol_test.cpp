@@ -98,7 +98,8 @@ TEST(MissionProtocol, LegacyRequestHintOncePerLink) {
 
 TEST(MissionProtocol, SetCurrentMovesTheCursor) {
   Gcs g;
-  ASSERT_EQ(g.upload({g.item(1, kTakeoff, 0, 0, 10), g.item(2, kWp, 20, 0, 10), g.item(3, kLand, 0, 0, 0)}), kAccepted0);
+  ASSERT_EQ(g.upload({g.item(1, kTakeoff, 0, 0, 10), g.item(2, kWp, 20, 0, 10), g.item(3, kLand, 0, 0, 0)}),
+            kAccepted0);
   g.keep_frames = true;
   g.frames.clear();
   EXPECT_EQ(g.command(224, 2.0f), kAccepted);  // DO_SET_MISSION_CURRENT

@@ -19,7 +19,8 @@ ParamProtocol::ParamProtocol(Vehicle& vehicle, MessageRouter& router, ChannelSet
       [this](Channel& ch, const mavlink::Frame&, const mavlink::ParamRequestList&) { request_list(ch); });
   router.on_addressed<mavlink::ParamRequestRead>(
       [this](Channel& ch, const mavlink::Frame&, const mavlink::ParamRequestRead& m) { request_read(ch, m); });
-  router.on_addressed<mavlink::ParamSet>([this](Channel&, const mavlink::Frame&, const mavlink::ParamSet& m) { set(m); });
+  router.on_addressed<mavlink::ParamSet>(
+      [this](Channel&, const mavlink::Frame&, const mavlink::ParamSet& m) { set(m); });
 }
 
 mavlink::ParamValue ParamProtocol::param_value(size_t index, bool broadcast_index) const {

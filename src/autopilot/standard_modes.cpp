@@ -57,9 +57,8 @@ mavlink::CurrentMode make_current_mode(const Vehicle& v) {
 }
 
 StandardModes::StandardModes(const Vehicle& vehicle, TelemetryService& telemetry) : vehicle_(vehicle) {
-  telemetry.add_responder(mavlink::AvailableModes::kId, [this](Channel& ch, const CommandRequest& cmd) {
-    return request_available_modes(ch, cmd);
-  });
+  telemetry.add_responder(mavlink::AvailableModes::kId,
+                          [this](Channel& ch, const CommandRequest& cmd) { return request_available_modes(ch, cmd); });
 }
 
 MavResult StandardModes::request_available_modes(Channel& ch, const CommandRequest& cmd) const {

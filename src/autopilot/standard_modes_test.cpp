@@ -37,12 +37,12 @@ TEST(StandardModes, CurrentModeNamesTheStandardMode) {
   Gcs g;
   g.keep_frames = true;
   mavlink::CurrentMode m = current_mode(g);
-  EXPECT_EQ(m.custom_mode, 0u);    // STABILIZE
-  EXPECT_EQ(m.standard_mode, 0);   // NON_STANDARD
+  EXPECT_EQ(m.custom_mode, 0u);   // STABILIZE
+  EXPECT_EQ(m.standard_mode, 0);  // NON_STANDARD
   ASSERT_EQ(g.set_mode(2), kAccepted);
   m = current_mode(g);
-  EXPECT_EQ(m.custom_mode, 2u);    // ALT_HOLD
-  EXPECT_EQ(m.standard_mode, 4);   // ALTITUDE_HOLD
+  EXPECT_EQ(m.custom_mode, 2u);   // ALT_HOLD
+  EXPECT_EQ(m.standard_mode, 4);  // ALTITUDE_HOLD
   EXPECT_EQ(m.intended_custom_mode, 2u);
   ASSERT_EQ(g.set_mode(16), kAccepted);
   EXPECT_EQ(current_mode(g).standard_mode, 1);  // POSHOLD = POSITION_HOLD

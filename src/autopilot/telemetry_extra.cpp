@@ -1,6 +1,7 @@
 // The less frequent telemetry: HOME_POSITION, AUTOPILOT_VERSION (capabilities), SYSTEM_TIME, BATTERY_STATUS,
 // SCALED_PRESSURE, NAV_CONTROLLER_OUTPUT, POSITION_TARGET_GLOBAL_INT, SERVO_OUTPUT_RAW, RC_CHANNELS,
-// EKF_STATUS_REPORT, VIBRATION, CURRENT_MODE, AVAILABLE_MODES_MONITOR. Values follow ArduCopter SITL's conventions (arducopter.md §3).
+// EKF_STATUS_REPORT, VIBRATION, CURRENT_MODE, AVAILABLE_MODES_MONITOR. Values follow ArduCopter SITL's conventions
+// (ArduPilot GCS_Common.cpp, libraries/SITL).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -22,7 +23,9 @@ constexpr uint64_t kCapabilities = 1 | 2 | 4 | 8 | 64 | 128 | 256 | 2048 | 4096 
 constexpr uint32_t kFlightSwVersion = (4u << 24) | (6u << 16) | (3u << 8) | 255u;
 
 int32_t deg_e7(double deg) { return static_cast<int32_t>(std::llround(deg * 1e7)); }
-uint16_t pwm_us(double normalised) { return static_cast<uint16_t>(std::lround(1000.0 + 1000.0 * std::clamp(normalised, 0.0, 1.0))); }
+uint16_t pwm_us(double normalised) {
+  return static_cast<uint16_t>(std::lround(1000.0 + 1000.0 * std::clamp(normalised, 0.0, 1.0)));
+}
 
 bool send_home_position(const Vehicle& v, TelemetryCache&, TelemetryOut& out) {
   if (!v.home().set) return false;
@@ -161,9 +164,7 @@ bool send_ekf_status_report(const Vehicle&, TelemetryCache&, TelemetryOut& out) 
   return out.send(m);
 }
 
-bool send_current_mode(const Vehicle& v, TelemetryCache&, TelemetryOut& out) {
-  return out.send(make_current_mode(v));
-}
+bool send_current_mode(const Vehicle& v, TelemetryCache&, TelemetryOut& out) { return out.send(make_current_mode(v)); }
 
 bool send_available_modes_monitor(const Vehicle&, TelemetryCache&, TelemetryOut& out) {
   return out.send(make_available_modes_monitor());

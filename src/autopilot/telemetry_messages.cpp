@@ -14,8 +14,8 @@ namespace {
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 // MAV_SYS_STATUS_SENSOR bits skyweave's simulated copter has
-constexpr uint32_t kSensorsPresent = 0x1 | 0x2 | 0x4 | 0x8 | 0x20 | 0x400 | 0x800 | 0x1000 | 0x2000 | 0x4000 |
-                                     0x8000 | 0x10000 | 0x200000 | 0x2000000 | 0x10000000;
+constexpr uint32_t kSensorsPresent = 0x1 | 0x2 | 0x4 | 0x8 | 0x20 | 0x400 | 0x800 | 0x1000 | 0x2000 | 0x4000 | 0x8000 |
+                                     0x10000 | 0x200000 | 0x2000000 | 0x10000000;
 constexpr uint32_t kMotorOutputs = 0x8000;
 constexpr uint32_t kRcReceiver = 0x10000;
 constexpr uint32_t kPrearmCheck = 0x10000000;
@@ -155,7 +155,8 @@ const std::vector<TelemetryEntry>& table() {
     std::vector<TelemetryEntry> all(kStreamEntries.begin(), kStreamEntries.end());
     const auto extra = extra_telemetry_entries();
     all.insert(all.end(), extra.begin(), extra.end());
-    std::sort(all.begin(), all.end(), [](const TelemetryEntry& a, const TelemetryEntry& b) { return a.msgid < b.msgid; });
+    std::sort(all.begin(), all.end(),
+              [](const TelemetryEntry& a, const TelemetryEntry& b) { return a.msgid < b.msgid; });
     return all;
   }();
   return entries;
@@ -163,7 +164,8 @@ const std::vector<TelemetryEntry>& table() {
 
 const TelemetryEntry* find_entry(uint32_t msgid) {
   const auto& t = table();
-  const auto it = std::lower_bound(t.begin(), t.end(), msgid, [](const TelemetryEntry& e, uint32_t id) { return e.msgid < id; });
+  const auto it =
+      std::lower_bound(t.begin(), t.end(), msgid, [](const TelemetryEntry& e, uint32_t id) { return e.msgid < id; });
   return it != t.end() && it->msgid == msgid ? &*it : nullptr;
 }
 
@@ -201,10 +203,10 @@ mavlink::Heartbeat make_heartbeat(const Vehicle& v) {
 }
 
 uint8_t landed_state(const Vehicle& v) {
-  if (v.land_complete()) return 1;          // ON_GROUND
-  if (v.mode().is_landing()) return 4;      // LANDING
-  if (v.mode().is_taking_off()) return 3;   // TAKEOFF
-  return 2;                                 // IN_AIR
+  if (v.land_complete()) return 1;         // ON_GROUND
+  if (v.mode().is_landing()) return 4;     // LANDING
+  if (v.mode().is_taking_off()) return 3;  // TAKEOFF
+  return 2;                                // IN_AIR
 }
 
 bool send_telemetry(uint32_t msgid, const Vehicle& v, TelemetryCache& cache, mavlink::Sender& sender,

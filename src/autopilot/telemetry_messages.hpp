@@ -1,7 +1,7 @@
 #pragma once
 // Builds the telemetry messages from the vehicle's state (the simulated EKF is perfect: values are truth),
-// with ArduCopter's field conventions (arducopter.md §1, §3; units per mavlink.md §6). One sender per message id,
-// in a table (telemetry_messages.cpp: the stream messages; telemetry_extra.cpp: the less frequent ones).
+// with ArduCopter's field conventions (ArduPilot GCS_Common.cpp; units per MAVLink common.xml). One sender per
+// message id, in a table (telemetry_messages.cpp: the stream messages; telemetry_extra.cpp: the less frequent ones).
 #include <cstdint>
 #include <span>
 

@@ -52,8 +52,9 @@ void TelemetryService::register_commands(CommandService& commands) {
     src.channel.send(mi);
     return MavResult::Accepted;
   });
-  commands.add(kRequestMessage,
-               [this](const CommandSource& src, const CommandRequest& cmd) { return request_message(src.channel, cmd); });
+  commands.add(kRequestMessage, [this](const CommandSource& src, const CommandRequest& cmd) {
+    return request_message(src.channel, cmd);
+  });
   commands.add(kRequestAutopilotCapabilities, [this](const CommandSource& src, const CommandRequest& cmd) {
     if (cmd.param1 != 1.0f) return MavResult::Failed;
     return queue(src.channel, mavlink::AutopilotVersion::kId);
@@ -88,7 +89,9 @@ void TelemetryService::queue_everywhere(uint32_t msgid) {
   links_.for_each([msgid](int, Link& link) { link.queued.push_back(msgid); });
 }
 
-void TelemetryService::send_now(Channel& ch, uint32_t msgid) { send_telemetry(msgid, vehicle_, cache_, ch.sender, ch.outbox); }
+void TelemetryService::send_now(Channel& ch, uint32_t msgid) {
+  send_telemetry(msgid, vehicle_, cache_, ch.sender, ch.outbox);
+}
 
 void TelemetryService::apply_stream_param(const std::string& name, double value) {
   // SRn_<stream>: n is the channel id

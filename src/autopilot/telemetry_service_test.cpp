@@ -51,7 +51,7 @@ TEST(TelemetryService, GetMessageIntervalReportsOverrideOffAndUnstreamable) {
 }
 
 TEST(TelemetryService, StreamParameterRatesItsOwnChannel) {
-  Gcs g;  // channel 0
+  Gcs g;                                // channel 0
   ExtraLink other(g.copter, 254, 190);  // channel 1
   g.set_param("SR1_EXTRA3", 5.0f);      // BATTERY_STATUS, SYSTEM_TIME, VIBRATION, EKF_STATUS_REPORT on channel 1
   g.msgids.clear();
