@@ -5,7 +5,7 @@
 
 #include "skyweave/core/settings.hpp"
 
-#include "copter_test_support.hpp"
+#include "service_test_support.hpp"
 
 namespace skyweave::autopilot {
 namespace {
@@ -121,6 +121,47 @@ TEST(ParamProtocol, OverridesAtBootAndUnknownOverrideThrows) {
   EXPECT_LE(peak, 1.05);
   cfg.param_overrides = {{"NOT_A_PARAM", 1.0}};
   EXPECT_THROW(Copter c(cfg), skyweave::ConfigError);
+}
+
+// Each link has its own list download; a read is answered on the asking link only; a PARAM_SET reaches every link.
+TEST(ParamProtocol, DownloadsAndReadsArePerLinkSetIsBroadcast) {
+  Gcs g;
+  ExtraLink other(g.copter, 254, 190);
+  mavlink::ParamRequestList rl;
+  rl.target_system = 1;
+  rl.target_component = 1;
+  g.send(rl);
+  run_with(g, other, 0.01);  // g's download is under way when the other link starts its own
+  other.send(rl);
+  run_with(g, other, 2.0);
+  const auto theirs = other.received<mavlink::ParamValue>();
+  ASSERT_FALSE(g.params.empty());
+  ASSERT_FALSE(theirs.empty());
+  EXPECT_EQ(g.params.size(), g.params.front().param_count);
+  EXPECT_EQ(theirs.size(), theirs.front().param_count);
+  std::set<uint16_t> indices;
+  for (const auto& p : theirs) indices.insert(p.param_index);
+  EXPECT_EQ(indices.size(), theirs.size());
+
+  g.params.clear();
+  other.frames.clear();
+  mavlink::ParamRequestRead rr;
+  rr.target_system = 1;
+  rr.param_index = -1;
+  mavlink::set_string(rr.param_id, "RTL_ALT");
+  other.send(rr);
+  run_with(g, other, 0.01);
+  ASSERT_EQ(other.received<mavlink::ParamValue>().size(), 1u);
+  EXPECT_TRUE(g.params.empty());
+
+  other.frames.clear();
+  g.set_param("RTL_ALT", 2000.0f);
+  other.drain();
+  const auto set_echo = other.received<mavlink::ParamValue>();
+  ASSERT_EQ(set_echo.size(), 1u);
+  EXPECT_EQ(set_echo[0].param_index, 65535);
+  EXPECT_FLOAT_EQ(set_echo[0].param_value, 2000.0f);
+  ASSERT_EQ(g.params.size(), 1u);
 }
 
 }  // namespace
