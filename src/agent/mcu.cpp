@@ -5,6 +5,7 @@
 #include "skyweave/agent/param_client.hpp"
 
 #include <cmath>
+#include <array>
 #include <deque>
 
 #include "skyweave/mavlink/codec.hpp"
@@ -63,6 +64,7 @@ const char* copter_mode_name(uint32_t m) {
 namespace {
 constexpr Duration kHeartbeatPeriod = Duration::s(1);
 constexpr Duration kLinkTimeout = Duration::ms(3500);  // as QGroundControl
+constexpr uint8_t kMavResultInProgress = 5;             // MAV_RESULT_IN_PROGRESS
 
 CommandResult from_mav_result(uint8_t r) {
   switch (r) {
@@ -144,6 +146,9 @@ struct Mcu::Impl {
     if (!queue.empty() && !in_flight) send_front();
   }
 
+  /// COMMAND_ACK for the command in flight: completes it, or (MAV_RESULT_IN_PROGRESS) restarts its ack timer.
+  void on_command_ack(const mavlink::Frame& f);
+
   void enqueue(uint16_t command, const std::array<float, 7>& p, ResultCallback done) {
     mavlink::CommandLong c{};
     c.param1 = p[0];
@@ -176,83 +181,121 @@ uint64_t Mcu::frames_dropped() const {
   return s.crc_errors + s.unknown_msgid + s.bad_incompat_flags;
 }
 
+namespace {
+
+/// What a handler of one flight-controller message may change: the MCU's view of the vehicle.
+struct Inbound {
+  VehicleState& state;
+  Telemetry& telemetry;
+  SimTime& last_heartbeat_rx;  // link liveness (kLinkTimeout)
+  SimTime now;
+};
+
+// One handler per MAVLink message the MCU tracks (common.xml field units: degE7, mm, cm/s, cdeg, mV, cA, cdegC).
+void on_heartbeat(const mavlink::Frame& f, Inbound& in) {
+  const auto h = mavlink::decode<mavlink::Heartbeat>(f);
+  in.state.armed = (h->base_mode & 128) != 0;  // MAV_MODE_FLAG_SAFETY_ARMED
+  in.state.custom_mode = h->custom_mode;
+  in.state.system_status = h->system_status;
+  in.state.connected = true;
+  in.last_heartbeat_rx = in.now;
+}
+
+void on_extended_sys_state(const mavlink::Frame& f, Inbound& in) {
+  in.state.landed_state = mavlink::decode<mavlink::ExtendedSysState>(f)->landed_state;
+}
+
+void on_global_position_int(const mavlink::Frame& f, Inbound& in) {
+  const auto g = mavlink::decode<mavlink::GlobalPositionInt>(f);
+  Telemetry& t = in.telemetry;
+  t.position = {g->lat * 1e-7, g->lon * 1e-7, g->alt * 1e-3};
+  t.relative_alt_m = g->relative_alt * 1e-3;
+  t.velocity_ned_m_s = Vec3(g->vx * 0.01, g->vy * 0.01, g->vz * 0.01);
+  if (g->hdg != 65535) t.heading_deg = g->hdg * 0.01;  // UINT16_MAX: heading unknown
+  t.position_time = in.now;
+  t.has_position = true;
+}
+
+void on_attitude(const mavlink::Frame& f, Inbound& in) {
+  const auto a = mavlink::decode<mavlink::Attitude>(f);
+  in.telemetry.roll_rad = a->roll;
+  in.telemetry.pitch_rad = a->pitch;
+  in.telemetry.yaw_rad = a->yaw;
+}
+
+void on_vfr_hud(const mavlink::Frame& f, Inbound& in) {
+  const auto v = mavlink::decode<mavlink::VfrHud>(f);
+  in.telemetry.groundspeed_m_s = v->groundspeed;
+  in.telemetry.climb_m_s = v->climb;
+}
+
+void on_sys_status(const mavlink::Frame& f, Inbound& in) {
+  const auto s = mavlink::decode<mavlink::SysStatus>(f);
+  in.telemetry.battery_voltage_v = s->voltage_battery * 1e-3;
+  in.telemetry.battery_current_a = s->current_battery < 0 ? 0.0 : s->current_battery * 0.01;  // -1: not measured
+  in.telemetry.battery_remaining_pct = s->battery_remaining;
+}
+
+void on_scaled_pressure(const mavlink::Frame& f, Inbound& in) {
+  const auto p = mavlink::decode<mavlink::ScaledPressure>(f);
+  in.telemetry.pressure_hpa = p->press_abs;
+  in.telemetry.temperature_c = p->temperature * 0.01;
+}
+
+void on_gps_raw_int(const mavlink::Frame& f, Inbound& in) {
+  in.telemetry.gps_fix_type = mavlink::decode<mavlink::GpsRawInt>(f)->fix_type;
+}
+
+void on_home_position(const mavlink::Frame& f, Inbound& in) {
+  const auto h = mavlink::decode<mavlink::HomePosition>(f);
+  in.telemetry.home = GeoPoint{h->latitude * 1e-7, h->longitude * 1e-7, h->altitude * 1e-3};
+}
+
+using StateHandler = void (*)(const mavlink::Frame&, Inbound&);
+struct StateRoute {
+  uint32_t msgid;
+  StateHandler handler;
+};
+// message id -> handler for the vehicle-state and telemetry messages (COMMAND_ACK goes to the command queue)
+constexpr std::array<StateRoute, 9> kStateRoutes{{
+    {mavlink::Heartbeat::kId, on_heartbeat},
+    {mavlink::ExtendedSysState::kId, on_extended_sys_state},
+    {mavlink::GlobalPositionInt::kId, on_global_position_int},
+    {mavlink::Attitude::kId, on_attitude},
+    {mavlink::VfrHud::kId, on_vfr_hud},
+    {mavlink::SysStatus::kId, on_sys_status},
+    {mavlink::ScaledPressure::kId, on_scaled_pressure},
+    {mavlink::GpsRawInt::kId, on_gps_raw_int},
+    {mavlink::HomePosition::kId, on_home_position},
+}};
+
+StateHandler state_handler(uint32_t msgid) {
+  for (const StateRoute& r : kStateRoutes)
+    if (r.msgid == msgid) return r.handler;
+  return nullptr;
+}
+
+}  // namespace
+
+void Mcu::Impl::on_command_ack(const mavlink::Frame& f) {
+  const auto a = mavlink::decode<mavlink::CommandAck>(f);
+  if (!in_flight || a->command != queue.front().cmd.command) return;
+  if (a->result == kMavResultInProgress) {  // keep waiting for the final ack
+    sent_at = now;
+  } else {
+    complete_front(from_mav_result(a->result));
+  }
+}
+
 void Mcu::on_bytes(std::span<const uint8_t> bytes, SimTime now) {
   Impl& m = *impl_;
   m.now = now;
   const VehicleState before = state_;
+  Inbound in{state_, telemetry_, m.last_heartbeat_rx, now};
   m.parser.feed(bytes, [&](const mavlink::Frame& f) {
     if (f.sysid != m.options.target_sysid || f.compid != m.options.target_compid) return;
-    switch (f.msgid) {
-      case mavlink::Heartbeat::kId: {
-        const auto h = mavlink::decode<mavlink::Heartbeat>(f);
-        state_.armed = (h->base_mode & 128) != 0;
-        state_.custom_mode = h->custom_mode;
-        state_.system_status = h->system_status;
-        state_.connected = true;
-        m.last_heartbeat_rx = now;
-        break;
-      }
-      case mavlink::ExtendedSysState::kId:
-        state_.landed_state = mavlink::decode<mavlink::ExtendedSysState>(f)->landed_state;
-        break;
-      case mavlink::GlobalPositionInt::kId: {
-        const auto g = mavlink::decode<mavlink::GlobalPositionInt>(f);
-        telemetry_.position = {g->lat * 1e-7, g->lon * 1e-7, g->alt * 1e-3};
-        telemetry_.relative_alt_m = g->relative_alt * 1e-3;
-        telemetry_.velocity_ned_m_s = Vec3(g->vx * 0.01, g->vy * 0.01, g->vz * 0.01);
-        if (g->hdg != 65535) telemetry_.heading_deg = g->hdg * 0.01;
-        telemetry_.position_time = now;
-        telemetry_.has_position = true;
-        break;
-      }
-      case mavlink::Attitude::kId: {
-        const auto a = mavlink::decode<mavlink::Attitude>(f);
-        telemetry_.roll_rad = a->roll;
-        telemetry_.pitch_rad = a->pitch;
-        telemetry_.yaw_rad = a->yaw;
-        break;
-      }
-      case mavlink::VfrHud::kId: {
-        const auto v = mavlink::decode<mavlink::VfrHud>(f);
-        telemetry_.groundspeed_m_s = v->groundspeed;
-        telemetry_.climb_m_s = v->climb;
-        break;
-      }
-      case mavlink::SysStatus::kId: {
-        const auto s = mavlink::decode<mavlink::SysStatus>(f);
-        telemetry_.battery_voltage_v = s->voltage_battery * 1e-3;
-        telemetry_.battery_current_a = s->current_battery < 0 ? 0.0 : s->current_battery * 0.01;
-        telemetry_.battery_remaining_pct = s->battery_remaining;
-        break;
-      }
-      case mavlink::ScaledPressure::kId: {
-        const auto p = mavlink::decode<mavlink::ScaledPressure>(f);
-        telemetry_.pressure_hpa = p->press_abs;
-        telemetry_.temperature_c = p->temperature * 0.01;
-        break;
-      }
-      case mavlink::GpsRawInt::kId:
-        telemetry_.gps_fix_type = mavlink::decode<mavlink::GpsRawInt>(f)->fix_type;
-        break;
-      case mavlink::HomePosition::kId: {
-        const auto h = mavlink::decode<mavlink::HomePosition>(f);
-        telemetry_.home = GeoPoint{h->latitude * 1e-7, h->longitude * 1e-7, h->altitude * 1e-3};
-        break;
-      }
-      case mavlink::CommandAck::kId: {
-        const auto a = mavlink::decode<mavlink::CommandAck>(f);
-        if (m.in_flight && a->command == m.queue.front().cmd.command) {
-          if (a->result == 5) {  // IN_PROGRESS: keep waiting for the final ack
-            m.sent_at = now;
-          } else {
-            m.complete_front(from_mav_result(a->result));
-          }
-        }
-        break;
-      }
-      default:
-        break;
-    }
+    if (const StateHandler h = state_handler(f.msgid)) h(f, in);
+    if (f.msgid == mavlink::CommandAck::kId) m.on_command_ack(f);
     m.missions.on_frame(f, now);
     m.params.on_frame(f, now);
     for (auto& l : m.listeners) l(f, now);

@@ -5,16 +5,28 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "skyweave/core/assert.hpp"
+
 namespace skyweave {
 
 void Settings::set(const std::string& key, std::string text, std::string where) {
   values_[key] = Value{std::move(text), std::move(where)};
 }
 
+Settings Settings::tracked_by(KeyUse& use) const {
+  Settings view = *this;
+  view.use_ = &use;
+  return view;
+}
+
+void Settings::record(const std::string& key) const {
+  if (use_) use_->mark(key);
+}
+
 const Settings::Value* Settings::find(const std::string& key) const {
   auto it = values_.find(key);
   if (it == values_.end()) return nullptr;
-  used_[key] = true;
+  record(key);
   return &it->second;
 }
 
@@ -100,7 +112,7 @@ std::map<std::string, Settings::Value> Settings::subtree(const std::string& pref
   for (const auto& [k, v] : values_) {
     if (k.compare(0, p.size(), p) == 0) {
       out[k.substr(p.size())] = v;
-      used_[k] = true;
+      record(k);
     }
   }
   return out;
@@ -109,8 +121,9 @@ std::map<std::string, Settings::Value> Settings::subtree(const std::string& pref
 void Settings::mark_used_prefix(const std::string& prefix) const { (void)subtree(prefix); }
 
 void Settings::reject_unused() const {
+  SKYWEAVE_ASSERT(use_ != nullptr, "reject_unused() needs a view made by tracked_by()");
   for (const auto& [k, v] : values_) {
-    if (!used_.count(k)) fail(k, "unknown field (misspelt?)");
+    if (!use_->used(k)) fail(k, "unknown field (misspelt?)");
   }
 }
 

@@ -4,11 +4,13 @@
 // of YAML/JSON syntax characters and digits, line duplication and truncation, from the shipped files.
 // SKYWEAVE_FUZZ_SCALE=N runs N times as many mutants (with other seeds) for a longer campaign.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -101,19 +103,59 @@ TEST(InputFuzz, ScenarioYaml) {
   }
 }
 
+// A settings key `key` of `s` (or, for a list or mapping value, the keys under it) holds `value`.
+bool settings_hold(const Settings& s, const std::string& key, const std::string& value) {
+  const YAML::Node v = YAML::Load(value);
+  if (v.IsScalar()) return s.has(key) && s.values().at(key).text == v.Scalar();
+  if (v.IsNull()) return s.has(key) && s.values().at(key).text.empty();
+  return !s.subtree(key).empty() && !s.has(key);
+}
+
+/// Whether a loaded scenario shows the override `key=value`; false for keys that can never load.
+bool override_visible(const ScenarioConfig& sc, const std::string& key, const std::string& value) {
+  const double number = std::strtod(value.c_str(), nullptr);
+  if (key == "network.range_m") return settings_hold(sc.network, "range_m", value);
+  if (key == "vehicles.0.params.altitude_m") return settings_hold(sc.vehicles.at(0).mission_params, "altitude_m", value);
+  if (key == "duration_s") return sc.duration && *sc.duration == Duration::from_seconds(number);
+  if (key == "home.lat_deg") return sc.home.lat_deg == number;
+  if (key == "seed") return sc.seed == std::strtoull(value.c_str(), nullptr, 10);
+  if (key == "network") {  // the whole mapping replaced: the value's keys, none of the file's
+    const YAML::Node v = YAML::Load(value);
+    if (!v.IsMap() || sc.network.has("range_m") || sc.network.has("latency_ms")) return false;
+    for (const auto& kv : v)
+      if (!settings_hold(sc.network, kv.first.as<std::string>(), YAML::Dump(kv.second))) return false;
+    return true;
+  }
+  return false;
+}
+
+// Every `--set key=value` pair from a list of good and bad keys and values either shows in the loaded
+// scenario or is a ConfigError that names the key (as the field it reached, or as the --set itself).
 TEST(InputFuzz, ScenarioOverrides) {
   const std::string text = source_file("scenarios/three-mav.yaml");
-  Rng rng = RngStreams(4).derive("fuzz/overrides");
   static const char* kKeys[] = {"network.range_m", "vehicles.0.params.altitude_m", "vehicles.9.id", "duration_s",
                                 "home.lat_deg", "vehicles", "network", "seed", "vehicles.0", "a..b", ".", ""};
   static const char* kValues[] = {"1", "-1", "abc", "[1, 2]", "{x: 1}", "", "1e400", "nan", ":", "- a"};
-  for (int i = 0; i < 500; ++i) {
-    const std::vector<Override> o = {{kKeys[rng.below(std::size(kKeys))], kValues[rng.below(std::size(kValues))]}};
-    try {
-      (void)parse_scenario(text, "three-mav.yaml", o);
-    } catch (const ConfigError&) {
+  int applied = 0, rejected = 0;
+  for (const std::string key : kKeys) {
+    for (const std::string value : kValues) {
+      const std::string where = "--set " + key + "=" + value;
+      try {
+        const ScenarioConfig sc = parse_scenario(text, "three-mav.yaml", {{key, value}});
+        EXPECT_TRUE(override_visible(sc, key, value)) << where << " loaded but does not show";
+        ++applied;
+      } catch (const ConfigError& e) {
+        const std::string msg = e.what();
+        const std::string field = key.substr(0, key.find('.'));
+        const bool names_it = msg.rfind("--set " + key, 0) == 0 || msg.find("field '" + field) != std::string::npos;
+        EXPECT_TRUE(names_it) << where << ": " << msg;
+        ++rejected;
+      }
     }
   }
+  EXPECT_EQ(applied + rejected, static_cast<int>(std::size(kKeys) * std::size(kValues)));
+  EXPECT_GE(applied, 20);  // the good values of the settings keys, and {x: 1} for `network`
+  EXPECT_GE(rejected, 60);
 }
 
 TEST(InputFuzz, MissionFiles) {

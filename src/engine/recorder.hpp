@@ -51,8 +51,6 @@ class Recorder {
 
   struct MavSummary {
     std::map<std::string, std::vector<double>> event_times_s;  // kind -> times
-    double flight_time_s = 0.0;
-    std::string outcome;
   };
   std::map<MavId, MavSummary>& mav_summaries() { return mavs_; }
   uint64_t packets_recorded() const { return packet_rows_; }

@@ -116,7 +116,12 @@ void apply_override(YAML::Node root, const Override& o, const std::string& file)
       node.reset(node[p]);
     }
   }
-  YAML::Node value = YAML::Load(o.value);
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("--set " + o.key + "=" + o.value + ": not a YAML value: " + e.msg);
+  }
   if (node.IsSequence()) {
     char* end = nullptr;
     const long idx = std::strtol(parts.back().c_str(), &end, 10);
@@ -138,6 +143,18 @@ std::vector<std::pair<std::string, double>> parse_autopilot_map(const Reader& r,
   return out;
 }
 
+/// An ArduPilot .parm file named by a `defaults:` field, relative to the scenario's folder.
+std::vector<std::pair<std::string, double>> load_defaults(const Reader& r, const YAML::Node& n, const std::string& field,
+                                                          const std::string& base_dir) {
+  std::string path = r.scalar(n, field);
+  if (!path.empty() && path[0] != '/') path = base_dir + path;
+  try {
+    return load_parm_file(path);
+  } catch (const ConfigError& e) {
+    r.fail(n, field, e.what());
+  }
+}
+
 std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, size_t index, MavId next_id,
                                          const std::string& base_dir) {
   const std::string ctx = "vehicles." + std::to_string(index);
@@ -154,15 +171,7 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
   base.mission = v["mission"] ? r.scalar(v["mission"], ctx + ".mission") : "";
   if (v["mission"]) base.mission_where = r.where(v["mission"]) + ": field '" + ctx + ".mission'";
   if (v["start_s"]) base.start_delay = Duration::from_seconds(r.number_in(v["start_s"], ctx + ".start_s", 0, 1e9));
-  if (v["defaults"]) {
-    std::string path = r.scalar(v["defaults"], ctx + ".defaults");
-    if (!path.empty() && path[0] != '/') path = base_dir + path;
-    try {
-      base.autopilot_params = load_parm_file(path);
-    } catch (const ConfigError& e) {
-      r.fail(v["defaults"], ctx + ".defaults", e.what());
-    }
-  }
+  if (v["defaults"]) base.autopilot_params = load_defaults(r, v["defaults"], ctx + ".defaults", base_dir);
   if (v["autopilot"]) {
     auto extra = parse_autopilot_map(r, v["autopilot"], ctx + ".autopilot");
     base.autopilot_params.insert(base.autopilot_params.end(), extra.begin(), extra.end());
@@ -187,25 +196,20 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
       r.require_map(v["params"], ctx + ".params");
       r.flatten(v["params"], "", c.mission_params);
     }
-    // where relative file parameters (e.g. a mission plan) are resolved; optional for every mission
-    c.mission_params.set("scenario_dir", base_dir, "engine");
-    (void)c.mission_params.get_string("scenario_dir", "");
     out.push_back(std::move(c));
   }
   return out;
 }
 
-ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::string& base_dir) {
-  ScenarioConfig sc;
-  sc.source_path = r.file();
-  if (!root.IsMap()) throw ConfigError(r.file() + ": the scenario must be a YAML mapping (name:, vehicles:, ...)");
-  r.check_keys(root, "", {"name", "description", "seed", "duration_s", "stop_when_done", "home", "loop_rate_hz",
-                          "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults", "signing_key"});
+void parse_identity(const YAML::Node& root, const Reader& r, ScenarioConfig& sc) {
   if (!root["name"]) throw ConfigError(r.file() + ": missing required field 'name'");
   sc.name = r.scalar(root["name"], "name");
   if (sc.name.empty() || sc.name.find('/') != std::string::npos) r.fail(root["name"], "name", "must be non-empty and contain no '/'");
   if (root["description"]) sc.description = r.scalar(root["description"], "description");
   if (root["seed"]) sc.seed = static_cast<uint64_t>(r.integer(root["seed"], "seed", 0, INT64_MAX));
+}
+
+void parse_run_length(const YAML::Node& root, const Reader& r, ScenarioConfig& sc) {
   if (root["duration_s"]) {
     const auto& d = root["duration_s"];
     if (d.IsScalar() && (d.Scalar() == "none" || d.Scalar() == "unlimited")) {
@@ -217,40 +221,49 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
     sc.duration = Duration::s(600);
   }
   if (root["stop_when_done"]) sc.stop_when_done = r.boolean(root["stop_when_done"], "stop_when_done");
-  if (root["home"]) {
-    const auto& h = root["home"];
-    r.require_map(h, "home");
-    r.check_keys(h, "home", {"lat_deg", "lon_deg", "alt_m"});
-    if (h["lat_deg"]) sc.home.lat_deg = r.number_in(h["lat_deg"], "home.lat_deg", -89.9, 89.9);
-    if (h["lon_deg"]) sc.home.lon_deg = r.number_in(h["lon_deg"], "home.lon_deg", -180, 180);
-    if (h["alt_m"]) sc.home.alt_m = r.number_in(h["alt_m"], "home.alt_m", -500, 9000);
-  }
+}
+
+void parse_home(const YAML::Node& root, const Reader& r, ScenarioConfig& sc) {
+  if (!root["home"]) return;
+  const auto& h = root["home"];
+  r.require_map(h, "home");
+  r.check_keys(h, "home", {"lat_deg", "lon_deg", "alt_m"});
+  if (h["lat_deg"]) sc.home.lat_deg = r.number_in(h["lat_deg"], "home.lat_deg", -89.9, 89.9);
+  if (h["lon_deg"]) sc.home.lon_deg = r.number_in(h["lon_deg"], "home.lon_deg", -180, 180);
+  if (h["alt_m"]) sc.home.alt_m = r.number_in(h["alt_m"], "home.alt_m", -500, 9000);
+}
+
+void parse_rates_and_signing(const YAML::Node& root, const Reader& r, ScenarioConfig& sc) {
   if (root["loop_rate_hz"]) sc.loop_rate_hz = r.number_in(root["loop_rate_hz"], "loop_rate_hz", 50, 2000);
   if (root["telemetry_rate_hz"]) sc.telemetry_rate_hz = r.number_in(root["telemetry_rate_hz"], "telemetry_rate_hz", 0.1, 400);
   if (root["signing_key"]) {
     sc.signing_key = parse_signing_key_hex(r.scalar(root["signing_key"], "signing_key"));
     if (!sc.signing_key) r.fail(root["signing_key"], "signing_key", "expected 64 hex digits (a 32-byte MAVLink signing key)");
   }
-  if (root["network"]) {
-    const auto& n = root["network"];
-    r.require_map(n, "network");
-    r.flatten(n, "", sc.network);
-    sc.network_model = sc.network.get_string("model", "range");
-  }
+}
+
+void parse_network(const YAML::Node& root, const Reader& r, ScenarioConfig& sc) {
+  if (!root["network"]) return;
+  const auto& n = root["network"];
+  r.require_map(n, "network");
+  r.flatten(n, "", sc.network);
+  sc.network_model = sc.network.get_string("model", "range");
+}
+
+/// `defaults:` and `autopilot:` at the top level: parameters every vehicle starts from.
+std::vector<std::pair<std::string, double>> parse_common_autopilot(const YAML::Node& root, const Reader& r,
+                                                                   const std::string& base_dir) {
   std::vector<std::pair<std::string, double>> common;
-  if (root["defaults"]) {
-    std::string path = r.scalar(root["defaults"], "defaults");
-    if (!path.empty() && path[0] != '/') path = base_dir + path;
-    try {
-      common = load_parm_file(path);
-    } catch (const ConfigError& e) {
-      r.fail(root["defaults"], "defaults", e.what());
-    }
-  }
+  if (root["defaults"]) common = load_defaults(r, root["defaults"], "defaults", base_dir);
   if (root["autopilot"]) {
     auto extra = parse_autopilot_map(r, root["autopilot"], "autopilot");
     common.insert(common.end(), extra.begin(), extra.end());
   }
+  return common;
+}
+
+void parse_vehicles(const YAML::Node& root, const Reader& r, const std::string& base_dir,
+                    const std::vector<std::pair<std::string, double>>& common, ScenarioConfig& sc) {
   if (!root["vehicles"] || !root["vehicles"].IsSequence() || root["vehicles"].size() == 0)
     throw ConfigError(r.where(root["vehicles"] ? root["vehicles"] : root) + ": field 'vehicles': expected a non-empty list");
   MavId next_id = 1;
@@ -266,6 +279,23 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
     ++index;
   }
   std::sort(sc.vehicles.begin(), sc.vehicles.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+}
+
+// fields are read in a fixed order, so the first error a file has is the one reported
+ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::string& base_dir) {
+  ScenarioConfig sc;
+  sc.source_path = r.file();
+  sc.base_dir = base_dir;
+  if (!root.IsMap()) throw ConfigError(r.file() + ": the scenario must be a YAML mapping (name:, vehicles:, ...)");
+  r.check_keys(root, "", {"name", "description", "seed", "duration_s", "stop_when_done", "home", "loop_rate_hz",
+                          "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults", "signing_key"});
+  parse_identity(root, r, sc);
+  parse_run_length(root, r, sc);
+  parse_home(root, r, sc);
+  parse_rates_and_signing(root, r, sc);
+  parse_network(root, r, sc);
+  const auto common = parse_common_autopilot(root, r, base_dir);
+  parse_vehicles(root, r, base_dir, common, sc);
   return sc;
 }
 

@@ -22,6 +22,26 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr size_t kParallelMinMavs = 16;
 }
 
+/// Airborne time of one vehicle, from the truth's airborne flag sampled once per tick (summary.json).
+class FlightClock {
+ public:
+  void sample(bool airborne, SimTime t) {
+    if (airborne && !airborne_) since_ = t;
+    if (!airborne && airborne_) total_s_ += (t - since_).seconds();
+    airborne_ = airborne;
+  }
+  /// Closes a flight still under way at `end`.
+  void close(SimTime end) {
+    if (airborne_) total_s_ += (end - since_).seconds();
+  }
+  double total_s() const { return total_s_; }
+
+ private:
+  bool airborne_ = false;
+  SimTime since_;
+  double total_s_ = 0.0;
+};
+
 /// The paper's MAV object: one flight controller, one agent, and the MAVLink link between them.
 class MavObject {
  public:
@@ -36,14 +56,18 @@ class MavObject {
 
   const VehicleConfig& config() const { return config_; }
   autopilot::Copter& copter() { return copter_; }
+  const autopilot::Copter& copter() const { return copter_; }
   AgentHost& host() { return *host_; }
+  const AgentHost& host() const { return *host_; }
   autopilot::Copter::ChannelId agent_channel() const { return agent_channel_; }
   Vec3 position_scenario_ned() const { return home_offset_ned_ + copter_.truth().position_ned_m; }
   const LocalFrame& frame() const { return frame_; }
+  /// Logs each frame of `frames` to the tlog (when there is one) at sim time `t`.
+  void log_frames(const mavlink::FrameBuffer& frames, SimTime t) {
+    if (tlog) frames.for_each_frame([&](std::span<const uint8_t> f) { tlog->write(kSimEpochUnixUs + t.micros(), f); });
+  }
   std::unique_ptr<mavlink::TlogWriter> tlog;
-  bool was_airborne = false;
-  SimTime airborne_since;
-  double flight_time_s = 0.0;
+  FlightClock flight;
 
  private:
   VehicleConfig config_;
@@ -56,7 +80,11 @@ class MavObject {
 
 struct Simulation::Core {
   Core(const ScenarioConfig& sc, const std::string& out_dir)
-      : streams(sc.seed), frame(sc.home), recorder(out_dir) {}
+      : streams(sc.seed),
+        frame(sc.home),
+        recorder(out_dir),
+        telemetry_period(Duration::from_hz(sc.telemetry_rate_hz)),
+        next_telemetry(SimTime() + telemetry_period) {}
   RngStreams streams;
   LocalFrame frame;
   EventQueue events;
@@ -81,81 +109,106 @@ struct Simulation::Core {
   std::string network_name;
 };
 
+namespace {
+
+autopilot::CopterConfig copter_config(const ScenarioConfig& scenario, const LocalFrame& frame, const VehicleConfig& v) {
+  autopilot::CopterConfig cc;
+  cc.sysid = static_cast<uint8_t>(v.id <= 255 ? v.id : 1 + (v.id - 1) % 255);
+  cc.home = frame.to_geo(Vec3(v.north_m, v.east_m, 0.0));
+  cc.home.alt_m = scenario.home.alt_m;
+  cc.initial_yaw_deg = v.yaw_deg;
+  cc.loop_rate_hz = scenario.loop_rate_hz;
+  cc.param_overrides = v.autopilot_params;
+  cc.signing_key = scenario.signing_key;  // checked on ground-station links only (io/gcs_links.cpp)
+  return cc;
+}
+
+TelemetryRow telemetry_row(const MavObject& m) {
+  const auto& truth = m.copter().truth();
+  TelemetryRow row;
+  row.mav = m.config().id;
+  row.position = m.frame().to_geo(truth.position_ned_m);
+  row.rel_alt_m = -truth.position_ned_m.z();
+  row.velocity_ned_m_s = truth.velocity_ned_m_s;
+  row.roll_deg = truth.roll_rad * kRadToDeg;
+  row.pitch_deg = truth.pitch_rad * kRadToDeg;
+  row.yaw_deg = truth.yaw_rad * kRadToDeg;
+  row.mode = truth.mode_name;
+  row.armed = truth.armed;
+  return row;
+}
+
+}  // namespace
+
 Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegistry& missions,
                        const net::NetworkRegistry& networks, RunOptions options)
     : scenario_(scenario), options_(std::move(options)), tick_(Duration::from_hz(scenario.loop_rate_hz)) {
   std::filesystem::create_directories(options_.out_dir);
   core_ = std::make_unique<Core>(scenario_, options_.out_dir);
-  Core& c = *core_;
-  c.telemetry_period = Duration::from_hz(scenario_.telemetry_rate_hz);
-  c.next_telemetry = SimTime() + c.telemetry_period;
-
   // network model first: its settings errors should surface before anything flies
-  c.network = make_network_model(scenario_, networks, c.streams, options_.out_dir);
-  c.network_name = c.network->name();
-
-  for (const VehicleConfig& v : scenario_.vehicles) {
-    std::unique_ptr<agent::Agent> mission = make_mission(v, missions);
-    autopilot::CopterConfig cc;
-    cc.sysid = static_cast<uint8_t>(v.id <= 255 ? v.id : 1 + (v.id - 1) % 255);
-    cc.home = c.frame.to_geo(Vec3(v.north_m, v.east_m, 0.0));
-    cc.home.alt_m = scenario_.home.alt_m;
-    cc.initial_yaw_deg = v.yaw_deg;
-    cc.loop_rate_hz = scenario_.loop_rate_hz;
-    cc.param_overrides = v.autopilot_params;
-    cc.signing_key = scenario_.signing_key;  // checked on ground-station links only (io/gcs_links.cpp)
-    AgentHost::Services services{c.events, now_,
-                                 [this](MavId src, MavId dst, std::span<const uint8_t> payload) {
-                                   Core& k = *core_;
-                                   const uint64_t id = k.next_packet_id++;
-                                   // the radio sends one loop period after the agent's call: sub-tick send
-                                   // times survive (no artificial same-tick collisions), and the model is
-                                   // always handed a time in its future
-                                   k.outgoing.push_back({id, src, dst,
-                                                         std::make_shared<const std::vector<uint8_t>>(payload.begin(), payload.end()),
-                                                         now_ + tick_});
-                                   return id;
-                                 },
-                                 c.recorder};
-    auto host = std::make_unique<AgentHost>(v.id, cc.sysid, std::move(mission), v.start_delay, services);
-    auto mav = std::make_unique<MavObject>(v, std::move(host), cc);
-    if (options_.write_tlogs)
-      mav->tlog = std::make_unique<mavlink::TlogWriter>(options_.out_dir + "/mav-" + std::to_string(v.id) + ".tlog");
-    c.by_id[v.id] = mav.get();
-    c.mavs.push_back(std::move(mav));
-  }
-  if (options_.threads > 1 && c.mavs.size() >= kParallelMinMavs) pool_ = std::make_unique<WorkerPool>(options_.threads);
-  for (auto& m : c.mavs) {
-    net::NodeState s;
-    s.position_ned_m = m->position_scenario_ned();
-    c.network->add_node(m->config().id, s);
-    m->host().schedule_start();
-    c.recorder.mav_summaries()[m->config().id];
-  }
+  core_->network = make_network_model(scenario_, networks, core_->streams, options_.out_dir);
+  core_->network_name = core_->network->name();
+  for (const VehicleConfig& v : scenario_.vehicles) add_vehicle(v, missions);
+  if (options_.threads > 1 && core_->mavs.size() >= kParallelMinMavs) pool_ = std::make_unique<WorkerPool>(options_.threads);
+  register_nodes();
 }
 
 Simulation::~Simulation() = default;
 
-std::unique_ptr<net::NetworkModel> make_network_model(const ScenarioConfig& scenario, const net::NetworkRegistry& networks,
-                                                      const RngStreams& streams, const std::string& out_dir) {
-  Settings net_settings = scenario.network;
-  (void)net_settings.get_string("model", "range");
-  // the run folder, for models that write traces (ns-3 pcap); optional for every model
-  if (!net_settings.has("pcap_dir")) net_settings.set("pcap_dir", out_dir, "engine");
-  (void)net_settings.get_string("pcap_dir", "");
-  return networks.create(scenario.network_model, net::ModelContext{net_settings, streams});
+void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistry& missions) {
+  Core& c = *core_;
+  std::unique_ptr<agent::Agent> mission = make_mission(scenario_, v, missions);
+  const autopilot::CopterConfig cc = copter_config(scenario_, c.frame, v);
+  AgentHost::Services services{c.events, now_,
+                               [this](MavId src, MavId dst, std::span<const uint8_t> payload) {
+                                 return queue_packet(src, dst, payload);
+                               },
+                               c.recorder};
+  auto host = std::make_unique<AgentHost>(v.id, cc.sysid, std::move(mission), v.start_delay, services);
+  auto mav = std::make_unique<MavObject>(v, std::move(host), cc);
+  if (options_.write_tlogs)
+    mav->tlog = std::make_unique<mavlink::TlogWriter>(options_.out_dir + "/mav-" + std::to_string(v.id) + ".tlog");
+  c.by_id[v.id] = mav.get();
+  c.mavs.push_back(std::move(mav));
 }
 
-std::unique_ptr<agent::Agent> make_mission(const VehicleConfig& v, const agent::MissionRegistry& missions) {
-  std::unique_ptr<agent::Agent> mission;
+void Simulation::register_nodes() {
+  for (auto& m : core_->mavs) {
+    net::NodeState s;
+    s.position_ned_m = m->position_scenario_ned();
+    core_->network->add_node(m->config().id, s);
+    m->host().schedule_start();
+  }
+}
+
+uint64_t Simulation::queue_packet(MavId src, MavId dst, std::span<const uint8_t> payload) {
+  Core& c = *core_;
+  const uint64_t id = c.next_packet_id++;
+  // the radio sends one loop period after the agent's call: sub-tick send times survive (no artificial
+  // same-tick collisions), and the model is always handed a time in its future
+  c.outgoing.push_back(
+      {id, src, dst, std::make_shared<const std::vector<uint8_t>>(payload.begin(), payload.end()), now_ + tick_});
+  return id;
+}
+
+std::unique_ptr<net::NetworkModel> make_network_model(const ScenarioConfig& scenario, const net::NetworkRegistry& networks,
+                                                      const RngStreams& streams, const std::string& out_dir) {
+  return networks.create(scenario.network_model, net::ModelContext{scenario.network, streams, out_dir});
+}
+
+std::unique_ptr<agent::Agent> make_mission(const ScenarioConfig& scenario, const VehicleConfig& v,
+                                           const agent::MissionRegistry& missions) {
   if (!v.mission.empty() && !missions.has(v.mission)) {
     std::string known;
     for (const auto& [name, description] : missions.list()) known += (known.empty() ? "" : ", ") + name;
     throw ConfigError((v.mission_where.empty() ? v.where : v.mission_where) + ": unknown mission '" + v.mission +
                       "'; known missions: " + known);
   }
-  if (!v.mission.empty()) mission = missions.create(v.mission, v.mission_params);
-  v.mission_params.reject_unused();
+  KeyUse use;  // this validation pass over the parameters (all unread without a mission)
+  const Settings params = v.mission_params.tracked_by(use);
+  std::unique_ptr<agent::Agent> mission;
+  if (!v.mission.empty()) mission = missions.create(v.mission, agent::MissionSetup{params, scenario.base_dir, v.id});
+  params.reject_unused();
   return mission;
 }
 
@@ -163,7 +216,7 @@ void check_scenario(const ScenarioConfig& scenario, const agent::MissionRegistry
                     const net::NetworkRegistry& networks) {
   const RngStreams streams(scenario.seed);
   (void)make_network_model(scenario, networks, streams, ".");  // models open trace files only once they run
-  for (const VehicleConfig& v : scenario.vehicles) (void)make_mission(v, missions);
+  for (const VehicleConfig& v : scenario.vehicles) (void)make_mission(scenario, v, missions);
 }
 
 const std::string& Simulation::network_name() const { return core_->network_name; }
@@ -195,11 +248,19 @@ bool Simulation::finished_condition() const {
 
 bool Simulation::step() {
   if (finished_condition()) return false;
-  Core& c = *core_;
   const SimTime t = now_ + tick_;
-  const SimTime previous = now_;
+  deliver_phase(t);
+  agent_phase(t);
+  autopilot_phase(t);
+  network_phase();
+  record_phase(t);
+  return true;
+}
 
-  // 1. deliver: everything the network model has due by t becomes an event at its receive time
+// 1. everything the network model has due by t becomes an event at its receive time (never before the
+// previous tick: a late model cannot make the past happen)
+void Simulation::deliver_phase(SimTime t) {
+  Core& c = *core_;
   c.deliveries.clear();
   c.records.clear();
   c.network->advance_to(t, c.deliveries, c.records);
@@ -207,32 +268,34 @@ bool Simulation::step() {
     auto it = c.by_id.find(d.dst);
     if (it == c.by_id.end()) continue;
     MavObject* mav = it->second;
-    const SimTime at = std::max(d.rx_time, previous);
-    c.events.schedule(at, [mav, d] { mav->host().deliver(d); });
+    c.events.schedule(std::max(d.rx_time, now_), [mav, d] { mav->host().deliver(d); });
   }
-  for (const auto& r : c.records) {
-    c.recorder.packet(r);
-    if (r.delivered()) ++c.packets_delivered;
-  }
+  record_packets();
+}
 
-  // 2. agents: timers and deliveries in time order, then each MCU reads last tick's telemetry
+// 2. agent timers and deliveries in time order, then each MCU reads last tick's frames; then live links
+void Simulation::agent_phase(SimTime t) {
+  Core& c = *core_;
   c.events.run_until(t, now_);
   now_ = t;
   for (auto& m : c.mavs) {
     mavlink::FrameBuffer& from_fc = m->copter().outbox(m->agent_channel());
-    if (m->tlog) from_fc.for_each_frame([&](std::span<const uint8_t> f) { m->tlog->write(kSimEpochUnixUs + t.micros(), f); });
+    m->log_frames(from_fc, t);
     m->host().from_flight_controller(from_fc.bytes());
     from_fc.clear();
   }
   for (LiveLink* l : live_links_) l->exchange(t);
+}
 
-  // 3. autopilot: commands in, one control + physics step (each MAV touches only its own state)
+// 3. commands in, one control + physics step; each MAV touches only its own state, so ranges may run in parallel
+void Simulation::autopilot_phase(SimTime t) {
+  Core& c = *core_;
   auto step_range = [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       MavObject& m = *c.mavs[i];
       mavlink::FrameBuffer& to_fc = m.host().to_flight_controller();
       if (!to_fc.empty()) {
-        if (m.tlog) to_fc.for_each_frame([&](std::span<const uint8_t> f) { m.tlog->write(kSimEpochUnixUs + t.micros(), f); });
+        m.log_frames(to_fc, t);
         m.copter().receive(m.agent_channel(), to_fc.bytes());
         to_fc.clear();
       }
@@ -244,8 +307,11 @@ bool Simulation::step() {
   } else {
     step_range(0, c.mavs.size());
   }
+}
 
-  // 4. network: true positions, then this tick's packets (tx time t)
+// 4. true positions, then the packets agents sent in phase 2 (tx time = send time + one tick)
+void Simulation::network_phase() {
+  Core& c = *core_;
   for (auto& m : c.mavs) {
     net::NodeState s;
     s.position_ned_m = m->position_scenario_ned();
@@ -263,36 +329,38 @@ bool Simulation::step() {
     ++c.packets_sent;
   }
   c.outgoing.clear();
+}
 
-  // 5. record
+// 5. read-only: flight events, airborne time, telemetry rows at the telemetry rate
+void Simulation::record_phase(SimTime t) {
+  record_events(t);
+  record_telemetry(t);
+  core_->recorder.maybe_flush(t);
+}
+
+void Simulation::record_packets() {
+  Core& c = *core_;
+  for (const auto& r : c.records) {
+    c.recorder.packet(r);
+    if (r.delivered()) ++c.packets_delivered;
+  }
+}
+
+void Simulation::record_events(SimTime t) {
+  Core& c = *core_;
   for (auto& m : c.mavs) {
     auto& events = m->copter().events();
     for (const auto& e : events) c.recorder.event(e.time, m->config().id, e.kind, e.detail);
     events.clear();
-    const auto& truth = m->copter().truth();
-    if (truth.airborne && !m->was_airborne) m->airborne_since = t;
-    if (!truth.airborne && m->was_airborne) m->flight_time_s += (t - m->airborne_since).seconds();
-    m->was_airborne = truth.airborne;
+    m->flight.sample(m->copter().truth().airborne, t);
   }
-  if (t >= c.next_telemetry) {
-    for (auto& m : c.mavs) {
-      const auto& truth = m->copter().truth();
-      TelemetryRow row;
-      row.mav = m->config().id;
-      row.position = m->frame().to_geo(truth.position_ned_m);
-      row.rel_alt_m = -truth.position_ned_m.z();
-      row.velocity_ned_m_s = truth.velocity_ned_m_s;
-      row.roll_deg = truth.roll_rad * kRadToDeg;
-      row.pitch_deg = truth.pitch_rad * kRadToDeg;
-      row.yaw_deg = truth.yaw_rad * kRadToDeg;
-      row.mode = truth.mode_name;
-      row.armed = truth.armed;
-      c.recorder.telemetry(t, row);
-    }
-    c.next_telemetry = c.next_telemetry + c.telemetry_period;
-  }
-  c.recorder.maybe_flush(t);
-  return true;
+}
+
+void Simulation::record_telemetry(SimTime t) {
+  Core& c = *core_;
+  if (t < c.next_telemetry) return;
+  for (const auto& m : c.mavs) c.recorder.telemetry(t, telemetry_row(*m));
+  c.next_telemetry = c.next_telemetry + c.telemetry_period;
 }
 
 void Simulation::write_traffic_counters() {
@@ -332,17 +400,44 @@ void Simulation::finish(double wall_seconds) {
   Core& c = *core_;
   c.records.clear();
   c.network->finish(now_, c.records);
-  for (const auto& r : c.records) {
-    c.recorder.packet(r);
-    if (r.delivered()) ++c.packets_delivered;
-  }
+  record_packets();
   for (auto& m : c.mavs) {
-    if (m->was_airborne) m->flight_time_s += (now_ - m->airborne_since).seconds();
+    m->flight.close(now_);
     if (m->tlog) m->tlog->flush();
   }
   c.recorder.flush_all();
   write_traffic_counters();
+  write_summary(wall_seconds);
+}
 
+namespace {
+
+nlohmann::ordered_json mav_json(MavObject& m, Recorder::MavSummary& s) {
+  nlohmann::ordered_json mj;
+  mj["id"] = m.config().id;
+  mj["mission"] = m.config().mission;
+  mj["outcome"] = m.host().outcome();
+  mj["mission_finished"] = m.host().finished();
+  mj["flight_time_s"] = m.flight.total_s();
+  nlohmann::ordered_json ev = nlohmann::ordered_json::object();
+  for (const auto& [kind, times] : s.event_times_s) ev[kind] = times;
+  mj["events"] = ev;
+  return mj;
+}
+
+void write_json(const std::string& path, const nlohmann::ordered_json& j) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return;
+  const std::string text = j.dump(2);
+  std::fputs(text.c_str(), f);
+  std::fputc('\n', f);
+  std::fclose(f);
+}
+
+}  // namespace
+
+void Simulation::write_summary(double wall_seconds) {
+  Core& c = *core_;
   nlohmann::ordered_json j;
   j["scenario"] = scenario_.name;
   j["scenario_file"] = scenario_.source_path;
@@ -362,28 +457,11 @@ void Simulation::finish(double wall_seconds) {
   bool all_done = true;
   auto& mavs = j["mavs"];
   for (auto& m : c.mavs) {
-    const MavId id = m->config().id;
-    auto& s = c.recorder.mav_summaries()[id];
-    nlohmann::ordered_json mj;
-    mj["id"] = id;
-    mj["mission"] = m->config().mission;
-    mj["outcome"] = m->host().outcome();
-    mj["mission_finished"] = m->host().finished();
-    mj["flight_time_s"] = m->flight_time_s;
-    nlohmann::ordered_json ev = nlohmann::ordered_json::object();
-    for (const auto& [kind, times] : s.event_times_s) ev[kind] = times;
-    mj["events"] = ev;
+    mavs.push_back(mav_json(*m, c.recorder.mav_summaries()[m->config().id]));
     if (m->host().has_mission() && !m->host().finished()) all_done = false;
-    mavs.push_back(mj);
   }
   j["all_missions_finished"] = all_done;
-  std::FILE* f = std::fopen((options_.out_dir + "/summary.json").c_str(), "w");
-  if (f) {
-    const std::string text = j.dump(2);
-    std::fputs(text.c_str(), f);
-    std::fputc('\n', f);
-    std::fclose(f);
-  }
+  write_json(options_.out_dir + "/summary.json", j);
 }
 
 }  // namespace skyweave::engine

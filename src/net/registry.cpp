@@ -32,15 +32,19 @@ std::vector<std::string> NetworkRegistry::names() const {
 
 void register_builtin_network_models(NetworkRegistry& registry) {
   registry.add("range", [](const ModelContext& ctx) -> std::unique_ptr<NetworkModel> {
-    (void)ctx.settings.get_string("model", "");  // chosen by the caller
-    const RangeConfig config = range_config_from_settings(ctx.settings);
-    ctx.settings.reject_unused();
+    KeyUse use;  // this factory's validation pass
+    const Settings settings = ctx.settings.tracked_by(use);
+    (void)settings.get_string("model", "");  // chosen by the caller
+    const RangeConfig config = range_config_from_settings(settings);
+    settings.reject_unused();
     return std::make_unique<RangeModel>(config, ctx.streams);
   });
   registry.add("wifi", [](const ModelContext& ctx) -> std::unique_ptr<NetworkModel> {
-    (void)ctx.settings.get_string("model", "");
-    const WifiConfig config = wifi_config_from_settings(ctx.settings);
-    ctx.settings.reject_unused();
+    KeyUse use;
+    const Settings settings = ctx.settings.tracked_by(use);
+    (void)settings.get_string("model", "");
+    const WifiConfig config = wifi_config_from_settings(settings);
+    settings.reject_unused();
     return make_wifi_model(config, ctx.streams);
   });
 }

@@ -404,8 +404,10 @@ TEST(WifiConfig, FromSettings) {
   s.set("rx_gain_db", "-10", "w.yaml:8");
   s.set("queue_limit_packets", "64", "w.yaml:9");
   s.set("ack_rate", "basic", "w.yaml:10");
-  const WifiConfig c = wifi_config_from_settings(s);
-  EXPECT_NO_THROW(s.reject_unused());
+  KeyUse use;
+  const Settings view = s.tracked_by(use);
+  const WifiConfig c = wifi_config_from_settings(view);
+  EXPECT_NO_THROW(view.reject_unused());
   EXPECT_EQ(c.rate, DsssRate::k5_5Mbps);
   EXPECT_EQ(c.propagation.kind, PropagationKind::Friis);
   EXPECT_EQ(c.propagation.frequency_hz, 2.412e9);

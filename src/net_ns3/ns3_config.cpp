@@ -98,7 +98,9 @@ static void parse_lrwpan(const Settings& s, Ns3Config& c) {
 
 double lrwpan_centre_frequency_hz(int channel) { return (2405.0 + 5.0 * (channel - 11)) * 1e6; }
 
-Ns3Config parse_ns3_config(const Settings& s) {
+Ns3Config parse_ns3_config(const Settings& settings) {
+  KeyUse use;  // this parse is the settings' one validation pass
+  const Settings s = settings.tracked_by(use);
   Ns3Config c;
   (void)s.get_string("model", "");  // the registry's key; harmless when absent
   const std::string radio = s.get_choice("radio", "wifi", {"wifi", "802.15.4"});
@@ -125,8 +127,6 @@ Ns3Config parse_ns3_config(const Settings& s) {
   const std::string arp = wifi ? s.get_choice("arp", "auto", {"auto", "static", "dynamic"}) : "static";
   c.static_arp = arp == "static" || (arp == "auto" && c.routing == Ns3Routing::None);
   c.pcap = s.get_bool("pcap", false);
-  c.pcap_dir = s.get_string("pcap_dir", "");  // always read: the engine passes the run folder
-  if (c.pcap && c.pcap_dir.empty()) s.fail("pcap", "pcap: true needs pcap_dir");
   c.loss_timeout_s = s.get_double_in("loss_timeout_s", 30.0, 0.001, 1e6);
   c.tx_jitter_s = s.get_double_in("tx_jitter_s", 0.0, 0.0, 1.0);
   reject_unsupported(s);

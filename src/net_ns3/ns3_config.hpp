@@ -17,7 +17,7 @@
 //     ArpCache::DeadTimeout = 100 s (node-to-node lost whole stops to it); but ns-3's AODV needs it (with
 //     static entries end-to-end AODV delivered 15 of 252 packets instead of 246: it finds broken links
 //     through the ARP cache)
-//   pcap: bool, pcap_dir: path  radiotap pcap files <pcap_dir>/ns3-<node>-0.pcap (pcap_dir required if pcap)
+//   pcap: bool  radiotap pcap files <run folder>/ns3-<node>-0.pcap (the folder is the engine's, not a key)
 //   loss_timeout_s: packets not received this long after sending are recorded lost (default 30)
 //   tx_jitter_s: each send is delayed by a uniform [0, tx_jitter_s) draw from stream "net/ns3/jitter"
 //     (default 0: the send happens at the submit time, so MAVs submitting in the same tick collide)
@@ -57,13 +57,13 @@ struct Ns3Config {
   Ns3Routing routing = Ns3Routing::None;
   bool static_arp = true;  // arp: auto resolves to static without routing
   bool pcap = false;
-  std::string pcap_dir;
+  std::string pcap_dir;  // not a settings key: the run folder, from make_ns3_network_model's caller
   double loss_timeout_s = 30.0;
   double tx_jitter_s = 0.0;
   std::vector<Ns3Attribute> defaults;  // typed keys first, then `attributes.` in key order
 };
 
-/// Reads every key above, then calls settings.reject_unused(). Throws ConfigError.
+/// Reads every key above through its own KeyUse, then rejects the keys it did not read. Throws ConfigError.
 Ns3Config parse_ns3_config(const Settings& settings);
 
 /// Centre frequency of 2.4 GHz 802.15.4 channel 11..26.

@@ -51,7 +51,6 @@ TEST(Ns3Config, ReadsModelKeys) {
                                              {"routing", "aodv"},
                                              {"arp", "dynamic"},
                                              {"pcap", "true"},
-                                             {"pcap_dir", "/tmp/run"},
                                              {"loss_timeout_s", "5"},
                                              {"tx_jitter_s", "0.002"}}));
   EXPECT_EQ(c.wifi_mode, "DsssRate5_5Mbps");
@@ -61,7 +60,7 @@ TEST(Ns3Config, ReadsModelKeys) {
   EXPECT_FALSE(parse_ns3_config(make({{"routing", "olsr"}})).static_arp);  // auto: dynamic with routing
   EXPECT_TRUE(parse_ns3_config(make({{"routing", "olsr"}, {"arp", "static"}})).static_arp);
   EXPECT_TRUE(c.pcap);
-  EXPECT_EQ(c.pcap_dir, "/tmp/run");
+  EXPECT_EQ(c.pcap_dir, "");  // the run folder is the engine's, set by make_ns3_network_model's caller
   EXPECT_DOUBLE_EQ(c.loss_timeout_s, 5.0);
   EXPECT_DOUBLE_EQ(c.tx_jitter_s, 0.002);
 }
@@ -119,7 +118,6 @@ TEST(Ns3Config, BadValuesNameTheKeyAndLocation) {
   EXPECT_NE(rate.find("'rate'"), std::string::npos) << rate;
   EXPECT_NE(error_of(make({{"rate", "OfdmRate6Mbps"}})).find("'rate'"), std::string::npos);
   EXPECT_NE(error_of(make({{"routing", "batman"}})).find("'routing'"), std::string::npos);
-  EXPECT_NE(error_of(make({{"pcap", "true"}})).find("pcap_dir"), std::string::npos);
   EXPECT_NE(error_of(make({{"propagation", "fixed"}})).find("fixed_rss_dbm"), std::string::npos);
   EXPECT_NE(error_of(make({{"tx_power_dbm", "loud"}})).find("'tx_power_dbm'"), std::string::npos);
   EXPECT_NE(error_of(make({{"retry_limit", "0"}})).find("'retry_limit'"), std::string::npos);
@@ -140,8 +138,10 @@ TEST(Ns3Config, RejectsUnknownMisplacedAndDoubleSetKeys) {
   // a typed key and an attribute for the same ns-3 attribute
   const std::string twice = error_of(make({{"rx_gain_db", "-10"}, {"attributes.ns3::WifiPhy::RxGain", "-3"}}));
   EXPECT_NE(twice.find("also set by 'rx_gain_db'"), std::string::npos) << twice;
-  // pcap_dir alone is fine: the engine always passes the run folder
-  EXPECT_EQ(error_of(make({{"pcap_dir", "/tmp/run"}})), "");
+  // the pcap folder is not a user key (the engine hands the run folder to the model)
+  const std::string dir = error_of(make({{"pcap", "true"}, {"pcap_dir", "/tmp/run"}}));
+  EXPECT_NE(dir.find("field 'pcap_dir'"), std::string::npos) << dir;
+  EXPECT_NE(dir.find("unknown field"), std::string::npos) << dir;
 }
 
 }  // namespace

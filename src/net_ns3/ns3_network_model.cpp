@@ -242,8 +242,11 @@ class Ns3WifiModel final : public Ns3ModelBase {
 
 }  // namespace
 
-std::unique_ptr<NetworkModel> make_ns3_network_model(const Settings& settings, const RngStreams& streams) {
+std::unique_ptr<NetworkModel> make_ns3_network_model(const Settings& settings, const RngStreams& streams,
+                                                     const std::string& run_dir) {
   Ns3Config cfg = parse_ns3_config(settings);
+  if (cfg.pcap && run_dir.empty()) settings.fail("pcap", "pcap: true needs a run folder to write the pcap files to");
+  cfg.pcap_dir = run_dir;
   if (cfg.radio == Ns3Radio::LrWpan) return make_lrwpan_network_model(std::move(cfg), settings, streams);
   return std::make_unique<Ns3WifiModel>(std::move(cfg), settings, streams);
 }

@@ -326,12 +326,23 @@ TEST(Ns3NetworkModel, BadAttributesAreConfigErrorsWithLocation) {
   EXPECT_NEAR(ok.deliveries[0].rss_dbm, kRss10mDbm, 0.01);
 }
 
+TEST(Ns3NetworkModel, PcapNeedsTheRunFolder) {
+  const RngStreams streams(1);
+  try {
+    (void)make_ns3_network_model(testing::settings_of({{"pcap", "true"}}), streams);
+    FAIL() << "pcap: true without a run folder was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'pcap'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run folder"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Ns3NetworkModel, PcapFilesAreRadiotap) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "skyweave_ns3_pcap";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   {
-    Harness h({{"pcap", "true"}, {"pcap_dir", dir.string()}});
+    Harness h({{"pcap", "true"}}, 1, dir.string());
     h.model->add_node(1, at(0, 0));
     h.model->add_node(2, at(10, 0));
     h.advance(ms(10));

@@ -5,7 +5,7 @@
 namespace skyweave::net_ns3 {
 
 void register_ns3_network_model(net::NetworkRegistry& registry) {
-  registry.add("ns3", [](const net::ModelContext& ctx) { return make_ns3_network_model(ctx.settings, ctx.streams); });
+  registry.add("ns3", [](const net::ModelContext& ctx) { return make_ns3_network_model(ctx.settings, ctx.streams, ctx.run_dir); });
 }
 
 }  // namespace skyweave::net_ns3

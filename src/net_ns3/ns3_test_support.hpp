@@ -40,11 +40,13 @@ inline NodeState at(double north_m, double east_m, double down_m = -10.0) {
 
 /// Owns a model plus everything it has produced so far.
 struct Harness {
-  explicit Harness(const KeyValues& kv, uint64_t seed = 1)
-      : streams(seed), model(make_ns3_network_model(settings_of(kv), streams)) {}
+  /// `run_dir`: where pcap: true writes (the engine passes its run folder).
+  explicit Harness(const KeyValues& kv, uint64_t seed = 1, const std::string& run_dir = {})
+      : streams(seed), model(make_ns3_network_model(settings_of(kv), streams, run_dir)) {}
   // a braced list would otherwise also match vector's (first, last) constructor
-  Harness(std::initializer_list<std::pair<std::string, std::string>> kv, uint64_t seed = 1)
-      : Harness(KeyValues(kv), seed) {}
+  Harness(std::initializer_list<std::pair<std::string, std::string>> kv, uint64_t seed = 1,
+          const std::string& run_dir = {})
+      : Harness(KeyValues(kv), seed, run_dir) {}
 
   void advance(SimTime until) {
     model->advance_to(until, deliveries, records);

@@ -12,6 +12,7 @@
 #include "skyweave/agent/mcu.hpp"
 #include "skyweave/agent/units.hpp"
 #include "skyweave/core/geo.hpp"
+#include "skyweave/core/ids.hpp"
 #include "skyweave/core/settings.hpp"
 #include "skyweave/core/time.hpp"
 
@@ -58,14 +59,21 @@ class Agent {
   }
 };
 
+/// What a mission factory gets: the vehicle's `params:` and the facts the engine owns (never mixed into params).
+struct MissionSetup {
+  const Settings& params;    // the vehicle's `params:`; ConfigError on bad values, unread keys are errors
+  std::string scenario_dir;  // folder relative file parameters (a mission plan) resolve against; "" = working dir
+  MavId id = 0;              // the vehicle the mission runs on
+};
+
 /// Missions are registered by name, explicitly (register_builtin_missions), never by static initialisers.
 class MissionRegistry {
  public:
-  /// The factory reads its parameters from `params` (ConfigError on bad values); unknown keys are errors.
-  using Factory = std::function<std::unique_ptr<Agent>(const Settings& params)>;
+  /// The factory reads its parameters from `setup.params` (ConfigError on bad values).
+  using Factory = std::function<std::unique_ptr<Agent>(const MissionSetup& setup)>;
   void add(std::string name, std::string description, Factory factory);
   /// Throws ConfigError naming the known missions when `name` is unknown.
-  std::unique_ptr<Agent> create(const std::string& name, const Settings& params) const;
+  std::unique_ptr<Agent> create(const std::string& name, const MissionSetup& setup) const;
   bool has(const std::string& name) const;
   std::vector<std::pair<std::string, std::string>> list() const;  // name, description
 

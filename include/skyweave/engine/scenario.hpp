@@ -31,6 +31,7 @@ struct ScenarioConfig {
   std::string name;
   std::string description;
   std::string source_path;
+  std::string base_dir;  // folder of source_path with its '/' ("" for text): relative file names resolve here
   uint64_t seed = 1;
   std::optional<Duration> duration;  // none = run until stopped (or until every mission is done)
   bool stop_when_done = true;        // end once every agent has finished and every vehicle is disarmed

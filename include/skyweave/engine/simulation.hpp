@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -68,12 +69,16 @@ class MavObject;
 class Recorder;
 class WorkerPool;
 
-/// The scenario's network model with its settings checked (ConfigError naming the field otherwise).
+/// The scenario's network model with its settings checked (ConfigError naming the field otherwise); `out_dir`
+/// is the run folder models write traces to (net::ModelContext::run_dir).
 std::unique_ptr<net::NetworkModel> make_network_model(const ScenarioConfig& scenario, const net::NetworkRegistry& networks,
                                                       const RngStreams& streams, const std::string& out_dir);
-/// The vehicle's mission (null without one); unknown mission names and unused parameters are ConfigErrors.
-std::unique_ptr<agent::Agent> make_mission(const VehicleConfig& vehicle, const agent::MissionRegistry& missions);
+/// The vehicle's mission (null without one); unknown mission names and unread parameters are ConfigErrors.
+/// Relative file parameters resolve against the scenario's folder (agent::MissionSetup::scenario_dir).
+std::unique_ptr<agent::Agent> make_mission(const ScenarioConfig& scenario, const VehicleConfig& vehicle,
+                                           const agent::MissionRegistry& missions);
 /// Everything `Simulation` checks before it flies, without flying or writing anything (`skyweave validate`).
+/// Reads `scenario` only: each check brings its own KeyUse, so the same scenario can then be run.
 void check_scenario(const ScenarioConfig& scenario, const agent::MissionRegistry& missions,
                     const net::NetworkRegistry& networks);
 
@@ -105,8 +110,24 @@ class Simulation {
   void add_live_link(LiveLink* link) { live_links_.push_back(link); }
 
  private:
+  // construction
+  void add_vehicle(const VehicleConfig& vehicle, const agent::MissionRegistry& missions);
+  void register_nodes();
+  uint64_t queue_packet(MavId src, MavId dst, std::span<const uint8_t> payload);
+
+  // the tick's phases, in the order step() runs them (numbers as in the pipeline above)
+  void deliver_phase(SimTime t);    // 1
+  void agent_phase(SimTime t);      // 2, then the live links
+  void autopilot_phase(SimTime t);  // 3
+  void network_phase();             // 4
+  void record_phase(SimTime t);     // 5
+  void record_packets();
+  void record_events(SimTime t);
+  void record_telemetry(SimTime t);
+
   bool finished_condition() const;
   void write_traffic_counters();
+  void write_summary(double wall_seconds);
 
   ScenarioConfig scenario_;
   RunOptions options_;

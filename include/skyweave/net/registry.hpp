@@ -13,11 +13,15 @@
 
 namespace skyweave::net {
 
-/// What a model factory gets: the `network:` settings (YAML keys flattened with dots) and the scenario's RNG
-/// streams. Both are borrowed for the duration of the factory call only; models copy what they keep.
+/// What a model factory gets: the `network:` settings (YAML keys flattened with dots), the scenario's RNG
+/// streams and the facts the engine owns. Borrowed for the duration of the factory call only; models copy what
+/// they keep.
 struct ModelContext {
   const Settings& settings;
   const RngStreams& streams;
+  /// The run folder, where models that write traces put them (ns-3 pcap files); models that write no files
+  /// ignore it. Empty when no run folder exists (tests): such a model must then refuse to write.
+  std::string run_dir = {};
 };
 
 class NetworkRegistry {
@@ -36,8 +40,8 @@ class NetworkRegistry {
   std::map<std::string, Factory> factories_;
 };
 
-/// Adds "range" and "wifi". Each factory marks `model` as used and calls settings.reject_unused() at the end, so a
-/// misspelt key is an error.
+/// Adds "range" and "wifi". Each factory reads its settings through its own KeyUse (`model` included) and calls
+/// reject_unused() at the end, so a misspelt key is an error.
 void register_builtin_network_models(NetworkRegistry& registry);
 
 }  // namespace skyweave::net

@@ -36,8 +36,9 @@ std::string resolve(const std::string& file, const std::string& scenario_dir) {
 
 class FlyMission final : public Agent {
  public:
-  explicit FlyMission(const Settings& p)
-      : path_(resolve(p.require_string("file"), p.get_string("scenario_dir", ""))),
+  explicit FlyMission(const MissionSetup& setup) : FlyMission(setup.params, setup.scenario_dir) {}
+  FlyMission(const Settings& p, const std::string& scenario_dir)
+      : path_(resolve(p.require_string("file"), scenario_dir)),
         start_auto_(p.get_choice("start", "now", {"now", "auto"}) == "auto"),
         arm_timeout_(Duration::from_seconds(p.get_double_in("arm_timeout_s", 60.0, 0.0, 3600.0))) {
     try {
@@ -237,7 +238,7 @@ void register_fly_mission(MissionRegistry& r) {
         "Upload a QGroundControl .plan or QGC WPL .waypoints mission (`file`, relative to the scenario) and fly it "
         "in AUTO: start: now (GUIDED, arm, MISSION_START; default) or auto (wait for a ground station to switch to "
         "AUTO). Ends when the vehicle has landed and disarmed at the mission's end.",
-        [](const Settings& p) { return std::make_unique<FlyMission>(p); });
+        [](const MissionSetup& s) { return std::make_unique<FlyMission>(s); });
 }
 
 }  // namespace skyweave::agent

@@ -333,18 +333,21 @@ std::string source_dir() {
   return d ? d : ".";
 }
 
+// relative `file:` values resolve against the shipped scenarios folder, as for a scenario file there
 std::unique_ptr<Agent> make(const std::map<std::string, std::string>& params) {
   MissionRegistry registry;
   register_fly_mission(registry);
   Settings s("test mission params");
   for (const auto& [k, v] : params) s.set(k, v, "test.yaml:7");
-  auto agent = registry.create("fly-mission", s);
-  s.reject_unused();
+  KeyUse use;
+  const Settings view = s.tracked_by(use);
+  auto agent = registry.create("fly-mission", MissionSetup{view, source_dir() + "/scenarios", 1});
+  view.reject_unused();
   return agent;
 }
 
 std::unique_ptr<Agent> square(const std::string& file = "missions/square.plan") {
-  return make({{"file", file}, {"scenario_dir", source_dir() + "/scenarios"}});
+  return make({{"file", file}});
 }
 
 TEST(FlyMission, FliesTheSquarePlanToCompletion) {
@@ -374,7 +377,7 @@ TEST(FlyMission, ShippedScenarioParamsFly) {
   const YAML::Node root = YAML::LoadFile(source_dir() + "/scenarios/fly-mission.yaml");
   const YAML::Node v = root["vehicles"][0];
   ASSERT_EQ(v["mission"].as<std::string>(), "fly-mission");
-  std::map<std::string, std::string> params{{"scenario_dir", source_dir() + "/scenarios"}};
+  std::map<std::string, std::string> params{};
   for (const auto& kv : v["params"]) params[kv.first.as<std::string>()] = kv.second.as<std::string>();
   ScriptedCopter copter;
   FakeRuntime rt(make(params), copter);
@@ -394,7 +397,7 @@ TEST(FlyMission, RetriesArmingUntilTheAutopilotIsReady) {
 TEST(FlyMission, GivesUpArmingAfterArmTimeout) {
   ScriptedCopter copter;
   copter.arm_failures = 1000;
-  FakeRuntime rt(make({{"file", "missions/square.plan"}, {"scenario_dir", source_dir() + "/scenarios"},
+  FakeRuntime rt(make({{"file", "missions/square.plan"},
                        {"arm_timeout_s", "10"}}),
                  copter);
   rt.run(Duration::s(60));
@@ -436,7 +439,7 @@ TEST(FlyMission, DisarmBeforeTheEndIsAFailure) {
 
 TEST(FlyMission, StartAutoWaitsForAGroundStation) {
   ScriptedCopter copter;
-  FakeRuntime rt(make({{"file", "missions/square.plan"}, {"scenario_dir", source_dir() + "/scenarios"},
+  FakeRuntime rt(make({{"file", "missions/square.plan"},
                        {"start", "auto"}}),
                  copter);
   rt.run(Duration::s(20));
@@ -471,10 +474,18 @@ TEST(FlyMission, BadParametersAreConfigErrors) {
   }
   std::remove(path.c_str());
   try {
-    make({{"file", "missions/square.plan"}, {"scenario_dir", source_dir() + "/scenarios"}, {"start", "later"}});
+    make({{"file", "missions/square.plan"}, {"start", "later"}});
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("start"), std::string::npos) << e.what();
+  }
+  // the scenario folder is the engine's fact (MissionSetup), not a parameter a scenario can write
+  try {
+    make({{"file", "missions/square.plan"}, {"scenario_dir", "/elsewhere"}});
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'scenario_dir'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown field"), std::string::npos) << e.what();
   }
 }
 

@@ -183,11 +183,11 @@ class LinkSender final : public Agent {
 
 void register_link_probe(MissionRegistry& r) {
   r.add("link-receiver", "Node-to-node receiver: hovers at altitude_m, announces READY, lands when the sender says END",
-        [](const Settings& p) { return std::make_unique<LinkReceiver>(p); });
+        [](const MissionSetup& s) { return std::make_unique<LinkReceiver>(s.params); });
   r.add("link-sender",
         "Node-to-node sender: packets_per_stop probes of packet_bytes at rate_hz from each of `stops` stops "
         "step_east_m apart, to MAV `peer`",
-        [](const Settings& p) { return std::make_unique<LinkSender>(p); });
+        [](const MissionSetup& s) { return std::make_unique<LinkSender>(s.params); });
 }
 
 }  // namespace skyweave::agent

@@ -121,7 +121,7 @@ void register_relay_circle(MissionRegistry& r) {
   r.add("relay-circle",
         "End-to-end experiment: fly to a station, circle `laps` times at speed_m_s (radius_m), land; "
         "send_to > 0 sends packet_bytes at rate_hz to that MAV while circling",
-        [](const Settings& p) { return std::make_unique<RelayCircle>(p); });
+        [](const MissionSetup& s) { return std::make_unique<RelayCircle>(s.params); });
 }
 
 }  // namespace skyweave::agent

@@ -123,7 +123,7 @@ void register_takeoff_loiter_land(MissionRegistry& r) {
   r.add("takeoff-loiter-land",
         "The paper's mission: take off to altitude_m, fly east_m, loiter loiter_s while messaging MAV `notify` "
         "each second, land. wait_for_message: true starts it when another MAV is first heard.",
-        [](const Settings& p) { return std::make_unique<TakeoffLoiterLand>(p); });
+        [](const MissionSetup& s) { return std::make_unique<TakeoffLoiterLand>(s.params); });
 }
 
 }  // namespace skyweave::agent
