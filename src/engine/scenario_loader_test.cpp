@@ -134,5 +134,20 @@ TEST(ScenarioLoader, SigningKey) {
   EXPECT_FALSE(parse_signing_key_hex("0x" + hex.substr(2)));
 }
 
+// The scenario's folder is a typed field (handed to missions as MissionSetup::scenario_dir), never a key
+// mixed into the user's mission parameters; a text scenario has none.
+TEST(ScenarioLoader, ScenarioFolderIsAFieldNotAMissionParameter) {
+  const char* src = std::getenv("SKYWEAVE_SOURCE_DIR");
+  ASSERT_NE(src, nullptr);
+  const ScenarioConfig sc = load_scenario(std::string(src) + "/scenarios/fly-mission.yaml");
+  EXPECT_EQ(sc.base_dir, std::string(src) + "/scenarios/");
+  for (const VehicleConfig& v : sc.vehicles) {
+    EXPECT_FALSE(v.mission_params.has("scenario_dir")) << "vehicle " << v.id;
+    EXPECT_TRUE(v.mission_params.has("file")) << "vehicle " << v.id;
+  }
+  EXPECT_EQ(parse_scenario(kGood, "s.yaml").base_dir, "");
+  EXPECT_EQ(parse_scenario(kGood, "s.yaml").vehicles[1].mission_params.values().size(), 1u);  // wait_for_message
+}
+
 }  // namespace
 }  // namespace skyweave::engine

@@ -200,6 +200,32 @@ TEST_F(SimulationPhases, FlightEventsAreRecordedAtTheTickTheyHappenAndTelemetryA
   }
 }
 
+/// Records, at each exchange, the time and what vehicle 1's flight controller shows.
+class ProbeLink final : public LiveLink {
+ public:
+  explicit ProbeLink(Simulation& sim) : sim_(sim) {}
+  void exchange(SimTime now) override {
+    times.push_back(now);
+    modes.push_back(sim_.copter(1).truth().mode_name);
+  }
+  std::vector<SimTime> times;
+  std::vector<std::string> modes;
+
+ private:
+  Simulation& sim_;
+};
+
+TEST_F(SimulationPhases, LiveLinksExchangeAfterTheAgentsAndBeforeTheAutopilot) {
+  auto sim = start();
+  ProbeLink link(*sim);
+  sim->add_live_link(&link);
+  ASSERT_TRUE(sim->step());
+  ASSERT_TRUE(sim->step());
+  EXPECT_EQ(link.times, (std::vector<SimTime>{tick_time(1), tick_time(2)}));
+  // in tick 1 the agent's ALT_HOLD command is written but not yet executed by the autopilot phase
+  EXPECT_EQ(link.modes, (std::vector<std::string>{"STABILIZE", "ALT_HOLD"}));
+}
+
 TEST_F(SimulationPhases, CheckingAScenarioLeavesItRunnable) {
   // the scenario is read, never marked: validating first and then running sees the same unknown key
   const auto bad = parse_scenario("name: p\nnetwork: {model: range, rnage_m: 5}\nvehicles:\n  - count: 1\n", "p.yaml");
