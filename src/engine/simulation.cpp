@@ -150,7 +150,7 @@ Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegis
   core_->network_name = core_->network->name();
   for (const VehicleConfig& v : scenario_.vehicles) add_vehicle(v, missions);
   if (options_.threads > 1 && core_->mavs.size() >= kParallelMinMavs) pool_ = std::make_unique<WorkerPool>(options_.threads);
-  register_nodes();
+  add_nodes_and_schedule_starts();
 }
 
 Simulation::~Simulation() = default;
@@ -172,7 +172,7 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
   c.mavs.push_back(std::move(mav));
 }
 
-void Simulation::register_nodes() {
+void Simulation::add_nodes_and_schedule_starts() {
   for (auto& m : core_->mavs) {
     net::NodeState s;
     s.position_ned_m = m->position_scenario_ned();

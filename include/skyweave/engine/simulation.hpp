@@ -112,7 +112,7 @@ class Simulation {
  private:
   // construction
   void add_vehicle(const VehicleConfig& vehicle, const agent::MissionRegistry& missions);
-  void register_nodes();
+  void add_nodes_and_schedule_starts();  // each vehicle's network node and agent start event, in id order
   uint64_t queue_packet(MavId src, MavId dst, std::span<const uint8_t> payload);
 
   // the tick's phases, in the order step() runs them (numbers as in the pipeline above)
