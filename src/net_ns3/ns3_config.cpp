@@ -98,39 +98,41 @@ static void parse_lrwpan(const Settings& s, Ns3Config& c) {
 
 double lrwpan_centre_frequency_hz(int channel) { return (2405.0 + 5.0 * (channel - 11)) * 1e6; }
 
-Ns3Config parse_ns3_config(const Settings& settings) {
-  KeyUse use;  // this parse is the settings' one validation pass
-  const Settings s = settings.tracked_by(use);
-  Ns3Config c;
-  (void)s.get_string("model", "");  // the registry's key; harmless when absent
+namespace {
+
+void parse_radio(const Settings& s, Ns3Config& c) {
   const std::string radio = s.get_choice("radio", "wifi", {"wifi", "802.15.4"});
   c.radio = radio == "802.15.4" ? Ns3Radio::LrWpan : Ns3Radio::Wifi;
-  const bool wifi = c.radio == Ns3Radio::Wifi;
-  if (wifi) {
+  if (c.radio == Ns3Radio::Wifi) {
     c.wifi_mode = dsss_mode(s);
     c.preamble_detection = s.get_bool("preamble_detection", true);
     if (s.has("channel")) s.fail("channel", "only for radio: 802.15.4");
   } else {
     parse_lrwpan(s, c);
   }
+}
 
+/// Returns the `propagation` key's value (its model's own keys are read later, in add_typed_defaults).
+std::string parse_propagation(const Settings& s, Ns3Config& c) {
   const std::string prop = s.get_choice("propagation", "log-distance", {"log-distance", "friis", "fixed"});
   c.propagation = prop == "friis" ? Ns3Propagation::Friis : Ns3Propagation::LogDistance;
   if (prop == "fixed" && !s.has("fixed_rss_dbm")) s.fail("propagation", "'fixed' needs fixed_rss_dbm");
   if (s.has("fixed_rss_dbm")) c.propagation = Ns3Propagation::Fixed;
+  return prop;
+}
 
+void parse_routing_and_arp(const Settings& s, Ns3Config& c) {
+  const bool wifi = c.radio == Ns3Radio::Wifi;
   const std::string routing = wifi ? s.get_choice("routing", "none", {"none", "olsr", "aodv", "dsdv"}) : "none";
   if (routing == "olsr") c.routing = Ns3Routing::Olsr;
   if (routing == "aodv") c.routing = Ns3Routing::Aodv;
   if (routing == "dsdv") c.routing = Ns3Routing::Dsdv;
-
   const std::string arp = wifi ? s.get_choice("arp", "auto", {"auto", "static", "dynamic"}) : "static";
   c.static_arp = arp == "static" || (arp == "auto" && c.routing == Ns3Routing::None);
-  c.pcap = s.get_bool("pcap", false);
-  c.loss_timeout_s = s.get_double_in("loss_timeout_s", 30.0, 0.001, 1e6);
-  c.tx_jitter_s = s.get_double_in("tx_jitter_s", 0.0, 0.0, 1.0);
-  reject_unsupported(s);
+}
 
+void add_typed_defaults(const Settings& s, const std::string& prop, Ns3Config& c) {
+  const bool wifi = c.radio == Ns3Radio::Wifi;
   for (const auto& t : kTypedAttributes) {
     // propagation keys of another model stay unread, so reject_unused() reports them
     if (!s.has(t.key) || (t.propagation[0] != '\0' && prop != t.propagation)) continue;
@@ -144,6 +146,10 @@ Ns3Config parse_ns3_config(const Settings& settings) {
   if (!wifi && c.propagation == Ns3Propagation::Friis && !s.has("frequency_hz"))
     c.defaults.push_back({"ns3::FriisPropagationLossModel::Frequency",
                           format_double(lrwpan_centre_frequency_hz(c.lrwpan_channel)), "channel", true});
+}
+
+/// `attributes.<ns3::Type::Attribute>` keys, after the typed ones (which they may not repeat).
+void add_attribute_defaults(const Settings& s, Ns3Config& c) {
   const size_t typed_count = c.defaults.size();
   for (const auto& [name, value] : s.subtree("attributes")) {
     const std::string key = "attributes." + name;
@@ -153,6 +159,24 @@ Ns3Config parse_ns3_config(const Settings& settings) {
       if (c.defaults[i].name == name) s.fail(key, "also set by '" + c.defaults[i].key + "': set only one");
     c.defaults.push_back({name, value.text, key, false});
   }
+}
+
+}  // namespace
+
+Ns3Config parse_ns3_config(const Settings& settings) {
+  KeyUse use;  // this parse is the settings' one validation pass
+  const Settings s = settings.tracked_by(use);
+  Ns3Config c;
+  (void)s.get_string("model", "");  // the registry's key; harmless when absent
+  parse_radio(s, c);
+  const std::string prop = parse_propagation(s, c);
+  parse_routing_and_arp(s, c);
+  c.pcap = s.get_bool("pcap", false);
+  c.loss_timeout_s = s.get_double_in("loss_timeout_s", 30.0, 0.001, 1e6);
+  c.tx_jitter_s = s.get_double_in("tx_jitter_s", 0.0, 0.0, 1.0);
+  reject_unsupported(s);
+  add_typed_defaults(s, prop, c);
+  add_attribute_defaults(s, c);
   s.reject_unused();
   return c;
 }
