@@ -67,21 +67,22 @@ void Copter::Impl::send_statustexts() {
 }
 
 void Copter::Impl::send_notices() {
-  const VehicleNotices notices = vehicle.take_notices();
-  for (uint16_t seq : notices.reached_items) {
-    mavlink::MissionItemReached r;
-    r.seq = seq;
-    channels.broadcast(r);
+  const bool guided_arrived = guided.take_arrival();  // drained every step, so a stale arrival is never reported
+  if (vehicle.has_notices()) {
+    const VehicleNotices notices = vehicle.take_notices();
+    for (uint16_t seq : notices.reached_items) broadcast_item_reached(seq);
+    if (notices.mission_current_changed) {
+      channels.for_each([this](Channel& ch) { telemetry.send_now(ch, mavlink::MissionCurrent::kId); });
+    }
+    if (notices.home_changed) telemetry.queue_everywhere(mavlink::HomePosition::kId);
   }
-  if (notices.mission_current_changed) {
-    channels.for_each([this](Channel& ch) { telemetry.send_now(ch, mavlink::MissionCurrent::kId); });
-  }
-  if (notices.home_changed) telemetry.queue_everywhere(mavlink::HomePosition::kId);
-  if (guided.take_arrival()) {
-    mavlink::MissionItemReached r;
-    r.seq = 0;
-    channels.broadcast(r);
-  }
+  if (guided_arrived) broadcast_item_reached(0);  // GUIDED reports its arrival as item 0, as ArduCopter does
+}
+
+void Copter::Impl::broadcast_item_reached(uint16_t seq) {
+  mavlink::MissionItemReached r;
+  r.seq = seq;
+  channels.broadcast(r);
 }
 
 void Copter::Impl::send_outputs(SimTime now) {

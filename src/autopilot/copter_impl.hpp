@@ -47,6 +47,7 @@ struct Copter::Impl {
   void receive_frames();
   void send_statustexts();
   void send_notices();
+  void broadcast_item_reached(uint16_t seq);
   void send_outputs(SimTime now);
   void update_truth();
 };

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mode_lookup.hpp"
+#include "skyweave/core/assert.hpp"
 #include "modes/modes.hpp"
 
 namespace skyweave::autopilot {
@@ -26,6 +27,12 @@ constexpr uint16_t kDoReposition = 192;
 
 constexpr double kPi = 3.14159265358979323846;
 
+ModeGuided& require_guided(Vehicle& v) {
+  ModeGuided* guided = find_mode_as<ModeGuided>(v, ModeNumber::Guided);
+  SKYWEAVE_ASSERT(guided != nullptr, "every copter has a GUIDED mode");
+  return *guided;
+}
+
 // Altitude above home for a global frame (0/5 AMSL, 3/6 relative, 10/11 terrain = relative over flat ground).
 bool global_alt_above_home(const Vehicle& v, uint8_t frame, double alt_m, double& out) {
   switch (frame) {
@@ -41,7 +48,8 @@ bool global_alt_above_home(const Vehicle& v, uint8_t frame, double alt_m, double
 
 }  // namespace
 
-GuidedTargets::GuidedTargets(Vehicle& vehicle, MessageRouter& router, CommandService& commands) : vehicle_(vehicle) {
+GuidedTargets::GuidedTargets(Vehicle& vehicle, MessageRouter& router, CommandService& commands)
+    : vehicle_(vehicle), guided_(require_guided(vehicle)) {
   router.on_addressed<mavlink::SetPositionTargetGlobalInt>(
       [this](Channel&, const mavlink::Frame&, const mavlink::SetPositionTargetGlobalInt& m) {
         set_position_target_global(m);
@@ -59,8 +67,7 @@ GuidedTargets::GuidedTargets(Vehicle& vehicle, MessageRouter& router, CommandSer
 
 bool GuidedTargets::take_arrival() {
   // take_arrival() runs every step so an arrival flagged before a mode change is not reported later
-  ModeGuided* guided = find_mode_as<ModeGuided>(vehicle_, ModeNumber::Guided);
-  return guided != nullptr && guided->take_arrival() && &vehicle_.mode() == guided;
+  return guided_.take_arrival() && &vehicle_.mode() == &guided_;
 }
 
 void GuidedTargets::set_position_target_global(const mavlink::SetPositionTargetGlobalInt& m) {

@@ -9,6 +9,7 @@
 namespace skyweave::autopilot {
 
 class Vehicle;
+class ModeGuided;
 
 class GuidedTargets {
  public:
@@ -26,6 +27,7 @@ class GuidedTargets {
   MavResult condition_yaw(const CommandRequest& cmd);
 
   Vehicle& vehicle_;
+  ModeGuided& guided_;  // the vehicle's GUIDED mode, looked up once in its mode table
 };
 
 }  // namespace skyweave::autopilot

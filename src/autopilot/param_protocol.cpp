@@ -42,7 +42,10 @@ void ParamProtocol::request_list(Channel& ch) {
     mavlink::set_string(t.text, line);
     ch.send(t);
   }
-  if (Download* d = downloads_.find(ch.id)) *d = Download{true, 0};
+  if (Download* d = downloads_.find(ch.id)) {
+    if (!d->active) ++active_downloads_;
+    *d = Download{true, 0};
+  }
 }
 
 void ParamProtocol::request_read(Channel& ch, const mavlink::ParamRequestRead& m) const {
@@ -72,12 +75,16 @@ void ParamProtocol::set(const mavlink::ParamSet& m) {
 }
 
 void ParamProtocol::pump() {
+  if (active_downloads_ == 0) return;
   const size_t n = vehicle_.params().count();
   downloads_.for_each([&](int id, Download& d) {
     Channel* ch = channels_.find(id);
     if (!d.active || ch == nullptr) return;
     for (size_t k = 0; k < kParamsPerStep && d.next < n; ++k) ch->send(param_value(d.next++, false));
-    if (d.next >= n) d.active = false;
+    if (d.next >= n) {
+      d.active = false;
+      --active_downloads_;
+    }
   });
 }
 

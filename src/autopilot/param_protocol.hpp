@@ -23,7 +23,10 @@ class ParamProtocol {
   using OnSet = std::function<void(const std::string& name, double value)>;
   void on_set(OnSet fn) { on_set_ = std::move(fn); }
   void open(int channel_id) { downloads_.open(channel_id); }
-  void close(int channel_id) { downloads_.close(channel_id); }
+  void close(int channel_id) {
+    if (const Download* d = downloads_.find(channel_id); d != nullptr && d->active) --active_downloads_;
+    downloads_.close(channel_id);
+  }
   /// Sends the next PARAM_VALUEs of every list download in progress (once per step).
   void pump();
 
@@ -41,6 +44,7 @@ class ParamProtocol {
   Vehicle& vehicle_;
   ChannelSet& channels_;
   PerChannel<Download> downloads_;
+  size_t active_downloads_ = 0;  // so pump() costs nothing per step while no list download is under way
   OnSet on_set_;
 };
 

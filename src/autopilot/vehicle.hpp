@@ -129,6 +129,9 @@ class Vehicle {
   void note_mission_current_changed() { notices_.mission_current_changed = true; }
   void note_home_changed() { notices_.home_changed = true; }
   VehicleNotices take_notices() { return std::exchange(notices_, VehicleNotices{}); }
+  bool has_notices() const {
+    return !notices_.reached_items.empty() || notices_.mission_current_changed || notices_.home_changed;
+  }
 
   // --- position helpers ---
   const LocalFrame& frame() const { return frame_; }
