@@ -14,4 +14,9 @@ skyweave_add_component(autopilot
   TESTS
     dynamics/quad_dynamics_test.cpp control/shaping_test.cpp control/control_stack_test.cpp
     copter_test.cpp modes_test.cpp param_protocol_test.cpp mission_test.cpp commands_failsafe_test.cpp
-    link_signing_test.cpp message_fuzz_test.cpp)
+    link_signing_test.cpp message_fuzz_test.cpp
+    control/pid_test.cpp
+    control/motors_test.cpp
+    control/attitude_controller_test.cpp
+    control/position_controller_test.cpp
+    land_detector_test.cpp)

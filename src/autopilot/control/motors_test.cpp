@@ -1,0 +1,205 @@
+// Motor output stage: spool state machine and its MOT_SPOOL_TIME timing, "+" mixing, saturation flags, disarmed
+// output (ArduPilot AP_MotorsMulticopter / AP_MotorsMatrix behaviour).
+#include "control/motors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace skyweave::autopilot {
+namespace {
+
+// 0.0625 s steps with MOT_SPOOL_TIME 0.5 s: every ramp takes exactly 8 steps (binary-exact fractions)
+constexpr double kDt = 0.0625;
+constexpr int kRampSteps = 8;
+constexpr int kRight = 0, kLeft = 1, kFront = 2, kBack = 3;
+
+bool all_limits(const MotorLimits& l) { return l.roll_pitch && l.yaw && l.throttle_lower && l.throttle_upper; }
+
+/// Armed motors run to ThrottleUnlimited.
+Motors spooled_motors() {
+  Motors m;
+  m.set_armed(true);
+  m.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+  for (int i = 0; i < 3 * kRampSteps; ++i) m.output(kDt);
+  EXPECT_EQ(m.spool_state(), SpoolState::ThrottleUnlimited);
+  return m;
+}
+
+TEST(Motors, DisarmedOutputIsZeroWithEveryLimitSet) {
+  Motors m;
+  m.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+  m.set_throttle(0.8);
+  for (int i = 0; i < 20; ++i) {
+    const MotorCommands c = m.output(kDt);
+    for (double pwm : c.pwm) EXPECT_EQ(pwm, 0.0);
+  }
+  EXPECT_EQ(m.spool_state(), SpoolState::ShutDown);
+  EXPECT_EQ(m.throttle_out(), 0.0);
+  EXPECT_TRUE(all_limits(m.limits()));
+}
+
+TEST(Motors, GroundIdleRampsToSpinArmInSpoolTime) {
+  Motors m;
+  m.set_armed(true);
+  m.set_desired_spool(DesiredSpool::GroundIdle);
+  // first output leaves ShutDown with the motors still stopped
+  EXPECT_EQ(m.output(kDt).pwm[0], 0.0);
+  EXPECT_EQ(m.spool_state(), SpoolState::GroundIdle);
+  for (int i = 1; i <= kRampSteps; ++i) {
+    const MotorCommands c = m.output(kDt);
+    for (double pwm : c.pwm) EXPECT_DOUBLE_EQ(pwm, m.params().spin_arm * i / kRampSteps);
+  }
+  EXPECT_EQ(m.spool_state(), SpoolState::GroundIdle);
+  EXPECT_TRUE(all_limits(m.limits()));
+  EXPECT_EQ(m.throttle_out(), 0.0);
+}
+
+TEST(Motors, SpoolUpTakesSpoolTimeAndLimitsThrottleMeanwhile) {
+  Motors m;
+  m.set_armed(true);
+  m.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+  m.set_throttle(1.0);
+  m.output(kDt);  // ShutDown -> GroundIdle
+  for (int i = 0; i < kRampSteps - 1; ++i) {
+    m.output(kDt);
+    EXPECT_EQ(m.spool_state(), SpoolState::GroundIdle) << i;
+  }
+  m.output(kDt);  // spin_arm reached
+  EXPECT_EQ(m.spool_state(), SpoolState::SpoolingUp);
+  double last = 0.0;
+  for (int i = 1; i < kRampSteps; ++i) {
+    m.output(kDt);
+    EXPECT_EQ(m.spool_state(), SpoolState::SpoolingUp);
+    // full throttle is held to the growing authority and flagged as the upper limit
+    EXPECT_TRUE(m.limits().throttle_upper);
+    EXPECT_DOUBLE_EQ(m.throttle_out(), static_cast<double>(i) / kRampSteps);
+    EXPECT_GT(m.throttle_out(), last);
+    last = m.throttle_out();
+  }
+  m.output(kDt);
+  EXPECT_EQ(m.spool_state(), SpoolState::ThrottleUnlimited);
+}
+
+TEST(Motors, SpoolDownReturnsToGroundIdleThenShutDown) {
+  Motors m = spooled_motors();
+  m.set_desired_spool(DesiredSpool::GroundIdle);
+  m.output(kDt);
+  EXPECT_EQ(m.spool_state(), SpoolState::SpoolingDown);
+  for (int i = 0; i < kRampSteps - 1; ++i) m.output(kDt);
+  EXPECT_EQ(m.spool_state(), SpoolState::SpoolingDown);
+  m.output(kDt);
+  EXPECT_EQ(m.spool_state(), SpoolState::GroundIdle);
+  // a ShutDown demand winds the idle spin down over the spool time before stopping
+  m.set_desired_spool(DesiredSpool::ShutDown);
+  for (int i = 0; i < kRampSteps - 1; ++i) m.output(kDt);
+  EXPECT_EQ(m.spool_state(), SpoolState::GroundIdle);
+  m.output(kDt);
+  EXPECT_EQ(m.spool_state(), SpoolState::ShutDown);
+}
+
+TEST(Motors, SpoolingDownReversesOnNewDemand) {
+  Motors m = spooled_motors();
+  m.set_desired_spool(DesiredSpool::GroundIdle);
+  m.output(kDt);
+  m.output(kDt);
+  ASSERT_EQ(m.spool_state(), SpoolState::SpoolingDown);
+  m.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+  m.output(kDt);
+  EXPECT_EQ(m.spool_state(), SpoolState::SpoolingUp);
+}
+
+TEST(Motors, DisarmStopsImmediately) {
+  Motors m = spooled_motors();
+  m.set_throttle(0.5);
+  m.set_armed(false);
+  EXPECT_EQ(m.spool_state(), SpoolState::ShutDown);
+  EXPECT_EQ(m.desired_spool(), DesiredSpool::ShutDown);
+  for (double pwm : m.output(kDt).pwm) EXPECT_EQ(pwm, 0.0);
+}
+
+TEST(Motors, EvenThrottleGivesEqualOutputsInRange) {
+  Motors m = spooled_motors();
+  m.set_throttle(0.4);
+  const MotorCommands c = m.output(kDt);
+  const double expected = m.params().spin_min + (m.params().spin_max - m.params().spin_min) * m.thrust_to_command(0.4);
+  for (double pwm : c.pwm) EXPECT_DOUBLE_EQ(pwm, expected);
+  EXPECT_DOUBLE_EQ(m.throttle_out(), 0.4);
+  EXPECT_FALSE(m.limits().throttle_lower || m.limits().throttle_upper || m.limits().roll_pitch || m.limits().yaw);
+}
+
+TEST(Motors, MixingSpeedsUpTheRightMotors) {
+  Motors m = spooled_motors();
+  m.set_throttle(0.5);
+  m.set_roll_pitch_yaw(0.2, 0.0, 0.0);  // roll right: the left motor pushes harder
+  MotorCommands c = m.output(kDt);
+  EXPECT_GT(c.pwm[kLeft], c.pwm[kRight]);
+  EXPECT_DOUBLE_EQ(c.pwm[kFront], c.pwm[kBack]);
+  m.set_roll_pitch_yaw(0.0, 0.2, 0.0);  // pitch up: front motor harder
+  c = m.output(kDt);
+  EXPECT_GT(c.pwm[kFront], c.pwm[kBack]);
+  EXPECT_DOUBLE_EQ(c.pwm[kLeft], c.pwm[kRight]);
+  m.set_roll_pitch_yaw(0.0, 0.0, 0.2);  // yaw right: the counter-clockwise pair (right/left) harder
+  c = m.output(kDt);
+  EXPECT_GT(c.pwm[kRight], c.pwm[kFront]);
+  EXPECT_DOUBLE_EQ(c.pwm[kRight], c.pwm[kLeft]);
+  EXPECT_DOUBLE_EQ(c.pwm[kFront], c.pwm[kBack]);
+}
+
+TEST(Motors, ThrottleLimitsAreFlagged) {
+  Motors m = spooled_motors();
+  m.set_throttle(0.0);
+  m.output(kDt);
+  EXPECT_TRUE(m.limits().throttle_lower);
+  EXPECT_FALSE(m.limits().throttle_upper);
+  m.set_throttle(1.2);
+  const MotorCommands c = m.output(kDt);
+  EXPECT_TRUE(m.limits().throttle_upper);
+  EXPECT_FALSE(m.limits().throttle_lower);
+  for (double pwm : c.pwm) EXPECT_NEAR(pwm, m.params().spin_max, 1e-12);
+}
+
+TEST(Motors, AttitudeWinsOverThrottleAndOutputsStayInRange) {
+  Motors m = spooled_motors();
+  m.set_throttle(0.9);
+  m.set_roll_pitch_yaw(3.0, 0.0, 0.0);
+  const MotorCommands c = m.output(kDt);
+  EXPECT_TRUE(m.limits().roll_pitch);
+  EXPECT_TRUE(m.limits().throttle_upper);
+  EXPECT_LT(m.throttle_out(), 0.9);  // throttle was given up to keep the roll authority
+  for (double pwm : c.pwm) {
+    EXPECT_GE(pwm, m.params().spin_min - 1e-12);
+    EXPECT_LE(pwm, m.params().spin_max + 1e-12);
+  }
+  EXPECT_NEAR(c.pwm[kLeft], m.params().spin_max, 1e-12);
+  EXPECT_NEAR(c.pwm[kRight], m.params().spin_min, 1e-12);
+  EXPECT_DOUBLE_EQ(m.throttle_out(), 0.5);
+}
+
+TEST(Motors, YawIsCutToTheHeadroomLeft) {
+  Motors m = spooled_motors();
+  m.set_throttle(0.5);
+  m.set_roll_pitch_yaw(0.0, 0.0, 0.1);
+  m.output(kDt);
+  EXPECT_FALSE(m.limits().yaw);
+  m.set_roll_pitch_yaw(0.0, 0.0, 1.5);
+  m.output(kDt);
+  EXPECT_TRUE(m.limits().yaw);
+  EXPECT_FALSE(m.limits().roll_pitch);
+}
+
+TEST(Motors, ThrustToCommandInvertsTheExpoCurve) {
+  Motors m;
+  const double e = m.params().thrust_expo;
+  for (double t : {0.0, 0.1, 0.39, 0.7, 1.0}) {
+    const double c = m.thrust_to_command(t);
+    EXPECT_NEAR((1.0 - e) * c + e * c * c, t, 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(m.thrust_to_command(2.0), 1.0);
+  EXPECT_DOUBLE_EQ(m.thrust_to_command(-1.0), 0.0);
+  m.params().thrust_expo = 0.0;
+  EXPECT_DOUBLE_EQ(m.thrust_to_command(0.3), 0.3);
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot

@@ -1,0 +1,141 @@
+// PID terms, integrator limit and anti-windup, filters and reset (ArduPilot AC_PID semantics).
+#include "control/pid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace skyweave::autopilot {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+PidGains gains(double kp, double ki, double kd, double imax = 10.0) {
+  PidGains g;
+  g.kp = kp;
+  g.ki = ki;
+  g.kd = kd;
+  g.imax = imax;
+  return g;
+}
+
+TEST(Pid, ProportionalTermIsKpTimesError) {
+  Pid pid(gains(2.0, 0.0, 0.0));
+  EXPECT_DOUBLE_EQ(pid.update(5.0, 2.0, 0.01), 6.0);
+  EXPECT_DOUBLE_EQ(pid.update(2.0, 5.0, 0.01), -6.0);
+}
+
+TEST(Pid, FeedForwardScalesTheTargetNotTheError) {
+  PidGains g;
+  g.kff = 0.5;
+  Pid pid(g);
+  EXPECT_DOUBLE_EQ(pid.update(4.0, 4.0, 0.01), 2.0);
+  EXPECT_DOUBLE_EQ(pid.update(4.0, 100.0, 0.01), 2.0);
+}
+
+TEST(Pid, IntegratorAccumulatesKiErrorDt) {
+  Pid pid(gains(0.0, 2.0, 0.0));
+  // 0.25 s steps are exact in binary: each step adds 1.5 * 2 * 0.25 = 0.75
+  for (int i = 1; i <= 4; ++i) {
+    const double out = pid.update(1.5, 0.0, 0.25);
+    EXPECT_DOUBLE_EQ(pid.integrator(), 0.75 * i);
+    EXPECT_DOUBLE_EQ(out, 0.75 * i);
+  }
+  // a negative error integrates back down
+  pid.update(0.0, 1.5, 0.25);
+  EXPECT_DOUBLE_EQ(pid.integrator(), 2.25);
+}
+
+TEST(Pid, IntegratorIsHeldWithinImaxBothWays) {
+  Pid pid(gains(0.0, 1.0, 0.0, 0.5));
+  for (int i = 0; i < 100; ++i) pid.update(10.0, 0.0, 0.1);
+  EXPECT_DOUBLE_EQ(pid.integrator(), 0.5);
+  for (int i = 0; i < 100; ++i) pid.update(-10.0, 0.0, 0.1);
+  EXPECT_DOUBLE_EQ(pid.integrator(), -0.5);
+  pid.set_integrator(7.0);
+  EXPECT_DOUBLE_EQ(pid.integrator(), 0.5);
+}
+
+TEST(Pid, LimitFreezesWindUpButLetsTheIntegratorUnwind) {
+  Pid pid(gains(0.0, 1.0, 0.0));
+  pid.set_integrator(0.3);
+  // saturated: an error that would grow the integrator further is ignored
+  for (int i = 0; i < 10; ++i) pid.update(1.0, 0.0, 0.1, true);
+  EXPECT_DOUBLE_EQ(pid.integrator(), 0.3);
+  // an error towards zero still unwinds it
+  pid.update(-1.0, 0.0, 0.1, true);
+  EXPECT_NEAR(pid.integrator(), 0.2, 1e-12);
+  // without the limit the same error grows it again
+  pid.update(1.0, 0.0, 0.1, false);
+  EXPECT_NEAR(pid.integrator(), 0.3, 1e-12);
+}
+
+TEST(Pid, ZeroKiClearsTheIntegrator) {
+  Pid pid(gains(1.0, 0.0, 0.0));
+  pid.set_integrator(0.4);
+  EXPECT_DOUBLE_EQ(pid.update(1.0, 0.0, 0.1), 1.0);
+  EXPECT_DOUBLE_EQ(pid.integrator(), 0.0);
+}
+
+TEST(Pid, DerivativeIsRateOfErrorChangeAndNoKickOnFirstStep) {
+  Pid pid(gains(0.0, 0.0, 0.5));
+  // the first step after construction only initialises the filters: no derivative kick
+  EXPECT_DOUBLE_EQ(pid.update(3.0, 0.0, 0.25), 0.0);
+  // error 3 -> 4 over 0.25 s: 4 /s, times kd
+  EXPECT_DOUBLE_EQ(pid.update(4.0, 0.0, 0.25), 0.5 * 4.0);
+  // error steady: derivative back to zero (unfiltered)
+  EXPECT_DOUBLE_EQ(pid.update(4.0, 0.0, 0.25), 0.0);
+}
+
+TEST(Pid, DerivativeFilterIsFirstOrderLowPass) {
+  const double dt = 0.01, cutoff_hz = 5.0;
+  const double alpha = dt / (dt + 1.0 / (kTwoPi * cutoff_hz));
+  PidGains g = gains(0.0, 0.0, 1.0);
+  g.filt_d_hz = cutoff_hz;
+  Pid pid(g);
+  pid.update(0.0, 0.0, dt);
+  const double raw_d = 1.0 / dt;  // error steps by 1 in one period
+  const double first = pid.update(1.0, 0.0, dt);
+  EXPECT_NEAR(first, alpha * raw_d, 1e-9);
+  EXPECT_LT(first, raw_d);
+  // error held: the filtered derivative decays geometrically by (1 - alpha)
+  const double second = pid.update(1.0, 0.0, dt);
+  EXPECT_NEAR(second, first * (1.0 - alpha), 1e-9);
+}
+
+TEST(Pid, ErrorFilterSmoothsSteps) {
+  const double dt = 0.01, cutoff_hz = 2.0;
+  const double alpha = dt / (dt + 1.0 / (kTwoPi * cutoff_hz));
+  PidGains g = gains(1.0, 0.0, 0.0);
+  g.filt_error_hz = cutoff_hz;
+  Pid pid(g);
+  // first step takes the raw error; later steps move towards it by alpha
+  EXPECT_DOUBLE_EQ(pid.update(0.0, 0.0, dt), 0.0);
+  EXPECT_NEAR(pid.update(1.0, 0.0, dt), alpha, 1e-12);
+  double out = 0.0;
+  for (int i = 0; i < 1000; ++i) out = pid.update(1.0, 0.0, dt);
+  EXPECT_NEAR(out, 1.0, 1e-6);
+}
+
+TEST(Pid, ResetClearsIntegratorAndRestartsFilters) {
+  PidGains g = gains(0.0, 1.0, 1.0);
+  Pid pid(g);
+  pid.update(1.0, 0.0, 0.1);
+  pid.update(1.0, 0.0, 0.1);
+  ASSERT_GT(pid.integrator(), 0.0);
+  pid.reset();
+  EXPECT_DOUBLE_EQ(pid.integrator(), 0.0);
+  // a big error jump right after reset gives no derivative kick; only the new integral
+  EXPECT_NEAR(pid.update(50.0, 0.0, 0.1), 5.0, 1e-12);
+}
+
+TEST(Pid, NonPositiveDtDoesNotIntegrate) {
+  Pid pid(gains(1.0, 1.0, 1.0));
+  EXPECT_DOUBLE_EQ(pid.update(2.0, 0.0, 0.0), 2.0);
+  EXPECT_DOUBLE_EQ(pid.integrator(), 0.0);
+  EXPECT_TRUE(std::isfinite(pid.update(3.0, 0.0, -1.0)));
+  EXPECT_DOUBLE_EQ(pid.integrator(), 0.0);
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot

@@ -1,0 +1,207 @@
+// Position controller (AC_PosControl shape): limit clamping, jerk/accel/speed-limited target shaping, lean
+// direction and ANGLE_MAX bound, throttle around hover, integrator hand-over and freeze, stopping points.
+#include "control/position_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace skyweave::autopilot {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kG = 9.80665;
+constexpr double kDt = 0.0025;  // 400 Hz
+constexpr int kSteps1s = 400;
+constexpr double kHover = 0.39;
+
+QuadState state_at(const Vec3& ned_m, double yaw_rad = 0.0) {
+  QuadState s;
+  s.position_ned_m = ned_m;
+  s.attitude = quaternion_from_euler(0.0, 0.0, yaw_rad);
+  return s;
+}
+
+PositionController controller_at(const QuadState& s) {
+  PositionController p;
+  p.set_max_speed_accel_xy(4.0, 2.0);
+  p.set_max_speed_accel_z(1.5, 2.5, 1.0);
+  p.init_xy(s, 0.0, 0.0);
+  p.init_z(s, kHover, kHover);
+  return p;
+}
+
+TEST(PositionController, LimitsAreClampedToUsableRanges) {
+  PositionController p;
+  p.set_max_speed_accel_xy(5.0, 100.0);
+  EXPECT_DOUBLE_EQ(p.max_speed_xy(), 5.0);
+  // never more horizontal acceleration than g tan(ANGLE_MAX) can give
+  EXPECT_NEAR(p.max_accel_xy(), kG * std::tan(30.0 * kPi / 180.0), 1e-12);
+  p.set_max_speed_accel_xy(0.0, 0.0);
+  EXPECT_DOUBLE_EQ(p.max_speed_xy(), 0.1);
+  EXPECT_DOUBLE_EQ(p.max_accel_xy(), 0.1);
+  p.set_max_speed_accel_z(-3.0, -2.0, 0.0);
+  EXPECT_DOUBLE_EQ(p.max_speed_down(), 3.0);
+  EXPECT_DOUBLE_EQ(p.max_speed_up(), 2.0);
+  EXPECT_DOUBLE_EQ(p.max_accel_z(), 0.1);
+  p.set_max_speed_accel_z(0.0, 0.0, 1.0);
+  EXPECT_DOUBLE_EQ(p.max_speed_down(), 0.05);
+  EXPECT_DOUBLE_EQ(p.max_speed_up(), 0.05);
+}
+
+TEST(PositionController, InitStartsFromTheCurrentState) {
+  QuadState s = state_at(Vec3(3.0, -4.0, -6.0));
+  s.velocity_ned_m_s = Vec3(1.0, 0.5, -0.25);
+  const PositionController p = controller_at(s);
+  EXPECT_TRUE(p.xy_active());
+  EXPECT_DOUBLE_EQ(p.pos_target_xy().x(), 3.0);
+  EXPECT_DOUBLE_EQ(p.pos_target_xy().y(), -4.0);
+  EXPECT_DOUBLE_EQ(p.vel_desired_xy().x(), 1.0);
+  EXPECT_DOUBLE_EQ(p.pos_target_z(), 6.0);
+  EXPECT_DOUBLE_EQ(p.vel_desired_z(), 0.25);
+}
+
+TEST(PositionController, HorizontalMoveRespectsSpeedAndAccelWithoutOvershoot) {
+  const QuadState s = state_at(Vec3::Zero());
+  PositionController p = controller_at(s);
+  const Vec2 goal(60.0, 0.0);
+  Vec2 prev_vel = p.vel_desired_xy();
+  double peak_speed = 0.0, peak_accel = 0.0, max_x = 0.0;
+  for (int i = 0; i < 40 * kSteps1s; ++i) {
+    p.input_pos_xy(goal, kDt);
+    peak_speed = std::max(peak_speed, p.vel_desired_xy().norm());
+    peak_accel = std::max(peak_accel, (p.vel_desired_xy() - prev_vel).norm() / kDt);
+    max_x = std::max(max_x, p.pos_target_xy().x());
+    prev_vel = p.vel_desired_xy();
+    EXPECT_NEAR(p.pos_target_xy().y(), 0.0, 1e-12);
+  }
+  EXPECT_LE(peak_speed, 4.0 + 1e-6);
+  EXPECT_GT(peak_speed, 3.9);  // it does cruise at the limit on a long leg
+  EXPECT_LE(peak_accel, 2.0 + 1e-3);
+  EXPECT_LE(max_x, goal.x() + 1e-3);
+  EXPECT_NEAR(p.pos_target_xy().x(), goal.x(), 1e-3);
+  EXPECT_NEAR(p.vel_desired_xy().norm(), 0.0, 1e-3);
+}
+
+TEST(PositionController, VelocityInputIsHeldToTheSpeedLimit) {
+  const QuadState s = state_at(Vec3::Zero());
+  PositionController p = controller_at(s);
+  for (int i = 0; i < 10 * kSteps1s; ++i) p.input_vel_accel_xy(Vec2(0.0, 20.0), Vec2::Zero(), kDt);
+  EXPECT_NEAR(p.vel_desired_xy().y(), 4.0, 1e-6);
+  EXPECT_NEAR(p.vel_desired_xy().x(), 0.0, 1e-12);
+  EXPECT_GT(p.pos_target_xy().y(), 20.0);  // the position target moves with it
+}
+
+TEST(PositionController, ClimbAndDescentRatesAreLimited) {
+  const QuadState s = state_at(Vec3(0.0, 0.0, -10.0));
+  PositionController p = controller_at(s);
+  for (int i = 0; i < 5 * kSteps1s; ++i) p.input_vel_z(10.0, kDt);
+  EXPECT_NEAR(p.vel_desired_z(), 2.5, 1e-6);
+  // from +2.5 to -1.5 m/s at 1 m/s^2 with the jerk ramps: settled within 10 s
+  for (int i = 0; i < 10 * kSteps1s; ++i) p.input_vel_z(-10.0, kDt);
+  EXPECT_NEAR(p.vel_desired_z(), -1.5, 1e-6);
+}
+
+TEST(PositionController, AltitudeTargetIsReachedWithinTheVerticalLimits) {
+  const QuadState s = state_at(Vec3(0.0, 0.0, -10.0));
+  PositionController p = controller_at(s);
+  double peak_up = 0.0, peak_down = 0.0, max_alt = 0.0;
+  for (int i = 0; i < 20 * kSteps1s; ++i) {
+    p.input_pos_vel_z(20.0, 0.0, kDt);
+    peak_up = std::max(peak_up, p.vel_desired_z());
+    max_alt = std::max(max_alt, p.pos_target_z());
+  }
+  EXPECT_NEAR(p.pos_target_z(), 20.0, 1e-3);
+  EXPECT_LE(max_alt, 20.0 + 1e-3);
+  EXPECT_LE(peak_up, 2.5 + 1e-6);
+  for (int i = 0; i < 20 * kSteps1s; ++i) {
+    p.input_pos_vel_z(5.0, 0.0, kDt);
+    peak_down = std::min(peak_down, p.vel_desired_z());
+  }
+  EXPECT_NEAR(p.pos_target_z(), 5.0, 1e-3);
+  EXPECT_GE(peak_down, -1.5 - 1e-6);
+}
+
+TEST(PositionController, LeansTowardsTheTargetForTheHeading) {
+  const QuadState at_target = state_at(Vec3::Zero());
+  PositionController p = controller_at(at_target);
+  // vehicle 5 m south of the target, facing north: nose down (negative pitch), no roll
+  Vec2 rp = p.update_xy(state_at(Vec3(-5.0, 0.0, 0.0)), 0.0, kDt);
+  EXPECT_LT(rp.y(), -0.01);
+  EXPECT_NEAR(rp.x(), 0.0, 1e-9);
+  // vehicle 5 m east of the target, facing north: roll left
+  p = controller_at(at_target);
+  rp = p.update_xy(state_at(Vec3(0.0, 5.0, 0.0)), 0.0, kDt);
+  EXPECT_LT(rp.x(), -0.01);
+  EXPECT_NEAR(rp.y(), 0.0, 1e-9);
+  // vehicle south of the target, facing east: the target is on the left
+  p = controller_at(at_target);
+  rp = p.update_xy(state_at(Vec3(-5.0, 0.0, 0.0), kPi / 2.0), kPi / 2.0, kDt);
+  EXPECT_LT(rp.x(), -0.01);
+  EXPECT_NEAR(rp.y(), 0.0, 1e-9);
+}
+
+TEST(PositionController, LeanNeverExceedsAngleMax) {
+  const QuadState at_target = state_at(Vec3::Zero());
+  const double lim = 30.0 * kPi / 180.0;
+  PositionController p = controller_at(at_target);
+  const QuadState far = state_at(Vec3(-1000.0, -1000.0, 0.0));
+  for (int i = 0; i < kSteps1s; ++i) {
+    const Vec2 rp = p.update_xy(far, 0.0, kDt);
+    // the NE acceleration is limited to g tan(ANGLE_MAX) as a vector
+    const double tilt = std::atan(std::hypot(std::tan(rp.x()) / std::cos(rp.y()), std::tan(rp.y())));
+    EXPECT_LE(tilt, lim + 1e-9);
+    EXPECT_LT(rp.y(), 0.0);
+    EXPECT_GT(rp.x(), 0.0);
+  }
+}
+
+TEST(PositionController, ThrottleIsHoverAtRestAndMovesTowardsTheTarget) {
+  const QuadState hover = state_at(Vec3(0.0, 0.0, -5.0));
+  PositionController p = controller_at(hover);
+  EXPECT_NEAR(p.update_z(hover, MotorLimits{}, kHover, kDt), kHover, 1e-12);
+  p = controller_at(hover);
+  EXPECT_GT(p.update_z(state_at(Vec3(0.0, 0.0, -3.0)), MotorLimits{}, kHover, kDt), kHover + 0.01);
+  p = controller_at(hover);
+  EXPECT_LT(p.update_z(state_at(Vec3(0.0, 0.0, -7.0)), MotorLimits{}, kHover, kDt), kHover - 0.01);
+}
+
+TEST(PositionController, InitZHandsTheThrottleToTheIntegrator) {
+  const QuadState hover = state_at(Vec3(0.0, 0.0, -5.0));
+  PositionController p;
+  p.init_z(hover, 0.5, kHover);
+  EXPECT_NEAR(p.update_z(hover, MotorLimits{}, kHover, kDt), 0.5, 1e-12);
+}
+
+TEST(PositionController, ThrottleLimitFreezesTheAccelIntegrator) {
+  const QuadState hover = state_at(Vec3(0.0, 0.0, -5.0));
+  const QuadState low = state_at(Vec3(0.0, 0.0, -3.0));
+  PositionController free_run = controller_at(hover), limited = controller_at(hover);
+  MotorLimits upper;
+  upper.throttle_upper = true;
+  double thr_free = 0.0, thr_limited = 0.0;
+  for (int i = 0; i < kSteps1s; ++i) {
+    thr_free = free_run.update_z(low, MotorLimits{}, kHover, kDt);
+    thr_limited = limited.update_z(low, upper, kHover, kDt);
+  }
+  EXPECT_GT(thr_free, thr_limited + 0.01);
+  EXPECT_GT(thr_limited, kHover);
+}
+
+TEST(PositionController, StoppingPointLiesAheadAlongTheVelocity) {
+  PositionController p;
+  p.set_max_speed_accel_xy(10.0, 2.5);
+  QuadState s = state_at(Vec3(1.0, 2.0, -5.0));
+  EXPECT_DOUBLE_EQ(p.stopping_point_xy(s).x(), 1.0);
+  EXPECT_DOUBLE_EQ(p.stopping_point_xy(s).y(), 2.0);
+  s.velocity_ned_m_s = Vec3(5.0, 0.0, -1.0);
+  const Vec2 stop = p.stopping_point_xy(s);
+  EXPECT_NEAR(stop.x(), 1.0 + inv_sqrt_controller(5.0, 1.0, 2.5), 1e-12);
+  EXPECT_DOUBLE_EQ(stop.y(), 2.0);
+  EXPECT_GT(stop.x(), 1.0 + 5.0 * 5.0 / (2.0 * 2.5) - 1e-9);  // at least the constant-deceleration distance
+  // climbing at 1 m/s: the vertical stopping point is above
+  EXPECT_GT(p.stopping_point_z(s), 5.0);
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot
