@@ -3,7 +3,7 @@ skyweave_add_component(autopilot
     dynamics/quad_dynamics.cpp
     control/shaping.cpp control/pid.cpp control/motors.cpp control/attitude_controller.cpp
     control/position_controller.cpp
-    params.cpp params_apply.cpp mode_numbers.cpp land_detector.cpp vehicle.cpp failsafe.cpp
+    params.cpp params_apply.cpp land_detector.cpp vehicle.cpp failsafe.cpp
     modes/mode.cpp modes/modes.cpp modes/takeoff.cpp modes/mode_stabilize.cpp modes/mode_guided.cpp
     modes/mode_land.cpp modes/mode_althold.cpp modes/mode_loiter.cpp modes/mode_brake.cpp modes/mode_rtl.cpp modes/mode_auto.cpp
     modes/mode_circle.cpp modes/mode_poshold.cpp
@@ -19,4 +19,5 @@ skyweave_add_component(autopilot
     control/motors_test.cpp
     control/attitude_controller_test.cpp
     control/position_controller_test.cpp
-    land_detector_test.cpp)
+    land_detector_test.cpp
+    modes/mode_table_test.cpp)

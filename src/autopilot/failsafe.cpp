@@ -65,37 +65,51 @@ void Vehicle::failsafe_action(int action, const char* what) {
 }
 
 void Vehicle::update_failsafes() {
+  update_battery_failsafe();
+  update_gcs_failsafe();
+  update_fence_failsafe();
+}
+
+Vehicle::BatteryState Vehicle::battery_state() {
   using P = ParamId;
-  // --- battery ---
-  const double capacity = params_.get(P::BATT_CAPACITY);
-  const double left_mah = capacity - consumed_mah_;
+  const double left_mah = params_.get(P::BATT_CAPACITY) - consumed_mah_;
   const double low_volt = params_.get(P::BATT_LOW_VOLT);
   if (low_volt > 0.0 && voltage_v_ < low_volt) {
     if (!batt_low_voltage_since_) batt_low_voltage_since_ = now_;
   } else {
     batt_low_voltage_since_.reset();
   }
-  const bool low_by_volt =
-      batt_low_voltage_since_ && now_ - *batt_low_voltage_since_ >= Duration::from_seconds(params_.get(P::BATT_LOW_TIMER));
+  // the voltage must stay low for BATT_LOW_TIMER; the critical voltage counts only once that is so
+  const bool low_by_volt = batt_low_voltage_since_ &&
+                           now_ - *batt_low_voltage_since_ >= Duration::from_seconds(params_.get(P::BATT_LOW_TIMER));
   const bool low_by_mah = params_.get(P::BATT_LOW_MAH) > 0.0 && left_mah < params_.get(P::BATT_LOW_MAH);
   const bool crit_by_mah = params_.get(P::BATT_CRT_MAH) > 0.0 && left_mah < params_.get(P::BATT_CRT_MAH);
   const double crt_volt = params_.get(P::BATT_CRT_VOLT);
   const bool crit_by_volt = crt_volt > 0.0 && voltage_v_ < crt_volt && low_by_volt;
-  if (params_.get_int(P::BATT_MONITOR) != 0) {
-    if ((crit_by_mah || crit_by_volt) && !(failsafe_flags_ & kFailsafeBatteryCritical)) {
-      failsafe_flags_ |= kFailsafeBatteryCritical | kFailsafeBatteryLow;
-      send_text(Severity::Critical, "Battery 1 is critical " + format_voltage(voltage_v_) + "V used " +
-                                        std::to_string(static_cast<long>(consumed_mah_)) + " mAh");
-      failsafe_action(params_.get_int(P::BATT_FS_CRT_ACT), "BATTERY");
-    } else if ((low_by_mah || low_by_volt) && !(failsafe_flags_ & kFailsafeBatteryLow)) {
-      failsafe_flags_ |= kFailsafeBatteryLow;
-      send_text(Severity::Critical, "Battery 1 is low " + format_voltage(voltage_v_) + "V used " +
-                                        std::to_string(static_cast<long>(consumed_mah_)) + " mAh");
-      failsafe_action(params_.get_int(P::BATT_FS_LOW_ACT), "BATTERY");
-    }
-  }
+  return {low_by_mah || low_by_volt, crit_by_mah || crit_by_volt};
+}
 
-  // --- ground station heartbeat ---
+void Vehicle::update_battery_failsafe() {
+  using P = ParamId;
+  const BatteryState battery = battery_state();
+  if (params_.get_int(P::BATT_MONITOR) == 0) return;
+  auto report = [&](const char* level) {
+    send_text(Severity::Critical, std::string("Battery 1 is ") + level + " " + format_voltage(voltage_v_) +
+                                      "V used " + std::to_string(static_cast<long>(consumed_mah_)) + " mAh");
+  };
+  if (battery.critical && !(failsafe_flags_ & kFailsafeBatteryCritical)) {
+    failsafe_flags_ |= kFailsafeBatteryCritical | kFailsafeBatteryLow;
+    report("critical");
+    failsafe_action(params_.get_int(P::BATT_FS_CRT_ACT), "BATTERY");
+  } else if (battery.low && !(failsafe_flags_ & kFailsafeBatteryLow)) {
+    failsafe_flags_ |= kFailsafeBatteryLow;
+    report("low");
+    failsafe_action(params_.get_int(P::BATT_FS_LOW_ACT), "BATTERY");
+  }
+}
+
+void Vehicle::update_gcs_failsafe() {
+  using P = ParamId;
   const int gcs_action = params_.get_int(P::FS_GCS_ENABLE);
   const bool gcs_lost = gcs_action != 0 && last_gcs_heartbeat_ &&
                         now_ - *last_gcs_heartbeat_ > Duration::from_seconds(params_.get(P::FS_GCS_TIMEOUT));
@@ -109,31 +123,35 @@ void Vehicle::update_failsafes() {
     send_text(Severity::Warning, "GCS Failsafe Cleared");
     state_changed_ = true;
   }
+}
 
-  // --- fence: altitude ceiling and a cylinder around home ---
-  if (params_.get_int(P::FENCE_ENABLE) != 0 && armed() && !land_complete()) {
-    const int type = params_.get_int(P::FENCE_TYPE);
-    const double dist = (state().position_ned_m.head<2>() - home_.ned_m.head<2>()).norm();
-    const bool alt_breach = (type & 1) && alt_above_home_m() > params_.get(P::FENCE_ALT_MAX);
-    const bool circle_breach = (type & 2) && dist > params_.get(P::FENCE_RADIUS);
-    const uint32_t m = mode_number();
-    const bool returning = m == static_cast<uint32_t>(ModeNumber::Rtl) || m == static_cast<uint32_t>(ModeNumber::Land);
-    if ((alt_breach || circle_breach) && !(failsafe_flags_ & kFailsafeFence)) {
-      failsafe_flags_ |= kFailsafeFence;
-      send_text(Severity::Critical, circle_breach ? "Fence Breach: Circle" : "Fence Breach: Alt");
-      const int action = params_.get_int(P::FENCE_ACTION);
-      if (action != 0 && !returning) failsafe_action(action == 2 ? 5 : (action == 4 ? 7 : 2), "FENCE");
-    } else if (!alt_breach && !circle_breach && (failsafe_flags_ & kFailsafeFence)) {
-      const double margin = params_.get(P::FENCE_MARGIN);
-      const bool well_inside = (!(type & 2) || dist < params_.get(P::FENCE_RADIUS) - margin) &&
-                               (!(type & 1) || alt_above_home_m() < params_.get(P::FENCE_ALT_MAX) - margin);
-      if (well_inside) {
-        failsafe_flags_ &= ~kFailsafeFence;
-        state_changed_ = true;
-      }
-    }
-  } else if (failsafe_flags_ & kFailsafeFence) {
+void Vehicle::update_fence_failsafe() {
+  // altitude ceiling and a cylinder around home, checked only while flying
+  using P = ParamId;
+  if (params_.get_int(P::FENCE_ENABLE) == 0 || !armed() || land_complete()) {
     failsafe_flags_ &= ~kFailsafeFence;
+    return;
+  }
+  const int type = params_.get_int(P::FENCE_TYPE);
+  const double dist = (state().position_ned_m.head<2>() - home_.ned_m.head<2>()).norm();
+  const bool alt_breach = (type & 1) && alt_above_home_m() > params_.get(P::FENCE_ALT_MAX);
+  const bool circle_breach = (type & 2) && dist > params_.get(P::FENCE_RADIUS);
+  const uint32_t m = mode_number();
+  const bool returning = m == static_cast<uint32_t>(ModeNumber::Rtl) || m == static_cast<uint32_t>(ModeNumber::Land);
+  if ((alt_breach || circle_breach) && !(failsafe_flags_ & kFailsafeFence)) {
+    failsafe_flags_ |= kFailsafeFence;
+    send_text(Severity::Critical, circle_breach ? "Fence Breach: Circle" : "Fence Breach: Alt");
+    const int action = params_.get_int(P::FENCE_ACTION);
+    if (action != 0 && !returning) failsafe_action(action == 2 ? 5 : (action == 4 ? 7 : 2), "FENCE");
+  } else if (!alt_breach && !circle_breach && (failsafe_flags_ & kFailsafeFence)) {
+    // the breach clears once FENCE_MARGIN inside again
+    const double margin = params_.get(P::FENCE_MARGIN);
+    const bool well_inside = (!(type & 2) || dist < params_.get(P::FENCE_RADIUS) - margin) &&
+                             (!(type & 1) || alt_above_home_m() < params_.get(P::FENCE_ALT_MAX) - margin);
+    if (well_inside) {
+      failsafe_flags_ &= ~kFailsafeFence;
+      state_changed_ = true;
+    }
   }
 }
 

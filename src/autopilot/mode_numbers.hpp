@@ -1,5 +1,6 @@
 #pragma once
-// ArduCopter flight-mode numbers (HEARTBEAT.custom_mode) and their names (arducopter.md §2).
+// ArduCopter flight-mode numbers (HEARTBEAT.custom_mode; ArduCopter mode.h Mode::Number). The modes this autopilot
+// implements, with their names, are the rows of the mode table (modes/mode_table.hpp).
 #include <cstdint>
 
 namespace skyweave::autopilot {
@@ -10,8 +11,5 @@ enum class ModeNumber : uint32_t {
   GuidedNoGps = 20, SmartRtl = 21, FlowHold = 22, Follow = 23, ZigZag = 24, SystemId = 25, AutoRotate = 26,
   AutoRtl = 27, Turtle = 28,
 };
-
-/// ArduCopter's name for a mode number ("GUIDED"), or nullptr for numbers that are not modes (8, 10, 12, > 28).
-const char* mode_name(uint32_t number);
 
 }  // namespace skyweave::autopilot

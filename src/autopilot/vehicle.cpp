@@ -43,10 +43,10 @@ Vehicle::Vehicle(const CopterConfig& config)
 Vehicle::~Vehicle() = default;
 
 Mode* Vehicle::find_mode(uint32_t number) {
-  for (auto& m : modes_) {
-    if (static_cast<uint32_t>(m->number()) == number) return m.get();
-  }
-  return nullptr;
+  // modes_ holds one mode per mode-table row, in table order
+  const ModeInfo* info = find_mode_info(number);
+  if (info == nullptr) return nullptr;
+  return modes_[static_cast<size_t>(info - mode_table().data())].get();
 }
 
 uint32_t Vehicle::mode_number() const { return static_cast<uint32_t>(mode_->number()); }

@@ -89,8 +89,9 @@ class Vehicle {
   bool set_mode(uint32_t number, ModeReason reason);
   Mode& mode() { return *mode_; }
   const Mode& mode() const { return *mode_; }
+  /// The mode with this number (HEARTBEAT.custom_mode), or nullptr; looked up in the mode table.
   Mode* find_mode(uint32_t number);
-  /// Every mode this vehicle has, in mode-number order (AVAILABLE_MODES).
+  /// Every mode this vehicle has, in mode-table order (mode-number order, AVAILABLE_MODES).
   const std::vector<std::unique_ptr<Mode>>& modes() const { return modes_; }
   uint32_t mode_number() const;
   const char* current_mode_name() const;
@@ -170,7 +171,15 @@ class Vehicle {
   void update_battery();
   void update_flight_events();
   // failsafe.cpp
+  struct BatteryState {
+    bool low = false;
+    bool critical = false;
+  };
   void update_failsafes();
+  BatteryState battery_state();
+  void update_battery_failsafe();
+  void update_gcs_failsafe();
+  void update_fence_failsafe();
   void failsafe_action(int action, const char* what);
 
   uint8_t sysid_;

@@ -89,24 +89,26 @@ void Motors::update_spool(double dt_s) {
   }
 }
 
-void Motors::mix(std::array<double, 4>& out) {
-  limits_ = MotorLimits{};
+double Motors::limit_throttle() {
   double throttle = throttle_in_;
   if (throttle <= 0.0) {
     throttle = 0.0;
     limits_.throttle_lower = true;
   }
+  // while spooling the authority grows from 0 to 1 (throttle_thrust_max_)
   if (throttle >= throttle_thrust_max_) {
     throttle = throttle_thrust_max_;
     limits_.throttle_upper = true;
   }
+  return throttle;
+}
 
+std::array<double, 4> Motors::mix_roll_pitch() {
   // roll and pitch first; scale down when they alone exceed the output range
-  double roll = roll_, pitch = pitch_;
   std::array<double, 4> rp{};
   double rp_low = 0.0, rp_high = 0.0;
   for (int i = 0; i < 4; ++i) {
-    rp[i] = roll * kRollFactor[i] + pitch * kPitchFactor[i];
+    rp[i] = roll_ * kRollFactor[i] + pitch_ * kPitchFactor[i];
     rp_low = std::min(rp_low, rp[i]);
     rp_high = std::max(rp_high, rp[i]);
   }
@@ -114,12 +116,13 @@ void Motors::mix(std::array<double, 4>& out) {
   if (rp_range > 1.0) {
     const double s = 1.0 / rp_range;
     for (double& v : rp) v *= s;
-    rp_low *= s;
-    rp_high *= s;
     limits_.roll_pitch = true;
   }
+  return rp;
+}
 
-  // yaw gets what headroom is left around the best throttle for attitude control
+double Motors::limit_yaw(const std::array<double, 4>& rp, double throttle) {
+  // yaw gets what headroom is left around the best throttle for attitude control, at least MOT_YAW_HEADROOM
   const double thr_best = std::min(0.5, throttle);
   double yaw_allowed = 1.0;
   for (int i = 0; i < 4; ++i) {
@@ -127,12 +130,12 @@ void Motors::mix(std::array<double, 4>& out) {
     yaw_allowed = std::min(yaw_allowed, std::max(room, 0.0) / 0.5);
   }
   yaw_allowed = std::max(yaw_allowed, kYawHeadroom);
-  double yaw = yaw_;
-  if (std::fabs(yaw) > yaw_allowed) {
-    yaw = std::copysign(yaw_allowed, yaw);
-    limits_.yaw = true;
-  }
+  if (!(std::fabs(yaw_) > yaw_allowed)) return yaw_;  // (NaN demands pass through unchanged)
+  limits_.yaw = true;
+  return std::copysign(yaw_allowed, yaw_);
+}
 
+void Motors::fit_outputs(const std::array<double, 4>& rp, double yaw, double throttle, std::array<double, 4>& out) {
   double low = 1.0, high = -1.0;
   for (int i = 0; i < 4; ++i) {
     out[i] = rp[i] + yaw * kYawFactor[i];
@@ -140,7 +143,6 @@ void Motors::mix(std::array<double, 4>& out) {
     high = std::max(high, out[i]);
   }
   // shift throttle so attitude demands fit in [0, 1]; attitude wins over throttle
-  double thr = throttle;
   if (high - low > 1.0) {
     const double s = 1.0 / (high - low);
     for (double& v : out) v *= s;
@@ -149,6 +151,7 @@ void Motors::mix(std::array<double, 4>& out) {
     limits_.roll_pitch = true;
     limits_.yaw = true;
   }
+  double thr = throttle;
   if (thr + low < 0.0) thr = -low;
   if (thr + high > 1.0) {
     thr = 1.0 - high;
@@ -156,6 +159,14 @@ void Motors::mix(std::array<double, 4>& out) {
   }
   for (double& v : out) v = clamp(v + thr, 0.0, 1.0);
   throttle_out_ = thr;
+}
+
+void Motors::mix(std::array<double, 4>& out) {
+  limits_ = MotorLimits{};
+  const double throttle = limit_throttle();
+  const std::array<double, 4> rp = mix_roll_pitch();
+  const double yaw = limit_yaw(rp, throttle);
+  fit_outputs(rp, yaw, throttle, out);
 }
 
 MotorCommands Motors::output(double dt_s) {

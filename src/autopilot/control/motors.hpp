@@ -57,6 +57,11 @@ class Motors {
  private:
   void update_spool(double dt_s);
   void mix(std::array<double, 4>& thrust);
+  // the mixer's stages, in order; each sets its saturation flags in limits_
+  double limit_throttle();
+  std::array<double, 4> mix_roll_pitch();
+  double limit_yaw(const std::array<double, 4>& rp, double throttle);
+  void fit_outputs(const std::array<double, 4>& rp, double yaw, double throttle, std::array<double, 4>& out);
 
   MotorsParams params_;
   bool armed_ = false;

@@ -3,7 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "skyweave/core/assert.hpp"
+
 namespace skyweave::autopilot {
+
+const ModeInfo& Mode::info() const {
+  const ModeInfo* info = find_mode_info(static_cast<uint32_t>(number()));
+  SKYWEAVE_ASSERT(info != nullptr, "a mode without a row in the mode table");
+  return *info;
+}
 
 void Mode::make_safe_ground_handling() {
   ControlStack& s = stack();

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "mode_numbers.hpp"
+#include "modes/mode_table.hpp"
 #include "vehicle.hpp"
 
 namespace skyweave::autopilot {
@@ -16,7 +17,9 @@ class Mode {
   Mode& operator=(const Mode&) = delete;
 
   virtual ModeNumber number() const = 0;
-  virtual const char* name() const = 0;
+  /// This mode's row in the mode table (name, MAV_STANDARD_MODE).
+  const ModeInfo& info() const;
+  const char* name() const { return info().name; }
   /// Prepares the mode; false (with `reason` for the STATUSTEXT) refuses the mode change.
   virtual bool init(bool ignore_checks, std::string& reason) = 0;
   /// One loop period: sets targets on the ControlStack (throttle, attitude, spool).

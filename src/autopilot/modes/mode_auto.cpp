@@ -3,33 +3,63 @@
 // MISSION_ITEM_REACHED when a NAV item completes, MISSION_CURRENT on every change. Mission end: hold in the air,
 // disarm when landed. Waypoints stop on target unless another waypoint follows without a hold time (then they
 // complete on entering WPNAV_RADIUS, a simplification of ArduPilot's S-curve corners).
+// Each mission command AUTO knows has one row in kItemHandlers: its name and its start / run (NAV) or do (DO)
+// functions, as ArduCopter's ModeAuto::start_command / verify_command dispatch on the MAV_CMD.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
 #include "modes/modes.hpp"
+#include "skyweave/mavlink/enums.hpp"
 
 namespace skyweave::autopilot {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-const char* command_name(uint16_t c) {
-  switch (c) {
-    case cmd::kNavWaypoint: return "WP";
-    case cmd::kNavLoiterUnlim: return "LoitUnlim";
-    case cmd::kNavLoiterTurns: return "LoitTurns";
-    case cmd::kNavLoiterTime: return "LoitTime";
-    case cmd::kNavReturnToLaunch: return "RTL";
-    case cmd::kNavLand: return "Land";
-    case cmd::kNavTakeoff: return "Takeoff";
-    case cmd::kDoJump: return "Jump";
-    case cmd::kDoChangeSpeed: return "ChangeSpeed";
-    default: return "Cmd";
-  }
+/// Altitude of a mission item above home (m): absolute frames (MAV_FRAME_GLOBAL) are converted.
+double item_alt_above_home_m(const MissionItem& it, double home_alt_m) {
+  return it.frame == 0 ? it.z - home_alt_m : it.z;
 }
 
 }  // namespace
+
+/// What AUTO does with one MAV_CMD. NAV rows have start + run and a Step; DO rows have do_item.
+struct ModeAuto::ItemHandler {
+  uint16_t command;  // MAV_CMD
+  const char* name;  // ArduPilot's short name in "Mission: <n> <name>"
+  Step step;
+  void (ModeAuto::*start)(const MissionItem&);
+  void (ModeAuto::*run)();
+  /// Runs a DO item at index `seq`; returns the index of the item to run next.
+  uint16_t (ModeAuto::*do_item)(uint16_t seq, const MissionItem&);
+};
+
+const ModeAuto::ItemHandler* ModeAuto::find_handler(uint16_t command) {
+  using mavlink::MavCmd;
+  using mavlink::to_wire;
+  static constexpr std::array<ItemHandler, 9> kItemHandlers{{
+      {to_wire(MavCmd::NavWaypoint), "WP", Step::Waypoint, &ModeAuto::start_waypoint, &ModeAuto::run_waypoint, nullptr},
+      {to_wire(MavCmd::NavLoiterUnlim), "LoitUnlim", Step::LoiterUnlim, &ModeAuto::start_loiter_unlim,
+       &ModeAuto::run_loiter_unlim, nullptr},
+      // MAV_CMD_NAV_LOITER_TURNS (18) has no MavCmd value yet
+      {cmd::kNavLoiterTurns, "LoitTurns", Step::LoiterTurns, &ModeAuto::start_loiter_turns,
+       &ModeAuto::run_loiter_turns, nullptr},
+      {to_wire(MavCmd::NavLoiterTime), "LoitTime", Step::LoiterTime, &ModeAuto::start_loiter_time,
+       &ModeAuto::run_loiter_time, nullptr},
+      {to_wire(MavCmd::NavReturnToLaunch), "RTL", Step::Rtl, &ModeAuto::start_rtl, &ModeAuto::run_rtl, nullptr},
+      {to_wire(MavCmd::NavLand), "Land", Step::Land, &ModeAuto::start_land, &ModeAuto::run_land, nullptr},
+      {to_wire(MavCmd::NavTakeoff), "Takeoff", Step::Takeoff, &ModeAuto::start_takeoff, &ModeAuto::run_takeoff,
+       nullptr},
+      {to_wire(MavCmd::DoJump), "Jump", Step::Idle, nullptr, nullptr, &ModeAuto::do_jump},
+      {to_wire(MavCmd::DoChangeSpeed), "ChangeSpeed", Step::Idle, nullptr, nullptr, &ModeAuto::do_change_speed},
+  }};
+  for (const ItemHandler& h : kItemHandlers) {
+    if (h.command == command) return &h;
+  }
+  return nullptr;
+}
 
 bool ModeAuto::init(bool ignore_checks, std::string& reason) {
   Mission& m = v_.mission();
@@ -48,16 +78,21 @@ bool ModeAuto::init(bool ignore_checks, std::string& reason) {
   s.position.init_z(s.state(), s.throttle, v_.tun().hover_throttle);
   yaw_rad_ = s.attitude.target_yaw_rad();
   paused_ = false;
-  step_ = Step::Idle;
+  enter(Step::Idle, nullptr);
+  resume_or_restart_mission();
+  m.started = false;
+  return true;
+}
+
+void ModeAuto::resume_or_restart_mission() {
   // resume where the mission was, or start it
+  Mission& m = v_.mission();
   if (m.generation != mission_generation_ || m.complete || m.current == 0) {
     mission_generation_ = m.generation;
     m.current = 0;
     m.complete = false;
     m.jump_done.assign(m.items.size(), 0);
   }
-  m.started = false;
-  return true;
 }
 
 bool ModeAuto::set_current(uint16_t seq) {
@@ -90,103 +125,131 @@ Vec3 ModeAuto::item_target_ned(const MissionItem& it, bool& has_latlon) const {
   if (it.z == 0.0f && !has_latlon) {
     ned.z() = here.z();
   } else {
-    const double above_home = it.frame == 0 ? it.z - v_.home().geo.alt_m : it.z;
-    ned.z() = v_.home().ned_m.z() - above_home;
+    ned.z() = v_.home().ned_m.z() - item_alt_above_home_m(it, v_.home().geo.alt_m);
   }
   if (!has_latlon) ned.head<2>() = here.head<2>();
   return ned;
 }
 
+void ModeAuto::enter(Step step, const ItemHandler* handler) {
+  step_ = step;
+  active_ = handler;
+}
+
+// --- starting items ---
+
 void ModeAuto::start_item(uint16_t seq) {
   Mission& m = v_.mission();
-  // run DO commands until a NAV command (or the end)
-  while (seq < m.count()) {
-    const MissionItem& it = m.items[seq];
-    m.current = seq;
-    v_.mission_current_changed = true;
-    v_.send_text(Severity::Info, "Mission: " + std::to_string(seq) + " " + command_name(it.command));
-    if (is_nav_command(it.command)) break;
-    if (it.command == cmd::kDoJump) {
-      const int target = static_cast<int>(it.param1);
-      const int repeat = static_cast<int>(it.param2);
-      if (target >= 1 && target < m.count() && (repeat < 0 || m.jump_done[seq] < repeat)) {
-        ++m.jump_done[seq];
-        seq = static_cast<uint16_t>(target);
-        continue;
-      }
-    } else if (it.command == cmd::kDoChangeSpeed) {
-      const int type = static_cast<int>(it.param1);
-      if (it.param2 > 0.0f) {
-        if (type == 0 || type == 1) v_.speed_override_xy = it.param2;
-        if (type == 2) v_.speed_override_up = it.param2;
-        if (type == 3) v_.speed_override_dn = it.param2;
-      }
-    }
-    ++seq;
-  }
+  seq = run_do_items(seq);
   if (seq >= m.count()) {
-    step_ = Step::Done;
+    enter(Step::Done, nullptr);
     m.complete = true;
     v_.mission_current_changed = true;
     return;
   }
-  const MissionItem& it = m.items[seq];
-  bool has_latlon = false;
+  start_nav_item(m.items[seq]);
+}
+
+uint16_t ModeAuto::run_do_items(uint16_t seq) {
+  // run DO commands until a NAV command (or the end); returns the index of that NAV command
+  Mission& m = v_.mission();
+  while (seq < m.count()) {
+    const MissionItem& it = m.items[seq];
+    const ItemHandler* h = find_handler(it.command);
+    m.current = seq;
+    v_.mission_current_changed = true;
+    v_.send_text(Severity::Info, "Mission: " + std::to_string(seq) + " " + (h != nullptr ? h->name : "Cmd"));
+    if (is_nav_command(it.command)) break;
+    // DO commands AUTO does not implement are passed over
+    seq = (h != nullptr && h->do_item != nullptr) ? (this->*h->do_item)(seq, it) : static_cast<uint16_t>(seq + 1);
+  }
+  return seq;
+}
+
+void ModeAuto::start_nav_item(const MissionItem& it) {
   reached_ = false;
   hold_s_ = 0.0;
   land_moving_ = false;
-  switch (it.command) {
-    case cmd::kNavTakeoff: {
-      const double above_home = it.frame == 0 ? it.z - v_.home().geo.alt_m : it.z;
-      step_ = Step::Takeoff;
-      takeoff_.start(v_, std::max(above_home, v_.alt_above_home_m() + 0.1));
-      break;
-    }
-    case cmd::kNavWaypoint:
-      step_ = Step::Waypoint;
-      target_ned_m_ = item_target_ned(it, has_latlon);
-      hold_s_ = std::max(0.0f, it.param1);
-      break;
-    case cmd::kNavLoiterTime:
-      step_ = Step::LoiterTime;
-      target_ned_m_ = item_target_ned(it, has_latlon);
-      hold_s_ = std::max(0.0f, it.param1);
-      break;
-    case cmd::kNavLoiterUnlim:
-      step_ = Step::LoiterUnlim;
-      target_ned_m_ = item_target_ned(it, has_latlon);
-      break;
-    case cmd::kNavLoiterTurns: {
-      step_ = Step::LoiterTurns;
-      target_ned_m_ = item_target_ned(it, has_latlon);
-      // start at the edge nearest to the vehicle
-      circle_.start(target_ned_m_.head<2>(), std::max(1.0, std::fabs(static_cast<double>(it.param3))),
-                    v_.state().position_ned_m.head<2>());
-      circle_total_rad_ = std::max(0.0f, it.param1) * 2.0 * kPi;
-      break;
-    }
-    case cmd::kNavLand:
-      step_ = Step::Land;
-      target_ned_m_ = item_target_ned(it, has_latlon);
-      land_moving_ = has_latlon && (target_ned_m_.head<2>() - v_.state().position_ned_m.head<2>()).norm() > 1.0;
-      if (!land_moving_) {
-        std::string unused;
-        ControlStack& s = stack();
-        s.position.init_xy(s.state(), s.attitude.target_roll_rad(), s.attitude.target_pitch_rad());
-      }
-      break;
-    case cmd::kNavReturnToLaunch: {
-      step_ = Step::Rtl;
-      std::string unused;
-      rtl_.init(false, unused);
-      break;
-    }
-    default:
-      // an unsupported NAV command is skipped, as ArduPilot does with commands it cannot start
-      item_complete();
-      break;
+  const ItemHandler* h = find_handler(it.command);
+  if (h == nullptr || h->start == nullptr) {
+    // an unsupported NAV command is skipped, as ArduPilot does with commands it cannot start
+    item_complete();
+    return;
+  }
+  enter(h->step, h);
+  (this->*h->start)(it);
+}
+
+uint16_t ModeAuto::do_jump(uint16_t seq, const MissionItem& it) {
+  Mission& m = v_.mission();
+  const int target = static_cast<int>(it.param1);
+  const int repeat = static_cast<int>(it.param2);
+  // repeat < 0 jumps for ever; otherwise at most `repeat` times, then the mission carries on past the jump
+  if (target >= 1 && target < m.count() && (repeat < 0 || m.jump_done[seq] < repeat)) {
+    ++m.jump_done[seq];
+    return static_cast<uint16_t>(target);
+  }
+  return static_cast<uint16_t>(seq + 1);
+}
+
+uint16_t ModeAuto::do_change_speed(uint16_t seq, const MissionItem& it) {
+  // param1 SPEED_TYPE (0 air, 1 ground, 2 climb, 3 descent), param2 speed m/s (<= 0: no change)
+  const int type = static_cast<int>(it.param1);
+  if (it.param2 > 0.0f) {
+    if (type == 0 || type == 1) v_.speed_override_xy = it.param2;
+    if (type == 2) v_.speed_override_up = it.param2;
+    if (type == 3) v_.speed_override_dn = it.param2;
+  }
+  return static_cast<uint16_t>(seq + 1);
+}
+
+void ModeAuto::start_takeoff(const MissionItem& it) {
+  const double above_home = item_alt_above_home_m(it, v_.home().geo.alt_m);
+  takeoff_.start(v_, std::max(above_home, v_.alt_above_home_m() + 0.1));
+}
+
+void ModeAuto::start_waypoint(const MissionItem& it) {
+  bool has_latlon = false;
+  target_ned_m_ = item_target_ned(it, has_latlon);
+  hold_s_ = std::max(0.0f, it.param1);  // param1: hold time, s
+}
+
+void ModeAuto::start_loiter_time(const MissionItem& it) {
+  bool has_latlon = false;
+  target_ned_m_ = item_target_ned(it, has_latlon);
+  hold_s_ = std::max(0.0f, it.param1);  // param1: loiter time, s
+}
+
+void ModeAuto::start_loiter_unlim(const MissionItem& it) {
+  bool has_latlon = false;
+  target_ned_m_ = item_target_ned(it, has_latlon);
+}
+
+void ModeAuto::start_loiter_turns(const MissionItem& it) {
+  bool has_latlon = false;
+  target_ned_m_ = item_target_ned(it, has_latlon);
+  // param1 turns, param3 radius (m): start at the edge nearest to the vehicle
+  circle_.start(target_ned_m_.head<2>(), std::max(1.0, std::fabs(static_cast<double>(it.param3))),
+                v_.state().position_ned_m.head<2>());
+  circle_total_rad_ = std::max(0.0f, it.param1) * 2.0 * kPi;
+}
+
+void ModeAuto::start_land(const MissionItem& it) {
+  bool has_latlon = false;
+  target_ned_m_ = item_target_ned(it, has_latlon);
+  land_moving_ = has_latlon && (target_ned_m_.head<2>() - v_.state().position_ned_m.head<2>()).norm() > 1.0;
+  if (!land_moving_) {
+    ControlStack& s = stack();
+    s.position.init_xy(s.state(), s.attitude.target_roll_rad(), s.attitude.target_pitch_rad());
   }
 }
+
+void ModeAuto::start_rtl(const MissionItem&) {
+  std::string unused;
+  rtl_.init(false, unused);
+}
+
+// --- completing items ---
 
 void ModeAuto::item_complete() {
   Mission& m = v_.mission();
@@ -224,116 +287,126 @@ void ModeAuto::hold_position() {
   run_position_controllers(yaw_rad_, true);
 }
 
+// --- the loop ---
+
 void ModeAuto::run() {
+  if (!ready_to_fly()) {
+    make_safe_ground_handling();
+    return;
+  }
   Mission& m = v_.mission();
-  ControlStack& s = stack();
-  if (!v_.armed()) {
-    make_safe_ground_handling();
-    return;
-  }
-  // ArduCopter starts the mission once auto_armed (MISSION_START, or the throttle raised)
-  if (!v_.auto_armed() && v_.pilot().valid && v_.pilot().throttle > 0.05) v_.set_auto_armed(true);
-  if (!v_.auto_armed()) {
-    make_safe_ground_handling();
-    return;
-  }
   if (!m.started) {
     m.started = true;
     start_item(std::max<uint16_t>(m.current, 1));
   }
-  if (step_ != Step::Takeoff && step_ != Step::Rtl && v_.land_complete()) {
-    make_safe_ground_handling();
-    // landed at the end of a landing or of the mission: disarm once the motors are at ground idle
-    if ((step_ == Step::Land || step_ == Step::Done) && s.motors.spool_state() == SpoolState::GroundIdle) {
-      if (step_ == Step::Land) item_complete();
-      v_.disarm("MISSION");
-    }
+  if (run_landed()) return;
+  stack().motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+  set_wpnav_limits();
+  if (paused_ || active_ == nullptr) {
+    hold_position();  // paused, before the first item or after the last
+    return;
+  }
+  (this->*active_->run)();
+}
+
+bool ModeAuto::ready_to_fly() {
+  if (!v_.armed()) return false;
+  // ArduCopter starts the mission once auto_armed (MISSION_START, or the throttle raised)
+  if (!v_.auto_armed() && v_.pilot().valid && v_.pilot().throttle > 0.05) v_.set_auto_armed(true);
+  return v_.auto_armed();
+}
+
+bool ModeAuto::run_landed() {
+  if (step_ == Step::Takeoff || step_ == Step::Rtl || !v_.land_complete()) return false;
+  make_safe_ground_handling();
+  // landed at the end of a landing or of the mission: disarm once the motors are at ground idle
+  if ((step_ == Step::Land || step_ == Step::Done) && stack().motors.spool_state() == SpoolState::GroundIdle) {
+    if (step_ == Step::Land) item_complete();
+    v_.disarm("MISSION");
+  }
+  return true;
+}
+
+void ModeAuto::run_takeoff() {
+  takeoff_.run(v_, yaw_rad_);
+  if (takeoff_.complete()) item_complete();
+}
+
+bool ModeAuto::waypoint_passes_through() const {
+  // pass through when another waypoint follows without a hold
+  if (hold_s_ > 0.0) return false;
+  const Mission& m = v_.mission();
+  uint16_t n = static_cast<uint16_t>(m.current + 1);
+  while (n < m.count() && !is_nav_command(m.items[n].command)) ++n;
+  return n < m.count() && m.items[n].command == cmd::kNavWaypoint;
+}
+
+void ModeAuto::run_waypoint() {
+  const Mission& m = v_.mission();
+  const MissionItem& it = m.items[m.current];
+  const double r = it.param2 > 0.0f ? it.param2 : v_.tun().wp_radius_m;  // param2: acceptance radius, m
+  const bool pass = waypoint_passes_through();
+  if (!reached_ && fly_to(target_ned_m_, r, !pass)) {
+    reached_ = true;
+    reached_at_ = v_.now();
+  }
+  if (reached_ && pass) {
+    item_complete();
+  } else if (reached_ && v_.now() - reached_at_ >= Duration::from_seconds(hold_s_)) {
+    item_complete();
+  } else if (reached_) {
+    fly_to(target_ned_m_, r, true);
+  }
+}
+
+void ModeAuto::run_loiter_time() {
+  const double radius = v_.tun().wp_radius_m;
+  if (!reached_ && fly_to(target_ned_m_, radius, true)) {
+    reached_ = true;
+    reached_at_ = v_.now();
+  } else if (reached_) {
+    fly_to(target_ned_m_, radius, true);
+    if (v_.now() - reached_at_ >= Duration::from_seconds(hold_s_)) item_complete();
+  }
+}
+
+void ModeAuto::run_loiter_unlim() { fly_to(target_ned_m_, v_.tun().wp_radius_m, true); }
+
+void ModeAuto::run_loiter_turns() {
+  // fly to the edge first, then move the target around the circle at CIRCLE_RATE
+  if (!reached_) {
+    const Vec2 edge = circle_.point();
+    if (fly_to(Vec3(edge.x(), edge.y(), target_ned_m_.z()), v_.tun().wp_radius_m, true)) reached_ = true;
+    return;
+  }
+  ControlStack& s = stack();
+  const double rate = std::clamp(v_.params().get(ParamId::CIRCLE_RATE), -90.0, 90.0) * kPi / 180.0;
+  const double step = (rate == 0.0 ? 20.0 * kPi / 180.0 : rate) * v_.dt();
+  const Vec2 vel = circle_.advance(step, v_.dt());
+  s.position.input_pos_xy(circle_.point(), v_.dt(), vel);
+  s.position.input_pos_vel_z(-target_ned_m_.z(), 0.0, v_.dt());
+  run_position_controllers(yaw_rad_, true);
+  if (circle_.turned_rad >= circle_total_rad_) item_complete();
+}
+
+void ModeAuto::run_land() {
+  ControlStack& s = stack();
+  if (land_moving_) {
+    // NAV_LAND with a location: fly there at the current altitude first
+    const Vec3 above(target_ned_m_.x(), target_ned_m_.y(), s.state().position_ned_m.z());
+    if (fly_to(above, 0.5, true)) land_moving_ = false;
     return;
   }
   s.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
-  set_wpnav_limits();
-  if (paused_) {
-    hold_position();
-    return;
-  }
-  const double radius = v_.tun().wp_radius_m;
-  switch (step_) {
-    case Step::Idle:
-    case Step::Done:
-      hold_position();
-      break;
-    case Step::Takeoff:
-      takeoff_.run(v_, yaw_rad_);
-      if (takeoff_.complete()) item_complete();
-      break;
-    case Step::Waypoint: {
-      const MissionItem& it = m.items[m.current];
-      const double r = it.param2 > 0.0f ? it.param2 : radius;
-      // pass through when another waypoint follows without a hold
-      bool pass = hold_s_ <= 0.0;
-      if (pass) {
-        uint16_t n = static_cast<uint16_t>(m.current + 1);
-        while (n < m.count() && !is_nav_command(m.items[n].command)) ++n;
-        pass = n < m.count() && m.items[n].command == cmd::kNavWaypoint;
-      }
-      if (!reached_ && fly_to(target_ned_m_, r, !pass)) {
-        reached_ = true;
-        reached_at_ = v_.now();
-      }
-      if (reached_ && pass) {
-        item_complete();
-      } else if (reached_ && v_.now() - reached_at_ >= Duration::from_seconds(hold_s_)) {
-        item_complete();
-      } else if (reached_) {
-        fly_to(target_ned_m_, r, true);
-      }
-      break;
-    }
-    case Step::LoiterTime:
-      if (!reached_ && fly_to(target_ned_m_, radius, true)) {
-        reached_ = true;
-        reached_at_ = v_.now();
-      } else if (reached_) {
-        fly_to(target_ned_m_, radius, true);
-        if (v_.now() - reached_at_ >= Duration::from_seconds(hold_s_)) item_complete();
-      }
-      break;
-    case Step::LoiterUnlim:
-      fly_to(target_ned_m_, radius, true);
-      break;
-    case Step::LoiterTurns: {
-      // move the target around the circle at CIRCLE_RATE once on the edge
-      const Vec2 edge = circle_.point();
-      if (!reached_) {
-        if (fly_to(Vec3(edge.x(), edge.y(), target_ned_m_.z()), radius, true)) reached_ = true;
-        break;
-      }
-      const double rate = std::clamp(v_.params().get(ParamId::CIRCLE_RATE), -90.0, 90.0) * kPi / 180.0;
-      const double step = (rate == 0.0 ? 20.0 * kPi / 180.0 : rate) * v_.dt();
-      const Vec2 vel = circle_.advance(step, v_.dt());
-      s.position.input_pos_xy(circle_.point(), v_.dt(), vel);
-      s.position.input_pos_vel_z(-target_ned_m_.z(), 0.0, v_.dt());
-      run_position_controllers(yaw_rad_, true);
-      if (circle_.turned_rad >= circle_total_rad_) item_complete();
-      break;
-    }
-    case Step::Land:
-      if (land_moving_) {
-        const Vec3 above(target_ned_m_.x(), target_ned_m_.y(), s.state().position_ned_m.z());
-        if (fly_to(above, 0.5, true)) land_moving_ = false;
-      } else {
-        s.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
-        land_run_horizontal_control();
-        land_run_vertical_control();
-        const Vec2 rp = s.position.update_xy(s.state(), v_.yaw_rad(), v_.dt());
-        s.attitude.input_euler_angle_roll_pitch_yaw(rp.x(), rp.y(), yaw_rad_, true, v_.dt());
-      }
-      break;
-    case Step::Rtl:
-      rtl_.run();
-      if (!v_.armed()) item_complete();
-      break;
-  }
+  land_run_horizontal_control();
+  land_run_vertical_control();
+  const Vec2 rp = s.position.update_xy(s.state(), v_.yaw_rad(), v_.dt());
+  s.attitude.input_euler_angle_roll_pitch_yaw(rp.x(), rp.y(), yaw_rad_, true, v_.dt());
+}
+
+void ModeAuto::run_rtl() {
+  rtl_.run();
+  if (!v_.armed()) item_complete();
 }
 
 }  // namespace skyweave::autopilot

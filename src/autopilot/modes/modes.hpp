@@ -1,11 +1,12 @@
 #pragma once
-// The concrete flight modes. Each is implemented in its own mode_<name>.cpp; construction is explicit in
-// make_modes() (vehicle.cpp), in mode-number order.
+// The concrete flight modes. Each is implemented in its own mode_<name>.cpp; the mode table (modes.cpp, declared
+// in mode_table.hpp) names them and builds them, in mode-number order.
 #include <memory>
 #include <vector>
 
 #include "modes/circle_path.hpp"
 #include "modes/mode.hpp"
+#include "modes/mode_table.hpp"
 #include "modes/takeoff.hpp"
 
 namespace skyweave::autopilot {
@@ -15,7 +16,6 @@ class ModeStabilize : public Mode {
  public:
   using Mode::Mode;
   ModeNumber number() const override { return ModeNumber::Stabilize; }
-  const char* name() const override { return "STABILIZE"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
   bool allows_arming(ArmMethod) const override { return true; }
@@ -29,7 +29,6 @@ class ModeGuided : public Mode {
   enum class SubMode { TakeOff, Pos, VelAccel, PosVelAccel };
   using Mode::Mode;
   ModeNumber number() const override { return ModeNumber::Guided; }
-  const char* name() const override { return "GUIDED"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
   bool allows_arming(ArmMethod m) const override { return m == ArmMethod::Mavlink; }
@@ -90,7 +89,6 @@ class ModeLand : public Mode {
  public:
   using Mode::Mode;
   ModeNumber number() const override { return ModeNumber::Land; }
-  const char* name() const override { return "LAND"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
   bool is_landing() const override { return true; }
@@ -101,7 +99,6 @@ class ModeAltHold : public Mode {
  public:
   using Mode::Mode;
   ModeNumber number() const override { return ModeNumber::AltHold; }
-  const char* name() const override { return "ALT_HOLD"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
   bool allows_arming(ArmMethod) const override { return true; }
@@ -127,7 +124,6 @@ class ModeLoiter : public PilotPositionMode {
  public:
   using PilotPositionMode::PilotPositionMode;
   ModeNumber number() const override { return ModeNumber::Loiter; }
-  const char* name() const override { return "LOITER"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
 };
@@ -137,7 +133,6 @@ class ModePosHold : public PilotPositionMode {
  public:
   using PilotPositionMode::PilotPositionMode;
   ModeNumber number() const override { return ModeNumber::PosHold; }
-  const char* name() const override { return "POSHOLD"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
 
@@ -153,7 +148,6 @@ class ModeCircle : public Mode {
  public:
   using Mode::Mode;
   ModeNumber number() const override { return ModeNumber::Circle; }
-  const char* name() const override { return "CIRCLE"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
   bool guided_flag() const override { return true; }
@@ -171,7 +165,6 @@ class ModeBrake : public Mode {
  public:
   using Mode::Mode;
   ModeNumber number() const override { return ModeNumber::Brake; }
-  const char* name() const override { return "BRAKE"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
   bool guided_flag() const override { return true; }
@@ -183,7 +176,6 @@ class ModeRtl : public Mode {
   enum class State { Climb, Return, Loiter, FinalDescent, Land };
   using Mode::Mode;
   ModeNumber number() const override { return ModeNumber::Rtl; }
-  const char* name() const override { return "RTL"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
   bool guided_flag() const override { return true; }
@@ -203,12 +195,12 @@ class ModeRtl : public Mode {
 
 /// AUTO: runs the stored mission (NAV_TAKEOFF, NAV_WAYPOINT, NAV_LAND, NAV_RETURN_TO_LAUNCH, NAV_LOITER_TIME,
 /// NAV_LOITER_UNLIM, NAV_LOITER_TURNS, DO_CHANGE_SPEED, DO_JUMP) with ArduCopter's feedback and mission-end rules.
+/// One handler row per MAV_CMD (mode_auto.cpp) says how an item starts and runs.
 class ModeAuto : public Mode {
  public:
   enum class Step { Idle, Takeoff, Waypoint, Land, Rtl, LoiterTime, LoiterUnlim, LoiterTurns, Done };
   explicit ModeAuto(Vehicle& v) : Mode(v), rtl_(v) {}
   ModeNumber number() const override { return ModeNumber::Auto; }
-  const char* name() const override { return "AUTO"; }
   bool init(bool ignore_checks, std::string& reason) override;
   void run() override;
   bool allows_arming(ArmMethod) const override { return (v_.params().get_int(ParamId::AUTO_OPTIONS) & 1) != 0; }
@@ -223,16 +215,44 @@ class ModeAuto : public Mode {
   Step step() const { return step_; }
 
  private:
+  struct ItemHandler;
+  static const ItemHandler* find_handler(uint16_t command);
+  void enter(Step step, const ItemHandler* handler);
+  void resume_or_restart_mission();
+  // starting items: DO items run at once, then the next NAV item starts
   void start_item(uint16_t seq);
+  uint16_t run_do_items(uint16_t seq);
+  void start_nav_item(const MissionItem& it);
+  uint16_t do_jump(uint16_t seq, const MissionItem& it);
+  uint16_t do_change_speed(uint16_t seq, const MissionItem& it);
+  void start_takeoff(const MissionItem& it);
+  void start_waypoint(const MissionItem& it);
+  void start_loiter_time(const MissionItem& it);
+  void start_loiter_unlim(const MissionItem& it);
+  void start_loiter_turns(const MissionItem& it);
+  void start_land(const MissionItem& it);
+  void start_rtl(const MissionItem& it);
   void advance();
   void item_complete();
   Vec3 item_target_ned(const MissionItem& it, bool& has_latlon) const;
+  // one loop period of the active NAV item
+  bool ready_to_fly();
+  bool run_landed();
+  void run_takeoff();
+  bool waypoint_passes_through() const;
+  void run_waypoint();
+  void run_loiter_time();
+  void run_loiter_unlim();
+  void run_loiter_turns();
+  void run_land();
+  void run_rtl();
   bool fly_to(const Vec3& target_ned, double radius_m, bool stop_at_target);
   void hold_position();
 
   ModeRtl rtl_;
   AutoTakeoff takeoff_;
   Step step_ = Step::Idle;
+  const ItemHandler* active_ = nullptr;  // the running NAV item's handler; nullptr when Idle or Done
   uint32_t mission_generation_ = ~0u;
   Vec3 target_ned_m_ = Vec3::Zero();
   bool reached_ = false;
