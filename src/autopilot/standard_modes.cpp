@@ -4,22 +4,16 @@
 #include <cstring>
 
 #include "modes/mode.hpp"
+#include "modes/mode_table.hpp"
 #include "vehicle.hpp"
 
 namespace skyweave::autopilot {
 namespace {
 
-// MAV_STANDARD_MODE for ArduCopter's modes that have one (ArduPilot Copter mode.h)
+// MAV_STANDARD_MODE of a mode number, from the mode table (0 = NON_STANDARD for numbers without a mode)
 uint8_t standard_mode(ModeNumber m) {
-  switch (m) {
-    case ModeNumber::PosHold: return 1;  // POSITION_HOLD
-    case ModeNumber::Circle: return 2;   // ORBIT
-    case ModeNumber::AltHold: return 4;  // ALTITUDE_HOLD
-    case ModeNumber::Rtl: return 5;      // SAFE_RECOVERY
-    case ModeNumber::Auto: return 6;     // MISSION
-    case ModeNumber::Land: return 7;     // LAND
-    default: return 0;                   // NON_STANDARD
-  }
+  const ModeInfo* info = find_mode_info(static_cast<uint32_t>(m));
+  return info != nullptr ? static_cast<uint8_t>(info->standard_mode) : 0;
 }
 
 mavlink::AvailableModes available_mode(const Vehicle& v, size_t i) {
