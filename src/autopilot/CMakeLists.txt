@@ -20,4 +20,5 @@ skyweave_add_component(autopilot
     control/attitude_controller_test.cpp
     control/position_controller_test.cpp
     land_detector_test.cpp
-    modes/mode_table_test.cpp)
+    modes/mode_table_test.cpp
+    modes/mode_auto_test.cpp)
