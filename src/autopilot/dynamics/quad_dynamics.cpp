@@ -69,17 +69,25 @@ void QuadDynamics::reset(const Vec3& position_ned_m, double yaw_rad) {
 
 void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s) {
   QuadState& s = state_;
+  // forces and torques of this step act at the attitude it starts with
   const Eigen::Matrix3d r_body_to_ned = s.attitude.toRotationMatrix();
   const Vec3 air_vel_ned = s.velocity_ned_m_s - wind_ned_m_s;
   const Vec3 air_vel_body = r_body_to_ned.transpose() * air_vel_ned;
+  Vec3 torque_body = Vec3::Zero();
+  const double total_thrust_n = run_motors(cmd, dt_s, -air_vel_body.z(), torque_body);
+  rotate(torque_body, dt_s);
+  translate(r_body_to_ned, air_vel_ned, air_vel_body, total_thrust_n, dt_s);
+  apply_ground_contact();
+}
 
+double QuadDynamics::run_motors(const MotorCommands& cmd, double dt_s, double climb_in_m_s, Vec3& torque_body) {
   // motors: slew-limited command -> thrust with the expo curve, less the inflow loss when climbing
+  // (climb_in_m_s: air entering the discs from above)
+  QuadState& s = state_;
   const double max_change = params_.motor_slew_per_s * dt_s;
   const double span = params_.pwm_thrust_max - params_.pwm_thrust_min;
-  const double climb_in_m_s = -air_vel_body.z();  // air entering the disc from above
   const double inflow_loss = inflow_loss_n(climb_in_m_s);
   double total_thrust_n = 0.0;
-  Vec3 torque_body = Vec3::Zero();
   for (int i = 0; i < 4; ++i) {
     const double demand = clamp(cmd.pwm[i], 0.0, 1.0);
     s.motor_pwm[i] = clamp(demand, s.motor_pwm[i] - max_change, s.motor_pwm[i] + max_change);
@@ -95,8 +103,12 @@ void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_
     torque_body.y() += arm.x() * thrust;
     torque_body.z() += yaw_sign_[i] * params_.yaw_torque_per_n_m * thrust;
   }
+  return total_thrust_n;
+}
 
+void QuadDynamics::rotate(const Vec3& torque_body, double dt_s) {
   // rotational dynamics with SITL's angular damping
+  QuadState& s = state_;
   const Vec3& w = s.gyro_body_rad_s;
   const Vec3 gyroscopic = w.cross(inertia_ * w);
   Vec3 ang_accel = (torque_body - gyroscopic).cwiseProduct(inertia_inv_);
@@ -108,8 +120,12 @@ void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_
   const Vec3 half = s.gyro_body_rad_s * (0.5 * dt_s);
   s.attitude = s.attitude * Eigen::Quaterniond(1.0, half.x(), half.y(), half.z());
   s.attitude.normalize();
+}
 
+void QuadDynamics::translate(const Eigen::Matrix3d& r_body_to_ned, const Vec3& air_vel_ned, const Vec3& air_vel_body,
+                             double total_thrust_n, double dt_s) {
   // forces: thrust, momentum drag of the rotors (horizontal body), body drag in the air frame
+  QuadState& s = state_;
   Vec3 force_body(0.0, 0.0, -total_thrust_n);
   const double mom = momentum_drag_ * std::sqrt(total_thrust_n);
   force_body.x() -= mom * air_vel_body.x();
@@ -124,7 +140,6 @@ void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_
   s.velocity_ned_m_s += accel_ned * dt_s;
   s.position_ned_m += s.velocity_ned_m_s * dt_s;
   s.accel_ned_m_s2 = accel_ned;
-  apply_ground_contact();
 }
 
 void QuadDynamics::apply_ground_contact() {

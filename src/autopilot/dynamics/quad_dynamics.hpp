@@ -90,6 +90,11 @@ class QuadDynamics {
   double inflow_loss_n(double v_in_m_s) const { return inflow_ref_m_s2_ * v_in_m_s * std::fabs(v_in_m_s); }
 
  private:
+  // the phases of step(), in order
+  double run_motors(const MotorCommands& cmd, double dt_s, double climb_in_m_s, Vec3& torque_body);
+  void rotate(const Vec3& torque_body, double dt_s);
+  void translate(const Eigen::Matrix3d& r_body_to_ned, const Vec3& air_vel_ned, const Vec3& air_vel_body,
+                 double total_thrust_n, double dt_s);
   void apply_ground_contact();
 
   QuadParams params_;

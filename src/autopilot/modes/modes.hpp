@@ -138,6 +138,10 @@ class ModePosHold : public PilotPositionMode {
 
  private:
   enum class Phase { Pilot, Brake, Hold };
+  void update_phase();
+  void slew_brake_lean();
+  /// Brakes for one period; false once braking is over (the phase is then Hold).
+  bool run_brake(double yaw_rate);
   Phase phase_ = Phase::Hold;
   SimTime brake_since_;
   double brake_roll_rad_ = 0.0, brake_pitch_rad_ = 0.0;
