@@ -1,8 +1,8 @@
 #pragma once
-// The parameter set, named and defaulted as ArduCopter 4.5/4.6 (arducopter.md §9; SITL values where SITL's
-// copter.parm differs, since skyweave emulates SITL). One declarative table (params_table.hpp) gives each
-// parameter its name, default, MAVLink type and flags; values are stored as ArduPilot stores them (cm, cdeg...)
-// and read through ParamId. A generation counter lets consumers refresh cached SI values only after a change.
+// The parameter set, named and defaulted as ArduCopter 4.5/4.6 (ArduPilot's Copter parameter list; SITL values where
+// SITL's copter.parm differs, since skyweave emulates SITL). One declarative table (params_table.hpp) gives each
+// parameter its name, default, MAVLink type and flags; values are stored as ArduPilot stores them (cm, cdeg...) and
+// read through ParamId. A generation counter lets consumers refresh cached SI values only after a change.
 #include <cstdint>
 #include <optional>
 #include <string_view>

@@ -1,5 +1,6 @@
 // Declarative parameter table, included by params.hpp only. X(Id, "NAME", default, type, read_only).
-// Units as ArduPilot stores them: cm, cm/s, cm/s^2, cdeg, ms, s, fractions. Sources: arducopter.md §9.
+// Units as ArduPilot stores them: cm, cm/s, cm/s^2, cdeg, ms, s, fractions.
+// Sources: ArduPilot's Copter parameter list, SITL copter.parm.
 // clang-format off
 #define SKYWEAVE_PARAM_TABLE(X) \
   X(FORMAT_VERSION, "FORMAT_VERSION", 120, ParamType::Int16, true) \

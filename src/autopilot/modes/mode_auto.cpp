@@ -338,7 +338,7 @@ bool ModeAuto::waypoint_passes_through() const {
   const Mission& m = v_.mission();
   uint16_t n = static_cast<uint16_t>(m.current + 1);
   while (n < m.count() && !is_nav_command(m.items[n].command)) ++n;
-  return n < m.count() && m.items[n].command == cmd::kNavWaypoint;
+  return n < m.count() && m.items[n].command == mavlink::to_wire(mavlink::MavCmd::NavWaypoint);
 }
 
 void ModeAuto::run_waypoint() {
