@@ -3,7 +3,7 @@ skyweave_add_component(autopilot
     dynamics/quad_dynamics.cpp
     control/shaping.cpp control/pid.cpp control/motors.cpp control/attitude_controller.cpp
     control/position_controller.cpp
-    params.cpp params_apply.cpp mode_numbers.cpp land_detector.cpp vehicle.cpp failsafe.cpp
+    params.cpp params_apply.cpp land_detector.cpp vehicle.cpp failsafe.cpp
     modes/mode.cpp modes/modes.cpp modes/takeoff.cpp modes/mode_stabilize.cpp modes/mode_guided.cpp
     modes/mode_land.cpp modes/mode_althold.cpp modes/mode_loiter.cpp modes/mode_brake.cpp modes/mode_rtl.cpp modes/mode_auto.cpp
     modes/mode_circle.cpp modes/mode_poshold.cpp
@@ -17,4 +17,11 @@ skyweave_add_component(autopilot
     copter_test.cpp modes_test.cpp param_protocol_test.cpp mission_test.cpp commands_failsafe_test.cpp
     link_signing_test.cpp message_fuzz_test.cpp
     message_router_test.cpp command_service_test.cpp flight_commands_test.cpp telemetry_service_test.cpp
-    standard_modes_test.cpp mission_protocol_test.cpp guided_targets_test.cpp rc_input_test.cpp time_sync_test.cpp)
+    standard_modes_test.cpp mission_protocol_test.cpp guided_targets_test.cpp rc_input_test.cpp time_sync_test.cpp
+    control/pid_test.cpp
+    control/motors_test.cpp
+    control/attitude_controller_test.cpp
+    control/position_controller_test.cpp
+    land_detector_test.cpp
+    modes/mode_table_test.cpp
+    modes/mode_auto_test.cpp)

@@ -11,7 +11,7 @@ namespace skyweave::autopilot {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kAirborneAltM = 0.2;  // lift-off is counted above this height (arducopter.md §12)
+constexpr double kAirborneAltM = 0.2;  // lift-off (the TAKEOFF flight event) is counted above this height
 
 }  // namespace
 
@@ -43,10 +43,10 @@ Vehicle::Vehicle(const CopterConfig& config)
 Vehicle::~Vehicle() = default;
 
 Mode* Vehicle::find_mode(uint32_t number) {
-  for (auto& m : modes_) {
-    if (static_cast<uint32_t>(m->number()) == number) return m.get();
-  }
-  return nullptr;
+  // modes_ holds one mode per mode-table row, in table order
+  const ModeInfo* info = find_mode_info(number);
+  if (info == nullptr) return nullptr;
+  return modes_[static_cast<size_t>(info - mode_table().data())].get();
 }
 
 uint32_t Vehicle::mode_number() const { return static_cast<uint32_t>(mode_->number()); }
@@ -95,7 +95,7 @@ bool Vehicle::arm(ArmMethod method, bool force) {
     send_text(Severity::Critical, "Arm: Throttle too high");
     return false;
   }
-  // home resets to the current position on arming (arducopter.md §8)
+  // home resets to the current position on arming (ArduCopter AP_Arming_Copter::arm, set_home_to_current_location)
   set_home_to_current();
   note_home_changed();
   stack_.motors.set_armed(true);

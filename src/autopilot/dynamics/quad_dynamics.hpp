@@ -1,5 +1,5 @@
 #pragma once
-// Rigid-body quadcopter after ArduPilot SITL's multicopter model, frame "+" (arducopter.md §10).
+// Rigid-body quadcopter after ArduPilot SITL's multicopter model (SIM_Multicopter.cpp, SIM_Frame.cpp), frame "+".
 // Frames: earth NED in metres relative to the vehicle's home (z = 0 is the ground), body FRD.
 // Integration: explicit Euler (rates, then attitude, then velocity, then position), called at the physics rate.
 // Pure library: no clock, no I/O; step() is a function of the state and the motor commands.
@@ -90,6 +90,11 @@ class QuadDynamics {
   double inflow_loss_n(double v_in_m_s) const { return inflow_ref_m_s2_ * v_in_m_s * std::fabs(v_in_m_s); }
 
  private:
+  // the phases of step(), in order
+  double run_motors(const MotorCommands& cmd, double dt_s, double climb_in_m_s, Vec3& torque_body);
+  void rotate(const Vec3& torque_body, double dt_s);
+  void translate(const Eigen::Matrix3d& r_body_to_ned, const Vec3& air_vel_ned, const Vec3& air_vel_body,
+                 double total_thrust_n, double dt_s);
   void apply_ground_contact();
 
   QuadParams params_;
