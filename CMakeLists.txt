@@ -10,18 +10,22 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 set(SKYWEAVE_WITH_NS3 AUTO CACHE STRING "Build the optional ns-3 network backend (GPL-2.0-only ns-3): AUTO, ON or OFF")
-option(SKYWEAVE_BUILD_TESTS "Build unit and integration tests" ON)
-option(SKYWEAVE_BUILD_BENCH "Build benchmarks" ON)
+set_property(CACHE SKYWEAVE_WITH_NS3 PROPERTY STRINGS AUTO ON OFF)
+option(SKYWEAVE_BUILD_TESTS "Build unit, integration, CLI, golden and interop tests (needs GTest/GMock)" ON)
+option(SKYWEAVE_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+option(SKYWEAVE_WERROR "Treat compiler warnings as errors (the Makefile and CI turn this on)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SkyweaveComponent)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(fmt REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(Threads REQUIRED)
+# What each dependency is for (and who uses it):
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # vectors and matrices (core, autopilot)
+find_package(yaml-cpp REQUIRED)              # scenario files (engine)
+find_package(nlohmann_json REQUIRED)         # QGC plans, summary.json, analysis (mission, engine, analysis, tests)
+find_package(CLI11 REQUIRED)                 # the command line (apps/skyweave)
+find_package(Threads REQUIRED)               # worker pool (engine), real-time pacing and GCS links (io)
+find_package(Asio 1.12 REQUIRED)             # TCP/UDP ground-station links (io); header-only, cmake/FindAsio.cmake
+# GeographicLib ships no usable CMake package on Debian: WGS84 <-> local NED (core)
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
 find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
 add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
@@ -33,6 +37,15 @@ if(SKYWEAVE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
 endif()
+if(SKYWEAVE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# The version is defined once, in project(); programs include the generated skyweave/version.hpp.
+configure_file(include/skyweave/version.hpp.in ${PROJECT_BINARY_DIR}/include/skyweave/version.hpp @ONLY)
+add_library(skyweave_version INTERFACE)
+add_library(skyweave::version ALIAS skyweave_version)
+target_include_directories(skyweave_version INTERFACE ${PROJECT_BINARY_DIR}/include)
 
 # ns-3 is optional: AUTO builds it when Debian's ns-3.37 is found.
 set(SKYWEAVE_HAVE_NS3 OFF)
@@ -44,7 +57,8 @@ if(NOT SKYWEAVE_WITH_NS3 STREQUAL "OFF")
     message(FATAL_ERROR "SKYWEAVE_WITH_NS3=ON but ns-3 3.37 was not found (run scripts/install-deps)")
   endif()
 endif()
-message(STATUS "skyweave: ns-3 backend ${SKYWEAVE_HAVE_NS3}")
+message(STATUS "skyweave ${PROJECT_VERSION}: ns-3 backend ${SKYWEAVE_HAVE_NS3}, tests ${SKYWEAVE_BUILD_TESTS}, "
+               "benchmarks ${SKYWEAVE_BUILD_BENCH}, warnings as errors ${SKYWEAVE_WERROR}")
 
 add_subdirectory(src/core)
 add_subdirectory(src/mavlink)

@@ -1,7 +1,12 @@
-# skyweave_add_component(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...] [TESTS ...])
-# One static library per component (skyweave_<name>, alias skyweave::<name>), warnings as errors,
-# public headers under include/skyweave/, and one gtest executable for the component's *_test.cpp files.
-set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# skyweave_add_component(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...] [TESTS ...] [TEST_DEPS ...])
+# One static library per component (skyweave_<name>, alias skyweave::<name>), the project's warnings (errors with
+# SKYWEAVE_WERROR), public headers under include/skyweave/, and, with SKYWEAVE_BUILD_TESTS, one gtest executable
+# for the component's *_test.cpp files.
+if(SKYWEAVE_WERROR)
+  set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror -Wpedantic -Wshadow -Wnon-virtual-dtor)
+else()
+  set(SKYWEAVE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+endif()
 
 function(skyweave_target_defaults target)
   target_compile_options(${target} PRIVATE ${SKYWEAVE_WARNINGS} -ffp-contract=off)

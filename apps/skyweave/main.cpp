@@ -1,17 +1,14 @@
-// skyweave command line: run | validate | list. Exit status 0 ok, 2 bad input, 1 other failure.
+// skyweave command line: run | validate | list | analyze. Exit status 0 ok, 2 bad input, 1 other failure.
 #include <CLI/CLI.hpp>
-
+#include <string>
 
 #include "analyze_command.hpp"
 #include "run_command.hpp"
-
-namespace {
-constexpr const char* kVersion = "skyweave 0.1.0";
-}
+#include "skyweave/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"skyweave: deterministic emulator for swarms of networked drones (MAVLink, ns-3)"};
-  app.set_version_flag("--version", kVersion);
+  app.set_version_flag("--version", std::string("skyweave ") + skyweave::kVersion);
   app.require_subcommand(1);
 
   skyweave::apps::RunArgs run_args;

@@ -1,9 +1,5 @@
-if(NOT TARGET skyweave_mavlink)
-  message(STATUS "skyweave: agent skipped until mavlink exists")
-  return()
-endif()
 skyweave_add_component(agent
-  SOURCES mcu.cpp mcu_mission.cpp mcu_params.cpp mission_registry.cpp missions/builtin_missions.cpp
+  SOURCES mcu.cpp mission_client.cpp param_client.cpp mission_registry.cpp missions/builtin_missions.cpp
           missions/mission_steps.cpp missions/takeoff_loiter_land.cpp missions/link_probe.cpp missions/relay_circle.cpp
           missions/fly_mission.cpp
   PUBLIC_DEPS skyweave::core skyweave::mavlink skyweave::mission

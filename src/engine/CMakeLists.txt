@@ -1,15 +1,9 @@
-foreach(dep skyweave_agent skyweave_net skyweave_autopilot skyweave_mavlink)
-  if(NOT TARGET ${dep})
-    message(STATUS "skyweave: engine skipped until ${dep} exists")
-    return()
-  endif()
-endforeach()
 skyweave_add_component(engine
   SOURCES scenario_loader.cpp simulation.cpp agent_host.cpp recorder.cpp worker_pool.cpp
   PUBLIC_DEPS skyweave::core skyweave::agent skyweave::net skyweave::autopilot skyweave::mavlink
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
   TESTS scenario_loader_test.cpp simulation_threads_test.cpp input_fuzz_test.cpp)
 # the input fuzz test also builds each scenario's network model, the ns-3 one included when it exists
-if(TARGET skyweave_net_ns3)
+if(SKYWEAVE_BUILD_TESTS AND SKYWEAVE_HAVE_NS3)
   target_link_libraries(skyweave_engine_tests PRIVATE skyweave::net_ns3)
 endif()

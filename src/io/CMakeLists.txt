@@ -1,10 +1,4 @@
-set(io_sources pacer.cpp)
-if(TARGET skyweave_engine)
-  list(APPEND io_sources gcs_links.cpp)
-endif()
 skyweave_add_component(io
-  SOURCES ${io_sources}
-  PUBLIC_DEPS skyweave::core Threads::Threads)
-if(TARGET skyweave_engine)
-  target_link_libraries(skyweave_io PUBLIC skyweave::engine)
-endif()
+  SOURCES pacer.cpp gcs_links.cpp
+  PUBLIC_DEPS skyweave::core skyweave::engine
+  PRIVATE_DEPS asio::asio Threads::Threads)

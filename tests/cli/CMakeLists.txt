@@ -1,6 +1,3 @@
 # Exit statuses and messages of the skyweave command line for bad input.
-if(NOT TARGET skyweave)
-  return()
-endif()
 add_test(NAME Cli.BadInputExitsTwoWithFileLineAndField
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})

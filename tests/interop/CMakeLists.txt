@@ -1,6 +1,6 @@
 # Interoperability tests: skyweave checked against node-mavlink (npm), an independent MAVLink implementation.
-# scripts/install-test-deps installs node_modules here; `make test` runs it before ctest.
-#   interop_build_*    (fixture setups) bring skyweave_mavlink_vectors and skyweave up to date
+# scripts/install-test-deps installs node_modules here; `make test` runs it and builds every target before ctest
+# (ctest itself never builds: run `cmake --build build` first).
 #   interop_env        (fixture setup) fails loudly when node or node_modules/node-mavlink is missing
 #   interop_roundtrip  every message type, encoded by one side and decoded by the other, both ways
 #   interop_<live>     node --test scripts that run `skyweave run scenarios/gcs.yaml --speed 10` and act as a GCS
@@ -13,21 +13,8 @@ find_program(SKYWEAVE_NODE node)
 set(interop_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(interop_env
   "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-  "SKYWEAVE_BIN=${PROJECT_BINARY_DIR}/bin/skyweave"
+  "SKYWEAVE_BIN=$<TARGET_FILE:skyweave>"
   "SKYWEAVE_VECTORS=$<TARGET_FILE:skyweave_mavlink_vectors>")
-
-# Build steps as fixtures: ctest does not build, and a stale or missing binary must not be tested.
-add_test(NAME interop_build_vectors COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target skyweave_mavlink_vectors)
-set_tests_properties(interop_build_vectors PROPERTIES FIXTURES_SETUP interop_vectors TIMEOUT 1200)
-if(TARGET skyweave)
-  add_test(NAME interop_build_skyweave COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target skyweave)
-else()
-  add_test(NAME interop_build_skyweave COMMAND ${CMAKE_COMMAND} -E echo
-    "interop: the skyweave CLI target was not configured (the engine needs skyweave_autopilot); re-run cmake once it exists")
-  set_tests_properties(interop_build_skyweave PROPERTIES WILL_FAIL TRUE)  # echo exits 0: invert, so the fixture fails
-endif()
-set_tests_properties(interop_build_skyweave PROPERTIES FIXTURES_SETUP interop_skyweave TIMEOUT 1200 RESOURCE_LOCK interop_build)
-set_tests_properties(interop_build_vectors PROPERTIES RESOURCE_LOCK interop_build)
 
 # Environment check as a fixture, so a missing node or npm install fails with a message instead of silently passing.
 add_test(NAME interop_env COMMAND ${CMAKE_COMMAND}
@@ -57,10 +44,9 @@ foreach(entry IN LISTS interop_tests)
   set_tests_properties(interop_${name} PROPERTIES
     ENVIRONMENT "${interop_env}"
     TIMEOUT ${timeout}
-    LABELS interop)
-  if(name STREQUAL "roundtrip")
-    set_tests_properties(interop_${name} PROPERTIES FIXTURES_REQUIRED "interop_vectors;interop_node")
-  else()
-    set_tests_properties(interop_${name} PROPERTIES FIXTURES_REQUIRED "interop_skyweave;interop_node" RESOURCE_LOCK skyweave_live)
+    LABELS interop
+    FIXTURES_REQUIRED interop_node)
+  if(NOT name STREQUAL "roundtrip")  # roundtrip runs skyweave_mavlink_vectors, the others a live skyweave
+    set_tests_properties(interop_${name} PROPERTIES RESOURCE_LOCK skyweave_live)
   endif()
 endforeach()
