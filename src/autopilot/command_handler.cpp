@@ -1,5 +1,6 @@
 // COMMAND_LONG / COMMAND_INT: exactly one COMMAND_ACK per command, with ArduCopter's result for each case
-// (arducopter.md §4). COMMAND_LONG is treated as COMMAND_INT; location commands get the frame ArduPilot gives them.
+// (ArduCopter/GCS_MAVLink_Copter.cpp, libraries/GCS_MAVLink/GCS_Common.cpp). COMMAND_LONG is treated as COMMAND_INT;
+// location commands get the frame ArduPilot gives them.
 #include <cmath>
 
 #include "copter_impl.hpp"

@@ -1,5 +1,6 @@
-// Failsafes after ArduCopter (arducopter.md §9, issue 3): battery (BATT_LOW_VOLT for BATT_LOW_TIMER, or
-// BATT_LOW_MAH / BATT_CRT_MAH left; action BATT_FS_LOW_ACT / BATT_FS_CRT_ACT), ground-station heartbeat loss
+// Failsafes after ArduCopter (ArduCopter/events.cpp, fence.cpp; parameters as in ArduCopter/Parameters.cpp):
+// battery (BATT_LOW_VOLT for BATT_LOW_TIMER, or BATT_LOW_MAH / BATT_CRT_MAH left; action BATT_FS_LOW_ACT /
+// BATT_FS_CRT_ACT), ground-station heartbeat loss
 // (FS_GCS_ENABLE, FS_GCS_TIMEOUT, FS_OPTIONS bit 4 keeps pilot-controlled modes flying) and the cylinder fence
 // (FENCE_ENABLE, FENCE_TYPE alt/circle, FENCE_RADIUS, FENCE_ALT_MAX, FENCE_ACTION). Landed and armed, a failsafe
 // disarms; in the air it switches mode. While any is active HEARTBEAT reports CRITICAL.

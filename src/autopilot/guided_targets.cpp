@@ -1,5 +1,6 @@
 // Guided-mode targets from MAVLink: SET_POSITION_TARGET_GLOBAL_INT / _LOCAL_NED (type_mask dispatch, frames,
-// arducopter.md §5) and MAV_CMD_DO_REPOSITION (COMMAND_INT). Targets are ignored outside a guided mode.
+// ArduCopter/GCS_MAVLink_Copter.cpp, mode_guided.cpp) and MAV_CMD_DO_REPOSITION (COMMAND_INT). Targets are ignored
+// outside a guided mode.
 #include <cmath>
 
 #include "copter_impl.hpp"

@@ -1,4 +1,5 @@
-// MAVLink 2 signing on the Copter's links, as ArduPilot does it with a key loaded (mavlink.md §3).
+// MAVLink 2 signing on the Copter's links (MAVLink "Message Signing"), as ArduPilot does it with a key loaded
+// (libraries/GCS_MAVLink/GCS_Signing.cpp).
 // Incoming: on a channel that requires signing, only frames with a valid signature and a fresh timestamp reach the
 // protocol code; RADIO_STATUS is also accepted unsigned (ArduPilot's accept_unsigned_callback). One replay table
 // serves all channels, so a frame captured on one link cannot be replayed on another.

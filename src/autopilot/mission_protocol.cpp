@@ -1,4 +1,5 @@
-// The mission protocol as ArduPilot speaks it (arducopter.md §6): seq 0 is home; uploads are pulled item by item
+// The mission protocol as ArduPilot speaks it (MAVLink "Mission Protocol"; ArduPilot libraries/GCS_MAVLink/
+// MissionItemProtocol.cpp, libraries/AP_Mission/AP_Mission.cpp): seq 0 is home; uploads are pulled item by item
 // with MISSION_REQUEST (re-requested after 1 s, cancelled after 8 s of silence); downloads answer REQUEST_INT with
 // ITEM_INT (and legacy REQUEST with ITEM plus a one-time hint); CLEAR_ALL and SET_CURRENT. Only mission type 0
 // (fence and rally lists are not advertised in AUTOPILOT_VERSION).

@@ -1,5 +1,6 @@
 #pragma once
-// ArduCopter flight-mode numbers (HEARTBEAT.custom_mode) and their names (arducopter.md §2).
+// ArduCopter flight-mode numbers (HEARTBEAT.custom_mode) and their names (ArduCopter/mode.h; COPTER_MODE in
+// MAVLink's ardupilotmega.xml).
 #include <cstdint>
 
 namespace skyweave::autopilot {

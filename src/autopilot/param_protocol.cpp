@@ -1,4 +1,5 @@
-// The PARAM protocol as ArduPilot speaks it (arducopter.md §7): PARAM_REQUEST_LIST -> banner STATUSTEXTs, then
+// The PARAM protocol as ArduPilot speaks it (MAVLink "Parameter Protocol"; libraries/GCS_MAVLink/GCS_Param.cpp):
+// PARAM_REQUEST_LIST -> banner STATUSTEXTs, then
 // every parameter as PARAM_VALUE (index 0..N-1, count N), paced per step; PARAM_REQUEST_READ by name or index;
 // PARAM_SET stores and broadcasts the new value with index 65535; unknown names and NaN/Inf get no reply.
 // Writing SRn_<stream> re-rates that stream on channel n at once.

@@ -1,5 +1,5 @@
 #pragma once
-// The parameter set, named and defaulted as ArduCopter 4.5/4.6 (arducopter.md §9; SITL values where SITL's
+// The parameter set, named and defaulted as ArduCopter 4.5/4.6 (ArduPilot's parameter docs; SITL values where SITL's
 // copter.parm differs, since skyweave emulates SITL). One declarative table (params_table.hpp) gives each
 // parameter its name, default, MAVLink type and flags; values are stored as ArduPilot stores them (cm, cdeg...)
 // and read through ParamId. A generation counter lets consumers refresh cached SI values only after a change.

@@ -1,5 +1,7 @@
 // Declarative parameter table, included by params.hpp only. X(Id, "NAME", default, type, read_only).
-// Units as ArduPilot stores them: cm, cm/s, cm/s^2, cdeg, ms, s, fractions. Sources: arducopter.md §9.
+// Units as ArduPilot stores them: cm, cm/s, cm/s^2, cdeg, ms, s, fractions. Sources: ArduPilot's ArduCopter
+// parameter docs (ArduCopter/Parameters.cpp, config.h, AC_WPNav, AC_Loiter, AP_Motors, AP_BattMonitor) and SITL's
+// Tools/autotest/default_params/copter.parm.
 // clang-format off
 #define SKYWEAVE_PARAM_TABLE(X) \
   X(FORMAT_VERSION, "FORMAT_VERSION", 120, ParamType::Int16, true) \

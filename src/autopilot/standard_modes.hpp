@@ -1,7 +1,7 @@
 #pragma once
 // MAVLink's standard-modes service (AVAILABLE_MODES 435, CURRENT_MODE 436, AVAILABLE_MODES_MONITOR 437): lets a
 // ground station list the flight modes this flight controller really has instead of its built-in ArduCopter
-// list (QGC asks with REQUEST_MESSAGE(435, index) at connect, arducopter.md §2).
+// list (QGroundControl asks with REQUEST_MESSAGE(435, index) at connect; MAVLink "Standard Modes Protocol").
 #include <cstdint>
 
 #include "skyweave/mavlink/codec.hpp"

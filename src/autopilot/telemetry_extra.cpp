@@ -1,6 +1,7 @@
 // The less frequent telemetry: HOME_POSITION, AUTOPILOT_VERSION (capabilities), SYSTEM_TIME, BATTERY_STATUS,
 // SCALED_PRESSURE, NAV_CONTROLLER_OUTPUT, POSITION_TARGET_GLOBAL_INT, SERVO_OUTPUT_RAW, RC_CHANNELS,
-// EKF_STATUS_REPORT, VIBRATION, CURRENT_MODE, AVAILABLE_MODES_MONITOR. Values follow ArduCopter SITL's conventions (arducopter.md §3).
+// EKF_STATUS_REPORT, VIBRATION, CURRENT_MODE, AVAILABLE_MODES_MONITOR. Values follow ArduCopter SITL's
+// conventions (ArduCopter/GCS_MAVLink_Copter.cpp, libraries/GCS_MAVLink/GCS_Common.cpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>

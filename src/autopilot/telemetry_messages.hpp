@@ -1,6 +1,7 @@
 #pragma once
 // Builds the telemetry messages from the vehicle's state (the simulated EKF is perfect: values are truth),
-// with ArduCopter's field conventions (arducopter.md §1, §3; units per mavlink.md §6).
+// with ArduCopter's field conventions (ArduCopter/GCS_MAVLink_Copter.cpp, libraries/GCS_MAVLink/GCS_Common.cpp;
+// units as the MAVLink message definitions in common.xml state them).
 #include <cstdint>
 
 #include "skyweave/core/geo.hpp"

@@ -1,7 +1,8 @@
 #pragma once
 // Per-channel telemetry scheduling: which message goes out how often. Starts from skyweave's default profile
 // (HEARTBEAT 1 Hz, GLOBAL_POSITION_INT and ATTITUDE 10 Hz, VFR_HUD 4 Hz, SYS_STATUS and GPS_RAW_INT 2 Hz,
-// EXTENDED_SYS_STATE 1 Hz); REQUEST_DATA_STREAM / SRn_* set whole ArduPilot streams (arducopter.md §3) and
+// EXTENDED_SYS_STATE 1 Hz); REQUEST_DATA_STREAM / SRn_* set whole ArduPilot streams (their contents as in ArduPilot's
+// libraries/GCS_MAVLink/GCS_MAVLink_Parameters.cpp and ArduCopter/GCS_MAVLink_Copter.cpp) and
 // SET_MESSAGE_INTERVAL overrides single messages. Integer nanoseconds only; iteration in message-id order.
 #include <cstdint>
 #include <optional>

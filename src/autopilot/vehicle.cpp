@@ -11,7 +11,7 @@ namespace skyweave::autopilot {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kAirborneAltM = 0.2;  // lift-off is counted above this height (arducopter.md §12)
+constexpr double kAirborneAltM = 0.2;  // lift-off is counted above this height (as in the ArduCopter SITL timings)
 
 }  // namespace
 
@@ -95,7 +95,7 @@ bool Vehicle::arm(ArmMethod method, bool force) {
     send_text(Severity::Critical, "Arm: Throttle too high");
     return false;
   }
-  // home resets to the current position on arming (arducopter.md §8)
+  // home resets to the current position on arming (ArduCopter/AP_Arming_Copter.cpp)
   set_home_to_current();
   home_changed = true;
   stack_.motors.set_armed(true);

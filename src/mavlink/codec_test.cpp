@@ -19,7 +19,7 @@ std::vector<uint8_t> concat(std::initializer_list<std::vector<uint8_t>> parts) {
   return out;
 }
 
-// ---- mavlink.md §5 test vectors ----
+// ---- test vectors: frames from an independent encoder, cross-checked with pymavlink's generated code ----
 
 TEST(Codec, HeartbeatTestVector) {
   Heartbeat hb;

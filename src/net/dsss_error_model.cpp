@@ -9,7 +9,7 @@
 namespace skyweave::net {
 namespace {
 
-// chip rate / bit rate factors of network.md §6: Eb/N0 = sinr * 22 MHz / R
+// chip rate / bit rate factors of ns-3's DsssErrorRateModel (dsss-error-rate-model.cc): Eb/N0 = sinr * 22 MHz / R
 constexpr double kDbpskGain = 22.0;  // 1 Mb/s
 constexpr double kDqpskGain = 11.0;  // 2 Mb/s
 

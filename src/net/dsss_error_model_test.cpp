@@ -46,7 +46,8 @@ void expect_thresholds(uint64_t nbits, double bandwidth_hz, const Thresholds& wa
   }
 }
 
-// network.md §7, ns-3.37 column (20 MHz noise bandwidth, NF 7 dB), N = 8624 bits (1078-byte MPDU)
+// RSS at 50 % / 90 % PSR from ns-3.37's DsssErrorRateModel with its 20 MHz DSSS noise bandwidth (DsssPhy), NF 7 dB,
+// N = 8624 bits (the 1078-byte MPDU of Pei & Henderson, "Validation of ns-3 802.11b PHY model", 2010)
 TEST(DsssErrorModel, Ns337ThresholdsLongFrame) {
   const Thresholds ns3{{-97.98, -93.44, -90.83, -87.82}, {-97.13, -92.50, -89.96, -86.95}};
   expect_thresholds(8624, 20e6, ns3, 0.02, false);
@@ -72,7 +73,7 @@ TEST(DsssErrorModel, Ns337ThresholdsShortFrame) {
 }
 
 TEST(DsssErrorModel, SinrAtFiftyPercent) {
-  // §7 "SINR at 50 %" column: -4.01, +0.52, +3.14, +6.15 dB
+  // SINR at 50 % PSR for N = 8624 bits (the DsssErrorRateModel formulas solved for PSR = 0.5)
   const double want_db[4] = {-4.01, 0.52, 3.14, 6.15};
   for (int r = 0; r < 4; ++r) {
     double lo = -20, hi = 20;

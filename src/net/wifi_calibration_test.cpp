@@ -1,4 +1,5 @@
-// The built-in 802.11b model against ns-3.37 (network.md §7): packets received of 200 broadcast 1014-byte UDP packets
+// The built-in 802.11b model against Debian's ns-3.37 (YansWifiPhy, FixedRssLossModel, AdhocWifiMac; runs of
+// ns3_calibration_test's set-up): packets received of 200 broadcast 1014-byte UDP packets
 // at a fixed RSS, preamble detection off; the preamble gate; and success versus distance with log-distance loss.
 #include <gtest/gtest.h>
 
@@ -93,7 +94,8 @@ TEST(WifiCalibration, NoiseBandwidthSwitchShiftsBy041Db) {
 }
 
 TEST(WifiCalibration, BroadcastSuccessFallsWithDistance) {
-  // default log-distance loss, 11 Mb/s, no preamble gate: 50 % near 80 m (network.md §5)
+  // ns-3's default LogDistancePropagationLossModel (exponent 3, 46.6777 dB at 1 m), 11 Mb/s, no preamble gate:
+  // the -87.8 dBm 50 % point is reached near 80 m
   WifiConfig c;
   c.rate = DsssRate::k11Mbps;
   c.preamble_detection = false;

@@ -1,8 +1,8 @@
 // Cross-model calibration (issue 4, "How we will know"): the built-in 802.11b model and the ns-3.37 backend
 // get the same frames (broadcasts at a fixed RSS, preamble detection off, 992- and 7-byte application
 // payloads = 1014- and 29-byte UDP payloads with skyweave's 22-byte wire header), and the RSS at 50 % and
-// 90 % success must agree within 0.5 dB for every DSSS rate. Both are also checked against network.md §7
-// (ns-3.37, 20 MHz noise: 1078-byte MPDU = N 8624 bits; 93-byte MPDU = N 744 bits).
+// 90 % success must agree within 0.5 dB for every DSSS rate. Both are also checked against the thresholds of
+// ns-3.37's DsssErrorRateModel with 20 MHz noise (1078-byte MPDU = N 8624 bits; 93-byte MPDU = N 744 bits).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,7 +28,7 @@ struct Case {
   const char* rate;  // settings value
   DsssRate dsss;
   size_t app_bytes;
-  double ref50_dbm, ref90_dbm;  // network.md §7, ns-3.37 column
+  double ref50_dbm, ref90_dbm;  // from the DsssErrorRateModel formulas, ns-3.37's 20 MHz noise, NF 7 dB
 };
 
 constexpr Case kCases[] = {

@@ -1,4 +1,5 @@
-// Calibration against network.md §7's simulation check: FixedRssLossModel, AdhocWifiMac, 200 broadcast
+// Calibration against a run of Debian's ns-3.37 in Pei & Henderson's set-up ("Validation of ns-3 802.11b PHY model",
+// 2010; ns-3's wifi-clear-channel-cmu example): FixedRssLossModel, AdhocWifiMac, 200 broadcast
 // 1014-byte UDP payloads (here 992 application bytes + skyweave's 22-byte header), preamble detection off.
 // Reference counts: 100/200 at -98 dBm and 1 Mb/s, 67/200 at -88 dBm and 11 Mb/s (binomial noise ~ +-7).
 #include <gtest/gtest.h>

@@ -6,7 +6,7 @@
 namespace skyweave::net_ns3 {
 namespace {
 
-// 802.11b DSSS/HR-DSSS mode names (never OFDM: the OFDM default aborts on 802.11b, network.md §3.2).
+// 802.11b DSSS/HR-DSSS mode names (never OFDM: ConstantRateWifiManager's OfdmRate6Mbps default aborts on 802.11b).
 std::string dsss_mode(const Settings& s) {
   struct Mode {
     double mbps;

@@ -23,7 +23,7 @@ SimTime ms(int64_t v) { return SimTime() + Duration::ms(v); }
 
 // 16.0206 dBm - (46.6777 dB + 30 log10(10 m)) with ns-3's default LogDistance model
 constexpr double kRss10mDbm = 16.0206 - 46.6777 - 30.0;
-// thermal noise over ns-3's 20 MHz DSSS noise bandwidth + 7 dB noise figure (network.md §6)
+// thermal noise over ns-3's 20 MHz DSSS noise bandwidth (DsssPhy::GetRxChannelWidth) + 7 dB noise figure
 constexpr double kNoiseDbm = -93.97;
 
 TEST(Ns3NetworkModel, TwoNodesTenMetresBroadcastAndUnicast) {
@@ -134,7 +134,7 @@ TEST(Ns3NetworkModel, LostPacketsAreRecordedAfterTimeoutInIdThenDstOrder) {
 
 TEST(Ns3NetworkModel, SuccessFallsWithDistanceAtOneMbps) {
   // one sender, receivers at 50/150/175/200 m on different bearings; broadcasts need no ACKs, so the
-  // receivers never transmit. 992 + 22 B = 1014 B UDP payload = the 1078 B MPDU of network.md §7.
+  // receivers never transmit. 992 + 22 B = 1014 B UDP payload = the 1078 B MPDU of Pei & Henderson's validation.
   Harness h({{"preamble_detection", "false"}});
   h.model->add_node(1, at(0, 0));
   h.model->add_node(2, at(50, 0));

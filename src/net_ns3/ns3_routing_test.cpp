@@ -1,5 +1,6 @@
 // Multi-hop through ns-3's MANET routing: 3 nodes in a line 40 m apart at 11 Mb/s with the default
-// LogDistance model (network.md §4 check). 40 m gives -78.7 dBm; 80 m gives -87.7 dBm, below the -82 dBm
+// LogDistancePropagationLossModel (exponent 3, 46.6777 dB at 1 m). 40 m gives -78.7 dBm; 80 m gives -87.7 dBm, below
+// the -82 dBm
 // preamble gate, so the ends can only talk through the middle node.
 #include <gtest/gtest.h>
 

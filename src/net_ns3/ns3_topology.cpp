@@ -30,7 +30,8 @@ namespace {
 
 // Build the channel ourselves (instead of YansWifiChannelHelper::Default(), which is the same LogDistance +
 // ConstantSpeed pair) so the loss model is chosen by settings; attribute defaults (typed keys or
-// `attributes.`) apply to it. Both models are always present (trap §3.1).
+// `attributes.`) apply to it. Both models are always set: a YansWifiChannel built without YansWifiChannelHelper has
+// neither, so it would have no loss and no delay.
 ns3::Ptr<ns3::YansWifiChannel> make_channel(const Ns3Config& cfg) {
   ns3::Ptr<ns3::PropagationLossModel> loss;
   switch (cfg.propagation) {
@@ -48,7 +49,7 @@ ns3::Ptr<ns3::YansWifiChannel> make_channel(const Ns3Config& cfg) {
 ns3::YansWifiPhyHelper make_phy(const Ns3Config& cfg, ns3::Ptr<ns3::YansWifiChannel> channel) {
   ns3::YansWifiPhyHelper phy;  // default-constructed (YansWifiPhyHelper::Default() is gone since 3.33)
   phy.SetChannel(channel);
-  if (!cfg.preamble_detection) phy.DisablePreambleDetectionModel();  // else the -82 dBm gate (trap §3.3)
+  if (!cfg.preamble_detection) phy.DisablePreambleDetectionModel();  // else ThresholdPreambleDetectionModel's -82 dBm gate
   phy.SetPcapDataLinkType(ns3::WifiPhyHelper::DLT_IEEE802_11_RADIO);
   return phy;
 }
@@ -120,7 +121,7 @@ Ns3Topology build_topology(const Ns3Config& cfg, const std::vector<MavId>& ids) 
   ns3::YansWifiPhyHelper phy = make_phy(cfg, channel);
   ns3::WifiHelper wifi;
   wifi.SetStandard(ns3::WIFI_STANDARD_80211b);
-  // DSSS names for data, control and broadcast frames (OFDM defaults abort on 802.11b, trap §3.2)
+  // DSSS names for data, control and broadcast frames (ConstantRateWifiManager's OfdmRate6Mbps default aborts on 802.11b)
   wifi.SetRemoteStationManager("ns3::ConstantRateWifiManager", "DataMode", ns3::StringValue(cfg.wifi_mode),
                                "ControlMode", ns3::StringValue(cfg.wifi_mode), "NonUnicastMode",
                                ns3::StringValue(cfg.wifi_mode));
@@ -128,7 +129,7 @@ Ns3Topology build_topology(const Ns3Config& cfg, const std::vector<MavId>& ids) 
   mac.SetType("ns3::AdhocWifiMac");
   t.devices = wifi.Install(phy, mac, t.nodes);
 
-  // positions are pushed each tick; WaypointMobilityModel is avoided (trap §3.6)
+  // positions are pushed each tick; WaypointMobilityModel is avoided (it aborts on non-increasing waypoint times)
   ns3::MobilityHelper mobility;
   mobility.SetMobilityModel("ns3::ConstantPositionMobilityModel");
   mobility.Install(t.nodes);

@@ -1,7 +1,8 @@
 #pragma once
 // Builds the ns-3 scene for Ns3NetworkModel: one node per MAV (index = add order), 802.11b ad-hoc devices on
 // one YansWifiChannel, ConstantPosition mobility, IPv4 10.1.0.0/16 with the chosen routing, optional pcap.
-// Private to net_ns3 (includes ns-3). Every random draw gets an explicit stream (network.md §2).
+// Private to net_ns3 (includes ns-3). Every random draw gets an explicit stream (AssignStreams; ns-3 manual, "Random
+// Variables": automatic stream numbers depend on construction order).
 #include <ns3/ipv4-address.h>
 #include <ns3/net-device-container.h>
 #include <ns3/node-container.h>

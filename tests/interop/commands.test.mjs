@@ -1,4 +1,4 @@
-// COMMAND_ACK behaviour as a ground station sees it (arducopter.md §2, §4): one ACK per command, addressed to the
+// COMMAND_ACK behaviour as a ground station sees it (ArduCopter/GCS_MAVLink_Copter.cpp, GCS_Common.cpp): one ACK per command, addressed to the
 // sender, with ArduCopter's result for each case.
 import assert from 'node:assert/strict'
 import { test } from 'node:test'

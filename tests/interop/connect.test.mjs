@@ -1,4 +1,4 @@
-// QGroundControl's connect sequence against skyweave (arducopter.md §3, §6, §7), spoken by node-mavlink:
+// QGroundControl's connect sequence against skyweave (QGroundControl's APMFirmwarePlugin, InitialConnectStateMachine, ParameterManager), spoken by node-mavlink:
 // vehicle heartbeat, AUTOPILOT_VERSION on REQUEST_MESSAGE, full parameter download, PARAM_SET echo, mission
 // download, and the stream requests QGC sends (REQUEST_DATA_STREAM, SET_MESSAGE_INTERVAL).
 import assert from 'node:assert/strict'
@@ -129,7 +129,7 @@ test('advertised fence and rally lists are answered (QGC asks for them only when
   }
 })
 
-// Parameters QGroundControl reads by name for ArduCopter (arducopter.md §3, §7, §9; issue 3 item 2).
+// Parameters QGroundControl reads by name for ArduCopter (its APM firmware plugin and ParameterManager).
 const QGC_PARAMS = [
   'SYSID_THISMAV', 'SYSID_MYGCS', 'FRAME_CLASS', 'FRAME_TYPE', 'FLTMODE1', 'FLTMODE2', 'FLTMODE3', 'FLTMODE4', 'FLTMODE5',
   'FLTMODE6', 'FLTMODE_CH', 'WPNAV_SPEED', 'WPNAV_SPEED_UP', 'WPNAV_SPEED_DN', 'WPNAV_ACCEL', 'WPNAV_RADIUS', 'LOIT_SPEED',
@@ -139,7 +139,7 @@ const QGC_PARAMS = [
   'FENCE_ENABLE', 'FENCE_TYPE', 'FENCE_RADIUS', 'FENCE_ALT_MAX', 'MOT_SPIN_ARM', 'MOT_SPIN_MIN',
   'SR0_RAW_SENS', 'SR0_EXT_STAT', 'SR0_RC_CHAN', 'SR0_POSITION', 'SR0_EXTRA1', 'SR0_EXTRA2', 'SR0_EXTRA3', 'SR0_PARAMS',
 ]
-// Defaults that are the same in ArduCopter 4.5 and 4.6 and in SITL (arducopter.md §9).
+// Defaults that are the same in ArduCopter 4.5 and 4.6 and in SITL's copter.parm (ArduPilot parameter docs).
 const DEFAULTS = {
   WPNAV_SPEED: 1000, WPNAV_SPEED_UP: 250, WPNAV_SPEED_DN: 150, WPNAV_RADIUS: 200, RTL_ALT: 1500, PILOT_TKOFF_ALT: 0,
   LAND_SPEED: 50, DISARM_DELAY: 10, WP_YAW_BEHAVIOR: 2, ANGLE_MAX: 3000, SYSID_MYGCS: 255, RTL_LOIT_TIME: 5000,
@@ -285,7 +285,7 @@ test('REQUEST_DATA_STREAM with QGC\'s rates: each stream\'s messages at their ra
   await sleep(1000) // let the new rates settle
   const from = g.mark()
   await sleep(simMs(20, 0))
-  const want = { // stream rate (Hz) per message (arducopter.md §3 stream contents)
+  const want = { // stream rate (Hz) per message (ArduPilot's stream contents, GCS_MAVLink_Parameters.cpp)
     SCALED_PRESSURE: 2, SYS_STATUS: 2, GPS_RAW_INT: 2, MISSION_CURRENT: 2, NAV_CONTROLLER_OUTPUT: 2, RC_CHANNELS: 2,
     SERVO_OUTPUT_RAW: 2, GLOBAL_POSITION_INT: 3, LOCAL_POSITION_NED: 3, ATTITUDE: 10, VFR_HUD: 10, SYSTEM_TIME: 3,
     BATTERY_STATUS: 3,

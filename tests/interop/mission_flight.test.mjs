@@ -1,4 +1,4 @@
-// A mission flown from a ground station, QGroundControl-style (arducopter.md §4, §6, §8): upload answered item by
+// A mission flown from a ground station, QGroundControl-style (ArduPilot's MissionItemProtocol.cpp, ArduCopter/mode_auto.cpp): upload answered item by
 // item (MISSION_COUNT → MISSION_REQUEST per seq → MISSION_ITEM_INT … → MISSION_ACK), read back, then
 //   MAV 1: GUIDED → arm → MISSION_START (QGC's "start mission" on the ground),
 //   MAV 2: GUIDED → arm → NAV_TAKEOFF → AUTO once airborne (issue 3's "take off, switch to AUTO"),

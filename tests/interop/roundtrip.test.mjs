@@ -237,7 +237,7 @@ test('skyweave skips garbage and corrupted frames from a stream and keeps every 
   }
 })
 
-// ---- MAVLink 2 signing (mavlink.md §3): both sides must hash the same bytes ----
+// ---- MAVLink 2 signing (MAVLink "Message Signing"): both sides must hash the same bytes ----
 const KEY = mavlinkKey('skyweave interop')
 const LINK_ID = 7
 const SIGN_TS_MS = Date.UTC(2026, 0, 1) // node-mavlink takes milliseconds since 1970

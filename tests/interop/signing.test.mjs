@@ -1,4 +1,4 @@
-// MAVLink 2 signing on the ground-station links (mavlink.md §3, issue 3 item 1): skyweave started with
+// MAVLink 2 signing on the ground-station links (MAVLink "Message Signing"): skyweave started with
 // --signing-key; node-mavlink signs with the same key and flies, unsigned and wrongly signed clients are ignored,
 // a replayed signed command is rejected, and the vehicle's replies are signed and verify in node-mavlink.
 import assert from 'node:assert/strict'

@@ -1,4 +1,4 @@
-// skyweave's tlogs (mav-<id>.tlog, mavlink.md §4) read with an independent reader: records of an 8-byte big-endian
+// skyweave's tlogs (mav-<id>.tlog, the MAVProxy/pymavlink layout) read with an independent reader: records of an 8-byte big-endian
 // µs timestamp plus one complete frame, every frame valid for node-mavlink, timestamps from simulated time (so two
 // identical runs give identical files).
 import assert from 'node:assert/strict'

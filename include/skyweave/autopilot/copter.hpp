@@ -45,7 +45,7 @@ struct CopterConfig {
   double initial_yaw_deg = 0.0;
   double loop_rate_hz = 400.0;    // controller and physics rate; step() is called at this rate
   std::vector<std::pair<std::string, double>> param_overrides;  // ArduPilot names, applied at boot
-  /// MAVLink 2 signing secret (mavlink.md §3), checked on channels opened with require_signing; none = no signing.
+  /// MAVLink 2 signing secret (MAVLink guide "Message Signing"), checked on require_signing channels; none = off.
   std::optional<std::array<uint8_t, 32>> signing_key;
 };
 

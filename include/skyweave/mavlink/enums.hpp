@@ -1,5 +1,6 @@
 #pragma once
-// MAVLink enum values skyweave uses (mavlink.md §7, MAVXML common.xml). Each is an enum class with the MAVLink
+// MAVLink enum values skyweave uses (message_definitions/v1.0/common.xml of mavlink/mavlink). Each is an enum class
+// with the MAVLink
 // underlying width, a to_string() and to_wire() for message fields: `ack.result = to_wire(MavResult::Accepted)`.
 // Bitmask enums (MavModeFlag, MavProtocolCapability, MavSysStatusSensor) also have |, & and has_flag().
 #include <cstdint>

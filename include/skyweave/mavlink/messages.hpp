@@ -1,8 +1,9 @@
 #pragma once
-// The MAVLink messages skyweave speaks (mavlink.md §6), declared once: each struct lists its members in XML order
+// The MAVLink messages skyweave speaks (common.xml / ardupilotmega.xml of mavlink/mavlink), declared once: each
+// struct lists its members in XML order
 // with their MAVLink names, and fields() lists them again as the table the codec walks (member pointer + extension
 // marker). Wire order, base/full lengths and CRC_EXTRA are computed from that table at compile time
-// (detail/field.hpp) and checked against the reference table in messages_test.cpp. Units as in MAVXML (see mavlink.md).
+// (detail/field.hpp) and checked against the reference table in messages_test.cpp. Units as in the XML message definitions.
 #include <array>
 #include <concepts>
 #include <cstdint>

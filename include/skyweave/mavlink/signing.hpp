@@ -1,5 +1,5 @@
 #pragma once
-// MAVLink 2 message signing (mavlink.md §3). signature = first 6 bytes of
+// MAVLink 2 message signing (MAVLink developer guide, "Message Signing"). signature = first 6 bytes of
 // SHA-256(secret_key ‖ header (10 bytes, magic included) ‖ payload ‖ checksum ‖ link_id ‖ timestamp).
 // Timestamps are in 10 µs units since 2015-01-01 UTC and, in skyweave, come from simulated time.
 #include <array>

@@ -1,5 +1,6 @@
 #pragma once
-// tlog files (mavlink.md §4): records of an 8-byte big-endian timestamp (µs since the Unix epoch) followed by one
+// tlog files (as MAVProxy/pymavlink's mavutil and QGroundControl write them): records of an 8-byte big-endian
+// timestamp (µs since the Unix epoch) followed by one
 // complete raw frame; no file header, no separators. skyweave writes timestamps from simulated time (sim epoch +
 // sim time), so identical runs give identical files. The writer stores timestamps exactly as given.
 #include <cstdint>

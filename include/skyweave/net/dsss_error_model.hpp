@@ -1,5 +1,6 @@
 #pragma once
-// 802.11b DSSS chunk error model, the formulas of ns-3's DsssErrorRateModel (network.md §6):
+// 802.11b DSSS chunk error model, the formulas of ns-3's DsssErrorRateModel
+// (src/wifi/model/non-ht/dsss-error-rate-model.cc):
 // DBPSK (1 Mb/s), DQPSK (2 Mb/s), and CCK 5.5/11 Mb/s via the Pursley-Royster integral.
 // Inputs: linear SINR (signal over noise + interference, noise over the receiver's noise bandwidth) and a
 // chunk length in bits. The integral is evaluated by our own adaptive Gauss-Kronrod quadrature (no GSL).

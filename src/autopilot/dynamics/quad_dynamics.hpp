@@ -1,5 +1,6 @@
 #pragma once
-// Rigid-body quadcopter after ArduPilot SITL's multicopter model, frame "+" (arducopter.md §10).
+// Rigid-body quadcopter after ArduPilot SITL's multicopter model, frame "+" (libraries/SITL/SIM_Multicopter.cpp,
+// SIM_Frame.cpp, SIM_Motor.cpp).
 // Frames: earth NED in metres relative to the vehicle's home (z = 0 is the ground), body FRD.
 // Integration: explicit Euler (rates, then attitude, then velocity, then position), called at the physics rate.
 // Pure library: no clock, no I/O; step() is a function of the state and the motor commands.

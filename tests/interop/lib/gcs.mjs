@@ -179,7 +179,7 @@ export function sleep(ms) {
   return new Promise((r) => setTimeout(r, ms))
 }
 
-/** Requests QGroundControl's ArduPilot stream set (arducopter.md §3) at `scale` times its rates. */
+/** Requests QGroundControl's ArduPilot stream set (APMFirmwarePlugin) at `scale` times its rates. */
 export function requestQgcStreams(gcs, scale = 1) {
   const streams = [[1, 2], [2, 2], [3, 2], [6, 3], [10, 10], [11, 10], [12, 3]]
   for (const [id, hz] of streams) {

@@ -112,7 +112,7 @@ export function decodePacket(packet) {
   return { ...base, name: clazz.MSG_NAME, data: plain(msg), msg }
 }
 
-// ---- enums used by the tests (values from mavlink.md §7 / arducopter.md, kept literal on purpose) ----
+// ---- enums used by the tests (values from MAVLink's common.xml / ardupilotmega.xml, kept literal on purpose) ----
 export const MAV_RESULT = { ACCEPTED: 0, TEMPORARILY_REJECTED: 1, DENIED: 2, UNSUPPORTED: 3, FAILED: 4, IN_PROGRESS: 5, CANCELLED: 6 }
 export const RESULT_NAME = Object.fromEntries(Object.entries(MAV_RESULT).map(([k, v]) => [v, k]))
 export const MAV_CMD = {
