@@ -25,7 +25,8 @@ find_package(nlohmann_json REQUIRED)         # QGC plans, summary.json, analysis
 find_package(CLI11 REQUIRED)                 # the command line (apps/skyweave)
 find_package(Threads REQUIRED)               # worker pool (engine), real-time pacing and GCS links (io)
 find_package(Asio 1.12 REQUIRED)             # TCP/UDP ground-station links (io); header-only, cmake/FindAsio.cmake
-# GeographicLib ships no usable CMake package on Debian: WGS84 <-> local NED (core)
+# GeographicLib: WGS84 <-> local NED (core). Debian ships no config package for it (only a FindGeographicLib.cmake
+# outside CMake's module path), so it is found by header and library here.
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
 find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
 add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
