@@ -1,4 +1,4 @@
-// Cross-model calibration (issue 4, "How we will know"): the built-in 802.11b model and the ns-3.37 backend
+// Cross-model calibration: the built-in 802.11b model and the ns-3.37 backend
 // get the same frames (broadcasts at a fixed RSS, preamble detection off, 992- and 7-byte application
 // payloads = 1014- and 29-byte UDP payloads with skyweave's 22-byte wire header), and the RSS at 50 % and
 // 90 % success must agree within 0.5 dB for every DSSS rate. Both are also checked against the thresholds of

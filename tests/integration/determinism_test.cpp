@@ -1,4 +1,4 @@
-// Determinism (issue 4): the same scenario and seed give a byte-identical packets.csv with the built-in wifi
+// Determinism: the same scenario and seed give a byte-identical packets.csv with the built-in wifi
 // model and with the ns-3 backend; another seed gives a different one. The run is a short node-to-node at
 // 11 Mb/s on its cliff (45 and 50 m), where losses, retries and backoff make every random stream count.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Several ground stations on one MAV at once, and clients that come and go (issue 3 item 1): each client gets
+// Several ground stations on one MAV at once, and clients that come and go: each client gets
 // heartbeats and its own answers, broadcasts reach all, and nothing a client does (leaving mid-download,
 // sending garbage) disturbs the vehicle or the other clients.
 import assert from 'node:assert/strict'

@@ -1,7 +1,7 @@
 // A mission flown from a ground station, QGroundControl-style (ArduPilot's MissionItemProtocol.cpp, ArduCopter/mode_auto.cpp): upload answered item by
 // item (MISSION_COUNT → MISSION_REQUEST per seq → MISSION_ITEM_INT … → MISSION_ACK), read back, then
 //   MAV 1: GUIDED → arm → MISSION_START (QGC's "start mission" on the ground),
-//   MAV 2: GUIDED → arm → NAV_TAKEOFF → AUTO once airborne (issue 3's "take off, switch to AUTO"),
+//   MAV 2: GUIDED → arm → NAV_TAKEOFF → AUTO once airborne (a ground station's "take off, then switch to AUTO"),
 // each with a MISSION_ITEM_REACHED for every waypoint, the landing, and the disarm at mission end.
 import assert from 'node:assert/strict'
 import { test } from 'node:test'
