@@ -16,7 +16,7 @@ export function skyweaveBinary() {
   const bin = process.env.SKYWEAVE_BIN || path.join(SOURCE_DIR, 'build', 'bin', 'skyweave')
   if (!fs.existsSync(bin)) {
     throw new Error(`skyweave binary not found at ${bin}: build it (cmake --build <dir> --target skyweave) ` +
-      'or set SKYWEAVE_BIN; under ctest the interop_build_skyweave fixture does this')
+      'or set SKYWEAVE_BIN; ctest does not build, make test does')
   }
   return bin
 }
