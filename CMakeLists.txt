@@ -16,7 +16,9 @@ option(SKYWEAVE_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 option(SKYWEAVE_WERROR "Treat compiler warnings as errors (the Makefile and CI turn this on)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(SkyweaveComponent)
+include(SkyweaveMissionLibrary)  # skyweave_add_mission_library, also installed with the package
 
 # What each dependency is for (and who uses it):
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # vectors and matrices (core, autopilot)
@@ -46,7 +48,19 @@ endif()
 configure_file(include/skyweave/version.hpp.in ${PROJECT_BINARY_DIR}/include/skyweave/version.hpp @ONLY)
 add_library(skyweave_version INTERFACE)
 add_library(skyweave::version ALIAS skyweave_version)
-target_include_directories(skyweave_version INTERFACE ${PROJECT_BINARY_DIR}/include)
+set_target_properties(skyweave_version PROPERTIES EXPORT_NAME version)
+target_include_directories(skyweave_version INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# The public headers alone (include/skyweave/**, the version, Eigen, which they include): what a mission plug-in
+# compiles against. Its code comes from the skyweave executable at load time (apps/skyweave/CMakeLists.txt).
+add_library(skyweave_headers INTERFACE)
+add_library(skyweave::headers ALIAS skyweave_headers)
+set_target_properties(skyweave_headers PROPERTIES EXPORT_NAME headers)
+target_include_directories(skyweave_headers INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(skyweave_headers INTERFACE skyweave::version Eigen3::Eigen)
+target_compile_features(skyweave_headers INTERFACE cxx_std_20)
 
 # ns-3 is optional: AUTO builds it when Debian's ns-3.37 is found.
 set(SKYWEAVE_HAVE_NS3 OFF)
@@ -74,6 +88,7 @@ add_subdirectory(src/engine)
 add_subdirectory(src/io)
 add_subdirectory(src/analysis)
 add_subdirectory(apps/skyweave)
+include(SkyweaveInstall)  # cmake --install: headers, libraries, the program and the skyweave CMake package
 if(SKYWEAVE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

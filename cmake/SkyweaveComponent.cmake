@@ -1,7 +1,7 @@
 # skyweave_add_component(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...] [TESTS ...] [TEST_DEPS ...])
 # One static library per component (skyweave_<name>, alias skyweave::<name>), the project's warnings (errors with
 # SKYWEAVE_WERROR), public headers under include/skyweave/, and, with SKYWEAVE_BUILD_TESTS, one gtest executable
-# for the component's *_test.cpp files.
+# for the component's *_test.cpp files. Installed and exported as skyweave::<name> (cmake/SkyweaveInstall.cmake).
 if(SKYWEAVE_WERROR)
   set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror -Wpedantic -Wshadow -Wnon-virtual-dtor)
 else()
@@ -10,13 +10,15 @@ endif()
 
 function(skyweave_target_defaults target)
   target_compile_options(${target} PRIVATE ${SKYWEAVE_WARNINGS} -ffp-contract=off)
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 endfunction()
 
 function(skyweave_add_component name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS;TESTS;TEST_DEPS" ${ARGN})
   add_library(skyweave_${name} STATIC ${ARG_SOURCES})
   add_library(skyweave::${name} ALIAS skyweave_${name})
+  set_target_properties(skyweave_${name} PROPERTIES EXPORT_NAME ${name})
   skyweave_target_defaults(skyweave_${name})
   target_include_directories(skyweave_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(skyweave_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})

@@ -1,9 +1,21 @@
-add_executable(skyweave main.cpp run_command.cpp analyze_command.cpp registries.cpp)
+add_executable(skyweave main.cpp run_command.cpp analyze_command.cpp registries.cpp mission_plugins.cpp)
+add_executable(skyweave::skyweave ALIAS skyweave)
 skyweave_target_defaults(skyweave)
 target_link_libraries(skyweave PRIVATE skyweave::engine skyweave::io skyweave::analysis CLI11::CLI11
-  skyweave::version)
+  skyweave::version ${CMAKE_DL_LIBS})
 if(SKYWEAVE_HAVE_NS3)
   target_link_libraries(skyweave PRIVATE skyweave::net_ns3)
 endif()
-set_target_properties(skyweave PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-install(TARGETS skyweave RUNTIME)
+
+# Mission plug-ins (include/skyweave/agent/plugin.hpp) are MODULE libraries linked against this executable, CMake's
+# plugin-links-to-executable pattern: the executable exports its symbols (ENABLE_EXPORTS: -Wl,--export-dynamic) and
+# the plug-in's undefined skyweave symbols resolve from it at dlopen, so one copy of skyweave's code and data runs.
+# The objects of the components a mission uses are linked in whole, so every public function is there, not only
+# those the built-in code happens to call (their archives, also on the link line through the engine, then add none).
+set_target_properties(skyweave PROPERTIES ENABLE_EXPORTS ON EXPORT_NAME skyweave
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+foreach(component IN ITEMS core mavlink mission agent)
+  target_sources(skyweave PRIVATE $<TARGET_OBJECTS:skyweave_${component}>)
+endforeach()
+# what a plug-in linking skyweave::skyweave compiles against: the headers only
+target_link_libraries(skyweave INTERFACE skyweave::headers)

@@ -1,6 +1,7 @@
 // skyweave command line: run | validate | list | analyze. Exit status 0 ok, 2 bad input, 1 other failure.
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "analyze_command.hpp"
 #include "run_command.hpp"
@@ -18,8 +19,12 @@ int main(int argc, char** argv) {
   std::string validate_path;
   auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
   validate->add_option("scenario", validate_path, "Scenario YAML file")->required();
+  std::vector<std::string> validate_missions;
+  skyweave::apps::add_missions_option(*validate, validate_missions);
 
-  auto* list = app.add_subcommand("list", "List built-in missions and network models");
+  auto* list = app.add_subcommand("list", "List the missions (built in and from --missions libraries) and network models");
+  std::vector<std::string> list_missions;
+  skyweave::apps::add_missions_option(*list, list_missions);
   skyweave::apps::add_analyze_command(app);
 
   try {
@@ -31,7 +36,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (*run) return skyweave::apps::run_scenario(run_args);
-  if (*validate) return skyweave::apps::validate_scenario(validate_path);
-  if (*list) return skyweave::apps::list_registered();
+  if (*validate) return skyweave::apps::validate_scenario(validate_path, validate_missions);
+  if (*list) return skyweave::apps::list_registered(list_missions);
   return 0;  // analyze ran in its callback
 }

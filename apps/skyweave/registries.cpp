@@ -17,4 +17,8 @@ Registries make_registries() {
   return r;
 }
 
+void load_mission_libraries(Registries& registries, const std::vector<MissionLibrarySpec>& libraries) {
+  for (const auto& library : libraries) registries.plugins.load(library, registries.missions);
+}
+
 }  // namespace skyweave::apps

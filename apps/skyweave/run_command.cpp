@@ -62,7 +62,29 @@ void print_progress(const engine::Progress& p, double wall_s, bool final_line) {
   std::fflush(stderr);
 }
 
+// the scenario's `missions:` first (relative to its folder), then the command line's (relative to the working dir)
+std::vector<MissionLibrarySpec> mission_libraries(const engine::ScenarioConfig* sc, const std::vector<std::string>& cli) {
+  std::vector<MissionLibrarySpec> out;
+  if (sc)
+    for (const auto& lib : sc->mission_libraries) out.push_back({lib.path, lib.where});
+  for (const auto& path : cli) out.push_back({path, "--missions"});
+  return out;
+}
+
+// the built-in registries plus the missions of every plug-in library the scenario and the command line name
+Registries registries_for(const engine::ScenarioConfig* sc, const std::vector<std::string>& cli_missions) {
+  Registries reg = make_registries();
+  load_mission_libraries(reg, mission_libraries(sc, cli_missions));
+  return reg;
+}
+
 }  // namespace
+
+void add_missions_option(CLI::App& cmd, std::vector<std::string>& missions) {
+  cmd.add_option("--missions", missions,
+                 "Mission plug-in library to load (lib*.so built with skyweave_add_mission_library); repeatable")
+      ->allow_extra_args(false);  // one file per --missions, so a scenario after it stays the scenario
+}
 
 void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("scenario", a.scenario, "Scenario YAML file (e.g. scenarios/three-mav.yaml)")->required();
@@ -84,6 +106,7 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
                  "MAVLink 2 signing key, 64 hex digits (overrides the scenario's signing_key): ground-station links "
                  "then accept only frames signed with it");
   cmd.add_option("--defaults", a.defaults, "ArduPilot .parm file (NAME VALUE or NAME,VALUE) applied to every vehicle; repeatable");
+  add_missions_option(cmd, a.missions);
 }
 
 int run_scenario(const RunArgs& a) {
@@ -104,8 +127,8 @@ int run_scenario(const RunArgs& a) {
     return 2;
   }
   try {
-    const Registries reg = make_registries();
     engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), a.seed);
+    const Registries reg = registries_for(&sc, a.missions);  // before the Simulation: it outlives the missions
     for (const auto& file : a.defaults) {
       const auto params = engine::load_parm_file(file);  // command-line files override the scenario's values
       for (auto& v : sc.vehicles) v.autopilot_params.insert(v.autopilot_params.end(), params.begin(), params.end());
@@ -178,10 +201,10 @@ int run_scenario(const RunArgs& a) {
   }
 }
 
-int validate_scenario(const std::string& path) {
+int validate_scenario(const std::string& path, const std::vector<std::string>& missions) {
   try {
-    const Registries reg = make_registries();
     const engine::ScenarioConfig sc = engine::load_scenario(path);
+    const Registries reg = registries_for(&sc, missions);
     engine::check_scenario(sc, reg.missions, reg.networks);
     std::printf("%s: ok (%zu vehicles, network %s)\n", path.c_str(), sc.vehicles.size(), sc.network_model.c_str());
     return 0;
@@ -191,13 +214,18 @@ int validate_scenario(const std::string& path) {
   }
 }
 
-int list_registered() {
-  const Registries reg = make_registries();
-  std::printf("missions:\n");
-  for (const auto& [name, desc] : reg.missions.list()) std::printf("  %-22s %s\n", name.c_str(), desc.c_str());
-  std::printf("network models:\n");
-  for (const auto& name : reg.networks.names()) std::printf("  %s\n", name.c_str());
-  return 0;
+int list_registered(const std::vector<std::string>& missions) {
+  try {
+    const Registries reg = registries_for(nullptr, missions);
+    std::printf("missions:\n");
+    for (const auto& [name, desc] : reg.missions.list()) std::printf("  %-22s %s\n", name.c_str(), desc.c_str());
+    std::printf("network models:\n");
+    for (const auto& name : reg.networks.names()) std::printf("  %s\n", name.c_str());
+    return 0;
+  } catch (const ConfigError& e) {
+    std::cerr << "skyweave: " << e.what() << "\n";
+    return 2;
+  }
 }
 
 }  // namespace skyweave::apps

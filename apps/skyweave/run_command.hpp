@@ -23,11 +23,15 @@ struct RunArgs {
   bool no_gcs = false;
   std::vector<std::string> defaults;  // --defaults FILE: ArduPilot .parm files for every vehicle
   std::string signing_key;            // --signing-key HEX: MAVLink 2 signing key (64 hex digits), overrides the scenario's
+  std::vector<std::string> missions;  // --missions FILE.so: mission plug-in libraries, after the scenario's `missions:`
 };
+
+/// `--missions FILE.so` (repeatable) on run, validate and list.
+void add_missions_option(CLI::App& cmd, std::vector<std::string>& missions);
 
 void add_run_options(CLI::App& cmd, RunArgs& args);
 int run_scenario(const RunArgs& args);
-int validate_scenario(const std::string& path);
-int list_registered();
+int validate_scenario(const std::string& path, const std::vector<std::string>& missions);
+int list_registered(const std::vector<std::string>& missions);
 
 }  // namespace skyweave::apps

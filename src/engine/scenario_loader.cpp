@@ -281,6 +281,21 @@ void parse_vehicles(const YAML::Node& root, const Reader& r, const std::string& 
   std::sort(sc.vehicles.begin(), sc.vehicles.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
 }
 
+/// `missions: [lib.so, ...]`: mission plug-in libraries, relative to the scenario's folder.
+void parse_mission_libraries(const YAML::Node& root, const Reader& r, const std::string& base_dir, ScenarioConfig& sc) {
+  if (!root["missions"]) return;
+  const auto& list = root["missions"];
+  if (!list.IsSequence()) r.fail(list, "missions", "expected a list of mission library files, e.g. [build/libmy_missions.so]");
+  size_t i = 0;
+  for (const auto& item : list) {
+    const std::string field = "missions." + std::to_string(i++);
+    std::string path = r.scalar(item, field);
+    if (path.empty()) r.fail(item, field, "expected a file name");
+    if (path[0] != '/') path = base_dir + path;
+    sc.mission_libraries.push_back({path, r.where(item) + ": field '" + field + "'"});
+  }
+}
+
 // fields are read in a fixed order, so the first error a file has is the one reported
 ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::string& base_dir) {
   ScenarioConfig sc;
@@ -288,12 +303,13 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   sc.base_dir = base_dir;
   if (!root.IsMap()) throw ConfigError(r.file() + ": the scenario must be a YAML mapping (name:, vehicles:, ...)");
   r.check_keys(root, "", {"name", "description", "seed", "duration_s", "stop_when_done", "home", "loop_rate_hz",
-                          "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults", "signing_key"});
+                          "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults", "signing_key", "missions"});
   parse_identity(root, r, sc);
   parse_run_length(root, r, sc);
   parse_home(root, r, sc);
   parse_rates_and_signing(root, r, sc);
   parse_network(root, r, sc);
+  parse_mission_libraries(root, r, base_dir, sc);
   const auto common = parse_common_autopilot(root, r, base_dir);
   parse_vehicles(root, r, base_dir, common, sc);
   return sc;

@@ -27,6 +27,12 @@ struct VehicleConfig {
   std::string mission_where;  // "file:line: field 'vehicles.N.mission'", for errors about the mission name
 };
 
+/// A mission plug-in library named by the scenario's `missions:` list (include/skyweave/agent/plugin.hpp).
+struct MissionLibraryRef {
+  std::string path;   // as written, resolved against the scenario's folder when relative
+  std::string where;  // "file:line: field 'missions.N'", for errors about loading it
+};
+
 struct ScenarioConfig {
   std::string name;
   std::string description;
@@ -41,6 +47,7 @@ struct ScenarioConfig {
   std::string network_model = "range";
   Settings network{"network"};
   std::vector<VehicleConfig> vehicles;  // sorted by id, ids unique
+  std::vector<MissionLibraryRef> mission_libraries;  // loaded before the vehicles' mission names are checked
   /// MAVLink 2 signing secret for every vehicle (`signing_key: <64 hex digits>`): ground-station links then accept
   /// only frames signed with it. None = no signing.
   std::optional<std::array<uint8_t, 32>> signing_key;
