@@ -149,5 +149,30 @@ TEST(ScenarioLoader, ScenarioFolderIsAFieldNotAMissionParameter) {
   EXPECT_EQ(parse_scenario(kGood, "s.yaml").vehicles[1].mission_params.values().size(), 1u);  // wait_for_message
 }
 
+TEST(ScenarioLoader, MissionLibrariesResolveAgainstTheScenarioFolderAndKeepTheirLine) {
+  const std::string path = ::testing::TempDir() + "/m.yaml";
+  {
+    std::ofstream f(path);
+    f << "name: m\nmissions:\n  - build/libmine.so\n  - /opt/x/libtheirs.so\nvehicles:\n  - mission: square\n";
+  }
+  const ScenarioConfig sc = load_scenario(path);
+  ASSERT_EQ(sc.mission_libraries.size(), 2u);
+  EXPECT_EQ(sc.mission_libraries[0].path, ::testing::TempDir() + "/build/libmine.so");
+  EXPECT_EQ(sc.mission_libraries[0].where, path + ":3: field 'missions.0'");
+  EXPECT_EQ(sc.mission_libraries[1].path, "/opt/x/libtheirs.so");
+  EXPECT_EQ(sc.mission_libraries[1].where, path + ":4: field 'missions.1'");
+  EXPECT_TRUE(parse_scenario(kGood, "s.yaml").mission_libraries.empty());
+}
+
+TEST(ScenarioLoader, MissionLibrariesMustBeAListOfFileNames) {
+  const std::string vehicles = "vehicles:\n  - mission: square\n";
+  EXPECT_NE(error_of("name: m\nmissions: libmine.so\n" + vehicles).find("s.yaml:2: field 'missions': expected a list"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: m\nmissions: ['']\n" + vehicles).find("s.yaml:2: field 'missions.0': expected a file name"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: m\nmissions: [{a: b}]\n" + vehicles).find("field 'missions.0': expected a single value"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace skyweave::engine
