@@ -19,6 +19,7 @@ function(skyweave_add_component name)
   add_library(skyweave_${name} STATIC ${ARG_SOURCES})
   add_library(skyweave::${name} ALIAS skyweave_${name})
   set_target_properties(skyweave_${name} PROPERTIES EXPORT_NAME ${name})
+  target_compile_features(skyweave_${name} PUBLIC cxx_std_20)  # the headers are C++20, for users of the package too
   skyweave_target_defaults(skyweave_${name})
   target_include_directories(skyweave_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(skyweave_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # skyweave as a package, as a mission author uses it: install into a fresh prefix, build
 # examples/out-of-tree-mission in its own folder against that prefix (CMAKE_PREFIX_PATH), fly its scenario with the
-# installed skyweave, once with the scenario's `missions:` and once with --missions; check the ns3 component.
+# installed skyweave, once with the scenario's `missions:` and once with --missions; check the ns3 component and
+# that a program linking the exported static libraries builds.
 # Usage: package_test.sh BUILD_DIR SOURCE_DIR CMAKE CXX_COMPILER HAVE_NS3(ON|OFF)
 set -eu
 build=$1
@@ -72,5 +73,26 @@ else
 fi
 out=$(probe warp-drive) && fail "find_package(skyweave COMPONENTS warp-drive) succeeded"
 grep -q "unknown component 'warp-drive'" <<<"$out" || { echo "$out"; fail "unclear unknown-component error"; }
+
+# the exported static libraries carry their dependencies: a program linking skyweave::engine builds and runs
+mkdir -p "$tmp/consumer"
+cat > "$tmp/consumer/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.25)
+project(consumer LANGUAGES CXX)
+find_package(skyweave REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE skyweave::engine)
+CMAKE
+cat > "$tmp/consumer/main.cpp" <<'CPP'
+#include <cstdio>
+#include "skyweave/engine/scenario.hpp"
+int main() {
+  const auto sc = skyweave::engine::parse_scenario("name: c\nvehicles:\n  - count: 4\n", "c.yaml");
+  std::printf("vehicles %zu\n", sc.vehicles.size());
+}
+CPP
+{ configure "$tmp/consumer" "$tmp/consumer/build" && "$cmake" --build "$tmp/consumer/build"; } > "$tmp/consumer.log" 2>&1 ||
+  { cat "$tmp/consumer.log"; fail "building a program against skyweave::engine"; }
+[ "$("$tmp/consumer/build/consumer")" = "vehicles 4" ] || fail "the consumer program did not parse its scenario"
 
 echo "package test passed: installed, built the example against $prefix, flew it twice"
