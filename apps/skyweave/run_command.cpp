@@ -78,6 +78,88 @@ Registries registries_for(const engine::ScenarioConfig* sc, const std::vector<st
   return reg;
 }
 
+// --speed: 0 for "max", else the factor of real time; nullopt for anything else
+std::optional<double> parse_speed(const std::string& speed) {
+  if (speed == "max") return 0.0;
+  char* end = nullptr;
+  const double factor = std::strtod(speed.c_str(), &end);
+  if (end == speed.c_str() || *end != '\0' || !(factor > 0.0) || factor > 1e6) return std::nullopt;
+  return factor;
+}
+
+// --defaults and --signing-key: the command line wins over the scenario
+void apply_command_line(const RunArgs& a, engine::ScenarioConfig& sc) {
+  for (const auto& file : a.defaults) {
+    const auto params = engine::load_parm_file(file);  // command-line files override the scenario's values
+    for (auto& v : sc.vehicles) v.autopilot_params.insert(v.autopilot_params.end(), params.begin(), params.end());
+  }
+  if (!a.signing_key.empty()) {
+    sc.signing_key = engine::parse_signing_key_hex(a.signing_key);
+    if (!sc.signing_key) throw ConfigError("--signing-key: expected 64 hex digits (a 32-byte MAVLink signing key)");
+  }
+}
+
+engine::RunOptions run_options(const RunArgs& a, const std::string& scenario_name) {
+  engine::RunOptions opts;
+  opts.out_dir = a.out_dir.empty() ? default_out_dir(scenario_name) : a.out_dir;
+  opts.write_tlogs = !a.no_tlog;
+  if (a.threads == "auto") {
+    opts.threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  } else {
+    char* end = nullptr;
+    const long n = std::strtol(a.threads.c_str(), &end, 10);
+    if (*end != '\0' || n < 1 || n > 64) throw ConfigError("--threads: expected auto or 1..64, got '" + a.threads + "'");
+    opts.threads = static_cast<unsigned>(n);
+  }
+  return opts;
+}
+
+// TCP per MAV (and one shared UDP link) for QGroundControl and friends; says on stderr where they listen
+std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, const RunArgs& a, bool signing) {
+  io::GcsOptions go;
+  go.bind_address = a.gcs_bind;
+  go.tcp_base_port = a.gcs_tcp_port.value_or(5760);
+  if (!a.gcs_udp.empty()) go.udp_target = io::parse_gcs_udp_spec(a.gcs_udp);
+  auto gcs = std::make_unique<io::GcsLinks>(sim, go);
+  sim.add_live_link(gcs.get());
+  const auto ids = sim.vehicle_ids();
+  std::cerr << "skyweave: ground stations: MAV " << ids.front() << " on tcp:" << go.bind_address << ":"
+            << gcs->tcp_port_of(ids.front());
+  if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
+  if (go.udp_target) std::cerr << "; all MAVs on udp:" << *go.udp_target;
+  if (signing) std::cerr << "; MAVLink 2 signing required";
+  std::cerr << "\n";
+  return gcs;
+}
+
+// steps the run to its end (paced when factor > 0), with the progress line on a terminal; returns the wall time
+double fly(engine::Simulation& sim, double factor, bool tty) {
+  io::Stopwatch wall;
+  std::optional<io::WallClockPacer> pacer;
+  if (factor > 0) pacer.emplace(factor);
+  double next_progress_s = 0.5;
+  while (sim.step()) {
+    if (g_interrupted) sim.request_stop();
+    if (pacer) pacer->wait_until(sim.now());
+    if (tty && wall.elapsed_s() >= next_progress_s) {
+      print_progress(sim.progress(), wall.elapsed_s(), false);
+      next_progress_s = wall.elapsed_s() + 0.25;
+    }
+  }
+  const double wall_s = wall.elapsed_s();
+  if (tty) print_progress(sim.progress(), wall_s, true);
+  return wall_s;
+}
+
+void print_summary(const engine::Progress& p, const std::string& name, double wall_s, const engine::RunOptions& opts) {
+  std::printf("skyweave: %s finished at t=%.1f s in %.2f s wall (%.1fx real time)%s\n", name.c_str(), p.now.seconds(),
+              wall_s, wall_s > 0 ? p.now.seconds() / wall_s : 0.0, g_interrupted ? " [interrupted]" : "");
+  std::printf("  missions finished %zu/%zu, packets sent %llu, delivered records %llu\n", p.agents_finished, p.agents_total,
+              static_cast<unsigned long long>(p.packets_sent), static_cast<unsigned long long>(p.packets_delivered));
+  std::printf("  results: %s/ (events.csv telemetry.csv packets.csv summary.json%s)\n", opts.out_dir.c_str(),
+              opts.write_tlogs ? " mav-<id>.tlog" : "");
+}
+
 }  // namespace
 
 void add_missions_option(CLI::App& cmd, std::vector<std::string>& missions) {
@@ -110,17 +192,13 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
 }
 
 int run_scenario(const RunArgs& a) {
-  double factor = 0.0;  // 0 = max
-  if (a.speed != "max") {
-    char* end = nullptr;
-    factor = std::strtod(a.speed.c_str(), &end);
-    if (end == a.speed.c_str() || *end != '\0' || !(factor > 0.0) || factor > 1e6) {
-      std::cerr << "skyweave: --speed: expected 'max' or a positive factor, got '" << a.speed << "'\n";
-      return 2;
-    }
+  const std::optional<double> factor = parse_speed(a.speed);  // 0 = max
+  if (!factor) {
+    std::cerr << "skyweave: --speed: expected 'max' or a positive factor, got '" << a.speed << "'\n";
+    return 2;
   }
   const bool gcs_asked = !a.gcs_udp.empty() || a.gcs_tcp_port.has_value();
-  if (gcs_asked && factor == 0.0) {
+  if (gcs_asked && *factor == 0.0) {
     std::cerr << "skyweave: ground-station links (--gcs, --gcs-tcp-port) need a paced run: add --speed 1 (real time) or\n"
                  "another finite factor such as --speed 2. With --speed max simulated time runs far ahead of any person\n"
                  "or ground station, whose heartbeats and commands would arrive seconds of simulated time apart.\n";
@@ -129,71 +207,20 @@ int run_scenario(const RunArgs& a) {
   try {
     engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), a.seed);
     const Registries reg = registries_for(&sc, a.missions);  // before the Simulation: it outlives the missions
-    for (const auto& file : a.defaults) {
-      const auto params = engine::load_parm_file(file);  // command-line files override the scenario's values
-      for (auto& v : sc.vehicles) v.autopilot_params.insert(v.autopilot_params.end(), params.begin(), params.end());
-    }
-    if (!a.signing_key.empty()) {
-      sc.signing_key = engine::parse_signing_key_hex(a.signing_key);
-      if (!sc.signing_key) throw ConfigError("--signing-key: expected 64 hex digits (a 32-byte MAVLink signing key)");
-    }
-    engine::RunOptions opts;
-    opts.out_dir = a.out_dir.empty() ? default_out_dir(sc.name) : a.out_dir;
-    opts.write_tlogs = !a.no_tlog;
-    if (a.threads == "auto") {
-      opts.threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-    } else {
-      char* end = nullptr;
-      const long n = std::strtol(a.threads.c_str(), &end, 10);
-      if (*end != '\0' || n < 1 || n > 64) throw ConfigError("--threads: expected auto or 1..64, got '" + a.threads + "'");
-      opts.threads = static_cast<unsigned>(n);
-    }
+    apply_command_line(a, sc);
+    const engine::RunOptions opts = run_options(a, sc.name);
     engine::check_scenario(sc, reg.missions, reg.networks);  // bad input must not leave a half-made run folder
     engine::Simulation sim(sc, reg.missions, reg.networks, opts);
 
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    const bool tty = isatty(STDERR_FILENO) && !a.quiet;
     std::cerr << "skyweave: running " << sc.name << " (" << sc.vehicles.size() << " MAVs, network " << sim.network_name()
               << ", seed " << sc.seed << ", speed " << a.speed << ")\n";
     std::unique_ptr<io::GcsLinks> gcs;
-    if (factor > 0.0 && !a.no_gcs) {
-      io::GcsOptions go;
-      go.bind_address = a.gcs_bind;
-      go.tcp_base_port = a.gcs_tcp_port.value_or(5760);
-      if (!a.gcs_udp.empty()) go.udp_target = io::parse_gcs_udp_spec(a.gcs_udp);
-      gcs = std::make_unique<io::GcsLinks>(sim, go);
-      sim.add_live_link(gcs.get());
-      const auto ids = sim.vehicle_ids();
-      std::cerr << "skyweave: ground stations: MAV " << ids.front() << " on tcp:" << go.bind_address << ":"
-                << gcs->tcp_port_of(ids.front());
-      if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
-      if (go.udp_target) std::cerr << "; all MAVs on udp:" << *go.udp_target;
-      if (sc.signing_key) std::cerr << "; MAVLink 2 signing required";
-      std::cerr << "\n";
-    }
-    io::Stopwatch wall;
-    std::optional<io::WallClockPacer> pacer;
-    if (factor > 0) pacer.emplace(factor);
-    double next_progress_s = 0.5;
-    while (sim.step()) {
-      if (g_interrupted) sim.request_stop();
-      if (pacer) pacer->wait_until(sim.now());
-      if (tty && wall.elapsed_s() >= next_progress_s) {
-        print_progress(sim.progress(), wall.elapsed_s(), false);
-        next_progress_s = wall.elapsed_s() + 0.25;
-      }
-    }
-    const double wall_s = wall.elapsed_s();
-    if (tty) print_progress(sim.progress(), wall_s, true);
+    if (*factor > 0.0 && !a.no_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
+    const double wall_s = fly(sim, *factor, isatty(STDERR_FILENO) && !a.quiet);
     sim.finish(wall_s);
-    const engine::Progress p = sim.progress();
-    std::printf("skyweave: %s finished at t=%.1f s in %.2f s wall (%.1fx real time)%s\n", sc.name.c_str(), p.now.seconds(),
-                wall_s, wall_s > 0 ? p.now.seconds() / wall_s : 0.0, g_interrupted ? " [interrupted]" : "");
-    std::printf("  missions finished %zu/%zu, packets sent %llu, delivered records %llu\n", p.agents_finished, p.agents_total,
-                static_cast<unsigned long long>(p.packets_sent), static_cast<unsigned long long>(p.packets_delivered));
-    std::printf("  results: %s/ (events.csv telemetry.csv packets.csv summary.json%s)\n", opts.out_dir.c_str(),
-                opts.write_tlogs ? " mav-<id>.tlog" : "");
+    print_summary(sim.progress(), sc.name, wall_s, opts);
     return 0;
   } catch (const ConfigError& e) {
     std::cerr << "skyweave: " << e.what() << "\n";
