@@ -2,6 +2,8 @@ skyweave_add_component(agent
   SOURCES mcu.cpp mission_client.cpp param_client.cpp mission_registry.cpp missions/builtin_missions.cpp
           missions/mission_steps.cpp missions/takeoff_loiter_land.cpp missions/link_probe.cpp missions/relay_circle.cpp
           missions/fly_mission.cpp
+          coro/mission_context.cpp coro/coroutine_mission.cpp
   PUBLIC_DEPS skyweave::core skyweave::mavlink skyweave::mission
   TEST_DEPS yaml-cpp
-  TESTS mcu_test.cpp mission_client_test.cpp param_client_test.cpp missions/fly_mission_test.cpp)
+  TESTS mcu_test.cpp mission_client_test.cpp param_client_test.cpp missions/fly_mission_test.cpp
+        coro/task_test.cpp coro/coroutine_mission_test.cpp)

@@ -1,0 +1,256 @@
+#pragma once
+// What a coroutine mission sees: its vehicle (MCU commands as awaitables), the network, simulated time and the
+// log. Everything resumes from the agent's own callbacks (see task.hpp), so a mission reads like a script
+//   co_await m.vehicle().arm_and_takeoff(5.0);
+//   co_await m.vehicle().go_to(m.start().offset(0, 5), 5.0);
+//   co_await m.vehicle().land();
+// and still runs deterministically in simulated time.
+//
+// Waits on vehicle state (climb, arrival, disarm, wait_until) are judged on the mission's tick (every
+// CoroutineMission::Options::tick_period), like a callback mission polling in on_tick; sleep() and receive()
+// timeouts use timers and are exact.
+#include <deque>
+#include <functional>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "skyweave/agent/agent.hpp"
+#include "skyweave/agent/task.hpp"
+#include "skyweave/mavlink/enums.hpp"
+
+namespace skyweave::agent {
+
+/// A mission step that cannot go on (ends the mission unless caught).
+class MissionError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A command the flight controller refused or never acknowledged: what() is "<command> <MAV_RESULT>".
+class CommandError : public MissionError {
+ public:
+  CommandError(std::string command, CommandResult result);
+  const std::string& command() const { return command_; }
+  CommandResult result() const { return result_; }
+
+ private:
+  std::string command_;
+  CommandResult result_;
+};
+
+/// A point in time `done()` once simulated time reaches it.
+class Deadline {
+ public:
+  Deadline(const AgentContext& ctx, SimTime at) : ctx_(&ctx), at_(at) {}
+  bool done() const { return ctx_->now() >= at_; }
+  SimTime at() const { return at_; }
+
+ private:
+  const AgentContext* ctx_;
+  SimTime at_;
+};
+
+/// Where the mission started, with local offsets from it.
+struct StartPoint {
+  GeoPoint point;
+  /// The point `north_m`/`east_m` from the start (same altitude).
+  GeoPoint offset(double north_m, double east_m) const;
+};
+
+/// co_await sleep(d): resumes after `d` of simulated time (an agent timer).
+class SleepAwaiter : public ParkedAwaiter {
+ public:
+  SleepAwaiter(AgentContext& ctx, Scheduler& s, Duration d) : ParkedAwaiter(s), ctx_(ctx), delay_(d) {}
+  bool await_ready() const noexcept { return delay_ <= Duration(); }
+  void await_suspend(std::coroutine_handle<> h);
+  void await_resume() const noexcept {}
+
+ private:
+  AgentContext& ctx_;
+  Duration delay_;
+};
+
+/// co_await wait_until(pred, timeout): true once `pred` holds (checked each tick), false when the timeout
+/// passes first.
+class UntilAwaiter : public ParkedAwaiter {
+ public:
+  UntilAwaiter(AgentContext& ctx, Scheduler& s, std::function<bool()> pred, std::optional<Duration> timeout,
+               bool check_now);
+  bool await_ready();
+  void await_suspend(std::coroutine_handle<> h);
+  bool await_resume() const noexcept { return held_; }
+
+ private:
+  bool check();
+  AgentContext& ctx_;
+  std::function<bool()> pred_;
+  std::optional<SimTime> deadline_;
+  bool check_now_;
+  bool held_ = false;
+};
+
+/// One MCU command awaiting its COMMAND_ACK. co_await gives the result; it throws CommandError for anything but
+/// ACCEPTED unless unchecked() was called.
+class Command {
+ public:
+  using Issue = std::function<void(Mcu::ResultCallback)>;
+  Command(Scheduler& s, std::string name, Issue issue) : scheduler_(&s), name_(std::move(name)), issue_(std::move(issue)) {}
+  /// Returns any result instead of throwing.
+  Command&& unchecked() && {
+    checked_ = false;
+    return std::move(*this);
+  }
+  const std::string& name() const { return name_; }
+
+  class Awaiter : public ParkedAwaiter {
+   public:
+    explicit Awaiter(Command& c) : ParkedAwaiter(*c.scheduler_), command_(c) {}
+    bool await_ready() const noexcept { return false; }
+    bool await_suspend(std::coroutine_handle<> h);
+    CommandResult await_resume() const;
+
+   private:
+    void on_result(Scheduler::WaitId id, CommandResult r);
+    Command& command_;
+    std::optional<CommandResult> result_;
+    bool issuing_ = false;
+  };
+  Awaiter operator co_await() & { return Awaiter(*this); }
+  Awaiter operator co_await() && { return Awaiter(*this); }
+
+ private:
+  Scheduler* scheduler_;
+  std::string name_;
+  Issue issue_;
+  bool checked_ = true;
+};
+
+/// How arm_and_takeoff arms: ArduPilot answers MAV_CMD_COMPONENT_ARM_DISARM with MAV_RESULT_FAILED while its
+/// pre-arm checks fail (AP_Arming, e.g. SITL's EKF still settling), so it retries every `arm_retry`.
+struct TakeoffOptions {
+  int arm_attempts = 10;
+  Duration arm_retry = Duration::s(1);
+};
+
+/// The vehicle, through its MCU.
+class Vehicle {
+ public:
+  Vehicle(AgentContext& ctx, Scheduler& s) : ctx_(ctx), scheduler_(s) {}
+
+  // MCU commands (each resolves with the COMMAND_ACK result; see Command).
+  Command arm();
+  Command disarm(bool force = false);
+  Command set_mode(CopterMode mode);
+  Command takeoff(double rel_alt_m);  // NAV_TAKEOFF only; arm_and_takeoff also waits for the climb
+  Command command_long(mavlink::MavCmd command, const std::array<float, 7>& params);
+  Command set_message_interval(uint32_t msgid, Duration interval);
+
+  /// GUIDED, arm (retrying as TakeoffOptions says), NAV_TAKEOFF to `rel_alt_m`, then the climb (within
+  /// 0.25 m, as ArduCopter ends its takeoff). Remembers where it took off for MissionContext::start().
+  Task<void> arm_and_takeoff(double rel_alt_m, TakeoffOptions options = {});
+  /// Guided target at `rel_alt_m` above home; completes once within `tolerance_m` horizontally (checked from
+  /// the next tick on) and returns that distance.
+  Task<double> go_to(GeoPoint target, double rel_alt_m, double tolerance_m = 0.5);
+  /// NAV_LAND / NAV_RETURN_TO_LAUNCH; complete once the vehicle is landed and disarmed.
+  Task<void> land();
+  Task<void> rtl();
+
+  // Telemetry reads (the latest values the MCU has seen).
+  const Telemetry& telemetry() const { return ctx_.mcu().telemetry(); }
+  const VehicleState& state() const { return ctx_.mcu().state(); }
+  const SensorReadings& sensors() const { return ctx_.scu().readings(); }
+  bool armed() const { return state().armed; }
+  std::optional<GeoPoint> takeoff_point() const { return takeoff_point_; }
+  Mcu& mcu() { return ctx_.mcu(); }
+
+ private:
+  Task<void> arm_with_retries(TakeoffOptions options);
+  Task<void> until_disarmed();
+  AgentContext& ctx_;
+  Scheduler& scheduler_;
+  std::optional<GeoPoint> takeoff_point_;
+};
+
+/// The network, through the NCU. Packets are buffered until received (the oldest dropped beyond kInboxSize).
+class Net {
+ public:
+  static constexpr size_t kInboxSize = 256;
+  Net(AgentContext& ctx, Scheduler& s) : ctx_(ctx), scheduler_(s) {}
+
+  uint64_t send(MavId dst, std::string_view text) { return ctx_.ncu().send(dst, text); }
+  uint64_t send(MavId dst, std::span<const uint8_t> payload) { return ctx_.ncu().send(dst, payload); }
+  uint64_t broadcast(std::string_view text) { return ctx_.ncu().broadcast(text); }
+  uint64_t broadcast(std::span<const uint8_t> payload) { return ctx_.ncu().broadcast(payload); }
+
+  class ReceiveAwaiter : public ParkedAwaiter {
+   public:
+    ReceiveAwaiter(Net& net, std::optional<Duration> timeout) : ParkedAwaiter(net.scheduler_), net_(net), timeout_(timeout) {}
+    bool await_ready();
+    void await_suspend(std::coroutine_handle<> h);
+    std::optional<ReceivedPacket> await_resume() { return std::move(packet_); }
+
+   private:
+    friend class Net;
+    Net& net_;
+    std::optional<Duration> timeout_;
+    std::optional<ReceivedPacket> packet_;
+  };
+  /// The next packet (buffered or still to come); nullopt when `timeout` passes first.
+  ReceiveAwaiter receive(std::optional<Duration> timeout = std::nullopt) { return ReceiveAwaiter(*this, timeout); }
+  /// From CoroutineMission::on_packet: hands the packet to the oldest receiver, or buffers it.
+  void deliver(const ReceivedPacket& p);
+  uint64_t dropped() const { return dropped_; }
+
+ private:
+  struct Receiver {
+    Scheduler::WaitId id;
+    ReceiveAwaiter* awaiter;  // valid while `id` is parked
+  };
+  AgentContext& ctx_;
+  Scheduler& scheduler_;
+  std::deque<ReceivedPacket> inbox_;
+  std::deque<Receiver> receivers_;
+  uint64_t dropped_ = 0;
+};
+
+class MissionContext {
+ public:
+  MissionContext(AgentContext& ctx, Scheduler& s) : ctx_(ctx), scheduler_(s), vehicle_(ctx, s), net_(ctx, s) {}
+  MissionContext(const MissionContext&) = delete;
+  MissionContext& operator=(const MissionContext&) = delete;
+
+  MavId id() const { return ctx_.id(); }
+  SimTime now() const { return ctx_.now(); }
+  Vehicle& vehicle() { return vehicle_; }
+  Net& net() { return net_; }
+
+  SleepAwaiter sleep(Duration d) { return SleepAwaiter(ctx_, scheduler_, d); }
+  Deadline after(Duration d) const { return Deadline(ctx_, ctx_.now() + d); }
+  /// True once `pred` holds (checked now, then each tick); false if `timeout` passes first.
+  UntilAwaiter wait_until(std::function<bool()> pred, std::optional<Duration> timeout = std::nullopt) {
+    return UntilAwaiter(ctx_, scheduler_, std::move(pred), timeout, true);
+  }
+  /// Where the vehicle took off (arm_and_takeoff), else its home, else where it is now.
+  StartPoint start() const;
+  void log(std::string_view event, std::string_view detail = {}) { ctx_.lu().log(event, detail); }
+  /// The callback-level context, for what has no awaitable yet.
+  AgentContext& agent() { return ctx_; }
+  Scheduler& scheduler() { return scheduler_; }
+
+ private:
+  AgentContext& ctx_;
+  Scheduler& scheduler_;
+  Vehicle vehicle_;
+  Net net_;
+};
+
+}  // namespace skyweave::agent
+
+namespace skyweave {
+using agent::CommandError;
+using agent::MissionContext;
+using agent::MissionError;
+}  // namespace skyweave

@@ -1,0 +1,185 @@
+// MissionContext's awaitables: each parks its coroutine in the mission's Scheduler and is woken by an agent
+// callback (timer, COMMAND_ACK result, packet) or by the tick, never from anywhere else.
+#include "skyweave/agent/mission_context.hpp"
+
+#include "../missions/mission_steps.hpp"
+
+namespace skyweave::agent {
+
+CommandError::CommandError(std::string command, CommandResult result)
+    : MissionError(command + " " + to_string(result)), command_(std::move(command)), result_(result) {}
+
+GeoPoint StartPoint::offset(double north_m, double east_m) const { return steps::offset(point, north_m, east_m); }
+
+void SleepAwaiter::await_suspend(std::coroutine_handle<> h) {
+  const Scheduler::WaitId id = scheduler()->park(h);
+  parked_as(id);
+  // the timer may outlive the awaiter (its mission cancelled): it reaches the scheduler only by weak id
+  ctx_.schedule_after(delay_, [weak = weak_scheduler(), id] {
+    if (auto s = weak.lock()) s->wake(id);
+  });
+}
+
+UntilAwaiter::UntilAwaiter(AgentContext& ctx, Scheduler& s, std::function<bool()> pred, std::optional<Duration> timeout,
+                           bool check_now)
+    : ParkedAwaiter(s), ctx_(ctx), pred_(std::move(pred)), check_now_(check_now) {
+  if (timeout) deadline_ = ctx.now() + *timeout;
+}
+
+bool UntilAwaiter::check() {
+  held_ = pred_();
+  return held_ || (deadline_ && ctx_.now() >= *deadline_);
+}
+
+bool UntilAwaiter::await_ready() { return check_now_ && check(); }
+
+void UntilAwaiter::await_suspend(std::coroutine_handle<> h) {
+  parked_as(scheduler()->park_until(h, [this] { return check(); }));
+}
+
+bool Command::Awaiter::await_suspend(std::coroutine_handle<> h) {
+  auto s = scheduler();
+  const Scheduler::WaitId id = s->park(h);
+  parked_as(id);
+  issuing_ = true;
+  command_.issue_([weak = weak_scheduler(), id, this](CommandResult r) {
+    // `this` is only touched while the wait is parked, i.e. while the awaiter is alive
+    if (auto sched = weak.lock(); sched && sched->parked(id)) on_result(id, r);
+  });
+  issuing_ = false;
+  if (!result_) return true;
+  s->unpark(id);  // acknowledged during the call (a synchronous transport): continue at once
+  return false;
+}
+
+void Command::Awaiter::on_result(Scheduler::WaitId id, CommandResult r) {
+  result_ = r;
+  if (!issuing_) scheduler()->wake(id);
+}
+
+CommandResult Command::Awaiter::await_resume() const {
+  if (command_.checked_ && *result_ != CommandResult::Accepted) throw CommandError(command_.name_, *result_);
+  return *result_;
+}
+
+Command Vehicle::arm() {
+  return Command(scheduler_, "arm", [this](Mcu::ResultCallback cb) { mcu().arm(std::move(cb)); });
+}
+
+Command Vehicle::disarm(bool force) {
+  return Command(scheduler_, "disarm", [this, force](Mcu::ResultCallback cb) { mcu().disarm(std::move(cb), force); });
+}
+
+Command Vehicle::set_mode(CopterMode mode) {
+  return Command(scheduler_, std::string("set ") + copter_mode_name(static_cast<uint32_t>(mode)),
+                 [this, mode](Mcu::ResultCallback cb) { mcu().set_mode(mode, std::move(cb)); });
+}
+
+Command Vehicle::takeoff(double rel_alt_m) {
+  return Command(scheduler_, "takeoff", [this, rel_alt_m](Mcu::ResultCallback cb) { mcu().takeoff(rel_alt_m, std::move(cb)); });
+}
+
+Command Vehicle::command_long(mavlink::MavCmd command, const std::array<float, 7>& params) {
+  return Command(scheduler_, std::string(mavlink::to_string(command)), [this, command, params](Mcu::ResultCallback cb) {
+    mcu().command_long(mavlink::to_wire(command), params, std::move(cb));
+  });
+}
+
+Command Vehicle::set_message_interval(uint32_t msgid, Duration interval) {
+  return Command(scheduler_, "set_message_interval " + std::to_string(msgid), [this, msgid, interval](Mcu::ResultCallback cb) {
+    mcu().set_message_interval(msgid, interval, std::move(cb));
+  });
+}
+
+namespace {
+/// ArduPilot's answer while pre-arm checks fail (GCS_MAVLINK::handle_command_component_arm_disarm) or busy.
+bool worth_retrying(CommandResult r) { return r == CommandResult::Failed || r == CommandResult::TemporarilyRejected; }
+}  // namespace
+
+Task<void> Vehicle::arm_with_retries(TakeoffOptions options) {
+  for (int attempt = 1;; ++attempt) {
+    const CommandResult r = co_await arm().unchecked();
+    if (r == CommandResult::Accepted) co_return;
+    if (!worth_retrying(r) || attempt >= options.arm_attempts) throw CommandError("arm", r);
+    co_await SleepAwaiter(ctx_, scheduler_, options.arm_retry);
+  }
+}
+
+Task<void> Vehicle::arm_and_takeoff(double rel_alt_m, TakeoffOptions options) {
+  co_await set_mode(CopterMode::Guided);
+  co_await arm_with_retries(options);
+  co_await takeoff(rel_alt_m);
+  if (!telemetry().has_position) throw MissionError("no position telemetry");
+  takeoff_point_ = telemetry().position;
+  co_await UntilAwaiter(ctx_, scheduler_, [this, rel_alt_m] { return steps::reached_altitude(telemetry(), rel_alt_m); },
+                        std::nullopt, false);
+}
+
+Task<double> Vehicle::go_to(GeoPoint target, double rel_alt_m, double tolerance_m) {
+  mcu().go_to_relative(target.lat_deg, target.lon_deg, rel_alt_m);
+  double off_m = 0.0;
+  co_await UntilAwaiter(
+      ctx_, scheduler_,
+      [&] {
+        off_m = steps::horizontal_distance_m(target, telemetry().position);
+        return off_m <= tolerance_m;
+      },
+      std::nullopt, false);
+  co_return off_m;
+}
+
+Task<void> Vehicle::until_disarmed() {
+  co_await UntilAwaiter(ctx_, scheduler_, [this] { return state().connected && !state().armed; }, std::nullopt, false);
+}
+
+Task<void> Vehicle::land() {
+  co_await Command(scheduler_, "land", [this](Mcu::ResultCallback cb) { mcu().land(std::move(cb)); });
+  co_await until_disarmed();
+}
+
+Task<void> Vehicle::rtl() {
+  co_await Command(scheduler_, "rtl", [this](Mcu::ResultCallback cb) { mcu().return_to_launch(std::move(cb)); });
+  co_await until_disarmed();
+}
+
+bool Net::ReceiveAwaiter::await_ready() {
+  if (net_.inbox_.empty()) return false;
+  packet_ = std::move(net_.inbox_.front());
+  net_.inbox_.pop_front();
+  return true;
+}
+
+void Net::ReceiveAwaiter::await_suspend(std::coroutine_handle<> h) {
+  const Scheduler::WaitId id = scheduler()->park(h);
+  parked_as(id);
+  net_.receivers_.push_back({id, this});
+  if (!timeout_) return;
+  net_.ctx_.schedule_after(*timeout_, [weak = weak_scheduler(), id] {
+    if (auto s = weak.lock()) s->wake(id);  // still parked: no packet came, resume with nullopt
+  });
+}
+
+void Net::deliver(const ReceivedPacket& p) {
+  while (!receivers_.empty()) {
+    const Receiver r = receivers_.front();
+    receivers_.pop_front();
+    if (!scheduler_.parked(r.id)) continue;  // timed out or cancelled
+    r.awaiter->packet_ = p;
+    scheduler_.wake(r.id);
+    return;
+  }
+  if (inbox_.size() >= kInboxSize) {
+    inbox_.pop_front();
+    ++dropped_;
+  }
+  inbox_.push_back(p);
+}
+
+StartPoint MissionContext::start() const {
+  if (auto p = vehicle_.takeoff_point()) return {*p};
+  const Telemetry& t = ctx_.mcu().telemetry();
+  if (t.home) return {*t.home};
+  return {t.position};
+}
+
+}  // namespace skyweave::agent
