@@ -233,6 +233,8 @@ class MissionContext {
   UntilAwaiter wait_until(std::function<bool()> pred, std::optional<Duration> timeout = std::nullopt) {
     return UntilAwaiter(ctx_, scheduler_, std::move(pred), timeout, true);
   }
+  /// Resumes on the mission's next tick (for loops that steer every tick).
+  UntilAwaiter next_tick() { return UntilAwaiter(ctx_, scheduler_, [] { return true; }, std::nullopt, false); }
   /// Where the vehicle took off (arm_and_takeoff), else its home, else where it is now.
   StartPoint start() const;
   void log(std::string_view event, std::string_view detail = {}) { ctx_.lu().log(event, detail); }
