@@ -1,15 +1,11 @@
 #pragma once
-// Building blocks the built-in missions share: the GUIDED arm-and-take-off sequence and small geodesy.
-#include <functional>
+// Building blocks the built-in missions share: the take-off altitude test and small geodesy (the GUIDED
+// arm-and-take-off sequence is Vehicle::arm_and_takeoff in mission_context.hpp).
 #include <string>
 
 #include "skyweave/agent/agent.hpp"
 
 namespace skyweave::agent::steps {
-
-/// GUIDED -> arm -> NAV_TAKEOFF(alt). `accepted` runs once the takeoff is accepted; `failed` gets a reason.
-void guided_takeoff(AgentContext& ctx, double altitude_m, std::function<void()> accepted,
-                    std::function<void(const std::string&)> failed);
 
 /// The take-off climb counts as done within this of the requested altitude (ArduCopter ends takeoff
 /// slightly below it too).
