@@ -15,6 +15,16 @@
 
 namespace skyweave::agent {
 
+using mavlink::kIgnoreAccelerationMask;
+using mavlink::kIgnoreVelocityMask;
+using mavlink::MavAutopilot;
+using mavlink::MavCmd;
+using mavlink::MavFrame;
+using mavlink::MavState;
+using mavlink::MavType;
+using mavlink::PositionTargetTypemask;
+using mavlink::to_wire;
+
 const char* to_string(CommandResult r) {
   switch (r) {
     case CommandResult::Accepted: return "ACCEPTED";
@@ -30,33 +40,33 @@ const char* to_string(CommandResult r) {
 }
 
 const char* copter_mode_name(uint32_t m) {
-  switch (m) {
-    case 0: return "STABILIZE";
-    case 1: return "ACRO";
-    case 2: return "ALT_HOLD";
-    case 3: return "AUTO";
-    case 4: return "GUIDED";
-    case 5: return "LOITER";
-    case 6: return "RTL";
-    case 7: return "CIRCLE";
-    case 9: return "LAND";
-    case 11: return "DRIFT";
-    case 13: return "SPORT";
-    case 14: return "FLIP";
-    case 15: return "AUTOTUNE";
-    case 16: return "POSHOLD";
-    case 17: return "BRAKE";
-    case 18: return "THROW";
-    case 19: return "AVOID_ADSB";
-    case 20: return "GUIDED_NOGPS";
-    case 21: return "SMART_RTL";
-    case 22: return "FLOWHOLD";
-    case 23: return "FOLLOW";
-    case 24: return "ZIGZAG";
-    case 25: return "SYSTEMID";
-    case 26: return "AUTOROTATE";
-    case 27: return "AUTO_RTL";
-    case 28: return "TURTLE";
+  switch (static_cast<CopterMode>(m)) {
+    case CopterMode::Stabilize: return "STABILIZE";
+    case CopterMode::Acro: return "ACRO";
+    case CopterMode::AltHold: return "ALT_HOLD";
+    case CopterMode::Auto: return "AUTO";
+    case CopterMode::Guided: return "GUIDED";
+    case CopterMode::Loiter: return "LOITER";
+    case CopterMode::Rtl: return "RTL";
+    case CopterMode::Circle: return "CIRCLE";
+    case CopterMode::Land: return "LAND";
+    case CopterMode::Drift: return "DRIFT";
+    case CopterMode::Sport: return "SPORT";
+    case CopterMode::Flip: return "FLIP";
+    case CopterMode::AutoTune: return "AUTOTUNE";
+    case CopterMode::PosHold: return "POSHOLD";
+    case CopterMode::Brake: return "BRAKE";
+    case CopterMode::Throw: return "THROW";
+    case CopterMode::AvoidAdsb: return "AVOID_ADSB";
+    case CopterMode::GuidedNoGps: return "GUIDED_NOGPS";
+    case CopterMode::SmartRtl: return "SMART_RTL";
+    case CopterMode::FlowHold: return "FLOWHOLD";
+    case CopterMode::Follow: return "FOLLOW";
+    case CopterMode::ZigZag: return "ZIGZAG";
+    case CopterMode::SystemId: return "SYSTEMID";
+    case CopterMode::AutoRotate: return "AUTOROTATE";
+    case CopterMode::AutoRtl: return "AUTO_RTL";
+    case CopterMode::Turtle: return "TURTLE";
   }
   return "UNKNOWN";
 }
@@ -64,17 +74,17 @@ const char* copter_mode_name(uint32_t m) {
 namespace {
 constexpr Duration kHeartbeatPeriod = Duration::s(1);
 constexpr Duration kLinkTimeout = Duration::ms(3500);  // as QGroundControl
-constexpr uint8_t kMavResultInProgress = 5;             // MAV_RESULT_IN_PROGRESS
 
 CommandResult from_mav_result(uint8_t r) {
-  switch (r) {
-    case 0: return CommandResult::Accepted;
-    case 1: return CommandResult::TemporarilyRejected;
-    case 2: return CommandResult::Denied;
-    case 3: return CommandResult::Unsupported;
-    case 4: return CommandResult::Failed;
-    case 5: return CommandResult::InProgress;
-    case 6: return CommandResult::Cancelled;
+  using mavlink::MavResult;
+  switch (static_cast<MavResult>(r)) {
+    case MavResult::Accepted: return CommandResult::Accepted;
+    case MavResult::TemporarilyRejected: return CommandResult::TemporarilyRejected;
+    case MavResult::Denied: return CommandResult::Denied;
+    case MavResult::Unsupported: return CommandResult::Unsupported;
+    case MavResult::Failed: return CommandResult::Failed;
+    case MavResult::InProgress: return CommandResult::InProgress;
+    case MavResult::Cancelled: return CommandResult::Cancelled;
     default: return CommandResult::Failed;
   }
 }
@@ -194,7 +204,7 @@ struct Inbound {
 // One handler per MAVLink message the MCU tracks (common.xml field units: degE7, mm, cm/s, cdeg, mV, cA, cdegC).
 void on_heartbeat(const mavlink::Frame& f, Inbound& in) {
   const auto h = mavlink::decode<mavlink::Heartbeat>(f);
-  in.state.armed = (h->base_mode & 128) != 0;  // MAV_MODE_FLAG_SAFETY_ARMED
+  in.state.armed = mavlink::has_flag(h->base_mode, mavlink::MavModeFlag::SafetyArmed);
   in.state.custom_mode = h->custom_mode;
   in.state.system_status = h->system_status;
   in.state.connected = true;
@@ -280,7 +290,7 @@ StateHandler state_handler(uint32_t msgid) {
 void Mcu::Impl::on_command_ack(const mavlink::Frame& f) {
   const auto a = mavlink::decode<mavlink::CommandAck>(f);
   if (!in_flight || a->command != queue.front().cmd.command) return;
-  if (a->result == kMavResultInProgress) {  // keep waiting for the final ack
+  if (a->result == mavlink::to_wire(mavlink::MavResult::InProgress)) {  // keep waiting for the final ack
     sent_at = now;
   } else {
     complete_front(from_mav_result(a->result));
@@ -310,9 +320,9 @@ void Mcu::poll(SimTime now) {
   m.params.poll(now);
   if (!m.heartbeat_sent || now - m.last_heartbeat_tx >= kHeartbeatPeriod) {
     mavlink::Heartbeat hb{};
-    hb.type = 18;       // MAV_TYPE_ONBOARD_CONTROLLER
-    hb.autopilot = 8;   // MAV_AUTOPILOT_INVALID
-    hb.system_status = 4;
+    hb.type = to_wire(MavType::OnboardController);
+    hb.autopilot = to_wire(MavAutopilot::Invalid);
+    hb.system_status = to_wire(MavState::Active);
     hb.mavlink_version = 3;
     m.send(hb);
     m.last_heartbeat_tx = now;
@@ -332,30 +342,36 @@ void Mcu::poll(SimTime now) {
   }
 }
 
-void Mcu::arm(ResultCallback done) { impl_->enqueue(400, {1, 0, 0, 0, 0, 0, 0}, std::move(done)); }
+void Mcu::arm(ResultCallback done) {
+  impl_->enqueue(to_wire(MavCmd::ComponentArmDisarm), {1, 0, 0, 0, 0, 0, 0}, std::move(done));
+}
 
 void Mcu::disarm(ResultCallback done, bool force) {
-  impl_->enqueue(400, {0, force ? 21196.0f : 0.0f, 0, 0, 0, 0, 0}, std::move(done));
+  impl_->enqueue(to_wire(MavCmd::ComponentArmDisarm), {0, force ? 21196.0f : 0.0f, 0, 0, 0, 0, 0}, std::move(done));
 }
 
 void Mcu::set_mode(CopterMode mode, ResultCallback done) { set_mode(static_cast<uint32_t>(mode), std::move(done)); }
 
 void Mcu::set_mode(uint32_t custom_mode, ResultCallback done) {
   // base_mode must carry MAV_MODE_FLAG_CUSTOM_MODE_ENABLED for ArduPilot to honour custom_mode
-  impl_->enqueue(176, {1, static_cast<float>(custom_mode), 0, 0, 0, 0, 0}, std::move(done));
+  impl_->enqueue(to_wire(MavCmd::DoSetMode), {1, static_cast<float>(custom_mode), 0, 0, 0, 0, 0}, std::move(done));
 }
 
 void Mcu::takeoff(double rel_alt_m, ResultCallback done) {
-  impl_->enqueue(22, {0, 0, 0, NAN, NAN, NAN, static_cast<float>(rel_alt_m)}, std::move(done));
+  impl_->enqueue(to_wire(MavCmd::NavTakeoff), {0, 0, 0, NAN, NAN, NAN, static_cast<float>(rel_alt_m)}, std::move(done));
 }
 
-void Mcu::land(ResultCallback done) { impl_->enqueue(21, {0, 0, 0, NAN, NAN, NAN, NAN}, std::move(done)); }
+void Mcu::land(ResultCallback done) {
+  impl_->enqueue(to_wire(MavCmd::NavLand), {0, 0, 0, NAN, NAN, NAN, NAN}, std::move(done));
+}
 
-void Mcu::return_to_launch(ResultCallback done) { impl_->enqueue(20, {0, 0, 0, 0, 0, 0, 0}, std::move(done)); }
+void Mcu::return_to_launch(ResultCallback done) {
+  impl_->enqueue(to_wire(MavCmd::NavReturnToLaunch), {0, 0, 0, 0, 0, 0, 0}, std::move(done));
+}
 
 void Mcu::set_message_interval(uint32_t msgid, Duration interval, ResultCallback done) {
   const float us = interval <= Duration() ? -1.0f : static_cast<float>(interval.count_ns() / 1000);
-  impl_->enqueue(511, {static_cast<float>(msgid), us, 0, 0, 0, 0, 0}, std::move(done));
+  impl_->enqueue(to_wire(MavCmd::SetMessageInterval), {static_cast<float>(msgid), us, 0, 0, 0, 0, 0}, std::move(done));
 }
 
 void Mcu::command_long(uint16_t command, const std::array<float, 7>& params, ResultCallback done) {
@@ -370,7 +386,8 @@ mavlink::SetPositionTargetGlobalInt position_target(const Mcu::Options& o, doubl
   t.lat_int = static_cast<int32_t>(std::lround(lat * 1e7));
   t.lon_int = static_cast<int32_t>(std::lround(lon * 1e7));
   t.alt = static_cast<float>(alt);
-  t.type_mask = 0x0DF8;  // position only (velocity, acceleration, yaw, yaw rate ignored)
+  t.type_mask = to_wire(kIgnoreVelocityMask | kIgnoreAccelerationMask | PositionTargetTypemask::YawIgnore |
+                        PositionTargetTypemask::YawRateIgnore);  // position only
   t.target_system = o.target_sysid;
   t.target_component = o.target_compid;
   t.coordinate_frame = frame;
@@ -379,11 +396,13 @@ mavlink::SetPositionTargetGlobalInt position_target(const Mcu::Options& o, doubl
 }  // namespace
 
 void Mcu::go_to(const GeoPoint& target) {
-  impl_->send(position_target(impl_->options, target.lat_deg, target.lon_deg, target.alt_m, 5, impl_->now));
+  impl_->send(position_target(impl_->options, target.lat_deg, target.lon_deg, target.alt_m,
+                              to_wire(MavFrame::GlobalInt), impl_->now));
 }
 
 void Mcu::go_to_relative(double lat_deg, double lon_deg, double rel_alt_m) {
-  impl_->send(position_target(impl_->options, lat_deg, lon_deg, rel_alt_m, 6, impl_->now));
+  impl_->send(position_target(impl_->options, lat_deg, lon_deg, rel_alt_m, to_wire(MavFrame::GlobalRelativeAltInt),
+                              impl_->now));
 }
 
 }  // namespace skyweave::agent
@@ -391,11 +410,13 @@ void Mcu::go_to_relative(double lat_deg, double lon_deg, double rel_alt_m) {
 namespace skyweave::agent {
 
 void Mcu::go_to_relative_with_velocity(double lat_deg, double lon_deg, double rel_alt_m, const Vec3& v) {
-  auto t = position_target(impl_->options, lat_deg, lon_deg, rel_alt_m, 6, impl_->now);
+  auto t =
+      position_target(impl_->options, lat_deg, lon_deg, rel_alt_m, to_wire(MavFrame::GlobalRelativeAltInt), impl_->now);
   t.vx = static_cast<float>(v.x());
   t.vy = static_cast<float>(v.y());
   t.vz = static_cast<float>(v.z());
-  t.type_mask = 0x0DC0;  // position + velocity (acceleration, yaw, yaw rate ignored)
+  t.type_mask = to_wire(kIgnoreAccelerationMask | PositionTargetTypemask::YawIgnore |
+                        PositionTargetTypemask::YawRateIgnore);  // position + velocity
   impl_->send(t);
 }
 

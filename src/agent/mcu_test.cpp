@@ -473,11 +473,11 @@ TEST(Mcu, AckedRetryCompletesTheCommandOnce) {
 }
 
 // POSITION_TARGET_TYPEMASK bits (common.xml): set = ignore that field
-constexpr uint16_t kIgnorePosition = 0x7;
-constexpr uint16_t kIgnoreVelocity = 0x7 << 3;
-constexpr uint16_t kIgnoreAcceleration = 0x7 << 6;
-constexpr uint16_t kIgnoreYaw = 1 << 10;
-constexpr uint16_t kIgnoreYawRate = 1 << 11;
+constexpr uint16_t kIgnorePosition = to_wire(mavlink::kIgnorePositionMask);
+constexpr uint16_t kIgnoreVelocity = to_wire(mavlink::kIgnoreVelocityMask);
+constexpr uint16_t kIgnoreAcceleration = to_wire(mavlink::kIgnoreAccelerationMask);
+constexpr uint16_t kIgnoreYaw = to_wire(mavlink::PositionTargetTypemask::YawIgnore);
+constexpr uint16_t kIgnoreYawRate = to_wire(mavlink::PositionTargetTypemask::YawRateIgnore);
 
 mavlink::SetPositionTargetGlobalInt only_target(Rig& rig) {
   const auto all = of_type<mavlink::SetPositionTargetGlobalInt>(rig.wire.drain());

@@ -32,9 +32,6 @@ std::string to_string(const MissionResult& r) {
 
 namespace {
 
-constexpr uint8_t kAckAccepted = 0;
-constexpr uint8_t kAckOperationCancelled = 15;
-
 enum class Op { None, Upload, Download, Clear, SetCurrent };
 
 const char* op_name(Op op) {
@@ -226,7 +223,7 @@ struct MissionClient::Impl {
   void on_request(uint16_t seq, uint8_t mission_type, SimTime now) {
     if (op != Op::Upload || mission_type != type) return;
     if (seq >= count) {
-      send_ack(kAckOperationCancelled);
+      send_ack(to_wire(mavlink::MavMissionResult::OperationCancelled));
       fail(MissionResult::Code::ProtocolError,
            "vehicle requested item " + std::to_string(seq) + " of " + std::to_string(count));
       return;
@@ -240,7 +237,7 @@ struct MissionClient::Impl {
 
   void on_ack(const mavlink::MissionAck& a) {
     if (op == Op::None || op == Op::SetCurrent || a.mission_type != type) return;
-    if (a.type != kAckAccepted) {
+    if (a.type != to_wire(mavlink::MavMissionResult::Accepted)) {
       fail(MissionResult::Code::Rejected,
            "vehicle answered " + std::string(mavlink::to_string(static_cast<mavlink::MavMissionResult>(a.type))),
            a.type);
@@ -264,7 +261,7 @@ struct MissionClient::Impl {
     items.clear();
     retries = 0;
     if (count == 0) {
-      send_ack(kAckAccepted);
+      send_ack(to_wire(mavlink::MavMissionResult::Accepted));
       finish(MissionResult{});
       return;
     }
@@ -279,7 +276,7 @@ struct MissionClient::Impl {
     ++next;
     retries = 0;
     if (next == count) {
-      send_ack(kAckAccepted);
+      send_ack(to_wire(mavlink::MavMissionResult::Accepted));
       finish(MissionResult{});
       return;
     }
@@ -298,7 +295,7 @@ struct MissionClient::Impl {
 
   void on_timeout(SimTime now) {
     if (++retries > options.max_retries) {
-      if (op == Op::Upload || op == Op::Download) send_ack(kAckOperationCancelled);
+      if (op == Op::Upload || op == Op::Download) send_ack(to_wire(mavlink::MavMissionResult::OperationCancelled));
       std::string what;
       switch (op) {
         case Op::Upload:
@@ -409,7 +406,7 @@ void MissionClient::poll(SimTime now) {
 }
 
 void MissionClient::upload(const mission::MissionPlan& plan, ResultCallback done) {
-  upload_items(plan.items, mission::kTypeMission, std::move(done));
+  upload_items(plan.items, mavlink::to_wire(mavlink::MavMissionType::Mission), std::move(done));
 }
 
 void MissionClient::upload_items(std::vector<MissionItem> items, uint8_t mission_type, ResultCallback done) {
@@ -444,7 +441,7 @@ void MissionClient::clear(ResultCallback done, uint8_t mission_type) {
 
 void MissionClient::set_current(uint16_t seq, ResultCallback done) {
   Impl& m = *impl_;
-  if (!m.start_or_busy(Op::SetCurrent, mission::kTypeMission, done, nullptr)) return;
+  if (!m.start_or_busy(Op::SetCurrent, mavlink::to_wire(mavlink::MavMissionType::Mission), done, nullptr)) return;
   m.done = std::move(done);
   m.target_seq = seq;
   m.send_set_current();
@@ -453,7 +450,7 @@ void MissionClient::set_current(uint16_t seq, ResultCallback done) {
 void MissionClient::cancel() {
   Impl& m = *impl_;
   if (m.op == Op::None) return;
-  if (m.op == Op::Upload || m.op == Op::Download) m.send_ack(kAckOperationCancelled);
+  if (m.op == Op::Upload || m.op == Op::Download) m.send_ack(to_wire(mavlink::MavMissionResult::OperationCancelled));
   m.fail(MissionResult::Code::Cancelled, "cancelled by the agent");
 }
 

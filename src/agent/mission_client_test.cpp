@@ -11,6 +11,9 @@
 namespace skyweave::agent {
 namespace {
 
+using mavlink::MavCmd;
+using mavlink::MavFrame;
+
 using mavlink::MavMissionResult;
 using mavlink::MavMissionType;
 using mavlink::to_wire;
@@ -24,10 +27,12 @@ constexpr uint8_t kOwnCompid = MissionClient::Options{}.own_compid;  // the clie
 mission::MissionPlan square_plan() {
   mission::MissionPlan p;
   p.items.push_back(mission::make_home_item(43.000755, -78.776023, 180.0));
-  p.items.push_back(mission::make_item(mission::kCmdNavTakeoff, kRelAlt, 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
-  p.items.push_back(mission::make_item(mission::kCmdNavWaypoint, kRelAlt, 43.0011151, -78.776023, 10.0, {2, 0, 0, NAN}));
-  p.items.push_back(mission::make_item(mission::kCmdNavWaypoint, kRelAlt, 43.0011151, -78.7755324, 10.0));
-  p.items.push_back(mission::make_item(mission::kCmdNavLand, kRelAlt, 43.000755, -78.776023, 0.0));
+  p.items.push_back(
+      mission::make_item(to_wire(MavCmd::NavTakeoff), kRelAlt, 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
+  p.items.push_back(
+      mission::make_item(to_wire(MavCmd::NavWaypoint), kRelAlt, 43.0011151, -78.776023, 10.0, {2, 0, 0, NAN}));
+  p.items.push_back(mission::make_item(to_wire(MavCmd::NavWaypoint), kRelAlt, 43.0011151, -78.7755324, 10.0));
+  p.items.push_back(mission::make_item(to_wire(MavCmd::NavLand), kRelAlt, 43.000755, -78.776023, 0.0));
   mission::renumber(p.items);
   return p;
 }
@@ -289,7 +294,7 @@ TEST(MissionClient, UploadsFenceItemsWithTheirType) {
   Rig rig;
   mission::GeoFence fence;
   fence.circles.push_back({{43.0, -78.7}, 100.0, true});
-  rig.client.upload_items(mission::fence_items(fence), mission::kTypeFence, rig.record());
+  rig.client.upload_items(mission::fence_items(fence), to_wire(MavMissionType::Fence), rig.record());
   const auto counts = of_type<mavlink::MissionCount>(rig.wire.drain());
   ASSERT_EQ(counts.size(), 1u);
   EXPECT_EQ(counts[0].mission_type, to_wire(MavMissionType::Fence));
@@ -299,7 +304,7 @@ TEST(MissionClient, UploadsFenceItemsWithTheirType) {
   const auto items = of_type<mavlink::MissionItemInt>(rig.wire.drain());
   ASSERT_EQ(items.size(), 1u);
   EXPECT_EQ(items[0].mission_type, to_wire(MavMissionType::Fence));
-  EXPECT_EQ(items[0].command, mission::kCmdNavFenceCircleInclusion);
+  EXPECT_EQ(items[0].command, to_wire(MavCmd::NavFenceCircleInclusion));
   rig.deliver(ack(MavMissionResult::Accepted, MavMissionType::Fence));
   ASSERT_EQ(rig.results.size(), 1u);
   EXPECT_TRUE(rig.results[0].ok());

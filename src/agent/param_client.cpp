@@ -9,6 +9,7 @@
 #include <set>
 
 #include "skyweave/mavlink/codec.hpp"
+#include "skyweave/mavlink/enums.hpp"
 #include "skyweave/mavlink/messages.hpp"
 
 namespace skyweave::agent {
@@ -30,7 +31,6 @@ namespace {
 
 constexpr uint16_t kNoIndex = 65535;
 constexpr size_t kMaxNameLen = 16;
-constexpr uint8_t kTypeReal32 = 9;
 
 std::string wire_name(const std::string& name) { return name.substr(0, kMaxNameLen); }
 
@@ -56,7 +56,7 @@ struct ParamClient::Impl {
     bool is_set = false;
     std::string name;  // as on the wire (at most 16 chars)
     float value = 0.0f;
-    uint8_t type = kTypeReal32;
+    uint8_t type = mavlink::to_wire(mavlink::MavParamType::Real32);
     ValueCallback done;
     bool started = false;
     int attempts = 0;

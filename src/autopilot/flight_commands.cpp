@@ -8,23 +8,11 @@
 namespace skyweave::autopilot {
 namespace {
 
-// MAV_CMD
-constexpr uint16_t kNavLoiterUnlim = 17;
-constexpr uint16_t kNavReturnToLaunch = 20;
-constexpr uint16_t kNavLand = 21;
-constexpr uint16_t kNavTakeoff = 22;
-constexpr uint16_t kDoSetMode = 176;
-constexpr uint16_t kDoChangeSpeed = 178;
-constexpr uint16_t kDoSetHome = 179;
-constexpr uint16_t kDoLandStart = 189;
-constexpr uint16_t kDoPauseContinue = 193;
-constexpr uint16_t kMissionStart = 300;
-constexpr uint16_t kComponentArmDisarm = 400;
-constexpr uint16_t kRunPrearmChecks = 401;
+using mavlink::MavCmd;
+using mavlink::MavFrame;
 
 constexpr float kForceArm = 2989.0f;
 constexpr float kForceArmDisarm = 21196.0f;
-constexpr uint8_t kFrameGlobalRelativeAlt = 3;
 
 MavResult accepted_if(bool ok) { return ok ? MavResult::Accepted : MavResult::Failed; }
 
@@ -39,14 +27,14 @@ FlightCommands::FlightCommands(Vehicle& vehicle, MessageRouter& router, CommandS
   router.on<mavlink::SetMode>([this](Channel&, const mavlink::Frame&, const mavlink::SetMode& m) {
     if (m.target_system != vehicle_.sysid()) return;
     // only custom modes are honoured (no ACK for SET_MODE)
-    if (m.base_mode & 1) vehicle_.set_mode(m.custom_mode, ModeReason::Gcs);
+    if (mavlink::has_flag(m.base_mode, mavlink::MavModeFlag::CustomModeEnabled)) vehicle_.set_mode(m.custom_mode, ModeReason::Gcs);
   });
 }
 
 void FlightCommands::register_mode_commands(CommandService& commands) {
-  commands.add(kDoSetMode, [this](const CommandSource&, const CommandRequest& cmd) {
+  commands.add(to_wire(MavCmd::DoSetMode), [this](const CommandSource&, const CommandRequest& cmd) {
     const uint32_t base_mode = static_cast<uint32_t>(cmd.param1);
-    if ((base_mode & 1u) == 0) return MavResult::Denied;
+    if ((base_mode & to_wire(mavlink::MavModeFlag::CustomModeEnabled)) == 0) return MavResult::Denied;
     return switch_to(static_cast<uint32_t>(cmd.param2), ModeReason::Gcs);
   });
   const auto to_mode = [this](ModeNumber mode) {
@@ -54,23 +42,27 @@ void FlightCommands::register_mode_commands(CommandService& commands) {
       return switch_to(static_cast<uint32_t>(mode), ModeReason::Command);
     };
   };
-  commands.add(kNavLand, to_mode(ModeNumber::Land));
-  commands.add(kNavReturnToLaunch, to_mode(ModeNumber::Rtl));
-  commands.add(kNavLoiterUnlim, to_mode(ModeNumber::Loiter));
+  commands.add(to_wire(MavCmd::NavLand), to_mode(ModeNumber::Land));
+  commands.add(to_wire(MavCmd::NavReturnToLaunch), to_mode(ModeNumber::Rtl));
+  commands.add(to_wire(MavCmd::NavLoiterUnlim), to_mode(ModeNumber::Loiter));
   // AUTO_RTL (DO_LAND_START missions) is not implemented, so this fails like a refused mode change
-  commands.add(kDoLandStart, to_mode(ModeNumber::AutoRtl));
-  commands.add(kMissionStart, [this](const CommandSource&, const CommandRequest& cmd) { return mission_start(cmd); });
-  commands.add(kDoPauseContinue,
+  commands.add(to_wire(MavCmd::DoLandStart), to_mode(ModeNumber::AutoRtl));
+  commands.add(to_wire(MavCmd::MissionStart),
+               [this](const CommandSource&, const CommandRequest& cmd) { return mission_start(cmd); });
+  commands.add(to_wire(MavCmd::DoPauseContinue),
                [this](const CommandSource&, const CommandRequest& cmd) { return pause_continue(cmd); });
 }
 
 void FlightCommands::register_vehicle_commands(CommandService& commands) {
-  commands.add(kComponentArmDisarm,
+  commands.add(to_wire(MavCmd::ComponentArmDisarm),
                [this](const CommandSource&, const CommandRequest& cmd) { return arm_disarm(cmd); });
-  commands.add(kNavTakeoff, [this](const CommandSource&, const CommandRequest& cmd) { return takeoff(cmd); });
-  commands.add(kDoChangeSpeed, [this](const CommandSource&, const CommandRequest& cmd) { return change_speed(cmd); });
-  commands.add(kDoSetHome, [this](const CommandSource&, const CommandRequest& cmd) { return set_home(cmd); });
-  commands.add(kRunPrearmChecks, [this](const CommandSource&, const CommandRequest&) {
+  commands.add(to_wire(MavCmd::NavTakeoff),
+               [this](const CommandSource&, const CommandRequest& cmd) { return takeoff(cmd); });
+  commands.add(to_wire(MavCmd::DoChangeSpeed),
+               [this](const CommandSource&, const CommandRequest& cmd) { return change_speed(cmd); });
+  commands.add(to_wire(MavCmd::DoSetHome),
+               [this](const CommandSource&, const CommandRequest& cmd) { return set_home(cmd); });
+  commands.add(to_wire(MavCmd::RunPrearmChecks), [this](const CommandSource&, const CommandRequest&) {
     return vehicle_.armed() ? MavResult::TemporarilyRejected : MavResult::Accepted;
   });
 }
@@ -101,8 +93,8 @@ MavResult FlightCommands::arm_disarm(const CommandRequest& cmd) {
 MavResult FlightCommands::takeoff(const CommandRequest& cmd) {
   Vehicle& v = vehicle_;
   // COMMAND_LONG takeoffs are given GLOBAL_RELATIVE_ALT; COMMAND_INT must say so itself
-  const uint8_t frame = cmd.is_int ? cmd.frame : kFrameGlobalRelativeAlt;
-  if (frame != kFrameGlobalRelativeAlt) return MavResult::Denied;
+  const uint8_t frame = cmd.is_int ? cmd.frame : to_wire(MavFrame::GlobalRelativeAlt);
+  if (frame != to_wire(MavFrame::GlobalRelativeAlt)) return MavResult::Denied;
   const bool must_navigate = cmd.param3 == 0.0f;
   const double alt_m = cmd.z;
   if (!v.armed() || !v.land_complete()) return MavResult::Failed;

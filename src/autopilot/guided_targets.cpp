@@ -9,21 +9,21 @@
 namespace skyweave::autopilot {
 namespace {
 
-// type_mask bits: 1 = ignore
-constexpr uint16_t kIgnorePos = 0x7;
-constexpr uint16_t kIgnoreVel = 0x38;
-constexpr uint16_t kIgnoreAcc = 0x1C0;
-constexpr uint16_t kForceSet = 0x200;
-constexpr uint16_t kIgnoreYaw = 0x400;
-constexpr uint16_t kIgnoreYawRate = 0x800;
+using mavlink::MavCmd;
+
+// type_mask bits (POSITION_TARGET_TYPEMASK): 1 = ignore
+using mavlink::MavFrame;
+using mavlink::PositionTargetTypemask;
+constexpr uint16_t kIgnorePos = to_wire(mavlink::kIgnorePositionMask);
+constexpr uint16_t kIgnoreVel = to_wire(mavlink::kIgnoreVelocityMask);
+constexpr uint16_t kIgnoreAcc = to_wire(mavlink::kIgnoreAccelerationMask);
+constexpr uint16_t kForceSet = to_wire(PositionTargetTypemask::ForceSet);
+constexpr uint16_t kIgnoreYaw = to_wire(PositionTargetTypemask::YawIgnore);
+constexpr uint16_t kIgnoreYawRate = to_wire(PositionTargetTypemask::YawRateIgnore);
 
 bool valid_latlon(int32_t lat_e7, int32_t lon_e7) {
   return lat_e7 >= -900000000 && lat_e7 <= 900000000 && lon_e7 >= -1800000000 && lon_e7 <= 1800000000;
 }
-
-// MAV_CMD
-constexpr uint16_t kConditionYaw = 115;
-constexpr uint16_t kDoReposition = 192;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -35,13 +35,13 @@ ModeGuided& require_guided(Vehicle& v) {
 
 // Altitude above home for a global frame (0/5 AMSL, 3/6 relative, 10/11 terrain = relative over flat ground).
 bool global_alt_above_home(const Vehicle& v, uint8_t frame, double alt_m, double& out) {
-  switch (frame) {
-    case 0:
-    case 5: out = alt_m - v.home().geo.alt_m; return true;
-    case 3:
-    case 6:
-    case 10:
-    case 11: out = alt_m; return true;
+  switch (static_cast<MavFrame>(frame)) {
+    case MavFrame::Global:
+    case MavFrame::GlobalInt: out = alt_m - v.home().geo.alt_m; return true;
+    case MavFrame::GlobalRelativeAlt:
+    case MavFrame::GlobalRelativeAltInt:
+    case MavFrame::GlobalTerrainAlt:
+    case MavFrame::GlobalTerrainAltInt: out = alt_m; return true;
     default: return false;
   }
 }
@@ -58,11 +58,12 @@ GuidedTargets::GuidedTargets(Vehicle& vehicle, MessageRouter& router, CommandSer
       [this](Channel&, const mavlink::Frame&, const mavlink::SetPositionTargetLocalNed& m) {
         set_position_target_local(m);
       });
-  commands.add(kDoReposition, [this](const CommandSource&, const CommandRequest& cmd) {
+  commands.add(to_wire(MavCmd::DoReposition), [this](const CommandSource&, const CommandRequest& cmd) {
     // a location command needs a frame: not over COMMAND_LONG
     return cmd.is_int ? reposition(cmd) : MavResult::Unsupported;
   });
-  commands.add(kConditionYaw, [this](const CommandSource&, const CommandRequest& cmd) { return condition_yaw(cmd); });
+  commands.add(to_wire(MavCmd::ConditionYaw),
+               [this](const CommandSource&, const CommandRequest& cmd) { return condition_yaw(cmd); });
 }
 
 bool GuidedTargets::take_arrival() {
@@ -107,16 +108,15 @@ void GuidedTargets::set_position_target_local(const mavlink::SetPositionTargetLo
   Vehicle& v = vehicle_;
   ModeGuided* guided = active_mode_as<ModeGuided>(v, ModeNumber::Guided);
   if (!v.mode().in_guided_mode() || guided == nullptr) return;
-  const uint8_t frame = m.coordinate_frame;
-  // LOCAL_NED, LOCAL_OFFSET_NED, BODY_NED, BODY_OFFSET_NED
-  if (frame != 1 && frame != 7 && frame != 8 && frame != 9) return;
+  const auto frame = static_cast<MavFrame>(m.coordinate_frame);
+  const bool body = frame == MavFrame::BodyNed || frame == MavFrame::BodyOffsetNed;
+  const bool offset = body || frame == MavFrame::LocalOffsetNed;
+  if (frame != MavFrame::LocalNed && !offset) return;
   const uint16_t mask = m.type_mask;
   const bool pos_ignore = (mask & kIgnorePos) != 0;
   const bool vel_ignore = (mask & kIgnoreVel) != 0;
   const bool acc_ignore = (mask & kIgnoreAcc) != 0;
   if ((mask & kForceSet) && !acc_ignore) return;
-  const bool body = frame == 8 || frame == 9;
-  const bool offset = frame == 7 || frame == 8 || frame == 9;
   const double yaw_now = v.yaw_rad();
   auto rotate = [&](Vec3 p) {
     if (!body) return p;

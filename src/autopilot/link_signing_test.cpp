@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "skyweave/mavlink/enums.hpp"
 #include "copter_test_support.hpp"
 #include "skyweave/autopilot/copter.hpp"
 #include "skyweave/mavlink/codec.hpp"
@@ -17,7 +18,8 @@ namespace {
 
 using namespace testing;
 
-constexpr uint16_t kArmDisarm = 400, kDoSetMode = 176;
+constexpr uint16_t kArmDisarm = mavlink::to_wire(mavlink::MavCmd::ComponentArmDisarm);
+constexpr uint16_t kDoSetMode = mavlink::to_wire(mavlink::MavCmd::DoSetMode);
 constexpr uint8_t kLinkId = 3;
 
 mavlink::SigningKey key_of(uint8_t fill) {

@@ -5,39 +5,28 @@
 #include <cstdint>
 #include <vector>
 
+#include "skyweave/mavlink/enums.hpp"
+
 namespace skyweave::autopilot {
 
-// MAV_CMD values the mission executor knows
-namespace cmd {
-inline constexpr uint16_t kNavWaypoint = 16;
-inline constexpr uint16_t kNavLoiterUnlim = 17;
-inline constexpr uint16_t kNavLoiterTurns = 18;
-inline constexpr uint16_t kNavLoiterTime = 19;
-inline constexpr uint16_t kNavReturnToLaunch = 20;
-inline constexpr uint16_t kNavLand = 21;
-inline constexpr uint16_t kNavTakeoff = 22;
-inline constexpr uint16_t kDoJump = 177;
-inline constexpr uint16_t kDoChangeSpeed = 178;
-}  // namespace cmd
+using mavlink::is_nav_command;  // NAV_* commands, which the executor waits on
 
 struct MissionItem {
-  uint16_t command = cmd::kNavWaypoint;
-  uint8_t frame = 0;  // MAV_FRAME, float forms
+  uint16_t command = mavlink::to_wire(mavlink::MavCmd::NavWaypoint);
+  uint8_t frame = mavlink::to_wire(mavlink::MavFrame::Global);  // MAV_FRAME, float forms
   float param1 = 0, param2 = 0, param3 = 0, param4 = 0;
   double x = 0, y = 0;  // lat/lon degrees for global frames
   float z = 0;          // altitude (m) in `frame`
   uint8_t autocontinue = 1;
 };
 
-/// True for commands that move the vehicle (NAV_*), which the executor waits on.
-inline bool is_nav_command(uint16_t c) { return c <= 95; }  // MAV_CMD_NAV_LAST
-
 /// Normalises a MAVLink frame: the _INT variants become their float forms.
 inline uint8_t normalise_frame(uint8_t frame) {
-  switch (frame) {
-    case 5: return 0;
-    case 6: return 3;
-    case 11: return 10;
+  using mavlink::MavFrame;
+  switch (static_cast<MavFrame>(frame)) {
+    case MavFrame::GlobalInt: return mavlink::to_wire(MavFrame::Global);
+    case MavFrame::GlobalRelativeAltInt: return mavlink::to_wire(MavFrame::GlobalRelativeAlt);
+    case MavFrame::GlobalTerrainAltInt: return mavlink::to_wire(MavFrame::GlobalTerrainAlt);
     default: return frame;
   }
 }
@@ -63,7 +52,7 @@ struct Mission {
   /// First NAV command is a takeoff (required to start AUTO armed on the ground).
   bool starts_with_takeoff() const {
     for (size_t i = 1; i < items.size(); ++i) {
-      if (is_nav_command(items[i].command)) return items[i].command == cmd::kNavTakeoff;
+      if (is_nav_command(items[i].command)) return items[i].command == mavlink::to_wire(mavlink::MavCmd::NavTakeoff);
     }
     return false;
   }

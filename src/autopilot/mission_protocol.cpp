@@ -9,15 +9,9 @@
 namespace skyweave::autopilot {
 namespace {
 
-// MAV_MISSION_RESULT
-constexpr uint8_t kMissionAccepted = 0;
-constexpr uint8_t kMissionUnsupported = 3;
-constexpr uint8_t kMissionNoSpace = 4;
-constexpr uint8_t kMissionInvalidSequence = 13;
-constexpr uint8_t kMissionDenied = 14;
-constexpr uint8_t kMissionCancelled = 15;
+using mavlink::MavCmd;
+using mavlink::MavMissionResult;
 
-constexpr uint16_t kDoSetMissionCurrent = 224;  // MAV_CMD
 
 MissionItem from_wire(uint16_t command, uint8_t frame, float p1, float p2, float p3, float p4, double x, double y,
                       float z, uint8_t autocontinue) {
@@ -95,7 +89,7 @@ void MissionProtocol::register_current(MessageRouter& router, CommandService& co
         if (auto* auto_mode = find_mode_as<ModeAuto>(vehicle_, ModeNumber::Auto)) auto_mode->set_current(m.seq);
         vehicle_.note_mission_current_changed();
       });
-  commands.add(kDoSetMissionCurrent, [this](const CommandSource&, const CommandRequest& cmd) {
+  commands.add(to_wire(MavCmd::DoSetMissionCurrent), [this](const CommandSource&, const CommandRequest& cmd) {
     auto* auto_mode = find_mode_as<ModeAuto>(vehicle_, ModeNumber::Auto);
     const bool ok = auto_mode != nullptr && auto_mode->set_current(static_cast<uint16_t>(cmd.param1));
     return ok ? MavResult::Accepted : MavResult::Failed;
@@ -127,13 +121,13 @@ void MissionProtocol::request_next_item(SimTime now) {
 }
 
 void MissionProtocol::handle_count(const Peer& from, const mavlink::MissionCount& m) {
-  if (m.mission_type != 0) return send_ack(from, kMissionUnsupported, m.mission_type);
-  if (upload_.active && !upload_.from(from)) return send_ack(from, kMissionDenied, 0);
-  if (m.count > Mission::kMaxItems) return send_ack(from, kMissionNoSpace, 0);
+  if (m.mission_type != 0) return send_ack(from, to_wire(MavMissionResult::Unsupported), m.mission_type);
+  if (upload_.active && !upload_.from(from)) return send_ack(from, to_wire(MavMissionResult::Denied), 0);
+  if (m.count > Mission::kMaxItems) return send_ack(from, to_wire(MavMissionResult::NoSpace), 0);
   if (m.count == 0) {
     vehicle_.mission().clear();
     upload_.active = false;
-    send_ack(from, kMissionAccepted, 0);
+    send_ack(from, to_wire(MavMissionResult::Accepted), 0);
     vehicle_.note_mission_current_changed();
     return;
   }
@@ -151,11 +145,11 @@ void MissionProtocol::handle_count(const Peer& from, const mavlink::MissionCount
 
 void MissionProtocol::handle_item(const Peer& from, uint16_t seq, uint8_t mission_type, const MissionItem& item) {
   if (mission_type != 0 || !upload_.active) return;
-  if (!upload_.from(from)) return send_ack(from, kMissionDenied, 0);
+  if (!upload_.from(from)) return send_ack(from, to_wire(MavMissionResult::Denied), 0);
   upload_.last_rx = vehicle_.now();
   if (seq != upload_.next) {
     // a repeat of an item we already have is harmless; anything else is out of order
-    if (seq >= upload_.next) send_ack(from, kMissionInvalidSequence, 0);
+    if (seq >= upload_.next) send_ack(from, to_wire(MavMissionResult::InvalidSequence), 0);
     return;
   }
   upload_.items.push_back(item);
@@ -171,12 +165,12 @@ void MissionProtocol::store_upload(const Peer& from) {
   for (size_t i = 1; i < upload_.items.size(); ++i) mission.items.push_back(upload_.items[i]);
   mission.jump_done.assign(mission.items.size(), 0);
   upload_.active = false;
-  send_ack(from, kMissionAccepted, 0);
+  send_ack(from, to_wire(MavMissionResult::Accepted), 0);
   vehicle_.note_mission_current_changed();
 }
 
 void MissionProtocol::handle_request_list(const Peer& from, const mavlink::MissionRequestList& m) const {
-  if (upload_.active && m.mission_type == 0) return send_ack(from, kMissionDenied, 0);
+  if (upload_.active && m.mission_type == 0) return send_ack(from, to_wire(MavMissionResult::Denied), 0);
   mavlink::MissionCount c;
   c.target_system = from.sysid;
   c.target_component = from.compid;
@@ -187,7 +181,7 @@ void MissionProtocol::handle_request_list(const Peer& from, const mavlink::Missi
 
 void MissionProtocol::handle_request(const Peer& from, uint16_t seq, uint8_t type, bool as_int) {
   if (type != 0) return;
-  if (seq >= vehicle_.mission().count()) return send_ack(from, kMissionInvalidSequence, 0);
+  if (seq >= vehicle_.mission().count()) return send_ack(from, to_wire(MavMissionResult::InvalidSequence), 0);
   Link* link = links_.find(from.channel.id);
   if (!as_int && link != nullptr && !link->legacy_hint_sent) {
     link->legacy_hint_sent = true;
@@ -204,7 +198,8 @@ void MissionProtocol::send_item(const Peer& to, uint16_t seq, bool as_int) const
   MissionItem it;
   if (seq == 0) {
     const GeoPoint& h = vehicle_.home().geo;
-    it = from_wire(cmd::kNavWaypoint, 0, 0, 0, 0, 0, h.lat_deg, h.lon_deg, static_cast<float>(h.alt_m), 1);
+    it = from_wire(mavlink::to_wire(MavCmd::NavWaypoint), 0, 0, 0, 0, 0, h.lat_deg, h.lon_deg,
+                   static_cast<float>(h.alt_m), 1);
   } else {
     it = mission.items[seq];
   }
@@ -240,10 +235,10 @@ void MissionProtocol::send_item(const Peer& to, uint16_t seq, bool as_int) const
 }
 
 void MissionProtocol::handle_clear_all(const Peer& from, const mavlink::MissionClearAll& m) {
-  if (m.mission_type != 0) return send_ack(from, kMissionUnsupported, m.mission_type);
+  if (m.mission_type != 0) return send_ack(from, to_wire(MavMissionResult::Unsupported), m.mission_type);
   vehicle_.mission().clear();
   upload_.active = false;
-  send_ack(from, kMissionAccepted, 0);
+  send_ack(from, to_wire(MavMissionResult::Accepted), 0);
   vehicle_.note_mission_current_changed();
 }
 
@@ -252,7 +247,7 @@ void MissionProtocol::update() {
   const SimTime now = vehicle_.now();
   if (now - upload_.last_rx >= Duration::ms(8000)) {
     if (Channel* ch = channels_.find(upload_.channel)) {
-      send_ack(Peer{*ch, upload_.sysid, upload_.compid}, kMissionCancelled, 0);
+      send_ack(Peer{*ch, upload_.sysid, upload_.compid}, to_wire(MavMissionResult::OperationCancelled), 0);
     }
     upload_.active = false;
     return;

@@ -3,6 +3,7 @@
 // vehicle is ignored.
 #include <gtest/gtest.h>
 
+#include "skyweave/mavlink/enums.hpp"
 #include "service_test_support.hpp"
 
 namespace skyweave::autopilot {
@@ -10,7 +11,7 @@ namespace {
 
 using namespace testing;
 
-constexpr uint16_t kRequestMessage = 512;
+constexpr uint16_t kRequestMessage = mavlink::to_wire(mavlink::MavCmd::RequestMessage);
 constexpr uint32_t kRcReceiver = 0x10000;  // MAV_SYS_STATUS_SENSOR_RC_RECEIVER
 
 mavlink::RcChannels rc_channels(Gcs& g) {

@@ -2,6 +2,7 @@
 // the current mode (ArduPilot Copter mode.h), and the mode set never changes (monitor sequence 0).
 #include <gtest/gtest.h>
 
+#include "skyweave/mavlink/enums.hpp"
 #include "service_test_support.hpp"
 
 namespace skyweave::autopilot {
@@ -9,7 +10,7 @@ namespace {
 
 using namespace testing;
 
-constexpr uint16_t kRequestMessage = 512;
+constexpr uint16_t kRequestMessage = mavlink::to_wire(mavlink::MavCmd::RequestMessage);
 
 mavlink::CurrentMode current_mode(Gcs& g) {
   g.frames.clear();

@@ -9,12 +9,8 @@
 namespace skyweave::autopilot {
 namespace {
 
-// MAV_CMD
-constexpr uint16_t kGetHomePosition = 410;
-constexpr uint16_t kGetMessageInterval = 510;
-constexpr uint16_t kSetMessageInterval = 511;
-constexpr uint16_t kRequestMessage = 512;
-constexpr uint16_t kRequestAutopilotCapabilities = 520;
+using mavlink::MavCmd;
+
 
 // SRn_ suffixes and their MAV_DATA_STREAM ids (ArduPilot GCS_MAVLINK streamRates)
 struct SrStream {
@@ -38,13 +34,13 @@ TelemetryService::TelemetryService(const Vehicle& vehicle, MessageRouter& router
 }
 
 void TelemetryService::register_commands(CommandService& commands) {
-  commands.add(kSetMessageInterval, [this](const CommandSource& src, const CommandRequest& cmd) {
+  commands.add(to_wire(MavCmd::SetMessageInterval), [this](const CommandSource& src, const CommandRequest& cmd) {
     Link* link = links_.find(src.channel.id);
     if (cmd.param3 != 0.0f || link == nullptr) return MavResult::Denied;
     const uint32_t id = static_cast<uint32_t>(cmd.param1);
     return link->streams.set_interval_us(id, cmd.param2, vehicle_.now()) ? MavResult::Accepted : MavResult::Denied;
   });
-  commands.add(kGetMessageInterval, [this](const CommandSource& src, const CommandRequest& cmd) {
+  commands.add(to_wire(MavCmd::GetMessageInterval), [this](const CommandSource& src, const CommandRequest& cmd) {
     const Link* link = links_.find(src.channel.id);
     mavlink::MessageInterval mi;
     mi.message_id = static_cast<uint16_t>(cmd.param1);
@@ -52,14 +48,14 @@ void TelemetryService::register_commands(CommandService& commands) {
     src.channel.send(mi);
     return MavResult::Accepted;
   });
-  commands.add(kRequestMessage, [this](const CommandSource& src, const CommandRequest& cmd) {
+  commands.add(to_wire(MavCmd::RequestMessage), [this](const CommandSource& src, const CommandRequest& cmd) {
     return request_message(src.channel, cmd);
   });
-  commands.add(kRequestAutopilotCapabilities, [this](const CommandSource& src, const CommandRequest& cmd) {
+  commands.add(to_wire(MavCmd::RequestAutopilotCapabilities), [this](const CommandSource& src, const CommandRequest& cmd) {
     if (cmd.param1 != 1.0f) return MavResult::Failed;
     return queue(src.channel, mavlink::AutopilotVersion::kId);
   });
-  commands.add(kGetHomePosition, [this](const CommandSource& src, const CommandRequest&) {
+  commands.add(to_wire(MavCmd::GetHomePosition), [this](const CommandSource& src, const CommandRequest&) {
     if (!vehicle_.home().set) return MavResult::Failed;
     return queue(src.channel, mavlink::HomePosition::kId);
   });

@@ -3,6 +3,7 @@
 // once on the asking link only.
 #include <gtest/gtest.h>
 
+#include "skyweave/mavlink/enums.hpp"
 #include "service_test_support.hpp"
 
 namespace skyweave::autopilot {
@@ -10,8 +11,10 @@ namespace {
 
 using namespace testing;
 
-constexpr uint16_t kSetMessageInterval = 511, kGetMessageInterval = 510, kRequestMessage = 512;
-constexpr uint16_t kGetHomePosition = 410;
+constexpr uint16_t kSetMessageInterval = mavlink::to_wire(mavlink::MavCmd::SetMessageInterval);
+constexpr uint16_t kGetMessageInterval = mavlink::to_wire(mavlink::MavCmd::GetMessageInterval);
+constexpr uint16_t kRequestMessage = mavlink::to_wire(mavlink::MavCmd::RequestMessage);
+constexpr uint16_t kGetHomePosition = mavlink::to_wire(mavlink::MavCmd::GetHomePosition);
 
 std::vector<uint32_t> ids_of(const ExtraLink& link) {
   std::vector<uint32_t> ids;

@@ -9,13 +9,17 @@
 namespace skyweave::mission {
 namespace {
 
+using mavlink::to_wire;
+using mavlink::MavCmd;
+using mavlink::MavFrame;
+
 using test::expect_config_error;
 
 MissionPlan small_plan() {
   MissionPlan plan;
   plan.items.push_back(make_home_item(43.000755, -78.776023, 180.0));
-  plan.items.push_back(make_item(kCmdNavTakeoff, kFrameGlobalRelativeAlt, 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
-  plan.items.push_back(make_item(kCmdNavLand, kFrameGlobalRelativeAlt, 43.000755, -78.776023, 0.0, {0, 0, 0, NAN}));
+  plan.items.push_back(make_item(to_wire(MavCmd::NavTakeoff), to_wire(MavFrame::GlobalRelativeAlt), 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
+  plan.items.push_back(make_item(to_wire(MavCmd::NavLand), to_wire(MavFrame::GlobalRelativeAlt), 43.000755, -78.776023, 0.0, {0, 0, 0, NAN}));
   renumber(plan.items);
   return plan;
 }
@@ -48,9 +52,9 @@ TEST(MissionFiles, ShippedSquareMissionsAgree) {
   const MissionPlan wpl = read_mission_file(test::source_path("scenarios/missions/square.waypoints"));
   EXPECT_EQ(plan.items, wpl.items);
   ASSERT_EQ(plan.items.size(), 7u);
-  EXPECT_EQ(plan.items[1].command, kCmdNavTakeoff);
+  EXPECT_EQ(plan.items[1].command, to_wire(MavCmd::NavTakeoff));
   EXPECT_FLOAT_EQ(plan.items[1].z, 10.0f);
-  EXPECT_EQ(plan.items[6].command, kCmdNavLand);
+  EXPECT_EQ(plan.items[6].command, to_wire(MavCmd::NavLand));
   // corners 2..5, each leg about 40 m (WGS84 radii of curvature: plenty at this size)
   constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
   const double a_m = 6378137.0, f = 1.0 / 298.257223563, e2 = f * (2.0 - f);
@@ -60,7 +64,7 @@ TEST(MissionFiles, ShippedSquareMissionsAgree) {
   for (size_t i = 2; i <= 5; ++i) {
     const MissionItem& a = plan.items[i];
     const MissionItem& b = plan.items[i == 5 ? 2 : i + 1];
-    EXPECT_EQ(a.command, kCmdNavWaypoint);
+    EXPECT_EQ(a.command, to_wire(MavCmd::NavWaypoint));
     EXPECT_FLOAT_EQ(a.z, 10.0f);
     const double dn = (b.param5() - a.param5()) * kDegToRad * meridian_m;
     const double de = (b.param6() - a.param6()) * kDegToRad * normal_m * std::cos(a.param5() * kDegToRad);

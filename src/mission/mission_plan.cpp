@@ -4,14 +4,17 @@
 
 namespace skyweave::mission {
 
+using mavlink::MavCmd;
+using mavlink::MavFrame;
+
 bool is_global_frame(uint8_t frame) {
-  switch (frame) {
-    case 0:   // GLOBAL
-    case 3:   // GLOBAL_RELATIVE_ALT
-    case 5:   // GLOBAL_INT
-    case 6:   // GLOBAL_RELATIVE_ALT_INT
-    case 10:  // GLOBAL_TERRAIN_ALT
-    case 11:  // GLOBAL_TERRAIN_ALT_INT
+  switch (static_cast<MavFrame>(frame)) {
+    case MavFrame::Global:
+    case MavFrame::GlobalRelativeAlt:
+    case MavFrame::GlobalInt:
+    case MavFrame::GlobalRelativeAltInt:
+    case MavFrame::GlobalTerrainAlt:
+    case MavFrame::GlobalTerrainAltInt:
       return true;
     default:
       return false;
@@ -19,8 +22,9 @@ bool is_global_frame(uint8_t frame) {
 }
 
 bool is_local_frame(uint8_t frame) {
-  switch (frame) {
-    case 1: case 4: case 7: case 8: case 9: case 12: case 20: case 21:
+  switch (static_cast<MavFrame>(frame)) {
+    case MavFrame::LocalNed: case MavFrame::LocalEnu: case MavFrame::LocalOffsetNed: case MavFrame::BodyNed:
+    case MavFrame::BodyOffsetNed: case MavFrame::BodyFrd: case MavFrame::LocalFrd: case MavFrame::LocalFlu:
       return true;
     default:
       return false;
@@ -28,11 +32,12 @@ bool is_local_frame(uint8_t frame) {
 }
 
 double xy_scale(uint8_t frame, uint16_t command) {
-  switch (command) {
-    case 202:    // DO_DIGICAM_CONFIGURE
-    case 203:    // DO_DIGICAM_CONTROL
-    case 1000:   // DO_GIMBAL_MANAGER_PITCHYAW
-    case 42703:  // NAV_ATTITUDE_TIME
+  // commands whose param5/param6 are not positions: sent unscaled
+  switch (static_cast<MavCmd>(command)) {
+    case MavCmd::DoDigicamConfigure:
+    case MavCmd::DoDigicamControl:
+    case MavCmd::DoGimbalManagerPitchyaw:
+    case MavCmd::NavAttitudeTime:
       return 1.0;
     default:
       return is_local_frame(frame) ? 1e4 : 1e7;
@@ -40,6 +45,9 @@ double xy_scale(uint8_t frame, uint16_t command) {
 }
 
 namespace {
+
+using mavlink::to_wire;
+using mavlink::MavMissionType;
 
 double xy_to_double(int32_t v, double scale) {
   if (v == kUnsetXy) return std::nan("");
@@ -75,7 +83,7 @@ bool operator==(const MissionItem& a, const MissionItem& b) {
 }
 
 MissionItem make_home_item(double lat_deg, double lon_deg, double alt_amsl_m) {
-  MissionItem home = make_item(kCmdNavWaypoint, kFrameGlobal, lat_deg, lon_deg, alt_amsl_m);
+  MissionItem home = make_item(to_wire(MavCmd::NavWaypoint), to_wire(MavFrame::Global), lat_deg, lon_deg, alt_amsl_m);
   home.seq = 0;
   home.current = 1;
   return home;
@@ -106,62 +114,62 @@ void renumber(std::vector<MissionItem>& items, uint8_t mission_type) {
 std::vector<MissionItem> fence_items(const GeoFence& fence) {
   std::vector<MissionItem> out;
   for (const FencePolygon& p : fence.polygons) {
-    const uint16_t cmd = p.inclusion ? kCmdNavFencePolygonVertexInclusion : kCmdNavFencePolygonVertexExclusion;
+    const uint16_t cmd = p.inclusion ? to_wire(MavCmd::NavFencePolygonVertexInclusion) : to_wire(MavCmd::NavFencePolygonVertexExclusion);
     for (const LatLon& v : p.vertices) {
-      MissionItem it = make_item(cmd, kFrameGlobal, v.lat_deg, v.lon_deg, 0.0);
+      MissionItem it = make_item(cmd, to_wire(MavFrame::Global), v.lat_deg, v.lon_deg, 0.0);
       it.param1 = static_cast<float>(p.vertices.size());  // vertex count of this polygon
       out.push_back(it);
     }
   }
   for (const FenceCircle& c : fence.circles) {
-    const uint16_t cmd = c.inclusion ? kCmdNavFenceCircleInclusion : kCmdNavFenceCircleExclusion;
-    MissionItem it = make_item(cmd, kFrameGlobal, c.center.lat_deg, c.center.lon_deg, 0.0);
+    const uint16_t cmd = c.inclusion ? to_wire(MavCmd::NavFenceCircleInclusion) : to_wire(MavCmd::NavFenceCircleExclusion);
+    MissionItem it = make_item(cmd, to_wire(MavFrame::Global), c.center.lat_deg, c.center.lon_deg, 0.0);
     it.param1 = static_cast<float>(c.radius_m);
     out.push_back(it);
   }
-  renumber(out, kTypeFence);
+  renumber(out, to_wire(MavMissionType::Fence));
   return out;
 }
 
 std::vector<MissionItem> rally_items(const std::vector<RallyPoint>& points) {
   std::vector<MissionItem> out;
   for (const RallyPoint& r : points)
-    out.push_back(make_item(kCmdNavRallyPoint, kFrameGlobalRelativeAlt, r.lat_deg, r.lon_deg, r.alt_m));
-  renumber(out, kTypeRally);
+    out.push_back(make_item(to_wire(MavCmd::NavRallyPoint), to_wire(MavFrame::GlobalRelativeAlt), r.lat_deg, r.lon_deg, r.alt_m));
+  renumber(out, to_wire(MavMissionType::Rally));
   return out;
 }
 
 std::string command_name(uint16_t command) {
-  switch (command) {
-    case 16: return "NAV_WAYPOINT";
-    case 17: return "NAV_LOITER_UNLIM";
-    case 18: return "NAV_LOITER_TURNS";
-    case 19: return "NAV_LOITER_TIME";
-    case 20: return "NAV_RETURN_TO_LAUNCH";
-    case 21: return "NAV_LAND";
-    case 22: return "NAV_TAKEOFF";
-    case 31: return "NAV_LOITER_TO_ALT";
-    case 82: return "NAV_SPLINE_WAYPOINT";
-    case 92: return "NAV_GUIDED_ENABLE";
-    case 93: return "NAV_DELAY";
-    case 112: return "CONDITION_DELAY";
-    case 114: return "CONDITION_DISTANCE";
-    case 115: return "CONDITION_YAW";
-    case 177: return "DO_JUMP";
-    case 178: return "DO_CHANGE_SPEED";
-    case 179: return "DO_SET_HOME";
-    case 183: return "DO_SET_SERVO";
-    case 189: return "DO_LAND_START";
-    case 195: return "DO_SET_ROI_LOCATION";
-    case 197: return "DO_SET_ROI_NONE";
-    case 201: return "DO_SET_ROI";
-    case 205: return "DO_MOUNT_CONTROL";
-    case 206: return "DO_SET_CAM_TRIGG_DIST";
-    case 5001: return "NAV_FENCE_POLYGON_VERTEX_INCLUSION";
-    case 5002: return "NAV_FENCE_POLYGON_VERTEX_EXCLUSION";
-    case 5003: return "NAV_FENCE_CIRCLE_INCLUSION";
-    case 5004: return "NAV_FENCE_CIRCLE_EXCLUSION";
-    case 5100: return "NAV_RALLY_POINT";
+  switch (static_cast<MavCmd>(command)) {
+    case MavCmd::NavWaypoint: return "NAV_WAYPOINT";
+    case MavCmd::NavLoiterUnlim: return "NAV_LOITER_UNLIM";
+    case MavCmd::NavLoiterTurns: return "NAV_LOITER_TURNS";
+    case MavCmd::NavLoiterTime: return "NAV_LOITER_TIME";
+    case MavCmd::NavReturnToLaunch: return "NAV_RETURN_TO_LAUNCH";
+    case MavCmd::NavLand: return "NAV_LAND";
+    case MavCmd::NavTakeoff: return "NAV_TAKEOFF";
+    case MavCmd::NavLoiterToAlt: return "NAV_LOITER_TO_ALT";
+    case MavCmd::NavSplineWaypoint: return "NAV_SPLINE_WAYPOINT";
+    case MavCmd::NavGuidedEnable: return "NAV_GUIDED_ENABLE";
+    case MavCmd::NavDelay: return "NAV_DELAY";
+    case MavCmd::ConditionDelay: return "CONDITION_DELAY";
+    case MavCmd::ConditionDistance: return "CONDITION_DISTANCE";
+    case MavCmd::ConditionYaw: return "CONDITION_YAW";
+    case MavCmd::DoJump: return "DO_JUMP";
+    case MavCmd::DoChangeSpeed: return "DO_CHANGE_SPEED";
+    case MavCmd::DoSetHome: return "DO_SET_HOME";
+    case MavCmd::DoSetServo: return "DO_SET_SERVO";
+    case MavCmd::DoLandStart: return "DO_LAND_START";
+    case MavCmd::DoSetRoiLocation: return "DO_SET_ROI_LOCATION";
+    case MavCmd::DoSetRoiNone: return "DO_SET_ROI_NONE";
+    case MavCmd::DoSetRoi: return "DO_SET_ROI";
+    case MavCmd::DoMountControl: return "DO_MOUNT_CONTROL";
+    case MavCmd::DoSetCamTriggDist: return "DO_SET_CAM_TRIGG_DIST";
+    case MavCmd::NavFencePolygonVertexInclusion: return "NAV_FENCE_POLYGON_VERTEX_INCLUSION";
+    case MavCmd::NavFencePolygonVertexExclusion: return "NAV_FENCE_POLYGON_VERTEX_EXCLUSION";
+    case MavCmd::NavFenceCircleInclusion: return "NAV_FENCE_CIRCLE_INCLUSION";
+    case MavCmd::NavFenceCircleExclusion: return "NAV_FENCE_CIRCLE_EXCLUSION";
+    case MavCmd::NavRallyPoint: return "NAV_RALLY_POINT";
     default: return "MAV_CMD " + std::to_string(command);
   }
 }

@@ -14,6 +14,9 @@
 namespace skyweave::mission {
 namespace {
 
+using mavlink::to_wire;
+using mavlink::MavCmd;
+
 using nlohmann::json;
 
 constexpr int kPlanFileVersion = 1;
@@ -160,7 +163,7 @@ class PlanReader {
     // DO_JUMP param1 names the target's doJumpId in a .plan; the protocol wants its seq
     for (size_t s = 1; s < plan.items.size(); ++s) {
       MissionItem& it = plan.items[s];
-      if (it.command != kCmdDoJump) continue;
+      if (it.command != to_wire(MavCmd::DoJump)) continue;
       const float id = it.param1;
       size_t target = 0;
       for (size_t t = 1; t < jump_ids.size() && target == 0; ++t)

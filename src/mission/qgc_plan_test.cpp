@@ -12,6 +12,11 @@
 namespace skyweave::mission {
 namespace {
 
+using mavlink::to_wire;
+using mavlink::MavCmd;
+using mavlink::MavFrame;
+using mavlink::MavMissionType;
+
 using test::expect_config_error;
 
 std::string read_text(const std::string& path) {
@@ -50,19 +55,19 @@ TEST(QgcPlan, ReadsRealisticSample) {
     EXPECT_EQ(plan.items[i].seq, i);
     EXPECT_EQ(plan.items[i].current, i == 0 ? 1 : 0);
     EXPECT_EQ(plan.items[i].autocontinue, 1);
-    EXPECT_EQ(plan.items[i].mission_type, kTypeMission);
+    EXPECT_EQ(plan.items[i].mission_type, to_wire(MavMissionType::Mission));
   }
   const MissionItem& takeoff = plan.items[1];
-  EXPECT_EQ(takeoff.command, kCmdNavTakeoff);
-  EXPECT_EQ(takeoff.frame, kFrameGlobalRelativeAlt);
+  EXPECT_EQ(takeoff.command, to_wire(MavCmd::NavTakeoff));
+  EXPECT_EQ(takeoff.frame, to_wire(MavFrame::GlobalRelativeAlt));
   EXPECT_TRUE(std::isnan(takeoff.param4));  // null in the file
   EXPECT_EQ(takeoff.x, -353632610);
   EXPECT_EQ(takeoff.y, 1491652300);
   EXPECT_FLOAT_EQ(takeoff.z, 20.0f);
 
   const MissionItem& speed = plan.items[2];
-  EXPECT_EQ(speed.command, kCmdDoChangeSpeed);
-  EXPECT_EQ(speed.frame, kFrameMission);
+  EXPECT_EQ(speed.command, to_wire(MavCmd::DoChangeSpeed));
+  EXPECT_EQ(speed.frame, to_wire(MavFrame::Mission));
   EXPECT_FLOAT_EQ(speed.param1, 1.0f);
   EXPECT_FLOAT_EQ(speed.param2, 8.0f);
   EXPECT_FLOAT_EQ(speed.param3, -1.0f);
@@ -71,18 +76,18 @@ TEST(QgcPlan, ReadsRealisticSample) {
   EXPECT_EQ(plan.items[3].x, -353623614);
   EXPECT_EQ(plan.items[3].y, 1491652311);
   EXPECT_FLOAT_EQ(plan.items[4].param1, 5.0f);  // hold 5 s
-  EXPECT_EQ(plan.items[5].command, kCmdNavLoiterTime);
+  EXPECT_EQ(plan.items[5].command, to_wire(MavCmd::NavLoiterTime));
   EXPECT_FLOAT_EQ(plan.items[5].param1, 10.0f);
   EXPECT_FLOAT_EQ(plan.items[5].param3, 1.0f);
 
   const MissionItem& jump = plan.items[6];
-  EXPECT_EQ(jump.command, kCmdDoJump);
+  EXPECT_EQ(jump.command, to_wire(MavCmd::DoJump));
   EXPECT_FLOAT_EQ(jump.param1, 3.0f);  // doJumpId 3 is seq 3
   EXPECT_FLOAT_EQ(jump.param2, 2.0f);
 
-  EXPECT_EQ(plan.items[7].frame, kFrameGlobal);  // AltitudeMode 3 (above terrain) is sent as AMSL
+  EXPECT_EQ(plan.items[7].frame, to_wire(MavFrame::Global));  // AltitudeMode 3 (above terrain) is sent as AMSL
   EXPECT_FLOAT_EQ(plan.items[7].z, 614.25f);
-  EXPECT_EQ(plan.items[8].command, kCmdNavReturnToLaunch);
+  EXPECT_EQ(plan.items[8].command, to_wire(MavCmd::NavReturnToLaunch));
 
   ASSERT_EQ(plan.fence.circles.size(), 1u);
   EXPECT_EQ(plan.fence.circles[0], (FenceCircle{{-35.363261, 149.16523}, 300.0, true}));
@@ -108,14 +113,14 @@ TEST(QgcPlan, SampleRoundTrips) {
 TEST(QgcPlan, ConstructedPlanRoundTrips) {
   MissionPlan plan;
   plan.items.push_back(make_home_item(43.000755, -78.776023, 180.0));
-  plan.items.push_back(make_item(kCmdNavTakeoff, kFrameGlobalRelativeAlt, 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
-  plan.items.push_back(make_item(kCmdNavWaypoint, 6 /* GLOBAL_RELATIVE_ALT_INT */, 43.0011151, -78.7755324, 12.5,
+  plan.items.push_back(make_item(to_wire(MavCmd::NavTakeoff), to_wire(MavFrame::GlobalRelativeAlt), 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
+  plan.items.push_back(make_item(to_wire(MavCmd::NavWaypoint), 6 /* GLOBAL_RELATIVE_ALT_INT */, 43.0011151, -78.7755324, 12.5,
                                  {2.5f, 0.15f, 0, 90}));
-  plan.items.push_back(make_item(kCmdNavWaypoint, 10 /* TERRAIN_ALT */, -0.0000001, 179.9999999, 7.75));
-  MissionItem no_xy = make_item(kCmdNavLand, kFrameGlobalRelativeAlt, NAN, NAN, 0.0);
+  plan.items.push_back(make_item(to_wire(MavCmd::NavWaypoint), 10 /* TERRAIN_ALT */, -0.0000001, 179.9999999, 7.75));
+  MissionItem no_xy = make_item(to_wire(MavCmd::NavLand), to_wire(MavFrame::GlobalRelativeAlt), NAN, NAN, 0.0);
   no_xy.autocontinue = 0;
   plan.items.push_back(no_xy);
-  plan.items.push_back(make_item(kCmdDoJump, kFrameMission, 0, 0, 0, {2, 3, 0, 0}));
+  plan.items.push_back(make_item(to_wire(MavCmd::DoJump), to_wire(MavFrame::Mission), 0, 0, 0, {2, 3, 0, 0}));
   renumber(plan.items);
   plan.fence.circles.push_back(FenceCircle{{43.0, -78.77}, 120.5, false});
   plan.fence.polygons.push_back(FencePolygon{{{43.0, -78.0}, {43.1, -78.0}, {43.1, -78.1}}, true});
@@ -132,8 +137,8 @@ TEST(QgcPlan, ConstructedPlanRoundTrips) {
 TEST(QgcPlan, WritesQgcShapedItems) {
   MissionPlan plan;
   plan.items.push_back(make_home_item(43.0, -78.0, 180.0));
-  plan.items.push_back(make_item(kCmdNavTakeoff, kFrameGlobalRelativeAlt, 43.0, -78.0, 10.0, {0, 0, 0, NAN}));
-  plan.items.push_back(make_item(kCmdDoChangeSpeed, kFrameMission, 0, 0, 0, {1, 0.15f, -1, 0}));
+  plan.items.push_back(make_item(to_wire(MavCmd::NavTakeoff), to_wire(MavFrame::GlobalRelativeAlt), 43.0, -78.0, 10.0, {0, 0, 0, NAN}));
+  plan.items.push_back(make_item(to_wire(MavCmd::DoChangeSpeed), to_wire(MavFrame::Mission), 0, 0, 0, {1, 0.15f, -1, 0}));
   renumber(plan.items);
   const auto j = nlohmann::json::parse(format_qgc_plan(plan));
   EXPECT_EQ(j["fileType"], "Plan");

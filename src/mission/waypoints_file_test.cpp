@@ -8,6 +8,10 @@
 namespace skyweave::mission {
 namespace {
 
+using mavlink::to_wire;
+using mavlink::MavCmd;
+using mavlink::MavFrame;
+
 using test::expect_config_error;
 
 // As Mission Planner / MAVProxy write it (tabs, many digits, CRLF line ends).
@@ -24,19 +28,19 @@ TEST(Waypoints, ReadsMissionPlannerSample) {
   ASSERT_EQ(plan.items.size(), 5u);
   const MissionItem& home = plan.items[0];
   EXPECT_EQ(home.current, 1);
-  EXPECT_EQ(home.frame, kFrameGlobal);
+  EXPECT_EQ(home.frame, to_wire(MavFrame::Global));
   EXPECT_EQ(home.x, -353632610);
   EXPECT_EQ(home.y, 1491652300);
   EXPECT_FLOAT_EQ(home.z, 584.09f);
-  EXPECT_EQ(plan.items[1].command, kCmdNavTakeoff);
+  EXPECT_EQ(plan.items[1].command, to_wire(MavCmd::NavTakeoff));
   EXPECT_FLOAT_EQ(plan.items[1].z, 20.0f);
-  EXPECT_EQ(plan.items[2].command, kCmdDoChangeSpeed);
+  EXPECT_EQ(plan.items[2].command, to_wire(MavCmd::DoChangeSpeed));
   EXPECT_FLOAT_EQ(plan.items[2].param2, 5.0f);
   EXPECT_FLOAT_EQ(plan.items[2].param3, -1.0f);
   EXPECT_FLOAT_EQ(plan.items[3].param1, 3.0f);
   EXPECT_TRUE(std::isnan(plan.items[3].param4));
   EXPECT_EQ(plan.items[3].x, -353623614);
-  EXPECT_EQ(plan.items[4].command, kCmdNavLand);
+  EXPECT_EQ(plan.items[4].command, to_wire(MavCmd::NavLand));
   for (size_t i = 0; i < plan.items.size(); ++i) EXPECT_EQ(plan.items[i].seq, i);
   EXPECT_TRUE(plan.fence.empty());
 }
@@ -44,12 +48,12 @@ TEST(Waypoints, ReadsMissionPlannerSample) {
 TEST(Waypoints, RoundTrips) {
   MissionPlan plan;
   plan.items.push_back(make_home_item(43.000755, -78.776023, 180.0));
-  plan.items.push_back(make_item(kCmdNavTakeoff, kFrameGlobalRelativeAlt, 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
-  plan.items.push_back(make_item(kCmdNavWaypoint, kFrameGlobalRelativeAlt, -89.9999999, -179.9999999, 0.1f,
+  plan.items.push_back(make_item(to_wire(MavCmd::NavTakeoff), to_wire(MavFrame::GlobalRelativeAlt), 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
+  plan.items.push_back(make_item(to_wire(MavCmd::NavWaypoint), to_wire(MavFrame::GlobalRelativeAlt), -89.9999999, -179.9999999, 0.1f,
                                  {1.5f, 0.25f, 0, 359.5f}));
-  plan.items.push_back(make_item(kCmdNavWaypoint, 1 /* LOCAL_NED */, 12.3456, -7.5, -3.0));
-  plan.items.push_back(make_item(kCmdDoJump, kFrameMission, 0, 0, 0, {2, 3, 0, 0}));
-  MissionItem unset = make_item(kCmdNavLand, kFrameGlobalRelativeAlt, NAN, NAN, 0.0);
+  plan.items.push_back(make_item(to_wire(MavCmd::NavWaypoint), 1 /* LOCAL_NED */, 12.3456, -7.5, -3.0));
+  plan.items.push_back(make_item(to_wire(MavCmd::DoJump), to_wire(MavFrame::Mission), 0, 0, 0, {2, 3, 0, 0}));
+  MissionItem unset = make_item(to_wire(MavCmd::NavLand), to_wire(MavFrame::GlobalRelativeAlt), NAN, NAN, 0.0);
   unset.autocontinue = 0;
   plan.items.push_back(unset);
   renumber(plan.items);

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "skyweave/core/geo.hpp"
+#include "skyweave/mavlink/copter_mode.hpp"
 #include "skyweave/mavlink/frame.hpp"
 #include "skyweave/core/time.hpp"
 
@@ -31,10 +32,7 @@ enum class CommandResult {
 const char* to_string(CommandResult r);
 
 /// ArduCopter flight modes (custom_mode numbers).
-enum class CopterMode : uint32_t {
-  Stabilize = 0, Acro = 1, AltHold = 2, Auto = 3, Guided = 4, Loiter = 5, Rtl = 6, Circle = 7,
-  Land = 9, Drift = 11, Sport = 13, PosHold = 16, Brake = 17, SmartRtl = 21,
-};
+using CopterMode = mavlink::CopterMode;
 const char* copter_mode_name(uint32_t custom_mode);
 
 /// The flight controller's state as last reported in HEARTBEAT / EXTENDED_SYS_STATE.

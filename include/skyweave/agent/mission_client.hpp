@@ -73,9 +73,9 @@ class MissionClient {
   /// Uploads any list (MAV_MISSION_TYPE mission, fence or rally; see mission::fence_items). seq is set to the index.
   void upload_items(std::vector<mission::MissionItem> items, uint8_t mission_type, ResultCallback done);
   /// Downloads the vehicle's list of `mission_type` (for the mission: item 0 = home).
-  void download(DownloadCallback done, uint8_t mission_type = mission::kTypeMission);
+  void download(DownloadCallback done, uint8_t mission_type = mavlink::to_wire(mavlink::MavMissionType::Mission));
   /// MISSION_CLEAR_ALL.
-  void clear(ResultCallback done, uint8_t mission_type = mission::kTypeMission);
+  void clear(ResultCallback done, uint8_t mission_type = mavlink::to_wire(mavlink::MavMissionType::Mission));
   /// MISSION_SET_CURRENT; done once MISSION_CURRENT reports `seq`.
   void set_current(uint16_t seq, ResultCallback done);
   /// Abandons the running transfer (MISSION_ACK OPERATION_CANCELLED to the vehicle); its callback gets Cancelled.

@@ -1,8 +1,10 @@
 #pragma once
-// MAVLink enum values skyweave uses (message_definitions/v1.0/common.xml of mavlink/mavlink). Each is an enum class
-// with the MAVLink
-// underlying width, a to_string() and to_wire() for message fields: `ack.result = to_wire(MavResult::Accepted)`.
-// Bitmask enums (MavModeFlag, MavProtocolCapability, MavSysStatusSensor) also have |, & and has_flag().
+// MAVLink enum values skyweave uses (message_definitions/v1.0/common.xml of mavlink/mavlink): the one place a
+// MAVLink number (MAV_CMD, MAV_RESULT, MAV_FRAME, type-mask bits...) is defined; everything else names these
+// (tests/lint/mavlink_numbers_once.sh checks). ArduCopter's flight-mode numbers are not MAVLink's: they live in
+// copter_mode.hpp. Each is an enum class with the MAVLink underlying width, a to_string() and to_wire() for
+// message fields: `ack.result = to_wire(MavResult::Accepted)`. Bitmask enums (MavModeFlag, MavProtocolCapability,
+// MavSysStatusSensor, PositionTargetTypemask) also have |, & and has_flag().
 #include <cstdint>
 #include <string_view>
 #include <type_traits>
@@ -16,7 +18,7 @@ namespace skyweave::mavlink {
 #define SKYWEAVE_MAV_STATE(X)                                                                              \
   X(Uninit, 0) X(Boot, 1) X(Calibrating, 2) X(Standby, 3) X(Active, 4) X(Critical, 5) X(Emergency, 6)     \
   X(Poweroff, 7) X(FlightTermination, 8)
-#define SKYWEAVE_MAV_TYPE(X) X(Generic, 0) X(Quadrotor, 2) X(Gcs, 6) X(Hexarotor, 13)
+#define SKYWEAVE_MAV_TYPE(X) X(Generic, 0) X(Quadrotor, 2) X(Gcs, 6) X(Hexarotor, 13) X(OnboardController, 18)
 #define SKYWEAVE_MAV_AUTOPILOT(X) X(Generic, 0) X(Ardupilotmega, 3) X(Invalid, 8) X(Px4, 12)
 #define SKYWEAVE_MAV_COMPONENT(X) X(All, 0) X(Autopilot1, 1) X(MissionPlanner, 190)
 #define SKYWEAVE_MAV_FRAME(X)                                                                              \
@@ -60,13 +62,23 @@ namespace skyweave::mavlink {
   X(Unknown, 0) X(NoMission, 1) X(NotStarted, 2) X(Active, 3) X(Paused, 4) X(Complete, 5)
 #define SKYWEAVE_FIRMWARE_VERSION_TYPE(X) X(Dev, 0) X(Alpha, 64) X(Beta, 128) X(Rc, 192) X(Official, 255)
 #define SKYWEAVE_MAV_CMD(X)                                                                                \
-  X(NavWaypoint, 16) X(NavLoiterUnlim, 17) X(NavLoiterTime, 19) X(NavReturnToLaunch, 20) X(NavLand, 21)   \
-  X(NavTakeoff, 22) X(NavSplineWaypoint, 82) X(NavGuidedEnable, 92) X(NavDelay, 93) X(ConditionDelay, 112) \
+  X(NavWaypoint, 16) X(NavLoiterUnlim, 17) X(NavLoiterTurns, 18) X(NavLoiterTime, 19)                    \
+  X(NavReturnToLaunch, 20) X(NavLand, 21) X(NavTakeoff, 22) X(NavLoiterToAlt, 31) X(NavSplineWaypoint, 82) \
+  X(NavGuidedEnable, 92) X(NavDelay, 93) X(NavLast, 95) X(ConditionDelay, 112) X(ConditionDistance, 114)  \
   X(ConditionYaw, 115) X(DoSetMode, 176) X(DoJump, 177) X(DoChangeSpeed, 178) X(DoSetHome, 179)           \
-  X(DoLandStart, 189) X(DoReposition, 192) X(DoPauseContinue, 193) X(DoSetRoiLocation, 195)               \
-  X(DoSetRoiNone, 197) X(DoSetMissionCurrent, 224) X(PreflightRebootShutdown, 246) X(MissionStart, 300)   \
-  X(ComponentArmDisarm, 400) X(RunPrearmChecks, 401) X(GetHomePosition, 410) X(GetMessageInterval, 510)   \
-  X(SetMessageInterval, 511) X(RequestMessage, 512) X(RequestAutopilotCapabilities, 520)
+  X(DoSetServo, 183) X(DoLandStart, 189) X(DoReposition, 192) X(DoPauseContinue, 193)                     \
+  X(DoSetRoiLocation, 195) X(DoSetRoiNone, 197) X(DoSetRoi, 201) X(DoDigicamConfigure, 202)              \
+  X(DoDigicamControl, 203) X(DoMountControl, 205)                                                          \
+  X(DoSetCamTriggDist, 206) X(DoSetMissionCurrent, 224) X(PreflightRebootShutdown, 246)                   \
+  X(MissionStart, 300) X(ComponentArmDisarm, 400) X(RunPrearmChecks, 401) X(GetHomePosition, 410)         \
+  X(GetMessageInterval, 510) X(SetMessageInterval, 511) X(RequestMessage, 512) X(DoGimbalManagerPitchyaw, 1000) \
+  X(RequestAutopilotCapabilities, 520) X(NavFencePolygonVertexInclusion, 5001)                             \
+  X(NavFencePolygonVertexExclusion, 5002) X(NavFenceCircleInclusion, 5003) X(NavFenceCircleExclusion, 5004) \
+  X(NavRallyPoint, 5100) X(NavAttitudeTime, 42703) /* ardupilotmega.xml */
+// POSITION_TARGET_TYPEMASK (SET_POSITION_TARGET_*.type_mask): a set bit means "ignore this field".
+#define SKYWEAVE_POSITION_TARGET_TYPEMASK(X)                                                               \
+  X(XIgnore, 1) X(YIgnore, 2) X(ZIgnore, 4) X(VxIgnore, 8) X(VyIgnore, 16) X(VzIgnore, 32) X(AxIgnore, 64) \
+  X(AyIgnore, 128) X(AzIgnore, 256) X(ForceSet, 512) X(YawIgnore, 1024) X(YawRateIgnore, 2048)
 
 #define SKYWEAVE_MAV_ENUM_VALUE(name, value) name = value,
 #define SKYWEAVE_MAV_ENUM_CASE(name, value) \
@@ -102,6 +114,7 @@ SKYWEAVE_MAV_DECLARE_ENUM(MavDoRepositionFlags, uint8_t, SKYWEAVE_MAV_DO_REPOSIT
 SKYWEAVE_MAV_DECLARE_ENUM(MissionState, uint8_t, SKYWEAVE_MISSION_STATE)
 SKYWEAVE_MAV_DECLARE_ENUM(FirmwareVersionType, uint8_t, SKYWEAVE_FIRMWARE_VERSION_TYPE)
 SKYWEAVE_MAV_DECLARE_ENUM(MavCmd, uint16_t, SKYWEAVE_MAV_CMD)
+SKYWEAVE_MAV_DECLARE_ENUM(PositionTargetTypemask, uint16_t, SKYWEAVE_POSITION_TARGET_TYPEMASK)
 
 #undef SKYWEAVE_MAV_DECLARE_ENUM
 #undef SKYWEAVE_MAV_ENUM_CASE
@@ -116,7 +129,7 @@ constexpr std::underlying_type_t<E> to_wire(E e) {
 
 template <class E>
 concept MavBitmask = std::is_same_v<E, MavModeFlag> || std::is_same_v<E, MavProtocolCapability> ||
-                     std::is_same_v<E, MavSysStatusSensor>;
+                     std::is_same_v<E, MavSysStatusSensor> || std::is_same_v<E, PositionTargetTypemask>;
 
 /// Combine bitmask values: `to_wire(MavModeFlag::SafetyArmed | MavModeFlag::CustomModeEnabled)`.
 template <MavBitmask E>
@@ -132,5 +145,17 @@ template <MavBitmask E>
 constexpr bool has_flag(std::underlying_type_t<E> bits, E flag) {
   return (bits & to_wire(flag)) == to_wire(flag);
 }
+
+/// True for navigation commands (ids up to MAV_CMD_NAV_LAST, inclusive): ArduPilot's AP_Mission::is_nav_cmd is
+/// `id <= MAV_CMD_NAV_LAST`, and a mission executor waits on these while it runs DO_/CONDITION_ items at once.
+constexpr bool is_nav_command(uint16_t command) { return command <= to_wire(MavCmd::NavLast); }
+
+// Field groups of POSITION_TARGET_TYPEMASK, as SET_POSITION_TARGET_* senders combine them.
+inline constexpr PositionTargetTypemask kIgnorePositionMask =
+    PositionTargetTypemask::XIgnore | PositionTargetTypemask::YIgnore | PositionTargetTypemask::ZIgnore;
+inline constexpr PositionTargetTypemask kIgnoreVelocityMask =
+    PositionTargetTypemask::VxIgnore | PositionTargetTypemask::VyIgnore | PositionTargetTypemask::VzIgnore;
+inline constexpr PositionTargetTypemask kIgnoreAccelerationMask =
+    PositionTargetTypemask::AxIgnore | PositionTargetTypemask::AyIgnore | PositionTargetTypemask::AzIgnore;
 
 }  // namespace skyweave::mavlink

@@ -1,7 +1,8 @@
 #pragma once
 // A mission as the MAVLink mission protocol carries it (MISSION_ITEM_INT semantics), plus what a QGroundControl
 // .plan keeps beside it (geofence, rally points, planning defaults). Item 0 is home, as ArduPilot stores it.
-// Pure data: no I/O here (see mission_files.hpp), no dependency on the MAVLink library.
+// Pure data: no I/O here (see mission_files.hpp), no dependency on the MAVLink library beyond its header-only
+// enums (skyweave/mavlink/enums.hpp: MAV_CMD, MAV_FRAME and MAV_MISSION_TYPE numbers are defined there).
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -9,33 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "skyweave/mavlink/enums.hpp"
+
 namespace skyweave::mission {
-
-// MAV_CMD values this library (and the fly-mission agent) refers to by name.
-inline constexpr uint16_t kCmdNavWaypoint = 16;
-inline constexpr uint16_t kCmdNavLoiterUnlim = 17;
-inline constexpr uint16_t kCmdNavLoiterTurns = 18;
-inline constexpr uint16_t kCmdNavLoiterTime = 19;
-inline constexpr uint16_t kCmdNavReturnToLaunch = 20;
-inline constexpr uint16_t kCmdNavLand = 21;
-inline constexpr uint16_t kCmdNavTakeoff = 22;
-inline constexpr uint16_t kCmdDoJump = 177;
-inline constexpr uint16_t kCmdDoChangeSpeed = 178;
-inline constexpr uint16_t kCmdNavFencePolygonVertexInclusion = 5001;
-inline constexpr uint16_t kCmdNavFencePolygonVertexExclusion = 5002;
-inline constexpr uint16_t kCmdNavFenceCircleInclusion = 5003;
-inline constexpr uint16_t kCmdNavFenceCircleExclusion = 5004;
-inline constexpr uint16_t kCmdNavRallyPoint = 5100;
-
-// MAV_FRAME values used by default.
-inline constexpr uint8_t kFrameGlobal = 0;
-inline constexpr uint8_t kFrameMission = 2;
-inline constexpr uint8_t kFrameGlobalRelativeAlt = 3;
-
-// MAV_MISSION_TYPE
-inline constexpr uint8_t kTypeMission = 0;
-inline constexpr uint8_t kTypeFence = 1;
-inline constexpr uint8_t kTypeRally = 2;
 
 /// MISSION_ITEM_INT's marker for an unset x/y (a NaN param5/param6 in float form).
 inline constexpr int32_t kUnsetXy = std::numeric_limits<int32_t>::max();
@@ -52,15 +29,15 @@ double xy_scale(uint8_t frame, uint16_t command);
 /// One mission item with MISSION_ITEM_INT semantics.
 struct MissionItem {
   uint16_t seq = 0;
-  uint8_t frame = kFrameGlobalRelativeAlt;  // MAV_FRAME
-  uint16_t command = kCmdNavWaypoint;       // MAV_CMD
+  uint8_t frame = mavlink::to_wire(mavlink::MavFrame::GlobalRelativeAlt);  // MAV_FRAME
+  uint16_t command = mavlink::to_wire(mavlink::MavCmd::NavWaypoint);       // MAV_CMD
   uint8_t current = 0;
   uint8_t autocontinue = 1;
   float param1 = 0, param2 = 0, param3 = 0, param4 = 0;
   int32_t x = 0;  // param5: latitude degE7 (global frames), metres * 1e4 (local frames); kUnsetXy when unset
   int32_t y = 0;  // param6: longitude, same scaling
   float z = 0;    // param7: altitude in m (reference given by the frame)
-  uint8_t mission_type = kTypeMission;
+  uint8_t mission_type = mavlink::to_wire(mavlink::MavMissionType::Mission);
 
   /// param5/param6 as doubles (degrees or metres), NaN when unset.
   double param5() const;
@@ -132,7 +109,8 @@ MissionItem make_home_item(double lat_deg, double lon_deg, double alt_amsl_m);
 MissionItem make_item(uint16_t command, uint8_t frame, double lat_deg, double lon_deg, double alt_m,
                       std::array<float, 4> params = {0, 0, 0, 0});
 /// Sets seq = index (and mission_type) for every item.
-void renumber(std::vector<MissionItem>& items, uint8_t mission_type = kTypeMission);
+void renumber(std::vector<MissionItem>& items,
+              uint8_t mission_type = mavlink::to_wire(mavlink::MavMissionType::Mission));
 
 /// Fence and rally points as mission-protocol items (NAV_FENCE_* / NAV_RALLY_POINT), seq from 0, for an upload
 /// with mission_type FENCE / RALLY. (breachReturn has no item form in ArduPilot's protocol and is not included.)

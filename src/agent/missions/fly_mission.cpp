@@ -14,19 +14,19 @@
 
 #include "skyweave/agent/mission_client.hpp"
 #include "skyweave/mavlink/codec.hpp"
+#include "skyweave/mavlink/enums.hpp"
 #include "skyweave/mavlink/messages.hpp"
 #include "skyweave/mission/mission_files.hpp"
 
 namespace skyweave::agent {
 namespace {
 
-constexpr uint32_t kModeAuto = 3;
-constexpr uint8_t kLandedInAir = 2;
-constexpr uint8_t kMissionStateComplete = 5;
-constexpr uint16_t kNavCommandsEnd = 95;  // MAV_CMD_NAV_LAST: ids below are navigation commands
+using mavlink::MavCmd;
+using mavlink::to_wire;
+
+constexpr uint32_t kModeAuto = to_wire(CopterMode::Auto);
 constexpr Duration kLinkWait = Duration::s(30);
 constexpr Duration kArmRetry = Duration::s(2);
-constexpr uint8_t kSeverityWarning = 4;
 
 std::string resolve(const std::string& file, const std::string& scenario_dir) {
   const std::filesystem::path p(file);
@@ -48,13 +48,13 @@ class FlyMission final : public Agent {
     }
     if (plan_.items.size() < 2) p.fail("file", path_ + ": the mission has no items after home (item 0)");
     for (size_t i = 1; i < plan_.items.size(); ++i) {
-      if (plan_.items[i].command < kNavCommandsEnd) {
-        first_nav_is_takeoff_ = plan_.items[i].command == mission::kCmdNavTakeoff;
+      if (mavlink::is_nav_command(plan_.items[i].command)) {
+        first_nav_is_takeoff_ = plan_.items[i].command == to_wire(MavCmd::NavTakeoff);
         break;
       }
     }
     const uint16_t last = plan_.items.back().command;
-    ends_on_ground_ = last == mission::kCmdNavLand || last == mission::kCmdNavReturnToLaunch;
+    ends_on_ground_ = last == to_wire(MavCmd::NavLand) || last == to_wire(MavCmd::NavReturnToLaunch);
   }
 
   void on_start(AgentContext& ctx) override {
@@ -113,7 +113,7 @@ class FlyMission final : public Agent {
     if (phase_ == Phase::Done || f.msgid != mavlink::Statustext::kId) return;
     // the autopilot's warnings explain refusals ("Auto: Missing Takeoff Cmd", "PreArm: ...")
     const auto t = mavlink::decode<mavlink::Statustext>(f);
-    if (t->severity <= kSeverityWarning) ctx.lu().log("statustext", mavlink::get_string(t->text));
+    if (t->severity <= to_wire(mavlink::MavSeverity::Warning)) ctx.lu().log("statustext", mavlink::get_string(t->text));
   }
 
   void upload(AgentContext& ctx) {
@@ -135,7 +135,7 @@ class FlyMission final : public Agent {
   void start(AgentContext& ctx) {
     phase_ = Phase::Starting;
     const VehicleState& s = ctx.mcu().state();
-    if (s.armed && s.landed_state == kLandedInAir) {
+    if (s.armed && s.landed_state == to_wire(mavlink::MavLandedState::InAir)) {
       // already flying (e.g. taken off from a ground station): AUTO starts the mission from the air
       ctx.mcu().set_mode(CopterMode::Auto, [this, &ctx](CommandResult r) {
         if (phase_ != Phase::Starting) return;
@@ -196,7 +196,7 @@ class FlyMission final : public Agent {
     const auto current = mission_client_->current_seq();
     // ArduCopter keeps a final LAND current and disarms once landed, so "at the last item" is the end
     const bool at_end = reached_.count(last) != 0 || (current && *current == last) ||
-                        mission_client_->mission_state() == kMissionStateComplete;
+                        mission_client_->mission_state() == to_wire(mavlink::MissionState::Complete);
     if (at_end && cur.custom_mode == kModeAuto) return finish(ctx, "completed");
     std::string where = current ? describe(*current) : "an unknown item";
     fail(ctx, "disarmed at " + where + " in " + copter_mode_name(cur.custom_mode) +

@@ -19,6 +19,9 @@
 namespace skyweave::agent {
 namespace {
 
+using mavlink::to_wire;
+using mavlink::MavCmd;
+
 /// Enough of ArduCopter for fly-mission: modes, arming, MISSION_START, the mission protocol (server side, with
 /// MISSION_REQUEST re-requests after 1 s) and a mission "flown" one item per second, ending in LAND -> disarm.
 class ScriptedCopter : public MavlinkTransport {
@@ -173,7 +176,7 @@ class ScriptedCopter : public MavlinkTransport {
         heartbeat();
         break;
       case 300: {
-        const bool takeoff_first = stored.size() > 1 && stored[1].command == mission::kCmdNavTakeoff;
+        const bool takeoff_first = stored.size() > 1 && stored[1].command == to_wire(MavCmd::NavTakeoff);
         if (mode != 4 || !armed || !takeoff_first) return ack(300, 4);
         ack(300, 0);
         mode = 3;
@@ -205,8 +208,8 @@ class ScriptedCopter : public MavlinkTransport {
     if (mode != 3 || !armed || current_ == 0 || now_ < next_item_at_) return;
     next_item_at_ = now_ + Duration::s(1);
     const mission::MissionItem& it = stored[current_];
-    if (it.command == mission::kCmdNavTakeoff) in_air = true;
-    if (it.command == mission::kCmdNavLand) {
+    if (it.command == to_wire(MavCmd::NavTakeoff)) in_air = true;
+    if (it.command == to_wire(MavCmd::NavLand)) {
       // landed: ArduCopter disarms and leaves LAND current (no MISSION_ITEM_REACHED)
       in_air = false;
       armed = false;

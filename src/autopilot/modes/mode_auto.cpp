@@ -20,7 +20,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 /// Altitude of a mission item above home (m): absolute frames (MAV_FRAME_GLOBAL) are converted.
 double item_alt_above_home_m(const MissionItem& it, double home_alt_m) {
-  return it.frame == 0 ? it.z - home_alt_m : it.z;
+  return it.frame == mavlink::to_wire(mavlink::MavFrame::Global) ? it.z - home_alt_m : it.z;
 }
 
 }  // namespace
@@ -43,8 +43,7 @@ const ModeAuto::ItemHandler* ModeAuto::find_handler(uint16_t command) {
       {to_wire(MavCmd::NavWaypoint), "WP", Step::Waypoint, &ModeAuto::start_waypoint, &ModeAuto::run_waypoint, nullptr},
       {to_wire(MavCmd::NavLoiterUnlim), "LoitUnlim", Step::LoiterUnlim, &ModeAuto::start_loiter_unlim,
        &ModeAuto::run_loiter_unlim, nullptr},
-      // MAV_CMD_NAV_LOITER_TURNS (18) has no MavCmd value yet
-      {cmd::kNavLoiterTurns, "LoitTurns", Step::LoiterTurns, &ModeAuto::start_loiter_turns,
+      {to_wire(MavCmd::NavLoiterTurns), "LoitTurns", Step::LoiterTurns, &ModeAuto::start_loiter_turns,
        &ModeAuto::run_loiter_turns, nullptr},
       {to_wire(MavCmd::NavLoiterTime), "LoitTime", Step::LoiterTime, &ModeAuto::start_loiter_time,
        &ModeAuto::run_loiter_time, nullptr},

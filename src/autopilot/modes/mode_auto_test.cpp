@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "skyweave/mavlink/enums.hpp"
 #include "copter_test_support.hpp"
 
 namespace skyweave::autopilot {
@@ -14,7 +15,12 @@ namespace {
 
 using namespace testing;
 
-constexpr uint16_t kTakeoff = 22, kLoiterTurns = 18, kNavDelay = 93, kSpeed = 178, kRoiNone = 197, kLand = 21;
+constexpr uint16_t kTakeoff = mavlink::to_wire(mavlink::MavCmd::NavTakeoff);
+constexpr uint16_t kLoiterTurns = mavlink::to_wire(mavlink::MavCmd::NavLoiterTurns);
+constexpr uint16_t kNavDelay = mavlink::to_wire(mavlink::MavCmd::NavDelay);
+constexpr uint16_t kSpeed = mavlink::to_wire(mavlink::MavCmd::DoChangeSpeed);
+constexpr uint16_t kRoiNone = mavlink::to_wire(mavlink::MavCmd::DoSetRoiNone);
+constexpr uint16_t kLand = mavlink::to_wire(mavlink::MavCmd::NavLand);
 
 TEST(ModeAuto, LoiterTurnsSkipsUnknownItemsAndLandsAtTheLandLocation) {
   Gcs g;
