@@ -8,6 +8,7 @@
 #include <array>
 #include <deque>
 
+#include "skyweave/core/assert.hpp"
 #include "skyweave/mavlink/codec.hpp"
 #include "skyweave/mavlink/enums.hpp"
 #include "skyweave/mavlink/messages.hpp"
@@ -91,13 +92,17 @@ CommandResult from_mav_result(uint8_t r) {
 }  // namespace
 
 struct Mcu::Impl {
-  Impl(MavlinkTransport& t, Options o)
+  Impl(MavlinkTransport& t, Options o, Clock c)
       : transport(t),
         options(o),
+        clock(std::move(c)),
         sender(o.own_sysid, o.own_compid),
         missions(t, MissionClient::Options{o.own_sysid, o.own_compid, o.target_sysid, o.target_compid, Duration::ms(1500), 5,
-                                           &sender}),
-        params(t, make_param_options(o, &sender)) {}
+                                           &sender},
+                 clock),
+        params(t, make_param_options(o, &sender), clock) {
+    SKYWEAVE_ASSERT(clock != nullptr, "the MCU needs the agent's clock");
+  }
 
   static ParamClient::Options make_param_options(const Options& o, mavlink::Sender* shared) {
     ParamClient::Options p;
@@ -116,6 +121,7 @@ struct Mcu::Impl {
 
   MavlinkTransport& transport;
   Options options;
+  Clock clock;
   mavlink::Sender sender;
   MissionClient missions;  // share `sender`, so the link keeps one sequence counter
   ParamClient params;
@@ -124,8 +130,7 @@ struct Mcu::Impl {
   std::deque<Pending> queue;  // front is in flight when in_flight
   bool in_flight = false;
   int attempts = 0;
-  SimTime sent_at;
-  SimTime now;
+  SimTime sent_at;  // of the command in flight, by the agent's clock
   SimTime last_heartbeat_tx;
   bool heartbeat_sent = false;
   SimTime last_heartbeat_rx;
@@ -143,7 +148,7 @@ struct Mcu::Impl {
     p.cmd.confirmation = static_cast<uint8_t>(attempts);
     send(p.cmd);
     in_flight = true;
-    sent_at = now;
+    sent_at = clock();
     ++attempts;
   }
 
@@ -176,7 +181,8 @@ struct Mcu::Impl {
   }
 };
 
-Mcu::Mcu(MavlinkTransport& transport, Options options) : impl_(std::make_unique<Impl>(transport, options)) {}
+Mcu::Mcu(MavlinkTransport& transport, Options options, Clock clock)
+    : impl_(std::make_unique<Impl>(transport, options, std::move(clock))) {}
 Mcu::~Mcu() = default;
 
 void Mcu::add_frame_listener(FrameListener listener) { impl_->listeners.push_back(std::move(listener)); }
@@ -291,33 +297,33 @@ void Mcu::Impl::on_command_ack(const mavlink::Frame& f) {
   const auto a = mavlink::decode<mavlink::CommandAck>(f);
   if (!in_flight || a->command != queue.front().cmd.command) return;
   if (a->result == mavlink::to_wire(mavlink::MavResult::InProgress)) {  // keep waiting for the final ack
-    sent_at = now;
+    sent_at = clock();
   } else {
     complete_front(from_mav_result(a->result));
   }
 }
 
-void Mcu::on_bytes(std::span<const uint8_t> bytes, SimTime now) {
+void Mcu::on_bytes(std::span<const uint8_t> bytes) {
   Impl& m = *impl_;
-  m.now = now;
+  const SimTime now = m.clock();
   const VehicleState before = state_;
   Inbound in{state_, telemetry_, m.last_heartbeat_rx, now};
   m.parser.feed(bytes, [&](const mavlink::Frame& f) {
     if (f.sysid != m.options.target_sysid || f.compid != m.options.target_compid) return;
     if (const StateHandler h = state_handler(f.msgid)) h(f, in);
     if (f.msgid == mavlink::CommandAck::kId) m.on_command_ack(f);
-    m.missions.on_frame(f, now);
-    m.params.on_frame(f, now);
+    m.missions.on_frame(f);
+    m.params.on_frame(f);
     for (auto& l : m.listeners) l(f, now);
   });
   if (!(before == state_) && state_cb_) state_cb_(before, state_);
 }
 
-void Mcu::poll(SimTime now) {
+void Mcu::poll() {
   Impl& m = *impl_;
-  m.now = now;
-  m.missions.poll(now);
-  m.params.poll(now);
+  const SimTime now = m.clock();
+  m.missions.poll();
+  m.params.poll();
   if (!m.heartbeat_sent || now - m.last_heartbeat_tx >= kHeartbeatPeriod) {
     mavlink::Heartbeat hb{};
     hb.type = to_wire(MavType::OnboardController);
@@ -397,12 +403,12 @@ mavlink::SetPositionTargetGlobalInt position_target(const Mcu::Options& o, doubl
 
 void Mcu::go_to(const GeoPoint& target) {
   impl_->send(position_target(impl_->options, target.lat_deg, target.lon_deg, target.alt_m,
-                              to_wire(MavFrame::GlobalInt), impl_->now));
+                              to_wire(MavFrame::GlobalInt), impl_->clock()));
 }
 
 void Mcu::go_to_relative(double lat_deg, double lon_deg, double rel_alt_m) {
   impl_->send(position_target(impl_->options, lat_deg, lon_deg, rel_alt_m, to_wire(MavFrame::GlobalRelativeAltInt),
-                              impl_->now));
+                              impl_->clock()));
 }
 
 }  // namespace skyweave::agent
@@ -411,7 +417,7 @@ namespace skyweave::agent {
 
 void Mcu::go_to_relative_with_velocity(double lat_deg, double lon_deg, double rel_alt_m, const Vec3& v) {
   auto t =
-      position_target(impl_->options, lat_deg, lon_deg, rel_alt_m, to_wire(MavFrame::GlobalRelativeAltInt), impl_->now);
+      position_target(impl_->options, lat_deg, lon_deg, rel_alt_m, to_wire(MavFrame::GlobalRelativeAltInt), impl_->clock());
   t.vx = static_cast<float>(v.x());
   t.vy = static_cast<float>(v.y());
   t.vz = static_cast<float>(v.z());

@@ -24,7 +24,7 @@ using test::of_type;
 
 /// The MCU on a capturing transport, with a clock the test moves.
 struct Rig {
-  explicit Rig(Mcu::Options o = {}) : mcu(wire, o) {}
+  explicit Rig(Mcu::Options o = {}) : mcu(wire, o, [this] { return now; }) {}
   test::WireCapture wire;
   Mcu mcu;
   SimTime now;
@@ -37,7 +37,7 @@ struct Rig {
   /// A frame from any system and component on the link.
   template <class M>
   void from_other(const M& m, uint8_t sysid, uint8_t compid) {
-    mcu.on_bytes(test::from_autopilot(m, sysid, compid).bytes(), now);
+    mcu.on_bytes(test::from_autopilot(m, sysid, compid).bytes());
   }
   void ack(MavCmd command, MavResult result) {
     mavlink::CommandAck a{};
@@ -53,7 +53,7 @@ struct Rig {
     const SimTime end = now + d;
     while (now < end) {
       now += Duration::ms(100);
-      mcu.poll(now);
+      mcu.poll();
     }
   }
 };
@@ -234,7 +234,7 @@ TEST(Mcu, PressureGpsAndHomeAreReported) {
 
 TEST(Mcu, SendsItsOwnHeartbeatOncePerSecond) {
   Rig rig;
-  rig.mcu.poll(rig.now);
+  rig.mcu.poll();
   rig.advance(Duration::s(10));
   const auto frames = rig.wire.all();
   const auto hbs = of_type<mavlink::Heartbeat>(frames);
@@ -420,7 +420,7 @@ TEST(Mcu, UnansweredCommandIsRetriedWithRisingConfirmationThenTimesOut) {
   o.max_retries = 2;
   Rig rig(o);
   std::vector<CommandResult> got;
-  rig.mcu.poll(rig.now);
+  rig.mcu.poll();
   rig.mcu.takeoff(6.0, [&](CommandResult r) { got.push_back(r); });
   rig.mcu.land([&](CommandResult r) { got.push_back(r); });
   std::vector<std::pair<SimTime, mavlink::CommandLong>> sent;
@@ -460,7 +460,7 @@ TEST(Mcu, UnansweredCommandIsRetriedWithRisingConfirmationThenTimesOut) {
 TEST(Mcu, AckedRetryCompletesTheCommandOnce) {
   Rig rig;
   std::vector<CommandResult> got;
-  rig.mcu.poll(rig.now);
+  rig.mcu.poll();
   rig.mcu.arm([&](CommandResult r) { got.push_back(r); });
   rig.advance(rig.mcu.options().ack_timeout + Duration::ms(100));  // the first try went unanswered
   ASSERT_EQ(of_type<mavlink::CommandLong>(rig.wire.all()).size(), 2u);
@@ -470,6 +470,38 @@ TEST(Mcu, AckedRetryCompletesTheCommandOnce) {
   EXPECT_EQ(got[0], CommandResult::Accepted);
   rig.advance(Duration::s(10));
   EXPECT_EQ(of_type<mavlink::CommandLong>(rig.wire.all()).size(), 2u);
+}
+
+// The MCU runs on the agent's clock: a mission may send between two batches of flight-controller frames (a timer,
+// a packet), and the command's ack timeout and retries count from that instant, not from the last frame.
+TEST(Mcu, AckTimeoutIsMeasuredFromTheSendInstantNotTheLastFrame) {
+  Rig rig;  // ack_timeout 1500 ms
+  rig.from_autopilot(autopilot_heartbeat(false, CopterMode::Guided));  // the last frame arrives at t = 0
+  rig.now = SimTime() + Duration::ms(700);                              // ... the mission arms at t = 700 ms
+  rig.mcu.arm();
+  ASSERT_EQ(rig.commands_sent().size(), 1u);
+  rig.now = SimTime() + Duration::ms(1600);  // 1500 ms after the last frame, 900 ms after the send
+  rig.mcu.poll();
+  EXPECT_TRUE(rig.commands_sent().empty());
+  rig.now = SimTime() + Duration::ms(2199);
+  rig.mcu.poll();
+  EXPECT_TRUE(rig.commands_sent().empty());
+  rig.now = SimTime() + Duration::ms(2200);  // 1500 ms after the send: the first retry
+  rig.mcu.poll();
+  const auto retry = rig.commands_sent();
+  ASSERT_EQ(retry.size(), 1u);
+  EXPECT_EQ(retry[0].command, to_wire(MavCmd::ComponentArmDisarm));
+  EXPECT_EQ(retry[0].confirmation, 1);
+}
+
+TEST(Mcu, PositionTargetIsStampedWhenSent) {
+  Rig rig;
+  rig.from_autopilot(autopilot_heartbeat(true, CopterMode::Guided));  // last frame at t = 0
+  rig.now = SimTime() + Duration::ms(1234);
+  rig.mcu.go_to_relative(43.0001, -78.0002, 5.0);
+  const auto t = of_type<mavlink::SetPositionTargetGlobalInt>(rig.wire.drain());
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].time_boot_ms, 1234u);
 }
 
 // POSITION_TARGET_TYPEMASK bits (common.xml): set = ignore that field
@@ -525,12 +557,12 @@ TEST(Mcu, ChunkedAndCorruptBytesAreHandled) {
   Rig rig;
   auto hb = test::from_autopilot(autopilot_heartbeat(true, CopterMode::Auto));
   const auto bytes = hb.bytes();
-  for (size_t i = 0; i < bytes.size(); ++i) rig.mcu.on_bytes(bytes.subspan(i, 1), rig.now);  // one byte at a time
+  for (size_t i = 0; i < bytes.size(); ++i) rig.mcu.on_bytes(bytes.subspan(i, 1));  // one byte at a time
   EXPECT_TRUE(rig.mcu.state().armed);
   EXPECT_EQ(rig.mcu.frames_received(), 1u);
   std::vector<uint8_t> corrupt(bytes.begin(), bytes.end());
   corrupt[12] ^= 0xFF;  // payload byte: the CRC no longer matches
-  rig.mcu.on_bytes(corrupt, rig.now);
+  rig.mcu.on_bytes(corrupt);
   EXPECT_EQ(rig.mcu.frames_received(), 1u);
   EXPECT_EQ(rig.mcu.frames_dropped(), 1u);
   EXPECT_TRUE(rig.mcu.state().armed);
@@ -550,7 +582,7 @@ TEST(Mcu, ProtocolClientsShareTheLinkAndItsSequence) {
   EXPECT_EQ(heard, (std::vector<uint32_t>{mavlink::MissionCurrent::kId}));
 
   // heartbeat, command, mission and parameter frames leave with consecutive sequence numbers (one MAVLink link)
-  rig.mcu.poll(rig.now);
+  rig.mcu.poll();
   rig.mcu.arm();
   rig.mcu.missions().clear([](const MissionResult&) {});
   rig.mcu.params().read("RTL_ALT", [](const ParamResult&, const ParamEntry&) {});

@@ -85,10 +85,12 @@ MissionItem from_wire(const mavlink::MissionItem& m) {
 }  // namespace
 
 struct MissionClient::Impl {
-  Impl(MavlinkTransport& t, Options o) : transport(t), options(o), own_sender(o.own_sysid, o.own_compid) {}
+  Impl(MavlinkTransport& t, Options o, Clock c)
+      : transport(t), options(o), clock(std::move(c)), own_sender(o.own_sysid, o.own_compid) {}
 
   MavlinkTransport& transport;
   Options options;
+  Clock clock;
   mavlink::Sender own_sender;
   mavlink::FrameBuffer scratch;
 
@@ -102,7 +104,7 @@ struct MissionClient::Impl {
   uint16_t next = 0;               // download: next seq wanted
   uint16_t target_seq = 0;         // set current
   int retries = 0;
-  std::optional<SimTime> deadline;  // unset: arm at the next on_frame/poll
+  SimTime deadline;  // of the running transfer's next retry or timeout
   ResultCallback done;
   DownloadCallback download_done;
 
@@ -188,7 +190,7 @@ struct MissionClient::Impl {
     op = o;
     type = mission_type;
     retries = 0;
-    deadline.reset();
+    touch(clock());
     count_known = false;
     highest_sent = -1;
     next = 0;
@@ -342,14 +344,14 @@ struct MissionClient::Impl {
   }
 };
 
-MissionClient::MissionClient(MavlinkTransport& transport, Options options)
-    : impl_(std::make_unique<Impl>(transport, options)) {}
+MissionClient::MissionClient(MavlinkTransport& transport, Options options, Clock clock)
+    : impl_(std::make_unique<Impl>(transport, options, std::move(clock))) {}
 MissionClient::~MissionClient() = default;
 
-void MissionClient::on_frame(const mavlink::Frame& f, SimTime now) {
+void MissionClient::on_frame(const mavlink::Frame& f) {
   Impl& m = *impl_;
   if (f.sysid != m.options.target_sysid || f.compid != m.options.target_compid) return;
-  if (m.op != Op::None && !m.deadline) m.touch(now);
+  const SimTime now = m.clock();
   switch (f.msgid) {
     case mavlink::MissionRequest::kId: {
       const auto r = mavlink::decode<mavlink::MissionRequest>(f);
@@ -395,14 +397,11 @@ void MissionClient::on_frame(const mavlink::Frame& f, SimTime now) {
   }
 }
 
-void MissionClient::poll(SimTime now) {
+void MissionClient::poll() {
   Impl& m = *impl_;
   if (m.op == Op::None) return;
-  if (!m.deadline) {
-    m.touch(now);
-    return;
-  }
-  if (now >= *m.deadline) m.on_timeout(now);
+  const SimTime now = m.clock();
+  if (now >= m.deadline) m.on_timeout(now);
 }
 
 void MissionClient::upload(const mission::MissionPlan& plan, ResultCallback done) {

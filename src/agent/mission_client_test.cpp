@@ -39,7 +39,7 @@ mission::MissionPlan square_plan() {
 
 struct Rig {
   test::WireCapture wire;
-  MissionClient client{wire, MissionClient::Options{}};
+  MissionClient client{wire, MissionClient::Options{}, [this] { return now; }};
   SimTime now;
   std::vector<MissionResult> results;
 
@@ -48,14 +48,14 @@ struct Rig {
   }
   template <class M>
   void deliver(const M& m) {
-    client.on_frame(from_autopilot(m), now);
+    client.on_frame(from_autopilot(m));
   }
   /// Advances time in 100 ms ticks, polling the client.
   void advance(Duration d) {
     const SimTime end = now + d;
     while (now < end) {
       now += Duration::ms(100);
-      client.poll(now);
+      client.poll();
     }
   }
 };
@@ -229,6 +229,22 @@ TEST(MissionClient, UploadRepeatsCountThenTimesOut) {
   EXPECT_EQ(acks[0].type, to_wire(MavMissionResult::OperationCancelled));  // tells the vehicle to stop waiting
 }
 
+// Timers run on the agent's clock from the instant the client sends, also when that is between frames.
+TEST(MissionClient, CountIsRepeatedOneTimeoutAfterTheSendInstant) {
+  Rig rig;
+  const MissionClient::Options o;
+  rig.deliver(request(0));  // a frame at t = 0 (ignored: no transfer runs)
+  rig.now = SimTime() + Duration::ms(650);
+  rig.client.upload(square_plan(), rig.record());
+  ASSERT_EQ(of_type<mavlink::MissionCount>(rig.wire.drain()).size(), 1u);
+  rig.now += o.timeout - Duration::ms(1);
+  rig.client.poll();
+  EXPECT_TRUE(of_type<mavlink::MissionCount>(rig.wire.drain()).empty());
+  rig.now += Duration::ms(1);
+  rig.client.poll();
+  EXPECT_EQ(of_type<mavlink::MissionCount>(rig.wire.drain()).size(), 1u);
+}
+
 TEST(MissionClient, VehicleSilentAfterItemTimesOut) {
   Rig rig;
   rig.client.upload(square_plan(), rig.record());
@@ -259,7 +275,7 @@ TEST(MissionClient, IgnoresFramesForOthers) {
   auto other = request(0);
   other.target_component = to_wire(mavlink::MavComponent::MissionPlanner);  // a ground station's request
   rig.deliver(other);
-  rig.client.on_frame(from_autopilot(request(0), 2, 1), rig.now);  // another vehicle
+  rig.client.on_frame(from_autopilot(request(0), 2, 1));  // another vehicle
   auto fence = request(0);
   fence.mission_type = to_wire(MavMissionType::Fence);
   rig.deliver(fence);
@@ -444,7 +460,7 @@ TEST(MissionClient, TracksCurrentAndReached) {
   mavlink::MissionItemReached r{};
   r.seq = 1;
   rig.deliver(r);
-  rig.client.on_frame(from_autopilot(r, 3, 1), rig.now);  // another vehicle's
+  rig.client.on_frame(from_autopilot(r, 3, 1));  // another vehicle's
   EXPECT_EQ(current, (std::vector<uint16_t>{1, 2}));
   EXPECT_EQ(reached, (std::vector<uint16_t>{1}));
   EXPECT_EQ(rig.client.current_seq(), 2);

@@ -50,7 +50,8 @@ std::string value_text(float v) {
 }  // namespace
 
 struct ParamClient::Impl {
-  Impl(MavlinkTransport& t, Options o) : transport(t), options(o), own_sender(o.own_sysid, o.own_compid) {}
+  Impl(MavlinkTransport& t, Options o, Clock c)
+      : transport(t), options(o), clock(std::move(c)), own_sender(o.own_sysid, o.own_compid) {}
 
   struct Op {
     bool is_set = false;
@@ -60,12 +61,13 @@ struct ParamClient::Impl {
     ValueCallback done;
     bool started = false;
     int attempts = 0;
-    std::optional<SimTime> deadline;
+    SimTime deadline;                    // of the next retry, set when sent
     std::optional<ParamEntry> mismatch;  // a differing value with a real index (maybe a stale list value)
   };
 
   MavlinkTransport& transport;
   Options options;
+  Clock clock;
   mavlink::Sender own_sender;
   mavlink::FrameBuffer scratch;
 
@@ -81,7 +83,7 @@ struct ParamClient::Impl {
   std::set<uint16_t> outstanding;  // indices re-requested in the current batch
   size_t received = 0;
   int list_requests = 0;
-  std::optional<SimTime> list_deadline;
+  SimTime list_deadline;  // of the list's next repeat, re-read batch or timeout
 
   std::deque<Op> ops;
 
@@ -124,7 +126,7 @@ struct ParamClient::Impl {
     }
     op.started = true;
     ++op.attempts;
-    op.deadline.reset();
+    op.deadline = clock() + (op.is_set ? options.set_timeout : options.read_timeout);
   }
 
   void finish_list(ParamResult r) {
@@ -226,11 +228,7 @@ struct ParamClient::Impl {
   }
 
   void poll_list(SimTime now) {
-    if (!list_deadline) {
-      list_deadline = now + (count_known ? options.gap_timeout : options.list_timeout);
-      return;
-    }
-    if (now < *list_deadline) return;
+    if (now < list_deadline) return;
     if (!count_known) {
       if (list_requests > options.list_retries) {
         finish_list(result(ParamResult::Code::Timeout,
@@ -252,12 +250,7 @@ struct ParamClient::Impl {
     if (ops.empty()) return;
     Op& op = ops.front();
     if (!op.started) send_op(op);
-    const Duration timeout = op.is_set ? options.set_timeout : options.read_timeout;
-    if (!op.deadline) {
-      op.deadline = now + timeout;
-      return;
-    }
-    if (now < *op.deadline) return;
+    if (now < op.deadline) return;
     const int retries = op.is_set ? options.set_retries : options.read_retries;
     if (op.attempts > retries) {
       const std::string verb = op.is_set ? "PARAM_SET " : "PARAM_REQUEST_READ ";
@@ -276,24 +269,23 @@ struct ParamClient::Impl {
       return;
     }
     send_op(op);
-    op.deadline = now + timeout;
   }
 };
 
-ParamClient::ParamClient(MavlinkTransport& transport, Options options)
-    : impl_(std::make_unique<Impl>(transport, options)) {}
+ParamClient::ParamClient(MavlinkTransport& transport, Options options, Clock clock)
+    : impl_(std::make_unique<Impl>(transport, options, std::move(clock))) {}
 ParamClient::~ParamClient() = default;
 
-void ParamClient::on_frame(const mavlink::Frame& f, SimTime now) {
+void ParamClient::on_frame(const mavlink::Frame& f) {
   Impl& m = *impl_;
   if (f.sysid != m.options.target_sysid || f.compid != m.options.target_compid) return;
   if (f.msgid != mavlink::ParamValue::kId) return;
-  if (m.list_active && !m.list_deadline) m.list_deadline = now + m.options.list_timeout;
-  m.on_value(*mavlink::decode<mavlink::ParamValue>(f), now);
+  m.on_value(*mavlink::decode<mavlink::ParamValue>(f), m.clock());
 }
 
-void ParamClient::poll(SimTime now) {
+void ParamClient::poll() {
   Impl& m = *impl_;
+  const SimTime now = m.clock();
   if (m.list_active) m.poll_list(now);
   m.poll_op(now);
 }
@@ -312,7 +304,7 @@ void ParamClient::request_list(ListCallback done) {
   m.outstanding.clear();
   m.received = 0;
   m.list_requests = 0;
-  m.list_deadline.reset();
+  m.list_deadline = m.clock() + m.options.list_timeout;
   m.send_request_list();
 }
 

@@ -41,18 +41,18 @@ mavlink::ParamValue numbered(int16_t i) {
 
 struct Rig {
   test::WireCapture wire;
-  ParamClient client{wire, ParamClient::Options{}};
+  ParamClient client{wire, ParamClient::Options{}, [this] { return now; }};
   SimTime now;
 
   template <class M>
   void deliver(const M& m) {
-    client.on_frame(from_autopilot(m), now);
+    client.on_frame(from_autopilot(m));
   }
   void advance(Duration d) {
     const SimTime end = now + d;
     while (now < end) {
       now += Duration::ms(100);
-      client.poll(now);
+      client.poll();
     }
   }
 };
@@ -247,7 +247,7 @@ TEST(ParamClient, BusyListAndValueCallback) {
   rig.deliver(value("X", 1.0f, 0, 1));
   ASSERT_EQ(results.size(), 2u);
   EXPECT_TRUE(results[1].ok());
-  rig.client.on_frame(from_autopilot(value("Y", 1.0f, 0, 1), 1, 190), rig.now);  // not from the autopilot
+  rig.client.on_frame(from_autopilot(value("Y", 1.0f, 0, 1), 1, 190));  // not from the autopilot
   EXPECT_EQ(seen, (std::vector<std::string>{"X"}));
 }
 

@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 
+#include "skyweave/agent/clock.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/mavlink/copter_mode.hpp"
 #include "skyweave/mavlink/frame.hpp"
@@ -89,15 +90,16 @@ class Mcu {
     int max_retries = 3;
   };
 
-  Mcu(MavlinkTransport& transport, Options options);
+  /// `clock` is the agent's time: commands are stamped and their ack timeouts measured from it.
+  Mcu(MavlinkTransport& transport, Options options, Clock clock);
   ~Mcu();
   Mcu(const Mcu&) = delete;
   Mcu& operator=(const Mcu&) = delete;
 
   /// Feed bytes received from the flight controller (any chunking). Runs callbacks.
-  void on_bytes(std::span<const uint8_t> bytes, SimTime now);
+  void on_bytes(std::span<const uint8_t> bytes);
   /// Call regularly (the runtime does, every tick): heartbeats to the autopilot, retries, timeouts.
-  void poll(SimTime now);
+  void poll();
   void on_state_change(StateCallback cb) { state_cb_ = std::move(cb); }
   /// Every frame from the flight controller (after the MCU's own handling): for protocol clients
   /// (missions, parameters) that share this link.

@@ -1,8 +1,8 @@
 #pragma once
 // The agent's client of the MAVLink mission protocol (upload, download, clear, set current) and tracker of
 // MISSION_CURRENT / MISSION_ITEM_REACHED. It sits beside the Mcu on the same transport: whoever owns it hands it
-// every frame from the flight controller (on_frame) and ticks it (poll); all timing comes from those `now`s, and a
-// timer started by a call is armed at the next on_frame/poll. Timeouts as QGroundControl's PlanManager (1500 ms,
+// every frame from the flight controller (on_frame) and ticks it (poll); timers run on the agent's clock, from the
+// instant a message is sent. Timeouts as QGroundControl's PlanManager (1500 ms,
 // 5 retries). The vehicle drives an upload by requesting items (MISSION_REQUEST or _INT, always answered with
 // MISSION_ITEM_INT for exactly the seq asked), so a lost request or item is recovered by the vehicle's re-request;
 // the client itself only repeats MISSION_COUNT / REQUEST_LIST / REQUEST_INT / CLEAR_ALL / SET_CURRENT.
@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "skyweave/agent/clock.hpp"
 #include "skyweave/agent/mcu.hpp"
 #include "skyweave/core/time.hpp"
 #include "skyweave/mavlink/frame.hpp"
@@ -58,15 +59,15 @@ class MissionClient {
   using DownloadCallback = std::function<void(const MissionResult&, std::vector<mission::MissionItem> items)>;
   using SeqCallback = std::function<void(uint16_t seq)>;
 
-  MissionClient(MavlinkTransport& transport, Options options);
+  MissionClient(MavlinkTransport& transport, Options options, Clock clock);
   ~MissionClient();
   MissionClient(const MissionClient&) = delete;
   MissionClient& operator=(const MissionClient&) = delete;
 
   /// A frame from the flight controller (frames from other systems/components are ignored).
-  void on_frame(const mavlink::Frame& frame, SimTime now);
+  void on_frame(const mavlink::Frame& frame);
   /// Timeouts and retries.
-  void poll(SimTime now);
+  void poll();
 
   /// Uploads plan.items (item 0 = home) as the vehicle's mission.
   void upload(const mission::MissionPlan& plan, ResultCallback done);

@@ -1,6 +1,6 @@
 #pragma once
 // The agent's client of the MAVLink parameter protocol, beside the Mcu on the same transport (fed with on_frame,
-// ticked with poll; all timing from those `now`s, a timer started by a call being armed at the next on_frame/poll).
+// ticked with poll; timers run on the agent's clock, from the instant a request is sent).
 // Behaviour as QGroundControl's ParameterManager: PARAM_REQUEST_LIST repeated after 5000 ms of silence (4 repeats);
 // once values flow, every 3000 ms without a new one the missing indices are re-read by index with
 // PARAM_REQUEST_READ (10 at a time, 5 tries each); PARAM_SET waits 1000 ms for the echoed PARAM_VALUE, 2 retries.
@@ -67,13 +67,13 @@ class ParamClient {
   using ListCallback = std::function<void(const ParamResult&, const std::vector<ParamEntry>& by_index)>;
   using ValueCallback = std::function<void(const ParamResult&, const ParamEntry&)>;
 
-  ParamClient(MavlinkTransport& transport, Options options);
+  ParamClient(MavlinkTransport& transport, Options options, Clock clock);
   ~ParamClient();
   ParamClient(const ParamClient&) = delete;
   ParamClient& operator=(const ParamClient&) = delete;
 
-  void on_frame(const mavlink::Frame& frame, SimTime now);
-  void poll(SimTime now);
+  void on_frame(const mavlink::Frame& frame);
+  void poll();
 
   /// Downloads every parameter; `done` gets them ordered by index (each index exactly once) on success.
   void request_list(ListCallback done);

@@ -250,7 +250,7 @@ class FakeRuntime final : public AgentContext, private Ncu, private Scu, private
  public:
   FakeRuntime(std::unique_ptr<Agent> agent, ScriptedCopter& copter) : agent_(std::move(agent)), copter_(copter) {
     Mcu::Options o;
-    mcu_ = std::make_unique<Mcu>(copter_, o);
+    mcu_ = std::make_unique<Mcu>(copter_, o, [this] { return now_; });
     mcu_->on_state_change([this](const VehicleState& a, const VehicleState& b) {
       if (!finished_) agent_->on_vehicle_state(*this, a, b);
     });
@@ -264,8 +264,8 @@ class FakeRuntime final : public AgentContext, private Ncu, private Scu, private
     while (now_ < end && !finished_) {
       now_ += Duration::ms(10);
       const auto bytes = copter_.step(now_);
-      mcu_->on_bytes(bytes, now_);
-      mcu_->poll(now_);
+      mcu_->on_bytes(bytes);
+      mcu_->poll();
       for (size_t i = 0; i < timers_.size(); ++i) {
         if (timers_[i].first <= now_ && timers_[i].second) {
           auto fn = std::move(timers_[i].second);
