@@ -32,9 +32,6 @@ std::string to_string(const MissionResult& r) {
 
 namespace {
 
-constexpr uint8_t kAckAccepted = 0;
-constexpr uint8_t kAckOperationCancelled = 15;
-
 enum class Op { None, Upload, Download, Clear, SetCurrent };
 
 const char* op_name(Op op) {
@@ -88,10 +85,12 @@ MissionItem from_wire(const mavlink::MissionItem& m) {
 }  // namespace
 
 struct MissionClient::Impl {
-  Impl(MavlinkTransport& t, Options o) : transport(t), options(o), own_sender(o.own_sysid, o.own_compid) {}
+  Impl(MavlinkTransport& t, Options o, Clock c)
+      : transport(t), options(o), clock(std::move(c)), own_sender(o.own_sysid, o.own_compid) {}
 
   MavlinkTransport& transport;
   Options options;
+  Clock clock;
   mavlink::Sender own_sender;
   mavlink::FrameBuffer scratch;
 
@@ -105,7 +104,7 @@ struct MissionClient::Impl {
   uint16_t next = 0;               // download: next seq wanted
   uint16_t target_seq = 0;         // set current
   int retries = 0;
-  std::optional<SimTime> deadline;  // unset: arm at the next on_frame/poll
+  SimTime deadline;  // of the running transfer's next retry or timeout
   ResultCallback done;
   DownloadCallback download_done;
 
@@ -191,7 +190,7 @@ struct MissionClient::Impl {
     op = o;
     type = mission_type;
     retries = 0;
-    deadline.reset();
+    touch(clock());
     count_known = false;
     highest_sent = -1;
     next = 0;
@@ -226,7 +225,7 @@ struct MissionClient::Impl {
   void on_request(uint16_t seq, uint8_t mission_type, SimTime now) {
     if (op != Op::Upload || mission_type != type) return;
     if (seq >= count) {
-      send_ack(kAckOperationCancelled);
+      send_ack(to_wire(mavlink::MavMissionResult::OperationCancelled));
       fail(MissionResult::Code::ProtocolError,
            "vehicle requested item " + std::to_string(seq) + " of " + std::to_string(count));
       return;
@@ -240,7 +239,7 @@ struct MissionClient::Impl {
 
   void on_ack(const mavlink::MissionAck& a) {
     if (op == Op::None || op == Op::SetCurrent || a.mission_type != type) return;
-    if (a.type != kAckAccepted) {
+    if (a.type != to_wire(mavlink::MavMissionResult::Accepted)) {
       fail(MissionResult::Code::Rejected,
            "vehicle answered " + std::string(mavlink::to_string(static_cast<mavlink::MavMissionResult>(a.type))),
            a.type);
@@ -264,7 +263,7 @@ struct MissionClient::Impl {
     items.clear();
     retries = 0;
     if (count == 0) {
-      send_ack(kAckAccepted);
+      send_ack(to_wire(mavlink::MavMissionResult::Accepted));
       finish(MissionResult{});
       return;
     }
@@ -279,7 +278,7 @@ struct MissionClient::Impl {
     ++next;
     retries = 0;
     if (next == count) {
-      send_ack(kAckAccepted);
+      send_ack(to_wire(mavlink::MavMissionResult::Accepted));
       finish(MissionResult{});
       return;
     }
@@ -298,7 +297,7 @@ struct MissionClient::Impl {
 
   void on_timeout(SimTime now) {
     if (++retries > options.max_retries) {
-      if (op == Op::Upload || op == Op::Download) send_ack(kAckOperationCancelled);
+      if (op == Op::Upload || op == Op::Download) send_ack(to_wire(mavlink::MavMissionResult::OperationCancelled));
       std::string what;
       switch (op) {
         case Op::Upload:
@@ -345,14 +344,14 @@ struct MissionClient::Impl {
   }
 };
 
-MissionClient::MissionClient(MavlinkTransport& transport, Options options)
-    : impl_(std::make_unique<Impl>(transport, options)) {}
+MissionClient::MissionClient(MavlinkTransport& transport, Options options, Clock clock)
+    : impl_(std::make_unique<Impl>(transport, options, std::move(clock))) {}
 MissionClient::~MissionClient() = default;
 
-void MissionClient::on_frame(const mavlink::Frame& f, SimTime now) {
+void MissionClient::on_frame(const mavlink::Frame& f) {
   Impl& m = *impl_;
   if (f.sysid != m.options.target_sysid || f.compid != m.options.target_compid) return;
-  if (m.op != Op::None && !m.deadline) m.touch(now);
+  const SimTime now = m.clock();
   switch (f.msgid) {
     case mavlink::MissionRequest::kId: {
       const auto r = mavlink::decode<mavlink::MissionRequest>(f);
@@ -398,18 +397,15 @@ void MissionClient::on_frame(const mavlink::Frame& f, SimTime now) {
   }
 }
 
-void MissionClient::poll(SimTime now) {
+void MissionClient::poll() {
   Impl& m = *impl_;
   if (m.op == Op::None) return;
-  if (!m.deadline) {
-    m.touch(now);
-    return;
-  }
-  if (now >= *m.deadline) m.on_timeout(now);
+  const SimTime now = m.clock();
+  if (now >= m.deadline) m.on_timeout(now);
 }
 
 void MissionClient::upload(const mission::MissionPlan& plan, ResultCallback done) {
-  upload_items(plan.items, mission::kTypeMission, std::move(done));
+  upload_items(plan.items, mavlink::to_wire(mavlink::MavMissionType::Mission), std::move(done));
 }
 
 void MissionClient::upload_items(std::vector<MissionItem> items, uint8_t mission_type, ResultCallback done) {
@@ -444,7 +440,7 @@ void MissionClient::clear(ResultCallback done, uint8_t mission_type) {
 
 void MissionClient::set_current(uint16_t seq, ResultCallback done) {
   Impl& m = *impl_;
-  if (!m.start_or_busy(Op::SetCurrent, mission::kTypeMission, done, nullptr)) return;
+  if (!m.start_or_busy(Op::SetCurrent, mavlink::to_wire(mavlink::MavMissionType::Mission), done, nullptr)) return;
   m.done = std::move(done);
   m.target_seq = seq;
   m.send_set_current();
@@ -453,7 +449,7 @@ void MissionClient::set_current(uint16_t seq, ResultCallback done) {
 void MissionClient::cancel() {
   Impl& m = *impl_;
   if (m.op == Op::None) return;
-  if (m.op == Op::Upload || m.op == Op::Download) m.send_ack(kAckOperationCancelled);
+  if (m.op == Op::Upload || m.op == Op::Download) m.send_ack(to_wire(mavlink::MavMissionResult::OperationCancelled));
   m.fail(MissionResult::Code::Cancelled, "cancelled by the agent");
 }
 

@@ -11,6 +11,9 @@
 namespace skyweave::agent {
 namespace {
 
+using mavlink::MavCmd;
+using mavlink::MavFrame;
+
 using mavlink::MavMissionResult;
 using mavlink::MavMissionType;
 using mavlink::to_wire;
@@ -24,17 +27,19 @@ constexpr uint8_t kOwnCompid = MissionClient::Options{}.own_compid;  // the clie
 mission::MissionPlan square_plan() {
   mission::MissionPlan p;
   p.items.push_back(mission::make_home_item(43.000755, -78.776023, 180.0));
-  p.items.push_back(mission::make_item(mission::kCmdNavTakeoff, kRelAlt, 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
-  p.items.push_back(mission::make_item(mission::kCmdNavWaypoint, kRelAlt, 43.0011151, -78.776023, 10.0, {2, 0, 0, NAN}));
-  p.items.push_back(mission::make_item(mission::kCmdNavWaypoint, kRelAlt, 43.0011151, -78.7755324, 10.0));
-  p.items.push_back(mission::make_item(mission::kCmdNavLand, kRelAlt, 43.000755, -78.776023, 0.0));
+  p.items.push_back(
+      mission::make_item(to_wire(MavCmd::NavTakeoff), kRelAlt, 43.000755, -78.776023, 10.0, {0, 0, 0, NAN}));
+  p.items.push_back(
+      mission::make_item(to_wire(MavCmd::NavWaypoint), kRelAlt, 43.0011151, -78.776023, 10.0, {2, 0, 0, NAN}));
+  p.items.push_back(mission::make_item(to_wire(MavCmd::NavWaypoint), kRelAlt, 43.0011151, -78.7755324, 10.0));
+  p.items.push_back(mission::make_item(to_wire(MavCmd::NavLand), kRelAlt, 43.000755, -78.776023, 0.0));
   mission::renumber(p.items);
   return p;
 }
 
 struct Rig {
   test::WireCapture wire;
-  MissionClient client{wire, MissionClient::Options{}};
+  MissionClient client{wire, MissionClient::Options{}, [this] { return now; }};
   SimTime now;
   std::vector<MissionResult> results;
 
@@ -43,14 +48,14 @@ struct Rig {
   }
   template <class M>
   void deliver(const M& m) {
-    client.on_frame(from_autopilot(m), now);
+    client.on_frame(from_autopilot(m));
   }
   /// Advances time in 100 ms ticks, polling the client.
   void advance(Duration d) {
     const SimTime end = now + d;
     while (now < end) {
       now += Duration::ms(100);
-      client.poll(now);
+      client.poll();
     }
   }
 };
@@ -224,6 +229,22 @@ TEST(MissionClient, UploadRepeatsCountThenTimesOut) {
   EXPECT_EQ(acks[0].type, to_wire(MavMissionResult::OperationCancelled));  // tells the vehicle to stop waiting
 }
 
+// Timers run on the agent's clock from the instant the client sends, also when that is between frames.
+TEST(MissionClient, CountIsRepeatedOneTimeoutAfterTheSendInstant) {
+  Rig rig;
+  const MissionClient::Options o;
+  rig.deliver(request(0));  // a frame at t = 0 (ignored: no transfer runs)
+  rig.now = SimTime() + Duration::ms(650);
+  rig.client.upload(square_plan(), rig.record());
+  ASSERT_EQ(of_type<mavlink::MissionCount>(rig.wire.drain()).size(), 1u);
+  rig.now += o.timeout - Duration::ms(1);
+  rig.client.poll();
+  EXPECT_TRUE(of_type<mavlink::MissionCount>(rig.wire.drain()).empty());
+  rig.now += Duration::ms(1);
+  rig.client.poll();
+  EXPECT_EQ(of_type<mavlink::MissionCount>(rig.wire.drain()).size(), 1u);
+}
+
 TEST(MissionClient, VehicleSilentAfterItemTimesOut) {
   Rig rig;
   rig.client.upload(square_plan(), rig.record());
@@ -254,7 +275,7 @@ TEST(MissionClient, IgnoresFramesForOthers) {
   auto other = request(0);
   other.target_component = to_wire(mavlink::MavComponent::MissionPlanner);  // a ground station's request
   rig.deliver(other);
-  rig.client.on_frame(from_autopilot(request(0), 2, 1), rig.now);  // another vehicle
+  rig.client.on_frame(from_autopilot(request(0), 2, 1));  // another vehicle
   auto fence = request(0);
   fence.mission_type = to_wire(MavMissionType::Fence);
   rig.deliver(fence);
@@ -289,7 +310,7 @@ TEST(MissionClient, UploadsFenceItemsWithTheirType) {
   Rig rig;
   mission::GeoFence fence;
   fence.circles.push_back({{43.0, -78.7}, 100.0, true});
-  rig.client.upload_items(mission::fence_items(fence), mission::kTypeFence, rig.record());
+  rig.client.upload_items(mission::fence_items(fence), to_wire(MavMissionType::Fence), rig.record());
   const auto counts = of_type<mavlink::MissionCount>(rig.wire.drain());
   ASSERT_EQ(counts.size(), 1u);
   EXPECT_EQ(counts[0].mission_type, to_wire(MavMissionType::Fence));
@@ -299,7 +320,7 @@ TEST(MissionClient, UploadsFenceItemsWithTheirType) {
   const auto items = of_type<mavlink::MissionItemInt>(rig.wire.drain());
   ASSERT_EQ(items.size(), 1u);
   EXPECT_EQ(items[0].mission_type, to_wire(MavMissionType::Fence));
-  EXPECT_EQ(items[0].command, mission::kCmdNavFenceCircleInclusion);
+  EXPECT_EQ(items[0].command, to_wire(MavCmd::NavFenceCircleInclusion));
   rig.deliver(ack(MavMissionResult::Accepted, MavMissionType::Fence));
   ASSERT_EQ(rig.results.size(), 1u);
   EXPECT_TRUE(rig.results[0].ok());
@@ -439,7 +460,7 @@ TEST(MissionClient, TracksCurrentAndReached) {
   mavlink::MissionItemReached r{};
   r.seq = 1;
   rig.deliver(r);
-  rig.client.on_frame(from_autopilot(r, 3, 1), rig.now);  // another vehicle's
+  rig.client.on_frame(from_autopilot(r, 3, 1));  // another vehicle's
   EXPECT_EQ(current, (std::vector<uint16_t>{1, 2}));
   EXPECT_EQ(reached, (std::vector<uint16_t>{1}));
   EXPECT_EQ(rig.client.current_seq(), 2);
