@@ -102,7 +102,8 @@ class [[nodiscard]] Task {
   /// The result of a finished root task (rethrows its exception).
   decltype(auto) result() { return handle_.promise().take(); }
 
-  /// co_await task: runs it, resumes the awaiter with its result (or its exception) when it ends.
+  /// co_await task (a named one: co_await std::move(task)): runs it, resumes the awaiter with its result (or
+  /// rethrows its exception) when it ends.
   auto operator co_await() && noexcept {
     struct Awaiter {
       Handle h;
