@@ -24,7 +24,7 @@ using mavlink::MavResult;
 /// COMMAND_LONGs the test reads and acknowledges.
 class FakeWorld final : public AgentContext, Ncu, Scu, Lu, MavlinkTransport {
  public:
-  FakeWorld() : mcu_(static_cast<MavlinkTransport&>(*this), Mcu::Options{}) {}
+  FakeWorld() : mcu_(static_cast<MavlinkTransport&>(*this), Mcu::Options{}, [this] { return now_; }) {}
 
   void start(Agent& a) {
     agent_ = &a;
@@ -41,7 +41,7 @@ class FakeWorld final : public AgentContext, Ncu, Scu, Lu, MavlinkTransport {
     a.target_system = 1;
     a.target_component = 191;
     const auto bytes = mavlink::encode(a, mavlink::Header{1, 1, seq_++});
-    mcu_.on_bytes(bytes, now_);
+    mcu_.on_bytes(bytes);
   }
   void packet(MavId src, std::string text) {
     ReceivedPacket p;
