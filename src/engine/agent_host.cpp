@@ -9,11 +9,8 @@ AgentHost::AgentHost(MavId id, uint8_t sysid, std::unique_ptr<agent::Agent> agen
   agent::Mcu::Options o;
   o.own_sysid = sysid;
   o.target_sysid = sysid;
-  // The MCU's clock is the instant the last flight-controller frames were read, which keeps every output
-  // byte-identical to the time before the clock was injected. The exact send instant is services_.now (the running
-  // event's time): with it, a SET_POSITION_TARGET_GLOBAL_INT sent from an agent tick carries time_boot_ms one engine
-  // step (2.5 ms at 400 Hz) later, which changes the shipped scenarios' tlogs.
-  mcu_ = std::make_unique<agent::Mcu>(static_cast<agent::MavlinkTransport&>(*this), o, [this] { return frames_at_; });
+  // the MCU runs on the agent clock: the engine time of whatever event or phase is running it
+  mcu_ = std::make_unique<agent::Mcu>(static_cast<agent::MavlinkTransport&>(*this), o, [this] { return services_.now; });
   mcu_->on_state_change([this](const agent::VehicleState& prev, const agent::VehicleState& cur) {
     if (agent_ && !finished_) agent_->on_vehicle_state(*this, prev, cur);
   });
@@ -49,7 +46,6 @@ void AgentHost::deliver(const net::Delivery& d) {
 }
 
 void AgentHost::from_flight_controller(std::span<const uint8_t> bytes) {
-  frames_at_ = services_.now;
   mcu_->on_bytes(bytes);
   mcu_->poll();
 }

@@ -76,7 +76,6 @@ class AgentHost final : public agent::AgentContext,
   mavlink::FrameBuffer to_fc_;
   mutable agent::SensorReadings readings_;
   bool finished_ = false;
-  SimTime frames_at_;  // when from_flight_controller last ran: the MCU's clock
   std::string outcome_;
 };
 
