@@ -11,13 +11,17 @@
 // timeouts use timers and are exact.
 #include <deque>
 #include <functional>
+#include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include "skyweave/agent/agent.hpp"
+#include "skyweave/agent/mission_client.hpp"
+#include "skyweave/agent/param_client.hpp"
 #include "skyweave/agent/task.hpp"
 #include "skyweave/mavlink/enums.hpp"
 
@@ -40,6 +44,95 @@ class CommandError : public MissionError {
   std::string command_;
   CommandResult result_;
 };
+
+/// A mission upload the vehicle refused (MISSION_ACK with an error) or never answered: what() is
+/// "mission upload <result>", e.g. "mission upload rejected: NO_SPACE ...".
+class MissionUploadError : public MissionError {
+ public:
+  MissionUploadError(const std::string& name, const MissionResult& result);
+  const MissionResult& result() const { return result_; }
+
+ private:
+  MissionResult result_;
+};
+
+/// What get_param / set_param resolve with: the client's result and the PARAM_VALUE it got.
+struct ParamReply {
+  ParamResult result;
+  ParamEntry entry;
+  bool ok() const { return result.ok(); }
+};
+
+/// A parameter read or PARAM_SET echo that failed; what() is "<get_param|set_param> <NAME> <result>".
+class ParamError : public MissionError {
+ public:
+  ParamError(const std::string& name, const ParamResult& result);
+  ParamError(const std::string& name, const ParamReply& reply) : ParamError(name, reply.result) {}
+  const ParamResult& result() const { return result_; }
+
+ private:
+  ParamResult result_;
+};
+
+/// One protocol exchange (a mission upload, a parameter read or set) awaiting its answer, like Command for
+/// COMMAND_ACK: co_await gives the result `R`; a result that is not ok() throws `Error(name, result)` unless
+/// unchecked() was called.
+template <class R, class Error>
+class Exchange {
+ public:
+  using Issue = std::function<void(std::function<void(R)>)>;
+  Exchange(Scheduler& s, std::string name, Issue issue) : scheduler_(&s), name_(std::move(name)), issue_(std::move(issue)) {}
+  /// Returns any result instead of throwing.
+  Exchange&& unchecked() && {
+    checked_ = false;
+    return std::move(*this);
+  }
+  const std::string& name() const { return name_; }
+
+  class Awaiter : public ParkedAwaiter {
+   public:
+    explicit Awaiter(Exchange& e) : ParkedAwaiter(*e.scheduler_), exchange_(e) {}
+    bool await_ready() const noexcept { return false; }
+    bool await_suspend(std::coroutine_handle<> h) {
+      auto s = scheduler();
+      const Scheduler::WaitId id = s->park(h);
+      parked_as(id);
+      issuing_ = true;
+      exchange_.issue_([weak = weak_scheduler(), id, this](R r) {
+        // `this` is only touched while the wait is parked, i.e. while the awaiter is alive
+        if (auto sched = weak.lock(); sched && sched->parked(id)) on_result(id, std::move(r));
+      });
+      issuing_ = false;
+      if (!result_) return true;
+      s->unpark(id);  // answered during the call (a synchronous transport): continue at once
+      return false;
+    }
+    R await_resume() {
+      if (exchange_.checked_ && !result_->ok()) throw Error(exchange_.name_, *result_);
+      return std::move(*result_);
+    }
+
+   private:
+    void on_result(Scheduler::WaitId id, R r) {
+      result_ = std::move(r);
+      if (!issuing_) scheduler()->wake(id);
+    }
+    Exchange& exchange_;
+    std::optional<R> result_;
+    bool issuing_ = false;
+  };
+  Awaiter operator co_await() & { return Awaiter(*this); }
+  Awaiter operator co_await() && { return Awaiter(*this); }
+
+ private:
+  Scheduler* scheduler_;
+  std::string name_;
+  Issue issue_;
+  bool checked_ = true;
+};
+
+using MissionUpload = Exchange<MissionResult, MissionUploadError>;
+using ParamExchange = Exchange<ParamReply, ParamError>;
 
 /// A point in time `done()` once simulated time reaches it.
 class Deadline {
@@ -148,6 +241,23 @@ class Vehicle {
   Command command_long(mavlink::MavCmd command, const std::array<float, 7>& params);
   Command set_message_interval(uint32_t msgid, Duration interval);
 
+  // Mission protocol (the MCU's MissionClient).
+  /// Uploads `plan.items` (item 0 = home); resolves with the MISSION_ACK result (see MissionUpload).
+  MissionUpload upload_mission(const mission::MissionPlan& plan);
+  MissionUpload upload_mission(std::vector<mission::MissionItem> items);
+  /// Starts the uploaded mission as a ground station does on ArduCopter: when armed and in the air just AUTO;
+  /// else GUIDED, arm (retrying as TakeoffOptions says) and MAV_CMD_MISSION_START, which ArduCopter accepts
+  /// armed on the ground in GUIDED when the first item after home is NAV_TAKEOFF. Throws CommandError.
+  Task<void> start_mission(TakeoffOptions options = {});
+  /// True once MISSION_ITEM_REACHED has reported `seq` since the first upload_mission / wait_item_reached
+  /// (checked now, then each tick); false if `timeout` passes first.
+  UntilAwaiter wait_item_reached(uint16_t seq, std::optional<Duration> timeout = std::nullopt);
+
+  // Parameter protocol (the MCU's ParamClient). Resolve with the PARAM_VALUE; throw ParamError on failure.
+  ParamExchange get_param(const std::string& name);
+  /// PARAM_SET, complete once the vehicle echoes the value (Rejected when it echoes another one).
+  ParamExchange set_param(const std::string& name, float value);
+
   /// GUIDED, arm (retrying as TakeoffOptions says), NAV_TAKEOFF to `rel_alt_m`, then the climb (within
   /// 0.25 m, as ArduCopter ends its takeoff). Remembers where it took off for MissionContext::start().
   Task<void> arm_and_takeoff(double rel_alt_m, TakeoffOptions options = {});
@@ -169,9 +279,12 @@ class Vehicle {
  private:
   Task<void> arm_with_retries(TakeoffOptions options);
   Task<void> until_disarmed();
+  void track_reached_items();
   AgentContext& ctx_;
   Scheduler& scheduler_;
   std::optional<GeoPoint> takeoff_point_;
+  // MISSION_ITEM_REACHED seqs; shared with the MissionClient's callback, which may outlive this Vehicle
+  std::shared_ptr<std::set<uint16_t>> reached_items_;
 };
 
 /// The network, through the NCU. Packets are buffered until received (the oldest dropped beyond kInboxSize).
@@ -255,4 +368,6 @@ namespace skyweave {
 using agent::CommandError;
 using agent::MissionContext;
 using agent::MissionError;
+using agent::MissionUploadError;
+using agent::ParamError;
 }  // namespace skyweave

@@ -9,6 +9,12 @@ namespace skyweave::agent {
 CommandError::CommandError(std::string command, CommandResult result)
     : MissionError(command + " " + to_string(result)), command_(std::move(command)), result_(result) {}
 
+MissionUploadError::MissionUploadError(const std::string& name, const MissionResult& result)
+    : MissionError(name + " " + to_string(result)), result_(result) {}
+
+ParamError::ParamError(const std::string& name, const ParamResult& result)
+    : MissionError(name + " " + to_string(result)), result_(result) {}
+
 GeoPoint StartPoint::offset(double north_m, double east_m) const { return steps::offset(point, north_m, east_m); }
 
 void SleepAwaiter::await_suspend(std::coroutine_handle<> h) {
@@ -91,6 +97,40 @@ Command Vehicle::set_message_interval(uint32_t msgid, Duration interval) {
   });
 }
 
+MissionUpload Vehicle::upload_mission(const mission::MissionPlan& plan) { return upload_mission(plan.items); }
+
+MissionUpload Vehicle::upload_mission(std::vector<mission::MissionItem> items) {
+  track_reached_items();
+  return MissionUpload(scheduler_, "mission upload", [this, items = std::move(items)](auto done) {
+    mcu().missions().upload_items(items, mavlink::to_wire(mavlink::MavMissionType::Mission), std::move(done));
+  });
+}
+
+void Vehicle::track_reached_items() {
+  if (reached_items_) return;
+  reached_items_ = std::make_shared<std::set<uint16_t>>();
+  mcu().missions().on_item_reached([reached = reached_items_](uint16_t seq) { reached->insert(seq); });
+}
+
+UntilAwaiter Vehicle::wait_item_reached(uint16_t seq, std::optional<Duration> timeout) {
+  track_reached_items();
+  return UntilAwaiter(ctx_, scheduler_, [reached = reached_items_, seq] { return reached->count(seq) != 0; }, timeout,
+                      true);
+}
+
+ParamExchange Vehicle::get_param(const std::string& name) {
+  return ParamExchange(scheduler_, "get_param " + name, [this, name](auto done) {
+    mcu().params().read(name, [done = std::move(done)](const ParamResult& r, const ParamEntry& e) { done({r, e}); });
+  });
+}
+
+ParamExchange Vehicle::set_param(const std::string& name, float value) {
+  return ParamExchange(scheduler_, "set_param " + name, [this, name, value](auto done) {
+    mcu().params().set(name, value,
+                       [done = std::move(done)](const ParamResult& r, const ParamEntry& e) { done({r, e}); });
+  });
+}
+
 namespace {
 /// ArduPilot's answer while pre-arm checks fail (GCS_MAVLINK::handle_command_component_arm_disarm) or busy.
 bool worth_retrying(CommandResult r) { return r == CommandResult::Failed || r == CommandResult::TemporarilyRejected; }
@@ -113,6 +153,16 @@ Task<void> Vehicle::arm_and_takeoff(double rel_alt_m, TakeoffOptions options) {
   takeoff_point_ = telemetry().position;
   co_await UntilAwaiter(ctx_, scheduler_, [this, rel_alt_m] { return steps::reached_altitude(telemetry(), rel_alt_m); },
                         std::nullopt, false);
+}
+
+Task<void> Vehicle::start_mission(TakeoffOptions options) {
+  if (state().armed && state().landed_state == mavlink::to_wire(mavlink::MavLandedState::InAir)) {
+    co_await set_mode(CopterMode::Auto);  // already flying: AUTO starts the mission from the air
+    co_return;
+  }
+  co_await set_mode(CopterMode::Guided);
+  co_await arm_with_retries(options);
+  co_await command_long(mavlink::MavCmd::MissionStart, {0, 0, 0, 0, 0, 0, 0});
 }
 
 Task<double> Vehicle::go_to(GeoPoint target, double rel_alt_m, double tolerance_m) {
