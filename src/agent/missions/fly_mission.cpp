@@ -34,13 +34,24 @@ std::string resolve(const std::string& file, const std::string& scenario_dir) {
   return (std::filesystem::path(scenario_dir) / p).lexically_normal().string();
 }
 
+struct Params {
+  std::string path;  // resolved against the scenario's folder
+  bool start_auto;
+  Duration arm_timeout;
+};
+
+Params read_params(const Settings& p, const std::string& scenario_dir) {
+  return {resolve(p.require_string("file"), scenario_dir), p.get_choice("start", "now", {"now", "auto"}) == "auto",
+          Duration::from_seconds(p.get_double_in("arm_timeout_s", 60.0, 0.0, 3600.0))};
+}
+
 class FlyMission final : public Agent {
  public:
-  explicit FlyMission(const MissionSetup& setup) : FlyMission(setup.params, setup.scenario_dir) {}
-  FlyMission(const Settings& p, const std::string& scenario_dir)
-      : path_(resolve(p.require_string("file"), scenario_dir)),
-        start_auto_(p.get_choice("start", "now", {"now", "auto"}) == "auto"),
-        arm_timeout_(Duration::from_seconds(p.get_double_in("arm_timeout_s", 60.0, 0.0, 3600.0))) {
+  explicit FlyMission(const MissionSetup& setup)
+      : FlyMission(setup.params, read_params(setup.params, setup.scenario_dir)) {}
+  // `p` only to name a bad `file` in the error
+  FlyMission(const Settings& p, Params params)
+      : path_(std::move(params.path)), start_auto_(params.start_auto), arm_timeout_(params.arm_timeout) {
     try {
       plan_ = mission::read_mission_file(path_);
     } catch (const ConfigError& e) {
