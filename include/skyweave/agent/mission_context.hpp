@@ -250,7 +250,8 @@ class Vehicle {
   /// armed on the ground in GUIDED when the first item after home is NAV_TAKEOFF. Throws CommandError.
   Task<void> start_mission(TakeoffOptions options = {});
   /// True once MISSION_ITEM_REACHED has reported `seq` since the first upload_mission / wait_item_reached
-  /// (checked now, then each tick); false if `timeout` passes first.
+  /// (checked now, then each tick); false if `timeout` passes first. Recording takes the MissionClient's
+  /// on_item_reached slot.
   UntilAwaiter wait_item_reached(uint16_t seq, std::optional<Duration> timeout = std::nullopt);
 
   // Parameter protocol (the MCU's ParamClient). Resolve with the PARAM_VALUE; throw ParamError on failure.
