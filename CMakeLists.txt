@@ -87,6 +87,7 @@ add_subdirectory(src/agent)
 add_subdirectory(src/engine)
 add_subdirectory(src/io)
 add_subdirectory(src/analysis)
+add_subdirectory(src/testing)
 add_subdirectory(apps/skyweave)
 include(SkyweaveInstall)  # cmake --install: headers, libraries, the program and the skyweave CMake package
 if(SKYWEAVE_BUILD_TESTS)

@@ -7,7 +7,7 @@
 include(CMakePackageConfigHelpers)
 
 set(SKYWEAVE_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/skyweave)
-set(SKYWEAVE_EXPORTED_COMPONENTS core mavlink mission autopilot net agent engine io analysis)
+set(SKYWEAVE_EXPORTED_COMPONENTS core mavlink mission autopilot net agent engine io analysis testing)
 
 set(_skyweave_header_excludes)
 if(NOT SKYWEAVE_HAVE_NS3)
