@@ -100,6 +100,11 @@ MissionRun& MissionRun::add_mission(std::string name, agent::MissionRegistry::Fa
   return *this;
 }
 
+MissionRun& MissionRun::add_missions(const std::function<void(agent::MissionRegistry&)>& register_fn) {
+  register_fn(missions_);
+  return *this;
+}
+
 MissionRun& MissionRun::seed(uint64_t seed) {
   seed_ = seed;
   return *this;

@@ -141,6 +141,60 @@ TEST(MissionRun, StopsAtTheLimitWhenTheMissionDoesNotFinish) {
   EXPECT_NEAR(r.sim_time_s(), 5.0, 0.01);
 }
 
+TEST(MissionRun, FliesMissionsAddedByARegisterFunction) {
+  MissionRun run;
+  run.add_missions([](agent::MissionRegistry& r) {
+    r.add("hop", "test: hop and land", [](const agent::MissionSetup& s) {
+      const double altitude_m = s.params.get_double("altitude_m", 2.0);
+      return std::make_unique<agent::CoroutineMission>([altitude_m](agent::MissionContext& m) -> agent::Task<void> {
+        co_await m.vehicle().arm_and_takeoff(altitude_m);
+        m.log("hop_top", std::to_string(m.vehicle().telemetry().relative_alt_m));
+        co_await m.vehicle().land();
+      });
+    });
+  });
+  run.vehicle(3).mission("hop").param("altitude_m", "6");
+  const RunResult r = run.fly(kLimit);
+  EXPECT_EQ(r.outcome(3), "completed");
+  ASSERT_TRUE(r.has_event(3, "hop_top"));
+  for (const auto& e : r.events(3)) {
+    if (e.event == "hop_top") {
+      EXPECT_NEAR(std::stod(e.detail), 6.0, 0.3);
+    }
+  }
+}
+
+// the when_any example of docs/missions.md
+agent::Task<void> beacon(agent::MissionContext& m) {
+  for (;;) {
+    m.net().broadcast("here");
+    co_await m.sleep(Duration::s(1));
+  }
+}
+agent::Task<void> fly_leg(agent::MissionContext& m) { co_await m.vehicle().go_to(m.start().offset(0, 20), 5.0); }
+
+agent::Task<void> leg_with_beacon(agent::MissionContext& m) {
+  co_await m.vehicle().arm_and_takeoff(5.0);
+  const size_t first = co_await agent::when_any(fly_leg(m), beacon(m));
+  m.log("leg_done", std::to_string(first));
+  co_await m.vehicle().land();
+}
+
+TEST(MissionRun, WhenAnyEndsTheBeaconWithTheLeg) {
+  MissionRun run;
+  run.vehicle(1).mission(leg_with_beacon);
+  run.vehicle(2).at(5, 0);  // no mission: a vehicle to hear the broadcasts
+  const RunResult r = run.fly(kLimit);
+  EXPECT_EQ(r.outcome(1), "completed");
+  ASSERT_TRUE(r.first_event_s(1, "leg_done").has_value());
+  const double leg_done_s = *r.first_event_s(1, "leg_done");
+  EXPECT_EQ(r.events(1).back().event, "MISSION_END");
+  EXPECT_NEAR(r.final_state(1).east_m, 20.0, 1.0);
+  ASSERT_FALSE(r.packets_from(1).empty());
+  for (const auto& p : r.packets_from(1)) EXPECT_LE(p.tx_time_s, leg_done_s + 0.1);  // no beacon after the leg
+  EXPECT_GE(r.packets_from(1).size(), 3u);  // a 20 m leg takes seconds: one broadcast a second meanwhile
+}
+
 TEST(MissionRun, RefusesWhatAScenarioFileWouldBeRefusedFor) {
   MissionRun unknown;
   unknown.vehicle(1).mission("no-such-mission");

@@ -109,6 +109,8 @@ class MissionRun {
   VehicleSpec& vehicle(MavId id);
   /// Registers a mission under `name` for this run (for vehicle().mission(name)).
   MissionRun& add_mission(std::string name, agent::MissionRegistry::Factory factory);
+  /// Registers a whole set, e.g. a plug-in's register function (the one SKYWEAVE_MISSION_PLUGIN names).
+  MissionRun& add_missions(const std::function<void(agent::MissionRegistry&)>& register_fn);
   MissionRun& seed(uint64_t seed);
   MissionRun& home(GeoPoint home);
   /// A registered network model ("range", "wifi", ...) and its settings.
