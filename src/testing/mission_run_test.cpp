@@ -2,6 +2,7 @@
 #include "skyweave/testing/mission_test.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -193,6 +194,57 @@ TEST(MissionRun, WhenAnyEndsTheBeaconWithTheLeg) {
   ASSERT_FALSE(r.packets_from(1).empty());
   for (const auto& p : r.packets_from(1)) EXPECT_LE(p.tx_time_s, leg_done_s + 0.1);  // no beacon after the leg
   EXPECT_GE(r.packets_from(1).size(), 3u);  // a 20 m leg takes seconds: one broadcast a second meanwhile
+}
+
+// the callback side of docs/missions.md's side-by-side
+class Hop final : public agent::Agent {
+ public:
+  void on_start(agent::AgentContext& ctx) override {
+    ctx.mcu().set_mode(agent::CopterMode::Guided);
+    ctx.mcu().arm([&](agent::CommandResult r) {
+      if (r != agent::CommandResult::Accepted) return ctx.finish("failed: arm");
+      ctx.mcu().takeoff(5.0, [&](agent::CommandResult r2) {
+        if (r2 == agent::CommandResult::Accepted) phase_ = Phase::Climbing;
+      });
+    });
+  }
+  void on_tick(agent::AgentContext& ctx) override {
+    const auto& t = ctx.mcu().telemetry();
+    if (phase_ == Phase::Climbing && t.relative_alt_m >= 4.75) {
+      phase_ = Phase::Hovering;
+      ctx.schedule_after(Duration::s(10), [&] {
+        phase_ = Phase::Landing;
+        ctx.mcu().land();
+      });
+    } else if (phase_ == Phase::Landing && !ctx.mcu().state().armed) {
+      phase_ = Phase::Done;
+      ctx.finish("completed");
+    }
+  }
+
+ private:
+  enum class Phase { Starting, Climbing, Hovering, Landing, Done };
+  Phase phase_ = Phase::Starting;
+};
+
+agent::Task<void> hop(agent::MissionContext& m) {
+  co_await m.vehicle().arm_and_takeoff(5.0);
+  co_await m.sleep(Duration::s(10));
+  co_await m.vehicle().land();
+}
+
+TEST(MissionRun, TheCallbackAndCoroutineHopsFlyAlike) {
+  MissionRun run;
+  run.vehicle(1).mission_factory([](const agent::MissionSetup&) { return std::make_unique<Hop>(); });
+  run.vehicle(2).mission(hop).at(10, 0);
+  const RunResult r = run.fly(kLimit);
+  for (MavId id : {1, 2}) {
+    EXPECT_EQ(r.outcome(id), "completed") << "MAV " << id;
+    EXPECT_FALSE(r.final_state(id).armed) << "MAV " << id;
+  }
+  // both hover 10 s at 5 m: landing starts within a tick or two of each other
+  const double land_gap_s = *r.first_event_s(1, "LAND") - *r.first_event_s(2, "LAND");
+  EXPECT_LT(std::abs(land_gap_s), 0.5);
 }
 
 TEST(MissionRun, RefusesWhatAScenarioFileWouldBeRefusedFor) {
