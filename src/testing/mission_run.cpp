@@ -143,7 +143,7 @@ std::string MissionRun::fresh_out_dir() const {
   return dir.string();
 }
 
-RunResult MissionRun::fly(Duration limit) {
+engine::ScenarioConfig MissionRun::scenario(Duration limit) {
   engine::ScenarioConfig sc;
   sc.name = "mission-run";
   sc.seed = seed_;
@@ -153,18 +153,25 @@ RunResult MissionRun::fly(Duration limit) {
   sc.loop_rate_hz = loop_rate_hz_;
   sc.network_model = network_model_;
   for (const auto& [key, value] : network_settings_) sc.network.set(key, value, kWhere);
-  for (auto& [id, spec] : vehicles_) {
-    std::string name = spec.mission_name_;
-    if (spec.body_) missions_.add(in_code_mission_name(id), "in-code coroutine", coroutine_factory(spec.body_));
-    if (spec.factory_) missions_.add(in_code_mission_name(id), "in-code factory", spec.factory_);
-    if (spec.body_ || spec.factory_) name = in_code_mission_name(id);
-    engine::VehicleConfig v = vehicle_config(id, name, spec.params_);
-    v.north_m = spec.north_m_;
-    v.east_m = spec.east_m_;
-    v.start_delay = spec.start_delay_;
-    v.autopilot_params = spec.autopilot_params_;
-    sc.vehicles.push_back(std::move(v));  // vehicles_ is ordered by id, as ScenarioConfig wants
-  }
+  for (auto& [id, spec] : vehicles_) sc.vehicles.push_back(vehicle_config_for(spec));  // ordered by id, as the engine wants
+  return sc;
+}
+
+engine::VehicleConfig MissionRun::vehicle_config_for(const VehicleSpec& spec) {
+  std::string name = spec.mission_name_;
+  if (spec.body_) missions_.add(in_code_mission_name(spec.id_), "in-code coroutine", coroutine_factory(spec.body_));
+  if (spec.factory_) missions_.add(in_code_mission_name(spec.id_), "in-code factory", spec.factory_);
+  if (spec.body_ || spec.factory_) name = in_code_mission_name(spec.id_);
+  engine::VehicleConfig v = vehicle_config(spec.id_, name, spec.params_);
+  v.north_m = spec.north_m_;
+  v.east_m = spec.east_m_;
+  v.start_delay = spec.start_delay_;
+  v.autopilot_params = spec.autopilot_params_;
+  return v;
+}
+
+RunResult MissionRun::fly(Duration limit) {
+  const engine::ScenarioConfig sc = scenario(limit);
   net::NetworkRegistry networks;
   net::register_builtin_network_models(networks);
   engine::RunOptions options;
@@ -177,6 +184,7 @@ RunResult MissionRun::fly(Duration limit) {
     engine::Simulation sim(sc, missions_, networks, options);
     while (sim.step()) {
     }
+    // read before finish(): the truth is the vehicles' state at the run's last tick
     for (MavId id : sim.vehicle_ids()) finals[id] = final_state_of(sim.copter(id));
     sim.finish(0.0);
   }

@@ -22,6 +22,7 @@
 #include "skyweave/analysis/run_data.hpp"
 #include "skyweave/core/ids.hpp"
 #include "skyweave/core/time.hpp"
+#include "skyweave/engine/scenario.hpp"
 
 namespace skyweave::testing {
 
@@ -130,6 +131,9 @@ class MissionRun {
 
  private:
   std::string fresh_out_dir() const;
+  /// The scenario a file would give, with the in-code missions registered under generated names.
+  engine::ScenarioConfig scenario(Duration limit);
+  engine::VehicleConfig vehicle_config_for(const VehicleSpec& spec);
   agent::MissionRegistry missions_;
   std::map<MavId, VehicleSpec> vehicles_;
   uint64_t seed_ = 1;
