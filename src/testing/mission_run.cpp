@@ -153,7 +153,8 @@ engine::ScenarioConfig MissionRun::scenario(Duration limit) {
   sc.loop_rate_hz = loop_rate_hz_;
   sc.network_model = network_model_;
   for (const auto& [key, value] : network_settings_) sc.network.set(key, value, kWhere);
-  for (auto& [id, spec] : vehicles_) sc.vehicles.push_back(vehicle_config_for(spec));  // ordered by id, as the engine wants
+  // vehicles_ is ordered by id, as the engine wants ScenarioConfig::vehicles
+  for (const auto& [id, spec] : vehicles_) sc.vehicles.push_back(vehicle_config_for(spec));
   return sc;
 }
 
