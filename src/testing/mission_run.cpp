@@ -21,7 +21,9 @@ constexpr const char* kWhere = "skyweave::testing::MissionRun";
 std::string in_code_mission_name(MavId id) { return "test-mission#" + std::to_string(id); }
 
 agent::MissionRegistry::Factory coroutine_factory(MissionBody body) {
-  return [body = std::move(body)](const agent::MissionSetup&) { return std::make_unique<agent::CoroutineMission>(body); };
+  return [body = std::move(body)](const agent::MissionSetup&) {
+    return std::make_unique<agent::CoroutineMission>(body);
+  };
 }
 
 engine::VehicleConfig vehicle_config(MavId id, const std::string& mission,
