@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "analyze_command.hpp"
+#include "list_command.hpp"
 #include "run_command.hpp"
 #include "skyweave/version.hpp"
 
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
   auto* list = app.add_subcommand("list", "List the missions (built in and from --missions libraries) and network models");
   std::vector<std::string> list_missions;
   skyweave::apps::add_missions_option(*list, list_missions);
+  bool list_markdown = false;
+  list->add_flag("--markdown", list_markdown, "Print the missions' parameter tables as Markdown (README.md carries them)");
   skyweave::apps::add_analyze_command(app);
 
   try {
@@ -37,6 +40,6 @@ int main(int argc, char** argv) {
   }
   if (*run) return skyweave::apps::run_scenario(run_args);
   if (*validate) return skyweave::apps::validate_scenario(validate_path, validate_missions);
-  if (*list) return skyweave::apps::list_registered(list_missions);
+  if (*list) return skyweave::apps::list_registered(list_missions, list_markdown);
   return 0;  // analyze ran in its callback
 }

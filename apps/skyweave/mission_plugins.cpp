@@ -70,8 +70,12 @@ void add_all(const agent::MissionRegistry& own, const MissionLibrarySpec& spec, 
   for (const auto& [name, description] : missions) {
     if (registry.has(name))
       fail(spec, "registers mission '" + name + "', which is already registered (built in or by another library)");
-    registry.add(name, description,
-                 [&own, mission = name](const agent::MissionSetup& setup) { return own.create(mission, setup); });
+    auto factory = [&own, mission = name](const agent::MissionSetup& setup) { return own.create(mission, setup); };
+    if (const agent::ParamSpecs* params = own.params(name)) {
+      registry.add(name, description, *params, std::move(factory));  // declared: `skyweave list` shows them
+    } else {
+      registry.add(name, description, std::move(factory));
+    }
   }
 }
 

@@ -241,18 +241,4 @@ int validate_scenario(const std::string& path, const std::vector<std::string>& m
   }
 }
 
-int list_registered(const std::vector<std::string>& missions) {
-  try {
-    const Registries reg = registries_for(nullptr, missions);
-    std::printf("missions:\n");
-    for (const auto& [name, desc] : reg.missions.list()) std::printf("  %-22s %s\n", name.c_str(), desc.c_str());
-    std::printf("network models:\n");
-    for (const auto& name : reg.networks.names()) std::printf("  %s\n", name.c_str());
-    return 0;
-  } catch (const ConfigError& e) {
-    std::cerr << "skyweave: " << e.what() << "\n";
-    return 2;
-  }
-}
-
 }  // namespace skyweave::apps

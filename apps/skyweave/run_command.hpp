@@ -32,6 +32,5 @@ void add_missions_option(CLI::App& cmd, std::vector<std::string>& missions);
 void add_run_options(CLI::App& cmd, RunArgs& args);
 int run_scenario(const RunArgs& args);
 int validate_scenario(const std::string& path, const std::vector<std::string>& missions);
-int list_registered(const std::vector<std::string>& missions);
 
 }  // namespace skyweave::apps

@@ -1,5 +1,5 @@
 skyweave_add_component(agent
-  SOURCES mcu.cpp mission_client.cpp param_client.cpp mission_registry.cpp missions/builtin_missions.cpp
+  SOURCES mcu.cpp mission_client.cpp param_client.cpp mission_registry.cpp mission_params.cpp missions/builtin_missions.cpp
           missions/mission_steps.cpp missions/takeoff_loiter_land.cpp missions/link_probe.cpp missions/relay_circle.cpp
           missions/fly_mission.cpp
           coro/mission_context.cpp coro/coroutine_mission.cpp

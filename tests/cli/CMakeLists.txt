@@ -1,3 +1,6 @@
 # Exit statuses and messages of the skyweave command line for bad input.
 add_test(NAME Cli.BadInputExitsTwoWithFileLineAndField
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+# README's "Built-in missions" parameter tables are generated from the missions' declarations.
+add_test(NAME Cli.ReadmeMissionTablesMatchList
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_missions_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})

@@ -33,6 +33,17 @@ expect 2 "twice.yaml:[0-9]+: field 'network.range_m': given twice" "$bin" valida
 sed 's/mission: takeoff-loiter-land/mission: no-such-mission/' "$src/scenarios/three-mav.yaml" > "$tmp/bad-mission.yaml"
 expect 2 "bad-mission.yaml:[0-9]+: field 'vehicles.0.mission': unknown mission 'no-such-mission'" "$bin" validate "$tmp/bad-mission.yaml"
 
+# a mission parameter the mission does not declare: file, line, field and the declared names
+sed 's/params: {altitude_m: 5, east_m: 5, loiter_s: 20, notify: 2}/params: {altitude_m: 5, east_m: 5, loitr_s: 20, notify: 2}/' \
+  "$src/scenarios/three-mav.yaml" > "$tmp/bad-param.yaml"
+grep -q "loitr_s" "$tmp/bad-param.yaml" || { echo "FAIL: could not build bad-param.yaml"; exit 1; }
+expect 2 "bad-param.yaml:[0-9]+: field 'loitr_s'.*unknown field \(misspelt\?\); expected one of: altitude_m, east_m, north_m, loiter_s" \
+  "$bin" validate "$tmp/bad-param.yaml"
+# a declared parameter's bad value keeps the getter's message
+sed 's/notify: 2}/notify: two}/' "$src/scenarios/three-mav.yaml" > "$tmp/bad-notify.yaml"
+expect 2 "bad-notify.yaml:[0-9]+: field 'notify'" "$bin" validate "$tmp/bad-notify.yaml"
+expect 0 "altitude_m +number +5 m \[1\.\.500\]" "$bin" list
+
 if "$bin" list | grep -qx "  ns3"; then
   # settings only the ns-3 model itself checks must fail validate too, not only run
   sed 's/^  pcap: false/  pcap: false\n  attributes:\n    "ns3::WifiPhy::TxGain": loud/' "$src/scenarios/end-to-end.yaml" > "$tmp/bad-ns3.yaml"

@@ -7,9 +7,11 @@
 #include <map>
 #include <vector>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "skyweave/agent/mcu.hpp"
+#include "skyweave/agent/mission_params.hpp"
 #include "skyweave/agent/units.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/core/ids.hpp"
@@ -71,15 +73,22 @@ class MissionRegistry {
  public:
   /// The factory reads its parameters from `setup.params` (ConfigError on bad values).
   using Factory = std::function<std::unique_ptr<Agent>(const MissionSetup& setup)>;
+  /// `params` declares the mission's parameters: create() rejects undeclared keys naming the declared ones,
+  /// and `skyweave list` prints them.
+  void add(std::string name, std::string description, ParamSpecs params, Factory factory);
+  /// A mission whose parameters are not declared (its factory alone decides which keys it reads).
   void add(std::string name, std::string description, Factory factory);
   /// Throws ConfigError naming the known missions when `name` is unknown.
   std::unique_ptr<Agent> create(const std::string& name, const MissionSetup& setup) const;
   bool has(const std::string& name) const;
   std::vector<std::pair<std::string, std::string>> list() const;  // name, description
+  /// The declared parameters of a registered mission; null when undeclared or unknown.
+  const ParamSpecs* params(const std::string& name) const;
 
  private:
   struct Entry {
     std::string description;
+    std::optional<ParamSpecs> params;
     Factory factory;
   };
   std::map<std::string, Entry> entries_;

@@ -233,12 +233,26 @@ class FlyMission final : public Agent {
 
 }  // namespace
 
+// Declared for `skyweave list` and unknown-key errors; FlyMission's constructor reads them with the same getters.
+static const ParamSpecs& fly_mission_specs() {
+  static const ParamSpecs specs{
+      ParamSpec::required_text("file", "QGroundControl .plan or QGC WPL .waypoints file, relative to the scenario"),
+      ParamSpec::choice("start", "now", {"now", "auto"},
+                        "now: GUIDED, arm, MISSION_START; auto: wait for a ground station to switch to AUTO"),
+      ParamSpec::number("arm_timeout_s", 60.0, "give up when the vehicle has not armed by then", "s").in(0.0, 3600.0),
+  };
+  return specs;
+}
+
 void register_fly_mission(MissionRegistry& r) {
   r.add("fly-mission",
         "Upload a QGroundControl .plan or QGC WPL .waypoints mission (`file`, relative to the scenario) and fly it "
         "in AUTO: start: now (GUIDED, arm, MISSION_START; default) or auto (wait for a ground station to switch to "
         "AUTO). Ends when the vehicle has landed and disarmed at the mission's end.",
-        [](const MissionSetup& s) { return std::make_unique<FlyMission>(s); });
+        fly_mission_specs(), [](const MissionSetup& s) {
+          fly_mission_specs().read(s.params);  // the declaration's checks, in its order, before the plan is read
+          return std::make_unique<FlyMission>(s);
+        });
 }
 
 }  // namespace skyweave::agent

@@ -49,19 +49,37 @@ struct SenderParams {
   MavId peer;
 };
 
+const ParamSpecs& sender_specs() {
+  static const ParamSpecs specs{
+      ParamSpec::number("altitude_m", 5.0, "flight height above the start", "m").in(1.0, 200.0),
+      ParamSpec::integer("packets_per_stop", 1000, "probes sent from each stop").at_least(1),
+      ParamSpec::number("rate_hz", 1.0, "probes per second", "Hz").in(0.001, 10000.0),
+      ParamSpec::integer("packet_bytes", 7, "probe size", "bytes").in(6, 65000, "probe header is 6 bytes"),
+      ParamSpec::integer("stops", 20, "stops, each step_east_m further east").in(1, 255),
+      ParamSpec::number("step_east_m", 5.0, "distance between stops", "m"),
+      ParamSpec::number("settle_s", 2.0, "wait at each stop before probing", "s").in(0.0, 600.0),
+      ParamSpec::integer("peer", 1, "the receiving MAV"),
+  };
+  return specs;
+}
+
+const ParamSpecs& receiver_specs() {
+  static const ParamSpecs specs{
+      ParamSpec::number("altitude_m", 5.0, "hover height above the start", "m").in(1.0, 200.0),
+  };
+  return specs;
+}
+
 SenderParams read_sender_params(const Settings& p) {
-  SenderParams s{p.get_double_in("altitude_m", 5.0, 1.0, 200.0),
-                 p.get_int("packets_per_stop", 1000),
-                 p.get_double_in("rate_hz", 1.0, 0.001, 10000.0),
-                 static_cast<size_t>(p.get_int("packet_bytes", 7)),
-                 static_cast<int>(p.get_int("stops", 20)),
-                 p.get_double("step_east_m", 5.0),
-                 p.get_double_in("settle_s", 2.0, 0.0, 600.0),
-                 static_cast<MavId>(p.get_int("peer", 1))};
-  if (s.packets_per_stop < 1) p.fail("packets_per_stop", "must be at least 1");
-  if (s.stops < 1 || s.stops > 255) p.fail("stops", "must be 1..255");
-  if (s.packet_bytes < 6 || s.packet_bytes > 65000) p.fail("packet_bytes", "must be 6..65000 (probe header is 6 bytes)");
-  return s;
+  const ParamValues v = sender_specs().read(p);
+  return {v.number("altitude_m"),
+          v.integer("packets_per_stop"),
+          v.number("rate_hz"),
+          static_cast<size_t>(v.integer("packet_bytes")),
+          static_cast<int>(v.integer("stops")),
+          v.number("step_east_m"),
+          v.number("settle_s"),
+          static_cast<MavId>(v.integer("peer"))};
 }
 
 /// 'P', the stop index, the probe's sequence number in its stop (host order), zero padding.
@@ -105,14 +123,14 @@ Task<void> link_sender(MissionContext& m, SenderParams p) {
 
 void register_link_probe(MissionRegistry& r) {
   r.add("link-receiver", "Node-to-node receiver: hovers at altitude_m, announces READY, lands when the sender says END",
-        [](const MissionSetup& s) {
+        receiver_specs(), [](const MissionSetup& s) {
           return std::make_unique<CoroutineMission>(
-              [alt = s.params.get_double_in("altitude_m", 5.0, 1.0, 200.0)](MissionContext& m) { return link_receiver(m, alt); });
+              [alt = receiver_specs().read(s.params).number("altitude_m")](MissionContext& m) { return link_receiver(m, alt); });
         });
   r.add("link-sender",
         "Node-to-node sender: packets_per_stop probes of packet_bytes at rate_hz from each of `stops` stops "
         "step_east_m apart, to MAV `peer`",
-        [](const MissionSetup& s) {
+        sender_specs(), [](const MissionSetup& s) {
           return std::make_unique<CoroutineMission>(
               [p = read_sender_params(s.params)](MissionContext& m) { return link_sender(m, p); });
         });

@@ -21,19 +21,34 @@ struct Params {
   size_t packet_bytes;
 };
 
+const ParamSpecs& param_specs() {
+  static const ParamSpecs specs{
+      ParamSpec::number("altitude_m", 5.0, "flight height above the start", "m").in(1.0, 200.0),
+      ParamSpec::number("station_north_m", 0.0, "circle centre, north of the start", "m"),
+      ParamSpec::number("station_east_m", 0.0, "circle centre, east of the start", "m"),
+      ParamSpec::number("radius_m", 10.0, "circle radius", "m").in(1.0, 1000.0),
+      ParamSpec::number("speed_m_s", 5.0, "ground speed while circling", "m/s").in(0.1, 20.0),
+      ParamSpec::number("laps", 20.0, "laps to fly (fractions allowed)").in(0.0, 10000.0),
+      ParamSpec::choice("direction", "cw", {"cw", "ccw"}, "circling direction seen from above"),
+      ParamSpec::integer("send_to", 0, "MAV that gets the data stream while circling; 0: none"),
+      ParamSpec::number("rate_hz", 1.0, "packets per second to `send_to`", "Hz").in(0.001, 10000.0),
+      ParamSpec::integer("packet_bytes", 64, "datagram size", "bytes").in(12, 60000),
+  };
+  return specs;
+}
+
 Params read_params(const Settings& p) {
-  Params r{p.get_double_in("altitude_m", 5.0, 1.0, 200.0),
-           p.get_double("station_north_m", 0.0),
-           p.get_double("station_east_m", 0.0),
-           p.get_double_in("radius_m", 10.0, 1.0, 1000.0),
-           p.get_double_in("speed_m_s", 5.0, 0.1, 20.0),
-           p.get_double_in("laps", 20.0, 0.0, 10000.0),
-           p.get_choice("direction", "cw", {"cw", "ccw"}) == "cw",
-           static_cast<int>(p.get_int("send_to", 0)),
-           p.get_double_in("rate_hz", 1.0, 0.001, 10000.0),
-           static_cast<size_t>(p.get_int("packet_bytes", 64))};
-  if (r.packet_bytes < 12 || r.packet_bytes > 60000) p.fail("packet_bytes", "must be 12..60000");
-  return r;
+  const ParamValues v = param_specs().read(p);
+  return {v.number("altitude_m"),
+          v.number("station_north_m"),
+          v.number("station_east_m"),
+          v.number("radius_m"),
+          v.number("speed_m_s"),
+          v.number("laps"),
+          v.text("direction") == "cw",
+          static_cast<int>(v.integer("send_to")),
+          v.number("rate_hz"),
+          static_cast<size_t>(v.integer("packet_bytes"))};
 }
 
 /// 'D', the sequence number, 56 bits of the send time in ns (2.28 years), zero padding.
@@ -86,7 +101,7 @@ void register_relay_circle(MissionRegistry& r) {
   r.add("relay-circle",
         "End-to-end experiment: fly to a station, circle `laps` times at speed_m_s (radius_m), land; "
         "send_to > 0 sends packet_bytes at rate_hz to that MAV while circling",
-        [](const MissionSetup& s) {
+        param_specs(), [](const MissionSetup& s) {
           // steers every 50 ms while circling
           return std::make_unique<CoroutineMission>(
               [p = read_params(s.params)](MissionContext& m) { return relay_circle(m, p); },

@@ -20,11 +20,27 @@ struct Params {
   std::string message;
 };
 
+const ParamSpecs& param_specs() {
+  static const ParamSpecs specs{
+      ParamSpec::number("altitude_m", 5.0, "height to climb to, above the start", "m").in(1.0, 500.0),
+      ParamSpec::number("east_m", 5.0, "loiter point, east of the start", "m"),
+      ParamSpec::number("north_m", 0.0, "loiter point, north of the start", "m"),
+      ParamSpec::number("loiter_s", 20.0, "time spent at the loiter point", "s").in(0.0, 1e6),
+      ParamSpec::flag("wait_for_message", false, "start only when another MAV is first heard"),
+      ParamSpec::integer("notify", -1, "MAV messaged each second while loitering; < 0: the next MAV id, 0: none"),
+      ParamSpec::number("reach_tolerance_m", 0.5, "distance at which the loiter point counts as reached", "m")
+          .in(0.05, 50.0),
+      ParamSpec::text("message", "hello", "text sent to MAV `notify`"),
+  };
+  return specs;
+}
+
 Params read_params(const Settings& p) {
-  return {p.get_double_in("altitude_m", 5.0, 1.0, 500.0),  p.get_double("east_m", 5.0),
-          p.get_double("north_m", 0.0),                    p.get_double_in("loiter_s", 20.0, 0.0, 1e6),
-          p.get_bool("wait_for_message", false),           static_cast<int>(p.get_int("notify", -1)),
-          p.get_double_in("reach_tolerance_m", 0.5, 0.05, 50.0), p.get_string("message", "hello")};
+  const ParamValues v = param_specs().read(p);
+  return {v.number("altitude_m"),        v.number("east_m"),
+          v.number("north_m"),           v.number("loiter_s"),
+          v.flag("wait_for_message"),    static_cast<int>(v.integer("notify")),
+          v.number("reach_tolerance_m"), v.text("message")};
 }
 
 Task<void> takeoff_loiter_land(MissionContext& m, Params p) {
@@ -56,7 +72,7 @@ void register_takeoff_loiter_land(MissionRegistry& r) {
   r.add("takeoff-loiter-land",
         "The paper's mission: take off to altitude_m, fly east_m, loiter loiter_s while messaging MAV `notify` "
         "each second, land. wait_for_message: true starts it when another MAV is first heard.",
-        [](const MissionSetup& s) {
+        param_specs(), [](const MissionSetup& s) {
           return std::make_unique<CoroutineMission>(
               [p = read_params(s.params)](MissionContext& m) { return takeoff_loiter_land(m, p); });
         });
