@@ -5,7 +5,7 @@ skyweave_add_component(agent
           coro/mission_context.cpp coro/coroutine_mission.cpp
   PUBLIC_DEPS skyweave::core skyweave::mavlink skyweave::mission
   TEST_DEPS yaml-cpp
-  TESTS mcu_test.cpp mission_client_test.cpp param_client_test.cpp missions/fly_mission_test.cpp
+  TESTS mcu_test.cpp mission_client_test.cpp mission_params_test.cpp param_client_test.cpp missions/fly_mission_test.cpp
         coro/task_test.cpp coro/coroutine_mission_test.cpp coro/coroutine_engine_test.cpp)
 # coroutine missions are also flown in the real engine (coro/coroutine_engine_test.cpp)
 if(TARGET skyweave_agent_tests)
