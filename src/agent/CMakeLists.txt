@@ -1,11 +1,11 @@
 skyweave_add_component(agent
-  SOURCES mcu.cpp mission_client.cpp param_client.cpp mission_registry.cpp missions/builtin_missions.cpp
+  SOURCES mcu.cpp mission_client.cpp param_client.cpp mission_registry.cpp mission_params.cpp missions/builtin_missions.cpp
           missions/mission_steps.cpp missions/takeoff_loiter_land.cpp missions/link_probe.cpp missions/relay_circle.cpp
           missions/fly_mission.cpp
           coro/mission_context.cpp coro/coroutine_mission.cpp
   PUBLIC_DEPS skyweave::core skyweave::mavlink skyweave::mission
   TEST_DEPS yaml-cpp
-  TESTS mcu_test.cpp mission_client_test.cpp param_client_test.cpp missions/fly_mission_test.cpp
+  TESTS mcu_test.cpp mission_client_test.cpp mission_params_test.cpp param_client_test.cpp missions/fly_mission_test.cpp
         coro/task_test.cpp coro/coroutine_mission_test.cpp coro/coroutine_engine_test.cpp
         coro/protocol_awaitables_test.cpp)
 # coroutine missions are also flown in the real engine (coro/coroutine_engine_test.cpp)
