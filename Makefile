@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc)
 SCENARIO ?= scenarios/three-mav.yaml
 ARGS ?=
 
-.PHONY: run test build deps configure bench user-build clean
+.PHONY: run test build deps configure bench user-build asan clean
 
 deps:
 	./scripts/install-deps
@@ -36,5 +36,13 @@ user-build: deps
 	cmake --build $(BUILD_DIR)-user -j$(JOBS) --target skyweave
 	$(BUILD_DIR)-user/bin/skyweave --version
 
+# The agent's coroutine and MCU tests (missions cancelled mid-command, destroyed while awaiting an ack) under
+# AddressSanitizer and LeakSanitizer, in a Debug build of their own: no callback may outlive its mission.
+asan: deps
+	cmake -S . -B $(BUILD_DIR)-asan -DCMAKE_BUILD_TYPE=Debug -DSKYWEAVE_WERROR=$(WERROR) -DSKYWEAVE_WITH_NS3=OFF \
+	  -DSKYWEAVE_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="-fsanitize=address -fno-omit-frame-pointer"
+	cmake --build $(BUILD_DIR)-asan -j$(JOBS) --target skyweave_agent_tests
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 $(BUILD_DIR)-asan/src/agent/skyweave_agent_tests
+
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR)-user
+	rm -rf $(BUILD_DIR) $(BUILD_DIR)-user $(BUILD_DIR)-asan
