@@ -9,6 +9,7 @@
 #include "skyweave/mavlink/codec.hpp"
 #include "skyweave/mavlink/enums.hpp"
 #include "skyweave/mavlink/messages.hpp"
+#include "skyweave/mission/mission_wire.hpp"
 
 namespace skyweave::agent {
 
@@ -43,43 +44,6 @@ const char* op_name(Op op) {
     case Op::None: break;
   }
   return "none";
-}
-
-MissionItem from_wire(const mavlink::MissionItemInt& m) {
-  MissionItem it;
-  it.seq = m.seq;
-  it.frame = m.frame;
-  it.command = m.command;
-  it.current = m.current;
-  it.autocontinue = m.autocontinue;
-  it.param1 = m.param1;
-  it.param2 = m.param2;
-  it.param3 = m.param3;
-  it.param4 = m.param4;
-  it.x = m.x;
-  it.y = m.y;
-  it.z = m.z;
-  it.mission_type = m.mission_type;
-  return it;
-}
-
-// Legacy float MISSION_ITEM (from autopilots that ignore REQUEST_INT): x/y in degrees or metres.
-MissionItem from_wire(const mavlink::MissionItem& m) {
-  MissionItem it;
-  it.seq = m.seq;
-  it.frame = m.frame;
-  it.command = m.command;
-  it.current = m.current;
-  it.autocontinue = m.autocontinue;
-  it.param1 = m.param1;
-  it.param2 = m.param2;
-  it.param3 = m.param3;
-  it.param4 = m.param4;
-  if (!it.set_param5(m.x)) it.x = 0;
-  if (!it.set_param6(m.y)) it.y = 0;
-  it.z = m.z;
-  it.mission_type = m.mission_type;
-  return it;
 }
 
 }  // namespace
@@ -155,18 +119,8 @@ struct MissionClient::Impl {
   void send_item(uint16_t seq) {
     const MissionItem& it = items[seq];
     auto m = addressed<mavlink::MissionItemInt>();
+    mission::fill_wire(it, m);
     m.seq = seq;
-    m.frame = it.frame;
-    m.command = it.command;
-    m.current = it.current;
-    m.autocontinue = it.autocontinue;
-    m.param1 = it.param1;
-    m.param2 = it.param2;
-    m.param3 = it.param3;
-    m.param4 = it.param4;
-    m.x = it.x;
-    m.y = it.y;
-    m.z = it.z;
     send(m);
   }
 
@@ -375,12 +329,12 @@ void MissionClient::on_frame(const mavlink::Frame& f) {
     }
     case mavlink::MissionItemInt::kId: {
       const auto i = mavlink::decode<mavlink::MissionItemInt>(f);
-      if (m.addressed_to_us(i->target_system, i->target_component)) m.on_item(from_wire(*i), now);
+      if (m.addressed_to_us(i->target_system, i->target_component)) m.on_item(mission::from_wire(*i), now);
       break;
     }
     case mavlink::MissionItem::kId: {
       const auto i = mavlink::decode<mavlink::MissionItem>(f);
-      if (m.addressed_to_us(i->target_system, i->target_component)) m.on_item(from_wire(*i), now);
+      if (m.addressed_to_us(i->target_system, i->target_component)) m.on_item(mission::from_wire(*i), now);
       break;
     }
     case mavlink::MissionCurrent::kId:

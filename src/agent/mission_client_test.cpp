@@ -1,4 +1,5 @@
 // MissionClient against a scripted autopilot: only MAVLink frames cross the transport.
+#include "skyweave/mission/mission_wire.hpp"
 #include "skyweave/agent/mission_client.hpp"
 
 #include <gtest/gtest.h>
@@ -85,24 +86,6 @@ mavlink::MissionAck ack(MavMissionResult result, MavMissionType mission_type = M
   return a;
 }
 
-MissionItem as_item(const mavlink::MissionItemInt& m) {
-  MissionItem it;
-  it.seq = m.seq;
-  it.frame = m.frame;
-  it.command = m.command;
-  it.current = m.current;
-  it.autocontinue = m.autocontinue;
-  it.param1 = m.param1;
-  it.param2 = m.param2;
-  it.param3 = m.param3;
-  it.param4 = m.param4;
-  it.x = m.x;
-  it.y = m.y;
-  it.z = m.z;
-  it.mission_type = m.mission_type;
-  return it;
-}
-
 TEST(MissionClient, UploadAnswersEachRequestWithItemInt) {
   Rig rig;
   const auto plan = square_plan();
@@ -126,7 +109,7 @@ TEST(MissionClient, UploadAnswersEachRequestWithItemInt) {
     EXPECT_TRUE(of_type<mavlink::MissionItem>(sent).empty());
     EXPECT_EQ(items[0].target_system, 1);
     EXPECT_EQ(items[0].target_component, 1);
-    EXPECT_EQ(as_item(items[0]), plan.items[seq]);
+    EXPECT_EQ(mission::from_wire(items[0]), plan.items[seq]);
   }
   EXPECT_TRUE(rig.results.empty());
   rig.deliver(ack(MavMissionResult::Accepted));
@@ -160,7 +143,7 @@ TEST(MissionClient, LostRequestIsReRequestedByTheVehicle) {
   rig.deliver(request(2));
   items = of_type<mavlink::MissionItemInt>(rig.wire.drain());
   ASSERT_EQ(items.size(), 1u);
-  EXPECT_EQ(as_item(items[0]), plan.items[2]);
+  EXPECT_EQ(mission::from_wire(items[0]), plan.items[2]);
   for (uint16_t seq = 3; seq < 5; ++seq) rig.deliver(request(seq));
   rig.deliver(ack(MavMissionResult::Accepted));
   ASSERT_EQ(rig.results.size(), 1u);
@@ -178,7 +161,7 @@ TEST(MissionClient, WrongSeqIsAnsweredWithTheItemAskedFor) {
     const auto items = of_type<mavlink::MissionItemInt>(rig.wire.drain());
     ASSERT_EQ(items.size(), 1u);
     EXPECT_EQ(items[0].seq, seq);
-    EXPECT_EQ(as_item(items[0]), plan.items[seq]);
+    EXPECT_EQ(mission::from_wire(items[0]), plan.items[seq]);
   }
   rig.deliver(ack(MavMissionResult::Accepted));
   ASSERT_EQ(rig.results.size(), 1u);

@@ -10,6 +10,8 @@
 
 namespace skyweave::mavlink {
 
+struct MessageInfo;  // codec.hpp
+
 class Parser {
  public:
   struct Stats {
@@ -39,10 +41,23 @@ class Parser {
   void reset();
 
  private:
+  enum class Decision { NeedMore, Reject, Frame };
   // Consumes input until a frame is ready (frame_ready_) or all input is used; returns the bytes consumed.
   size_t consume(std::span<const uint8_t> in);
-  // Decides on the buffered candidate; returns false if more bytes are needed.
-  bool step();
+  // Skips input to the next magic byte and starts a candidate there; false when the input ran out first.
+  bool start_candidate(std::span<const uint8_t> in, size_t& used);
+  // Buffers the bytes the next decision needs (header, then whole frame); false when the input ran out first.
+  bool gather(std::span<const uint8_t> in, size_t& used);
+  // The buffered candidate's header (needed_ == 0) or whole frame (checksum) judged.
+  Decision decide();
+  Decision check_header(const MessageInfo* info);
+  Decision check_checksum(const MessageInfo& info);
+  // Fills frame_ from the verified candidate.
+  void deliver();
+  bool is_v2() const { return frame_.raw[0] == kMagicV2; }
+  size_t header_len() const;
+  uint32_t candidate_msgid() const;
+  bool candidate_signed() const;
   // Drops the buffered magic byte and moves the buffer to the next magic byte, if any.
   void resync();
   void release_frame();
