@@ -29,12 +29,15 @@ CsvFile::~CsvFile() {
   if (f_) std::fclose(f_);
 }
 
-Recorder::Recorder(const std::string& out_dir)
+Recorder::Recorder(const std::string& out_dir, bool via_column)
     : events_(out_dir + "/events.csv", "time_s,mav,event,detail"),
       telemetry_(out_dir + "/telemetry.csv",
                  "time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed"),
       packets_(out_dir + "/packets.csv",
-               "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops,loss,lost_at") {}
+               via_column
+                   ? "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops,loss,lost_at,via"
+                   : "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops,loss,lost_at"),
+      via_column_(via_column) {}
 
 void Recorder::event(SimTime t, MavId mav, const std::string& kind, const std::string& detail) {
   std::fprintf(events_.get(), "%.4f,%u,%s,%s\n", t.seconds(), static_cast<unsigned>(mav), csv_field(kind).c_str(),
@@ -56,7 +59,7 @@ void put_optional_double(std::FILE* f, double v, const char* fmt) {
 }
 }  // namespace
 
-void Recorder::packet(const net::PacketRecord& r) {
+void Recorder::packet(const net::PacketRecord& r, bool bridged) {
   std::FILE* f = packets_.get();
   std::fprintf(f, "%" PRIu64 ",%u,%u,%zu,%.6f,", r.packet_id, static_cast<unsigned>(r.src), static_cast<unsigned>(r.dst),
                r.size_bytes, r.tx_time.seconds());
@@ -71,6 +74,7 @@ void Recorder::packet(const net::PacketRecord& r) {
   if (r.hops >= 0) std::fprintf(f, "%d", r.hops);
   std::fprintf(f, ",%s,", net::to_string(r.loss));
   if (r.lost_at != 0) std::fprintf(f, "%u", static_cast<unsigned>(r.lost_at));
+  if (via_column_) std::fputs(bridged ? ",bridge" : ",sim", f);
   std::fputc('\n', f);
   ++packet_rows_;
   if (r.delivered()) {

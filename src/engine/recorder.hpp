@@ -40,11 +40,14 @@ class CsvFile {
 
 class Recorder {
  public:
-  explicit Recorder(const std::string& out_dir);
+  /// `via_column`: packets.csv gets a last column `via` (sim | bridge), for runs with bridged MAVs only, so the
+  /// files of every other run keep their columns.
+  explicit Recorder(const std::string& out_dir, bool via_column = false);
 
   void event(SimTime t, MavId mav, const std::string& kind, const std::string& detail);
   void telemetry(SimTime t, const TelemetryRow& row);
-  void packet(const net::PacketRecord& r);
+  /// `bridged`: the packet travelled over a MAV's real UDP bridge, not the network model.
+  void packet(const net::PacketRecord& r, bool bridged = false);
   /// Called once per tick; flushes files once per simulated second.
   void maybe_flush(SimTime t);
   void flush_all();
@@ -63,6 +66,7 @@ class Recorder {
   CsvFile telemetry_;
   CsvFile packets_;
   SimTime last_flush_;
+  bool via_column_;
   std::map<MavId, MavSummary> mavs_;
   uint64_t packet_rows_ = 0;
   uint64_t delivered_rows_ = 0;

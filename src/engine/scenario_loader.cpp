@@ -7,6 +7,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "skyweave/engine/scenario.hpp"
 
@@ -155,12 +156,48 @@ std::vector<std::pair<std::string, double>> load_defaults(const Reader& r, const
   }
 }
 
+/// "HOST:PORT" (the last ':' splits, so the host may be a bare IPv6 address in brackets); `field` names it.
+std::pair<std::string, uint16_t> host_port(const Reader& r, const YAML::Node& n, const std::string& field,
+                                           const std::string& text, const std::string& example) {
+  const size_t colon = text.rfind(':');
+  std::string host = colon == std::string::npos ? "" : text.substr(0, colon);
+  const std::string port = colon == std::string::npos ? "" : text.substr(colon + 1);
+  if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+  char* end = nullptr;
+  const long p = port.empty() ? -1 : std::strtol(port.c_str(), &end, 10);
+  if (host.empty() || p < 1 || p > 65535 || *end != '\0')
+    r.fail(n, field, "'" + text + "' is not " + example);
+  return {host, static_cast<uint16_t>(p)};
+}
+
+/// `net: simulated` (the default) or `net: {bridge: udp:BIND_ADDR:PORT, peer: ADDR:PORT}`.
+std::optional<NetBridgeConfig> parse_vehicle_net(const Reader& r, const YAML::Node& n, const std::string& field) {
+  if (n.IsScalar()) {
+    if (n.Scalar() == "simulated") return std::nullopt;
+    r.fail(n, field, "expected 'simulated' or {bridge: udp:BIND_ADDR:PORT, peer: ADDR:PORT}");
+  }
+  r.require_map(n, field);
+  r.check_keys(n, field, {"bridge", "peer"});
+  if (!n["bridge"] || !n["peer"]) r.fail(n, field, "a bridge needs both 'bridge: udp:BIND_ADDR:PORT' and 'peer: ADDR:PORT'");
+  NetBridgeConfig b;
+  b.where = r.where(n) + ": field '" + field + "'";
+  const std::string bind = r.scalar(n["bridge"], field + ".bridge");
+  if (bind.rfind("udp:", 0) != 0) r.fail(n["bridge"], field + ".bridge", "'" + bind + "' is not udp:BIND_ADDR:PORT");
+  std::tie(b.bind_host, b.bind_port) =
+      host_port(r, n["bridge"], field + ".bridge", bind.substr(4), "udp:BIND_ADDR:PORT (e.g. udp:0.0.0.0:14601)");
+  std::string peer = r.scalar(n["peer"], field + ".peer");
+  if (peer.rfind("udp:", 0) == 0) peer = peer.substr(4);
+  std::tie(b.peer_host, b.peer_port) =
+      host_port(r, n["peer"], field + ".peer", peer, "ADDR:PORT (e.g. 192.168.1.12:14601)");
+  return b;
+}
+
 std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, size_t index, MavId next_id,
                                          const std::string& base_dir) {
   const std::string ctx = "vehicles." + std::to_string(index);
   r.require_map(v, ctx);
   r.check_keys(v, ctx, {"id", "count", "north_m", "east_m", "yaw_deg", "spacing_north_m", "spacing_east_m", "columns",
-                        "mission", "params", "start_s", "autopilot", "defaults"});
+                        "mission", "params", "start_s", "autopilot", "defaults", "net"});
   const long long count = v["count"] ? r.integer(v["count"], ctx + ".count", 1, 65000) : 1;
   const long long first_id = v["id"] ? r.integer(v["id"], ctx + ".id", 1, 65534) : next_id;
   VehicleConfig base;
@@ -179,6 +216,8 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
   const double sn = v["spacing_north_m"] ? r.number(v["spacing_north_m"], ctx + ".spacing_north_m") : (count > 1 ? 9.0 : 0.0);
   const double se = v["spacing_east_m"] ? r.number(v["spacing_east_m"], ctx + ".spacing_east_m") : 0.0;
   const long long columns = v["columns"] ? r.integer(v["columns"], ctx + ".columns", 1, 65000) : count;
+  if (v["net"]) base.bridge = parse_vehicle_net(r, v["net"], ctx + ".net");
+  if (base.bridge && count > 1) r.fail(v["net"], ctx + ".net", "a bridge belongs to one vehicle; give it its own entry (no count:)");
   if (first_id + count - 1 > 65534) r.fail(v, ctx + ".count", "ids would exceed 65534");
 
   std::vector<VehicleConfig> out;
@@ -281,6 +320,43 @@ void parse_vehicles(const YAML::Node& root, const Reader& r, const std::string& 
   std::sort(sc.vehicles.begin(), sc.vehicles.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
 }
 
+/// `follow: {pairs: [[FOLLOWER, LEADER], ...], steady: {mav, from_event, to_event, settle_s}, gap_m}`.
+void parse_follow(const YAML::Node& root, const Reader& r, ScenarioConfig& sc) {
+  if (!root["follow"]) return;
+  const auto& f = root["follow"];
+  r.require_map(f, "follow");
+  r.check_keys(f, "follow", {"pairs", "steady", "gap_m"});
+  std::set<MavId> ids;
+  for (const auto& v : sc.vehicles) ids.insert(v.id);
+  auto vehicle_id = [&](const YAML::Node& n, const std::string& field) {
+    const auto id = static_cast<MavId>(r.integer(n, field, 1, 65534));
+    if (!ids.count(id)) r.fail(n, field, "no vehicle has id " + std::to_string(id));
+    return id;
+  };
+  FollowMetricsConfig c;
+  const auto& pairs = f["pairs"];
+  if (!pairs || !pairs.IsSequence() || pairs.size() == 0)
+    r.fail(pairs ? pairs : f, "follow.pairs", "expected a list of [FOLLOWER, LEADER] vehicle ids, e.g. [[2, 1], [3, 2]]");
+  size_t i = 0;
+  for (const auto& p : pairs) {
+    const std::string field = "follow.pairs." + std::to_string(i++);
+    if (!p.IsSequence() || p.size() != 2) r.fail(p, field, "expected [FOLLOWER, LEADER]");
+    c.pairs.push_back({vehicle_id(p[0], field + ".0"), vehicle_id(p[1], field + ".1")});
+    if (c.pairs.back().follower == c.pairs.back().leader) r.fail(p, field, "a vehicle cannot follow itself");
+  }
+  const auto& st = f["steady"];
+  if (!st) r.fail(f, "follow.steady", "missing: {mav: ID, from_event: route_start, to_event: route_end, settle_s: S}");
+  r.require_map(st, "follow.steady");
+  r.check_keys(st, "follow.steady", {"mav", "from_event", "to_event", "settle_s"});
+  if (!st["mav"]) r.fail(st, "follow.steady.mav", "missing: the vehicle whose events bound steady flight");
+  c.steady_mav = vehicle_id(st["mav"], "follow.steady.mav");
+  if (st["from_event"]) c.from_event = r.scalar(st["from_event"], "follow.steady.from_event");
+  if (st["to_event"]) c.to_event = r.scalar(st["to_event"], "follow.steady.to_event");
+  if (st["settle_s"]) c.settle_s = r.number_in(st["settle_s"], "follow.steady.settle_s", 0, 1e6);
+  if (f["gap_m"]) c.gap_m = r.number_in(f["gap_m"], "follow.gap_m", 0, 1e6);
+  sc.follow = std::move(c);
+}
+
 /// `missions: [lib.so, ...]`: mission plug-in libraries, relative to the scenario's folder.
 void parse_mission_libraries(const YAML::Node& root, const Reader& r, const std::string& base_dir, ScenarioConfig& sc) {
   if (!root["missions"]) return;
@@ -303,7 +379,8 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   sc.base_dir = base_dir;
   if (!root.IsMap()) throw ConfigError(r.file() + ": the scenario must be a YAML mapping (name:, vehicles:, ...)");
   r.check_keys(root, "", {"name", "description", "seed", "duration_s", "stop_when_done", "home", "loop_rate_hz",
-                          "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults", "signing_key", "missions"});
+                          "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults", "signing_key", "missions",
+                          "follow"});
   parse_identity(root, r, sc);
   parse_run_length(root, r, sc);
   parse_home(root, r, sc);
@@ -312,6 +389,7 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   parse_mission_libraries(root, r, base_dir, sc);
   const auto common = parse_common_autopilot(root, r, base_dir);
   parse_vehicles(root, r, base_dir, common, sc);
+  parse_follow(root, r, sc);
   return sc;
 }
 

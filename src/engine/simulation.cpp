@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent_host.hpp"
+#include "follow_metrics.hpp"
 #include "recorder.hpp"
 #include "worker_pool.hpp"
 #include "skyweave/agent/agent.hpp"
@@ -20,6 +21,12 @@ namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
 // below this many MAVs a tick's autopilot work is too small to pay for waking threads
 constexpr size_t kParallelMinMavs = 16;
+
+bool any_bridge(const ScenarioConfig& sc) {
+  for (const auto& v : sc.vehicles)
+    if (v.bridge) return true;
+  return false;
+}
 }
 
 /// Airborne time of one vehicle, from the truth's airborne flag sampled once per tick (summary.json).
@@ -82,7 +89,7 @@ struct Simulation::Core {
   Core(const ScenarioConfig& sc, const std::string& out_dir)
       : streams(sc.seed),
         frame(sc.home),
-        recorder(out_dir),
+        recorder(out_dir, any_bridge(sc)),
         telemetry_period(Duration::from_hz(sc.telemetry_rate_hz)),
         next_telemetry(SimTime() + telemetry_period) {}
   RngStreams streams;
@@ -107,7 +114,48 @@ struct Simulation::Core {
   Duration telemetry_period;
   SimTime next_telemetry;
   std::string network_name;
+  std::unique_ptr<FollowMetrics> follow;
+  // progressive emulation: bridge ports by MAV, and bridged packets awaiting their arrival at an in-scenario
+  // bridged MAV, by (packet id, receiver), recorded once they arrive (or as lost when the run ends)
+  std::map<MavId, PacketPort*> bridges;
+  std::map<std::pair<uint64_t, MavId>, net::PacketRecord> bridged_pending;
+
+  bool bridged(MavId id) const { return bridges.count(id) != 0; }
+  double distance_m(MavId a, MavId b) const;
+  void submit_to_model(Outgoing& o);
+  void send_over_bridge(PacketPort& port, const Outgoing& o);
 };
+
+double Simulation::Core::distance_m(MavId a, MavId b) const {
+  const auto ia = by_id.find(a), ib = by_id.find(b);
+  if (ia == by_id.end() || ib == by_id.end()) return NAN;
+  return (ia->second->position_scenario_ned() - ib->second->position_scenario_ned()).norm();
+}
+
+void Simulation::Core::submit_to_model(Outgoing& o) {
+  net::Packet p;
+  p.id = o.id;
+  p.src = o.src;
+  p.dst = o.dst;
+  p.payload = std::move(o.payload);
+  p.tx_time = o.tx_time;
+  network->submit(p);
+}
+
+void Simulation::Core::send_over_bridge(PacketPort& port, const Outgoing& o) {
+  port.send(o.id, o.src, o.dst, *o.payload, o.tx_time);
+  for (const auto& [id, mav] : by_id) {
+    if (id == o.src || !bridged(id) || (o.dst != kBroadcastId && o.dst != id)) continue;
+    net::PacketRecord r;
+    r.packet_id = o.id;
+    r.src = o.src;
+    r.dst = id;
+    r.size_bytes = o.payload->size();
+    r.tx_time = o.tx_time;
+    r.distance_m = distance_m(o.src, id);
+    bridged_pending[{o.id, id}] = r;
+  }
+}
 
 namespace {
 
@@ -148,6 +196,7 @@ Simulation::Simulation(const ScenarioConfig& scenario, const agent::MissionRegis
   // network model first: its settings errors should surface before anything flies
   core_->network = make_network_model(scenario_, networks, core_->streams, options_.out_dir);
   core_->network_name = core_->network->name();
+  if (scenario_.follow) core_->follow = std::make_unique<FollowMetrics>(*scenario_.follow);
   for (const VehicleConfig& v : scenario_.vehicles) add_vehicle(v, missions);
   if (options_.threads > 1 && core_->mavs.size() >= kParallelMinMavs) pool_ = std::make_unique<WorkerPool>(options_.threads);
   add_nodes_and_schedule_starts();
@@ -233,6 +282,46 @@ autopilot::Copter& Simulation::copter(MavId id) {
   return it->second->copter();
 }
 
+void Simulation::attach_bridge(MavId mav, PacketPort* port) {
+  auto it = core_->by_id.find(mav);
+  SKYWEAVE_ASSERT(it != core_->by_id.end() && it->second->config().bridge && port != nullptr,
+                  "attach_bridge: the vehicle has no net: bridge in the scenario");
+  core_->bridges[mav] = port;
+}
+
+bool Simulation::inject(MavId mav, uint64_t packet_id, MavId src, MavId dst, std::vector<uint8_t> payload,
+                        SimTime tx_time) {
+  Core& c = *core_;
+  if (dst != mav && dst != kBroadcastId) return false;
+  auto it = c.by_id.find(mav);
+  SKYWEAVE_ASSERT(it != c.by_id.end(), "inject: unknown vehicle");
+  net::PacketRecord r;
+  const auto pending = c.bridged_pending.find({packet_id, mav});
+  if (pending != c.bridged_pending.end() && pending->second.src == src) {
+    r = pending->second;  // sent by a bridged MAV of this run: keeps its send-time distance
+    c.bridged_pending.erase(pending);
+  } else {
+    r.packet_id = packet_id;  // from outside the run: the sender's id and clock, as its header says
+    r.src = src;
+    r.dst = mav;
+    r.size_bytes = payload.size();
+    r.tx_time = tx_time;
+    r.distance_m = c.distance_m(src, mav);
+  }
+  r.rx_time = now_;
+  c.recorder.packet(r, true);
+  ++c.packets_delivered;
+  net::Delivery d;
+  d.packet_id = packet_id;
+  d.src = src;
+  d.dst = mav;
+  d.payload = std::make_shared<const std::vector<uint8_t>>(std::move(payload));
+  d.tx_time = tx_time;
+  d.rx_time = now_;
+  it->second->host().deliver(d);
+  return true;
+}
+
 bool Simulation::finished_condition() const {
   if (stop_requested_) return true;
   if (scenario_.duration && now_ - SimTime() >= *scenario_.duration) return true;
@@ -267,6 +356,7 @@ void Simulation::deliver_phase(SimTime t) {
   for (const net::Delivery& d : c.deliveries) {
     auto it = c.by_id.find(d.dst);
     if (it == c.by_id.end()) continue;
+    if (c.bridged(d.src) && c.bridged(d.dst)) continue;  // a broadcast's copy: that link is the real bridge
     MavObject* mav = it->second;
     c.events.schedule(std::max(d.rx_time, now_), [mav, d] { mav->host().deliver(d); });
   }
@@ -319,14 +409,15 @@ void Simulation::network_phase() {
     c.network->update_node(m->config().id, s);
   }
   for (auto& o : c.outgoing) {
-    net::Packet p;
-    p.id = o.id;
-    p.src = o.src;
-    p.dst = o.dst;
-    p.payload = std::move(o.payload);
-    p.tx_time = o.tx_time;
-    c.network->submit(p);
     ++c.packets_sent;
+    const auto port = c.bridges.find(o.src);
+    if (port == c.bridges.end()) {
+      c.submit_to_model(o);
+      continue;
+    }
+    const bool to_simulated = c.by_id.count(o.dst) != 0 && !c.bridged(o.dst);
+    if (o.dst == kBroadcastId || !to_simulated) c.send_over_bridge(*port->second, o);
+    if (o.dst == kBroadcastId || to_simulated) c.submit_to_model(o);
   }
   c.outgoing.clear();
 }
@@ -341,6 +432,7 @@ void Simulation::record_phase(SimTime t) {
 void Simulation::record_packets() {
   Core& c = *core_;
   for (const auto& r : c.records) {
+    if (c.bridged(r.src) && c.bridged(r.dst)) continue;  // not delivered by the model (see deliver_phase)
     c.recorder.packet(r);
     if (r.delivered()) ++c.packets_delivered;
   }
@@ -360,6 +452,7 @@ void Simulation::record_telemetry(SimTime t) {
   Core& c = *core_;
   if (t < c.next_telemetry) return;
   for (const auto& m : c.mavs) c.recorder.telemetry(t, telemetry_row(*m));
+  if (c.follow) c.follow->sample(t.seconds(), [&c](MavId id) { return c.by_id.at(id)->position_scenario_ned(); });
   c.next_telemetry = c.next_telemetry + c.telemetry_period;
 }
 
@@ -401,6 +494,11 @@ void Simulation::finish(double wall_seconds) {
   c.records.clear();
   c.network->finish(now_, c.records);
   record_packets();
+  for (auto& [key, r] : c.bridged_pending) {
+    r.loss = net::LossReason::Unknown;  // sent over UDP and never seen arriving: lost, or still on its way
+    c.recorder.packet(r, true);
+  }
+  c.bridged_pending.clear();
   for (auto& m : c.mavs) {
     m->flight.close(now_);
     if (m->tlog) m->tlog->flush();
@@ -461,6 +559,7 @@ void Simulation::write_summary(double wall_seconds) {
     if (m->host().has_mission() && !m->host().finished()) all_done = false;
   }
   j["all_missions_finished"] = all_done;
+  if (c.follow) j["follow"] = c.follow->summary(c.recorder.mav_summaries()[scenario_.follow->steady_mav].event_times_s);
   write_json(options_.out_dir + "/summary.json", j);
 }
 

@@ -14,6 +14,17 @@
 
 namespace skyweave::engine {
 
+/// A vehicle's NCU on a real UDP socket instead of the network model (`net: {bridge: udp:ADDR:PORT, peer:
+/// ADDR:PORT}`, progressive emulation; docs/scenario-format.md). Packets travel in the NCU framing of
+/// docs/ncu-protocol.md.
+struct NetBridgeConfig {
+  std::string bind_host;  // the local socket
+  uint16_t bind_port = 0;
+  std::string peer_host;  // where this MAV's bridged packets go
+  uint16_t peer_port = 0;
+  std::string where;      // "file:line: field 'vehicles.N.net'"
+};
+
 struct VehicleConfig {
   MavId id = 0;
   double north_m = 0.0;  // start offset from the scenario home
@@ -25,6 +36,23 @@ struct VehicleConfig {
   std::vector<std::pair<std::string, double>> autopilot_params;  // ArduPilot NAME -> value
   std::string where;     // "file:line" of the vehicle entry
   std::string mission_where;  // "file:line: field 'vehicles.N.mission'", for errors about the mission name
+  std::optional<NetBridgeConfig> bridge;  // none = `net: simulated`
+};
+
+/// `follow:`: how well followers keep their distance, reported in summary.json ("follow"). Distances are 3-D,
+/// between the vehicles' true positions at the telemetry rate, inside the steady-flight window: from `settle_s`
+/// after MAV `steady_mav` logs `from_event` until it logs `to_event` (both first occurrences).
+struct FollowMetricsConfig {
+  struct Pair {
+    MavId follower = 0;
+    MavId leader = 0;
+  };
+  std::vector<Pair> pairs;
+  MavId steady_mav = 0;
+  std::string from_event = "route_start";
+  std::string to_event = "route_end";
+  double settle_s = 0.0;
+  std::optional<double> gap_m;  // when set, also the distances' error from it
 };
 
 /// A mission plug-in library named by the scenario's `missions:` list (include/skyweave/agent/plugin.hpp).
@@ -51,6 +79,7 @@ struct ScenarioConfig {
   /// MAVLink 2 signing secret for every vehicle (`signing_key: <64 hex digits>`): ground-station links then accept
   /// only frames signed with it. None = no signing.
   std::optional<std::array<uint8_t, 32>> signing_key;
+  std::optional<FollowMetricsConfig> follow;  // summary.json "follow" (none without a `follow:` section)
 };
 
 /// `--set key=value` overrides, applied to the YAML tree before validation ("network.range_m=80",

@@ -65,8 +65,17 @@ class LiveLink {
   virtual void exchange(SimTime now) = 0;
 };
 
+/// Where a bridged MAV's packets leave the simulation (progressive emulation, scenario `net: {bridge: ...}`; the
+/// UDP socket behind it lives in src/io). Called in phase 4 with the packet's id and tx time; must not block.
+class PacketPort {
+ public:
+  virtual ~PacketPort() = default;
+  virtual void send(uint64_t packet_id, MavId src, MavId dst, std::span<const uint8_t> payload, SimTime tx_time) = 0;
+};
+
 class MavObject;
 class Recorder;
+class FollowMetrics;
 class WorkerPool;
 
 /// The scenario's network model with its settings checked (ConfigError naming the field otherwise); `out_dir`
@@ -108,6 +117,17 @@ class Simulation {
   std::vector<MavId> vehicle_ids() const;
   autopilot::Copter& copter(MavId id);
   void add_live_link(LiveLink* link) { live_links_.push_back(link); }
+
+  /// Progressive emulation: the links between bridged MAVs are real. A bridged MAV's packet to another bridged
+  /// MAV or to an id outside the scenario goes to its `port` instead of the network model; its broadcasts go to
+  /// both (the model then delivers them to the simulated MAVs only); its packets to simulated MAVs, and theirs to
+  /// it, stay in the model. Only for a vehicle whose scenario entry has `net: {bridge: ...}` (asserted); `port`
+  /// must outlive the run.
+  void attach_bridge(MavId mav, PacketPort* port);
+  /// A packet that arrived on `mav`'s bridge (called from a LiveLink's exchange): delivered to its agent at once
+  /// (rx time = now()) when addressed to it or broadcast, and recorded in packets.csv with `via` = bridge.
+  /// Returns false (and records nothing) when `dst` is neither.
+  bool inject(MavId mav, uint64_t packet_id, MavId src, MavId dst, std::vector<uint8_t> payload, SimTime tx_time);
 
  private:
   // construction

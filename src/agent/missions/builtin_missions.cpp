@@ -1,6 +1,7 @@
 #include "skyweave/agent/builtin_missions.hpp"
 
 #include "fly_mission.hpp"
+#include "leader_follower.hpp"
 #include "link_probe.hpp"
 #include "relay_circle.hpp"
 #include "takeoff_loiter_land.hpp"
@@ -12,6 +13,7 @@ void register_builtin_missions(MissionRegistry& registry) {
   register_link_probe(registry);
   register_relay_circle(registry);
   register_fly_mission(registry);
+  register_leader_follower(registry);
 }
 
 }  // namespace skyweave::agent
