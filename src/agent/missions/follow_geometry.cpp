@@ -86,28 +86,88 @@ FollowPoint follow_point(const Vec3& leader_ned_m, const Vec3& leader_velocity_n
   return {horizontal(leader_ned_m) - gap_m * heading, heading};
 }
 
+namespace {
+// Path mode keeps a trail point only once the leader moved this far (a hovering leader's jitter adds none) and
+// forgets the trail beyond this many gaps behind the leader
+constexpr double kTrailStep_m = 0.5;
+constexpr double kTrailKeepGaps = 3.0;
+}  // namespace
+
 bool LeaderTrack::add(const Vec3& leader_ned_m, const Vec3& leader_velocity_ned_m_s, uint32_t seq, double fix_time_s,
                       const Vec3& follower_ned_m) {
   if (last_ && seq <= last_->seq) return false;  // reordered or repeated
+  const Vec3 leader = horizontal(leader_ned_m);
+  const Vec3 leader_v = horizontal(leader_velocity_ned_m_s);
   std::optional<Vec3> heading;
   if (last_) heading = last_->point.heading;
-  const FollowPoint p = follow_point(leader_ned_m, leader_velocity_ned_m_s, gap_m_, heading, follower_ned_m);
-  const Vec3 leader_v = horizontal(leader_velocity_ned_m_s);
-  Vec3 point_v = leader_v;
-  // the point's own velocity from the last two fixes: on a turn it sweeps round faster than the leader flies
-  if (last_ && fix_time_s - last_->time_s > 1e-3 && fix_time_s - last_->time_s < 2.0)
-    point_v = (p.position_ned_m - last_->point.position_ned_m) / (fix_time_s - last_->time_s);
-  if (point_v.norm() > max_speed_m_s_) point_v *= max_speed_m_s_ / point_v.norm();
-  point_velocity_ = point_v;
-  last_ = Fix{fix_time_s, seq, p, leader_v};
+  const FollowPoint p = follow_point(leader, leader_v, gap_m_, heading, follower_ned_m);
+  if (mode_ == Mode::Heading) {
+    Vec3 point_v = leader_v;
+    // the point's own velocity from the last two fixes: on a turn it sweeps round faster than the leader flies
+    if (last_ && fix_time_s - last_->time_s > 1e-3 && fix_time_s - last_->time_s < 2.0)
+      point_v = (p.position_ned_m - last_->point.position_ned_m) / (fix_time_s - last_->time_s);
+    if (point_v.norm() > max_speed_m_s_) point_v *= max_speed_m_s_ / point_v.norm();
+    point_velocity_ = point_v;
+  } else {
+    if (trail_.empty()) {
+      const Vec3 towards = leader - horizontal(follower_ned_m);
+      if (towards.norm() > 1e-6) first_bearing_ = towards.normalized();
+    }
+    if (trail_.empty() || (leader - trail_.back()).norm() >= kTrailStep_m) trail_.push_back(leader);
+    // keep kTrailKeepGaps gaps of trail behind the newest point
+    double behind_m = 0.0;
+    for (size_t i = trail_.size() - 1; i > 0; --i) {
+      behind_m += (trail_[i] - trail_[i - 1]).norm();
+      if (behind_m > kTrailKeepGaps * gap_m_) {
+        trail_.erase(trail_.begin(), trail_.begin() + static_cast<std::ptrdiff_t>(i - 1));
+        break;
+      }
+    }
+  }
+  last_ = Fix{fix_time_s, seq, leader, leader_v, p};
   return true;
+}
+
+Vec3 LeaderTrack::predicted_leader(double now_s) const {
+  return last_->leader_position + last_->leader_velocity * std::max(0.0, now_s - last_->time_s);
+}
+
+FollowPoint LeaderTrack::along_path(double now_s) const {
+  // walk back from where the leader is now: to its last fix, then along the trail, until gap_m is used up
+  std::vector<Vec3> back{predicted_leader(now_s)};
+  for (size_t i = trail_.size(); i-- > 0;) back.push_back(trail_[i]);
+  double left_m = gap_m_;
+  for (size_t i = 0; i + 1 < back.size(); ++i) {
+    const Vec3 seg = back[i + 1] - back[i];
+    const double len = seg.norm();
+    if (len < 1e-9) continue;
+    if (len >= left_m) return {back[i] + seg * (left_m / len), Vec3(-seg / len)};
+    left_m -= len;
+  }
+  // the trail is shorter than the gap: continue it straight behind its oldest part (before the leader has moved:
+  // on the line from the leader to where the follower was)
+  Vec3 dir = first_bearing_.value_or(Vec3(1.0, 0.0, 0.0));
+  if (trail_.size() >= 2) {
+    dir = (trail_[1] - trail_[0]).normalized();
+  } else if ((back.front() - back.back()).norm() >= kTrailStep_m) {
+    dir = (back.front() - back.back()).normalized();
+  }
+  return {back.back() - dir * left_m, dir};
 }
 
 FollowPoint LeaderTrack::target(double now_s) const {
   if (!last_) return {};
+  if (mode_ == Mode::Path) return along_path(now_s);
   FollowPoint p = last_->point;
   p.position_ned_m += point_velocity_ * std::max(0.0, now_s - last_->time_s);
   return p;
+}
+
+Vec3 LeaderTrack::target_velocity_ned_m_s(double now_s) const {
+  if (!last_) return Vec3::Zero();
+  if (mode_ == Mode::Heading) return point_velocity_;
+  // along the path the point moves as fast as the leader, in the direction the path runs there
+  return along_path(now_s).heading * std::min(last_->leader_velocity.norm(), max_speed_m_s_);
 }
 
 Route::Route(const std::vector<Vec3>& corners, double turn_radius_m, double step_m) {
@@ -173,6 +233,21 @@ Vec3 Route::tangent(double s_m) const {
   const size_t i = segment(s_m);
   const Vec3 d = points_[i + 1] - points_[i];
   return d.norm() > 0 ? Vec3(d.normalized()) : Vec3::Zero();
+}
+
+Progress route_progress(double t_s, double length_m, double speed_m_s, double accel_m_s2) {
+  // top speed: the cruise speed, or what the route's half allows when it is too short to reach it
+  const double v = std::min(speed_m_s, std::sqrt(accel_m_s2 * length_m));
+  const double ramp_s = v / accel_m_s2;
+  const double ramp_m = 0.5 * v * ramp_s;
+  const double cruise_s = (length_m - 2.0 * ramp_m) / v;
+  const double total_s = 2.0 * ramp_s + cruise_s;
+  if (t_s <= 0.0) return {0.0, 0.0, false};
+  if (t_s >= total_s) return {length_m, 0.0, true};
+  if (t_s < ramp_s) return {0.5 * accel_m_s2 * t_s * t_s, accel_m_s2 * t_s, false};
+  if (t_s < ramp_s + cruise_s) return {ramp_m + v * (t_s - ramp_s), v, false};
+  const double left_s = total_s - t_s;
+  return {length_m - 0.5 * accel_m_s2 * left_s * left_s, accel_m_s2 * left_s, false};
 }
 
 std::optional<std::vector<Vec3>> parse_route(const std::string& text, std::string& why) {

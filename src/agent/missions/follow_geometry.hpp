@@ -51,32 +51,45 @@ FollowPoint follow_point(const Vec3& leader_ned_m, const Vec3& leader_velocity_n
                          const std::optional<Vec3>& last_heading, const Vec3& follower_ned_m,
                          double min_speed_m_s = 0.3);
 
-/// A sequence of leader beacons turned into a follow target: position and velocity of the follow point now,
-/// extrapolated from the last two beacons (so the follower's guided target moves with the point, also on a
-/// turn, where the point moves faster than the leader).
+/// A sequence of leader beacons turned into a follow target: where the follower should be now and how fast that
+/// point moves (the guided target's velocity feed-forward).
+///   Path (default): gap_m behind the leader along the path the leader flew, as its beacons traced it; on a
+///     straight leg that is gap_m behind along its heading, on a turn the follower turns where the leader turned,
+///     so every MAV of a chain flies the same path.
+///   Heading: gap_m behind along the leader's current velocity (follow_point). On a turn the point swings out and
+///     moves faster than the leader, and down a chain each follower swings out further.
 class LeaderTrack {
  public:
-  LeaderTrack(double gap_m, double max_speed_m_s) : gap_m_(gap_m), max_speed_m_s_(max_speed_m_s) {}
+  enum class Mode { Path, Heading };
+  LeaderTrack(double gap_m, double max_speed_m_s, Mode mode = Mode::Path)
+      : gap_m_(gap_m), max_speed_m_s_(max_speed_m_s), mode_(mode) {}
   /// A beacon whose position was measured at `fix_time_s` (the follower's clock). Older sequence numbers than
   /// the last one are ignored (returns false).
   bool add(const Vec3& leader_ned_m, const Vec3& leader_velocity_ned_m_s, uint32_t seq, double fix_time_s,
            const Vec3& follower_ned_m);
   bool has_fix() const { return last_.has_value(); }
   double last_fix_s() const { return last_ ? last_->time_s : 0.0; }
-  /// The follow point's position and velocity at `now_s`.
+  /// The follow point at `now_s` (position; `heading` = the direction it moves in).
   FollowPoint target(double now_s) const;
-  Vec3 target_velocity_ned_m_s() const { return point_velocity_; }
+  /// The follow point's velocity at `now_s`.
+  Vec3 target_velocity_ned_m_s(double now_s) const;
 
  private:
   struct Fix {
     double time_s;
     uint32_t seq;
-    FollowPoint point;
+    Vec3 leader_position;
     Vec3 leader_velocity;
+    FollowPoint point;  // Heading mode: the follow point at the fix
   };
+  Vec3 predicted_leader(double now_s) const;
+  FollowPoint along_path(double now_s) const;
   double gap_m_, max_speed_m_s_;
+  Mode mode_;
   std::optional<Fix> last_;
-  Vec3 point_velocity_ = Vec3::Zero();
+  Vec3 point_velocity_ = Vec3::Zero();  // Heading mode
+  std::vector<Vec3> trail_;              // Path mode: leader positions, oldest first, >= 0.5 m apart
+  std::optional<Vec3> first_bearing_;    // Path mode: towards the leader from the follower, before any trail
 };
 
 /// The leader's route: straight legs through `corners` (NED, z ignored) joined by arcs of `turn_radius_m`
@@ -94,6 +107,16 @@ class Route {
   std::vector<Vec3> points_;
   std::vector<double> cumulative_m_;
 };
+
+/// Distance flown and speed `t_s` after the start of a route of `length_m` flown at `speed_m_s`, accelerating and
+/// braking at `accel_m_s2` (a trapezoid; a triangle when the route is too short to reach the speed). Gentle starts
+/// and stops keep a chain of followers from overshooting (each one's error adds to the next one's).
+struct Progress {
+  double s_m = 0.0;
+  double speed_m_s = 0.0;
+  bool done = false;
+};
+Progress route_progress(double t_s, double length_m, double speed_m_s, double accel_m_s2);
 
 /// "N,E;N,E;..." (metres from the start) -> corners; ConfigError-free: returns the reason on bad text.
 std::optional<std::vector<Vec3>> parse_route(const std::string& text, std::string& why);

@@ -4,7 +4,10 @@
 // the swarm keeps formation. Every MAV broadcasts its own position (follow_geometry.hpp's Beacon) at rate_hz.
 //
 // A follower steers every tick with a guided position + velocity target (SET_POSITION_TARGET_GLOBAL_INT) to
-// the point gap_m behind its leader along the leader's velocity, extrapolated from the last beacons. It lands
+// the point gap_m behind its leader, extrapolated from the last beacons: along the path the leader flew (default;
+// on a straight leg that is along the leader's heading) or, with `follow: heading`, along the leader's current
+// velocity, which swings the chain out on every turn (follow_geometry.hpp). The route leader speeds up and slows
+// down gently, since a chain that only sees its predecessor amplifies every jolt down the line. It lands
 // when its leader's beacons say the leader is landing (so landing runs down the chain), and lands with a
 // failed outcome when its leader is not heard for lost_timeout_s.
 #include "leader_follower.hpp"
@@ -25,6 +28,8 @@ using follow::Beacon;
 constexpr double kMaxPointSpeed_m_s = 8.0;
 // the route leader's guided target runs this far ahead of its position on the route (as relay-circle does)
 constexpr double kRouteLead_s = 0.5;
+// the route leader speeds up and slows down this gently (ArduCopter's WPNAV_ACCEL default is 2.5 m/s^2)
+constexpr double kRouteAccel_m_s2 = 0.4;
 // steering period: guided targets are refreshed this often
 constexpr Duration kTick = Duration::ms(50);
 
@@ -34,6 +39,7 @@ struct Params {
   double gap_m;
   std::vector<Vec3> route;
   double speed_m_s, turn_radius_m, hold_s, rate_hz, lost_timeout_s;
+  follow::LeaderTrack::Mode mode;
 };
 
 const ParamSpecs& param_specs() {
@@ -41,6 +47,8 @@ const ParamSpecs& param_specs() {
       ParamSpec::number("altitude_m", 10.0, "flight height above the start", "m").in(2.0, 200.0),
       ParamSpec::integer("leader", -1, "MAV followed (by its beacons); < 0: this id - 1; 0: fly the route"),
       ParamSpec::number("gap_m", 10.0, "distance kept behind the leader", "m").in(1.0, 200.0),
+      ParamSpec::choice("follow", "path", {"path", "heading"},
+                        "follower: gap_m behind along the leader's flown path, or along its current velocity"),
       ParamSpec::text("route", "0,0;0,60;-40,60;-40,0;0,0",
                       "route leader: corners NORTH,EAST (m from the start) separated by ';'"),
       ParamSpec::number("speed_m_s", 2.0, "route leader: ground speed along the route", "m/s").in(0.1, 10.0),
@@ -58,7 +66,8 @@ Params read_params(const Settings& s, MavId id) {
   const ParamValues v = param_specs().read(s);
   Params p{v.number("altitude_m"), static_cast<int>(v.integer("leader")), v.number("gap_m"), {},
            v.number("speed_m_s"),  v.number("turn_radius_m"),             v.number("hold_s"),
-           v.number("rate_hz"),    v.number("lost_timeout_s")};
+           v.number("rate_hz"),    v.number("lost_timeout_s"),
+           v.text("follow") == "path" ? follow::LeaderTrack::Mode::Path : follow::LeaderTrack::Mode::Heading};
   if (p.leader < 0) p.leader = static_cast<int>(id) - 1;
   if (p.leader == static_cast<int>(id)) s.fail("leader", "a MAV cannot follow itself");
   if (p.leader > 0xFFFE) s.fail("leader", "not a MAV id (1..65534)");
@@ -108,10 +117,12 @@ Task<void> fly_route(MissionContext& m, const Params& p, State& st) {
   const SimTime t0 = m.now();
   for (;;) {
     co_await m.next_tick();
-    const double s_m = p.speed_m_s * (m.now() - t0).seconds();
-    if (s_m >= route.length_m()) break;
-    const GeoPoint target = geo(route.position(std::min(route.length_m(), s_m + p.speed_m_s * kRouteLead_s)));
-    v.mcu().go_to_relative_with_velocity(target.lat_deg, target.lon_deg, p.altitude_m, route.tangent(s_m) * p.speed_m_s);
+    const follow::Progress at = follow::route_progress((m.now() - t0).seconds(), route.length_m(), p.speed_m_s,
+                                                       kRouteAccel_m_s2);
+    if (at.done) break;
+    const GeoPoint target = geo(route.position(std::min(route.length_m(), at.s_m + at.speed_m_s * kRouteLead_s)));
+    v.mcu().go_to_relative_with_velocity(target.lat_deg, target.lon_deg, p.altitude_m,
+                                         route.tangent(at.s_m) * at.speed_m_s);
   }
   m.log("route_end");
   co_await v.go_to(geo(route.position(route.length_m())), p.altitude_m, 0.5);
@@ -145,13 +156,13 @@ Task<void> steer(MissionContext& m, const Params& p, State& st, const follow::Le
     if (!track.has_fix()) continue;
     const GeoPoint target = frame.to_geo(track.target(now_s).position_ned_m);
     m.vehicle().mcu().go_to_relative_with_velocity(target.lat_deg, target.lon_deg, p.altitude_m,
-                                                   track.target_velocity_ned_m_s());
+                                                   track.target_velocity_ned_m_s(now_s));
   }
 }
 
 Task<void> fly_follow(MissionContext& m, const Params& p, State& st) {
   const LocalFrame frame(m.start().point);
-  follow::LeaderTrack track(p.gap_m, kMaxPointSpeed_m_s);
+  follow::LeaderTrack track(p.gap_m, kMaxPointSpeed_m_s, p.mode);
   m.log("following", "MAV " + std::to_string(p.leader) + " at " + steps::metres(p.gap_m));
   co_await when_any(listen(m, p, st, track, frame), steer(m, p, st, track, frame));
   st.landing = true;
