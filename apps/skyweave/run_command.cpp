@@ -10,6 +10,7 @@
 #include <iostream>
 #include <thread>
 
+#include "net_bridges.hpp"
 #include "registries.hpp"
 #include "skyweave/engine/simulation.hpp"
 #include "skyweave/io/gcs_links.hpp"
@@ -206,6 +207,7 @@ int run_scenario(const RunArgs& a) {
   }
   try {
     engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), a.seed);
+    if (const auto why = bridge_pacing_error(sc, *factor)) throw ConfigError(*why);
     const Registries reg = registries_for(&sc, a.missions);  // before the Simulation: it outlives the missions
     apply_command_line(a, sc);
     const engine::RunOptions opts = run_options(a, sc.name);
@@ -218,8 +220,10 @@ int run_scenario(const RunArgs& a) {
               << ", seed " << sc.seed << ", speed " << a.speed << ")\n";
     std::unique_ptr<io::GcsLinks> gcs;
     if (*factor > 0.0 && !a.no_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
+    const auto bridges = open_bridges(sim);
     const double wall_s = fly(sim, *factor, isatty(STDERR_FILENO) && !a.quiet);
     sim.finish(wall_s);
+    report_bridges(bridges);
     print_summary(sim.progress(), sc.name, wall_s, opts);
     return 0;
   } catch (const ConfigError& e) {
