@@ -173,7 +173,7 @@ TEST(BridgeConfig, ParsesNetAndNamesTheFieldOnBadInput) {
   };
   EXPECT_THAT(error("real"), HasSubstr("x.yaml:4: field 'vehicles.0.net': expected 'simulated' or {bridge:"));
   EXPECT_THAT(error("{bridge: tcp:1.2.3.4:5, peer: 1.2.3.4:6}"), HasSubstr("is not udp:BIND_ADDR:PORT"));
-  EXPECT_THAT(error("{bridge: udp:1.2.3.4:70000, peer: 1.2.3.4:6}"), HasSubstr("'1.2.3.4:70000' is not udp:BIND_ADDR:PORT"));
+  EXPECT_THAT(error("{bridge: udp:1.2.3.4:70000, peer: 1.2.3.4:6}"), HasSubstr("'udp:1.2.3.4:70000' is not udp:BIND_ADDR:PORT"));
   EXPECT_THAT(error("{bridge: udp:1.2.3.4:5}"), HasSubstr("needs both"));
   EXPECT_THAT(error("{bridge: udp:1.2.3.4:5, peer: nowhere}"), HasSubstr("field 'vehicles.0.net.peer'"));
   EXPECT_THAT(error("{bridge: udp:1.2.3.4:5, peer: 1.2.3.4:6, port: 3}"), HasSubstr("unknown field"));

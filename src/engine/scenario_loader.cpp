@@ -158,7 +158,8 @@ std::vector<std::pair<std::string, double>> load_defaults(const Reader& r, const
 
 /// "HOST:PORT" (the last ':' splits, so the host may be a bare IPv6 address in brackets); `field` names it.
 std::pair<std::string, uint16_t> host_port(const Reader& r, const YAML::Node& n, const std::string& field,
-                                           const std::string& text, const std::string& example) {
+                                           const std::string& text, const std::string& example,
+                                           const std::string& as_written) {
   const size_t colon = text.rfind(':');
   std::string host = colon == std::string::npos ? "" : text.substr(0, colon);
   const std::string port = colon == std::string::npos ? "" : text.substr(colon + 1);
@@ -166,7 +167,7 @@ std::pair<std::string, uint16_t> host_port(const Reader& r, const YAML::Node& n,
   char* end = nullptr;
   const long p = port.empty() ? -1 : std::strtol(port.c_str(), &end, 10);
   if (host.empty() || p < 1 || p > 65535 || *end != '\0')
-    r.fail(n, field, "'" + text + "' is not " + example);
+    r.fail(n, field, "'" + as_written + "' is not " + example);
   return {host, static_cast<uint16_t>(p)};
 }
 
@@ -184,11 +185,10 @@ std::optional<NetBridgeConfig> parse_vehicle_net(const Reader& r, const YAML::No
   const std::string bind = r.scalar(n["bridge"], field + ".bridge");
   if (bind.rfind("udp:", 0) != 0) r.fail(n["bridge"], field + ".bridge", "'" + bind + "' is not udp:BIND_ADDR:PORT");
   std::tie(b.bind_host, b.bind_port) =
-      host_port(r, n["bridge"], field + ".bridge", bind.substr(4), "udp:BIND_ADDR:PORT (e.g. udp:0.0.0.0:14601)");
-  std::string peer = r.scalar(n["peer"], field + ".peer");
-  if (peer.rfind("udp:", 0) == 0) peer = peer.substr(4);
-  std::tie(b.peer_host, b.peer_port) =
-      host_port(r, n["peer"], field + ".peer", peer, "ADDR:PORT (e.g. 192.168.1.12:14601)");
+      host_port(r, n["bridge"], field + ".bridge", bind.substr(4), "udp:BIND_ADDR:PORT (e.g. udp:0.0.0.0:14601)", bind);
+  const std::string peer = r.scalar(n["peer"], field + ".peer");
+  std::tie(b.peer_host, b.peer_port) = host_port(r, n["peer"], field + ".peer", peer.rfind("udp:", 0) == 0 ? peer.substr(4) : peer,
+                                                 "ADDR:PORT (e.g. 192.168.1.12:14601)", peer);
   return b;
 }
 
