@@ -12,6 +12,11 @@ std::optional<std::string> bridge_pacing_error(const engine::ScenarioConfig& sc,
     return v.bridge->where + ": MAV " + std::to_string(v.id) +
            " talks over a real UDP bridge, so the run must be paced to real time: add --speed 1";
   }
+  for (const auto& v : sc.vehicles) {
+    if (!v.ncu_port) continue;
+    return v.ncu_port_where + ": MAV " + std::to_string(v.id) +
+           "'s NCU is open to an agent outside skyweave, so the run must be paced to real time: add --speed 1";
+  }
   return std::nullopt;
 }
 
@@ -27,6 +32,25 @@ void report_bridges(const std::vector<std::unique_ptr<io::NcuBridge>>& bridges) 
     std::cerr << "skyweave: network bridge " << b->description() << ": sent " << c.sent << ", received " << c.received
               << ", send failures " << c.send_failed << ", malformed " << c.malformed << ", not for it "
               << c.not_for_us << "\n";
+  }
+}
+
+}  // namespace skyweave::apps
+
+namespace skyweave::apps {
+
+std::vector<std::unique_ptr<io::NcuPort>> open_ncu_ports(engine::Simulation& sim) {
+  auto ports = io::attach_ncu_ports(sim);
+  for (const auto& p : ports) std::cerr << "skyweave: NCU port for an external agent, " << p->description() << "\n";
+  return ports;
+}
+
+void report_ncu_ports(const std::vector<std::unique_ptr<io::NcuPort>>& ports) {
+  for (const auto& p : ports) {
+    const auto& c = p->counters();
+    std::cerr << "skyweave: NCU port " << p->description() << ": sent in " << c.sent_in << ", delivered out "
+              << c.delivered_out << ", undeliverable " << c.undeliverable << ", malformed " << c.malformed
+              << ", wrong source " << c.wrong_source << "\n";
   }
 }
 

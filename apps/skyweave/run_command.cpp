@@ -221,9 +221,11 @@ int run_scenario(const RunArgs& a) {
     std::unique_ptr<io::GcsLinks> gcs;
     if (*factor > 0.0 && !a.no_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
     const auto bridges = open_bridges(sim);
+    const auto ncu_ports = open_ncu_ports(sim);
     const double wall_s = fly(sim, *factor, isatty(STDERR_FILENO) && !a.quiet);
     sim.finish(wall_s);
     report_bridges(bridges);
+    report_ncu_ports(ncu_ports);
     print_summary(sim.progress(), sc.name, wall_s, opts);
     return 0;
   } catch (const ConfigError& e) {

@@ -156,6 +156,25 @@ TEST_F(BridgeHooks, InjectedPacketsAreDeliveredNowAndRecordedAsBridged) {
   for (const auto& r : simulated) EXPECT_EQ(r.find(",1,2,"), std::string::npos) << "a model record of 1 -> 2: " << r;
 }
 
+TEST(NcuPortConfig, ParsesAPortPerVehicle) {
+  const auto sc = parse_scenario("name: x\nvehicles:\n  - id: 1\n  - id: 2\n    ncu_port: 14700\n", "x.yaml");
+  EXPECT_FALSE(sc.vehicles[0].ncu_port.has_value());
+  ASSERT_TRUE(sc.vehicles[1].ncu_port.has_value());
+  EXPECT_EQ(*sc.vehicles[1].ncu_port, 14700);
+  EXPECT_EQ(sc.vehicles[1].ncu_port_where, "x.yaml:5: field 'vehicles.1.ncu_port'");
+  auto error = [](const std::string& entry) {
+    try {
+      (void)parse_scenario("name: x\nvehicles:\n  - " + entry + "\n", "x.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_THAT(error("{id: 1, ncu_port: 0}"), HasSubstr("field 'vehicles.0.ncu_port': value 0 is outside [1, 65535]"));
+  EXPECT_THAT(error("{id: 1, ncu_port: high}"), HasSubstr("expected an integer"));
+  EXPECT_THAT(error("{count: 2, ncu_port: 14700}"), HasSubstr("a port belongs to one vehicle"));
+}
+
 TEST(BridgeConfig, ParsesNetAndNamesTheFieldOnBadInput) {
   const auto sc = parse_scenario(kScenario, "b.yaml");
   ASSERT_TRUE(sc.vehicles[0].bridge.has_value());

@@ -197,7 +197,7 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
   const std::string ctx = "vehicles." + std::to_string(index);
   r.require_map(v, ctx);
   r.check_keys(v, ctx, {"id", "count", "north_m", "east_m", "yaw_deg", "spacing_north_m", "spacing_east_m", "columns",
-                        "mission", "params", "start_s", "autopilot", "defaults", "net"});
+                        "mission", "params", "start_s", "autopilot", "defaults", "net", "ncu_port"});
   const long long count = v["count"] ? r.integer(v["count"], ctx + ".count", 1, 65000) : 1;
   const long long first_id = v["id"] ? r.integer(v["id"], ctx + ".id", 1, 65534) : next_id;
   VehicleConfig base;
@@ -218,6 +218,11 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
   const long long columns = v["columns"] ? r.integer(v["columns"], ctx + ".columns", 1, 65000) : count;
   if (v["net"]) base.bridge = parse_vehicle_net(r, v["net"], ctx + ".net");
   if (base.bridge && count > 1) r.fail(v["net"], ctx + ".net", "a bridge belongs to one vehicle; give it its own entry (no count:)");
+  if (v["ncu_port"]) {
+    base.ncu_port = static_cast<uint16_t>(r.integer(v["ncu_port"], ctx + ".ncu_port", 1, 65535));
+    base.ncu_port_where = r.where(v["ncu_port"]) + ": field '" + ctx + ".ncu_port'";
+    if (count > 1) r.fail(v["ncu_port"], ctx + ".ncu_port", "a port belongs to one vehicle; give it its own entry (no count:)");
+  }
   if (first_id + count - 1 > 65534) r.fail(v, ctx + ".count", "ids would exceed 65534");
 
   std::vector<VehicleConfig> out;

@@ -118,13 +118,21 @@ struct Simulation::Core {
   // progressive emulation: bridge ports by MAV, and bridged packets awaiting their arrival at an in-scenario
   // bridged MAV, by (packet id, receiver), recorded once they arrive (or as lost when the run ends)
   std::map<MavId, PacketPort*> bridges;
+  std::map<MavId, PacketPort*> ncu_ports;  // external agents: copies of every delivery
   std::map<std::pair<uint64_t, MavId>, net::PacketRecord> bridged_pending;
 
   bool bridged(MavId id) const { return bridges.count(id) != 0; }
   double distance_m(MavId a, MavId b) const;
   void submit_to_model(Outgoing& o);
   void send_over_bridge(PacketPort& port, const Outgoing& o);
+  void deliver_to(MavObject& mav, const net::Delivery& d);
 };
+
+void Simulation::Core::deliver_to(MavObject& mav, const net::Delivery& d) {
+  mav.host().deliver(d);
+  const auto tap = ncu_ports.find(d.dst);
+  if (tap != ncu_ports.end() && d.payload) tap->second->send(d.packet_id, d.src, d.dst, *d.payload, d.tx_time);
+}
 
 double Simulation::Core::distance_m(MavId a, MavId b) const {
   const auto ia = by_id.find(a), ib = by_id.find(b);
@@ -318,8 +326,20 @@ bool Simulation::inject(MavId mav, uint64_t packet_id, MavId src, MavId dst, std
   d.payload = std::make_shared<const std::vector<uint8_t>>(std::move(payload));
   d.tx_time = tx_time;
   d.rx_time = now_;
-  it->second->host().deliver(d);
+  c.deliver_to(*it->second, d);
   return true;
+}
+
+void Simulation::attach_ncu_port(MavId mav, PacketPort* port) {
+  auto it = core_->by_id.find(mav);
+  SKYWEAVE_ASSERT(it != core_->by_id.end() && it->second->config().ncu_port && port != nullptr,
+                  "attach_ncu_port: the vehicle has no ncu_port in the scenario");
+  core_->ncu_ports[mav] = port;
+}
+
+uint64_t Simulation::send_as(MavId mav, MavId dst, std::span<const uint8_t> payload) {
+  SKYWEAVE_ASSERT(core_->by_id.count(mav) != 0, "send_as: unknown vehicle");
+  return queue_packet(mav, dst, payload);
 }
 
 bool Simulation::finished_condition() const {
@@ -358,7 +378,7 @@ void Simulation::deliver_phase(SimTime t) {
     if (it == c.by_id.end()) continue;
     if (c.bridged(d.src) && c.bridged(d.dst)) continue;  // a broadcast's copy: that link is the real bridge
     MavObject* mav = it->second;
-    c.events.schedule(std::max(d.rx_time, now_), [mav, d] { mav->host().deliver(d); });
+    c.events.schedule(std::max(d.rx_time, now_), [&c, mav, d] { c.deliver_to(*mav, d); });
   }
   record_packets();
 }

@@ -134,7 +134,7 @@ TEST_F(NcuBridgeTest, APortAlreadyTakenNamesTheScenarioField) {
     (void)attach_bridges(*sim);
     FAIL() << "bound a port that is taken";
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("b.yaml:5: field 'vehicles.0.net': cannot bind udp:127.0.0.1:"));
+    EXPECT_THAT(e.what(), HasSubstr("b.yaml:7: field 'vehicles.0.net': cannot bind udp:127.0.0.1:"));
   }
 }
 

@@ -4,3 +4,7 @@ add_test(NAME Cli.BadInputExitsTwoWithFileLineAndField
 # README's "Built-in missions" parameter tables are generated from the missions' declarations.
 add_test(NAME Cli.ReadmeMissionTablesMatchList
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_missions_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+# an external agent (examples/external-agent/ncu_agent.py, python3) in a paced run through a MAV's ncu_port (~20 s)
+add_test(NAME Cli.ExternalAgentTakesPartThroughNcuPort
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_agent_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Cli.ExternalAgentTakesPartThroughNcuPort PROPERTIES LABELS integration TIMEOUT 120)

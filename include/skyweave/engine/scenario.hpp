@@ -37,6 +37,10 @@ struct VehicleConfig {
   std::string where;     // "file:line" of the vehicle entry
   std::string mission_where;  // "file:line: field 'vehicles.N.mission'", for errors about the mission name
   std::optional<NetBridgeConfig> bridge;  // none = `net: simulated`
+  /// `ncu_port: PORT`: the vehicle's NCU on UDP 127.0.0.1:PORT for an agent outside skyweave (docs/ncu-protocol.md
+  /// framing). None = not exposed.
+  std::optional<uint16_t> ncu_port;
+  std::string ncu_port_where;  // "file:line: field 'vehicles.N.ncu_port'"
 };
 
 /// `follow:`: how well followers keep their distance, reported in summary.json ("follow"). Distances are 3-D,

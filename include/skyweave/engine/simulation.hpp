@@ -129,6 +129,13 @@ class Simulation {
   /// Returns false (and records nothing) when `dst` is neither.
   bool inject(MavId mav, uint64_t packet_id, MavId src, MavId dst, std::vector<uint8_t> payload, SimTime tx_time);
 
+  /// External agents (scenario `ncu_port:`): every packet delivered to `mav` (by the model or a bridge) is also
+  /// handed to `port` when its agent gets it. Only for a vehicle with `ncu_port` (asserted).
+  void attach_ncu_port(MavId mav, PacketPort* port);
+  /// Sends a packet as `mav`'s NCU would (called from a LiveLink's exchange): into the network model, or over the
+  /// MAV's bridge, with tx time now() + one tick. Returns the packet id.
+  uint64_t send_as(MavId mav, MavId dst, std::span<const uint8_t> payload);
+
  private:
   // construction
   void add_vehicle(const VehicleConfig& vehicle, const agent::MissionRegistry& missions);
