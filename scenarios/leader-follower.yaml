@@ -11,7 +11,7 @@ home: {lat_deg: 43.000755, lon_deg: -78.776023, alt_m: 180.0}
 loop_rate_hz: 400
 telemetry_rate_hz: 10
 network:
-  model: range           # the paper's default; `wifi` (802.11b) works as well at these distances
+  model: range           # the paper's default; 802.11b: --set "network={model: wifi}"
   range_m: 100
   latency_ms: 1.0
 vehicles:

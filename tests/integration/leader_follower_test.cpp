@@ -50,6 +50,14 @@ TEST(LeaderFollowerScenario, FiveMavsKeepTenMetresOverTheSimulatedNetwork) {
   }
 }
 
+TEST(LeaderFollowerScenario, FiveMavsKeepTenMetresOverTheBuiltInWifiModel) {
+  // 802.11b with carrier sense: beacons of MAVs that started together must not collide every period
+  const std::string dir = run_scenario("scenarios/leader-follower.yaml", "leader-follower-wifi", {{"network", "{model: wifi}"}});
+  const auto summary = summary_of(dir);
+  EXPECT_EQ(summary["network_model"], "wifi");
+  expect_formation_kept(summary, 800);
+}
+
 // the bridge scenario shortened to a 24 m leg at 5 m (about 40 s of real time), on ports of this process
 std::vector<engine::Override> short_bridged_run(uint16_t port1, uint16_t port2) {
   const std::string a = "127.0.0.1:" + std::to_string(port1), b = "127.0.0.1:" + std::to_string(port2);

@@ -90,7 +90,12 @@ double seconds(SimTime t) { return (t - SimTime()).seconds(); }
 
 /// Broadcasts this MAV's own position (its flight controller's GLOBAL_POSITION_INT as the MCU last saw it).
 Task<void> beacon(MissionContext& m, const Params& p, State& st) {
-  for (;; co_await m.sleep(Duration::from_hz(p.rate_hz))) {
+  // MAVs that start together would otherwise beacon in the same instant every period and, on a radio with carrier
+  // sense, collide every time; a phase per id (golden-ratio spacing keeps any number of ids apart) avoids that
+  const Duration period = Duration::from_hz(p.rate_hz);
+  const double phase = std::fmod(static_cast<double>(m.id()) * 0.6180339887498949, 1.0);
+  co_await m.sleep(Duration::from_seconds(period.seconds() * phase));
+  for (;; co_await m.sleep(period)) {
     const Telemetry& t = m.vehicle().telemetry();
     if (!t.has_position) continue;
     Beacon b;
