@@ -8,7 +8,8 @@
 //                then each MCU reads the frames its flight controller produced in the previous tick
 //   3. Autopilot each flight controller reads the agent's (and ground stations') frames and steps
 //   4. Network   true positions pushed to the model; packets sent during phase 2 submitted with tx time
-//                = the agent's send time + one loop period (the NCU-to-radio latency), always after t
+//                = the agent's send time + one loop period (the NCU-to-radio latency), always after t; a bridged
+//                MAV's packets for bridged links go to its PacketPort instead (see attach_bridge)
 //   5. Record    telemetry rows, flight events, packet records (read-only)
 // MAVs are visited in id order in every phase, so results never depend on container iteration order.
 // Phase 3 alone may run on several threads (RunOptions::threads): each MAV writes only its own state.

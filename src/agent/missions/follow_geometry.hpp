@@ -23,8 +23,8 @@ namespace skyweave::agent::follow {
 struct Beacon {
   static constexpr size_t kBytes = 30;
   static constexpr uint8_t kVersion = 1;
-  static constexpr uint8_t kAirborne = 1;
-  static constexpr uint8_t kLanding = 2;
+  static constexpr uint8_t kFlagAirborne = 1;
+  static constexpr uint8_t kFlagLanding = 2;
   MavId id = 0;
   uint32_t seq = 0;
   uint8_t flags = 0;
@@ -33,7 +33,7 @@ struct Beacon {
   double rel_alt_m = 0.0;
   Vec3 velocity_ned_m_s = Vec3::Zero();
   uint16_t age_ms = 0;
-  bool landing() const { return (flags & kLanding) != 0; }
+  bool landing() const { return (flags & kFlagLanding) != 0; }
 };
 
 std::vector<uint8_t> encode(const Beacon& b);

@@ -11,7 +11,7 @@ Beacon sample_beacon() {
   Beacon b;
   b.id = 3;
   b.seq = 70000;
-  b.flags = Beacon::kAirborne | Beacon::kLanding;
+  b.flags = Beacon::kFlagAirborne | Beacon::kFlagLanding;
   b.lat_deg = 43.0007551;
   b.lon_deg = -78.7760234;
   b.rel_alt_m = 10.125;

@@ -101,7 +101,7 @@ Task<void> beacon(MissionContext& m, const Params& p, State& st) {
     Beacon b;
     b.id = m.id();
     b.seq = st.seq++;
-    b.flags = static_cast<uint8_t>((st.airborne ? Beacon::kAirborne : 0) | (st.landing ? Beacon::kLanding : 0));
+    b.flags = static_cast<uint8_t>((st.airborne ? Beacon::kFlagAirborne : 0) | (st.landing ? Beacon::kFlagLanding : 0));
     b.lat_deg = t.position.lat_deg;
     b.lon_deg = t.position.lon_deg;
     b.rel_alt_m = t.relative_alt_m;
