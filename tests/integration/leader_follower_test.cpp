@@ -50,6 +50,20 @@ TEST(LeaderFollowerScenario, FiveMavsKeepTenMetresOverTheSimulatedNetwork) {
   }
 }
 
+TEST(LeaderFollowerScenario, SameSeedSameOutputs) {
+  // beacons, path tracking and the follow metrics use simulated time only: two runs agree byte for byte
+  const std::vector<engine::Override> shorter{{"vehicles.0.params.route", "0,0;0,30;-20,30"}};
+  const std::string a = run_scenario("scenarios/leader-follower.yaml", "lf-det-a", shorter);
+  const std::string b = run_scenario("scenarios/leader-follower.yaml", "lf-det-b", shorter);
+  for (const char* f : {"events.csv", "telemetry.csv", "packets.csv"}) {
+    const std::string fa = read_file(a + "/" + f);
+    EXPECT_FALSE(fa.empty()) << f;
+    EXPECT_EQ(fa, read_file(b + "/" + f)) << f;
+  }
+  auto follow_a = summary_of(a)["follow"], follow_b = summary_of(b)["follow"];
+  EXPECT_EQ(follow_a, follow_b);
+}
+
 TEST(LeaderFollowerScenario, FiveMavsKeepTenMetresOverTheBuiltInWifiModel) {
   // 802.11b with carrier sense: beacons of MAVs that started together must not collide every period
   const std::string dir = run_scenario("scenarios/leader-follower.yaml", "leader-follower-wifi", {{"network", "{model: wifi}"}});
