@@ -7,7 +7,7 @@ skyweave_add_component(agent
   TEST_DEPS yaml-cpp
   TESTS mcu_test.cpp mission_client_test.cpp mission_params_test.cpp param_client_test.cpp missions/fly_mission_test.cpp
         coro/task_test.cpp coro/coroutine_mission_test.cpp coro/coroutine_engine_test.cpp
-        coro/protocol_awaitables_test.cpp)
+        coro/protocol_awaitables_test.cpp coro/vehicle_events_test.cpp)
 # coroutine missions are also flown in the real engine (coro/coroutine_engine_test.cpp)
 if(TARGET skyweave_agent_tests)
   target_link_libraries(skyweave_agent_tests PRIVATE skyweave::engine)

@@ -1,5 +1,6 @@
 #include "skyweave/mission/mission_plan.hpp"
 
+#include <cctype>
 #include <cmath>
 
 namespace skyweave::mission {
@@ -139,39 +140,16 @@ std::vector<MissionItem> rally_items(const std::vector<RallyPoint>& points) {
   return out;
 }
 
+// MAVLink's own spelling, derived from the one list of commands (mavlink/enums.hpp): NavTakeoff -> NAV_TAKEOFF.
 std::string command_name(uint16_t command) {
-  switch (static_cast<MavCmd>(command)) {
-    case MavCmd::NavWaypoint: return "NAV_WAYPOINT";
-    case MavCmd::NavLoiterUnlim: return "NAV_LOITER_UNLIM";
-    case MavCmd::NavLoiterTurns: return "NAV_LOITER_TURNS";
-    case MavCmd::NavLoiterTime: return "NAV_LOITER_TIME";
-    case MavCmd::NavReturnToLaunch: return "NAV_RETURN_TO_LAUNCH";
-    case MavCmd::NavLand: return "NAV_LAND";
-    case MavCmd::NavTakeoff: return "NAV_TAKEOFF";
-    case MavCmd::NavLoiterToAlt: return "NAV_LOITER_TO_ALT";
-    case MavCmd::NavSplineWaypoint: return "NAV_SPLINE_WAYPOINT";
-    case MavCmd::NavGuidedEnable: return "NAV_GUIDED_ENABLE";
-    case MavCmd::NavDelay: return "NAV_DELAY";
-    case MavCmd::ConditionDelay: return "CONDITION_DELAY";
-    case MavCmd::ConditionDistance: return "CONDITION_DISTANCE";
-    case MavCmd::ConditionYaw: return "CONDITION_YAW";
-    case MavCmd::DoJump: return "DO_JUMP";
-    case MavCmd::DoChangeSpeed: return "DO_CHANGE_SPEED";
-    case MavCmd::DoSetHome: return "DO_SET_HOME";
-    case MavCmd::DoSetServo: return "DO_SET_SERVO";
-    case MavCmd::DoLandStart: return "DO_LAND_START";
-    case MavCmd::DoSetRoiLocation: return "DO_SET_ROI_LOCATION";
-    case MavCmd::DoSetRoiNone: return "DO_SET_ROI_NONE";
-    case MavCmd::DoSetRoi: return "DO_SET_ROI";
-    case MavCmd::DoMountControl: return "DO_MOUNT_CONTROL";
-    case MavCmd::DoSetCamTriggDist: return "DO_SET_CAM_TRIGG_DIST";
-    case MavCmd::NavFencePolygonVertexInclusion: return "NAV_FENCE_POLYGON_VERTEX_INCLUSION";
-    case MavCmd::NavFencePolygonVertexExclusion: return "NAV_FENCE_POLYGON_VERTEX_EXCLUSION";
-    case MavCmd::NavFenceCircleInclusion: return "NAV_FENCE_CIRCLE_INCLUSION";
-    case MavCmd::NavFenceCircleExclusion: return "NAV_FENCE_CIRCLE_EXCLUSION";
-    case MavCmd::NavRallyPoint: return "NAV_RALLY_POINT";
-    default: return "MAV_CMD " + std::to_string(command);
+  const std::string_view camel = mavlink::to_string(static_cast<MavCmd>(command));
+  if (camel == "unknown") return "MAV_CMD " + std::to_string(command);
+  std::string name;
+  for (const char c : camel) {
+    if (std::isupper(static_cast<unsigned char>(c)) && !name.empty()) name.push_back('_');
+    name.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
   }
+  return name;
 }
 
 }  // namespace skyweave::mission

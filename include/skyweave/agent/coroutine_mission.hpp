@@ -1,7 +1,7 @@
 #pragma once
 // A coroutine mission as an Agent: owns the mission's coroutine and drives it from the Agent callbacks (start,
-// tick, packet; timers and MCU results wake it through its Scheduler). When the coroutine returns the mission
-// finishes "completed"; an escaping CommandError or other exception finishes it "failed: <what>" and logs it.
+// tick, packet, vehicle state; timers and MCU results wake it through its Scheduler). When the coroutine returns the
+// mission finishes with MissionContext::outcome() ("completed" unless set); an escaping CommandError or other exception finishes it "failed: <what>" and logs it.
 // Destroying the agent at any point destroys the coroutine frames first; callbacks still queued in the MCU or the
 // event queue then find their scheduler gone and do nothing.
 #include <functional>
@@ -28,6 +28,7 @@ class CoroutineMission final : public Agent {
   void on_tick(AgentContext& ctx) override;
   Duration tick_period() const override { return options_.tick_period; }
   void on_packet(AgentContext& ctx, const ReceivedPacket& p) override;
+  void on_vehicle_state(AgentContext& ctx, const VehicleState& previous, const VehicleState& current) override;
 
   /// The coroutine has returned or failed.
   bool done() const { return root_.done(); }

@@ -7,8 +7,9 @@
 // and still runs deterministically in simulated time.
 //
 // Waits on vehicle state (climb, arrival, disarm, wait_until) are judged on the mission's tick (every
-// CoroutineMission::Options::tick_period), like a callback mission polling in on_tick; sleep() and receive()
-// timeouts use timers and are exact.
+// CoroutineMission::Options::tick_period), like a callback mission polling in on_tick; Vehicle::wait and the
+// subscriptions (on_state_change, on_item_reached, ...) run at the instant the vehicle's frame arrives; sleep() and
+// receive() timeouts use timers and are exact.
 #include <deque>
 #include <functional>
 #include <memory>
@@ -23,6 +24,7 @@
 #include "skyweave/agent/mission_client.hpp"
 #include "skyweave/agent/param_client.hpp"
 #include "skyweave/agent/task.hpp"
+#include "skyweave/agent/vehicle_events.hpp"
 #include "skyweave/mavlink/enums.hpp"
 
 namespace skyweave::agent {
@@ -33,10 +35,11 @@ class MissionError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A command the flight controller refused or never acknowledged: what() is "<command> <MAV_RESULT>".
+/// A command the flight controller refused or never acknowledged: what() is "<command> <MAV_RESULT>", or
+/// "<command> <MAV_RESULT> (<hint>)" when the mission knows why.
 class CommandError : public MissionError {
  public:
-  CommandError(std::string command, CommandResult result);
+  CommandError(std::string command, CommandResult result, const std::string& hint = {});
   const std::string& command() const { return command_; }
   CommandResult result() const { return result_; }
 
@@ -185,6 +188,36 @@ class UntilAwaiter : public ParkedAwaiter {
   bool held_ = false;
 };
 
+/// What the vehicle reported, shared by a Vehicle's subscriptions and the MCU callbacks that feed them (which may
+/// outlive the Vehicle: they hold it weakly).
+struct VehicleReports {
+  Listeners<const VehicleState&, const VehicleState&> state;  // previous, current
+  Listeners<uint16_t> item_reached;                           // MISSION_ITEM_REACHED.seq
+  Listeners<uint16_t> mission_current;                        // MISSION_CURRENT.seq
+  Listeners<uint8_t, std::string_view> statustext;            // severity (MAV_SEVERITY), text
+  Listeners<> changed;                                        // after each of the above: Vehicle::wait
+  std::set<uint16_t> reached;                                 // every MISSION_ITEM_REACHED seq seen
+};
+
+/// co_await vehicle.wait(pred, timeout): true once `pred` holds, judged now and each time the vehicle reports
+/// something (VehicleReports::changed); false when the timeout passes first.
+class VehicleWait : public ParkedAwaiter {
+ public:
+  VehicleWait(AgentContext& ctx, Scheduler& s, std::shared_ptr<VehicleReports> reports, std::function<bool()> pred,
+              std::optional<Duration> timeout);
+  bool await_ready();
+  void await_suspend(std::coroutine_handle<> h);
+  bool await_resume() const noexcept { return held_; }
+
+ private:
+  AgentContext& ctx_;
+  std::shared_ptr<VehicleReports> reports_;
+  std::function<bool()> pred_;
+  std::optional<SimTime> deadline_;
+  bool held_ = false;
+  Subscription subscription_;  // to reports_->changed while parked
+};
+
 /// One MCU command awaiting its COMMAND_ACK. co_await gives the result; it throws CommandError for anything but
 /// ACCEPTED unless unchecked() was called.
 class Command {
@@ -226,6 +259,8 @@ class Command {
 struct TakeoffOptions {
   int arm_attempts = 10;
   Duration arm_retry = Duration::s(1);
+  /// Also give up when the next attempt would start later than this after the first one.
+  std::optional<Duration> arm_timeout;
 };
 
 /// The vehicle, through its MCU.
@@ -249,10 +284,9 @@ class Vehicle {
   /// else GUIDED, arm (retrying as TakeoffOptions says) and MAV_CMD_MISSION_START, which ArduCopter accepts
   /// armed on the ground in GUIDED when the first item after home is NAV_TAKEOFF. Throws CommandError.
   Task<void> start_mission(TakeoffOptions options = {});
-  /// True once MISSION_ITEM_REACHED has reported `seq` since the first upload_mission / wait_item_reached
-  /// (checked now, then each tick); false if `timeout` passes first. Recording takes the MissionClient's
-  /// on_item_reached slot.
-  UntilAwaiter wait_item_reached(uint16_t seq, std::optional<Duration> timeout = std::nullopt);
+  /// True once MISSION_ITEM_REACHED has reported `seq` since the first upload_mission / wait_item_reached /
+  /// on_item_reached (checked now, then as each report arrives); false if `timeout` passes first.
+  VehicleWait wait_item_reached(uint16_t seq, std::optional<Duration> timeout = std::nullopt);
 
   // Parameter protocol (the MCU's ParamClient). Resolve with the PARAM_VALUE; throw ParamError on failure.
   ParamExchange get_param(const std::string& name);
@@ -269,6 +303,19 @@ class Vehicle {
   Task<void> land();
   Task<void> rtl();
 
+  // Subscriptions, like MAVSDK's subscribe_*: each callback runs as the vehicle's frame arrives, until the
+  // Subscription is destroyed. The Vehicle takes the MissionClient's on_item_reached / on_current slots (a
+  // coroutine mission subscribes here instead).
+  Subscription on_state_change(std::function<void(const VehicleState& previous, const VehicleState& current)> fn);
+  Subscription on_item_reached(std::function<void(uint16_t seq)> fn);
+  Subscription on_mission_current(std::function<void(uint16_t seq)> fn);
+  Subscription on_statustext(std::function<void(uint8_t severity, std::string_view text)> fn);
+  /// True once `pred` holds, judged now and each time the vehicle reports something (a state change, an item
+  /// reached, a MISSION_CURRENT) at that frame's instant, not on the tick; false if `timeout` passes first.
+  VehicleWait wait(std::function<bool()> pred, std::optional<Duration> timeout = std::nullopt);
+  /// From CoroutineMission::on_vehicle_state: runs the state subscriptions, then the waits.
+  void state_changed(const VehicleState& previous, const VehicleState& current);
+
   // Telemetry reads (the latest values the MCU has seen).
   const Telemetry& telemetry() const { return ctx_.mcu().telemetry(); }
   const VehicleState& state() const { return ctx_.mcu().state(); }
@@ -280,12 +327,14 @@ class Vehicle {
  private:
   Task<void> arm_with_retries(TakeoffOptions options);
   Task<void> until_disarmed();
-  void track_reached_items();
+  void hook_mission_reports();  // once: the MissionClient's item-reached and current callbacks feed reports_
+  void hook_statustext();       // once: an MCU frame listener feeds reports_
   AgentContext& ctx_;
   Scheduler& scheduler_;
   std::optional<GeoPoint> takeoff_point_;
-  // MISSION_ITEM_REACHED seqs; shared with the MissionClient's callback, which may outlive this Vehicle
-  std::shared_ptr<std::set<uint16_t>> reached_items_;
+  std::shared_ptr<VehicleReports> reports_ = std::make_shared<VehicleReports>();
+  bool mission_hooked_ = false;
+  bool statustext_hooked_ = false;
 };
 
 /// The network, through the NCU. Packets are buffered until received (the oldest dropped beyond kInboxSize).
@@ -352,6 +401,9 @@ class MissionContext {
   /// Where the vehicle took off (arm_and_takeoff), else its home, else where it is now.
   StartPoint start() const;
   void log(std::string_view event, std::string_view detail = {}) { ctx_.lu().log(event, detail); }
+  /// The outcome reported when the mission returns normally (default "completed").
+  void set_outcome(std::string outcome) { outcome_ = std::move(outcome); }
+  const std::string& outcome() const { return outcome_; }
   /// The callback-level context, for what has no awaitable yet.
   AgentContext& agent() { return ctx_; }
   Scheduler& scheduler() { return scheduler_; }
@@ -361,6 +413,7 @@ class MissionContext {
   Scheduler& scheduler_;
   Vehicle vehicle_;
   Net net_;
+  std::string outcome_ = "completed";
 };
 
 }  // namespace skyweave::agent

@@ -27,10 +27,15 @@ void CoroutineMission::on_packet(AgentContext&, const ReceivedPacket& p) {
   if (context_ && !root_.done()) context_->net().deliver(p);
 }
 
+void CoroutineMission::on_vehicle_state(AgentContext&, const VehicleState& previous, const VehicleState& current) {
+  if (context_ && !root_.done()) context_->vehicle().state_changed(previous, current);
+}
+
 Task<void> CoroutineMission::supervise(MissionContext& m, Task<void> mission) {
-  std::string outcome = "completed";
+  std::string outcome;
   try {
     co_await std::move(mission);
+    outcome = m.outcome();
   } catch (const CommandError& e) {
     m.log("command_failed", e.what());
     outcome = std::string("failed: ") + e.what();

@@ -172,7 +172,7 @@ TEST(CoroutineMission, MissionCanCatchACommandErrorOrAskForTheResult) {
 TEST(CoroutineMission, ArmAndTakeoffRetriesArmingWhilePreArmChecksFail) {
   FakeWorld w;
   CoroutineMission mission([](MissionContext& m) -> Task<void> {
-    co_await m.vehicle().arm_and_takeoff(5.0, TakeoffOptions{.arm_attempts = 2, .arm_retry = Duration::s(1)});
+    co_await m.vehicle().arm_and_takeoff(5.0, TakeoffOptions{.arm_attempts = 2, .arm_retry = Duration::s(1), .arm_timeout = std::nullopt});
   });
   w.start(mission);
   w.ack(MavCmd::DoSetMode, MavResult::Accepted);

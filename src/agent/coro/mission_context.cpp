@@ -3,11 +3,16 @@
 #include "skyweave/agent/mission_context.hpp"
 
 #include "../missions/mission_steps.hpp"
+#include "skyweave/mavlink/codec.hpp"
+#include "skyweave/mavlink/messages.hpp"
+#include "skyweave/mission/mission_plan.hpp"
 
 namespace skyweave::agent {
 
-CommandError::CommandError(std::string command, CommandResult result)
-    : MissionError(command + " " + to_string(result)), command_(std::move(command)), result_(result) {}
+CommandError::CommandError(std::string command, CommandResult result, const std::string& hint)
+    : MissionError(command + " " + to_string(result) + (hint.empty() ? "" : " (" + hint + ")")),
+      command_(std::move(command)),
+      result_(result) {}
 
 MissionUploadError::MissionUploadError(const std::string& name, const MissionResult& result)
     : MissionError(name + " " + to_string(result)), result_(result) {}
@@ -41,6 +46,32 @@ bool UntilAwaiter::await_ready() { return check_now_ && check(); }
 
 void UntilAwaiter::await_suspend(std::coroutine_handle<> h) {
   parked_as(scheduler()->park_until(h, [this] { return check(); }));
+}
+
+VehicleWait::VehicleWait(AgentContext& ctx, Scheduler& s, std::shared_ptr<VehicleReports> reports,
+                         std::function<bool()> pred, std::optional<Duration> timeout)
+    : ParkedAwaiter(s), ctx_(ctx), reports_(std::move(reports)), pred_(std::move(pred)) {
+  if (timeout) deadline_ = ctx.now() + *timeout;
+}
+
+bool VehicleWait::await_ready() {
+  held_ = pred_();
+  return held_ || (deadline_ && ctx_.now() >= *deadline_);
+}
+
+void VehicleWait::await_suspend(std::coroutine_handle<> h) {
+  const Scheduler::WaitId id = scheduler()->park(h);
+  parked_as(id);
+  // called only while subscribed, i.e. while this awaiter lives; nothing touches `this` after the wake
+  subscription_ = reports_->changed.add([this, id] {
+    if (!pred_()) return;
+    held_ = true;
+    if (auto s = scheduler()) s->wake(id);
+  });
+  if (!deadline_) return;
+  ctx_.schedule_after(*deadline_ - ctx_.now(), [weak = weak_scheduler(), id] {
+    if (auto s = weak.lock()) s->wake(id);  // still parked: the timeout passed first
+  });
 }
 
 bool Command::Awaiter::await_suspend(std::coroutine_handle<> h) {
@@ -86,7 +117,7 @@ Command Vehicle::takeoff(double rel_alt_m) {
 }
 
 Command Vehicle::command_long(mavlink::MavCmd command, const std::array<float, 7>& params) {
-  return Command(scheduler_, std::string(mavlink::to_string(command)), [this, command, params](Mcu::ResultCallback cb) {
+  return Command(scheduler_, mission::command_name(mavlink::to_wire(command)), [this, command, params](Mcu::ResultCallback cb) {
     mcu().command_long(mavlink::to_wire(command), params, std::move(cb));
   });
 }
@@ -100,22 +131,77 @@ Command Vehicle::set_message_interval(uint32_t msgid, Duration interval) {
 MissionUpload Vehicle::upload_mission(const mission::MissionPlan& plan) { return upload_mission(plan.items); }
 
 MissionUpload Vehicle::upload_mission(std::vector<mission::MissionItem> items) {
-  track_reached_items();
+  hook_mission_reports();
   return MissionUpload(scheduler_, "mission upload", [this, items = std::move(items)](auto done) {
     mcu().missions().upload_items(items, mavlink::to_wire(mavlink::MavMissionType::Mission), std::move(done));
   });
 }
 
-void Vehicle::track_reached_items() {
-  if (reached_items_) return;
-  reached_items_ = std::make_shared<std::set<uint16_t>>();
-  mcu().missions().on_item_reached([reached = reached_items_](uint16_t seq) { reached->insert(seq); });
+void Vehicle::hook_mission_reports() {
+  if (mission_hooked_) return;
+  mission_hooked_ = true;
+  MissionClient& client = mcu().missions();
+  client.on_item_reached([weak = std::weak_ptr<VehicleReports>(reports_)](uint16_t seq) {
+    if (auto r = weak.lock()) {
+      r->reached.insert(seq);
+      r->item_reached.notify(seq);
+      r->changed.notify();
+    }
+  });
+  client.on_current([weak = std::weak_ptr<VehicleReports>(reports_)](uint16_t seq) {
+    if (auto r = weak.lock()) {
+      r->mission_current.notify(seq);
+      r->changed.notify();
+    }
+  });
 }
 
-UntilAwaiter Vehicle::wait_item_reached(uint16_t seq, std::optional<Duration> timeout) {
-  track_reached_items();
-  return UntilAwaiter(ctx_, scheduler_, [reached = reached_items_, seq] { return reached->count(seq) != 0; }, timeout,
-                      true);
+void Vehicle::hook_statustext() {
+  if (statustext_hooked_) return;
+  statustext_hooked_ = true;
+  // the MCU keeps its frame listeners for its whole life: this one reaches the reports only while they exist
+  mcu().add_frame_listener([weak = std::weak_ptr<VehicleReports>(reports_)](const mavlink::Frame& f, SimTime) {
+    if (f.msgid != mavlink::Statustext::kId) return;
+    auto r = weak.lock();
+    if (!r) return;
+    const auto t = mavlink::decode<mavlink::Statustext>(f);
+    if (t) r->statustext.notify(t->severity, mavlink::get_string(t->text));
+  });
+}
+
+Subscription Vehicle::on_state_change(std::function<void(const VehicleState&, const VehicleState&)> fn) {
+  return reports_->state.add(std::move(fn));
+}
+
+Subscription Vehicle::on_item_reached(std::function<void(uint16_t)> fn) {
+  hook_mission_reports();
+  return reports_->item_reached.add(std::move(fn));
+}
+
+Subscription Vehicle::on_mission_current(std::function<void(uint16_t)> fn) {
+  hook_mission_reports();
+  return reports_->mission_current.add(std::move(fn));
+}
+
+Subscription Vehicle::on_statustext(std::function<void(uint8_t, std::string_view)> fn) {
+  hook_statustext();
+  return reports_->statustext.add(std::move(fn));
+}
+
+VehicleWait Vehicle::wait(std::function<bool()> pred, std::optional<Duration> timeout) {
+  return VehicleWait(ctx_, scheduler_, reports_, std::move(pred), timeout);
+}
+
+void Vehicle::state_changed(const VehicleState& previous, const VehicleState& current) {
+  const std::shared_ptr<VehicleReports> r = reports_;  // a subscriber may end the mission (and this Vehicle)
+  r->state.notify(previous, current);
+  r->changed.notify();
+}
+
+VehicleWait Vehicle::wait_item_reached(uint16_t seq, std::optional<Duration> timeout) {
+  hook_mission_reports();
+  return VehicleWait(ctx_, scheduler_, reports_, [r = reports_.get(), seq] { return r->reached.count(seq) != 0; },
+                     timeout);
 }
 
 ParamExchange Vehicle::get_param(const std::string& name) {
@@ -137,10 +223,12 @@ bool worth_retrying(CommandResult r) { return r == CommandResult::Failed || r ==
 }  // namespace
 
 Task<void> Vehicle::arm_with_retries(TakeoffOptions options) {
+  const SimTime first = ctx_.now();
   for (int attempt = 1;; ++attempt) {
     const CommandResult r = co_await arm().unchecked();
     if (r == CommandResult::Accepted) co_return;
-    if (!worth_retrying(r) || attempt >= options.arm_attempts) throw CommandError("arm", r);
+    const bool out_of_time = options.arm_timeout && ctx_.now() - first + options.arm_retry > *options.arm_timeout;
+    if (!worth_retrying(r) || attempt >= options.arm_attempts || out_of_time) throw CommandError("arm", r);
     co_await SleepAwaiter(ctx_, scheduler_, options.arm_retry);
   }
 }

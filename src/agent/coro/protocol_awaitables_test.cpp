@@ -36,7 +36,12 @@ std::array<char, 16> param_id(const std::string& name) {
 /// and answers parameter reads and sets from `params` (names in `read_only` echo their old value).
 class ScriptedWorld final : public AgentContext, Ncu, Scu, Lu, MavlinkTransport {
  public:
-  ScriptedWorld() : mcu_(static_cast<MavlinkTransport&>(*this), Mcu::Options{}, [this] { return now_; }) {}
+  ScriptedWorld() : mcu_(static_cast<MavlinkTransport&>(*this), Mcu::Options{}, [this] { return now_; }) {
+    // as the engine's AgentHost: state changes seen in the autopilot's telemetry reach the agent
+    mcu_.on_state_change([this](const VehicleState& prev, const VehicleState& cur) {
+      if (agent_ && !outcome) agent_->on_vehicle_state(*this, prev, cur);
+    });
+  }
 
   void start(Agent& a) {
     agent_ = &a;
@@ -172,6 +177,23 @@ mavlink::Frame item_reached(uint16_t seq) {
   return reply_frame(r);
 }
 
+mavlink::Frame heartbeat(bool armed, CopterMode mode) {
+  mavlink::Heartbeat hb{};
+  hb.type = to_wire(mavlink::MavType::Quadrotor);
+  hb.autopilot = to_wire(mavlink::MavAutopilot::Ardupilotmega);
+  hb.base_mode = static_cast<uint8_t>(to_wire(mavlink::MavModeFlag::CustomModeEnabled) |
+                                      (armed ? to_wire(mavlink::MavModeFlag::SafetyArmed) : 0));
+  hb.custom_mode = to_wire(mode);
+  return reply_frame(hb);
+}
+
+mavlink::Frame statustext(mavlink::MavSeverity severity, const std::string& text) {
+  mavlink::Statustext t{};
+  t.severity = to_wire(severity);
+  std::copy_n(text.begin(), std::min(text.size(), t.text.size()), t.text.begin());
+  return reply_frame(t);
+}
+
 TEST(ProtocolAwaitables, UploadCompletesWithTheMissionAck) {
   ScriptedWorld w;
   CoroutineMission mission([](MissionContext& m) -> Task<void> {
@@ -256,9 +278,60 @@ TEST(ProtocolAwaitables, WaitItemReachedSeesTheReportOrTimesOut) {
   });
   w.start(mission);
   w.run_until(at_s(0.25));
-  w.from_autopilot(item_reached(1));  // judged on the next tick (300 ms)
+  w.from_autopilot(item_reached(1));  // judged as the report arrives (the world's time: its last event, 200 ms)
   w.run_until(at_s(3.0));
-  EXPECT_EQ(w.lines, (std::vector<std::string>{"300 item1 reached", "1300 item2 timeout"}));
+  EXPECT_EQ(w.lines, (std::vector<std::string>{"200 item1 reached", "1200 item2 timeout"}));
+  EXPECT_EQ(w.outcome, "completed");
+}
+
+TEST(ProtocolAwaitables, VehicleWaitResumesAtTheReportNotTheTickAndTimesOut) {
+  ScriptedWorld w;
+  CoroutineMission mission([](MissionContext& m) -> Task<void> {
+    Vehicle& v = m.vehicle();
+    const bool armed = co_await v.wait([&v] { return v.armed(); }, Duration::s(1));
+    m.log("first", armed ? "armed" : "timeout");
+    const bool disarmed = co_await v.wait([&v] { return !v.armed(); }, Duration::ms(500));
+    m.log("second", disarmed ? "disarmed" : "timeout");
+  });
+  w.start(mission);
+  w.from_autopilot(heartbeat(false, CopterMode::Stabilize));  // connected, disarmed: not yet
+  w.run_until(at_s(0.25));
+  w.from_autopilot(heartbeat(true, CopterMode::Guided));  // at the world's time, 200 ms, between ticks
+  w.run_until(at_s(2.0));
+  EXPECT_EQ(w.lines, (std::vector<std::string>{"200 first armed", "700 second timeout"}));
+  EXPECT_EQ(w.outcome, "completed");
+}
+
+TEST(ProtocolAwaitables, SubscriptionsSeeReportsAsTheyArriveUntilDestroyed) {
+  ScriptedWorld w;
+  CoroutineMission mission([](MissionContext& m) -> Task<void> {
+    Vehicle& v = m.vehicle();
+    {
+      const Subscription text = v.on_statustext([&m](uint8_t severity, std::string_view t) {
+        m.log("statustext", std::to_string(severity) + " " + std::string(t));
+      });
+      const Subscription modes = v.on_state_change([&m](const VehicleState& prev, const VehicleState& cur) {
+        m.log("mode", std::string(copter_mode_name(prev.custom_mode)) + " -> " + copter_mode_name(cur.custom_mode));
+      });
+      const Subscription items = v.on_item_reached([&m](uint16_t seq) { m.log("reached", std::to_string(seq)); });
+      co_await v.wait_item_reached(2);
+    }
+    m.log("unsubscribed");
+    co_await m.sleep(Duration::s(1));
+  });
+  w.start(mission);
+  w.from_autopilot(heartbeat(false, CopterMode::Stabilize));
+  w.from_autopilot(statustext(mavlink::MavSeverity::Warning, "PreArm: test"));
+  w.from_autopilot(heartbeat(false, CopterMode::Guided));
+  w.from_autopilot(item_reached(1));
+  w.from_autopilot(item_reached(2));
+  w.from_autopilot(statustext(mavlink::MavSeverity::Info, "not heard"));
+  w.from_autopilot(item_reached(3));
+  w.from_autopilot(heartbeat(false, CopterMode::Land));
+  w.run_until(at_s(2.0));
+  EXPECT_EQ(w.lines, (std::vector<std::string>{"0 mode STABILIZE -> STABILIZE", "0 statustext 4 PreArm: test",
+                                               "0 mode STABILIZE -> GUIDED", "0 reached 1", "0 reached 2",
+                                               "0 unsubscribed"}));
   EXPECT_EQ(w.outcome, "completed");
 }
 

@@ -8,14 +8,12 @@
 #include "fly_mission.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <memory>
-#include <set>
 #include <string>
 
-#include "skyweave/agent/mission_client.hpp"
-#include "skyweave/mavlink/codec.hpp"
+#include "skyweave/agent/coroutine_mission.hpp"
 #include "skyweave/mavlink/enums.hpp"
-#include "skyweave/mavlink/messages.hpp"
 #include "skyweave/mission/mission_files.hpp"
 
 namespace skyweave::agent {
@@ -45,202 +43,127 @@ Params read_params(const Settings& p, const std::string& scenario_dir) {
           Duration::from_seconds(p.get_double_in("arm_timeout_s", 60.0, 0.0, 3600.0))};
 }
 
-class FlyMission final : public Agent {
- public:
-  explicit FlyMission(const MissionSetup& setup)
-      : FlyMission(setup.params, read_params(setup.params, setup.scenario_dir)) {}
-  // `p` only to name a bad `file` in the error
-  FlyMission(const Settings& p, Params params)
-      : path_(std::move(params.path)), start_auto_(params.start_auto), arm_timeout_(params.arm_timeout) {
-    try {
-      plan_ = mission::read_mission_file(path_);
-    } catch (const ConfigError& e) {
-      p.fail("file", e.what());
-    }
-    if (plan_.items.size() < 2) p.fail("file", path_ + ": the mission has no items after home (item 0)");
-    for (size_t i = 1; i < plan_.items.size(); ++i) {
-      if (mavlink::is_nav_command(plan_.items[i].command)) {
-        first_nav_is_takeoff_ = plan_.items[i].command == to_wire(MavCmd::NavTakeoff);
-        break;
-      }
-    }
-    const uint16_t last = plan_.items.back().command;
-    ends_on_ground_ = last == to_wire(MavCmd::NavLand) || last == to_wire(MavCmd::NavReturnToLaunch);
-  }
+/// The plan and how to start it, checked when the mission is created (ConfigError naming `file`).
+struct FlyPlan {
+  Params params;
+  mission::MissionPlan plan;
+  bool first_nav_is_takeoff = false;
+  bool ends_on_ground = false;  // the last item is NAV_LAND or NAV_RETURN_TO_LAUNCH
 
-  void on_start(AgentContext& ctx) override {
-    started_at_ = ctx.now();
-    // the MCU owns the mission client; its host destroys the MCU (and these callbacks) before the agent
-    mission_client_ = &ctx.mcu().missions();
-    ctx.mcu().add_frame_listener([this, &ctx](const mavlink::Frame& f, SimTime) { on_frame(ctx, f); });
-    ctx.mcu().missions().on_item_reached([this, &ctx](uint16_t seq) { item_reached(ctx, seq); });
-    ctx.mcu().missions().on_current([this, &ctx](uint16_t seq) {
-      if (phase_ == Phase::Running) ctx.lu().log("mission_current", describe(seq));
-    });
-    ctx.lu().log("plan_loaded", path_ + " (" + std::to_string(plan_.items.size() - 1) + " items after home)");
-    if (!first_nav_is_takeoff_ && !start_auto_)
-      ctx.lu().log("warning", "the first navigation item is not NAV_TAKEOFF: ArduCopter refuses AUTO on the ground");
-    if (ctx.mcu().state().connected) upload(ctx);
-  }
-
-  void on_tick(AgentContext& ctx) override {
-    if (phase_ == Phase::Done) return;
-    if (phase_ == Phase::WaitLink) {
-      if (ctx.mcu().state().connected) upload(ctx);
-      else if (ctx.now() - started_at_ > kLinkWait) fail(ctx, "no heartbeat from the flight controller");
-    }
-  }
-
-  void on_vehicle_state(AgentContext& ctx, const VehicleState& prev, const VehicleState& cur) override {
-    if (phase_ == Phase::Done) return;
-    if (phase_ == Phase::WaitAuto && cur.custom_mode == kModeAuto && prev.custom_mode != kModeAuto) {
-      ctx.lu().log("mission_started", "vehicle switched to AUTO");
-      run();
-      return;
-    }
-    if (phase_ != Phase::Running) {
-      if (phase_ == Phase::Starting && prev.armed && !cur.armed) fail(ctx, "disarmed before the mission started");
-      return;
-    }
-    if (prev.custom_mode != cur.custom_mode)
-      ctx.lu().log("mode_change", std::string(copter_mode_name(prev.custom_mode)) + " -> " +
-                                      copter_mode_name(cur.custom_mode));
-    if (prev.armed && !cur.armed) ended_disarmed(ctx, cur);
-  }
-
- private:
-  enum class Phase { WaitLink, Uploading, Starting, WaitAuto, Running, Done };
-
+  uint16_t last_seq() const { return static_cast<uint16_t>(plan.items.size() - 1); }
   // "seq 3 NAV_WAYPOINT (of 6)" (appends only: GCC 12 warns falsely on some string operator+ chains)
   std::string describe(uint16_t seq) const {
     std::string s = "seq ";
     s.append(std::to_string(seq));
-    if (seq < plan_.items.size()) s.append(" ").append(mission::command_name(plan_.items[seq].command));
-    s.append(" (of ").append(std::to_string(plan_.items.size() - 1)).append(")");
+    if (seq < plan.items.size()) s.append(" ").append(mission::command_name(plan.items[seq].command));
+    s.append(" (of ").append(std::to_string(last_seq())).append(")");
     return s;
   }
-
-  void on_frame(AgentContext& ctx, const mavlink::Frame& f) {
-    if (phase_ == Phase::Done || f.msgid != mavlink::Statustext::kId) return;
-    // the autopilot's warnings explain refusals ("Auto: Missing Takeoff Cmd", "PreArm: ...")
-    const auto t = mavlink::decode<mavlink::Statustext>(f);
-    if (t->severity <= to_wire(mavlink::MavSeverity::Warning)) ctx.lu().log("statustext", mavlink::get_string(t->text));
-  }
-
-  void upload(AgentContext& ctx) {
-    phase_ = Phase::Uploading;
-    mission_client_->upload(plan_, [this, &ctx](const MissionResult& r) {
-      if (phase_ == Phase::Done) return;
-      if (!r.ok()) return fail(ctx, "mission upload " + to_string(r));
-      ctx.lu().log("plan_uploaded", std::to_string(plan_.items.size()) + " items incl. home");
-      if (start_auto_) {
-        phase_ = Phase::WaitAuto;
-        ctx.lu().log("waiting", "for the vehicle to be switched to AUTO");
-        if (ctx.mcu().state().custom_mode == kModeAuto) run();
-      } else {
-        start(ctx);
-      }
-    });
-  }
-
-  void start(AgentContext& ctx) {
-    phase_ = Phase::Starting;
-    const VehicleState& s = ctx.mcu().state();
-    if (s.armed && s.landed_state == to_wire(mavlink::MavLandedState::InAir)) {
-      // already flying (e.g. taken off from a ground station): AUTO starts the mission from the air
-      ctx.mcu().set_mode(CopterMode::Auto, [this, &ctx](CommandResult r) {
-        if (phase_ != Phase::Starting) return;
-        if (r != CommandResult::Accepted) return fail(ctx, std::string("set AUTO ") + to_string(r));
-        ctx.lu().log("mission_started", "AUTO from the air");
-        run();
-      });
-      return;
-    }
-    ctx.mcu().set_mode(CopterMode::Guided, [this, &ctx](CommandResult r) {
-      if (phase_ != Phase::Starting) return;
-      if (r != CommandResult::Accepted) return fail(ctx, std::string("set GUIDED ") + to_string(r));
-      arm_since_ = ctx.now();
-      arm(ctx);
-    });
-  }
-
-  void arm(AgentContext& ctx) {
-    ctx.mcu().arm([this, &ctx](CommandResult r) {
-      if (phase_ != Phase::Starting) return;
-      if (r == CommandResult::Accepted) return mission_start(ctx);
-      // SITL refuses to arm until its EKF has GPS; keep trying for arm_timeout_s
-      const bool retryable = r == CommandResult::Failed || r == CommandResult::TemporarilyRejected;
-      if (!retryable || ctx.now() - arm_since_ + kArmRetry > arm_timeout_)
-        return fail(ctx, std::string("arm ") + to_string(r));
-      ctx.schedule_after(kArmRetry, [this, &ctx] {
-        if (phase_ == Phase::Starting) arm(ctx);
-      });
-    });
-  }
-
-  void mission_start(AgentContext& ctx) {
-    ctx.mcu().command_long(300, {0, 0, 0, 0, 0, 0, 0}, [this, &ctx](CommandResult r) {
-      if (phase_ != Phase::Starting) return;
-      if (r != CommandResult::Accepted) {
-        std::string why = std::string("MISSION_START ") + to_string(r);
-        if (!first_nav_is_takeoff_) why += " (the first item after home is not NAV_TAKEOFF)";
-        return fail(ctx, why);
-      }
-      ctx.lu().log("mission_started", "GUIDED, armed, MISSION_START");
-      run();
-    });
-  }
-
-  void run() { phase_ = Phase::Running; }
-
-  void item_reached(AgentContext& ctx, uint16_t seq) {
-    if (phase_ != Phase::Running || seq == 0) return;  // GUIDED arrivals report seq 0
-    reached_.insert(seq);
-    ctx.lu().log("item_reached", describe(seq));
-    const uint16_t last = static_cast<uint16_t>(plan_.items.size() - 1);
-    if (seq == last && !ends_on_ground_ && ctx.mcu().state().armed)
-      finish(ctx, "completed (the plan does not land: vehicle holds position in AUTO)");
-  }
-
-  void ended_disarmed(AgentContext& ctx, const VehicleState& cur) {
-    const uint16_t last = static_cast<uint16_t>(plan_.items.size() - 1);
-    const auto current = mission_client_->current_seq();
-    // ArduCopter keeps a final LAND current and disarms once landed, so "at the last item" is the end
-    const bool at_end = reached_.count(last) != 0 || (current && *current == last) ||
-                        mission_client_->mission_state() == to_wire(mavlink::MissionState::Complete);
-    if (at_end && cur.custom_mode == kModeAuto) return finish(ctx, "completed");
-    std::string where = current ? describe(*current) : "an unknown item";
-    fail(ctx, "disarmed at " + where + " in " + copter_mode_name(cur.custom_mode) +
-                  (at_end ? "" : " before the mission's end"));
-  }
-
-  void finish(AgentContext& ctx, const std::string& outcome) {
-    if (phase_ == Phase::Done) return;
-    phase_ = Phase::Done;
-    ctx.lu().log("mission_end", outcome);
-    ctx.finish(outcome);
-  }
-
-  void fail(AgentContext& ctx, const std::string& why) {
-    if (phase_ == Phase::Done) return;
-    ctx.lu().log("command_failed", why);
-    phase_ = Phase::Done;
-    if (mission_client_ && mission_client_->busy()) mission_client_->cancel();
-    ctx.finish("failed: " + why);
-  }
-
-  std::string path_;
-  bool start_auto_;
-  Duration arm_timeout_;
-  mission::MissionPlan plan_;
-  bool first_nav_is_takeoff_ = false;
-  bool ends_on_ground_ = false;
-  MissionClient* mission_client_ = nullptr;  // the MCU's
-  Phase phase_ = Phase::WaitLink;
-  SimTime started_at_;
-  SimTime arm_since_;
-  std::set<uint16_t> reached_;
 };
+
+FlyPlan load_plan(const Settings& p, Params params) {
+  FlyPlan f{std::move(params), {}};
+  try {
+    f.plan = mission::read_mission_file(f.params.path);
+  } catch (const ConfigError& e) {
+    p.fail("file", e.what());
+  }
+  if (f.plan.items.size() < 2) p.fail("file", f.params.path + ": the mission has no items after home (item 0)");
+  for (size_t i = 1; i < f.plan.items.size(); ++i) {
+    if (mavlink::is_nav_command(f.plan.items[i].command)) {
+      f.first_nav_is_takeoff = f.plan.items[i].command == to_wire(MavCmd::NavTakeoff);
+      break;
+    }
+  }
+  const uint16_t last = f.plan.items.back().command;
+  f.ends_on_ground = last == to_wire(MavCmd::NavLand) || last == to_wire(MavCmd::NavReturnToLaunch);
+  return f;
+}
+
+void finish(MissionContext& m, std::string outcome) {
+  m.log("mission_end", outcome);
+  m.set_outcome(std::move(outcome));
+}
+
+// The vehicle is in AUTO flying the uploaded plan: `start: auto` waits for someone else to switch to AUTO; else
+// GUIDED, arm (retrying every 2 s for arm_timeout_s) and MISSION_START, or just AUTO when already flying.
+Task<void> begin(MissionContext& m, const FlyPlan& f) {
+  Vehicle& v = m.vehicle();
+  if (f.params.start_auto) {
+    m.log("waiting", "for the vehicle to be switched to AUTO");
+    co_await v.wait([&v] { return v.state().custom_mode == kModeAuto; });
+    m.log("mission_started", "vehicle switched to AUTO");
+    co_return;
+  }
+  const bool flying = v.armed() && v.state().landed_state == to_wire(mavlink::MavLandedState::InAir);
+  try {
+    co_await v.start_mission({.arm_attempts = std::numeric_limits<int>::max(),
+                              .arm_retry = kArmRetry,
+                              .arm_timeout = f.params.arm_timeout});
+  } catch (const CommandError& e) {
+    if (e.command() != "MISSION_START" || f.first_nav_is_takeoff) throw;
+    throw CommandError(e.command(), e.result(), "the first item after home is not NAV_TAKEOFF");
+  }
+  if (!v.armed()) throw MissionError("disarmed before the mission started");
+  m.log("mission_started", flying ? "AUTO from the air" : "GUIDED, armed, MISSION_START");
+}
+
+// After a disarm: done when ArduCopter disarmed at the plan's end (it keeps a final LAND current and disarms
+// once landed), else a failure saying where.
+void ended_disarmed(MissionContext& m, const FlyPlan& f, bool last_reached, uint32_t mode) {
+  const MissionClient& client = m.vehicle().mcu().missions();
+  const auto current = client.current_seq();
+  const bool at_end = last_reached || (current && *current == f.last_seq()) ||
+                      client.mission_state() == to_wire(mavlink::MissionState::Complete);
+  if (at_end && mode == kModeAuto) return finish(m, "completed");
+  const std::string where = current ? f.describe(*current) : "an unknown item";
+  throw MissionError("disarmed at " + where + " in " + copter_mode_name(mode) +
+                     (at_end ? "" : " before the mission's end"));
+}
+
+// Logs the flight (mode changes, MISSION_CURRENT, MISSION_ITEM_REACHED) until it ends: a disarm, or the last item
+// of a plan that does not land.
+Task<void> follow(MissionContext& m, const FlyPlan& f) {
+  Vehicle& v = m.vehicle();
+  bool last_reached = false, holding = false, disarmed = false;
+  uint32_t mode = v.state().custom_mode;
+  const Subscription modes = v.on_state_change([&](const VehicleState& prev, const VehicleState& cur) {
+    if (prev.custom_mode != cur.custom_mode)
+      m.log("mode_change", std::string(copter_mode_name(prev.custom_mode)) + " -> " + copter_mode_name(cur.custom_mode));
+    mode = cur.custom_mode;
+    disarmed = disarmed || (prev.armed && !cur.armed);
+  });
+  const Subscription current = v.on_mission_current([&](uint16_t seq) { m.log("mission_current", f.describe(seq)); });
+  const Subscription reached = v.on_item_reached([&](uint16_t seq) {
+    if (seq == 0) return;  // GUIDED arrivals report seq 0
+    m.log("item_reached", f.describe(seq));
+    last_reached = last_reached || seq == f.last_seq();
+    holding = holding || (seq == f.last_seq() && !f.ends_on_ground && v.armed());
+  });
+  co_await v.wait([&] { return disarmed || holding; });
+  if (disarmed) {
+    ended_disarmed(m, f, last_reached, mode);
+    co_return;
+  }
+  finish(m, "completed (the plan does not land: vehicle holds position in AUTO)");
+}
+
+Task<void> fly_mission(MissionContext& m, const FlyPlan& f) {
+  Vehicle& v = m.vehicle();
+  // the autopilot's warnings explain refusals ("Auto: Missing Takeoff Cmd", "PreArm: ...")
+  const Subscription warnings = v.on_statustext([&m](uint8_t severity, std::string_view text) {
+    if (severity <= to_wire(mavlink::MavSeverity::Warning)) m.log("statustext", text);
+  });
+  m.log("plan_loaded", f.params.path + " (" + std::to_string(f.last_seq()) + " items after home)");
+  if (!f.first_nav_is_takeoff && !f.params.start_auto)
+    m.log("warning", "the first navigation item is not NAV_TAKEOFF: ArduCopter refuses AUTO on the ground");
+  if (!co_await m.wait_until([&v] { return v.state().connected; }, kLinkWait))
+    throw MissionError("no heartbeat from the flight controller");
+  co_await v.upload_mission(f.plan);
+  m.log("plan_uploaded", std::to_string(f.plan.items.size()) + " items incl. home");
+  co_await begin(m, f);
+  co_await follow(m, f);
+}
 
 }  // namespace
 
@@ -262,7 +185,8 @@ void register_fly_mission(MissionRegistry& r) {
         "AUTO). Ends when the vehicle has landed and disarmed at the mission's end.",
         fly_mission_specs(), [](const MissionSetup& s) {
           fly_mission_specs().read(s.params);  // the declaration's checks, in its order, before the plan is read
-          return std::make_unique<FlyMission>(s);
+          auto plan = std::make_shared<const FlyPlan>(load_plan(s.params, read_params(s.params, s.scenario_dir)));
+          return std::make_unique<CoroutineMission>([plan](MissionContext& m) { return fly_mission(m, *plan); });
         });
 }
 
