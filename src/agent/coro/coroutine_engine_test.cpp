@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <unistd.h>
@@ -32,11 +33,18 @@ Task<void> refused_mode(MissionContext& m) {
   m.log("unreachable");
 }
 
+Task<void> throws(MissionContext& m) {
+  co_await m.sleep(Duration::ms(500));
+  throw std::runtime_error("survey grid is empty");
+}
+
 TEST(CoroutineMissionInEngine, RefusedCommandEndsOneMissionTheOthersFinish) {
   MissionRegistry missions;
   register_builtin_missions(missions);
   missions.add("refused-mode", "test: asks for an unknown mode",
                [](const MissionSetup&) { return std::make_unique<CoroutineMission>(refused_mode); });
+  missions.add("throws", "test: throws a plain exception",
+               [](const MissionSetup&) { return std::make_unique<CoroutineMission>(throws); });
   net::NetworkRegistry networks;
   net::register_builtin_network_models(networks);
   // MAV 1 runs the refused mission; MAV 2 flies at once and wakes MAV 3, as in three-mav.yaml
@@ -53,6 +61,7 @@ vehicles:
   - {id: 1, north_m: 0, mission: refused-mode}
   - {id: 2, north_m: 9, mission: takeoff-loiter-land, params: {loiter_s: 3, notify: 3}}
   - {id: 3, north_m: 18, mission: takeoff-loiter-land, params: {loiter_s: 3, wait_for_message: true, notify: 0}}
+  - {id: 4, north_m: 27, mission: throws}
 )";
   const auto scenario = engine::load_scenario(dir + "/refused.yaml");
   engine::RunOptions o;
@@ -74,6 +83,8 @@ vehicles:
   EXPECT_EQ(events.find("unreachable"), std::string::npos);
   EXPECT_NE(events.find(",2,MISSION_END,completed"), std::string::npos) << events;
   EXPECT_NE(events.find(",3,MISSION_END,completed"), std::string::npos) << events;
+  EXPECT_NE(events.find("0.5000,4,mission_error,survey grid is empty\n"), std::string::npos) << events;
+  EXPECT_NE(summary.find("\"outcome\": \"failed: survey grid is empty\""), std::string::npos) << summary;
 }
 
 }  // namespace
