@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "skyweave/core/text_file.hpp"
 #include "skyweave/engine/scenario.hpp"
 
 namespace skyweave::engine {
@@ -315,6 +316,33 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   return sc;
 }
 
+// Aliases make a YAML tree a graph: nine levels of nine aliases ("billion laughs") are 558 bytes that expand to 10^9
+// nodes, and every walk over the tree (ours and yaml-cpp's) expands them. Far beyond any real scenario (a 6000-MAV
+// list is ~100 000 nodes), the expansion is refused before anything walks it.
+constexpr size_t kMaxYamlNodes = 1'000'000;
+
+// Counts nodes as a walk would visit them (aliases expanded) and checks every scalar is UTF-8 (YAML 1.2 section
+// 5.2: a stream is Unicode; yaml-cpp does not check, and the run's JSON summary could not be written).
+void check_tree(const YAML::Node& n, const Reader& r, size_t& budget) {
+  if (budget == 0) {
+    throw ConfigError(r.where(n) + ": the scenario expands to more than " + std::to_string(kMaxYamlNodes) +
+                      " YAML nodes (aliases of aliases?); skyweave reads at most that many");
+  }
+  --budget;
+  if (n.IsScalar()) {
+    if (const size_t bad = find_invalid_utf8(n.Scalar()); bad != std::string::npos)
+      throw ConfigError(r.where(n) + ": '" + n.Scalar().substr(0, bad) + "...' is not valid UTF-8 (byte " +
+                        std::to_string(bad + 1) + " of the value)");
+  } else if (n.IsMap()) {
+    for (const auto& kv : n) {
+      check_tree(kv.first, r, budget);
+      check_tree(kv.second, r, budget);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& item : n) check_tree(item, r, budget);
+  }
+}
+
 // yaml-cpp keeps the first of two equal keys without a word; YAML forbids them, and a silently ignored
 // second `range_m:` is exactly the kind of typo users need to hear about.
 void reject_duplicate_keys(const YAML::Node& n, const Reader& r, const std::string& path) {
@@ -335,6 +363,8 @@ void reject_duplicate_keys(const YAML::Node& n, const Reader& r, const std::stri
 ScenarioConfig parse_node(YAML::Node root, const std::string& file, const std::string& base_dir,
                           const std::vector<Override>& overrides, std::optional<uint64_t> seed_override) {
   Reader r(file);
+  size_t budget = kMaxYamlNodes;
+  check_tree(root, r, budget);
   reject_duplicate_keys(root, r, "");  // before overrides, which address keys by name
   for (const auto& o : overrides) apply_override(root, o, file);
   ScenarioConfig sc = parse_root(root, r, base_dir);
@@ -361,15 +391,12 @@ ScenarioConfig parse_scenario(const std::string& yaml_text, const std::string& n
 
 ScenarioConfig load_scenario(const std::string& path, const std::vector<Override>& overrides,
                              std::optional<uint64_t> seed_override) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = read_text_file(path, "scenario file");
   const auto slash = path.find_last_of('/');
   const std::string base_dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   YAML::Node root;
   try {
-    root = YAML::Load(ss.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
@@ -398,8 +425,7 @@ std::optional<std::array<uint8_t, 32>> parse_signing_key_hex(const std::string& 
 }
 
 std::vector<std::pair<std::string, double>> load_parm_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open parameter file");
+  std::istringstream in(read_text_file(path, "parameter file"));
   std::vector<std::pair<std::string, double>> out;
   std::string line;
   int lineno = 0;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "skyweave/core/settings.hpp"
+#include "skyweave/core/text_file.hpp"
 #include "skyweave/mission/mission_files.hpp"
 
 namespace skyweave::mission {
@@ -21,12 +22,7 @@ MissionPlan parse_mission_text(std::string_view text, const std::string& source)
 }
 
 MissionPlan read_mission_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open mission file: " + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw ConfigError(path + ": cannot read mission file");
-  return parse_mission_text(ss.str(), path);
+  return parse_mission_text(read_text_file(path, "mission file"), path);
 }
 
 namespace {

@@ -1,0 +1,81 @@
+// Hostile scenario input: an alias bomb, bytes that are not UTF-8, endless or oversized files. Each is a
+// ConfigError naming the file (and line), promptly, never a hang, a crash or an exhausted memory.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+
+#include "skyweave/core/settings.hpp"
+#include "skyweave/engine/scenario.hpp"
+#include "skyweave/mission/mission_files.hpp"
+
+namespace skyweave::engine {
+namespace {
+
+std::string error_of(const std::string& yaml) {
+  try {
+    (void)parse_scenario(yaml, "hostile.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The classic 9-level "billion laughs": each level a list of nine aliases of the one before (10^9 leaves).
+std::string billion_laughs(const std::string& where) {
+  const std::string indent = where == "top" ? "" : "  ";
+  std::string y = where == "top" ? "" : "name: bomb\nnetwork:\n  model: range\n";
+  y.append(indent).append("a0: &a0 [\"lol\"]\n");
+  for (int i = 1; i <= 9; ++i) {
+    const std::string n = std::to_string(i), prev = std::to_string(i - 1);
+    y.append(indent).append("a").append(n).append(": &a").append(n).append(" [*a").append(prev);
+    for (int k = 1; k < 9; ++k) y.append(",*a").append(prev);
+    y.append("]\n");
+  }
+  return y;
+}
+
+TEST(ScenarioLimits, AliasBombIsRefusedPromptly) {
+  for (const std::string where : {"top", "network"}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string e = error_of(billion_laughs(where));
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_NE(e.find("hostile.yaml:"), std::string::npos) << e;
+    EXPECT_NE(e.find("expands to more than 1000000 YAML nodes"), std::string::npos) << e;
+    EXPECT_LT(s, 5.0) << where;  // a bound for a loaded machine; the check itself takes well under a second
+  }
+}
+
+TEST(ScenarioLimits, ModestAliasesStillWork) {
+  const auto sc = parse_scenario(
+      "name: aliases\nhome: &h {lat_deg: 43.0, lon_deg: -78.7, alt_m: 180}\n"
+      "vehicles:\n  - {id: 1, mission: takeoff-loiter-land, params: &p {loiter_s: 3}}\n"
+      "  - {id: 2, mission: takeoff-loiter-land, params: *p}\n",
+      "aliases.yaml");
+  EXPECT_EQ(sc.vehicles.size(), 2u);
+}
+
+TEST(ScenarioLimits, TextThatIsNotUtf8NamesItsLine) {
+  const std::string e = error_of("description: fine\nname: \"caf\xE9\"\n");
+  EXPECT_NE(e.find("hostile.yaml:2: 'caf...' is not valid UTF-8"), std::string::npos) << e;
+}
+
+TEST(ScenarioLimits, EndlessOrMissingFilesAreConfigErrors) {
+  auto load_error = [](auto&& load) -> std::string {
+    try {
+      load();
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(load_error([] { (void)load_scenario("/dev/zero"); }), "/dev/zero: scenario file is larger than 16 MiB; not a file skyweave reads");
+  EXPECT_EQ(load_error([] { (void)mission::read_mission_file("/dev/zero"); }),
+            "/dev/zero: mission file is larger than 16 MiB; not a file skyweave reads");
+  EXPECT_EQ(load_error([] { (void)load_parm_file("/dev/zero"); }),
+            "/dev/zero: parameter file is larger than 16 MiB; not a file skyweave reads");
+  EXPECT_EQ(load_error([] { (void)load_scenario("/"); }), "/: cannot read scenario file: it is a directory");
+}
+
+}  // namespace
+}  // namespace skyweave::engine
