@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc)
 SCENARIO ?= scenarios/three-mav.yaml
 ARGS ?=
 
-.PHONY: run test build deps configure bench user-build asan clean
+.PHONY: run test build deps configure bench user-build asan fuzz clean
 
 deps:
 	./scripts/install-deps
@@ -44,5 +44,18 @@ asan: deps
 	cmake --build $(BUILD_DIR)-asan -j$(JOBS) --target skyweave_agent_tests
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 $(BUILD_DIR)-asan/src/agent/skyweave_agent_tests
 
+# libFuzzer targets (fuzz/) built with Clang under AddressSanitizer + UndefinedBehaviorSanitizer in a build of their
+# own, then each run for FUZZ_SECONDS (CI: 60); scripts/fuzz prints what each ran and fails on any finding.
+# -fno-sanitize=function: Clang 14 cannot assemble coroutines instrumented with it and -fsanitize-coverage
+# ("Cannot represent a difference across sections"); it checks C-style calls through mistyped function pointers.
+FUZZ_SECONDS ?= 60
+fuzz:
+	SKYWEAVE_FUZZ=1 SKYWEAVE_NO_NS3=1 SKYWEAVE_NO_TESTS=1 ./scripts/install-deps
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(BUILD_DIR)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYWEAVE_WITH_NS3=OFF \
+	  -DSKYWEAVE_BUILD_TESTS=OFF -DSKYWEAVE_BUILD_BENCH=OFF -DSKYWEAVE_BUILD_FUZZERS=ON \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize=function -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+	cmake --build $(BUILD_DIR)-fuzz -j$(JOBS) --target skyweave_fuzzers
+	FUZZ_SECONDS=$(FUZZ_SECONDS) ./scripts/fuzz $(BUILD_DIR)-fuzz
+
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR)-user $(BUILD_DIR)-asan
+	rm -rf $(BUILD_DIR) $(BUILD_DIR)-user $(BUILD_DIR)-asan $(BUILD_DIR)-fuzz

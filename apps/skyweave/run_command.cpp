@@ -78,13 +78,25 @@ Registries registries_for(const engine::ScenarioConfig* sc, const std::vector<st
   return reg;
 }
 
+// Paced speeds skyweave honours: below a thousandth of real time the pacer's waits stop being representable.
+constexpr double kMinSpeed = 1e-3, kMaxSpeed = 1e6;
+
 // --speed: 0 for "max", else the factor of real time; nullopt for anything else
 std::optional<double> parse_speed(const std::string& speed) {
   if (speed == "max") return 0.0;
   char* end = nullptr;
   const double factor = std::strtod(speed.c_str(), &end);
-  if (end == speed.c_str() || *end != '\0' || !(factor > 0.0) || factor > 1e6) return std::nullopt;
+  if (end == speed.c_str() || *end != '\0' || !(factor >= kMinSpeed) || factor > kMaxSpeed) return std::nullopt;
   return factor;
+}
+
+std::optional<uint64_t> parse_seed_option(const std::optional<std::string>& text) {
+  if (!text) return std::nullopt;
+  try {
+    return engine::parse_seed(*text);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("--seed: ") + e.what());
+  }
 }
 
 // --defaults and --signing-key: the command line wins over the scenario
@@ -172,7 +184,7 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("scenario", a.scenario, "Scenario YAML file (e.g. scenarios/three-mav.yaml)")->required();
   cmd.add_option("--out", a.out_dir, "Run folder (default runs/<scenario>-<UTC timestamp>)");
   cmd.add_option("--speed", a.speed, "max (as fast as possible) or a factor of real time, e.g. 1")->default_val("max");
-  cmd.add_option("--seed", a.seed, "Override the scenario's seed");
+  cmd.add_option("--seed", a.seed, "Override the scenario's seed (0 .. 2^64-1)");
   cmd.add_option("--set", a.sets, "Override a scenario field: key=value (e.g. network.range_m=80); repeatable");
   cmd.add_option("--ns3", a.ns3,
                  "Set an ns-3 attribute default for model ns3: NAME=VALUE (e.g. ns3::WifiPhy::RxGain=-10); repeatable");
@@ -194,7 +206,8 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
 int run_scenario(const RunArgs& a) {
   const std::optional<double> factor = parse_speed(a.speed);  // 0 = max
   if (!factor) {
-    std::cerr << "skyweave: --speed: expected 'max' or a positive factor, got '" << a.speed << "'\n";
+    std::cerr << "skyweave: --speed: expected 'max' or a factor of real time in [" << kMinSpeed << ", " << kMaxSpeed
+              << "], got '" << a.speed << "'\n";
     return 2;
   }
   const bool gcs_asked = !a.gcs_udp.empty() || a.gcs_tcp_port.has_value();
@@ -205,7 +218,7 @@ int run_scenario(const RunArgs& a) {
     return 2;
   }
   try {
-    engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), a.seed);
+    engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), parse_seed_option(a.seed));
     const Registries reg = registries_for(&sc, a.missions);  // before the Simulation: it outlives the missions
     apply_command_line(a, sc);
     const engine::RunOptions opts = run_options(a, sc.name);

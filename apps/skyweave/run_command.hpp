@@ -11,7 +11,7 @@ struct RunArgs {
   std::string scenario;
   std::string out_dir;
   std::string speed = "max";
-  std::optional<uint64_t> seed;
+  std::optional<std::string> seed;  // parsed by engine::parse_seed: CLI11 would wrap "-1" to 2^64-1
   std::vector<std::string> sets;
   std::vector<std::string> ns3;  // --ns3 NAME=VALUE
   bool quiet = false;

@@ -1,8 +1,10 @@
 // Scenario YAML -> ScenarioConfig. Every error names file, line and field; unknown keys are errors so
 // typos never pass silently.
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -62,9 +64,10 @@ class Reader {
   long long integer(const YAML::Node& n, const std::string& field, long long lo, long long hi) const {
     const std::string s = scalar(n, field);
     char* end = nullptr;
+    errno = 0;
     const long long v = std::strtoll(s.c_str(), &end, 10);
     if (s.empty() || *end != '\0') fail(n, field, "expected an integer, got '" + s + "'");
-    if (v < lo || v > hi) fail(n, field, "value " + s + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (errno == ERANGE || v < lo || v > hi) fail(n, field, "value " + s + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   }
   bool boolean(const YAML::Node& n, const std::string& field) const {
@@ -95,12 +98,20 @@ class Reader {
   std::string file_;
 };
 
+// Vehicles sit within this of home (north/east offsets and grid spacings): the local tangent plane skyweave flies
+// on is meant for a field, not a continent, and 1e300 m would silently become another latitude.
+constexpr double kMaxOffsetM = 100'000.0;
+
 void apply_override(YAML::Node root, const Override& o, const std::string& file) {
   std::vector<std::string> parts;
-  std::string part;
-  std::istringstream is(o.key);
-  while (std::getline(is, part, '.')) parts.push_back(part);
-  if (parts.empty() || o.key.empty()) throw ConfigError("--set " + o.key + "=" + o.value + ": empty key");
+  size_t from = 0;
+  for (;;) {  // "a..b", ".a" and "a." name no field: refused rather than read as "a.b" / "a"
+    const size_t dot = o.key.find('.', from);
+    parts.push_back(o.key.substr(from, dot == std::string::npos ? std::string::npos : dot - from));
+    if (parts.back().empty()) throw ConfigError("--set " + o.key + "=" + o.value + ": empty field name in the key");
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
   YAML::Node node = root;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     const std::string& p = parts[i];
@@ -166,8 +177,8 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
   const long long first_id = v["id"] ? r.integer(v["id"], ctx + ".id", 1, 65534) : next_id;
   VehicleConfig base;
   base.where = r.where(v);
-  base.north_m = v["north_m"] ? r.number(v["north_m"], ctx + ".north_m") : 0.0;
-  base.east_m = v["east_m"] ? r.number(v["east_m"], ctx + ".east_m") : 0.0;
+  base.north_m = v["north_m"] ? r.number_in(v["north_m"], ctx + ".north_m", -kMaxOffsetM, kMaxOffsetM) : 0.0;
+  base.east_m = v["east_m"] ? r.number_in(v["east_m"], ctx + ".east_m", -kMaxOffsetM, kMaxOffsetM) : 0.0;
   base.yaw_deg = v["yaw_deg"] ? r.number_in(v["yaw_deg"], ctx + ".yaw_deg", -360, 360) : 0.0;
   base.mission = v["mission"] ? r.scalar(v["mission"], ctx + ".mission") : "";
   if (v["mission"]) base.mission_where = r.where(v["mission"]) + ": field '" + ctx + ".mission'";
@@ -177,8 +188,9 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
     auto extra = parse_autopilot_map(r, v["autopilot"], ctx + ".autopilot");
     base.autopilot_params.insert(base.autopilot_params.end(), extra.begin(), extra.end());
   }
-  const double sn = v["spacing_north_m"] ? r.number(v["spacing_north_m"], ctx + ".spacing_north_m") : (count > 1 ? 9.0 : 0.0);
-  const double se = v["spacing_east_m"] ? r.number(v["spacing_east_m"], ctx + ".spacing_east_m") : 0.0;
+  const double sn = v["spacing_north_m"] ? r.number_in(v["spacing_north_m"], ctx + ".spacing_north_m", -kMaxOffsetM, kMaxOffsetM)
+                                          : (count > 1 ? 9.0 : 0.0);
+  const double se = v["spacing_east_m"] ? r.number_in(v["spacing_east_m"], ctx + ".spacing_east_m", -kMaxOffsetM, kMaxOffsetM) : 0.0;
   const long long columns = v["columns"] ? r.integer(v["columns"], ctx + ".columns", 1, 65000) : count;
   if (first_id + count - 1 > 65534) r.fail(v, ctx + ".count", "ids would exceed 65534");
 
@@ -207,7 +219,13 @@ void parse_identity(const YAML::Node& root, const Reader& r, ScenarioConfig& sc)
   sc.name = r.scalar(root["name"], "name");
   if (sc.name.empty() || sc.name.find('/') != std::string::npos) r.fail(root["name"], "name", "must be non-empty and contain no '/'");
   if (root["description"]) sc.description = r.scalar(root["description"], "description");
-  if (root["seed"]) sc.seed = static_cast<uint64_t>(r.integer(root["seed"], "seed", 0, INT64_MAX));
+  if (root["seed"]) {
+    try {
+      sc.seed = parse_seed(r.scalar(root["seed"], "seed"));
+    } catch (const ConfigError& e) {
+      r.fail(root["seed"], "seed", e.what());
+    }
+  }
 }
 
 void parse_run_length(const YAML::Node& root, const Reader& r, ScenarioConfig& sc) {
@@ -372,16 +390,56 @@ ScenarioConfig parse_node(YAML::Node root, const std::string& file, const std::s
   return sc;
 }
 
+// Sees where the documents of a YAML stream start, building nothing.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  YAML::Mark last_start;
+  void OnDocumentStart(const YAML::Mark& mark) override { last_start = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The scenario's one YAML document; a second one ("---" then more) would otherwise be dropped without a word.
+// (Not YAML::LoadAll: on some malformed streams it keeps producing empty documents until memory runs out.)
+YAML::Node load_one_document(const std::string& text, const std::string& file) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts)) {
+      throw ConfigError(file + ":" + std::to_string(starts.last_start.line + 1) +
+                        ": a second YAML document; a scenario is one document (remove the '---' line and what "
+                        "follows, or merge it into the first)");
+    }
+    return root;
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
 }  // namespace
+
+uint64_t parse_seed(const std::string& text) {
+  // strtoull accepts "-1" (as 2^64-1) and saturates on overflow: both refused here
+  const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = digits ? std::strtoull(text.c_str(), &end, 10) : 0;
+  if (!digits || errno == ERANGE || *end != '\0')
+    throw ConfigError("expected an integer in [0, 18446744073709551615], got '" + text + "'");
+  return v;
+}
 
 ScenarioConfig parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
                               const std::vector<Override>& overrides, std::optional<uint64_t> seed_override) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(name_for_errors + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = load_one_document(yaml_text, name_for_errors);
   try {
     return parse_node(root, name_for_errors, "", overrides, seed_override);
   } catch (const YAML::Exception& e) {
@@ -394,12 +452,7 @@ ScenarioConfig load_scenario(const std::string& path, const std::vector<Override
   const std::string text = read_text_file(path, "scenario file");
   const auto slash = path.find_last_of('/');
   const std::string base_dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = load_one_document(text, path);
   try {
     return parse_node(root, path, base_dir, overrides, seed_override);
   } catch (const YAML::Exception& e) {
@@ -425,7 +478,11 @@ std::optional<std::array<uint8_t, 32>> parse_signing_key_hex(const std::string& 
 }
 
 std::vector<std::pair<std::string, double>> load_parm_file(const std::string& path) {
-  std::istringstream in(read_text_file(path, "parameter file"));
+  return parse_parm_text(read_text_file(path, "parameter file"), path);
+}
+
+std::vector<std::pair<std::string, double>> parse_parm_text(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::vector<std::pair<std::string, double>> out;
   std::string line;
   int lineno = 0;

@@ -55,7 +55,7 @@ TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    nrth_m: 3\n"),
             "s.yaml:4: field 'vehicles.0.nrth_m': unknown field; expected one of: autopilot, columns, count, defaults, "
             "east_m, id, mission, north_m, params, spacing_east_m, spacing_north_m, start_s, yaw_deg");
-  EXPECT_EQ(error_of("name: t\nseed: abc\nvehicles: [{id: 1}]\n"), "s.yaml:2: field 'seed': expected an integer, got 'abc'");
+  EXPECT_EQ(error_of("name: t\nseed: abc\nvehicles: [{id: 1}]\n"), "s.yaml:2: field 'seed': expected an integer in [0, 18446744073709551615], got 'abc'");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n  - id: 1\n"), "s.yaml:4: field 'vehicles.1.id': duplicate vehicle id 1");
   EXPECT_EQ(error_of("name: t\nhome: {lat_deg: 95}\nvehicles: [{id: 1}]\n"),
             "s.yaml:2: field 'home.lat_deg': value 95 is outside [-89.9, 89.9]");

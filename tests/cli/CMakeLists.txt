@@ -4,3 +4,6 @@ add_test(NAME Cli.BadInputExitsTwoWithFileLineAndField
 # README's "Built-in missions" parameter tables are generated from the missions' declarations.
 add_test(NAME Cli.ReadmeMissionTablesMatchList
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_missions_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+# Hostile input (seeds that wrap, alias bombs, endless files, bytes that are not UTF-8, ...): exit 2, no run folder.
+add_test(NAME Cli.HostileInputIsRefusedWithExitTwo
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})

@@ -67,9 +67,14 @@ ScenarioConfig load_scenario(const std::string& path, const std::vector<Override
 ScenarioConfig parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
                               const std::vector<Override>& overrides = {},
                               std::optional<uint64_t> seed_override = std::nullopt);
+/// A seed as written in a scenario or on the command line: decimal digits only, 0 .. 2^64-1; ConfigError otherwise
+/// (never a wrapped "-1" or a saturated overflow).
+uint64_t parse_seed(const std::string& text);
 /// 64 hex digits (either case) -> the 32-byte signing key they spell; nullopt for any other text.
 std::optional<std::array<uint8_t, 32>> parse_signing_key_hex(const std::string& hex);
 /// Reads an ArduPilot .parm file ("NAME VALUE" or "NAME,VALUE", '#' comments).
 std::vector<std::pair<std::string, double>> load_parm_file(const std::string& path);
+/// The same for a .parm file's text; `path` names it in errors.
+std::vector<std::pair<std::string, double>> parse_parm_text(const std::string& text, const std::string& path);
 
 }  // namespace skyweave::engine

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Hostile or careless input to `skyweave validate` / `skyweave run` (issue: reliability and security): each case
+# must exit 2 with a message naming what was wrong, promptly, and leave no run folder behind.
+# Usage: hostile_input_test.sh SKYWEAVE_BIN SOURCE_DIR
+set -u
+bin=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+three=$src/scenarios/three-mav.yaml
+
+# refuse PATTERN CMD...: exit status 2 within 10 s, output matching PATTERN, and no $tmp/never folder
+refuse() {
+  local pattern=$1
+  shift
+  local out rc
+  out=$(timeout 10 "$@" 2>&1)
+  rc=$?
+  if [ "$rc" -ne 2 ] || ! grep -qE -- "$pattern" <<<"$out" || [ -e "$tmp/never" ]; then
+    echo "FAIL: $* -> exit $rc, output: $out (want exit 2 and /$pattern/, no run folder)"
+    failures=$((failures + 1))
+  fi
+  rm -rf "$tmp/never"
+}
+
+# seeds: no wrap-around of negative numbers, no saturation of overflowing ones
+refuse "--seed: expected an integer in \[0, 18446744073709551615\], got '-1'" "$bin" run "$three" --seed -1 --out "$tmp/never"
+refuse "got '18446744073709551616'" "$bin" run "$three" --seed 18446744073709551616 --out "$tmp/never"
+sed 's/^seed: .*/seed: 99999999999999999999/' "$three" > "$tmp/seed.yaml"
+refuse "seed.yaml:[0-9]+: field 'seed': expected an integer" "$bin" validate "$tmp/seed.yaml"
+refuse "seed.yaml:[0-9]+: field 'seed'" "$bin" run "$tmp/seed.yaml" --out "$tmp/never"
+
+# a speed the pacer cannot honour
+refuse "--speed: expected 'max' or a factor of real time in \[0.001, 1e\+06\], got '1e-300'" \
+  "$bin" run "$three" --speed 1e-300 --out "$tmp/never"
+
+# positions far beyond the local plane
+refuse "field 'vehicles.0.north_m': value 1e\+300 is outside \[-100000, 100000\]" \
+  "$bin" run "$three" --set vehicles.0.north_m=1e300 --out "$tmp/never"
+
+# --set keys with empty fields
+refuse "--set network..range_m=5: empty field name" "$bin" run "$three" --set network..range_m=5 --out "$tmp/never"
+refuse "--set .seed=5: empty field name" "$bin" run "$three" --set .seed=5 --out "$tmp/never"
+
+# a second YAML document is not silently dropped
+{ cat "$three"; printf -- '---\nname: second\n'; } > "$tmp/two-docs.yaml"
+refuse "two-docs.yaml:[0-9]+: a second YAML document" "$bin" validate "$tmp/two-docs.yaml"
+
+# billion laughs: 558 bytes that expand to 10^9 nodes
+python3 - "$tmp/bomb.yaml" <<'PY'
+import sys
+y = 'a0: &a0 ["lol"]\n' + ''.join('a%d: &a%d [%s]\n' % (i, i, ','.join(['*a%d' % (i - 1)] * 9)) for i in range(1, 10))
+open(sys.argv[1], 'w').write(y)
+PY
+refuse "bomb.yaml:[0-9]+: the scenario expands to more than 1000000 YAML nodes" "$bin" validate "$tmp/bomb.yaml"
+refuse "bomb.yaml:[0-9]+: the scenario expands" "$bin" run "$tmp/bomb.yaml" --out "$tmp/never"
+
+# endless input and text that is not UTF-8
+refuse "/dev/zero: scenario file is larger than 16 MiB" "$bin" validate /dev/zero
+printf 'name: "caf\xe9"\n' > "$tmp/latin1.yaml"
+sed -n '2,$p' "$three" | grep -v '^name:' >> "$tmp/latin1.yaml"
+refuse "latin1.yaml:1: 'caf...' is not valid UTF-8" "$bin" run "$tmp/latin1.yaml" --out "$tmp/never"
+
+if [ $failures -ne 0 ]; then
+  echo "$failures failure(s)"
+  exit 1
+fi
+echo "all hostile-input cases refused with exit 2"
