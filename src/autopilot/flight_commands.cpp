@@ -1,5 +1,7 @@
 #include "flight_commands.hpp"
 
+#include "location_limits.hpp"
+
 #include <cmath>
 
 #include "mode_lookup.hpp"
@@ -99,7 +101,7 @@ MavResult FlightCommands::takeoff(const CommandRequest& cmd) {
   const double alt_m = cmd.z;
   if (!v.armed() || !v.land_complete()) return MavResult::Failed;
   if (!v.mode().has_user_takeoff(must_navigate)) return MavResult::Failed;
-  if (!std::isfinite(alt_m) || alt_m <= v.alt_above_home_m()) return MavResult::Failed;
+  if (!representable_alt_m(alt_m) || alt_m <= v.alt_above_home_m()) return MavResult::Failed;
   if (!v.mode().do_user_takeoff_start(alt_m)) return MavResult::Failed;
   v.set_auto_armed(true);
   return MavResult::Accepted;

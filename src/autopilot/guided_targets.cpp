@@ -1,5 +1,7 @@
 #include "guided_targets.hpp"
 
+#include "location_limits.hpp"
+
 #include <cmath>
 
 #include "mode_lookup.hpp"
@@ -87,11 +89,13 @@ void GuidedTargets::set_position_target_global(const mavlink::SetPositionTargetG
   if (!pos_ignore) {
     if (!valid_latlon(m.lat_int, m.lon_int)) return;
     if (!global_alt_above_home(v, m.coordinate_frame, m.alt, alt_above_home)) return;
+    if (!representable_alt_m(alt_above_home)) return;
     const GeoPoint g{m.lat_int * 1e-7, m.lon_int * 1e-7, v.home().geo.alt_m + alt_above_home};
     pos_ned = v.to_ned(g);
     pos_ned.z() = v.home().ned_m.z() - alt_above_home;
   }
   const Vec3 vel(m.vx, m.vy, m.vz);
+  if (!vel_ignore && !vel.allFinite()) return;  // a NaN or infinite velocity is no target
   if (!pos_ignore && !vel_ignore) {
     guided->set_destination_posvel(pos_ned, vel, use_yaw, m.yaw);
   } else if (pos_ignore && !vel_ignore) {
@@ -124,6 +128,8 @@ void GuidedTargets::set_position_target_local(const mavlink::SetPositionTargetLo
     return Vec3(p.x() * c - p.y() * s, p.x() * s + p.y() * c, p.z());
   };
   Vec3 pos(m.x, m.y, m.z);
+  if (!pos_ignore && !(representable_alt_m(m.x) && representable_alt_m(m.y) && representable_alt_m(m.z))) return;
+  if (!vel_ignore && !Vec3(m.vx, m.vy, m.vz).allFinite()) return;
   pos = rotate(pos);
   if (offset) pos += v.state().position_ned_m;
   const Vec3 vel = rotate(Vec3(m.vx, m.vy, m.vz));
@@ -151,6 +157,7 @@ MavResult GuidedTargets::reposition(const CommandRequest& cmd) {
   if (!valid_latlon(lat_e7, lon_e7) || (lat_e7 == 0 && lon_e7 == 0)) return MavResult::Denied;
   double alt_above_home = v.alt_above_home_m();
   if (std::isfinite(cmd.z) && !global_alt_above_home(v, cmd.frame, cmd.z, alt_above_home)) return MavResult::Denied;
+  if (std::isfinite(cmd.z) && !representable_alt_m(alt_above_home)) return MavResult::Denied;
   const Vec3 ned = v.to_ned(GeoPoint{cmd.x, cmd.y, v.home().geo.alt_m});
   if (!in_guided && !v.set_mode(static_cast<uint32_t>(ModeNumber::Guided), ModeReason::Command)) {
     return MavResult::Failed;

@@ -3,6 +3,8 @@
 // position target is reported as MISSION_ITEM_REACHED seq 0 on every link.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "service_test_support.hpp"
 
 namespace skyweave::autopilot {
@@ -60,6 +62,38 @@ TEST(GuidedTargets, BodyOffsetFollowsTheHeadingAndVelocityMoves) {
     g.run(0.5);
   }
   EXPECT_GT(g.pos().x() - x0, 2.0);
+}
+
+// ArduPilot holds altitudes as int32 centimetres (AP_Common/Location.h): beyond that, or not a number, a target is
+// no place, and taking it made the copter climb for ever.
+TEST(GuidedTargets, TargetsNoLocationCanHoldAreIgnoredAndTakeoffRefused) {
+  Gcs g;
+  ASSERT_EQ(g.set_mode(4), kAccepted);
+  ASSERT_EQ(g.arm(), kAccepted);
+  EXPECT_EQ(g.takeoff(3.4e38f), kFailed);
+  EXPECT_EQ(g.takeoff(std::numeric_limits<float>::infinity()), kFailed);
+  EXPECT_EQ(g.takeoff(10.0f), kAccepted);
+  g.run(12.0);
+  const Vec3 start = g.pos();
+  mavlink::SetPositionTargetGlobalInt far_up;
+  far_up.target_system = 1;
+  far_up.target_component = 1;
+  far_up.coordinate_frame = 6;  // GLOBAL_RELATIVE_ALT_INT
+  far_up.type_mask = kPosOnly;
+  far_up.lat_int = 430007550;
+  far_up.lon_int = -787760230;
+  far_up.alt = std::numeric_limits<float>::infinity();
+  g.send(far_up);
+  far_up.alt = 3.0e8f;  // 300 000 km
+  g.send(far_up);
+  g.send(local_target(1, kPosOnly, 0.0f, 0.0f, -3.0e38f));
+  g.send(local_target(1, kVelOnly, 0.0f, 0.0f, 0.0f));  // then a stop, so only the bad targets could move it
+  mavlink::SetPositionTargetLocalNed nan_vel = local_target(1, kVelOnly, 0, 0, 0);
+  nan_vel.vz = std::numeric_limits<float>::quiet_NaN();
+  g.send(nan_vel);
+  g.run(5.0);
+  EXPECT_NEAR(g.pos().z(), start.z(), 0.5);
+  EXPECT_TRUE(g.pos().allFinite());
 }
 
 TEST(GuidedTargets, TargetsOutsideGuidedAreIgnored) {
