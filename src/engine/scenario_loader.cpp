@@ -1,14 +1,17 @@
 // Scenario YAML -> ScenarioConfig. Every error names file, line and field; unknown keys are errors so
 // typos never pass silently.
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <tuple>
 
+#include "skyweave/core/text_file.hpp"
 #include "skyweave/engine/scenario.hpp"
 
 namespace skyweave::engine {
@@ -62,9 +65,10 @@ class Reader {
   long long integer(const YAML::Node& n, const std::string& field, long long lo, long long hi) const {
     const std::string s = scalar(n, field);
     char* end = nullptr;
+    errno = 0;
     const long long v = std::strtoll(s.c_str(), &end, 10);
     if (s.empty() || *end != '\0') fail(n, field, "expected an integer, got '" + s + "'");
-    if (v < lo || v > hi) fail(n, field, "value " + s + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (errno == ERANGE || v < lo || v > hi) fail(n, field, "value " + s + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   }
   bool boolean(const YAML::Node& n, const std::string& field) const {
@@ -95,12 +99,20 @@ class Reader {
   std::string file_;
 };
 
+// Vehicles sit within this of home (north/east offsets and grid spacings): the local tangent plane skyweave flies
+// on is meant for a field, not a continent, and 1e300 m would silently become another latitude.
+constexpr double kMaxOffsetM = 100'000.0;
+
 void apply_override(YAML::Node root, const Override& o, const std::string& file) {
   std::vector<std::string> parts;
-  std::string part;
-  std::istringstream is(o.key);
-  while (std::getline(is, part, '.')) parts.push_back(part);
-  if (parts.empty() || o.key.empty()) throw ConfigError("--set " + o.key + "=" + o.value + ": empty key");
+  size_t from = 0;
+  for (;;) {  // "a..b", ".a" and "a." name no field: refused rather than read as "a.b" / "a"
+    const size_t dot = o.key.find('.', from);
+    parts.push_back(o.key.substr(from, dot == std::string::npos ? std::string::npos : dot - from));
+    if (parts.back().empty()) throw ConfigError("--set " + o.key + "=" + o.value + ": empty field name in the key");
+    if (dot == std::string::npos) break;
+    from = dot + 1;
+  }
   YAML::Node node = root;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     const std::string& p = parts[i];
@@ -202,8 +214,8 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
   const long long first_id = v["id"] ? r.integer(v["id"], ctx + ".id", 1, 65534) : next_id;
   VehicleConfig base;
   base.where = r.where(v);
-  base.north_m = v["north_m"] ? r.number(v["north_m"], ctx + ".north_m") : 0.0;
-  base.east_m = v["east_m"] ? r.number(v["east_m"], ctx + ".east_m") : 0.0;
+  base.north_m = v["north_m"] ? r.number_in(v["north_m"], ctx + ".north_m", -kMaxOffsetM, kMaxOffsetM) : 0.0;
+  base.east_m = v["east_m"] ? r.number_in(v["east_m"], ctx + ".east_m", -kMaxOffsetM, kMaxOffsetM) : 0.0;
   base.yaw_deg = v["yaw_deg"] ? r.number_in(v["yaw_deg"], ctx + ".yaw_deg", -360, 360) : 0.0;
   base.mission = v["mission"] ? r.scalar(v["mission"], ctx + ".mission") : "";
   if (v["mission"]) base.mission_where = r.where(v["mission"]) + ": field '" + ctx + ".mission'";
@@ -213,8 +225,9 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
     auto extra = parse_autopilot_map(r, v["autopilot"], ctx + ".autopilot");
     base.autopilot_params.insert(base.autopilot_params.end(), extra.begin(), extra.end());
   }
-  const double sn = v["spacing_north_m"] ? r.number(v["spacing_north_m"], ctx + ".spacing_north_m") : (count > 1 ? 9.0 : 0.0);
-  const double se = v["spacing_east_m"] ? r.number(v["spacing_east_m"], ctx + ".spacing_east_m") : 0.0;
+  const double sn = v["spacing_north_m"] ? r.number_in(v["spacing_north_m"], ctx + ".spacing_north_m", -kMaxOffsetM, kMaxOffsetM)
+                                          : (count > 1 ? 9.0 : 0.0);
+  const double se = v["spacing_east_m"] ? r.number_in(v["spacing_east_m"], ctx + ".spacing_east_m", -kMaxOffsetM, kMaxOffsetM) : 0.0;
   const long long columns = v["columns"] ? r.integer(v["columns"], ctx + ".columns", 1, 65000) : count;
   if (v["net"]) base.bridge = parse_vehicle_net(r, v["net"], ctx + ".net");
   if (base.bridge && count > 1) r.fail(v["net"], ctx + ".net", "a bridge belongs to one vehicle; give it its own entry (no count:)");
@@ -250,7 +263,13 @@ void parse_identity(const YAML::Node& root, const Reader& r, ScenarioConfig& sc)
   sc.name = r.scalar(root["name"], "name");
   if (sc.name.empty() || sc.name.find('/') != std::string::npos) r.fail(root["name"], "name", "must be non-empty and contain no '/'");
   if (root["description"]) sc.description = r.scalar(root["description"], "description");
-  if (root["seed"]) sc.seed = static_cast<uint64_t>(r.integer(root["seed"], "seed", 0, INT64_MAX));
+  if (root["seed"]) {
+    try {
+      sc.seed = parse_seed(r.scalar(root["seed"], "seed"));
+    } catch (const ConfigError& e) {
+      r.fail(root["seed"], "seed", e.what());
+    }
+  }
 }
 
 void parse_run_length(const YAML::Node& root, const Reader& r, ScenarioConfig& sc) {
@@ -398,6 +417,33 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   return sc;
 }
 
+// Aliases make a YAML tree a graph: nine levels of nine aliases ("billion laughs") are 558 bytes that expand to 10^9
+// nodes, and every walk over the tree (ours and yaml-cpp's) expands them. Far beyond any real scenario (a 6000-MAV
+// list is ~100 000 nodes), the expansion is refused before anything walks it.
+constexpr size_t kMaxYamlNodes = 1'000'000;
+
+// Counts nodes as a walk would visit them (aliases expanded) and checks every scalar is UTF-8 (YAML 1.2 section
+// 5.2: a stream is Unicode; yaml-cpp does not check, and the run's JSON summary could not be written).
+void check_tree(const YAML::Node& n, const Reader& r, size_t& budget) {
+  if (budget == 0) {
+    throw ConfigError(r.where(n) + ": the scenario expands to more than " + std::to_string(kMaxYamlNodes) +
+                      " YAML nodes (aliases of aliases?); skyweave reads at most that many");
+  }
+  --budget;
+  if (n.IsScalar()) {
+    if (const size_t bad = find_invalid_utf8(n.Scalar()); bad != std::string::npos)
+      throw ConfigError(r.where(n) + ": '" + n.Scalar().substr(0, bad) + "...' is not valid UTF-8 (byte " +
+                        std::to_string(bad + 1) + " of the value)");
+  } else if (n.IsMap()) {
+    for (const auto& kv : n) {
+      check_tree(kv.first, r, budget);
+      check_tree(kv.second, r, budget);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& item : n) check_tree(item, r, budget);
+  }
+}
+
 // yaml-cpp keeps the first of two equal keys without a word; YAML forbids them, and a silently ignored
 // second `range_m:` is exactly the kind of typo users need to hear about.
 void reject_duplicate_keys(const YAML::Node& n, const Reader& r, const std::string& path) {
@@ -418,6 +464,8 @@ void reject_duplicate_keys(const YAML::Node& n, const Reader& r, const std::stri
 ScenarioConfig parse_node(YAML::Node root, const std::string& file, const std::string& base_dir,
                           const std::vector<Override>& overrides, std::optional<uint64_t> seed_override) {
   Reader r(file);
+  size_t budget = kMaxYamlNodes;
+  check_tree(root, r, budget);
   reject_duplicate_keys(root, r, "");  // before overrides, which address keys by name
   for (const auto& o : overrides) apply_override(root, o, file);
   ScenarioConfig sc = parse_root(root, r, base_dir);
@@ -425,16 +473,56 @@ ScenarioConfig parse_node(YAML::Node root, const std::string& file, const std::s
   return sc;
 }
 
+// Sees where the documents of a YAML stream start, building nothing.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  YAML::Mark last_start;
+  void OnDocumentStart(const YAML::Mark& mark) override { last_start = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The scenario's one YAML document; a second one ("---" then more) would otherwise be dropped without a word.
+// (Not YAML::LoadAll: on some malformed streams it keeps producing empty documents until memory runs out.)
+YAML::Node load_one_document(const std::string& text, const std::string& file) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts)) {
+      throw ConfigError(file + ":" + std::to_string(starts.last_start.line + 1) +
+                        ": a second YAML document; a scenario is one document (remove the '---' line and what "
+                        "follows, or merge it into the first)");
+    }
+    return root;
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
 }  // namespace
+
+uint64_t parse_seed(const std::string& text) {
+  // strtoull accepts "-1" (as 2^64-1) and saturates on overflow: both refused here
+  const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = digits ? std::strtoull(text.c_str(), &end, 10) : 0;
+  if (!digits || errno == ERANGE || *end != '\0')
+    throw ConfigError("expected an integer in [0, 18446744073709551615], got '" + text + "'");
+  return v;
+}
 
 ScenarioConfig parse_scenario(const std::string& yaml_text, const std::string& name_for_errors,
                               const std::vector<Override>& overrides, std::optional<uint64_t> seed_override) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(name_for_errors + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = load_one_document(yaml_text, name_for_errors);
   try {
     return parse_node(root, name_for_errors, "", overrides, seed_override);
   } catch (const YAML::Exception& e) {
@@ -444,18 +532,10 @@ ScenarioConfig parse_scenario(const std::string& yaml_text, const std::string& n
 
 ScenarioConfig load_scenario(const std::string& path, const std::vector<Override>& overrides,
                              std::optional<uint64_t> seed_override) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = read_text_file(path, "scenario file");
   const auto slash = path.find_last_of('/');
   const std::string base_dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  YAML::Node root;
-  try {
-    root = YAML::Load(ss.str());
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = load_one_document(text, path);
   try {
     return parse_node(root, path, base_dir, overrides, seed_override);
   } catch (const YAML::Exception& e) {
@@ -481,8 +561,11 @@ std::optional<std::array<uint8_t, 32>> parse_signing_key_hex(const std::string& 
 }
 
 std::vector<std::pair<std::string, double>> load_parm_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open parameter file");
+  return parse_parm_text(read_text_file(path, "parameter file"), path);
+}
+
+std::vector<std::pair<std::string, double>> parse_parm_text(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::vector<std::pair<std::string, double>> out;
   std::string line;
   int lineno = 0;

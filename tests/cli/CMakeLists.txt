@@ -4,7 +4,13 @@ add_test(NAME Cli.BadInputExitsTwoWithFileLineAndField
 # README's "Built-in missions" parameter tables are generated from the missions' declarations.
 add_test(NAME Cli.ReadmeMissionTablesMatchList
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_missions_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+# Hostile input (seeds that wrap, alias bombs, endless files, bytes that are not UTF-8, ...): exit 2, no run folder.
+add_test(NAME Cli.HostileInputIsRefusedWithExitTwo
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 # an external agent (examples/external-agent/ncu_agent.py, python3) in a paced run through a MAV's ncu_port (~20 s)
 add_test(NAME Cli.ExternalAgentTakesPartThroughNcuPort
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_agent_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Cli.ExternalAgentTakesPartThroughNcuPort PROPERTIES LABELS integration TIMEOUT 120)
+# network bridges (net: {bridge: ...}): pacing rule and socket errors
+add_test(NAME Cli.BridgedRunsNeedPacingAndNameBadBridges
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bridge_cli_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
