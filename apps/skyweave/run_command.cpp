@@ -127,11 +127,22 @@ engine::RunOptions run_options(const RunArgs& a, const std::string& scenario_nam
 }
 
 // TCP per MAV (and one shared UDP link) for QGroundControl and friends; says on stderr where they listen
-std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, const RunArgs& a, bool signing) {
+std::vector<MavId> vehicle_ids(const engine::ScenarioConfig& sc) {
+  std::vector<MavId> ids;
+  for (const auto& v : sc.vehicles) ids.push_back(v.id);
+  return ids;
+}
+
+io::GcsOptions gcs_options(const RunArgs& a) {
   io::GcsOptions go;
   go.bind_address = a.gcs_bind;
   go.tcp_base_port = a.gcs_tcp_port.value_or(5760);
   if (!a.gcs_udp.empty()) go.udp_target = io::parse_gcs_udp_spec(a.gcs_udp);
+  return go;
+}
+
+std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, const RunArgs& a, bool signing) {
+  const io::GcsOptions go = gcs_options(a);
   auto gcs = std::make_unique<io::GcsLinks>(sim, go);
   sim.add_live_link(gcs.get());
   const auto ids = sim.vehicle_ids();
@@ -223,6 +234,8 @@ int run_scenario(const RunArgs& a) {
     apply_command_line(a, sc);
     const engine::RunOptions opts = run_options(a, sc.name);
     engine::check_scenario(sc, reg.missions, reg.networks);  // bad input must not leave a half-made run folder
+    const bool with_gcs = *factor > 0.0 && !a.no_gcs;
+    if (with_gcs) io::check_gcs_options(gcs_options(a), vehicle_ids(sc));
     engine::Simulation sim(sc, reg.missions, reg.networks, opts);
 
     std::signal(SIGINT, on_signal);
@@ -230,7 +243,7 @@ int run_scenario(const RunArgs& a) {
     std::cerr << "skyweave: running " << sc.name << " (" << sc.vehicles.size() << " MAVs, network " << sim.network_name()
               << ", seed " << sc.seed << ", speed " << a.speed << ")\n";
     std::unique_ptr<io::GcsLinks> gcs;
-    if (*factor > 0.0 && !a.no_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
+    if (with_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
     const double wall_s = fly(sim, *factor, isatty(STDERR_FILENO) && !a.quiet);
     sim.finish(wall_s);
     print_summary(sim.progress(), sc.name, wall_s, opts);

@@ -4,8 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <string>
 
+#include "skyweave/autopilot/param_check.hpp"
 #include "skyweave/core/assert.hpp"
+#include "skyweave/core/suggest.hpp"
 
 namespace skyweave::autopilot {
 namespace {
@@ -50,6 +53,20 @@ std::optional<size_t> Params::find(std::string_view name) const {
 }
 
 const ParamDef& Params::def(size_t index) const { return kDefs[index]; }
+
+std::optional<std::string> param_override_problem(std::string_view name, double value) {
+  std::string quoted = "'";
+  quoted.append(name).append("'");
+  const auto it = std::find_if(kDefs.begin(), kDefs.end(), [&](const ParamDef& d) { return name == d.name; });
+  if (it == kDefs.end()) {
+    std::vector<std::string_view> names;
+    for (const ParamDef& d : kDefs) names.emplace_back(d.name);
+    return "unknown ArduCopter parameter " + quoted + did_you_mean(name, names);
+  }
+  if (it->read_only) return "parameter " + quoted + " is read-only";
+  if (!std::isfinite(value)) return "parameter " + quoted + ": value is not finite";
+  return std::nullopt;
+}
 
 bool Params::set(size_t index, double value) {
   if (index >= kDefs.size() || kDefs[index].read_only || !std::isfinite(value)) return false;

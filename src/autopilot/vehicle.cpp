@@ -1,5 +1,7 @@
 #include "vehicle.hpp"
 
+#include "skyweave/autopilot/param_check.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -23,9 +25,9 @@ Vehicle::Vehicle(const CopterConfig& config)
   params_.set_internal(ParamId::SCHED_LOOP_RATE, config.loop_rate_hz);
   params_.set_internal(ParamId::SYSID_THISMAV, config.sysid);
   for (const auto& [name, value] : config.param_overrides) {
-    const auto idx = params_.find(name);
-    if (!idx) throw ConfigError("copter: unknown ArduCopter parameter '" + name + "'");
-    if (!params_.set(*idx, value)) throw ConfigError("copter: parameter '" + name + "' is read-only or not finite");
+    // the scenario loader reports these with file and line (param_override_problem); this guards direct users
+    if (const auto problem = param_override_problem(name, value)) throw ConfigError("copter: " + *problem);
+    params_.set(*params_.find(name), value);
   }
   // the physics substeps keep SITL's 1200 Hz at the default 400 Hz loop
   stack_.physics_substeps = std::max(1, static_cast<int>(std::lround(1200.0 / config.loop_rate_hz)));

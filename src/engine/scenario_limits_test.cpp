@@ -60,6 +60,21 @@ TEST(ScenarioLimits, TextThatIsNotUtf8NamesItsLine) {
   EXPECT_NE(e.find("hostile.yaml:2: 'caf...' is not valid UTF-8"), std::string::npos) << e;
 }
 
+// `skyweave validate` used to call these ok and `run` failed later without file or line, leaving a run folder.
+TEST(ScenarioLimits, ArduPilotParametersAreCheckedWhereTheyAreWritten) {
+  EXPECT_EQ(error_of("name: t\nautopilot:\n  WPNAV_SPED: 500\nvehicles: [{id: 1}]\n"),
+            "hostile.yaml:3: field 'autopilot.WPNAV_SPED': unknown ArduCopter parameter 'WPNAV_SPED' (did you mean "
+            "WPNAV_SPEED?)");
+  EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    autopilot: {FORMAT_VERSION: 3}\n"),
+            "hostile.yaml:4: field 'vehicles.0.autopilot.FORMAT_VERSION': parameter 'FORMAT_VERSION' is read-only");
+  try {
+    (void)parse_parm_text("# defaults\nRTL_ALT 1500\nNOPE_PARAM 1\n", "site.parm");
+    ADD_FAILURE() << "an unknown name in a .parm file was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "site.parm:3: unknown ArduCopter parameter 'NOPE_PARAM'");
+  }
+}
+
 TEST(ScenarioLimits, EndlessOrMissingFilesAreConfigErrors) {
   auto load_error = [](auto&& load) -> std::string {
     try {

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "skyweave/autopilot/param_check.hpp"
 #include "skyweave/core/text_file.hpp"
 #include "skyweave/engine/scenario.hpp"
 
@@ -150,7 +151,9 @@ std::vector<std::pair<std::string, double>> parse_autopilot_map(const Reader& r,
   std::vector<std::pair<std::string, double>> out;
   for (const auto& kv : n) {
     const std::string name = kv.first.as<std::string>();
-    out.emplace_back(name, r.number(kv.second, field + "." + name));
+    const double value = r.number(kv.second, field + "." + name);
+    if (const auto problem = autopilot::param_override_problem(name, value)) r.fail(kv.first, field + "." + name, *problem);
+    out.emplace_back(name, value);
   }
   return out;
 }
@@ -504,6 +507,7 @@ std::vector<std::pair<std::string, double>> parse_parm_text(const std::string& t
     for (char c : name)
       if (!(std::isupper(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_'))
         throw ConfigError(where + ": '" + name + "' is not an ArduPilot parameter name");
+    if (const auto problem = autopilot::param_override_problem(name, d)) throw ConfigError(where + ": " + *problem);
     out.emplace_back(name, d);
   }
   return out;

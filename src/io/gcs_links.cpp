@@ -72,7 +72,58 @@ void warn_if_dropping(const MavServer& m, autopilot::Copter::ChannelId ch, bool&
             << s.too_old << " too old so far); give the ground station the same key\n";
 }
 
+asio::ip::address bind_address_of(const GcsOptions& o) {
+  asio::error_code ec;
+  const auto address = asio::ip::make_address(o.bind_address, ec);
+  if (ec) throw ConfigError("--gcs-bind " + o.bind_address + ": not an IP address (e.g. 127.0.0.1 or 0.0.0.0)");
+  return address;
+}
+
+int tcp_port_for(const GcsOptions& o, MavId id) {
+  const int port = o.tcp_base_port + 10 * (id - 1);
+  if (port > 65535)
+    throw ConfigError("--gcs-tcp-port " + std::to_string(o.tcp_base_port) + ": the ground-station TCP port of MAV " +
+                      std::to_string(id) + " would be " + std::to_string(port) + ", beyond 65535");
+  return port;
+}
+
+// A listening socket for one MAV's ground stations. The backlog is the system's maximum (SOMAXCONN): with a small
+// one, most of a burst of simultaneous connects waited for the kernel's SYN retries.
+std::unique_ptr<tcp::acceptor> open_listener(asio::io_context& io, const asio::ip::address& address, int port, MavId id) {
+  asio::error_code ec;
+  auto acceptor = std::make_unique<tcp::acceptor>(io);
+  const tcp::endpoint ep(address, static_cast<uint16_t>(port));
+  acceptor->open(ep.protocol(), ec);
+  if (!ec) acceptor->set_option(tcp::acceptor::reuse_address(true), ec);
+  if (!ec) acceptor->bind(ep, ec);
+  if (!ec) acceptor->listen(asio::socket_base::max_listen_connections, ec);
+  if (ec)
+    throw ConfigError("cannot listen on " + address.to_string() + ":" + std::to_string(port) + " for MAV " +
+                      std::to_string(id) + ": " + ec.message());
+  acceptor->non_blocking(true);
+  return acceptor;
+}
+
+udp::endpoint udp_target_of(const std::string& t) {
+  const auto colon = t.rfind(':');
+  asio::error_code ec;
+  const auto host = asio::ip::make_address(t.substr(0, colon), ec);
+  char* end = nullptr;
+  const long port = std::strtol(t.substr(colon + 1).c_str(), &end, 10);
+  if (ec || *end != '\0' || port <= 0 || port > 65535)
+    throw ConfigError("--gcs udp:" + t + ": bad address (expected HOST:PORT)");
+  return udp::endpoint(host, static_cast<uint16_t>(port));
+}
+
 }  // namespace
+
+void check_gcs_options(const GcsOptions& o, const std::vector<MavId>& ids) {
+  const auto address = bind_address_of(o);
+  if (o.udp_target) (void)udp_target_of(*o.udp_target);
+  if (o.tcp_base_port <= 0) return;
+  asio::io_context io;
+  for (const MavId id : ids) (void)open_listener(io, address, tcp_port_for(o, id), id);  // closed again at once
+}
 
 std::string parse_gcs_udp_spec(const std::string& spec) {
   const std::string prefix = "udp:";
@@ -157,36 +208,19 @@ struct GcsLinks::Impl {
 
 GcsLinks::GcsLinks(engine::Simulation& sim, const GcsOptions& o) : impl_(std::make_unique<Impl>()) {
   Impl& k = *impl_;
-  const auto address = asio::ip::make_address(o.bind_address);
+  const auto address = bind_address_of(o);
   for (MavId id : sim.vehicle_ids()) {
     MavServer m;
     m.id = id;
     m.copter = &sim.copter(id);
     if (o.tcp_base_port > 0) {
-      m.port = o.tcp_base_port + 10 * (id - 1);
-      if (m.port > 65535) throw ConfigError("ground-station TCP port for MAV " + std::to_string(id) + " exceeds 65535");
-      asio::error_code ec;
-      m.acceptor = std::make_unique<tcp::acceptor>(k.io);
-      tcp::endpoint ep(address, static_cast<uint16_t>(m.port));
-      m.acceptor->open(ep.protocol(), ec);
-      if (!ec) m.acceptor->set_option(tcp::acceptor::reuse_address(true), ec);
-      if (!ec) m.acceptor->bind(ep, ec);
-      if (!ec) m.acceptor->listen(8, ec);
-      if (ec)
-        throw ConfigError("cannot listen on " + o.bind_address + ":" + std::to_string(m.port) + " for MAV " +
-                          std::to_string(id) + ": " + ec.message());
-      m.acceptor->non_blocking(true);
+      m.port = tcp_port_for(o, id);
+      m.acceptor = open_listener(k.io, address, m.port, id);
     }
     k.mavs.push_back(std::move(m));
   }
   if (o.udp_target) {
-    const std::string& t = *o.udp_target;
-    const auto colon = t.rfind(':');
-    asio::error_code ec;
-    const auto host = asio::ip::make_address(t.substr(0, colon), ec);
-    const int port = std::atoi(t.substr(colon + 1).c_str());
-    if (ec || port <= 0 || port > 65535) throw ConfigError("--gcs udp:" + t + ": bad address (expected HOST:PORT)");
-    k.udp_peer = udp::endpoint(host, static_cast<uint16_t>(port));
+    k.udp_peer = udp_target_of(*o.udp_target);
     k.udp_socket = std::make_unique<udp::socket>(k.io, udp::endpoint(udp::v4(), 0));
     k.udp_socket->non_blocking(true);
     for (auto& m : k.mavs) m.udp_channel = m.copter->open_channel(gcs_channel_options(*m.copter));

@@ -62,6 +62,19 @@ printf 'name: "caf\xe9"\n' > "$tmp/latin1.yaml"
 sed -n '2,$p' "$three" | grep -v '^name:' >> "$tmp/latin1.yaml"
 refuse "latin1.yaml:1: 'caf...' is not valid UTF-8" "$bin" run "$tmp/latin1.yaml" --out "$tmp/never"
 
+# ArduPilot parameters are checked where they are written, before anything runs
+sed 's/^vehicles:/autopilot: {WPNAV_SPED: 500}\nvehicles:/' "$three" > "$tmp/ap.yaml"
+refuse "ap.yaml:[0-9]+: field 'autopilot.WPNAV_SPED': unknown ArduCopter parameter 'WPNAV_SPED' \(did you mean WPNAV_SPEED\?\)" \
+  "$bin" validate "$tmp/ap.yaml"
+printf 'NOPE_PARAM 1\n' > "$tmp/bad.parm"
+refuse "bad.parm:1: unknown ArduCopter parameter 'NOPE_PARAM'" "$bin" run "$three" --defaults "$tmp/bad.parm" --out "$tmp/never"
+
+# ground-station options that cannot work are refused before the run folder exists
+refuse "--gcs-bind notanaddress: not an IP address" "$bin" run "$three" --speed 1 --gcs-bind notanaddress --out "$tmp/never"
+refuse "--gcs-tcp-port 65530: the ground-station TCP port of MAV 2 would be 65540" \
+  "$bin" run "$three" --speed 1 --gcs-tcp-port 65530 --out "$tmp/never"
+refuse "--gcs udp:127.0.0.1:x: bad address" "$bin" run "$three" --speed 1 --gcs udp:127.0.0.1:x --out "$tmp/never"
+
 if [ $failures -ne 0 ]; then
   echo "$failures failure(s)"
   exit 1

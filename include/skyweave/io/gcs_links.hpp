@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "skyweave/engine/simulation.hpp"
 
@@ -18,6 +19,10 @@ struct GcsOptions {
   int tcp_base_port = 5760;            // MAV id i listens on tcp_base_port + 10 * (i - 1); 0 = no TCP
   std::optional<std::string> udp_target;  // "127.0.0.1:14550": one shared UDP link to a ground station
 };
+
+/// Everything GcsLinks would refuse for these vehicles, before a run folder exists: the bind address, each MAV's TCP
+/// port (in range, free to bind now: it is bound and closed again) and the UDP target. Throws ConfigError.
+void check_gcs_options(const GcsOptions& options, const std::vector<MavId>& ids);
 
 /// Parses "udp:HOST:PORT" (as given to --gcs). Throws ConfigError on bad text.
 std::string parse_gcs_udp_spec(const std::string& spec);

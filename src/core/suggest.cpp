@@ -1,0 +1,40 @@
+#include "skyweave/core/suggest.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace skyweave {
+
+size_t edit_distance(std::string_view a, std::string_view b) {
+  // the two-row dynamic programme; names are short, so this is cheap even over hundreds of candidates
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string_view>& candidates) {
+  const size_t limit = std::clamp<size_t>(word.size() / 3, 1, 3);
+  std::vector<std::pair<size_t, std::string_view>> close;
+  for (const std::string_view c : candidates) {
+    const size_t d = edit_distance(word, c);
+    if (d <= limit) close.emplace_back(d, c);
+  }
+  if (close.empty()) return "";
+  std::stable_sort(close.begin(), close.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::string out = " (did you mean ";
+  for (size_t i = 0; i < close.size() && i < 3; ++i) {
+    if (i > 0) out += i + 1 == std::min<size_t>(close.size(), 3) ? " or " : ", ";
+    out += close[i].second;
+  }
+  return out + "?)";
+}
+
+}  // namespace skyweave
