@@ -1,8 +1,9 @@
-// skyweave command line: run | validate | list | analyze. Exit status 0 ok, 2 bad input, 1 other failure.
+// skyweave command line: run | validate | list | analyze | agent. Exit status 0 ok, 2 bad input, 1 other failure.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
+#include "agent_command.hpp"
 #include "analyze_command.hpp"
 #include "list_command.hpp"
 #include "run_command.hpp"
@@ -30,6 +31,10 @@ int main(int argc, char** argv) {
   list->add_flag("--markdown", list_markdown, "Print the missions' parameter tables as Markdown (README.md carries them)");
   skyweave::apps::add_analyze_command(app);
 
+  skyweave::apps::AgentArgs agent_args;
+  auto* agent = app.add_subcommand("agent", "Fly a mission on a companion computer beside a real flight controller");
+  skyweave::apps::add_agent_options(*agent, agent_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
@@ -41,5 +46,6 @@ int main(int argc, char** argv) {
   if (*run) return skyweave::apps::run_scenario(run_args);
   if (*validate) return skyweave::apps::validate_scenario(validate_path, validate_missions);
   if (*list) return skyweave::apps::list_registered(list_missions, list_markdown);
+  if (*agent) return skyweave::apps::run_agent(agent_args);
   return 0;  // analyze ran in its callback
 }

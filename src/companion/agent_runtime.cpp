@@ -14,6 +14,7 @@
 #include "skyweave/companion/flight_events.hpp"
 #include "skyweave/core/event_queue.hpp"
 #include "skyweave/core/settings.hpp"
+#include "skyweave/mavlink/messages.hpp"
 #include "skyweave/mavlink/parser.hpp"
 #include "skyweave/mavlink/tlog.hpp"
 
@@ -147,9 +148,8 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
 
   // ---- the flight controller -----------------------------------------------------------------------------
   void vehicle_changed(const agent::VehicleState& prev, const agent::VehicleState& cur) {
-    const bool first = !heard_vehicle && cur.connected;
-    for (const FlightEvent& e : flight_events(prev, cur, first)) note(e.kind, e.detail);
-    if (first) {
+    for (const FlightEvent& e : flight.update(cur)) note(e.kind, e.detail);
+    if (!heard_vehicle && cur.connected) {
       heard_vehicle = true;
       note("fc_heartbeat", "system " + std::to_string(opt.sysid) + ": " + state_text(cur));
     } else if (prev.connected && !cur.connected) {
@@ -157,13 +157,23 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
     } else if (!prev.connected && cur.connected) {
       note("fc_heartbeat_restored", state_text(cur));
     }
-    flight_clock(cur);
+    if (!prev.connected && cur.connected) request_streams();
+    flight_clock();
     if (started && !finished_) mission->on_vehicle_state(*this, prev, cur);
   }
 
-  void flight_clock(const agent::VehicleState& s) {
-    if (!s.connected) return;
-    const bool up = airborne(s);
+  /// The rates the runtime relies on, asked for on every (re)connection: a real flight controller's port may stream
+  /// little by default (ArduPilot SRn_* parameters), and landed_state at EXTENDED_SYS_STATE's default 1 Hz would
+  /// date TAKEOFF and LAND late. SET_MESSAGE_INTERVAL (MAV_CMD 511), acknowledged like any command.
+  void request_streams() {
+    const std::pair<uint32_t, Duration> rates[] = {
+        {mavlink::GlobalPositionInt::kId, Duration::ms(100)}, {mavlink::Attitude::kId, Duration::ms(100)},
+        {mavlink::ExtendedSysState::kId, Duration::ms(200)}, {mavlink::SysStatus::kId, Duration::ms(500)}};
+    for (const auto& [msgid, interval] : rates) mcu_->set_message_interval(msgid, interval);
+  }
+
+  void flight_clock() {
+    const bool up = flight.airborne();
     if (up && !in_air) airborne_since = now_;
     if (!up && in_air) flight_time_s += (now_ - airborne_since).seconds();
     in_air = up;
@@ -362,6 +372,7 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
   uint64_t packets_before_start = 0;
   uint64_t link_connections = 0;
   uint64_t link_losses = 0;
+  FlightEventTracker flight;
   bool heard_vehicle = false;
   bool said_waiting_for_position = false;
   bool started = false;

@@ -11,18 +11,29 @@ bool airborne(const agent::VehicleState& s) {
          s.landed_state == mavlink::to_wire(MavLandedState::Landing);
 }
 
-std::vector<FlightEvent> flight_events(const agent::VehicleState& previous, const agent::VehicleState& current,
-                                       bool first_report) {
+std::vector<FlightEvent> FlightEventTracker::update(const agent::VehicleState& current) {
   std::vector<FlightEvent> out;
-  if (first_report || !current.connected) return out;
+  if (!current.connected) return out;
+  if (!last_) {
+    last_ = current;
+    airborne_ = current.armed && companion::airborne(current);
+    return out;
+  }
+  const agent::VehicleState& previous = *last_;
   const std::string mode = agent::copter_mode_name(current.custom_mode);
   if (previous.custom_mode != current.custom_mode) out.push_back({"MODE", mode});
   if (!previous.armed && current.armed) out.push_back({"ARM", mode});
-  // landed_state 0 (MAV_LANDED_STATE_UNDEFINED) says nothing either way
-  const bool known = previous.landed_state != 0 && current.landed_state != 0;
-  if (known && !airborne(previous) && airborne(current)) out.push_back({"TAKEOFF", mode});
-  if (known && airborne(previous) && !airborne(current)) out.push_back({"LAND", mode});
+  if (!airborne_ && current.armed && companion::airborne(current)) {
+    out.push_back({"TAKEOFF", mode});
+    airborne_ = true;
+  }
+  const bool on_ground = current.landed_state == mavlink::to_wire(mavlink::MavLandedState::OnGround);
+  if (airborne_ && (on_ground || !current.armed)) {
+    out.push_back({"LAND", mode});
+    airborne_ = false;
+  }
   if (previous.armed && !current.armed) out.push_back({"DISARM", ""});
+  last_ = current;
   return out;
 }
 

@@ -18,36 +18,53 @@ agent::VehicleState state(bool armed, uint32_t mode, uint8_t landed, bool connec
   return s;
 }
 
-TEST(FlightEvents, AFlightGivesTheEmulatorsEventsInItsOrder) {
-  std::vector<agent::VehicleState> reports{state(false, kStabilize, kOnGround), state(false, kGuided, kOnGround),
-                                           state(true, kGuided, kOnGround),     state(true, kGuided, kInAir),
-                                           state(true, kLand, kLanding),        state(true, kLand, kOnGround),
-                                           state(false, kLand, kOnGround)};
+std::vector<FlightEvent> feed(FlightEventTracker& t, const std::vector<agent::VehicleState>& reports) {
   std::vector<FlightEvent> all;
-  for (size_t i = 1; i < reports.size(); ++i)
-    for (const auto& e : flight_events(reports[i - 1], reports[i], false)) all.push_back(e);
+  for (const auto& r : reports)
+    for (const auto& e : t.update(r)) all.push_back(e);
+  return all;
+}
+
+TEST(FlightEvents, AFlightGivesTheEmulatorsEventsInItsOrder) {
+  FlightEventTracker t;
+  const auto all = feed(t, {state(false, kStabilize, kOnGround), state(false, kGuided, kOnGround),
+                            state(true, kGuided, kOnGround), state(true, kGuided, kInAir), state(true, kLand, kLanding),
+                            state(true, kLand, kOnGround), state(false, kLand, kOnGround)});
   const std::vector<FlightEvent> expected{{"MODE", "GUIDED"}, {"ARM", "GUIDED"}, {"TAKEOFF", "GUIDED"},
                                           {"MODE", "LAND"},   {"LAND", "LAND"},  {"DISARM", ""}};
   EXPECT_EQ(all, expected);
+  EXPECT_FALSE(t.airborne());
 }
 
 TEST(FlightEvents, SeveralChangesInOneReportKeepTheFlightOrder) {
-  const auto e = flight_events(state(false, kStabilize, kOnGround), state(true, kGuided, kInAir), false);
+  FlightEventTracker t;
+  const auto e = feed(t, {state(false, kStabilize, kOnGround), state(true, kGuided, kInAir)});
   const std::vector<FlightEvent> expected{{"MODE", "GUIDED"}, {"ARM", "GUIDED"}, {"TAKEOFF", "GUIDED"}};
   EXPECT_EQ(e, expected);
+  EXPECT_TRUE(t.airborne());
+}
+
+TEST(FlightEvents, ADisarmWhileReportedAirborneIsALanding) {
+  // EXTENDED_SYS_STATE still says LANDING when the HEARTBEAT says disarmed; the late ON_GROUND adds nothing
+  FlightEventTracker t;
+  const auto e = feed(t, {state(true, kLand, kLanding), state(false, kLand, kLanding), state(false, kLand, kOnGround),
+                          state(false, kLand, kInAir)});
+  EXPECT_EQ(e, (std::vector<FlightEvent>{{"LAND", "LAND"}, {"DISARM", ""}}));
 }
 
 TEST(FlightEvents, TheFirstReportAndALinkGoingQuietAreNoEvents) {
+  FlightEventTracker t;
   // an agent started beside a vehicle already flying learns its state: nothing happened
-  EXPECT_TRUE(flight_events(agent::VehicleState{}, state(true, kGuided, kInAir), true).empty());
-  EXPECT_TRUE(flight_events(state(true, kGuided, kInAir), state(true, kGuided, kInAir, false), false).empty());
+  EXPECT_TRUE(t.update(state(true, kGuided, kInAir)).empty());
+  EXPECT_TRUE(t.airborne());
+  EXPECT_TRUE(t.update(state(true, kGuided, kInAir, false)).empty());
   // what changed while the link was down shows when it is back
-  const auto back = flight_events(state(true, kGuided, kInAir, false), state(true, kLand, kInAir), false);
-  EXPECT_EQ(back, (std::vector<FlightEvent>{{"MODE", "LAND"}}));
+  EXPECT_EQ(t.update(state(true, kLand, kInAir)), (std::vector<FlightEvent>{{"MODE", "LAND"}}));
 }
 
 TEST(FlightEvents, AnUndefinedLandedStateSaysNothingAboutTakeoff) {
-  EXPECT_TRUE(flight_events(state(true, kGuided, 0), state(true, kGuided, kInAir), false).empty());
+  FlightEventTracker t;
+  EXPECT_TRUE(feed(t, {state(true, kGuided, 0), state(true, kGuided, 0)}).empty());
   EXPECT_TRUE(airborne(state(true, kGuided, kLanding)));
   EXPECT_FALSE(airborne(state(true, kGuided, 0)));
 }

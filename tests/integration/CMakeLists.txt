@@ -8,3 +8,4 @@ if(SKYWEAVE_HAVE_NS3)
 endif()
 gtest_discover_tests(skyweave_integration_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 600)
+add_subdirectory(agent)  # `skyweave agent` script tests (tests/integration/agent/CMakeLists.txt)

@@ -3,6 +3,7 @@
 // flight events (events.csv: MODE, ARM, TAKEOFF, LAND, DISARM) from what the vehicle reports over MAVLink:
 // HEARTBEAT's armed flag and custom_mode, EXTENDED_SYS_STATE's landed_state (MAV_LANDED_STATE). They carry the time
 // the agent saw the change, a little after the flight controller made it.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,14 +17,23 @@ struct FlightEvent {
   bool operator==(const FlightEvent&) const = default;
 };
 
-/// The events between two reports of one vehicle, in the order a flight has them: MODE before ARM (GUIDED, then
-/// arm), TAKEOFF, LAND before DISARM. A change made while the link was down shows in the first report after it
-/// (`previous` is then the last state seen before). The `first_report` yields none: nothing changed, the state was
-/// learned; a report that only says the link went quiet (`current.connected == false`) yields none either.
-std::vector<FlightEvent> flight_events(const agent::VehicleState& previous, const agent::VehicleState& current,
-                                       bool first_report);
-
 /// MAV_LANDED_STATE IN_AIR, TAKEOFF or LANDING.
 bool airborne(const agent::VehicleState& s);
+
+class FlightEventTracker {
+ public:
+  /// The events since the previous report, in the order a flight has them: MODE before ARM (GUIDED, then arm),
+  /// TAKEOFF, LAND before DISARM. The first connected report yields none (the state was learned, nothing changed);
+  /// reports while the link is quiet (`connected == false`) yield none, and what changed meanwhile shows in the
+  /// first report after. A copter that disarms while reported airborne has landed: LAND then comes with DISARM,
+  /// even when EXTENDED_SYS_STATE (1 Hz by default) has not said so yet.
+  std::vector<FlightEvent> update(const agent::VehicleState& current);
+  /// Between a reported TAKEOFF and LAND.
+  bool airborne() const { return airborne_; }
+
+ private:
+  std::optional<agent::VehicleState> last_;  // the last connected report
+  bool airborne_ = false;
+};
 
 }  // namespace skyweave::companion
