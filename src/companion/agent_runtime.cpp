@@ -271,7 +271,8 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
     if (now_ < next_telemetry) return;
     next_telemetry = now_ + telemetry_period;
     const agent::Telemetry& t = mcu_->telemetry();
-    if (!t.has_position || !mcu_->state().connected) return;
+    // rows only while bytes flow: a gap in telemetry.csv is a gap in what the vehicle told us
+    if (!t.has_position || !mcu_->state().connected || !fc.connected()) return;
     engine::TelemetryRow row;
     row.mav = opt.id;
     row.position = t.position;
