@@ -3,11 +3,18 @@
 
 #include <gtest/gtest.h>
 
+#include "skyweave/mavlink/copter_mode.hpp"
+#include "skyweave/mavlink/enums.hpp"
+
 namespace skyweave::companion {
 namespace {
 
-constexpr uint32_t kStabilize = 0, kGuided = 4, kLand = 9;
-constexpr uint8_t kOnGround = 1, kInAir = 2, kLanding = 4;
+constexpr uint32_t kStabilize = static_cast<uint32_t>(mavlink::CopterMode::Stabilize);
+constexpr uint32_t kGuided = static_cast<uint32_t>(mavlink::CopterMode::Guided);
+constexpr uint32_t kLand = static_cast<uint32_t>(mavlink::CopterMode::Land);
+constexpr uint8_t kOnGround = mavlink::to_wire(mavlink::MavLandedState::OnGround);
+constexpr uint8_t kInAir = mavlink::to_wire(mavlink::MavLandedState::InAir);
+constexpr uint8_t kLanding = mavlink::to_wire(mavlink::MavLandedState::Landing);
 
 agent::VehicleState state(bool armed, uint32_t mode, uint8_t landed, bool connected = true) {
   agent::VehicleState s;

@@ -85,7 +85,8 @@ check_csv_whole() {
   [ -z "$short" ] || fail "$1/events.csv has broken rows: $short"
 }
 
-# a base for TCP/UDP ports that other tests on this machine are unlikely to use at the same moment
+# a base for TCP/UDP ports that other tests on this machine are unlikely to use at the same moment: below the
+# kernel's ephemeral range (32768..), 20 apart for neighbouring process ids (a test uses base .. base + 10)
 port_base() {
-  echo $((20000 + ($$ % 4000) * 10))
+  echo $((20000 + ($$ % 600) * 20))
 }
