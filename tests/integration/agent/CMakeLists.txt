@@ -3,6 +3,9 @@
 add_executable(skyweave_test_tcp_proxy tcp_proxy.cpp)
 skyweave_target_defaults(skyweave_test_tcp_proxy)
 target_link_libraries(skyweave_test_tcp_proxy PRIVATE asio::asio)
+add_executable(skyweave_test_tlog_check tlog_check.cpp)
+skyweave_target_defaults(skyweave_test_tlog_check)
+target_link_libraries(skyweave_test_tlog_check PRIVATE skyweave::mavlink skyweave::core)
 
 # two network namespaces joined by a veth pair, an agent in each (needs root and `ip netns`; skipped otherwise)
 add_test(NAME Integration.AgentTwoMavOverVeth
@@ -13,7 +16,8 @@ add_test(NAME Integration.AgentFcLinkLossAndReconnect
                  $<TARGET_FILE:skyweave_test_tcp_proxy> ${PROJECT_SOURCE_DIR})
 # SIGINT / SIGTERM / SIGHUP: whole logs, summary.json interrupted, exit 128 + signal
 add_test(NAME Integration.AgentSignals
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_signals_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_signals_test.sh $<TARGET_FILE:skyweave>
+                 $<TARGET_FILE:skyweave_test_tlog_check> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.AgentTwoMavOverVeth Integration.AgentFcLinkLossAndReconnect Integration.AgentSignals
   PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 240)
 # bad command lines: exit 2 naming the option, no log folder

@@ -2,10 +2,12 @@
 # `skyweave agent` ended by a signal: SIGINT and SIGHUP while it waits for a flight controller that is not there, and
 # SIGTERM mid-flight (started before its flight controller, which it waits for). Each time: exit status 128 + signal,
 # every CSV row whole, events.csv ending with the interruption, summary.json saying "interrupted": true and the signal.
-# Usage: agent_signals_test.sh SKYWEAVE_BIN SOURCE_DIR
+# The flight's mav-1.tlog is read back as MAVProxy would: whole records both ways, real time, never backwards.
+# Usage: agent_signals_test.sh SKYWEAVE_BIN TLOG_CHECK_BIN SOURCE_DIR
 set -u
 bin=$1
-src=$2
+tlog_check=$2
+src=$3
 here="$src/tests/integration/agent"
 . "$here/agent_test_lib.sh"
 
@@ -75,7 +77,15 @@ awk -v t="${connected_s:-0}" 'BEGIN { exit !(t >= 1.5) }' ||
   fail "the agent should have waited ~2 s for its flight controller (connected at '${connected_s}' s)"
 rows=$(($(wc -l <"$tmp/flight/telemetry.csv") - 1))
 [ "$rows" -ge 50 ] || fail "telemetry.csv has only $rows rows after ~10 s of flight"
-[ -s "$tmp/flight/mav-1.tlog" ] || fail "mav-1.tlog is empty"
+tlog=$("$tlog_check" "$tmp/flight/mav-1.tlog") || fail "mav-1.tlog cannot be read"
+echo "mav-1.tlog: $tlog"
+read -r _ records _ skipped _ invalid _ from_fc _ from_agent _ first_us _ last_us _ backwards <<<"$tlog"
+[ "${skipped:-1}" = 0 ] && [ "${invalid:-1}" = 0 ] || fail "mav-1.tlog has damaged records: $tlog"
+[ "${from_fc:-0}" -ge 100 ] && [ "${from_agent:-0}" -ge 10 ] || fail "mav-1.tlog lacks one direction: $tlog"
+[ "${backwards:-1}" = 0 ] || fail "mav-1.tlog goes back in time: $tlog"
+now_us=$(($(date +%s) * 1000000))
+[ "$((now_us - ${first_us:-0}))" -lt 600000000 ] && [ "$((${last_us:-0} - now_us))" -lt 60000000 ] ||
+  fail "mav-1.tlog is not stamped with the real time: $tlog"
 
 [ "$failures" -eq 0 ] || exit 1
 echo "PASS: SIGINT, SIGHUP and SIGTERM end the agent with whole logs and an interrupted summary"
