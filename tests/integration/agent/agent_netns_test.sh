@@ -32,6 +32,7 @@ trap cleanup EXIT
 failures=0
 
 ip netns add "$ns_a" 2>/dev/null || skip "ip netns add failed (no permission to create network namespaces?)"
+ip netns exec "$ns_a" true 2>/dev/null || skip "ip netns exec does not work here (no permission to enter namespaces?)"
 ip netns add "$ns_b" || fail_now "ip netns add $ns_b"
 ip link add "${tag}va" type veth peer name "${tag}vb" || fail_now "cannot create a veth pair"
 ip link set "${tag}va" netns "$ns_a" && ip link set "${tag}vb" netns "$ns_b" || fail_now "cannot move the veth ends"
