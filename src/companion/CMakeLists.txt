@@ -5,6 +5,6 @@ skyweave_add_component(companion
   SOURCES peer_table.cpp udp_ncu.cpp flight_events.cpp agent_runtime.cpp run_summary.cpp
   PUBLIC_DEPS skyweave::core skyweave::agent skyweave::io skyweave::engine
   PRIVATE_DEPS asio::asio nlohmann_json::nlohmann_json
-  TESTS peer_table_test.cpp udp_ncu_test.cpp flight_events_test.cpp
-  TEST_DEPS asio::asio)
+  TESTS peer_table_test.cpp udp_ncu_test.cpp flight_events_test.cpp agent_runtime_test.cpp
+  TEST_DEPS asio::asio nlohmann_json::nlohmann_json)
 target_include_directories(skyweave_companion PRIVATE ${PROJECT_SOURCE_DIR}/src/engine)
