@@ -27,7 +27,7 @@ using asio::ip::tcp;
 using namespace std::chrono_literals;
 
 /// A flight controller on the ground in STABILIZE with a position, on its own thread: sends HEARTBEAT and
-/// GLOBAL_POSITION_INT every 20 ms, acknowledges every COMMAND_LONG (MAV_RESULT_ACCEPTED) and remembers them.
+/// GLOBAL_POSITION_INT every 5 ms, acknowledges every COMMAND_LONG (MAV_RESULT_ACCEPTED) and remembers them.
 class FakeFlightController {
  public:
   FakeFlightController() : acceptor_(io_, tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0)) {
@@ -72,7 +72,7 @@ class FakeFlightController {
       asio::error_code ec;
       const size_t n = s.read_some(asio::buffer(buf), ec);
       if (!ec) parser.feed(std::span<const uint8_t>(buf.data(), n), [&](const mavlink::Frame& f) { on_frame(s, h, f); });
-      std::this_thread::sleep_for(20ms);
+      std::this_thread::sleep_for(5ms);
     }
   }
   void on_frame(tcp::socket& s, mavlink::Header& h, const mavlink::Frame& f) {
@@ -103,7 +103,8 @@ class FakeFlightController {
   std::thread thread_;
 };
 
-/// Sends to a MAV nobody knows, to itself and to everyone, logs a line, and finishes 200 ms later.
+/// Sends to a MAV nobody knows, to itself and to everyone, logs a line, and finishes 500 ms later (time enough for
+/// the runtime's four acknowledged stream requests, which go one after another).
 class ProbeMission final : public agent::Agent {
  public:
   void on_start(agent::AgentContext& ctx) override {
@@ -111,7 +112,7 @@ class ProbeMission final : public agent::Agent {
     ctx.ncu().send(ctx.id(), std::string_view("to myself"));
     ctx.ncu().broadcast(std::string_view("to all"));
     ctx.lu().log("probe", "three packets sent");
-    ctx.schedule_after(Duration::ms(200), [&ctx] { ctx.finish("completed"); });
+    ctx.schedule_after(Duration::ms(500), [&ctx] { ctx.finish("completed"); });
   }
 };
 
