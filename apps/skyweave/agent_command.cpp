@@ -24,6 +24,8 @@ void catch_stop_signals() {
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
   for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &sa, nullptr);
+  // a flight controller or peer that goes away must show as a lost link (an error from write), not end the process
+  std::signal(SIGPIPE, SIG_IGN);
 }
 
 std::string default_log_dir(const std::string& mission, long long id) {

@@ -41,6 +41,7 @@ ID=0 expect "--id 0: expected a MAV id in 1..65534"
 ID=300 expect "--sysid 300: expected the flight controller's MAVLink system id"
 expect "--peer '2=x:1': 'x' is not an IPv4 address" --peer 2=x:1
 expect "--telemetry-rate-hz" --telemetry-rate-hz 0
+expect "--missions.*$tmp/no-such-library.so" --missions "$tmp/no-such-library.so"
 out=$("$bin" agent --help 2>&1) || { echo "FAIL: agent --help exited $?"; failures=$((failures + 1)); }
 grep -q "Exit status: 0 the mission finished" <<<"$out" || { echo "FAIL: agent --help lacks the exit statuses"; failures=$((failures + 1)); }
 
