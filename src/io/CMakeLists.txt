@@ -1,6 +1,6 @@
 skyweave_add_component(io
-  SOURCES pacer.cpp gcs_links.cpp
+  SOURCES pacer.cpp gcs_links.cpp byte_link.cpp
   PUBLIC_DEPS skyweave::core skyweave::engine
   PRIVATE_DEPS asio::asio Threads::Threads
-  TESTS pacer_test.cpp gcs_links_test.cpp
+  TESTS pacer_test.cpp gcs_links_test.cpp byte_link_test.cpp
   TEST_DEPS asio::asio)
