@@ -8,10 +8,12 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "registries.hpp"
 #include "skyweave/engine/simulation.hpp"
+#include "skyweave/io/external_fc_links.hpp"
 #include "skyweave/io/gcs_links.hpp"
 #include "skyweave/io/pacer.hpp"
 
@@ -78,9 +80,9 @@ Registries registries_for(const engine::ScenarioConfig* sc, const std::vector<st
   return reg;
 }
 
-// --speed: 0 for "max", else the factor of real time; nullopt for anything else
+// --speed: 0 for "max" (and when not given), else the factor of real time; nullopt for anything else
 std::optional<double> parse_speed(const std::string& speed) {
-  if (speed == "max") return 0.0;
+  if (speed == "max" || speed.empty()) return 0.0;
   char* end = nullptr;
   const double factor = std::strtod(speed.c_str(), &end);
   if (end == speed.c_str() || *end != '\0' || !(factor > 0.0) || factor > 1e6) return std::nullopt;
@@ -122,7 +124,8 @@ std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, co
   if (!a.gcs_udp.empty()) go.udp_target = io::parse_gcs_udp_spec(a.gcs_udp);
   auto gcs = std::make_unique<io::GcsLinks>(sim, go);
   sim.add_live_link(gcs.get());
-  const auto ids = sim.vehicle_ids();
+  const auto ids = sim.builtin_vehicle_ids();
+  if (ids.empty()) return gcs;  // every vehicle's flight controller is external, with ports of its own
   std::cerr << "skyweave: ground stations: MAV " << ids.front() << " on tcp:" << go.bind_address << ":"
             << gcs->tcp_port_of(ids.front());
   if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
@@ -171,7 +174,9 @@ void add_missions_option(CLI::App& cmd, std::vector<std::string>& missions) {
 void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("scenario", a.scenario, "Scenario YAML file (e.g. scenarios/three-mav.yaml)")->required();
   cmd.add_option("--out", a.out_dir, "Run folder (default runs/<scenario>-<UTC timestamp>)");
-  cmd.add_option("--speed", a.speed, "max (as fast as possible) or a factor of real time, e.g. 1")->default_val("max");
+  cmd.add_option("--speed", a.speed,
+                 "max (as fast as possible; the default) or a factor of real time, e.g. 1 (implied, and the only "
+                 "choice, with an external flight controller)");
   cmd.add_option("--seed", a.seed, "Override the scenario's seed");
   cmd.add_option("--set", a.sets, "Override a scenario field: key=value (e.g. network.range_m=80); repeatable");
   cmd.add_option("--ns3", a.ns3,
@@ -191,21 +196,40 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   add_missions_option(cmd, a.missions);
 }
 
+namespace {
+
+// with --speed max the ground stations' heartbeats and commands would arrive seconds of simulated time apart
+bool refuse_unpaced_gcs(const RunArgs& a, double factor) {
+  const bool gcs_asked = !a.gcs_udp.empty() || a.gcs_tcp_port.has_value();
+  if (!gcs_asked || factor != 0.0) return false;
+  std::cerr << "skyweave: ground-station links (--gcs, --gcs-tcp-port) need a paced run: add --speed 1 (real time) or\n"
+               "another finite factor such as --speed 2. With --speed max simulated time runs far ahead of any person\n"
+               "or ground station, whose heartbeats and commands would arrive seconds of simulated time apart.\n";
+  return true;
+}
+
+std::string speed_text(double factor) {
+  if (factor == 0.0) return "max";
+  std::ostringstream os;
+  os << factor;
+  return os.str();
+}
+
+}  // namespace
+
 int run_scenario(const RunArgs& a) {
-  const std::optional<double> factor = parse_speed(a.speed);  // 0 = max
-  if (!factor) {
+  const std::optional<double> parsed = parse_speed(a.speed);  // 0 = max
+  if (!parsed) {
     std::cerr << "skyweave: --speed: expected 'max' or a positive factor, got '" << a.speed << "'\n";
     return 2;
   }
-  const bool gcs_asked = !a.gcs_udp.empty() || a.gcs_tcp_port.has_value();
-  if (gcs_asked && *factor == 0.0) {
-    std::cerr << "skyweave: ground-station links (--gcs, --gcs-tcp-port) need a paced run: add --speed 1 (real time) or\n"
-                 "another finite factor such as --speed 2. With --speed max simulated time runs far ahead of any person\n"
-                 "or ground station, whose heartbeats and commands would arrive seconds of simulated time apart.\n";
-    return 2;
-  }
+  // before the scenario is known (an external flight controller implies --speed 1, checked again below)
+  if (!a.speed.empty() && refuse_unpaced_gcs(a, *parsed)) return 2;
   try {
     engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), a.seed);
+    io::check_external_fc_endpoints(sc);
+    const double factor = io::run_speed(sc, a.speed.empty() ? std::nullopt : parsed);
+    if (refuse_unpaced_gcs(a, factor)) return 2;
     const Registries reg = registries_for(&sc, a.missions);  // before the Simulation: it outlives the missions
     apply_command_line(a, sc);
     const engine::RunOptions opts = run_options(a, sc.name);
@@ -215,10 +239,12 @@ int run_scenario(const RunArgs& a) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     std::cerr << "skyweave: running " << sc.name << " (" << sc.vehicles.size() << " MAVs, network " << sim.network_name()
-              << ", seed " << sc.seed << ", speed " << a.speed << ")\n";
+              << ", seed " << sc.seed << ", speed " << speed_text(factor) << ")\n";
     std::unique_ptr<io::GcsLinks> gcs;
-    if (*factor > 0.0 && !a.no_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
-    const double wall_s = fly(sim, *factor, isatty(STDERR_FILENO) && !a.quiet);
+    if (factor > 0.0 && !a.no_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
+    io::ExternalFcLinks external_fcs(sim);  // --no-gcs does not cut a vehicle off its flight controller
+    sim.add_live_link(&external_fcs);
+    const double wall_s = fly(sim, factor, isatty(STDERR_FILENO) && !a.quiet);
     sim.finish(wall_s);
     print_summary(sim.progress(), sc.name, wall_s, opts);
     return 0;
@@ -233,6 +259,7 @@ int validate_scenario(const std::string& path, const std::vector<std::string>& m
     const engine::ScenarioConfig sc = engine::load_scenario(path);
     const Registries reg = registries_for(&sc, missions);
     engine::check_scenario(sc, reg.missions, reg.networks);
+    io::check_external_fc_endpoints(sc);
     std::printf("%s: ok (%zu vehicles, network %s)\n", path.c_str(), sc.vehicles.size(), sc.network_model.c_str());
     return 0;
   } catch (const ConfigError& e) {

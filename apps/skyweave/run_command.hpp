@@ -10,7 +10,7 @@ namespace skyweave::apps {
 struct RunArgs {
   std::string scenario;
   std::string out_dir;
-  std::string speed = "max";
+  std::string speed;              // --speed as given; empty = not given (max, or 1 with an external flight controller)
   std::optional<uint64_t> seed;
   std::vector<std::string> sets;
   std::vector<std::string> ns3;  // --ns3 NAME=VALUE

@@ -155,12 +155,31 @@ std::vector<std::pair<std::string, double>> load_defaults(const Reader& r, const
   }
 }
 
+/// `fc: builtin` or `fc: {connect: ENDPOINT}`. The endpoint's syntax is io::parse_endpoint's to judge (the io
+/// layer, which the engine does not depend on): the apps check it with `where` before anything runs.
+FcConfig parse_fc(const Reader& r, const YAML::Node& n, const std::string& ctx) {
+  const std::string field = ctx + ".fc";
+  const char* expected = "expected builtin or {connect: ENDPOINT}, e.g. {connect: tcp:127.0.0.1:5760}";
+  if (n.IsScalar()) {
+    if (n.Scalar() != "builtin") r.fail(n, field, "'" + n.Scalar() + "': " + expected);
+    return {};
+  }
+  if (!n.IsMap()) r.fail(n, field, expected);
+  r.check_keys(n, field, {"connect"});
+  if (!n["connect"]) r.fail(n, field, std::string("missing 'connect'; ") + expected);
+  FcConfig fc;
+  fc.connect = r.scalar(n["connect"], field + ".connect");
+  if (fc.connect.empty()) r.fail(n["connect"], field + ".connect", expected);
+  fc.where = r.where(n["connect"]) + ": field '" + field + ".connect'";
+  return fc;
+}
+
 std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, size_t index, MavId next_id,
                                          const std::string& base_dir) {
   const std::string ctx = "vehicles." + std::to_string(index);
   r.require_map(v, ctx);
   r.check_keys(v, ctx, {"id", "count", "north_m", "east_m", "yaw_deg", "spacing_north_m", "spacing_east_m", "columns",
-                        "mission", "params", "start_s", "autopilot", "defaults"});
+                        "mission", "params", "start_s", "autopilot", "defaults", "fc"});
   const long long count = v["count"] ? r.integer(v["count"], ctx + ".count", 1, 65000) : 1;
   const long long first_id = v["id"] ? r.integer(v["id"], ctx + ".id", 1, 65534) : next_id;
   VehicleConfig base;
@@ -175,6 +194,13 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
   if (v["autopilot"]) {
     auto extra = parse_autopilot_map(r, v["autopilot"], ctx + ".autopilot");
     base.autopilot_params.insert(base.autopilot_params.end(), extra.begin(), extra.end());
+  }
+  if (v["fc"]) base.fc = parse_fc(r, v["fc"], ctx);
+  if (base.fc.external()) {
+    // one endpoint is one flight controller; and parameters are the external FC's own business
+    if (count > 1) r.fail(v["count"], ctx + ".count", "an external flight controller (fc: {connect: ...}) is one vehicle; give each its own entry");
+    for (const char* key : {"autopilot", "defaults"})
+      if (v[key]) r.fail(v[key], ctx + "." + key, "not applied to an external flight controller; set its parameters on it");
   }
   const double sn = v["spacing_north_m"] ? r.number(v["spacing_north_m"], ctx + ".spacing_north_m") : (count > 1 ? 9.0 : 0.0);
   const double se = v["spacing_east_m"] ? r.number(v["spacing_east_m"], ctx + ".spacing_east_m") : 0.0;
@@ -378,6 +404,10 @@ ScenarioConfig load_scenario(const std::string& path, const std::vector<Override
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
+}
+
+bool ScenarioConfig::has_external_fc() const {
+  return std::any_of(vehicles.begin(), vehicles.end(), [](const VehicleConfig& v) { return v.fc.external(); });
 }
 
 std::optional<std::array<uint8_t, 32>> parse_signing_key_hex(const std::string& hex) {

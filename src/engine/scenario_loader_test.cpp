@@ -54,7 +54,7 @@ TEST(ScenarioLoader, ParsesVehiclesCountShorthandAndNetwork) {
 TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    nrth_m: 3\n"),
             "s.yaml:4: field 'vehicles.0.nrth_m': unknown field; expected one of: autopilot, columns, count, defaults, "
-            "east_m, id, mission, north_m, params, spacing_east_m, spacing_north_m, start_s, yaw_deg");
+            "east_m, fc, id, mission, north_m, params, spacing_east_m, spacing_north_m, start_s, yaw_deg");
   EXPECT_EQ(error_of("name: t\nseed: abc\nvehicles: [{id: 1}]\n"), "s.yaml:2: field 'seed': expected an integer, got 'abc'");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n  - id: 1\n"), "s.yaml:4: field 'vehicles.1.id': duplicate vehicle id 1");
   EXPECT_EQ(error_of("name: t\nhome: {lat_deg: 95}\nvehicles: [{id: 1}]\n"),

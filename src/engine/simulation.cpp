@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent_host.hpp"
+#include "builtin_fc.hpp"
 #include "recorder.hpp"
 #include "worker_pool.hpp"
 #include "skyweave/agent/agent.hpp"
@@ -12,6 +13,7 @@
 #include "skyweave/core/assert.hpp"
 #include "skyweave/core/event_queue.hpp"
 #include "skyweave/core/rng.hpp"
+#include "skyweave/engine/external_fc.hpp"
 #include "skyweave/mavlink/tlog.hpp"
 #include "skyweave/net/registry.hpp"
 
@@ -42,25 +44,24 @@ class FlightClock {
   double total_s_ = 0.0;
 };
 
-/// The paper's MAV object: one flight controller, one agent, and the MAVLink link between them.
+/// The paper's MAV object: one flight controller (built-in or external), one agent, and the MAVLink link between them.
 class MavObject {
  public:
-  MavObject(const VehicleConfig& cfg, std::unique_ptr<AgentHost> host, const autopilot::CopterConfig& copter_cfg)
+  MavObject(const VehicleConfig& cfg, std::unique_ptr<AgentHost> host, const GeoPoint& start,
+            std::unique_ptr<FlightController> fc)
       : config_(cfg),
         home_offset_ned_(cfg.north_m, cfg.east_m, 0.0),
-        frame_(copter_cfg.home),
-        copter_(copter_cfg),
-        host_(std::move(host)) {
-    agent_channel_ = copter_.open_channel();
-  }
+        frame_(start),
+        fc_(std::move(fc)),
+        host_(std::move(host)) {}
 
   const VehicleConfig& config() const { return config_; }
-  autopilot::Copter& copter() { return copter_; }
-  const autopilot::Copter& copter() const { return copter_; }
+  FlightController& fc() { return *fc_; }
+  const FlightController& fc() const { return *fc_; }
   AgentHost& host() { return *host_; }
   const AgentHost& host() const { return *host_; }
-  autopilot::Copter::ChannelId agent_channel() const { return agent_channel_; }
-  Vec3 position_scenario_ned() const { return home_offset_ned_ + copter_.truth().position_ned_m; }
+  /// Before an external controller reports a position, this is the vehicle's start (state() is zero there).
+  Vec3 position_scenario_ned() const { return home_offset_ned_ + fc_->state().position_ned_m; }
   const LocalFrame& frame() const { return frame_; }
   /// Logs each frame of `frames` to the tlog (when there is one) at sim time `t`.
   void log_frames(const mavlink::FrameBuffer& frames, SimTime t) {
@@ -73,9 +74,8 @@ class MavObject {
   VehicleConfig config_;
   Vec3 home_offset_ned_;
   LocalFrame frame_;
-  autopilot::Copter copter_;
+  std::unique_ptr<FlightController> fc_;
   std::unique_ptr<AgentHost> host_;
-  autopilot::Copter::ChannelId agent_channel_ = 0;
 };
 
 struct Simulation::Core {
@@ -92,6 +92,7 @@ struct Simulation::Core {
   std::unique_ptr<net::NetworkModel> network;
   std::vector<std::unique_ptr<MavObject>> mavs;  // sorted by id
   std::map<MavId, MavObject*> by_id;
+  std::vector<ExternalFlightController*> external_fcs;  // owned by their MAV objects, in id order
   struct Outgoing {
     uint64_t id;
     MavId src, dst;
@@ -124,7 +125,7 @@ autopilot::CopterConfig copter_config(const ScenarioConfig& scenario, const Loca
 }
 
 TelemetryRow telemetry_row(const MavObject& m) {
-  const auto& truth = m.copter().truth();
+  const auto& truth = m.fc().state();
   TelemetryRow row;
   row.mav = m.config().id;
   row.position = m.frame().to_geo(truth.position_ned_m);
@@ -165,7 +166,15 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
                                },
                                c.recorder};
   auto host = std::make_unique<AgentHost>(v.id, cc.sysid, std::move(mission), v.start_delay, services);
-  auto mav = std::make_unique<MavObject>(v, std::move(host), cc);
+  std::unique_ptr<FlightController> fc;
+  if (v.fc.external()) {
+    auto ext = std::make_unique<ExternalFlightController>(v.id, cc.sysid, v.fc.connect, cc.home);
+    c.external_fcs.push_back(ext.get());
+    fc = std::move(ext);
+  } else {
+    fc = std::make_unique<BuiltinFlightController>(cc);
+  }
+  auto mav = std::make_unique<MavObject>(v, std::move(host), cc.home, std::move(fc));
   if (options_.write_tlogs)
     mav->tlog = std::make_unique<mavlink::TlogWriter>(options_.out_dir + "/mav-" + std::to_string(v.id) + ".tlog");
   c.by_id[v.id] = mav.get();
@@ -227,11 +236,22 @@ std::vector<MavId> Simulation::vehicle_ids() const {
   return ids;
 }
 
+std::vector<MavId> Simulation::builtin_vehicle_ids() const {
+  std::vector<MavId> ids;
+  for (const auto& m : core_->mavs)
+    if (m->fc().builtin()) ids.push_back(m->config().id);
+  return ids;
+}
+
 autopilot::Copter& Simulation::copter(MavId id) {
   auto it = core_->by_id.find(id);
   SKYWEAVE_ASSERT(it != core_->by_id.end(), "unknown vehicle id");
-  return it->second->copter();
+  autopilot::Copter* copter = it->second->fc().builtin();
+  SKYWEAVE_ASSERT(copter != nullptr, "vehicle has an external flight controller, not the built-in one");
+  return *copter;
 }
+
+const std::vector<ExternalFlightController*>& Simulation::external_flight_controllers() { return core_->external_fcs; }
 
 bool Simulation::finished_condition() const {
   if (stop_requested_) return true;
@@ -241,7 +261,7 @@ bool Simulation::finished_condition() const {
   for (const auto& m : core_->mavs) {
     if (!m->host().has_mission()) continue;
     any_mission = true;
-    if (!m->host().finished() || m->copter().truth().armed) return false;
+    if (!m->host().finished() || m->fc().state().armed) return false;
   }
   return any_mission;
 }
@@ -279,7 +299,7 @@ void Simulation::agent_phase(SimTime t) {
   c.events.run_until(t, now_);
   now_ = t;
   for (auto& m : c.mavs) {
-    mavlink::FrameBuffer& from_fc = m->copter().outbox(m->agent_channel());
+    mavlink::FrameBuffer& from_fc = m->fc().to_agent();
     m->log_frames(from_fc, t);
     m->host().from_flight_controller(from_fc.bytes());
     from_fc.clear();
@@ -294,12 +314,13 @@ void Simulation::autopilot_phase(SimTime t) {
     for (size_t i = begin; i < end; ++i) {
       MavObject& m = *c.mavs[i];
       mavlink::FrameBuffer& to_fc = m.host().to_flight_controller();
+      m.fc().add_own_frames(to_fc);
       if (!to_fc.empty()) {
         m.log_frames(to_fc, t);
-        m.copter().receive(m.agent_channel(), to_fc.bytes());
+        m.fc().from_agent(to_fc.bytes());
         to_fc.clear();
       }
-      m.copter().step(t);
+      m.fc().step(t);
     }
   };
   if (pool_) {
@@ -315,7 +336,7 @@ void Simulation::network_phase() {
   for (auto& m : c.mavs) {
     net::NodeState s;
     s.position_ned_m = m->position_scenario_ned();
-    s.velocity_ned_m_s = m->copter().truth().velocity_ned_m_s;
+    s.velocity_ned_m_s = m->fc().state().velocity_ned_m_s;
     c.network->update_node(m->config().id, s);
   }
   for (auto& o : c.outgoing) {
@@ -349,17 +370,18 @@ void Simulation::record_packets() {
 void Simulation::record_events(SimTime t) {
   Core& c = *core_;
   for (auto& m : c.mavs) {
-    auto& events = m->copter().events();
+    auto& events = m->fc().events();
     for (const auto& e : events) c.recorder.event(e.time, m->config().id, e.kind, e.detail);
     events.clear();
-    m->flight.sample(m->copter().truth().airborne, t);
+    m->flight.sample(m->fc().state().airborne, t);
   }
 }
 
 void Simulation::record_telemetry(SimTime t) {
   Core& c = *core_;
   if (t < c.next_telemetry) return;
-  for (const auto& m : c.mavs) c.recorder.telemetry(t, telemetry_row(*m));
+  for (const auto& m : c.mavs)
+    if (m->fc().has_position()) c.recorder.telemetry(t, telemetry_row(*m));  // no row before an external FC reports one
   c.next_telemetry = c.next_telemetry + c.telemetry_period;
 }
 
@@ -383,7 +405,7 @@ Progress Simulation::progress() const {
   p.duration = scenario_.duration;
   p.vehicles = core_->mavs.size();
   for (const auto& m : core_->mavs) {
-    const auto& t = m->copter().truth();
+    const auto& t = m->fc().state();
     p.airborne += t.airborne ? 1 : 0;
     p.armed += t.armed ? 1 : 0;
     if (m->host().has_mission()) {

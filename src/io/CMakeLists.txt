@@ -1,6 +1,6 @@
 skyweave_add_component(io
-  SOURCES pacer.cpp gcs_links.cpp byte_link.cpp
+  SOURCES pacer.cpp gcs_links.cpp byte_link.cpp external_fc_links.cpp
   PUBLIC_DEPS skyweave::core skyweave::engine
   PRIVATE_DEPS asio::asio Threads::Threads
-  TESTS pacer_test.cpp gcs_links_test.cpp byte_link_test.cpp
+  TESTS pacer_test.cpp gcs_links_test.cpp byte_link_test.cpp external_fc_links_test.cpp
   TEST_DEPS asio::asio)

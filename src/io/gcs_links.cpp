@@ -158,7 +158,7 @@ struct GcsLinks::Impl {
 GcsLinks::GcsLinks(engine::Simulation& sim, const GcsOptions& o) : impl_(std::make_unique<Impl>()) {
   Impl& k = *impl_;
   const auto address = asio::ip::make_address(o.bind_address);
-  for (MavId id : sim.vehicle_ids()) {
+  for (MavId id : sim.builtin_vehicle_ids()) {  // an external flight controller has ground-station ports of its own
     MavServer m;
     m.id = id;
     m.copter = &sim.copter(id);

@@ -14,6 +14,14 @@
 
 namespace skyweave::engine {
 
+/// A vehicle's flight controller (`fc:`): the built-in autopilot::Copter, or an external one (ArduPilot or PX4
+/// SITL, hardware, another skyweave's ground-station port) whose MAVLink bytes the io layer carries.
+struct FcConfig {
+  std::string connect;  // endpoint text as written ("tcp:127.0.0.1:5760", io::parse_endpoint); empty = built-in
+  std::string where;    // "file:line: field 'vehicles.N.fc.connect'", for errors about the endpoint
+  bool external() const { return !connect.empty(); }
+};
+
 struct VehicleConfig {
   MavId id = 0;
   double north_m = 0.0;  // start offset from the scenario home
@@ -25,6 +33,7 @@ struct VehicleConfig {
   std::vector<std::pair<std::string, double>> autopilot_params;  // ArduPilot NAME -> value
   std::string where;     // "file:line" of the vehicle entry
   std::string mission_where;  // "file:line: field 'vehicles.N.mission'", for errors about the mission name
+  FcConfig fc;
 };
 
 /// A mission plug-in library named by the scenario's `missions:` list (include/skyweave/agent/plugin.hpp).
@@ -51,6 +60,8 @@ struct ScenarioConfig {
   /// MAVLink 2 signing secret for every vehicle (`signing_key: <64 hex digits>`): ground-station links then accept
   /// only frames signed with it. None = no signing.
   std::optional<std::array<uint8_t, 32>> signing_key;
+  /// True when any vehicle has an external flight controller (the run must then be paced to real time).
+  bool has_external_fc() const;
 };
 
 /// `--set key=value` overrides, applied to the YAML tree before validation ("network.range_m=80",

@@ -5,7 +5,8 @@
 // Tick pipeline at time t = k * loop period (integer nanoseconds), in this order:
 //   1. Deliver   network model advanced to t; deliveries queued as events at their receive time
 //   2. Agents    events with time <= t run in (time, insertion) order: agent timers, packet deliveries;
-//                then each MCU reads the frames its flight controller produced in the previous tick
+//                then each MCU reads the frames its flight controller produced in the previous tick; then the
+//                live links (src/io) carry bytes: ground stations, external flight controllers (external_fc.hpp)
 //   3. Autopilot each flight controller reads the agent's (and ground stations') frames and steps
 //   4. Network   true positions pushed to the model; packets sent during phase 2 submitted with tx time
 //                = the agent's send time + one loop period (the NCU-to-radio latency), always after t
@@ -36,6 +37,8 @@ class Copter;
 }
 
 namespace skyweave::engine {
+
+class ExternalFlightController;
 
 struct RunOptions {
   std::string out_dir;     // run folder; created if missing
@@ -104,9 +107,14 @@ class Simulation {
   const std::string& out_dir() const { return options_.out_dir; }
   const std::string& network_name() const;
 
-  /// Flight controllers by vehicle id, for ground-station links.
+  /// Every vehicle's id, in order.
   std::vector<MavId> vehicle_ids() const;
+  /// The vehicles with the built-in flight controller (ground-station links attach to these).
+  std::vector<MavId> builtin_vehicle_ids() const;
+  /// The built-in flight controller of vehicle `id` (asserts that it has one).
   autopilot::Copter& copter(MavId id);
+  /// The external flight controllers (`fc: {connect: ...}`), in id order, for the io layer that carries their bytes.
+  const std::vector<ExternalFlightController*>& external_flight_controllers();
   void add_live_link(LiveLink* link) { live_links_.push_back(link); }
 
  private:
