@@ -8,3 +8,10 @@ if(SKYWEAVE_HAVE_NS3)
 endif()
 gtest_discover_tests(skyweave_integration_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 600)
+# External flight controllers (issue 10): another skyweave process is MAV 2's flight controller over TCP, paced runs
+add_test(NAME Integration.ExternalFcFliesThreeMavMission
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_fc_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+add_test(NAME Integration.ExternalFcLostLinkIsLoggedAndResumes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_fc_lost_link_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.ExternalFcFliesThreeMavMission Integration.ExternalFcLostLinkIsLoggedAndResumes
+                     PROPERTIES LABELS integration TIMEOUT 180)
