@@ -4,3 +4,6 @@ add_test(NAME Cli.BadInputExitsTwoWithFileLineAndField
 # README's "Built-in missions" parameter tables are generated from the missions' declarations.
 add_test(NAME Cli.ReadmeMissionTablesMatchList
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_missions_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+# External flight controllers: bad endpoints and unpaced runs refused (exit 2, no run folder), implied real-time pacing.
+add_test(NAME Cli.ExternalFcRefusalsAndPacing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_fc_cli_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
