@@ -9,14 +9,14 @@
 namespace skyweave::engine {
 namespace {
 
-constexpr uint8_t kAutopilotCompid = 1;  // MAV_COMP_ID_AUTOPILOT1
+constexpr uint8_t kAutopilotCompid = mavlink::to_wire(mavlink::MavComponent::Autopilot1);
 // Without EXTENDED_SYS_STATE, "airborne" is armed and this high above home (GLOBAL_POSITION_INT.relative_alt)
 constexpr double kAirborneRelAltM = 0.5;
 // Stream requests sent on each (re)connection, from a ground-station identity (MAVProxy sends the same): ArduPilot
-// streams nothing on a fresh link until asked (its SRn_ parameters, GCS_MAVLINK::handle_request_data_stream); PX4
-// ignores the message and streams by default.
-constexpr uint8_t kRequestSysid = 255;
-constexpr uint8_t kRequestCompid = 190;  // MAV_COMP_ID_MISSIONPLANNER
+// streams each group at its port's SRn_ rate, which may be 0, until a REQUEST_DATA_STREAM sets it
+// (GCS_MAVLINK::handle_request_data_stream); PX4 ignores the message and streams by default.
+constexpr uint8_t kGcsSysid = 255;  // the ground-station system id by convention (MAVProxy, QGroundControl)
+constexpr uint8_t kGcsCompid = mavlink::to_wire(mavlink::MavComponent::MissionPlanner);
 struct StreamRequest {
   mavlink::MavDataStream stream;
   uint16_t rate_hz;
@@ -123,7 +123,7 @@ ExternalFlightController::ExternalFlightController(MavId id, uint8_t sysid, std:
 void ExternalFlightController::add_own_frames(mavlink::FrameBuffer& to_fc) {
   if (!request_streams_) return;
   request_streams_ = false;
-  mavlink::Header h{kRequestSysid, kRequestCompid, 0};
+  mavlink::Header h{kGcsSysid, kGcsCompid, 0};
   for (const StreamRequest& r : kStreamRequests) {
     mavlink::RequestDataStream m;
     m.target_system = sysid_;

@@ -323,6 +323,8 @@ TEST_F(ExternalFcRun, TheMissionFliesThroughTheExternalControllerAndItsTelemetry
       << events;
   const std::string summary = slurp(out_dir_ + "/summary.json");
   EXPECT_NE(summary.find("\"all_missions_finished\": true"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"flight_controller\": \"tcp:127.0.0.1:1\""), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("\"flight_controller\""), summary.rfind("\"flight_controller\""));  // MAV 1 has none
   // the agent's link in the tlog: the controller's heartbeats and the engine's stream requests among the frames
   std::ifstream tlog(out_dir_ + "/mav-2.tlog", std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(tlog)), std::istreambuf_iterator<char>());

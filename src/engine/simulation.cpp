@@ -438,6 +438,7 @@ nlohmann::ordered_json mav_json(MavObject& m, Recorder::MavSummary& s) {
   nlohmann::ordered_json mj;
   mj["id"] = m.config().id;
   mj["mission"] = m.config().mission;
+  if (m.config().fc.external()) mj["flight_controller"] = m.config().fc.connect;  // only then: built-in runs unchanged
   mj["outcome"] = m.host().outcome();
   mj["mission_finished"] = m.host().finished();
   mj["flight_time_s"] = m.flight.total_s();
