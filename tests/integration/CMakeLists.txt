@@ -13,5 +13,7 @@ add_test(NAME Integration.ExternalFcFliesThreeMavMission
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_fc_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 add_test(NAME Integration.ExternalFcLostLinkIsLoggedAndResumes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_fc_lost_link_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+add_test(NAME Integration.ExternalFcOverUdp
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_fc_udp_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.ExternalFcFliesThreeMavMission Integration.ExternalFcLostLinkIsLoggedAndResumes
-                     PROPERTIES LABELS integration TIMEOUT 180)
+                     Integration.ExternalFcOverUdp PROPERTIES LABELS integration TIMEOUT 180)
