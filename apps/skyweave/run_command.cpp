@@ -80,13 +80,25 @@ Registries registries_for(const engine::ScenarioConfig* sc, const std::vector<st
   return reg;
 }
 
-// --speed: 0 for "max" (and when not given), else the factor of real time; nullopt for anything else
+// Paced speeds skyweave honours: below a thousandth of real time the pacer's waits stop being representable.
+constexpr double kMinSpeed = 1e-3, kMaxSpeed = 1e6;
+
+// --speed: 0 for "max", else the factor of real time; nullopt for anything else
 std::optional<double> parse_speed(const std::string& speed) {
-  if (speed == "max" || speed.empty()) return 0.0;
+  if (speed == "max") return 0.0;
   char* end = nullptr;
   const double factor = std::strtod(speed.c_str(), &end);
-  if (end == speed.c_str() || *end != '\0' || !(factor > 0.0) || factor > 1e6) return std::nullopt;
+  if (end == speed.c_str() || *end != '\0' || !(factor >= kMinSpeed) || factor > kMaxSpeed) return std::nullopt;
   return factor;
+}
+
+std::optional<uint64_t> parse_seed_option(const std::optional<std::string>& text) {
+  if (!text) return std::nullopt;
+  try {
+    return engine::parse_seed(*text);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("--seed: ") + e.what());
+  }
 }
 
 // --defaults and --signing-key: the command line wins over the scenario
@@ -177,7 +189,7 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--speed", a.speed,
                  "max (as fast as possible; the default) or a factor of real time, e.g. 1 (implied, and the only "
                  "choice, with an external flight controller)");
-  cmd.add_option("--seed", a.seed, "Override the scenario's seed");
+  cmd.add_option("--seed", a.seed, "Override the scenario's seed (0 .. 2^64-1)");
   cmd.add_option("--set", a.sets, "Override a scenario field: key=value (e.g. network.range_m=80); repeatable");
   cmd.add_option("--ns3", a.ns3,
                  "Set an ns-3 attribute default for model ns3: NAME=VALUE (e.g. ns3::WifiPhy::RxGain=-10); repeatable");
@@ -218,17 +230,18 @@ std::string speed_text(double factor) {
 }  // namespace
 
 int run_scenario(const RunArgs& a) {
-  const std::optional<double> parsed = parse_speed(a.speed);  // 0 = max
+  const std::optional<double> parsed = parse_speed(a.speed.value_or("max"));  // 0 = max
   if (!parsed) {
-    std::cerr << "skyweave: --speed: expected 'max' or a positive factor, got '" << a.speed << "'\n";
+    std::cerr << "skyweave: --speed: expected 'max' or a factor of real time in [" << kMinSpeed << ", " << kMaxSpeed
+              << "], got '" << *a.speed << "'\n";
     return 2;
   }
   // before the scenario is known (an external flight controller implies --speed 1, checked again below)
-  if (!a.speed.empty() && refuse_unpaced_gcs(a, *parsed)) return 2;
+  if (a.speed && refuse_unpaced_gcs(a, *parsed)) return 2;
   try {
-    engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), a.seed);
+    engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), parse_seed_option(a.seed));
     io::check_external_fc_endpoints(sc);
-    const double factor = io::run_speed(sc, a.speed.empty() ? std::nullopt : parsed);
+    const double factor = io::run_speed(sc, a.speed ? parsed : std::nullopt);
     if (refuse_unpaced_gcs(a, factor)) return 2;
     const Registries reg = registries_for(&sc, a.missions);  // before the Simulation: it outlives the missions
     apply_command_line(a, sc);
