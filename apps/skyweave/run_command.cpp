@@ -143,6 +143,7 @@ std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, co
   if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
   if (go.udp_target) std::cerr << "; all MAVs on udp:" << *go.udp_target;
   if (signing) std::cerr << "; MAVLink 2 signing required";
+  if (ids.size() < sim.vehicle_ids().size()) std::cerr << "; none for the vehicles with external flight controllers";
   std::cerr << "\n";
   return gcs;
 }
