@@ -10,7 +10,7 @@ namespace skyweave::apps {
 struct RunArgs {
   std::string scenario;
   std::string out_dir;
-  std::string speed = "max";
+  std::optional<std::string> speed;  // --speed as given; none = max, or 1 with an external flight controller
   std::optional<std::string> seed;  // parsed by engine::parse_seed: CLI11 would wrap "-1" to 2^64-1
   std::vector<std::string> sets;
   std::vector<std::string> ns3;  // --ns3 NAME=VALUE

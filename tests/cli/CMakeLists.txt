@@ -7,6 +7,9 @@ add_test(NAME Cli.ReadmeMissionTablesMatchList
 # Hostile input (seeds that wrap, alias bombs, endless files, bytes that are not UTF-8, ...): exit 2, no run folder.
 add_test(NAME Cli.HostileInputIsRefusedWithExitTwo
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+# External flight controllers: bad endpoints and unpaced runs refused (exit 2, no run folder), implied real-time pacing.
+add_test(NAME Cli.ExternalFcRefusalsAndPacing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_fc_cli_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 # an external agent (examples/external-agent/ncu_agent.py, python3) in a paced run through a MAV's ncu_port (~20 s)
 add_test(NAME Cli.ExternalAgentTakesPartThroughNcuPort
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_agent_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})

@@ -14,6 +14,14 @@
 
 namespace skyweave::engine {
 
+/// A vehicle's flight controller (`fc:`): the built-in autopilot::Copter, or an external one (ArduPilot or PX4
+/// SITL, hardware, another skyweave's ground-station port) whose MAVLink bytes the io layer carries.
+struct FcConfig {
+  std::string connect;  // endpoint text as written ("tcp:127.0.0.1:5760", io::parse_endpoint); empty = built-in
+  std::string where;    // "file:line: field 'vehicles.N.fc.connect'", for errors about the endpoint
+  bool external() const { return !connect.empty(); }
+};
+
 /// A vehicle's NCU on a real UDP socket instead of the network model (`net: {bridge: udp:ADDR:PORT, peer:
 /// ADDR:PORT}`, progressive emulation; docs/scenario-format.md). Packets travel in the NCU framing of
 /// docs/ncu-protocol.md.
@@ -36,6 +44,7 @@ struct VehicleConfig {
   std::vector<std::pair<std::string, double>> autopilot_params;  // ArduPilot NAME -> value
   std::string where;     // "file:line" of the vehicle entry
   std::string mission_where;  // "file:line: field 'vehicles.N.mission'", for errors about the mission name
+  FcConfig fc;
   std::optional<NetBridgeConfig> bridge;  // none = `net: simulated`
   /// `ncu_port: PORT`: the vehicle's NCU on UDP 127.0.0.1:PORT for an agent outside skyweave (docs/ncu-protocol.md
   /// framing). None = not exposed.
@@ -83,6 +92,8 @@ struct ScenarioConfig {
   /// MAVLink 2 signing secret for every vehicle (`signing_key: <64 hex digits>`): ground-station links then accept
   /// only frames signed with it. None = no signing.
   std::optional<std::array<uint8_t, 32>> signing_key;
+  /// True when any vehicle has an external flight controller (the run must then be paced to real time).
+  bool has_external_fc() const;
   std::optional<FollowMetricsConfig> follow;  // summary.json "follow" (none without a `follow:` section)
 };
 
