@@ -11,22 +11,10 @@
 #include "run_command.hpp"  // add_missions_option
 #include "skyweave/companion/agent_runtime.hpp"
 #include "skyweave/core/settings.hpp"
+#include "stop_signals.hpp"
 
 namespace skyweave::apps {
 namespace {
-
-std::atomic<int> g_signal{0};
-void on_signal(int s) { g_signal = s; }
-
-/// SIGINT, SIGTERM and SIGHUP end the run cleanly; without SA_RESTART the loop's poll(2) wakes at once.
-void catch_stop_signals() {
-  struct sigaction sa{};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &sa, nullptr);
-  // a flight controller or peer that goes away must show as a lost link (an error from write), not end the process
-  std::signal(SIGPIPE, SIG_IGN);
-}
 
 std::string default_log_dir(const std::string& mission, long long id) {
   // the wall clock names the folder only, as `skyweave run` does
@@ -132,7 +120,7 @@ int run_agent(const AgentArgs& a) {
     catch_stop_signals();
     std::cerr << "skyweave: agent MAV " << a.id << " flying " << a.mission << ": flight controller " << fc << ", NCU "
               << a.net << ", logs in " << log_dir << "/\n";
-    const companion::RunResult r = runtime.run(g_signal);
+    const companion::RunResult r = runtime.run(stop_signal());
     std::printf("skyweave: agent MAV %lld: %s%s\n", a.id,
                 r.mission_finished ? ("mission " + r.outcome).c_str() : "mission not finished",
                 r.signal ? " [interrupted]" : "");

@@ -16,12 +16,11 @@
 #include "skyweave/io/external_fc_links.hpp"
 #include "skyweave/io/gcs_links.hpp"
 #include "skyweave/io/pacer.hpp"
+#include "stop_signals.hpp"
 
 namespace skyweave::apps {
 namespace {
 
-std::atomic<bool> g_interrupted{false};
-void on_signal(int) { g_interrupted = true; }
 
 // --set key=value, then --ns3 NAME=VALUE as network.attributes.NAME (an ns-3 attribute default)
 std::vector<engine::Override> parse_sets(const std::vector<std::string>& sets, const std::vector<std::string>& ns3) {
@@ -168,7 +167,7 @@ double fly(engine::Simulation& sim, double factor, bool tty) {
   if (factor > 0) pacer.emplace(factor);
   double next_progress_s = 0.5;
   while (sim.step()) {
-    if (g_interrupted) sim.request_stop();
+    if (const int sig = stop_signal()) sim.request_stop(signal_name(sig));
     if (pacer) pacer->wait_until(sim.now());
     if (tty && wall.elapsed_s() >= next_progress_s) {
       print_progress(sim.progress(), wall.elapsed_s(), false);
@@ -182,7 +181,7 @@ double fly(engine::Simulation& sim, double factor, bool tty) {
 
 void print_summary(const engine::Progress& p, const std::string& name, double wall_s, const engine::RunOptions& opts) {
   std::printf("skyweave: %s finished at t=%.1f s in %.2f s wall (%.1fx real time)%s\n", name.c_str(), p.now.seconds(),
-              wall_s, wall_s > 0 ? p.now.seconds() / wall_s : 0.0, g_interrupted ? " [interrupted]" : "");
+              wall_s, wall_s > 0 ? p.now.seconds() / wall_s : 0.0, stop_signal() ? " [interrupted]" : "");
   std::printf("  missions finished %zu/%zu, packets sent %llu, delivered records %llu\n", p.agents_finished, p.agents_total,
               static_cast<unsigned long long>(p.packets_sent), static_cast<unsigned long long>(p.packets_delivered));
   std::printf("  results: %s/ (events.csv telemetry.csv packets.csv summary.json%s)\n", opts.out_dir.c_str(),
@@ -265,8 +264,7 @@ int run_scenario(const RunArgs& a) {
     if (with_gcs) io::check_gcs_options(gcs_options(a), builtin_vehicle_ids(sc));
     engine::Simulation sim(sc, reg.missions, reg.networks, opts);
 
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    catch_stop_signals();
     std::cerr << "skyweave: running " << sc.name << " (" << sc.vehicles.size() << " MAVs, network " << sim.network_name()
               << ", seed " << sc.seed << ", speed " << speed_text(factor) << ")\n";
     std::unique_ptr<io::GcsLinks> gcs;
@@ -276,7 +274,7 @@ int run_scenario(const RunArgs& a) {
     const double wall_s = fly(sim, factor, isatty(STDERR_FILENO) && !a.quiet);
     sim.finish(wall_s);
     print_summary(sim.progress(), sc.name, wall_s, opts);
-    return 0;
+    return stop_signal() ? exit_status_for_signal(stop_signal()) : 0;
   } catch (const ConfigError& e) {
     std::cerr << "skyweave: " << e.what() << "\n";
     return 2;

@@ -439,7 +439,8 @@ nlohmann::ordered_json mav_json(MavObject& m, Recorder::MavSummary& s) {
   mj["id"] = m.config().id;
   mj["mission"] = m.config().mission;
   if (m.config().fc.external()) mj["flight_controller"] = m.config().fc.connect;  // only then: built-in runs unchanged
-  mj["outcome"] = m.host().outcome();
+  // a mission the run ended before it did (duration, Ctrl-C) says so instead of an empty outcome
+  mj["outcome"] = m.host().has_mission() && !m.host().finished() ? std::string("unfinished") : m.host().outcome();
   mj["mission_finished"] = m.host().finished();
   mj["flight_time_s"] = m.flight.total_s();
   nlohmann::ordered_json ev = nlohmann::ordered_json::object();
@@ -483,7 +484,9 @@ void Simulation::write_summary(double wall_seconds) {
     mavs.push_back(mav_json(*m, c.recorder.mav_summaries()[m->config().id]));
     if (m->host().has_mission() && !m->host().finished()) all_done = false;
   }
-  j["all_missions_finished"] = all_done;
+  j["all_missions_finished"] = all_done && !stop_requested_;
+  j["interrupted"] = stop_requested_;
+  j["signal"] = stop_requested_ ? nlohmann::ordered_json(stop_signal_) : nlohmann::ordered_json(nullptr);
   write_json(options_.out_dir + "/summary.json", j);
 }
 

@@ -18,3 +18,8 @@ add_test(NAME Integration.ExternalFcOverUdp
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_fc_udp_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.ExternalFcFliesThreeMavMission Integration.ExternalFcLostLinkIsLoggedAndResumes
                      Integration.ExternalFcOverUdp PROPERTIES LABELS integration TIMEOUT 180)
+# `skyweave run` ended by SIGINT / SIGTERM / SIGHUP: exit 128 + signal, interrupted summary, whole CSV rows and tlogs
+add_test(NAME Integration.RunSignalsLeaveWholeFiles
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_signals_test.sh $<TARGET_FILE:skyweave>
+                 $<TARGET_FILE:skyweave_test_tlog_check> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.RunSignalsLeaveWholeFiles PROPERTIES LABELS integration TIMEOUT 120)

@@ -97,8 +97,13 @@ class Simulation {
   bool step();
   /// Ends the run: flushes outputs and writes summary.json. `wall_seconds` is reported, never used.
   void finish(double wall_seconds);
-  /// Asks the run to end at the next tick (e.g. Ctrl-C).
-  void request_stop() { stop_requested_ = true; }
+  /// Asks the run to end at the next tick; `signal` ("SIGINT", ...) says why in summary.json (`interrupted`,
+  /// `signal`), and missions still running are reported `unfinished`.
+  void request_stop(std::string signal = "stop requested") {
+    stop_requested_ = true;
+    if (stop_signal_.empty()) stop_signal_ = std::move(signal);
+  }
+  bool interrupted() const { return stop_requested_; }
 
   SimTime now() const { return now_; }
   Duration tick() const { return tick_; }
@@ -142,6 +147,7 @@ class Simulation {
   Duration tick_;
   SimTime now_;
   bool stop_requested_ = false;
+  std::string stop_signal_;
   struct Core;
   std::unique_ptr<Core> core_;
   std::vector<LiveLink*> live_links_;

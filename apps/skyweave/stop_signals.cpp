@@ -1,0 +1,28 @@
+#include "stop_signals.hpp"
+
+#include <atomic>
+#include <csignal>
+#include <cstring>
+
+namespace skyweave::apps {
+namespace {
+std::atomic<int> g_signal{0};
+void on_signal(int s) { g_signal = s; }
+}  // namespace
+
+void catch_stop_signals() {
+  struct sigaction sa{};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);  // no SA_RESTART: a sleeping poll(2) or pacer wait ends at once
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &sa, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+}
+
+const std::atomic<int>& stop_signal() { return g_signal; }
+
+std::string signal_name(int signal) {
+  const char* abbrev = sigabbrev_np(signal);  // glibc 2.32: "INT" for SIGINT
+  return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(signal);
+}
+
+}  // namespace skyweave::apps
