@@ -264,6 +264,7 @@ int run_scenario(const RunArgs& a) {
     engine::check_scenario(sc, reg.missions, reg.networks);  // bad input must not leave a half-made run folder
     const bool with_gcs = factor > 0.0 && !a.no_gcs;
     if (with_gcs) io::check_gcs_options(gcs_options(a), builtin_vehicle_ids(sc));
+    io::check_network_sockets(sc);  // bridges and NCU ports: a port in use is refused before the run folder exists
     engine::Simulation sim(sc, reg.missions, reg.networks, opts);
 
     catch_stop_signals();

@@ -26,7 +26,33 @@ udp::endpoint resolve(asio::io_context& io, const std::string& host, uint16_t po
   return *results.begin();
 }
 
+/// A UDP socket bound to `local`; ConfigError naming `where` when it cannot be.
+udp::socket bind_udp(asio::io_context& io, const udp::endpoint& local, const std::string& where) {
+  udp::socket socket(io);
+  asio::error_code ec;
+  socket.open(udp::v4(), ec);
+  if (!ec) socket.bind(local, ec);
+  if (ec)
+    throw ConfigError(where + ": cannot bind udp:" + local.address().to_string() + ":" + std::to_string(local.port()) +
+                      ": " + ec.message());
+  return socket;
+}
+
 }  // namespace
+
+void check_network_sockets(const engine::ScenarioConfig& scenario) {
+  asio::io_context io;
+  std::vector<udp::socket> held;  // all open together: two vehicles on one port fail here too
+  for (const auto& v : scenario.vehicles) {
+    if (v.bridge) {
+      const auto& b = *v.bridge;
+      (void)resolve(io, b.peer_host, b.peer_port, b.where, "peer");
+      held.push_back(bind_udp(io, resolve(io, b.bind_host, b.bind_port, b.where, "bridge address"), b.where));
+    }
+    if (v.ncu_port)
+      held.push_back(bind_udp(io, udp::endpoint(asio::ip::make_address_v4("127.0.0.1"), *v.ncu_port), v.ncu_port_where));
+  }
+}
 
 struct NcuBridge::Impl {
   Impl(engine::Simulation& s, MavId id, const engine::NetBridgeConfig& c) : sim(s), mav(id), config(c), socket(io) {}
@@ -106,12 +132,7 @@ NcuBridge::NcuBridge(engine::Simulation& sim, MavId mav, const engine::NetBridge
   Impl& m = *impl_;
   const udp::endpoint local = resolve(m.io, config.bind_host, config.bind_port, config.where, "bridge address");
   m.peer = resolve(m.io, config.peer_host, config.peer_port, config.where, "peer");
-  asio::error_code ec;
-  m.socket.open(udp::v4(), ec);
-  if (!ec) m.socket.bind(local, ec);
-  if (ec)
-    throw ConfigError(config.where + ": cannot bind udp:" + config.bind_host + ":" + std::to_string(config.bind_port) +
-                      ": " + ec.message());
+  m.socket = bind_udp(m.io, local, config.where);
   m.socket.non_blocking(true);
 }
 

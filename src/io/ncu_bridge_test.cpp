@@ -138,5 +138,19 @@ TEST_F(NcuBridgeTest, APortAlreadyTakenNamesTheScenarioField) {
   }
 }
 
+TEST_F(NcuBridgeTest, SocketCheckBindsEverythingAtOnceAndLetsGoAgain) {
+  const auto sc = engine::parse_scenario(scenario(), "b.yaml");
+  check_network_sockets(sc);
+  check_network_sockets(sc);  // the first check closed its sockets again
+  const std::string p1 = std::to_string(base_port());
+  const auto clash = engine::parse_scenario(scenario(), "b.yaml", {{"vehicles.1.net.bridge", "udp:127.0.0.1:" + p1}});
+  try {
+    check_network_sockets(clash);
+    FAIL() << "two bridges on one port passed";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("field 'vehicles.1.net': cannot bind udp:127.0.0.1:" + p1));
+  }
+}
+
 }  // namespace
 }  // namespace skyweave::io

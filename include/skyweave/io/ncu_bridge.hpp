@@ -42,6 +42,11 @@ class NcuBridge final : public engine::LiveLink, public engine::PacketPort {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Binds (and closes again) every socket the scenario's bridges and NCU ports (`ncu_port:`) need, all at once, and
+/// resolves the peers, so a port in use or a bad address is a ConfigError naming the field before a run folder
+/// exists. (Something else may still take a port in between; opening it then fails the same way.)
+void check_network_sockets(const engine::ScenarioConfig& scenario);
+
 /// A bridge for every vehicle whose scenario entry says `net: {bridge: ...}`, each attached to `sim` as its
 /// PacketPort and LiveLink. Empty when no vehicle is bridged.
 std::vector<std::unique_ptr<NcuBridge>> attach_bridges(engine::Simulation& sim);
