@@ -35,7 +35,18 @@ class Pinger final : public agent::Agent {
   std::vector<agent::ReceivedPacket>& got_;
 };
 
-uint16_t base_port() { return static_cast<uint16_t>(30000 + (getpid() % 10000) * 2); }
+/// Two UDP ports the kernel had free just now (bound together to port 0, then closed), the same for the whole test.
+const std::pair<uint16_t, uint16_t>& free_ports() {
+  static const std::pair<uint16_t, uint16_t> ports = [] {
+    asio::io_context io;
+    asio::ip::udp::socket a(io, asio::ip::udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+    asio::ip::udp::socket b(io, asio::ip::udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+    return std::pair<uint16_t, uint16_t>(a.local_endpoint().port(), b.local_endpoint().port());
+  }();
+  return ports;
+}
+uint16_t port1() { return free_ports().first; }
+uint16_t port2() { return free_ports().second; }
 
 class NcuBridgeTest : public ::testing::Test {
  protected:
@@ -48,7 +59,7 @@ class NcuBridgeTest : public ::testing::Test {
   }
 
   std::string scenario() const {
-    const std::string p1 = std::to_string(base_port()), p2 = std::to_string(base_port() + 1);
+    const std::string p1 = std::to_string(port1()), p2 = std::to_string(port2());
     return "name: b\nduration_s: 5\nloop_rate_hz: 100\nvehicles:\n"
            "  - id: 1\n    mission: pinger\n    net: {bridge: udp:127.0.0.1:" + p1 + ", peer: 127.0.0.1:" + p2 + "}\n"
            "  - id: 2\n    north_m: 5\n    mission: pinger\n    net: {bridge: udp:127.0.0.1:" + p2 +
@@ -80,8 +91,8 @@ TEST_F(NcuBridgeTest, APacketCrossesRealUdpAndIsRecordedAsBridged) {
   auto sim = make_sim();
   auto bridges = attach_bridges(*sim);
   ASSERT_EQ(bridges.size(), 2u);
-  EXPECT_EQ(bridges[0]->description(), "MAV 1: udp:127.0.0.1:" + std::to_string(base_port()) +
-                                            " -> 127.0.0.1:" + std::to_string(base_port() + 1));
+  EXPECT_EQ(bridges[0]->description(), "MAV 1: udp:127.0.0.1:" + std::to_string(port1()) +
+                                            " -> 127.0.0.1:" + std::to_string(port2()));
   step_until(*sim, [&] { return !got_.empty(); });
   ASSERT_EQ(got_.size(), 1u);
   EXPECT_EQ(got_[0].src, 1);
@@ -106,7 +117,7 @@ TEST_F(NcuBridgeTest, MalformedAndMisaddressedDatagramsAreCountedNotDelivered) {
   auto bridges = attach_bridges(*sim);
   asio::io_context io;
   asio::ip::udp::socket raw(io, asio::ip::udp::endpoint(asio::ip::udp::v4(), 0));
-  const asio::ip::udp::endpoint mav2(asio::ip::make_address("127.0.0.1"), static_cast<uint16_t>(base_port() + 1));
+  const asio::ip::udp::endpoint mav2(asio::ip::make_address("127.0.0.1"), port2());
   raw.send_to(asio::buffer(std::string("not an NCU datagram")), mav2);
   NcuHeader h;
   h.src = 7;
@@ -129,7 +140,7 @@ TEST_F(NcuBridgeTest, APortAlreadyTakenNamesTheScenarioField) {
   auto sim = make_sim();
   asio::io_context io;
   asio::ip::udp::socket squatter(
-      io, asio::ip::udp::endpoint(asio::ip::make_address("127.0.0.1"), base_port()));
+      io, asio::ip::udp::endpoint(asio::ip::make_address("127.0.0.1"), port1()));
   try {
     (void)attach_bridges(*sim);
     FAIL() << "bound a port that is taken";
@@ -142,7 +153,7 @@ TEST_F(NcuBridgeTest, SocketCheckBindsEverythingAtOnceAndLetsGoAgain) {
   const auto sc = engine::parse_scenario(scenario(), "b.yaml");
   check_network_sockets(sc);
   check_network_sockets(sc);  // the first check closed its sockets again
-  const std::string p1 = std::to_string(base_port());
+  const std::string p1 = std::to_string(port1());
   const auto clash = engine::parse_scenario(scenario(), "b.yaml", {{"vehicles.1.net.bridge", "udp:127.0.0.1:" + p1}});
   try {
     check_network_sockets(clash);

@@ -41,7 +41,11 @@ class NcuPortTest : public ::testing::Test {
     missions_.add("ponger", "test", [this](const agent::MissionSetup&) { return std::make_unique<Ponger>(got_); });
     out_dir_ = ::testing::TempDir() + "/sw-ncu-port-" + std::to_string(getpid());
     std::filesystem::remove_all(out_dir_);
-    port_ = static_cast<uint16_t>(32000 + getpid() % 10000);
+    {  // a port the kernel had free just now
+      asio::io_context io;
+      udp::socket probe(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+      port_ = probe.local_endpoint().port();
+    }
     engine::RunOptions o;
     o.out_dir = out_dir_;
     o.write_tlogs = false;

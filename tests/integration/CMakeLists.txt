@@ -27,7 +27,7 @@ set_tests_properties(Integration.RunSignalsLeaveWholeFiles PROPERTIES LABELS int
 # the leader-follower scenarios; the bridged one opens UDP sockets and runs paced to real time (about 40 s)
 add_executable(skyweave_leader_follower_tests run_helpers.cpp leader_follower_test.cpp)
 skyweave_target_defaults(skyweave_leader_follower_tests)
-target_link_libraries(skyweave_leader_follower_tests PRIVATE skyweave::engine skyweave::io skyweave::analysis
+target_link_libraries(skyweave_leader_follower_tests PRIVATE skyweave::engine skyweave::io skyweave::analysis asio::asio
   nlohmann_json::nlohmann_json GTest::gtest_main)
 if(SKYWEAVE_HAVE_NS3)
   target_link_libraries(skyweave_leader_follower_tests PRIVATE skyweave::net_ns3)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <asio.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -83,9 +84,17 @@ std::vector<engine::Override> short_bridged_run(uint16_t port1, uint16_t port2) 
 }
 
 TEST(LeaderFollowerScenario, BridgedMavsOneAndTwoKeepTenMetresOverRealUdp) {
-  const uint16_t port1 = static_cast<uint16_t>(40000 + (getpid() % 10000) * 2);
+  // two ports the kernel had free just now
+  asio::io_context io;
+  auto probe = [&io] {
+    return std::make_unique<asio::ip::udp::socket>(io, asio::ip::udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  };
+  auto a = probe(), b = probe();
+  const uint16_t port1 = a->local_endpoint().port(), port2 = b->local_endpoint().port();
+  a.reset();
+  b.reset();
   const auto sc = engine::load_scenario(source_dir() + "/scenarios/leader-follower-bridge.yaml",
-                                        short_bridged_run(port1, static_cast<uint16_t>(port1 + 1)));
+                                        short_bridged_run(port1, port2));
   agent::MissionRegistry missions;
   agent::register_builtin_missions(missions);
   net::NetworkRegistry networks;
