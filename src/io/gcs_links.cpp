@@ -16,35 +16,65 @@ using asio::ip::tcp;
 using asio::ip::udp;
 
 // A ground station that stops reading must not stall the simulation: frames wait in a bounded per-client backlog
-// written without blocking, and when it is full new frames are dropped whole (ArduPilot likewise skips a message
-// when the port has no room for it, GCS_MAVLINK::txspace()).
+// written without blocking. When it is full the oldest whole frames go first (stale telemetry is worth least; the
+// frame being written stays whole), counted and reported once; a client that has taken no byte for
+// kStalledClientLimit of simulated time while frames wait is disconnected (it can reconnect), so a frozen ground
+// station costs a bounded amount of memory and work. ArduPilot likewise never blocks on a link: it skips messages
+// the port has no room for (GCS_MAVLINK::txspace()).
 constexpr size_t kMaxBacklogBytes = 64 * 1024;
+constexpr Duration kStalledClientLimit = Duration::s(60);
 
 struct TcpClient {
   tcp::socket socket;
   autopilot::Copter::ChannelId channel;
   bool open = true;
   bool warned = false;  // the one-time "dropping unsigned frames" hint was printed
-  std::vector<uint8_t> backlog{};  // whole frames (the first maybe partly written) the socket has not taken yet
+  std::deque<std::vector<uint8_t>> backlog{};  // whole frames the socket has not taken yet, oldest first
+  size_t head_written = 0;                      // bytes of backlog.front() already written
+  size_t backlog_bytes = 0;
+  uint64_t dropped_frames = 0;
+  SimTime last_progress{};                      // when the client last took a byte (or had nothing waiting)
 };
 
-void queue_frames(TcpClient& c, const mavlink::FrameBuffer& out) {
+void drop_oldest(TcpClient& c, MavId id) {
+  const size_t victim = c.head_written > 0 ? 1 : 0;  // never tear the frame being written
+  if (victim >= c.backlog.size()) return;
+  c.backlog_bytes -= c.backlog[victim].size();
+  c.backlog.erase(c.backlog.begin() + static_cast<std::ptrdiff_t>(victim));
+  if (c.dropped_frames++ == 0)
+    std::cerr << "skyweave: MAV " << id << " TCP client is not reading fast enough: dropping its oldest telemetry "
+              << "(disconnected after " << kStalledClientLimit.seconds() << " s of simulated time without reading)\n";
+}
+
+void queue_frames(TcpClient& c, const mavlink::FrameBuffer& out, MavId id) {
   out.for_each_frame([&](std::span<const uint8_t> f) {
-    if (c.backlog.size() + f.size() <= kMaxBacklogBytes) c.backlog.insert(c.backlog.end(), f.begin(), f.end());
+    c.backlog.emplace_back(f.begin(), f.end());
+    c.backlog_bytes += f.size();
+    while (c.backlog_bytes > kMaxBacklogBytes && c.backlog.size() > 1) drop_oldest(c, id);
   });
 }
 
 /// Writes as much of the backlog as the socket takes now; false when the connection is broken.
-bool flush_backlog(TcpClient& c) {
+bool flush_backlog(TcpClient& c, SimTime now) {
   while (!c.backlog.empty()) {
+    const std::vector<uint8_t>& head = c.backlog.front();
     asio::error_code ec;
-    const size_t n = c.socket.write_some(asio::buffer(c.backlog), ec);
+    const size_t n = c.socket.write_some(asio::buffer(head.data() + c.head_written, head.size() - c.head_written), ec);
     if (ec == asio::error::would_block || ec == asio::error::try_again) return true;
     if (ec) return false;
-    c.backlog.erase(c.backlog.begin(), c.backlog.begin() + static_cast<std::ptrdiff_t>(n));
+    c.last_progress = now;
+    c.head_written += n;
+    if (c.head_written == head.size()) {
+      c.backlog_bytes -= head.size();
+      c.backlog.pop_front();
+      c.head_written = 0;
+    }
   }
+  c.last_progress = now;
   return true;
 }
+
+bool stalled(const TcpClient& c, SimTime now) { return !c.backlog.empty() && now - c.last_progress > kStalledClientLimit; }
 
 struct MavServer {
   MavId id = 0;
@@ -134,12 +164,13 @@ std::string parse_gcs_udp_spec(const std::string& spec) {
 
 struct GcsLinks::Impl {
   asio::io_context io;
+  uint64_t dropped_frames = 0;  // of clients already gone
   std::vector<MavServer> mavs;
   std::unique_ptr<udp::socket> udp_socket;
   udp::endpoint udp_peer;
   std::array<uint8_t, 2048> buf{};
 
-  void accept_pending(MavServer& m) {
+  void accept_pending(MavServer& m, SimTime now) {
     if (!m.acceptor) return;
     for (;;) {
       asio::error_code ec;
@@ -148,12 +179,13 @@ struct GcsLinks::Impl {
       if (ec) return;  // would_block: nobody waiting
       s.non_blocking(true);
       s.set_option(tcp::no_delay(true), ec);
-      m.clients.push_back(
-          std::make_unique<TcpClient>(TcpClient{std::move(s), m.copter->open_channel(gcs_channel_options(*m.copter)), true}));
+      auto client = std::make_unique<TcpClient>(TcpClient{std::move(s), m.copter->open_channel(gcs_channel_options(*m.copter))});
+      client->last_progress = now;
+      m.clients.push_back(std::move(client));
     }
   }
 
-  void pump_tcp(MavServer& m) {
+  void pump_tcp(MavServer& m, SimTime now) {
     for (auto& c : m.clients) {
       if (!c->open) continue;
       // inbound: everything the client sent since the last tick
@@ -171,10 +203,16 @@ struct GcsLinks::Impl {
       warn_if_dropping(m, c->channel, c->warned, "TCP client");
       auto& out = m.copter->outbox(c->channel);
       if (c->open) {
-        queue_frames(*c, out);
-        if (!flush_backlog(*c)) c->open = false;
+        queue_frames(*c, out, m.id);
+        if (!flush_backlog(*c, now)) c->open = false;
       }
       out.clear();
+      if (c->open && stalled(*c, now)) {
+        std::cerr << "skyweave: MAV " << m.id << " TCP client took nothing for " << kStalledClientLimit.seconds()
+                  << " s of simulated time (" << c->dropped_frames << " frames dropped): disconnected\n";
+        c->open = false;
+      }
+      if (!c->open) dropped_frames += c->dropped_frames;
       if (!c->open) {
         m.copter->close_channel(c->channel);
         asio::error_code ignored;
@@ -229,10 +267,10 @@ GcsLinks::GcsLinks(engine::Simulation& sim, const GcsOptions& o) : impl_(std::ma
 
 GcsLinks::~GcsLinks() = default;
 
-void GcsLinks::exchange(SimTime) {
+void GcsLinks::exchange(SimTime now) {
   for (auto& m : impl_->mavs) {
-    impl_->accept_pending(m);
-    impl_->pump_tcp(m);
+    impl_->accept_pending(m, now);
+    impl_->pump_tcp(m, now);
   }
   impl_->pump_udp();
 }
@@ -240,6 +278,13 @@ void GcsLinks::exchange(SimTime) {
 size_t GcsLinks::client_count() const {
   size_t n = 0;
   for (const auto& m : impl_->mavs) n += m.clients.size();
+  return n;
+}
+
+uint64_t GcsLinks::dropped_frames() const {
+  uint64_t n = impl_->dropped_frames;
+  for (const auto& m : impl_->mavs)
+    for (const auto& c : m.clients) n += c->dropped_frames;
   return n;
 }
 

@@ -371,6 +371,33 @@ TEST(GcsLinks, AClientThatStopsReadingStallsNeitherTheSimulationNorTheOthers) {
   EXPECT_EQ(rig.links().client_count(), 2u);
 }
 
+// A frozen ground station costs bounded memory: its oldest frames are dropped (counted), and after 60 s of simulated
+// time without taking a byte it is disconnected; the other client and the port are unaffected.
+TEST(GcsLinks, AClientStuckForAMinuteIsDisconnectedAndItsDropsCounted) {
+  Rig rig(1);
+  const int port = rig.links().tcp_port_of(1);
+  TcpGcs stuck(port, 250, 4096), staying(port, 254);
+  ASSERT_TRUE(rig.run_until([&] { return staying.inbox.count<mavlink::Heartbeat>() > 0 && rig.links().client_count() == 2; },
+                            Duration::s(3), [&] { staying.poll(); }));
+  mavlink::RequestDataStream all{};
+  all.target_system = 1;
+  all.target_component = to_wire(mavlink::MavComponent::Autopilot1);
+  all.req_stream_id = to_wire(mavlink::MavDataStream::All);
+  all.req_message_rate = 400;
+  all.start_stop = 1;
+  stuck.send(all);
+  // the kernel's socket buffers take bytes for a while (~20 s here); from then on the client takes nothing
+  rig.run_for(Duration::s(60), [&] { staying.poll(); });
+  EXPECT_GT(rig.links().dropped_frames(), 0u);
+  EXPECT_EQ(rig.links().client_count(), 2u);  // not yet: the limit is 60 s without a byte taken
+  rig.run_for(Duration::s(60), [&] { staying.poll(); });
+  ASSERT_EQ(rig.links().client_count(), 1u);
+  const size_t heartbeats = staying.inbox.count<mavlink::Heartbeat>();
+  rig.run_for(Duration::s(3), [&] { staying.poll(); });
+  EXPECT_GE(staying.inbox.count<mavlink::Heartbeat>(), heartbeats + 2);
+  EXPECT_EQ(staying.inbox.parser.stats().crc_errors, 0u);
+}
+
 /// Random bytes, v2 magics with absurd lengths, truncated frames and frames with a broken CRC.
 std::vector<uint8_t> garbage(std::mt19937& gen) {
   std::vector<uint8_t> out;
