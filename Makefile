@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc)
 SCENARIO ?= scenarios/three-mav.yaml
 ARGS ?=
 
-.PHONY: run test build deps configure bench user-build asan fuzz clean
+.PHONY: run test build deps configure bench user-build asan sanitize fuzz clean
 
 deps:
 	./scripts/install-deps
@@ -44,6 +44,18 @@ asan: deps
 	cmake --build $(BUILD_DIR)-asan -j$(JOBS) --target skyweave_agent_tests
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 $(BUILD_DIR)-asan/src/agent/skyweave_agent_tests
 
+# The whole test suite under AddressSanitizer (leaks included) + UndefinedBehaviorSanitizer in a build of its own,
+# at -O1 so CI can afford it. Left out: the package tests (they install and build other projects) and the interop
+# tests (they drive node-mavlink against the program); make test runs those.
+sanitize: deps
+	./scripts/install-test-deps
+	cmake -S . -B $(BUILD_DIR)-san -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DSKYWEAVE_WERROR=$(WERROR) \
+	  -DSKYWEAVE_WITH_NS3=OFF -DSKYWEAVE_BUILD_BENCH=OFF \
+	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+	cmake --build $(BUILD_DIR)-san -j$(JOBS)
+	cd $(BUILD_DIR)-san && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest -j$(JOBS) --output-on-failure -LE "package|interop"
+
 # libFuzzer targets (fuzz/) built with Clang under AddressSanitizer + UndefinedBehaviorSanitizer in a build of their
 # own, then each run for FUZZ_SECONDS (CI: 60); scripts/fuzz prints what each ran and fails on any finding.
 # -fno-sanitize=function: Clang 14 cannot assemble coroutines instrumented with it and -fsanitize-coverage
@@ -58,4 +70,4 @@ fuzz:
 	FUZZ_SECONDS=$(FUZZ_SECONDS) ./scripts/fuzz $(BUILD_DIR)-fuzz
 
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR)-user $(BUILD_DIR)-asan $(BUILD_DIR)-fuzz
+	rm -rf $(BUILD_DIR) $(BUILD_DIR)-user $(BUILD_DIR)-asan $(BUILD_DIR)-san $(BUILD_DIR)-fuzz

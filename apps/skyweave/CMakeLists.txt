@@ -1,5 +1,5 @@
 add_executable(skyweave main.cpp run_command.cpp list_command.cpp analyze_command.cpp agent_command.cpp registries.cpp mission_plugins.cpp
-  stop_signals.cpp)
+  stop_signals.cpp run_folder.cpp)
 add_executable(skyweave::skyweave ALIAS skyweave)
 skyweave_target_defaults(skyweave)
 target_link_libraries(skyweave PRIVATE skyweave::engine skyweave::io skyweave::companion skyweave::analysis CLI11::CLI11

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "registries.hpp"
+#include "run_folder.hpp"
 #include "skyweave/engine/simulation.hpp"
 #include "skyweave/io/external_fc_links.hpp"
 #include "skyweave/io/gcs_links.hpp"
@@ -262,6 +263,9 @@ int run_scenario(const RunArgs& a) {
     engine::check_scenario(sc, reg.missions, reg.networks);  // bad input must not leave a half-made run folder
     const bool with_gcs = factor > 0.0 && !a.no_gcs;
     if (with_gcs) io::check_gcs_options(gcs_options(a), builtin_vehicle_ids(sc));
+    const RunFolder folder(opts.out_dir, "--out");  // last: every check above leaves nothing behind
+    if (folder.replaced() > 0)
+      std::cerr << "skyweave: " << opts.out_dir << ": replacing " << folder.replaced() << " files of an earlier run\n";
     engine::Simulation sim(sc, reg.missions, reg.networks, opts);
 
     catch_stop_signals();

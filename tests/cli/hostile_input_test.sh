@@ -75,6 +75,32 @@ refuse "--gcs-tcp-port 65530: the ground-station TCP port of MAV 2 would be 6554
   "$bin" run "$three" --speed 1 --gcs-tcp-port 65530 --out "$tmp/never"
 refuse "--gcs udp:127.0.0.1:x: bad address" "$bin" run "$three" --speed 1 --gcs udp:127.0.0.1:x --out "$tmp/never"
 
+# run folders that cannot be: an existing file, a path under a file, a dangling symlink (each aborted before)
+touch "$tmp/a-file"
+refuse "--out $tmp/a-file: exists and is not a folder" "$bin" run "$three" --out "$tmp/a-file"
+refuse "--out $tmp/a-file/sub: cannot create the run folder" "$bin" run "$three" --out "$tmp/a-file/sub"
+ln -s "$tmp/nowhere" "$tmp/dangling"
+refuse "--out $tmp/dangling: a symbolic link to nothing" "$bin" run "$three" --out "$tmp/dangling"
+
+# two runs into one folder at once: the second is refused; a reused folder loses the earlier run's files, saying so
+"$bin" run "$three" --speed 1 --no-gcs --quiet --out "$tmp/shared" >/dev/null 2>&1 &
+first=$!
+for _ in $(seq 50); do [ -f "$tmp/shared/events.csv" ] && break; sleep 0.1; done
+out=$(timeout 10 "$bin" run "$three" --quiet --out "$tmp/shared" 2>&1)
+rc=$?
+kill -INT $first 2>/dev/null
+wait $first 2>/dev/null
+if [ $rc -ne 2 ] || ! grep -q "another skyweave run is writing into this folder" <<<"$out"; then
+  echo "FAIL: a second run into a busy folder -> exit $rc: $out"
+  failures=$((failures + 1))
+fi
+touch "$tmp/shared/mav-9.tlog" "$tmp/shared/notes.txt"
+out=$("$bin" run "$three" --quiet --no-tlog --out "$tmp/shared" 2>&1)
+if ! grep -q "replacing [0-9]* files of an earlier run" <<<"$out" || [ -e "$tmp/shared/mav-9.tlog" ] || [ ! -e "$tmp/shared/notes.txt" ]; then
+  echo "FAIL: a reused run folder: $out; $(ls "$tmp/shared")"
+  failures=$((failures + 1))
+fi
+
 if [ $failures -ne 0 ]; then
   echo "$failures failure(s)"
   exit 1
