@@ -149,15 +149,20 @@ std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, co
   const io::GcsOptions go = gcs_options(a);
   auto gcs = std::make_unique<io::GcsLinks>(sim, go);
   sim.add_live_link(gcs.get());
-  const auto ids = sim.builtin_vehicle_ids();
+  std::vector<MavId> ids = sim.builtin_vehicle_ids();
+  std::erase_if(ids, [&](MavId id) { return gcs->tcp_port_of(id) == 0 && go.tcp_base_port > 0; });  // ids above 255
   if (ids.empty()) return gcs;  // every vehicle's flight controller is external, with ports of its own
   std::cerr << "skyweave: ground stations: MAV " << ids.front() << " on tcp:" << go.bind_address << ":"
             << gcs->tcp_port_of(ids.front());
   if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
   if (go.udp_target) std::cerr << "; all MAVs on udp:" << *go.udp_target;
   if (signing) std::cerr << "; MAVLink 2 signing required";
-  if (ids.size() < sim.vehicle_ids().size()) std::cerr << "; none for the vehicles with external flight controllers";
+  if (sim.builtin_vehicle_ids().size() < sim.vehicle_ids().size())
+    std::cerr << "; none for the vehicles with external flight controllers";
   std::cerr << "\n";
+  if (!gcs->without_link().empty())
+    std::cerr << "skyweave: ground stations: " << gcs->without_link().size() << " MAVs above id 255 (from MAV "
+              << gcs->without_link().front() << ") have no MAVLink system id of their own and get no link\n";
   return gcs;
 }
 

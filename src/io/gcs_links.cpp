@@ -22,6 +22,9 @@ using asio::ip::udp;
 // station costs a bounded amount of memory and work. ArduPilot likewise never blocks on a link: it skips messages
 // the port has no room for (GCS_MAVLINK::txspace()).
 constexpr size_t kMaxBacklogBytes = 64 * 1024;
+// MAVLink system ids are 1..255: a MAV above that shares its flight controller's system id with a lower MAV
+// (engine: 1 + (id - 1) % 255), so a ground station could not tell the two apart; such MAVs get no link.
+constexpr MavId kMaxGcsMavId = 255;
 constexpr Duration kStalledClientLimit = Duration::s(60);
 
 struct TcpClient {
@@ -147,7 +150,10 @@ udp::endpoint udp_target_of(const std::string& t) {
 
 }  // namespace
 
-void check_gcs_options(const GcsOptions& o, const std::vector<MavId>& ids) {
+void check_gcs_options(const GcsOptions& o, const std::vector<MavId>& ids_in) {
+  std::vector<MavId> ids;
+  for (const MavId id : ids_in)
+    if (id <= kMaxGcsMavId) ids.push_back(id);
   const auto address = bind_address_of(o);
   if (o.udp_target) (void)udp_target_of(*o.udp_target);
   if (o.tcp_base_port <= 0) return;
@@ -164,6 +170,7 @@ std::string parse_gcs_udp_spec(const std::string& spec) {
 
 struct GcsLinks::Impl {
   asio::io_context io;
+  std::vector<MavId> beyond_sysids;  // MAVs with no MAVLink system id of their own: no ground-station link
   uint64_t dropped_frames = 0;  // of clients already gone
   std::vector<MavServer> mavs;
   std::unique_ptr<udp::socket> udp_socket;
@@ -248,6 +255,10 @@ GcsLinks::GcsLinks(engine::Simulation& sim, const GcsOptions& o) : impl_(std::ma
   Impl& k = *impl_;
   const auto address = bind_address_of(o);
   for (MavId id : sim.builtin_vehicle_ids()) {  // an external flight controller has ground-station ports of its own
+    if (id > kMaxGcsMavId) {
+      k.beyond_sysids.push_back(id);
+      continue;
+    }
     MavServer m;
     m.id = id;
     m.copter = &sim.copter(id);
@@ -274,6 +285,8 @@ void GcsLinks::exchange(SimTime now) {
   }
   impl_->pump_udp();
 }
+
+const std::vector<MavId>& GcsLinks::without_link() const { return impl_->beyond_sysids; }
 
 size_t GcsLinks::client_count() const {
   size_t n = 0;

@@ -36,6 +36,8 @@ class GcsLinks final : public engine::LiveLink {
   /// Connected TCP clients, all MAVs together (for progress displays and tests).
   size_t client_count() const;
   int tcp_port_of(MavId id) const;
+  /// MAVs above 255 (no MAVLink system id of their own): they get no ground-station link.
+  const std::vector<MavId>& without_link() const;
   /// Frames dropped for TCP clients that did not read fast enough (oldest first; see gcs_links.cpp).
   uint64_t dropped_frames() const;
 
