@@ -13,6 +13,7 @@
 
 #include "net_bridges.hpp"
 #include "registries.hpp"
+#include "run_folder.hpp"
 #include "skyweave/engine/simulation.hpp"
 #include "skyweave/io/external_fc_links.hpp"
 #include "skyweave/io/gcs_links.hpp"
@@ -149,15 +150,20 @@ std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, co
   const io::GcsOptions go = gcs_options(a);
   auto gcs = std::make_unique<io::GcsLinks>(sim, go);
   sim.add_live_link(gcs.get());
-  const auto ids = sim.builtin_vehicle_ids();
+  std::vector<MavId> ids = sim.builtin_vehicle_ids();
+  std::erase_if(ids, [&](MavId id) { return gcs->tcp_port_of(id) == 0 && go.tcp_base_port > 0; });  // ids above 255
   if (ids.empty()) return gcs;  // every vehicle's flight controller is external, with ports of its own
   std::cerr << "skyweave: ground stations: MAV " << ids.front() << " on tcp:" << go.bind_address << ":"
             << gcs->tcp_port_of(ids.front());
   if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
   if (go.udp_target) std::cerr << "; all MAVs on udp:" << *go.udp_target;
   if (signing) std::cerr << "; MAVLink 2 signing required";
-  if (ids.size() < sim.vehicle_ids().size()) std::cerr << "; none for the vehicles with external flight controllers";
+  if (sim.builtin_vehicle_ids().size() < sim.vehicle_ids().size())
+    std::cerr << "; none for the vehicles with external flight controllers";
   std::cerr << "\n";
+  if (!gcs->without_link().empty())
+    std::cerr << "skyweave: ground stations: " << gcs->without_link().size() << " MAVs above id 255 (from MAV "
+              << gcs->without_link().front() << ") have no MAVLink system id of their own and get no link\n";
   return gcs;
 }
 
@@ -265,6 +271,9 @@ int run_scenario(const RunArgs& a) {
     const bool with_gcs = factor > 0.0 && !a.no_gcs;
     if (with_gcs) io::check_gcs_options(gcs_options(a), builtin_vehicle_ids(sc));
     io::check_network_sockets(sc);  // bridges and NCU ports: a port in use is refused before the run folder exists
+    const RunFolder folder(opts.out_dir, "--out");  // last: every check above leaves nothing behind
+    if (folder.replaced() > 0)
+      std::cerr << "skyweave: " << opts.out_dir << ": replacing " << folder.replaced() << " files of an earlier run\n";
     engine::Simulation sim(sc, reg.missions, reg.networks, opts);
 
     catch_stop_signals();
