@@ -78,9 +78,10 @@ refuse "--gcs udp:127.0.0.1:x: bad address" "$bin" run "$three" --speed 1 --gcs 
 # MAVs above id 255 have no MAVLink system id of their own: no ground-station link, and it is said (they shared
 # system ids with lower MAVs before)
 printf 'name: many\nduration_s: 1\nvehicles:\n  - count: 260\n    spacing_north_m: 3\n    columns: 20\n' > "$tmp/many.yaml"
-out=$(timeout 30 "$bin" run "$tmp/many.yaml" --speed 1 --gcs-tcp-port 21000 --quiet --no-tlog --out "$tmp/many" 2>&1)
-grep -q "MAV 1 on tcp:127.0.0.1:21000 ... MAV 255 on tcp:127.0.0.1:23540" <<<"$out" &&
-  grep -q "5 MAVs above id 255 (from MAV 256) have no MAVLink system id of their own and get no link" <<<"$out" ||
+# (UDP only, --gcs-tcp-port 0: 255 TCP ports would collide with the port ranges of tests running beside this one)
+out=$(timeout 30 "$bin" run "$tmp/many.yaml" --speed 1 --gcs-tcp-port 0 --gcs udp:127.0.0.1:9 --quiet --no-tlog \
+  --out "$tmp/many" 2>&1)
+grep -q "5 MAVs above id 255 (from MAV 256) have no MAVLink system id of their own and get no link" <<<"$out" ||
   { echo "FAIL: MAVs above 255 on ground-station links: $out"; failures=$((failures + 1)); }
 
 # run folders that cannot be: an existing file, a path under a file, a dangling symlink (each aborted before)
