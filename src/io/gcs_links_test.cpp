@@ -327,6 +327,17 @@ TEST(GcsLinks, ClientLeavingMidStreamLeavesTheOtherWorking) {
   EXPECT_EQ(rig.links().client_count(), 2u);
 }
 
+/// REQUEST_DATA_STREAM for every stream as fast as the vehicle can send: a frozen ground station's last request.
+mavlink::RequestDataStream every_stream_at_400_hz() {
+  mavlink::RequestDataStream all{};
+  all.target_system = 1;
+  all.target_component = to_wire(mavlink::MavComponent::Autopilot1);
+  all.req_stream_id = to_wire(mavlink::MavDataStream::All);
+  all.req_message_rate = 400;
+  all.start_stop = 1;
+  return all;
+}
+
 TEST(GcsLinks, AClientThatStopsReadingStallsNeitherTheSimulationNorTheOthers) {
   Rig rig(1);
   const int port = rig.links().tcp_port_of(1);
@@ -334,13 +345,7 @@ TEST(GcsLinks, AClientThatStopsReadingStallsNeitherTheSimulationNorTheOthers) {
   ASSERT_TRUE(rig.run_until([&] { return staying.inbox.count<mavlink::Heartbeat>() > 0 && rig.links().client_count() == 2; },
                             Duration::s(3), [&] { staying.poll(); }));
   // the stuck client asks for every stream as fast as the vehicle can send, then never reads again (a frozen GCS)
-  mavlink::RequestDataStream all{};
-  all.target_system = 1;
-  all.target_component = to_wire(mavlink::MavComponent::Autopilot1);
-  all.req_stream_id = to_wire(mavlink::MavDataStream::All);
-  all.req_message_rate = 400;
-  all.start_stop = 1;
-  stuck.send(all);
+  stuck.send(every_stream_at_400_hz());
 
   // watchdog: if the simulation blocks on the stuck socket, drain that socket from here so the test ends (and fails)
   std::atomic<bool> finished{false}, rescued{false};
@@ -379,13 +384,7 @@ TEST(GcsLinks, AClientStuckForAMinuteIsDisconnectedAndItsDropsCounted) {
   TcpGcs stuck(port, 250, 4096), staying(port, 254);
   ASSERT_TRUE(rig.run_until([&] { return staying.inbox.count<mavlink::Heartbeat>() > 0 && rig.links().client_count() == 2; },
                             Duration::s(3), [&] { staying.poll(); }));
-  mavlink::RequestDataStream all{};
-  all.target_system = 1;
-  all.target_component = to_wire(mavlink::MavComponent::Autopilot1);
-  all.req_stream_id = to_wire(mavlink::MavDataStream::All);
-  all.req_message_rate = 400;
-  all.start_stop = 1;
-  stuck.send(all);
+  stuck.send(every_stream_at_400_hz());
   // the kernel's socket buffers take bytes for a while (~20 s here); from then on the client takes nothing
   rig.run_for(Duration::s(60), [&] { staying.poll(); });
   EXPECT_GT(rig.links().dropped_frames(), 0u);

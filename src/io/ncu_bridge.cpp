@@ -6,6 +6,7 @@
 
 #include "skyweave/core/settings.hpp"
 #include "skyweave/io/ncu_wire.hpp"
+#include "udp_drain.hpp"
 
 namespace skyweave::io {
 namespace {
@@ -79,20 +80,7 @@ struct NcuBridge::Impl {
   }
 
   void receive_all() {
-    // an ICMP error for an earlier send is reported once by a read; more in a row mean something else is wrong
-    constexpr int kMaxReadErrors = 8;
-    // a flood of datagrams waits for the next ticks rather than stalling this one
-    constexpr int kMaxDatagramsPerTick = 4096;
-    int errors = 0;
-    for (int read = 0; read < kMaxDatagramsPerTick; ++read) {
-      udp::endpoint from;
-      asio::error_code ec;
-      const size_t n = socket.receive_from(asio::buffer(buffer), from, 0, ec);
-      if (ec == asio::error::would_block || ec == asio::error::try_again) return;
-      if (ec && ++errors > kMaxReadErrors) return;  // never spin on a socket in trouble
-      if (ec) continue;  // e.g. ICMP port unreachable reported for an earlier send: the peer is not up yet
-      handle(std::span<const uint8_t>(buffer.data(), n));
-    }
+    drain_udp(socket, buffer, [&](std::span<const uint8_t> bytes, const udp::endpoint&) { handle(bytes); });
   }
 
   void handle(std::span<const uint8_t> bytes) {
