@@ -2,9 +2,12 @@
 // COMMAND_LONG / COMMAND_INT: decodes both into one CommandRequest, runs the handler registered for its MAV_CMD
 // and answers with exactly one COMMAND_ACK (MAV_RESULT_UNSUPPORTED for commands nobody registered), as
 // ArduPilot's GCS_MAVLINK::handle_command_int_packet does. COMMAND_LONG's param5/6 land in x/y unscaled.
+#include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
+#include <optional>
 
 #include "channel.hpp"
 #include "message_router.hpp"
@@ -23,6 +26,19 @@ struct CommandRequest {
   uint8_t frame = 0;
   bool is_int = false;
 };
+
+/// A float command parameter as the integer it stands for (a mode, a message id, a sequence number): its whole part,
+/// as ArduPilot's C casts take it, or nullopt when it is not finite or outside the type's range. Casting such a value
+/// is undefined behaviour in C++ (fuzz/copter_fuzz.cpp found DO_SET_MODE with param1 = -12106.9).
+template <class Int>
+std::optional<Int> param_as(double value) {
+  if (!std::isfinite(value)) return std::nullopt;
+  const double whole = std::trunc(value);
+  if (whole < static_cast<double>(std::numeric_limits<Int>::min()) ||
+      whole > static_cast<double>(std::numeric_limits<Int>::max()))
+    return std::nullopt;
+  return static_cast<Int>(whole);
+}
 
 /// Where a command came from (its COMMAND_ACK goes back there).
 struct CommandSource {

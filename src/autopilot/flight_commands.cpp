@@ -35,9 +35,11 @@ FlightCommands::FlightCommands(Vehicle& vehicle, MessageRouter& router, CommandS
 
 void FlightCommands::register_mode_commands(CommandService& commands) {
   commands.add(to_wire(MavCmd::DoSetMode), [this](const CommandSource&, const CommandRequest& cmd) {
-    const uint32_t base_mode = static_cast<uint32_t>(cmd.param1);
-    if ((base_mode & to_wire(mavlink::MavModeFlag::CustomModeEnabled)) == 0) return MavResult::Denied;
-    return switch_to(static_cast<uint32_t>(cmd.param2), ModeReason::Gcs);
+    const auto base_mode = param_as<uint32_t>(cmd.param1);
+    const auto custom_mode = param_as<uint32_t>(cmd.param2);
+    if (!base_mode || !custom_mode) return MavResult::Denied;
+    if ((*base_mode & to_wire(mavlink::MavModeFlag::CustomModeEnabled)) == 0) return MavResult::Denied;
+    return switch_to(*custom_mode, ModeReason::Gcs);
   });
   const auto to_mode = [this](ModeNumber mode) {
     return [this, mode](const CommandSource&, const CommandRequest&) {
@@ -108,7 +110,7 @@ MavResult FlightCommands::takeoff(const CommandRequest& cmd) {
 }
 
 MavResult FlightCommands::change_speed(const CommandRequest& cmd) {
-  const int type = static_cast<int>(cmd.param1);
+  const int type = param_as<int>(cmd.param1).value_or(-1);
   if (!(cmd.param2 > 0.0f) || type < 0 || type > 3) return MavResult::Denied;
   // only the modes that fly the waypoint controller take a new speed
   const uint32_t m = vehicle_.mode_number();

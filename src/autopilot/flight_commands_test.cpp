@@ -3,6 +3,8 @@
 // only in waypoint modes, and the ground station's HEARTBEAT (SYSID_MYGCS) is what keeps the GCS failsafe away.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "service_test_support.hpp"
 
 namespace skyweave::autopilot {
@@ -43,6 +45,22 @@ TEST(FlightCommands, ModeCommandsReportTheModesAnswer) {
   EXPECT_EQ(g.command(178, 4.0f, 5.0f), kDenied);  // unknown speed type
   ASSERT_EQ(g.set_mode(4), kAccepted);
   EXPECT_EQ(g.command(178, 1.0f, 5.0f), kAccepted);
+}
+
+// Parameters that are no integer of the right range are refused, not cast (undefined behaviour; found by
+// fuzz/copter_fuzz.cpp: DO_SET_MODE with param1 = -12106.9).
+TEST(FlightCommands, ParametersOutsideTheirIntegerRangeAreDenied) {
+  Gcs g;
+  EXPECT_EQ(g.command(176, -12106.9f, 5.0f), kDenied);                                   // DO_SET_MODE
+  EXPECT_EQ(g.command(176, 1.0f, std::numeric_limits<float>::quiet_NaN()), kDenied);
+  EXPECT_EQ(g.command(176, 1.0f, 1e20f), kDenied);
+  EXPECT_EQ(g.command(511, -5.0f, 100000.0f), kDenied);                                  // SET_MESSAGE_INTERVAL
+  EXPECT_EQ(g.command(511, 33.0f, std::numeric_limits<float>::quiet_NaN()), kDenied);
+  EXPECT_EQ(g.command(512, 1e12f), kDenied);                                             // REQUEST_MESSAGE
+  EXPECT_EQ(g.command(510, -1.0f), kDenied);                                             // GET_MESSAGE_INTERVAL
+  EXPECT_EQ(g.command(224, 1e9f), kFailed);                                              // DO_SET_MISSION_CURRENT
+  EXPECT_EQ(g.copter.truth().mode_name, "STABILIZE");
+  EXPECT_EQ(g.command(176, 1.0f, 5.0f), kAccepted);
 }
 
 TEST(FlightCommands, GcsHeartbeatCountsOnlyFromSysidMygcs) {

@@ -149,9 +149,10 @@ void GuidedTargets::set_position_target_local(const mavlink::SetPositionTargetLo
 
 MavResult GuidedTargets::reposition(const CommandRequest& cmd) {
   Vehicle& v = vehicle_;
-  const bool change_mode = (static_cast<int32_t>(cmd.param2) & 1) != 0;  // MAV_DO_REPOSITION_FLAGS_CHANGE_MODE
+  const bool change_mode = (param_as<int32_t>(cmd.param2).value_or(0) & 1) != 0;  // MAV_DO_REPOSITION_FLAGS_CHANGE_MODE
   const bool in_guided = active_mode_as<ModeGuided>(v, ModeNumber::Guided) != nullptr;
   if (!in_guided && !change_mode) return MavResult::Denied;
+  if (!(std::abs(cmd.x) <= 90.0 && std::abs(cmd.y) <= 180.0)) return MavResult::Denied;  // NaN included
   const int32_t lat_e7 = static_cast<int32_t>(std::llround(cmd.x * 1e7));
   const int32_t lon_e7 = static_cast<int32_t>(std::llround(cmd.y * 1e7));
   if (!valid_latlon(lat_e7, lon_e7) || (lat_e7 == 0 && lon_e7 == 0)) return MavResult::Denied;

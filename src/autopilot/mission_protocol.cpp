@@ -91,7 +91,8 @@ void MissionProtocol::register_current(MessageRouter& router, CommandService& co
       });
   commands.add(to_wire(MavCmd::DoSetMissionCurrent), [this](const CommandSource&, const CommandRequest& cmd) {
     auto* auto_mode = find_mode_as<ModeAuto>(vehicle_, ModeNumber::Auto);
-    const bool ok = auto_mode != nullptr && auto_mode->set_current(static_cast<uint16_t>(cmd.param1));
+    const auto seq = param_as<uint16_t>(cmd.param1);
+    const bool ok = auto_mode != nullptr && seq && auto_mode->set_current(*seq);
     return ok ? MavResult::Accepted : MavResult::Failed;
   });
 }

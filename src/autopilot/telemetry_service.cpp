@@ -36,15 +36,17 @@ TelemetryService::TelemetryService(const Vehicle& vehicle, MessageRouter& router
 void TelemetryService::register_commands(CommandService& commands) {
   commands.add(to_wire(MavCmd::SetMessageInterval), [this](const CommandSource& src, const CommandRequest& cmd) {
     Link* link = links_.find(src.channel.id);
-    if (cmd.param3 != 0.0f || link == nullptr) return MavResult::Denied;
-    const uint32_t id = static_cast<uint32_t>(cmd.param1);
-    return link->streams.set_interval_us(id, cmd.param2, vehicle_.now()) ? MavResult::Accepted : MavResult::Denied;
+    const auto id = param_as<uint32_t>(cmd.param1);
+    if (cmd.param3 != 0.0f || link == nullptr || !id) return MavResult::Denied;
+    return link->streams.set_interval_us(*id, cmd.param2, vehicle_.now()) ? MavResult::Accepted : MavResult::Denied;
   });
   commands.add(to_wire(MavCmd::GetMessageInterval), [this](const CommandSource& src, const CommandRequest& cmd) {
     const Link* link = links_.find(src.channel.id);
+    const auto id = param_as<uint16_t>(cmd.param1);  // MESSAGE_INTERVAL.message_id is a uint16
+    if (!id) return MavResult::Denied;
     mavlink::MessageInterval mi;
-    mi.message_id = static_cast<uint16_t>(cmd.param1);
-    mi.interval_us = link != nullptr ? link->streams.interval_us(static_cast<uint32_t>(cmd.param1)) : 0;
+    mi.message_id = *id;
+    mi.interval_us = link != nullptr ? link->streams.interval_us(*id) : 0;
     src.channel.send(mi);
     return MavResult::Accepted;
   });
@@ -67,7 +69,9 @@ void TelemetryService::add_responder(uint32_t msgid, Responder responder) {
 }
 
 MavResult TelemetryService::request_message(Channel& ch, const CommandRequest& cmd) {
-  const uint32_t id = static_cast<uint32_t>(cmd.param1);
+  const auto requested = param_as<uint32_t>(cmd.param1);
+  if (!requested) return MavResult::Denied;
+  const uint32_t id = *requested;
   const auto it = responders_.find(id);
   if (it != responders_.end()) return it->second(ch, cmd);
   if (!telemetry_supported(id)) return MavResult::Failed;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace skyweave::autopilot {
 namespace {
@@ -85,7 +86,7 @@ void TelemetryStreams::request_stream(uint8_t stream_id, uint16_t rate_hz, bool 
 
 bool TelemetryStreams::set_interval_us(uint32_t msgid, double interval_us, SimTime now) {
   Entry* e = find(msgid);
-  if (e == nullptr) return false;
+  if (e == nullptr || !std::isfinite(interval_us)) return false;  // a NaN interval would survive the clamp below
   if (interval_us == 0.0) {
     e->override_ns = -1;
   } else if (interval_us == -1.0) {
