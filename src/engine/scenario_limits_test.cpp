@@ -2,7 +2,6 @@
 // ConfigError naming the file (and line), promptly, never a hang, a crash or an exhausted memory.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <string>
 
 #include "skyweave/core/settings.hpp"
@@ -35,14 +34,13 @@ std::string billion_laughs(const std::string& where) {
   return y;
 }
 
-TEST(ScenarioLimits, AliasBombIsRefusedPromptly) {
+// Refused, not expanded: without the node budget this test does not end (ctest's timeout catches that); how fast
+// the refusal is belongs to no unit test (tests/cli/hostile_input_test.sh bounds the command at 10 s).
+TEST(ScenarioLimits, AliasBombIsRefused) {
   for (const std::string where : {"top", "network"}) {
-    const auto t0 = std::chrono::steady_clock::now();
     const std::string e = error_of(billion_laughs(where));
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_NE(e.find("hostile.yaml:"), std::string::npos) << e;
     EXPECT_NE(e.find("expands to more than 1000000 YAML nodes"), std::string::npos) << e;
-    EXPECT_LT(s, 5.0) << where;  // a bound for a loaded machine; the check itself takes well under a second
   }
 }
 

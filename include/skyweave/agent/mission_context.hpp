@@ -77,8 +77,15 @@ class ParamError : public MissionError {
   ParamResult result_;
 };
 
-/// One protocol exchange (a mission upload, a parameter read or set) awaiting its answer, like Command for
-/// COMMAND_ACK: co_await gives the result `R`; a result that is not ok() throws `Error(name, result)` unless
+/// Whether an exchange's answer is a success: COMMAND_ACK ACCEPTED, or the protocol result's ok().
+inline bool succeeded(CommandResult r) { return r == CommandResult::Accepted; }
+template <class R>
+bool succeeded(const R& r) {
+  return r.ok();
+}
+
+/// One exchange with the flight controller (an MCU command, a mission upload, a parameter read or set) awaiting its
+/// answer: co_await gives the result `R`; a result that is not succeeded() throws `Error(name, result)` unless
 /// unchecked() was called.
 template <class R, class Error>
 class Exchange {
@@ -111,7 +118,7 @@ class Exchange {
       return false;
     }
     R await_resume() {
-      if (exchange_.checked_ && !result_->ok()) throw Error(exchange_.name_, *result_);
+      if (exchange_.checked_ && !succeeded(*result_)) throw Error(exchange_.name_, *result_);
       return std::move(*result_);
     }
 
@@ -134,6 +141,8 @@ class Exchange {
   bool checked_ = true;
 };
 
+/// One MCU command awaiting its COMMAND_ACK; anything but ACCEPTED throws CommandError unless unchecked().
+using Command = Exchange<CommandResult, CommandError>;
 using MissionUpload = Exchange<MissionResult, MissionUploadError>;
 using ParamExchange = Exchange<ParamReply, ParamError>;
 
@@ -216,42 +225,6 @@ class VehicleWait : public ParkedAwaiter {
   std::optional<SimTime> deadline_;
   bool held_ = false;
   Subscription subscription_;  // to reports_->changed while parked
-};
-
-/// One MCU command awaiting its COMMAND_ACK. co_await gives the result; it throws CommandError for anything but
-/// ACCEPTED unless unchecked() was called.
-class Command {
- public:
-  using Issue = std::function<void(Mcu::ResultCallback)>;
-  Command(Scheduler& s, std::string name, Issue issue) : scheduler_(&s), name_(std::move(name)), issue_(std::move(issue)) {}
-  /// Returns any result instead of throwing.
-  Command&& unchecked() && {
-    checked_ = false;
-    return std::move(*this);
-  }
-  const std::string& name() const { return name_; }
-
-  class Awaiter : public ParkedAwaiter {
-   public:
-    explicit Awaiter(Command& c) : ParkedAwaiter(*c.scheduler_), command_(c) {}
-    bool await_ready() const noexcept { return false; }
-    bool await_suspend(std::coroutine_handle<> h);
-    CommandResult await_resume() const;
-
-   private:
-    void on_result(Scheduler::WaitId id, CommandResult r);
-    Command& command_;
-    std::optional<CommandResult> result_;
-    bool issuing_ = false;
-  };
-  Awaiter operator co_await() & { return Awaiter(*this); }
-  Awaiter operator co_await() && { return Awaiter(*this); }
-
- private:
-  Scheduler* scheduler_;
-  std::string name_;
-  Issue issue_;
-  bool checked_ = true;
 };
 
 /// How arm_and_takeoff arms: ArduPilot answers MAV_CMD_COMPONENT_ARM_DISARM with MAV_RESULT_FAILED while its

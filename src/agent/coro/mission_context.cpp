@@ -74,31 +74,6 @@ void VehicleWait::await_suspend(std::coroutine_handle<> h) {
   });
 }
 
-bool Command::Awaiter::await_suspend(std::coroutine_handle<> h) {
-  auto s = scheduler();
-  const Scheduler::WaitId id = s->park(h);
-  parked_as(id);
-  issuing_ = true;
-  command_.issue_([weak = weak_scheduler(), id, this](CommandResult r) {
-    // `this` is only touched while the wait is parked, i.e. while the awaiter is alive
-    if (auto sched = weak.lock(); sched && sched->parked(id)) on_result(id, r);
-  });
-  issuing_ = false;
-  if (!result_) return true;
-  s->unpark(id);  // acknowledged during the call (a synchronous transport): continue at once
-  return false;
-}
-
-void Command::Awaiter::on_result(Scheduler::WaitId id, CommandResult r) {
-  result_ = r;
-  if (!issuing_) scheduler()->wake(id);
-}
-
-CommandResult Command::Awaiter::await_resume() const {
-  if (command_.checked_ && *result_ != CommandResult::Accepted) throw CommandError(command_.name_, *result_);
-  return *result_;
-}
-
 Command Vehicle::arm() {
   return Command(scheduler_, "arm", [this](Mcu::ResultCallback cb) { mcu().arm(std::move(cb)); });
 }
