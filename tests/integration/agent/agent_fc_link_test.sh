@@ -28,6 +28,9 @@ net_port=$((base + 7))
 "$bin" run "$here/two-mav-fcs.yaml" --speed 1 --gcs-tcp-port "$fc_port" --out "$tmp/fcs" --quiet --no-tlog \
   >"$tmp/fcs.log" 2>&1 &
 pids+=($!)
+# the flight controllers must listen before the proxy forwards to them: on a loaded machine the agent otherwise
+# connects first, the proxy finds nothing behind it, and that early loss is taken for the one this test makes
+wait_for_line 'ground stations: MAV 1 on tcp' "$tmp/fcs.log" 30 || fail_now "the flight controllers did not start: $(cat "$tmp/fcs.log")"
 start_proxy() {
   "$proxy" "$proxy_port" "$fc_port" >"$tmp/proxy.log" 2>&1 &
   proxy_pid=$!
