@@ -2,6 +2,9 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <string_view>
+
+#include "skyweave/core/suggest.hpp"
 
 namespace skyweave::agent {
 namespace {
@@ -155,7 +158,11 @@ void ParamSpecs::reject_undeclared(const Settings& params) const {
   for (const auto& [key, value] : params.values()) {
     bool declared = false;
     for (const auto& s : specs_) declared = declared || s.name == key;
-    if (!declared) params.fail(key, "unknown field (misspelt?); expected one of: " + names());
+    if (declared) continue;
+    std::vector<std::string_view> candidates;
+    for (const auto& s : specs_) candidates.push_back(s.name);
+    const std::string hint = did_you_mean(key, candidates);
+    params.fail(key, (hint.empty() ? "unknown field (misspelt?)" : "unknown field" + hint) + "; expected one of: " + names());
   }
 }
 

@@ -81,8 +81,8 @@ TEST(MissionParams, UndeclaredKeyNamesTheDeclaredOnes) {
     specs().reject_undeclared(given({{"altitude_m", "5"}, {"stosp", "3"}}));
     FAIL() << "an undeclared key passed";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "m.yaml:2: field 'stosp' (vehicle 1 mission): unknown field (misspelt?); expected one of: "
-                           "altitude_m, stops, count, bytes, wait, message, direction");
+    EXPECT_STREQ(e.what(), "m.yaml:2: field 'stosp' (vehicle 1 mission): unknown field (did you mean stops?); expected "
+                           "one of: altitude_m, stops, count, bytes, wait, message, direction");
   }
   EXPECT_NO_THROW(specs().reject_undeclared(given({{"stops", "3"}})));
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "skyweave/core/assert.hpp"
+#include "skyweave/core/suggest.hpp"
 
 namespace skyweave {
 
@@ -24,10 +25,9 @@ void Settings::record(const std::string& key) const {
 }
 
 const Settings::Value* Settings::find(const std::string& key) const {
+  record(key);  // absent keys too: they are the candidates for a misspelt one
   auto it = values_.find(key);
-  if (it == values_.end()) return nullptr;
-  record(key);
-  return &it->second;
+  return it == values_.end() ? nullptr : &it->second;
 }
 
 void Settings::fail(const std::string& key, const std::string& problem) const {
@@ -122,8 +122,11 @@ void Settings::mark_used_prefix(const std::string& prefix) const { (void)subtree
 
 void Settings::reject_unused() const {
   SKYWEAVE_ASSERT(use_ != nullptr, "reject_unused() needs a view made by tracked_by()");
+  const std::vector<std::string_view> known(use_->keys().begin(), use_->keys().end());
   for (const auto& [k, v] : values_) {
-    if (!use_->used(k)) fail(k, "unknown field (misspelt?)");
+    if (use_->used(k)) continue;
+    const std::string hint = did_you_mean(k, known);
+    fail(k, hint.empty() ? "unknown field (misspelt?)" : "unknown field" + hint);
   }
 }
 

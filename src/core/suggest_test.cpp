@@ -10,6 +10,8 @@ TEST(Suggest, EditDistance) {
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(edit_distance("WPNAV_SPEED", "wpnav_speed"), 0u);  // case does not count
   EXPECT_EQ(edit_distance("abc", ""), 3u);
+  EXPECT_EQ(edit_distance("stosp", "stops"), 1u);  // two neighbours swapped: one edit
+  EXPECT_EQ(edit_distance("ca", "abc"), 3u);       // optimal string alignment: no edit of a swapped pair
 }
 
 TEST(Suggest, NamesTheClosestCandidates) {

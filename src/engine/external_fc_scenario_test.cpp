@@ -45,7 +45,7 @@ TEST(ExternalFcScenario, BadValuesNameFileLineAndField) {
             "s.yaml:4: field 'vehicles.0.fc': 'sitl': expected builtin or {connect: ENDPOINT}, e.g. {connect: "
             "tcp:127.0.0.1:5760}");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    fc: {conect: tcp:a:1}\n"),
-            "s.yaml:4: field 'vehicles.0.fc.conect': unknown field; expected one of: connect");
+            "s.yaml:4: field 'vehicles.0.fc.conect': unknown field (did you mean connect?); expected one of: connect");
   EXPECT_NE(error_of("name: t\nvehicles:\n  - id: 1\n    fc: {}\n").find("s.yaml:4: field 'vehicles.0.fc': missing 'connect'"),
             std::string::npos);
   EXPECT_NE(error_of("name: t\nvehicles:\n  - id: 1\n    fc: [tcp:a:1]\n").find("s.yaml:4: field 'vehicles.0.fc': expected"),

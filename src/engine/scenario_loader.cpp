@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "skyweave/autopilot/param_check.hpp"
+#include "skyweave/core/suggest.hpp"
 #include "skyweave/core/text_file.hpp"
 #include "skyweave/engine/scenario.hpp"
 
@@ -23,9 +24,24 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   std::string where(const YAML::Node& n) const {
+    for (const auto& [node, text] : from_command_line_)
+      if (node.is(n)) return text;
     const auto m = n.Mark();
     if (m.line < 0) return file_;
     return file_ + ":" + std::to_string(m.line + 1);
+  }
+  /// `n` came from the command line (`--set KEY=VALUE`): its marks count lines of VALUE, not of the file, so
+  /// messages about it name the option instead.
+  void note_from_command_line(const YAML::Node& n, const std::string& text) {
+    from_command_line_.emplace_back(n, text);
+    if (n.IsMap()) {
+      for (const auto& kv : n) {
+        note_from_command_line(kv.first, text);
+        note_from_command_line(kv.second, text);
+      }
+    } else if (n.IsSequence()) {
+      for (const auto& item : n) note_from_command_line(item, text);
+    }
   }
   [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& problem) const {
     throw ConfigError(where(n) + ": field '" + field + "': " + problem);
@@ -39,7 +55,8 @@ class Reader {
       if (!allowed.count(key)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, ctx.empty() ? key : ctx + "." + key, "unknown field; expected one of: " + list);
+        const std::string hint = did_you_mean(key, std::vector<std::string_view>(allowed.begin(), allowed.end()));
+        fail(kv.first, ctx.empty() ? key : ctx + "." + key, "unknown field" + hint + "; expected one of: " + list);
       }
     }
   }
@@ -98,13 +115,14 @@ class Reader {
 
  private:
   std::string file_;
+  std::vector<std::pair<YAML::Node, std::string>> from_command_line_;
 };
 
 // Vehicles sit within this of home (north/east offsets and grid spacings): the local tangent plane skyweave flies
 // on is meant for a field, not a continent, and 1e300 m would silently become another latitude.
 constexpr double kMaxOffsetM = 100'000.0;
 
-void apply_override(YAML::Node root, const Override& o, const std::string& file) {
+void apply_override(YAML::Node root, const Override& o, const std::string& file, Reader& r) {
   std::vector<std::string> parts;
   size_t from = 0;
   for (;;) {  // "a..b", ".a" and "a." name no field: refused rather than read as "a.b" / "a"
@@ -144,7 +162,10 @@ void apply_override(YAML::Node root, const Override& o, const std::string& file)
     node[static_cast<size_t>(idx)] = value;
   } else {
     node[parts.back()] = value;
+    for (const auto& kv : node)
+      if (kv.first.Scalar() == parts.back()) r.note_from_command_line(kv.first, "--set " + o.key + "=" + o.value);
   }
+  r.note_from_command_line(value, "--set " + o.key + "=" + o.value);
 }
 
 std::vector<std::pair<std::string, double>> parse_autopilot_map(const Reader& r, const YAML::Node& n, const std::string& field) {
@@ -496,7 +517,7 @@ ScenarioConfig parse_node(YAML::Node root, const std::string& file, const std::s
   size_t budget = kMaxYamlNodes;
   check_tree(root, r, budget);
   reject_duplicate_keys(root, r, "");  // before overrides, which address keys by name
-  for (const auto& o : overrides) apply_override(root, o, file);
+  for (const auto& o : overrides) apply_override(root, o, file, r);
   ScenarioConfig sc = parse_root(root, r, base_dir);
   if (seed_override) sc.seed = *seed_override;
   return sc;

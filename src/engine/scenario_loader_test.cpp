@@ -53,7 +53,7 @@ TEST(ScenarioLoader, ParsesVehiclesCountShorthandAndNetwork) {
 
 TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    nrth_m: 3\n"),
-            "s.yaml:4: field 'vehicles.0.nrth_m': unknown field; expected one of: autopilot, columns, count, defaults, "
+            "s.yaml:4: field 'vehicles.0.nrth_m': unknown field (did you mean north_m?); expected one of: autopilot, columns, count, defaults, "
             "east_m, fc, id, mission, ncu_port, net, north_m, params, spacing_east_m, spacing_north_m, start_s, yaw_deg");
   EXPECT_EQ(error_of("name: t\nseed: abc\nvehicles: [{id: 1}]\n"), "s.yaml:2: field 'seed': expected an integer in [0, 18446744073709551615], got 'abc'");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n  - id: 1\n"), "s.yaml:4: field 'vehicles.1.id': duplicate vehicle id 1");

@@ -236,7 +236,7 @@ TEST_F(SimulationPhases, CheckingAScenarioLeavesItRunnable) {
       check_scenario(bad, missions_, builtin);
       ADD_FAILURE() << "pass " << pass << ": the misspelt key passed";
     } catch (const ConfigError& e) {
-      EXPECT_STREQ(e.what(), "p.yaml:2: field 'rnage_m' (network): unknown field (misspelt?)");
+      EXPECT_STREQ(e.what(), "p.yaml:2: field 'rnage_m' (network): unknown field (did you mean range_m?)");
     }
   }
 }

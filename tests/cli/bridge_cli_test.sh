@@ -41,7 +41,7 @@ expect 2 "field 'vehicles.1.net': cannot bind udp:127.0.0.1:$port" \
 python3 -c "import socket,sys,time; s=socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(('127.0.0.1', $port)); print('bound', flush=True); time.sleep(5)" > "$tmp/squatter.log" &
 squatter=$!
 for _ in $(seq 50); do grep -q bound "$tmp/squatter.log" 2>/dev/null && break; sleep 0.1; done
-expect 2 "external-agent.yaml:[0-9]+: field 'vehicles.1.ncu_port': cannot bind udp:127.0.0.1:$port" \
+expect 2 "--set vehicles.1.ncu_port=$port: field 'vehicles.1.ncu_port': cannot bind udp:127.0.0.1:$port" \
   "$bin" run "$src/scenarios/external-agent.yaml" --speed 1 --no-gcs --out "$tmp/ncu" --set vehicles.1.ncu_port=$port
 kill "$squatter" 2>/dev/null
 [ -e "$tmp/ncu" ] && { echo "FAIL: a refused run left $tmp/ncu"; failures=$((failures + 1)); }

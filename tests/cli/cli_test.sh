@@ -37,7 +37,7 @@ expect 2 "bad-mission.yaml:[0-9]+: field 'vehicles.0.mission': unknown mission '
 sed 's/params: {altitude_m: 5, east_m: 5, loiter_s: 20, notify: 2}/params: {altitude_m: 5, east_m: 5, loitr_s: 20, notify: 2}/' \
   "$src/scenarios/three-mav.yaml" > "$tmp/bad-param.yaml"
 grep -q "loitr_s" "$tmp/bad-param.yaml" || { echo "FAIL: could not build bad-param.yaml"; exit 1; }
-expect 2 "bad-param.yaml:[0-9]+: field 'loitr_s'.*unknown field \(misspelt\?\); expected one of: altitude_m, east_m, north_m, loiter_s" \
+expect 2 "bad-param.yaml:[0-9]+: field 'loitr_s'.*unknown field \(did you mean loiter_s\?\); expected one of: altitude_m, east_m, north_m, loiter_s" \
   "$bin" validate "$tmp/bad-param.yaml"
 # a declared parameter's bad value keeps the getter's message
 sed 's/notify: 2}/notify: two}/' "$src/scenarios/three-mav.yaml" > "$tmp/bad-notify.yaml"

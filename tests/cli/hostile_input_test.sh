@@ -69,6 +69,15 @@ refuse "ap.yaml:[0-9]+: field 'autopilot.WPNAV_SPED': unknown ArduCopter paramet
 printf 'NOPE_PARAM 1\n' > "$tmp/bad.parm"
 refuse "bad.parm:1: unknown ArduCopter parameter 'NOPE_PARAM'" "$bin" run "$three" --defaults "$tmp/bad.parm" --out "$tmp/never"
 
+# misspelt keys name the key meant: scenario fields, network model settings, mission parameters; a key that came
+# from --set is blamed on the option, not on a line of the file
+refuse "^skyweave: --set vehicles.0.nrth_m=5: field 'vehicles.0.nrth_m': unknown field \\(did you mean north_m\\?\\)" \
+  "$bin" run "$three" --set vehicles.0.nrth_m=5 --out "$tmp/never"
+sed 's/^  model: range/  model: range\n  rnage_m: 40/' "$three" > "$tmp/net.yaml"
+refuse "net.yaml:13: field 'rnage_m' \\(network\\): unknown field \\(did you mean range_m\\?\\)" "$bin" validate "$tmp/net.yaml"
+refuse "^skyweave: --set vehicles.0.params.lotier_s=3: field 'lotier_s' \\(vehicle 1 mission 'takeoff-loiter-land' params\\): unknown field \\(did you mean loiter_s\\?\\)" \
+  "$bin" run "$three" --set vehicles.0.params.lotier_s=3 --out "$tmp/never"
+
 # ground-station options that cannot work are refused before the run folder exists
 refuse "--gcs-bind notanaddress: not an IP address" "$bin" run "$three" --speed 1 --gcs-bind notanaddress --out "$tmp/never"
 refuse "--gcs-tcp-port 65530: the ground-station TCP port of MAV 2 would be 65540" \

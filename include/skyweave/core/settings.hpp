@@ -18,12 +18,14 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The keys a consumer read from one Settings. Kept apart from the values, so reading never changes the
-/// Settings: each validation pass (a network model or mission being built) brings its own tracker.
+/// The keys a consumer asked one Settings for, present or not. Kept apart from the values, so reading never changes
+/// the Settings: each validation pass (a network model or mission being built) brings its own tracker. The keys
+/// asked for but absent are what a misspelt key was probably meant to be.
 class KeyUse {
  public:
   void mark(const std::string& key) { keys_.insert(key); }
   bool used(const std::string& key) const { return keys_.count(key) != 0; }
+  const std::set<std::string>& keys() const { return keys_; }
 
  private:
   std::set<std::string> keys_;
@@ -61,7 +63,8 @@ class Settings {
   std::map<std::string, Value> subtree(const std::string& prefix) const;
 
   /// Throws ConfigError naming the first key no getter of this view asked for (catches typos in scenario
-  /// files). Only for views made by tracked_by() (asserts otherwise).
+  /// files), with the asked-for keys closest to it as a suggestion. Only for views made by tracked_by() (asserts
+  /// otherwise).
   void reject_unused() const;
   /// Records every key under a prefix as read (for settings consumed as a subtree).
   void mark_used_prefix(const std::string& prefix) const;

@@ -6,7 +6,8 @@
 
 namespace skyweave {
 
-/// Levenshtein distance (insertions, deletions, substitutions; case-insensitive).
+/// Edit distance: insertions, deletions, substitutions and swaps of neighbouring letters (optimal string
+/// alignment), case-insensitive.
 size_t edit_distance(std::string_view a, std::string_view b);
 /// " (did you mean A or B?)" naming the candidates closest to `word` (at most 3, within a third of its length,
 /// at least 1, at most 3 edits), or "" when none is close.
