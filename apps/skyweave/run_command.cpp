@@ -112,6 +112,9 @@ void apply_command_line(const RunArgs& a, engine::ScenarioConfig& sc) {
     sc.signing_key = engine::parse_signing_key_hex(a.signing_key);
     if (!sc.signing_key) throw ConfigError("--signing-key: expected 64 hex digits (a 32-byte MAVLink signing key)");
   }
+  if (!a.signing_links.empty()) (void)io::parse_signing_links(a.signing_links);  // also when no link opens
+  if (!a.signing_links.empty() && !sc.signing_key)
+    throw ConfigError("--signing-links " + a.signing_links + ": needs a signing key (--signing-key or the scenario's signing_key)");
 }
 
 engine::RunOptions run_options(const RunArgs& a, const std::string& scenario_name) {
@@ -143,6 +146,7 @@ io::GcsOptions gcs_options(const RunArgs& a) {
   go.bind_address = a.gcs_bind;
   go.tcp_base_port = a.gcs_tcp_port.value_or(5760);
   if (!a.gcs_udp.empty()) go.udp_target = io::parse_gcs_udp_spec(a.gcs_udp);
+  if (!a.signing_links.empty()) go.signing = io::parse_signing_links(a.signing_links);
   return go;
 }
 
@@ -157,7 +161,8 @@ std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, co
             << gcs->tcp_port_of(ids.front());
   if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
   if (go.udp_target) std::cerr << "; all MAVs on udp:" << *go.udp_target;
-  if (signing) std::cerr << "; MAVLink 2 signing required";
+  if (signing && (go.signing.tcp || go.signing.udp))
+    std::cerr << "; MAVLink 2 signing required on " << (go.signing.tcp && go.signing.udp ? "tcp and udp" : go.signing.tcp ? "tcp" : "udp");
   if (sim.builtin_vehicle_ids().size() < sim.vehicle_ids().size())
     std::cerr << "; none for the vehicles with external flight controllers";
   std::cerr << "\n";
@@ -224,6 +229,8 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--signing-key", a.signing_key,
                  "MAVLink 2 signing key, 64 hex digits (overrides the scenario's signing_key): ground-station links "
                  "then accept only frames signed with it");
+  cmd.add_option("--signing-links", a.signing_links,
+                 "Which ground-station links require signing with the key: tcp,udp (default), tcp, udp or none");
   cmd.add_option("--defaults", a.defaults, "ArduPilot .parm file (NAME VALUE or NAME,VALUE) applied to every vehicle; repeatable");
   add_missions_option(cmd, a.missions);
 }

@@ -20,6 +20,7 @@ struct RunArgs {
   std::string gcs_udp;            // --gcs udp:HOST:PORT
   std::optional<int> gcs_tcp_port; // --gcs-tcp-port BASE
   std::string gcs_bind = "127.0.0.1";
+  std::string signing_links;  // empty: every kind (tcp,udp)
   bool no_gcs = false;
   std::vector<std::string> defaults;  // --defaults FILE: ArduPilot .parm files for every vehicle
   std::string signing_key;            // --signing-key HEX: MAVLink 2 signing key (64 hex digits), overrides the scenario's

@@ -89,9 +89,10 @@ struct MavServer {
   int port = 0;
 };
 
-/// With a signing key every ground-station link requires signatures (the agent's link never does, see copter.hpp).
-autopilot::ChannelOptions gcs_channel_options(const autopilot::Copter& copter) {
-  return autopilot::ChannelOptions{.require_signing = copter.has_signing_key()};
+/// With a signing key a ground-station link requires signatures unless --signing-links leaves its kind open (the
+/// agent's link never does, see copter.hpp).
+autopilot::ChannelOptions gcs_channel_options(const autopilot::Copter& copter, bool kind_requires_signing) {
+  return autopilot::ChannelOptions{.require_signing = copter.has_signing_key() && kind_requires_signing};
 }
 
 /// Says once per link that frames are being dropped, since a ground station without the key only sees silence.
@@ -161,6 +162,21 @@ void check_gcs_options(const GcsOptions& o, const std::vector<MavId>& ids_in) {
   for (const MavId id : ids) (void)open_listener(io, address, tcp_port_for(o, id), id);  // closed again at once
 }
 
+SigningLinks parse_signing_links(const std::string& text) {
+  if (text == "none") return SigningLinks{.tcp = false, .udp = false};
+  SigningLinks out{.tcp = false, .udp = false};
+  size_t from = 0;
+  for (;;) {
+    const size_t comma = text.find(',', from);
+    const std::string kind = text.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    if (kind == "tcp") out.tcp = true;
+    else if (kind == "udp") out.udp = true;
+    else throw ConfigError("--signing-links " + text + ": '" + kind + "' is not a link kind (expected tcp, udp, tcp,udp or none)");
+    if (comma == std::string::npos) return out;
+    from = comma + 1;
+  }
+}
+
 std::string parse_gcs_udp_spec(const std::string& spec) {
   const std::string prefix = "udp:";
   if (spec.compare(0, prefix.size(), prefix) != 0 || spec.find(':', prefix.size()) == std::string::npos)
@@ -176,6 +192,7 @@ struct GcsLinks::Impl {
   std::unique_ptr<udp::socket> udp_socket;
   udp::endpoint udp_peer;
   std::array<uint8_t, 2048> buf{};
+  SigningLinks signing;
 
   void accept_pending(MavServer& m, SimTime now) {
     if (!m.acceptor) return;
@@ -186,7 +203,7 @@ struct GcsLinks::Impl {
       if (ec) return;  // would_block: nobody waiting
       s.non_blocking(true);
       s.set_option(tcp::no_delay(true), ec);
-      auto client = std::make_unique<TcpClient>(TcpClient{std::move(s), m.copter->open_channel(gcs_channel_options(*m.copter))});
+      auto client = std::make_unique<TcpClient>(TcpClient{std::move(s), m.copter->open_channel(gcs_channel_options(*m.copter, signing.tcp))});
       client->last_progress = now;
       m.clients.push_back(std::move(client));
     }
@@ -253,6 +270,7 @@ struct GcsLinks::Impl {
 
 GcsLinks::GcsLinks(engine::Simulation& sim, const GcsOptions& o) : impl_(std::make_unique<Impl>()) {
   Impl& k = *impl_;
+  k.signing = o.signing;
   const auto address = bind_address_of(o);
   for (MavId id : sim.builtin_vehicle_ids()) {  // an external flight controller has ground-station ports of its own
     if (id > kMaxGcsMavId) {
@@ -270,9 +288,13 @@ GcsLinks::GcsLinks(engine::Simulation& sim, const GcsOptions& o) : impl_(std::ma
   }
   if (o.udp_target) {
     k.udp_peer = udp_target_of(*o.udp_target);
-    k.udp_socket = std::make_unique<udp::socket>(k.io, udp::endpoint(udp::v4(), 0));
+    // a ground station on this machine is answered from loopback only, so no other host can take the link over
+    // (it follows the last sender, as ArduPilot does); a remote one needs a socket on every interface
+    const auto local = k.udp_peer.address().is_loopback() ? asio::ip::address(asio::ip::address_v4::loopback())
+                                                           : asio::ip::address(asio::ip::address_v4::any());
+    k.udp_socket = std::make_unique<udp::socket>(k.io, udp::endpoint(local, 0));
     k.udp_socket->non_blocking(true);
-    for (auto& m : k.mavs) m.udp_channel = m.copter->open_channel(gcs_channel_options(*m.copter));
+    for (auto& m : k.mavs) m.udp_channel = m.copter->open_channel(gcs_channel_options(*m.copter, o.signing.udp));
   }
 }
 

@@ -45,11 +45,14 @@ int probe_free_tcp_port() {
 /// A simulation of `vehicles` MAVs on the ground (no mission, no time limit) with ground-station links opened.
 class Rig {
  public:
-  explicit Rig(int vehicles, std::optional<std::string> udp_target = std::nullopt, bool tcp = true) {
+  /// With `signing`, the scenario has a signing key and those link kinds require it.
+  explicit Rig(int vehicles, std::optional<std::string> udp_target = std::nullopt, bool tcp = true,
+               std::optional<SigningLinks> signing = std::nullopt) {
     agent::register_builtin_missions(missions_);
     net::register_builtin_network_models(networks_);
     const auto scenario = engine::parse_scenario(
-        "name: gcs-test\nseed: 1\nduration_s: none\nnetwork: {model: range, range_m: 100}\nvehicles:\n  - count: " +
+        "name: gcs-test\nseed: 1\nduration_s: none\nnetwork: {model: range, range_m: 100}\n" +
+            (signing ? "signing_key: " + std::string(64, 'a') + "\n" : std::string()) + "vehicles:\n  - count: " +
             std::to_string(vehicles) + "\n    spacing_north_m: 9\n",
         "gcs-test.yaml");
     engine::RunOptions run;
@@ -60,6 +63,7 @@ class Rig {
     sim_ = std::make_unique<engine::Simulation>(scenario, missions_, networks_, run);
     GcsOptions o;
     o.udp_target = std::move(udp_target);
+    if (signing) o.signing = *signing;
     o.tcp_base_port = 0;
     std::string last_error = "no port probed";
     for (int attempt = 0; tcp && attempt < 20 && !links_; ++attempt) {
@@ -517,6 +521,35 @@ TEST(GcsLinks, UdpLinkFollowsAGroundStationThatTalksFromAnotherPort) {
   });
   EXPECT_EQ(first.inbox.frames.size(), first_frames);  // the first peer no longer gets anything
   EXPECT_GE(second.inbox.count<mavlink::Heartbeat>(), 3u);
+}
+
+TEST(GcsLinks, SigningIsRequiredOnlyOnTheLinkKindsAsked) {
+  // a signing key, required on TCP but not on UDP (--signing-links tcp): the same unsigned command is dropped on
+  // the TCP link and answered on the UDP one
+  UdpGcs udp_gcs;
+  Rig rig(1, udp_gcs.address(), /*tcp=*/true, SigningLinks{.tcp = true, .udp = false});
+  TcpGcs tcp_gcs(rig.links().tcp_port_of(1), 255);
+  const auto poll = [&] {
+    udp_gcs.poll();
+    tcp_gcs.poll();
+  };
+  ASSERT_TRUE(rig.run_until([&] { return udp_gcs.heard_heartbeat_of(1) && tcp_gcs.inbox.count<mavlink::Heartbeat>() > 0; },
+                            Duration::s(3), poll));
+  const auto request = command(MavCmd::RequestMessage, 1, static_cast<float>(mavlink::AutopilotVersion::kId));
+  tcp_gcs.send(request);
+  udp_gcs.send(request, udp_gcs.vehicles());
+  ASSERT_TRUE(rig.run_until([&] { return !udp_gcs.inbox.acks_for(MavCmd::RequestMessage).empty(); }, Duration::s(2), poll));
+  EXPECT_EQ(udp_gcs.inbox.acks_for(MavCmd::RequestMessage).front().result, to_wire(MavResult::Accepted));
+  rig.run_for(Duration::s(1), poll);
+  EXPECT_TRUE(tcp_gcs.inbox.acks_for(MavCmd::RequestMessage).empty()) << "an unsigned command was obeyed on TCP";
+}
+
+TEST(GcsLinks, SigningLinksText) {
+  EXPECT_TRUE(parse_signing_links("tcp,udp").tcp && parse_signing_links("tcp,udp").udp);
+  EXPECT_TRUE(parse_signing_links("udp").udp && !parse_signing_links("udp").tcp);
+  EXPECT_FALSE(parse_signing_links("none").tcp || parse_signing_links("none").udp);
+  EXPECT_THROW(parse_signing_links("tcp,"), ConfigError);
+  EXPECT_THROW(parse_signing_links("serial"), ConfigError);
 }
 
 TEST(GcsLinks, BadOptionsAreConfigErrors) {

@@ -84,6 +84,10 @@ refuse "--gcs-tcp-port 65530: the ground-station TCP port of MAV 2 would be 6554
   "$bin" run "$three" --speed 1 --gcs-tcp-port 65530 --out "$tmp/never"
 refuse "--gcs udp:127.0.0.1:x: bad address" "$bin" run "$three" --speed 1 --gcs udp:127.0.0.1:x --out "$tmp/never"
 
+# signing required per link kind: a kind that does not exist, or no key to require
+refuse "--signing-links serial: 'serial' is not a link kind" "$bin" run "$three" --signing-links serial --out "$tmp/never"
+refuse "--signing-links tcp: needs a signing key" "$bin" run "$three" --signing-links tcp --out "$tmp/never"
+
 # MAVs above id 255 have no MAVLink system id of their own: no ground-station link, and it is said (they shared
 # system ids with lower MAVs before)
 printf 'name: many\nduration_s: 1\nvehicles:\n  - count: 260\n    spacing_north_m: 3\n    columns: 20\n' > "$tmp/many.yaml"

@@ -14,8 +14,20 @@
 
 namespace skyweave::io {
 
+/// Which kinds of ground-station link require MAVLink 2 signed frames when the scenario has a signing key
+/// (ArduPilot applies its key to every channel; a link left open here is one whose traffic is trusted, e.g. a
+/// wired or loopback-only ground station). The agents' own links never use signing.
+struct SigningLinks {
+  bool tcp = true;
+  bool udp = true;
+};
+
+/// Parses --signing-links: "tcp,udp" (the default), "tcp", "udp" or "none". Throws ConfigError on other text.
+SigningLinks parse_signing_links(const std::string& text);
+
 struct GcsOptions {
   std::string bind_address = "127.0.0.1";
+  SigningLinks signing;                // applies only with a signing key
   int tcp_base_port = 5760;            // MAV id i listens on tcp_base_port + 10 * (i - 1); 0 = no TCP
   std::optional<std::string> udp_target;  // "127.0.0.1:14550": one shared UDP link to a ground station
 };
