@@ -11,6 +11,7 @@
 #include "run_command.hpp"  // add_missions_option
 #include "skyweave/companion/agent_runtime.hpp"
 #include "skyweave/core/settings.hpp"
+#include "skyweave/engine/scenario.hpp"  // parse_signing_key_hex
 #include "stop_signals.hpp"
 
 namespace skyweave::apps {
@@ -58,6 +59,11 @@ companion::RuntimeOptions runtime_options(const AgentArgs& a) {
     throw ConfigError("--telemetry-rate-hz: expected a rate in (0, 1000]");
   o.telemetry_rate_hz = a.telemetry_rate_hz;
   o.write_tlog = !a.no_tlog;
+  if (!a.signing_key.empty()) {
+    const auto secret = engine::parse_signing_key_hex(a.signing_key);
+    if (!secret) throw ConfigError("--signing-key: expected 64 hex digits (a 32-byte MAVLink signing key)");
+    o.signing_key = mavlink::SigningKey{*secret};
+  }
   return o;
 }
 
@@ -99,6 +105,9 @@ void add_agent_options(CLI::App& cmd, AgentArgs& a) {
   cmd.add_option("--log", a.log_dir, "Log folder (default runs/agent-<mission>-mav<id>-<UTC timestamp>)");
   cmd.add_option("--telemetry-rate-hz", a.telemetry_rate_hz, "Rows per second in telemetry.csv")->default_val(10.0);
   cmd.add_flag("--no-tlog", a.no_tlog, "Do not write mav-<id>.tlog");
+  cmd.add_option("--signing-key", a.signing_key,
+                 "MAVLink 2 signing key of the flight controller, 64 hex digits: sign every frame sent to it and accept "
+                 "only validly signed frames from it");
   add_missions_option(cmd, a.missions);
   cmd.footer(
       "Exit status: 0 the mission finished and the vehicle is disarmed; 2 bad input; 1 other failure; 128+N when "

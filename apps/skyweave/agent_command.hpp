@@ -19,6 +19,7 @@ struct AgentArgs {
   std::vector<std::string> missions;  // --missions FILE.so
   double telemetry_rate_hz = 10.0;
   bool no_tlog = false;
+  std::string signing_key;            // --signing-key HEX (64 hex digits)
 };
 
 void add_agent_options(CLI::App& cmd, AgentArgs& args);

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "recorder.hpp"  // the emulator's run-folder writer (src/engine), so both write the same files
+#include "fc_signing.hpp"
 #include "run_summary.hpp"
 #include "skyweave/companion/flight_events.hpp"
 #include "skyweave/core/event_queue.hpp"
@@ -26,6 +27,9 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 // The longest sleep: the MCU's heartbeat to the flight controller (1 Hz) and its command retries are judged on
 // poll(), so the loop looks at the clock at least this often even when nothing arrives.
 constexpr Duration kMaxSleep = Duration::ms(100);
+// The link id in the companion's signatures (MAVLink: the sender's channel); the flight controller keeps a replay
+// stream per (system, component, link), so any fixed value works.
+constexpr uint8_t kFcSigningLinkId = 1;
 
 uint64_t unix_now_us() {
   // tlogs of a real flight carry the real date, as MAVProxy's do
@@ -57,6 +61,7 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
         telemetry_period(Duration::from_hz(opt.telemetry_rate_hz)),
         start(SteadyClock::now()) {
     if (opt.write_tlog) tlog = std::make_unique<mavlink::TlogWriter>(opt.log_dir + "/mav-" + std::to_string(opt.id) + ".tlog");
+    if (opt.signing_key) signing.emplace(*opt.signing_key, kFcSigningLinkId);
     agent::Mcu::Options mo;
     mo.own_sysid = opt.sysid;  // a companion computer shares its vehicle's system id (MAV_COMP_ID_ONBOARD_COMPUTER)
     mo.target_sysid = opt.sysid;
@@ -140,7 +145,10 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
   }
   void log(std::string_view event, std::string_view detail) override { note(std::string(event), std::string(detail)); }
   void write(std::span<const uint8_t> frame) override {
-    if (tlog) tlog->write(unix_now_us(), frame);
+    const uint64_t us = unix_now_us();
+    if (signing) frame = signing->sign(frame, us);  // as it goes on the wire, in the tlog too
+    if (frame.empty()) return;
+    if (tlog) tlog->write(us, frame);
     fc.write(frame);
   }
 
@@ -196,11 +204,31 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
     rx.clear();
     fc.take_received(rx);
     if (rx.empty()) return;
-    if (tlog) {
-      const uint64_t us = unix_now_us();
-      from_fc_parser.feed(rx, [&](const mavlink::Frame& f) { tlog->write(us, f.bytes()); });
+    if (!signing && !tlog) {
+      mcu_->on_bytes(rx);
+      return;
     }
-    mcu_->on_bytes(rx);
+    const uint64_t us = unix_now_us();
+    if (!signing) {
+      from_fc_parser.feed(rx, [&](const mavlink::Frame& f) { tlog->write(us, f.bytes()); });
+      mcu_->on_bytes(rx);
+      return;
+    }
+    from_fc_parser.feed(rx, [&](const mavlink::Frame& f) {
+      if (tlog) tlog->write(us, f.bytes());  // the tlog keeps what arrived, dropped frames included
+      if (signing->accept(f, us)) mcu_->on_bytes(f.bytes());
+    });
+    say_once_if_dropping();
+  }
+
+  /// A flight controller without our key (or none) looks like silence to the mission: say why, once.
+  void say_once_if_dropping() {
+    if (said_signing_drops || signing->stats().dropped() == 0) return;
+    said_signing_drops = true;
+    const FcSigningStats& s = signing->stats();
+    note("fc_signing_drops", "frames from the flight controller without a valid signature are dropped (" +
+                                 std::to_string(s.unsigned_dropped) + " unsigned, " + std::to_string(s.bad_signature) +
+                                 " bad signature so far): does it have the same key?");
   }
 
   // ---- the network ---------------------------------------------------------------------------------------
@@ -345,7 +373,7 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
     if (tlog) tlog->flush();
     recorder.flush_all();
     SummaryInputs in{opt, now_, result, recorder, flight_time_s, packets_sent, packets_before_start,
-                     ncu_socket, fc, link_connections, link_losses, *mcu_};
+                     ncu_socket, fc, link_connections, link_losses, *mcu_, signing ? &signing->stats() : nullptr};
     write_summary(in);
   }
 
@@ -363,7 +391,9 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
   SimTime now_;
   SimTime next_telemetry;
   SimTime next_hello;
-  mavlink::Parser from_fc_parser;  // splits the flight controller's bytes into frames for the tlog
+  mavlink::Parser from_fc_parser;  // splits the flight controller's bytes into frames for the tlog and signing
+  std::optional<FcSigning> signing;  // --signing-key
+  bool said_signing_drops = false;
   std::vector<uint8_t> rx;
   std::vector<io::NcuDatagram> datagrams;
   std::vector<UdpNcu::Discovery> discoveries;

@@ -32,6 +32,13 @@ Json fc_json(const SummaryInputs& in) {
   f["dropped_bytes"] = in.fc.dropped_bytes();
   f["frames_received"] = in.mcu.frames_received();
   f["frames_dropped"] = in.mcu.frames_dropped();
+  if (in.signing != nullptr) {
+    const FcSigningStats& s = *in.signing;
+    f["signing"] = Json{{"signed_sent", s.signed_sent},      {"accepted", s.accepted}, {"unsigned_dropped", s.unsigned_dropped},
+                        {"bad_signature", s.bad_signature}, {"replayed", s.replayed}, {"too_old", s.too_old}};
+  } else {
+    f["signing"] = nullptr;
+  }
   return f;
 }
 

@@ -3,6 +3,7 @@
 // both), plus what only a real run has: the signal that ended it, the flight-controller link and the NCU counters.
 #include <string>
 
+#include "fc_signing.hpp"
 #include "recorder.hpp"
 #include "skyweave/agent/mcu.hpp"
 #include "skyweave/companion/agent_runtime.hpp"
@@ -24,6 +25,7 @@ struct SummaryInputs {
   uint64_t link_connections;
   uint64_t link_losses;
   const agent::Mcu& mcu;
+  const FcSigningStats* signing;  // null without --signing-key
 };
 
 /// "SIGINT", "SIGTERM", "SIGHUP", else "signal N".

@@ -10,12 +10,14 @@
 // bytes arrive (at most 100 ms, the MCU's heartbeat and retry clock), then does what is due.
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "skyweave/agent/agent.hpp"
 #include "skyweave/companion/udp_ncu.hpp"
 #include "skyweave/core/time.hpp"
 #include "skyweave/io/byte_link.hpp"
+#include "skyweave/mavlink/signing.hpp"
 
 namespace skyweave::companion {
 
@@ -30,6 +32,7 @@ struct RuntimeOptions {
   double telemetry_rate_hz = 10.0;
   Duration hello_period = Duration::s(1);
   bool write_tlog = true;
+  std::optional<mavlink::SigningKey> signing_key;  // --signing-key: sign to, and require signing from, the FC
 };
 
 struct RunResult {

@@ -18,7 +18,11 @@ add_test(NAME Integration.AgentFcLinkLossAndReconnect
 add_test(NAME Integration.AgentSignals
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_signals_test.sh $<TARGET_FILE:skyweave>
                  $<TARGET_FILE:skyweave_test_tlog_check> ${PROJECT_SOURCE_DIR})
+# MAVLink 2 signing between the agent and a flight controller that requires it
+add_test(NAME Integration.AgentSigningWithTheFlightController
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_signing_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.AgentTwoMavOverVeth Integration.AgentFcLinkLossAndReconnect Integration.AgentSignals
+  Integration.AgentSigningWithTheFlightController
   PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 240)
 # bad command lines: exit 2 naming the option, no log folder
 add_test(NAME Cli.AgentBadInputExitsTwo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_cli_test.sh $<TARGET_FILE:skyweave>)

@@ -29,6 +29,7 @@ expect() {
 
 expect "--param loitr_s=3: field 'loitr_s' \(mission takeoff-loiter-land\): unknown field.*expected one of: altitude_m" \
   --param loitr_s=3
+expect "--signing-key: expected 64 hex digits" --signing-key abc123
 expect "--param altitude_m=high: field 'altitude_m'.*expected a number" --param altitude_m=high
 expect "--param altitude_m=1000: field 'altitude_m'.*outside \[1, 500\]" --param altitude_m=1000
 expect "--param novalue: expected key=value" --param novalue
