@@ -17,3 +17,7 @@ set_tests_properties(Cli.ExternalAgentTakesPartThroughNcuPort PROPERTIES LABELS 
 # network bridges (net: {bridge: ...}): pacing rule and socket errors
 add_test(NAME Cli.BridgedRunsNeedPacingAndNameBadBridges
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bridge_cli_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+# no network input makes a run write outside its run folder (strace of a paced run under a hostile client, ~5 s)
+add_test(NAME Cli.NetworkInputWritesOnlyIntoTheRunFolder
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/writes_only_run_folder_test.sh $<TARGET_FILE:skyweave>)
+set_tests_properties(Cli.NetworkInputWritesOnlyIntoTheRunFolder PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
