@@ -20,9 +20,4 @@ void catch_stop_signals() {
 
 const std::atomic<int>& stop_signal() { return g_signal; }
 
-std::string signal_name(int signal) {
-  const char* abbrev = sigabbrev_np(signal);  // glibc 2.32: "INT" for SIGINT
-  return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(signal);
-}
-
 }  // namespace skyweave::apps

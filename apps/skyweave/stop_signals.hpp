@@ -5,13 +5,14 @@
 #include <atomic>
 #include <string>
 
+#include "skyweave/io/signal_name.hpp"
+
 namespace skyweave::apps {
 
 void catch_stop_signals();
 /// The stop signal received (0 when none yet); set from the signal handler.
 const std::atomic<int>& stop_signal();
-/// "SIGINT", "SIGTERM", "SIGHUP", ...
-std::string signal_name(int signal);
+using io::signal_name;  // "SIGINT", "SIGTERM", "SIGHUP", ...
 /// The documented exit status of a run ended by `signal`: 128 + its number (130 SIGINT, 143 SIGTERM, 129 SIGHUP).
 inline int exit_status_for_signal(int signal) { return 128 + signal; }
 

@@ -67,15 +67,6 @@ Json ncu_json(const SummaryInputs& in) {
 
 }  // namespace
 
-std::string signal_name(int signal) {
-  switch (signal) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    case SIGHUP: return "SIGHUP";
-    default: return "signal " + std::to_string(signal);
-  }
-}
-
 void write_summary(const SummaryInputs& in) {
   Json j;
   j["scenario"] = "agent-" + in.options.mission + "-mav" + std::to_string(in.options.id);

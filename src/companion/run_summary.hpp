@@ -9,6 +9,7 @@
 #include "skyweave/companion/agent_runtime.hpp"
 #include "skyweave/companion/udp_ncu.hpp"
 #include "skyweave/io/byte_link.hpp"
+#include "skyweave/io/signal_name.hpp"
 
 namespace skyweave::companion {
 
@@ -28,8 +29,7 @@ struct SummaryInputs {
   const FcSigningStats* signing;  // null without --signing-key
 };
 
-/// "SIGINT", "SIGTERM", "SIGHUP", else "signal N".
-std::string signal_name(int signal);
+using io::signal_name;  // "SIGINT", "SIGTERM", "SIGHUP", else "signal N"
 
 /// Writes options.log_dir/summary.json.
 void write_summary(const SummaryInputs& in);
