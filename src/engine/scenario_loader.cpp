@@ -14,6 +14,7 @@
 #include "skyweave/autopilot/param_check.hpp"
 #include "skyweave/core/text_file.hpp"
 #include "skyweave/engine/scenario.hpp"
+#include "skyweave/net/faults.hpp"
 
 namespace skyweave::engine {
 namespace {
@@ -342,6 +343,13 @@ void parse_network(const YAML::Node& root, const Reader& r, ScenarioConfig& sc) 
   sc.network_model = sc.network.get_string("model", "range");
 }
 
+/// `network: faults:` (net/faults.hpp), once the vehicles are known: a partition may name only the scenario's MAVs.
+void check_network_faults(const ScenarioConfig& sc) {
+  std::set<MavId> ids;
+  for (const auto& v : sc.vehicles) ids.insert(v.id);
+  (void)net::fault_schedule_from_settings(sc.network, &ids);
+}
+
 /// `defaults:` and `autopilot:` at the top level: parameters every vehicle starts from.
 std::vector<std::pair<std::string, double>> parse_common_autopilot(const YAML::Node& root, const Reader& r,
                                                                    const std::string& base_dir) {
@@ -442,6 +450,7 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   parse_mission_libraries(root, r, base_dir, sc);
   const auto common = parse_common_autopilot(root, r, base_dir);
   parse_vehicles(root, r, base_dir, common, sc);
+  check_network_faults(sc);
   parse_follow(root, r, sc);
   return sc;
 }

@@ -21,6 +21,8 @@ const char* to_string(LossReason reason) {
     case LossReason::FrameTooLong: return "frame_too_long";
     case LossReason::NoSuchNode: return "no_such_node";
     case LossReason::InFlight: return "in_flight";
+    case LossReason::TotalLoss: return "total_loss";
+    case LossReason::Partition: return "partition";
   }
   SKYWEAVE_ASSERT(false, "unnamed LossReason");
   return "";

@@ -9,6 +9,7 @@ endif()
 gtest_discover_tests(skyweave_integration_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 600)
 add_subdirectory(agent)  # `skyweave agent` script tests (tests/integration/agent/CMakeLists.txt)
+add_subdirectory(faults)  # faults during a run: hostile clients, vanishing ground stations, network faults, signals
 # External flight controllers (issue 10): another skyweave process is MAV 2's flight controller over TCP, paced runs
 add_test(NAME Integration.ExternalFcFliesThreeMavMission
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/external_fc_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})

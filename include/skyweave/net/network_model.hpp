@@ -59,8 +59,10 @@ enum class LossReason : uint8_t {
   FrameTooLong,   // payload plus headers exceed the radio's largest frame (802.15.4: 127 bytes)
   NoSuchNode,     // the destination is not in the scenario, or a packet to oneself
   InFlight,       // still travelling when the run or the model's loss timeout ended
+  TotalLoss,      // sent during a scheduled total-loss window (network faults, skyweave/net/faults.hpp)
+  Partition,      // sent across a scheduled partition (network faults)
 };
-inline constexpr size_t kLossReasonCount = static_cast<size_t>(LossReason::InFlight) + 1;
+inline constexpr size_t kLossReasonCount = static_cast<size_t>(LossReason::Partition) + 1;
 
 /// Stable snake_case name for CSV and JSON ("" for None).
 const char* to_string(LossReason reason);

@@ -27,20 +27,29 @@ struct ModelContext {
 class NetworkRegistry {
  public:
   using Factory = std::function<std::unique_ptr<NetworkModel>(const ModelContext&)>;
+  /// Wraps a built model when the settings have the decorator's key (e.g. `faults`); gets the whole `network:`
+  /// settings and reads only its own key's subtree. Throws ConfigError for bad settings under that key.
+  using Decorator = std::function<std::unique_ptr<NetworkModel>(std::unique_ptr<NetworkModel>, const Settings&)>;
 
   /// Registers a factory; registering a name twice is a programming error (asserts).
   void add(std::string name, Factory factory);
-  /// Builds the named model. Unknown name -> ConfigError listing the known names (with the file:line of the
-  /// `model` setting when there is one). Factories throw ConfigError for bad or unknown settings.
+  /// Registers a decorator for the settings under `key`, which every model's factory then never sees; applied in
+  /// registration order. Registering a key twice is a programming error (asserts).
+  void add_decorator(std::string key, Decorator decorator);
+  /// Builds the named model, then applies the decorators whose keys the settings have. Unknown name ->
+  /// ConfigError listing the known names (with the file:line of the `model` setting when there is one). Factories
+  /// and decorators throw ConfigError for bad or unknown settings.
   std::unique_ptr<NetworkModel> create(const std::string& name, const ModelContext& context) const;
   /// Registered names, sorted.
   std::vector<std::string> names() const;
 
  private:
+  std::unique_ptr<NetworkModel> build(const std::string& name, const ModelContext& context) const;
   std::map<std::string, Factory> factories_;
+  std::vector<std::pair<std::string, Decorator>> decorators_;
 };
 
-/// Adds "range" and "wifi". Each factory reads its settings through its own KeyUse (`model` included) and calls
+/// Adds "range", "wifi" and the `faults` decorator (skyweave/net/faults.hpp). Each factory reads its settings through its own KeyUse (`model` included) and calls
 /// reject_unused() at the end, so a misspelt key is an error.
 void register_builtin_network_models(NetworkRegistry& registry);
 
