@@ -26,6 +26,12 @@ constexpr size_t kMaxBacklogBytes = 64 * 1024;
 // (engine: 1 + (id - 1) % 255), so a ground station could not tell the two apart; such MAVs get no link.
 constexpr MavId kMaxGcsMavId = 255;
 constexpr Duration kStalledClientLimit = Duration::s(60);
+// What one tick takes in from one TCP client, and datagrams from the shared UDP link: reading "until the socket is
+// empty" never ended under an endless flood (the engine stopped and ignored SIGINT). 16 KiB a tick at 400 Hz is
+// 6.4 MB/s, hundreds of times a ground station's needs (a 115200-baud telemetry radio carries 11.5 kB/s); the rest
+// waits in the kernel, whose full buffer then slows the sender (TCP) or drops its datagrams (UDP).
+constexpr size_t kMaxInboundBytesPerTick = 16 * 1024;
+constexpr int kMaxDatagramsPerTick = 64;
 
 struct TcpClient {
   tcp::socket socket;
@@ -195,8 +201,8 @@ struct GcsLinks::Impl {
   void pump_tcp(MavServer& m, SimTime now) {
     for (auto& c : m.clients) {
       if (!c->open) continue;
-      // inbound: everything the client sent since the last tick
-      for (;;) {
+      // inbound: what the client sent since the last tick, up to the per-tick limit
+      for (size_t taken = 0; taken < kMaxInboundBytesPerTick;) {
         asio::error_code ec;
         const size_t n = c->socket.read_some(asio::buffer(buf), ec);
         if (ec == asio::error::would_block) break;
@@ -205,6 +211,7 @@ struct GcsLinks::Impl {
           break;
         }
         m.copter->receive(c->channel, std::span<const uint8_t>(buf.data(), n));
+        taken += n;
       }
       // outbound: the frames the flight controller produced for this client
       warn_if_dropping(m, c->channel, c->warned, "TCP client");
@@ -231,7 +238,7 @@ struct GcsLinks::Impl {
 
   void pump_udp() {
     if (!udp_socket) return;
-    for (;;) {
+    for (int read = 0; read < kMaxDatagramsPerTick; ++read) {
       asio::error_code ec;
       udp::endpoint from;
       const size_t n = udp_socket->receive_from(asio::buffer(buf), from, 0, ec);

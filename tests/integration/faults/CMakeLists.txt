@@ -4,3 +4,13 @@
 add_test(NAME Integration.NetworkFaultsPartitionAndTotalLoss
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/network_faults_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.NetworkFaultsPartitionAndTotalLoss PROPERTIES LABELS integration TIMEOUT 120)
+# garbage, floods, never-reading clients and connection storms on every listening port while a mission flies:
+# outputs byte-identical to the undisturbed run (two paced runs at 4x, ~25 s)
+add_test(NAME Integration.HostileClientsOnEveryPortLeaveOutputsIdentical
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_ports_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+# the issue's acceptance test: a never-reading client on MAV 1, floods beside it; other links keep their rates,
+# outputs unchanged, SIGINT ends the run within 2 s (paced to real time, ~35 s)
+add_test(NAME Integration.NeverReadingClientStallsNothing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/never_reading_client_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.HostileClientsOnEveryPortLeaveOutputsIdentical Integration.NeverReadingClientStallsNothing
+                     PROPERTIES LABELS integration TIMEOUT 180)

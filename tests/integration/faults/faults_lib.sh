@@ -1,0 +1,79 @@
+# Shared by the fault tests: temp folder, failure counting, free ports, the hostile client, whole-file checks.
+# Source after setting bin=SKYWEAVE_BIN src=SOURCE_DIR.
+set -u
+tmp=$(mktemp -d)
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
+  wait 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+failures=0
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+client() { python3 "$here/hostile_client.py" "$@"; }
+
+# free_udp_port: a UDP port the kernel had free just now
+free_udp_port() { python3 -c 'import socket; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
+# free_tcp_base N: a base port in 30000-31999 (this test family's range) with BASE + 10*i free for i < N
+free_tcp_base() {
+  python3 - "$1" <<'PY'
+import random, socket, sys
+n = int(sys.argv[1])
+for base in random.sample(range(30000, 32000 - 10 * n, 10), 150):
+    try:
+        held = []
+        for i in range(n):
+            s = socket.socket(); s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+            s.bind(("127.0.0.1", base + 10 * i)); held.append(s)
+        print(base); sys.exit(0)
+    except OSError:
+        pass
+sys.exit(1)
+PY
+}
+
+# wait_listening PORT: until a TCP port accepts (the run has opened its ground-station ports), at most 10 s
+wait_listening() {
+  python3 - "$1" <<'PY'
+import socket, sys, time
+end = time.monotonic() + 10
+while time.monotonic() < end:
+    try:
+        socket.create_connection(("127.0.0.1", int(sys.argv[1])), timeout=1).close(); sys.exit(0)
+    except OSError:
+        time.sleep(0.05)
+sys.exit(1)
+PY
+}
+
+# same_outputs A B: the flown mission's outputs are byte-identical (summary.json without its wall-clock fields)
+same_outputs() {
+  local a=$1 b=$2 f ok=0
+  for f in events.csv telemetry.csv packets.csv traffic.csv; do
+    [ -e "$a/$f" ] || [ -e "$b/$f" ] || continue
+    cmp -s "$a/$f" "$b/$f" || { echo "  $f differs"; ok=1; }
+  done
+  for f in "$a"/mav-*.tlog; do
+    [ -e "$f" ] || continue
+    cmp -s "$f" "$b/$(basename "$f")" || { echo "  $(basename "$f") differs"; ok=1; }
+  done
+  python3 - "$a/summary.json" "$b/summary.json" <<'PY' || ok=1
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+for j in (a, b):
+    for k in ("wall_time_s", "speed_x_real_time"):
+        j.pop(k)
+if a != b:
+    print("  summary.json differs:", {k: (a.get(k), b.get(k)) for k in set(a) | set(b) if a.get(k) != b.get(k)})
+    sys.exit(1)
+PY
+  return $ok
+}
+
+# a CSV file is whole when every row has as many fields as its header (no field holds a comma in these files)
+csv_whole() { awk -F, 'NR == 1 { n = NF; next } NF != n { bad = 1 } END { exit bad }' "$1"; }
