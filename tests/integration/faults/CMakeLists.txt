@@ -14,3 +14,8 @@ add_test(NAME Integration.NeverReadingClientStallsNothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/never_reading_client_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.HostileClientsOnEveryPortLeaveOutputsIdentical Integration.NeverReadingClientStallsNothing
                      PROPERTIES LABELS integration TIMEOUT 180)
+# ground stations killed (kill -9) or closing mid-flight and reconnecting; FS_GCS_ENABLE 1 -> RTL after FS_GCS_TIMEOUT
+# as in ArduCopter, 0 -> flies on (paced at 2x, ~30 s)
+add_test(NAME Integration.GroundStationsVanishAndReconnect
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gcs_reconnect_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.GroundStationsVanishAndReconnect PROPERTIES LABELS integration TIMEOUT 180)

@@ -15,7 +15,7 @@ fail() {
   failures=$((failures + 1))
 }
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-client() { python3 "$here/hostile_client.py" "$@"; }
+hostile=$here/hostile_client.py  # executable, so that $! of "$hostile ... &" is the client itself (kill -9 reaches it)
 
 # free_udp_port: a UDP port the kernel had free just now
 free_udp_port() { python3 -c 'import socket; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }

@@ -177,8 +177,8 @@ def cmd_flood(a):
                 sent += n
             except BlockingIOError:
                 time.sleep(0.0005)
-            except ConnectionRefusedError:
-                pass
+            except ConnectionRefusedError:  # nobody listens (any more): counts as sent, so the flood ends
+                sent += n
     return 0
 
 

@@ -43,14 +43,14 @@ start_run "$tmp/calm"
 wait "$run" || fail "the undisturbed run failed ($(cat "$tmp/calm.log"))"
 calm_s=$SECONDS
 
-client udp-peer "$gcs_udp" --seconds 20 >"$tmp/udp-peer" &
+"$hostile" udp-peer "$gcs_udp" --seconds 20 >"$tmp/udp-peer" &
 peer=$!
 start_run "$tmp/hostile"
 wait "$peer"
 read -r _ gcs_udp_port <"$tmp/udp-peer"  # the run's end of the shared UDP link
 attackers=()
 attack() {
-  client "$@" >>"$tmp/attack.log" 2>&1 &
+  "$hostile" "$@" >>"$tmp/attack.log" 2>&1 &
   attackers+=($!)
 }
 attack slow 127.0.0.1 "$base" --seconds 30 --target 1
@@ -65,7 +65,7 @@ attack garbage udp 127.0.0.1 "$ncu" --bytes $((1 << 20)) --seed 7
 attack flood udp 127.0.0.1 "$ncu" --mb 20 --seed 8
 attack garbage udp 127.0.0.1 "$bridge" --bytes $((1 << 20)) --seed 9
 attack flood udp 127.0.0.1 "$bridge" --mb 20 --seed 10
-client listen 127.0.0.1 $((base + 20)) --seconds 3 >"$tmp/listen-3"  # a well-behaved client amid the storm
+"$hostile" listen 127.0.0.1 $((base + 20)) --seconds 3 >"$tmp/listen-3"  # a well-behaved client amid the storm
 SECONDS=0
 wait "$run"
 rc=$?

@@ -11,7 +11,7 @@ src=$2
 
 base=$(free_tcp_base 3) || { echo "no free TCP ports in 30000-31999"; exit 1; }
 uport=$(free_udp_port)
-client udp-peer "$uport" --seconds 15 >"$tmp/udp-peer" &
+"$hostile" udp-peer "$uport" --seconds 15 >"$tmp/udp-peer" &
 peer_pid=$!
 "$bin" run "$src/scenarios/three-mav.yaml" --speed 1 --gcs-tcp-port "$base" --gcs "udp:127.0.0.1:$uport" --quiet \
   --out "$tmp/run" >"$tmp/run.log" 2>&1 &
@@ -22,19 +22,19 @@ wait "$peer_pid"
 read -r _ udp_port <"$tmp/udp-peer"
 
 # 1. undisturbed rates on MAV 2 and MAV 3 (5 s)
-client listen 127.0.0.1 $((base + 10)) --seconds 5 >"$tmp/before-2" &
-client listen 127.0.0.1 $((base + 20)) --seconds 5 >"$tmp/before-3"
+"$hostile" listen 127.0.0.1 $((base + 10)) --seconds 5 >"$tmp/before-2" &
+"$hostile" listen 127.0.0.1 $((base + 20)) --seconds 5 >"$tmp/before-3"
 wait $!
 # 2. the frozen client and the floods, then the same measurement for 16 s (the issue saw the freeze after ~15 s;
 #    here it came after 9.7 s, from the floods: each tick read until the socket was empty)
-client slow 127.0.0.1 "$base" --seconds 60 --target 1 >"$tmp/slow" &
+"$hostile" slow 127.0.0.1 "$base" --seconds 60 --target 1 >"$tmp/slow" &
 pids+=($!)
-client flood tcp 127.0.0.1 $((base + 20)) --mb 100000 &
+"$hostile" flood tcp 127.0.0.1 $((base + 20)) --mb 100000 &
 pids+=($!)
-client flood udp 127.0.0.1 "${udp_port:-1}" --mb 100000 &
+"$hostile" flood udp 127.0.0.1 "${udp_port:-1}" --mb 100000 &
 pids+=($!)
-client listen 127.0.0.1 $((base + 10)) --seconds 16 >"$tmp/during-2" &
-client listen 127.0.0.1 $((base + 20)) --seconds 16 >"$tmp/during-3"
+"$hostile" listen 127.0.0.1 $((base + 10)) --seconds 16 >"$tmp/during-2" &
+"$hostile" listen 127.0.0.1 $((base + 20)) --seconds 16 >"$tmp/during-3"
 wait $!
 sleep 0.2
 # 3. Ctrl-C with the frozen client and the floods still at it
