@@ -19,3 +19,12 @@ set_tests_properties(Integration.HostileClientsOnEveryPortLeaveOutputsIdentical 
 add_test(NAME Integration.GroundStationsVanishAndReconnect
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gcs_reconnect_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.GroundStationsVanishAndReconnect PROPERTIES LABELS integration TIMEOUT 180)
+# every shipped scenario interrupted by SIGINT, SIGTERM and SIGHUP: every file parses completely (~90 s for the
+# scenarios without ns-3; the ns-3 ones are skipped, exit 77, when skyweave has no ns-3 backend)
+foreach(kind plain ns3)
+  add_test(NAME Integration.InterruptedScenariosLeaveWholeFiles.${kind}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupted_scenarios_test.sh $<TARGET_FILE:skyweave>
+                   $<TARGET_FILE:skyweave_test_tlog_check> ${PROJECT_SOURCE_DIR} ${kind})
+  set_tests_properties(Integration.InterruptedScenariosLeaveWholeFiles.${kind} PROPERTIES LABELS integration
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()

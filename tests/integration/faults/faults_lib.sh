@@ -75,5 +75,13 @@ PY
   return $ok
 }
 
-# a CSV file is whole when every row has as many fields as its header (no field holds a comma in these files)
-csv_whole() { awk -F, 'NR == 1 { n = NF; next } NF != n { bad = 1 } END { exit bad }' "$1"; }
+# a CSV file is whole when it ends with a newline and every row (RFC 4180 quoting: events.csv details may hold commas)
+# has as many fields as its header
+csv_whole() {
+  python3 - "$1" <<'PY'
+import csv, sys
+text = open(sys.argv[1], newline="").read()
+rows = list(csv.reader(text.splitlines()))
+sys.exit(0 if not text or (text.endswith("\n") and all(len(r) == len(rows[0]) for r in rows)) else 1)
+PY
+}
