@@ -28,3 +28,8 @@ foreach(kind plain ns3)
   set_tests_properties(Integration.InterruptedScenariosLeaveWholeFiles.${kind} PROPERTIES LABELS integration
                        SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
+# garbage and an endless flood on a `skyweave agent`'s NCU port while it flies: the same mission events as an
+# undisturbed agent beside it (paced, ~20 s)
+add_test(NAME Integration.HostileClientsOnAnAgentsPort
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agent_hostile_ports_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.HostileClientsOnAnAgentsPort PROPERTIES LABELS integration TIMEOUT 180)
