@@ -5,16 +5,9 @@
 # `partition` and has none outside the window. A total-loss window longer than the followers' lost_timeout_s makes
 # them give up (failed outcome). Bad fault settings are exit 2 with file:line:field and no run folder.
 # Usage: network_faults_test.sh SKYWEAVE_BIN SOURCE_DIR
-set -u
 bin=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+. "$(dirname "$0")/faults_lib.sh"
 lf=$src/scenarios/leader-follower.yaml
 run() { "$bin" run "$lf" --quiet --no-tlog --out "$@" >"$tmp/log" 2>&1 || fail "run $*: exit $? ($(cat "$tmp/log"))"; }
 
