@@ -12,6 +12,7 @@
 #include <functional>
 #include <random>
 #include <thread>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include "skyweave/agent/builtin_missions.hpp"
@@ -443,6 +444,35 @@ TEST(GcsLinks, GarbageBytesNeitherCrashNorStopTheLink) {
   EXPECT_FALSE(gcs.eof());
   for (const auto& hb : gcs.inbox.all<mavlink::Heartbeat>())
     EXPECT_FALSE(mavlink::has_flag(hb.base_mode, mavlink::MavModeFlag::SafetyArmed));
+}
+
+// A client that writes without pause (faster than the engine parses) once kept one tick reading forever: simulated time
+// stopped and so did every other link. Now each tick takes a bounded share; the flood waits in the kernel.
+TEST(GcsLinks, AnEndlessFloodHoldsNoTick) {
+  Rig rig(1);
+  const int port = rig.links().tcp_port_of(1);
+  TcpGcs watcher(port, 255);
+  asio::io_context io;
+  tcp::socket flooder(io);
+  flooder.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), static_cast<uint16_t>(port)));
+  std::atomic<bool> stop{false};
+  std::thread writer([&] {
+    std::mt19937 gen(9);
+    std::vector<uint8_t> block(1 << 16);
+    for (auto& b : block) b = static_cast<uint8_t>(gen());
+    asio::error_code ec;
+    while (!stop && !ec) asio::write(flooder, asio::buffer(block), ec);  // blocks while the kernel buffer is full
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const bool heard = rig.run_until([&] { return watcher.inbox.count<mavlink::Heartbeat>() >= 3; }, Duration::s(4),
+                                   [&] { watcher.poll(); });
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stop = true;
+  ::shutdown(flooder.native_handle(), SHUT_RDWR);  // unblocks the writer
+  writer.join();
+  EXPECT_TRUE(heard) << "the other client's heartbeats stopped under the flood";
+  EXPECT_LT(wall_s, 10.0);
+  EXPECT_FALSE(watcher.eof());
 }
 
 /// A UDP ground station on a port the kernel picked (no collisions); it learns the vehicles' address from their frames.
