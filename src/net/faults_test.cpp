@@ -157,7 +157,8 @@ TEST(NetworkFaults, BadSettingsNameFileLineAndField) {
   EXPECT_EQ(err({{"faults.0.from_s", "1"}, {"faults.0.to_s", "2"}, {"faults.0.partition.0", "1"}}),
             "f.yaml:4: field 'faults.0.partition.0' (network): expected a group: a list of MAV ids such as [1, 2]");
   EXPECT_EQ(err({{"faults.0.from_s", "1"}, {"faults.0.to_s", "2"}, {"faults.0.loss", "total"}, {"faults.0.too_s", "3"}}),
-            "f.yaml:5: field 'faults.0.too_s' (network): unknown field (misspelt?)");
+            "f.yaml:5: field 'faults.0.too_s' (network): unknown field (did you mean faults.0.to_s, faults.0.from_s or "
+            "faults.0.loss?)");
   EXPECT_EQ(err({{"faults", "all"}}),
             "f.yaml:2: field 'faults' (network): expected a list of fault windows, e.g. [{from_s: 30, to_s: 40, loss: total}]");
   EXPECT_EQ(err({{"faults.0", "x"}}),
