@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "agent_command.hpp"
+#include "bench_command.hpp"
 #include "analyze_command.hpp"
 #include "list_command.hpp"
 #include "run_command.hpp"
@@ -35,6 +36,10 @@ int main(int argc, char** argv) {
   auto* agent = app.add_subcommand("agent", "Fly a mission on a companion computer beside a real flight controller");
   skyweave::apps::add_agent_options(*agent, agent_args);
 
+  skyweave::apps::BenchArgs bench_args;
+  auto* bench = app.add_subcommand("bench", "Time the benchmark swarm (scenarios/bench-swarm.yaml) for several sizes and thread counts");
+  skyweave::apps::add_bench_options(*bench, bench_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
@@ -47,5 +52,6 @@ int main(int argc, char** argv) {
   if (*validate) return skyweave::apps::validate_scenario(validate_path, validate_missions);
   if (*list) return skyweave::apps::list_registered(list_missions, list_markdown);
   if (*agent) return skyweave::apps::run_agent(agent_args);
+  if (*bench) return skyweave::apps::run_bench(bench_args);
   return 0;  // analyze ran in its callback
 }

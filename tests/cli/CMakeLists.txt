@@ -17,3 +17,8 @@ set_tests_properties(Cli.ExternalAgentTakesPartThroughNcuPort PROPERTIES LABELS 
 # network bridges (net: {bridge: ...}): pacing rule and socket errors
 add_test(NAME Cli.BridgedRunsNeedPacingAndNameBadBridges
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bridge_cli_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+# skyweave bench in its short mode (tiny swarms, 20 s runs): table shape, positive and consistent figures, bench.csv,
+# instruction counts when valgrind is installed, bad options exit 2
+add_test(NAME Cli.BenchPrintsConsistentTable
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.py $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Cli.BenchPrintsConsistentTable PROPERTIES TIMEOUT 300)
