@@ -46,36 +46,37 @@ void Recorder::event(SimTime t, MavId mav, const std::string& kind, const std::s
 }
 
 void Recorder::telemetry(SimTime t, const TelemetryRow& r) {
-  std::fprintf(telemetry_.get(), "%.3f,%u,%.8f,%.8f,%.3f,%.3f,%.3f,%.3f,%.3f,%.2f,%.2f,%.2f,%s,%d\n", t.seconds(),
-               static_cast<unsigned>(r.mav), r.position.lat_deg, r.position.lon_deg, r.position.alt_m, r.rel_alt_m,
-               r.velocity_ned_m_s.x(), r.velocity_ned_m_s.y(), r.velocity_ned_m_s.z(), r.roll_deg, r.pitch_deg, r.yaw_deg,
-               r.mode.c_str(), r.armed ? 1 : 0);
+  CsvLine& l = line_;
+  l.fixed(t.seconds(), 3).ch(',').integer(r.mav).ch(',').fixed(r.position.lat_deg, 8).ch(',');
+  l.fixed(r.position.lon_deg, 8).ch(',').fixed(r.position.alt_m, 3).ch(',').fixed(r.rel_alt_m, 3).ch(',');
+  l.fixed(r.velocity_ned_m_s.x(), 3).ch(',').fixed(r.velocity_ned_m_s.y(), 3).ch(',').fixed(r.velocity_ned_m_s.z(), 3);
+  l.ch(',').fixed(r.roll_deg, 2).ch(',').fixed(r.pitch_deg, 2).ch(',').fixed(r.yaw_deg, 2).ch(',').text(r.mode);
+  l.ch(',').ch(r.armed ? '1' : '0').ch('\n').write_to(telemetry_.get());
 }
 
 namespace {
-void put_optional_double(std::FILE* f, double v, const char* fmt) {
-  if (std::isnan(v)) return;
-  std::fprintf(f, fmt, v);
+void put_optional_double(CsvLine& l, double v, int precision) {
+  if (!std::isnan(v)) l.fixed(v, precision);
 }
 }  // namespace
 
 void Recorder::packet(const net::PacketRecord& r, bool bridged) {
-  std::FILE* f = packets_.get();
-  std::fprintf(f, "%" PRIu64 ",%u,%u,%zu,%.6f,", r.packet_id, static_cast<unsigned>(r.src), static_cast<unsigned>(r.dst),
-               r.size_bytes, r.tx_time.seconds());
-  if (r.rx_time) std::fprintf(f, "%.6f", r.rx_time->seconds());
-  std::fprintf(f, ",%d,", r.delivered() ? 1 : 0);
-  put_optional_double(f, r.distance_m, "%.3f");  // NaN when the destination is not in the scenario
-  std::fputc(',', f);
-  put_optional_double(f, r.rss_dbm, "%.2f");
-  std::fputc(',', f);
-  put_optional_double(f, r.snr_db, "%.2f");
-  std::fputc(',', f);
-  if (r.hops >= 0) std::fprintf(f, "%d", r.hops);
-  std::fprintf(f, ",%s,", net::to_string(r.loss));
-  if (r.lost_at != 0) std::fprintf(f, "%u", static_cast<unsigned>(r.lost_at));
-  if (via_column_) std::fputs(bridged ? ",bridge" : ",sim", f);
-  std::fputc('\n', f);
+  CsvLine& l = line_;
+  l.integer(r.packet_id).ch(',').integer(r.src).ch(',').integer(r.dst).ch(',').integer(r.size_bytes).ch(',');
+  l.fixed(r.tx_time.seconds(), 6).ch(',');
+  if (r.rx_time) l.fixed(r.rx_time->seconds(), 6);
+  l.ch(',').ch(r.delivered() ? '1' : '0').ch(',');
+  put_optional_double(l, r.distance_m, 3);  // NaN when the destination is not in the scenario
+  l.ch(',');
+  put_optional_double(l, r.rss_dbm, 2);
+  l.ch(',');
+  put_optional_double(l, r.snr_db, 2);
+  l.ch(',');
+  if (r.hops >= 0) l.integer(static_cast<uint64_t>(r.hops));
+  l.ch(',').text(net::to_string(r.loss)).ch(',');
+  if (r.lost_at != 0) l.integer(r.lost_at);
+  if (via_column_) l.text(bridged ? ",bridge" : ",sim");
+  l.ch('\n').write_to(packets_.get());
   ++packet_rows_;
   if (r.delivered()) {
     ++delivered_rows_;

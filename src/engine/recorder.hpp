@@ -1,13 +1,14 @@
 #pragma once
 // Writes a run's outputs as the run goes: events.csv, telemetry.csv, packets.csv (flushed every
 // simulated second, so a crash loses at most the last moments) and summary.json at the end.
-// Number formatting is fixed-precision printf, so identical runs give byte-identical files.
+// Numbers have fixed precision (printf's "%.Nf" text, csv_line.hpp), so identical runs give byte-identical files.
 #include <array>
 #include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "csv_line.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/core/ids.hpp"
 #include "skyweave/core/time.hpp"
@@ -65,6 +66,7 @@ class Recorder {
   CsvFile events_;
   CsvFile telemetry_;
   CsvFile packets_;
+  CsvLine line_;  // the row being built (telemetry and packets)
   SimTime last_flush_;
   bool via_column_;
   std::map<MavId, MavSummary> mavs_;
