@@ -11,6 +11,11 @@
 #include "skyweave/net/registry.hpp"
 #include "worker_pool.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 namespace skyweave::engine {
 namespace {
 
@@ -65,6 +70,43 @@ TEST(WorkerPool, CoversEveryIndexExactlyOnce) {
       for (size_t i = 0; i < n; ++i) ASSERT_EQ(hits[i], 50) << "threads " << threads << " n " << n << " i " << i;
     }
   }
+}
+
+// back-to-back jobs of different sizes: a worker that wakes late must never run indices of a later job
+TEST(WorkerPool, ManyJobsOfChangingSizeStayExact) {
+  for (unsigned threads : {2u, 3u}) {
+    WorkerPool pool(threads);
+    std::vector<std::atomic<int>> hits(257);
+    for (int rep = 0; rep < 3000; ++rep) {
+      const size_t n = static_cast<size_t>(rep * 37 % 257);
+      for (auto& h : hits) h.store(0);
+      pool.run(n, [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) hits[i].fetch_add(1);
+      });
+      for (size_t i = 0; i < hits.size(); ++i) ASSERT_EQ(hits[i].load(), i < n ? 1 : 0) << "rep " << rep << " i " << i;
+    }
+  }
+}
+
+// a worker that is not running (here: stuck in its first chunk) does not hold the caller up: the caller takes the
+// rest of the worker's range
+TEST(WorkerPool, CallerTakesTheRangeOfAStalledWorker) {
+  WorkerPool pool(2);
+  const auto caller = std::this_thread::get_id();
+  std::vector<std::thread::id> by(400);
+  std::atomic<bool> stalled{false};
+  pool.run(by.size(), [&](size_t b, size_t e) {
+    if (std::this_thread::get_id() != caller && !stalled.exchange(true))
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    for (size_t i = b; i < e; ++i) {
+      by[i] = std::this_thread::get_id();
+      std::this_thread::sleep_for(std::chrono::microseconds(200));  // a job long enough for the worker to wake
+    }
+  });
+  const auto mine = std::count(by.begin(), by.end(), caller);
+  if (!stalled.load()) GTEST_SKIP() << "the worker never woke during the job";
+  EXPECT_GT(mine, 300) << "the caller should have taken the stalled worker's remaining chunks";
+  EXPECT_EQ(std::count(by.begin(), by.end(), std::thread::id()), 0);
 }
 
 }  // namespace

@@ -1,5 +1,9 @@
 #include "worker_pool.hpp"
 
+#include <algorithm>
+
+#include "skyweave/core/assert.hpp"
+
 namespace skyweave::engine {
 namespace {
 
@@ -12,11 +16,17 @@ inline void cpu_relax() {
 #endif
 }
 
-constexpr int kSpinsBeforeSleep = 20000;  // ~0.1 ms: longer than the serial phases between two ticks
+constexpr int kSpinsBeforeSleep = 2000;  // ~50 us: spinning longer burns the CPU a loaded machine needs
+constexpr int kIndexBits = 24;            // a ticket: job sequence number above, next index (< 16 M) below
+constexpr uint64_t kIndexMask = (uint64_t{1} << kIndexBits) - 1;
+constexpr size_t kChunksPerPart = 8;      // small enough to rebalance, large enough to keep claims rare
+
+uint64_t ticket(uint64_t seq, size_t index) { return (seq << kIndexBits) | index; }
 
 }  // namespace
 
-WorkerPool::WorkerPool(unsigned threads) : parts_(threads == 0 ? 1 : threads) {
+WorkerPool::WorkerPool(unsigned threads)
+    : parts_(threads == 0 ? 1 : threads), cursors_(std::make_unique<Cursor[]>(parts_)) {
   for (unsigned i = 1; i < parts_; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
 }
 
@@ -29,23 +39,47 @@ WorkerPool::~WorkerPool() {
   for (auto& t : workers_) t.join();
 }
 
-void WorkerPool::run(size_t n, const std::function<void(size_t, size_t)>& fn) {
-  if (parts_ == 1) {
+void WorkerPool::take_chunks(uint64_t seq, unsigned first, const Job& fn, size_t n, size_t chunk) {
+  for (unsigned k = 0; k < parts_; ++k) {
+    const unsigned part = (first + k) % parts_;
+    const size_t end = slice(n, parts_, part).second;
+    std::atomic<uint64_t>& cursor = cursors_[part].ticket;
+    uint64_t t = cursor.load(std::memory_order_acquire);
+    while ((t >> kIndexBits) == seq && (t & kIndexMask) < end) {
+      const size_t begin = t & kIndexMask, stop = std::min(begin + chunk, end);
+      if (!cursor.compare_exchange_weak(t, ticket(seq, stop), std::memory_order_acq_rel)) continue;
+      fn(begin, stop);
+      done_.fetch_add(stop - begin, std::memory_order_release);
+      t = cursor.load(std::memory_order_acquire);
+    }
+  }
+}
+
+void WorkerPool::run(size_t n, const Job& fn) {
+  SKYWEAVE_ASSERT(n <= kIndexMask, "WorkerPool::run: more indices than a ticket holds");
+  if (parts_ == 1 || n == 0) {
     fn(0, n);
     return;
   }
-  job_ = &fn;
-  n_ = n;
-  pending_.store(parts_ - 1, std::memory_order_relaxed);
+  const uint64_t seq = seq_.load(std::memory_order_relaxed) + 2;  // even: this job's number
+  const size_t chunk = std::max<size_t>(1, n / (parts_ * kChunksPerPart));
+  seq_.store(seq - 1, std::memory_order_relaxed);  // odd: writing
+  std::atomic_thread_fence(std::memory_order_release);
+  job_.store(&fn, std::memory_order_relaxed);
+  n_.store(n, std::memory_order_relaxed);
+  chunk_.store(chunk, std::memory_order_relaxed);
+  done_.store(0, std::memory_order_relaxed);
+  for (unsigned k = 0; k < parts_; ++k)
+    cursors_[k].ticket.store(ticket(seq, slice(n, parts_, k).first), std::memory_order_relaxed);
   {
-    // under the mutex, so a worker about to sleep cannot miss the new generation
+    // under the mutex, so a worker about to sleep cannot miss the new job
     std::lock_guard<std::mutex> lock(mutex_);
-    generation_.fetch_add(1, std::memory_order_release);
+    seq_.store(seq, std::memory_order_release);
   }
   start_cv_.notify_all();
-  const auto [b, e] = slice(n, parts_, 0);
-  fn(b, e);
-  for (int spins = 0; pending_.load(std::memory_order_acquire) != 0; ++spins) {
+  take_chunks(seq, 0, fn, n, chunk);
+  // every index is claimed; wait for chunks other threads still run
+  for (int spins = 0; done_.load(std::memory_order_acquire) != n; ++spins) {
     if (spins < kSpinsBeforeSleep) {
       cpu_relax();
     } else {
@@ -55,25 +89,28 @@ void WorkerPool::run(size_t n, const std::function<void(size_t, size_t)>& fn) {
 }
 
 void WorkerPool::worker_loop(unsigned index) {
-  unsigned seen = 0;
+  uint64_t seen = 0;
+  auto published = [&] {
+    const uint64_t s = seq_.load(std::memory_order_acquire);
+    return s % 2 == 0 && s != seen;
+  };
   for (;;) {
-    int spins = 0;
-    while (generation_.load(std::memory_order_acquire) == seen && !stopping_.load(std::memory_order_acquire) &&
-           spins < kSpinsBeforeSleep) {
+    for (int spins = 0; !published() && !stopping_.load(std::memory_order_acquire) && spins < kSpinsBeforeSleep; ++spins)
       cpu_relax();
-      ++spins;
-    }
-    if (generation_.load(std::memory_order_acquire) == seen) {
+    if (!published()) {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_cv_.wait(lock, [&] {
-        return stopping_.load(std::memory_order_acquire) || generation_.load(std::memory_order_acquire) != seen;
-      });
+      start_cv_.wait(lock, [&] { return stopping_.load(std::memory_order_acquire) || published(); });
     }
     if (stopping_.load(std::memory_order_acquire)) return;
-    seen = generation_.load(std::memory_order_acquire);
-    const auto [b, e] = slice(n_, parts_, index);
-    (*job_)(b, e);
-    pending_.fetch_sub(1, std::memory_order_acq_rel);
+    // read the job under the sequence lock: unchanged sequence number = a consistent job
+    const uint64_t seq = seq_.load(std::memory_order_acquire);
+    const Job* fn = job_.load(std::memory_order_relaxed);
+    const size_t n = n_.load(std::memory_order_relaxed), chunk = chunk_.load(std::memory_order_relaxed);
+    std::atomic_thread_fence(std::memory_order_acquire);
+    if (seq % 2 != 0 || seq_.load(std::memory_order_relaxed) != seq) continue;  // being rewritten: look again
+    // a claim succeeds only while job `seq` is unfinished, so `fn` is still alive whenever it is called
+    take_chunks(seq, index, *fn, n, chunk);
+    seen = seq;
   }
 }
 

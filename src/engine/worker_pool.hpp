@@ -1,13 +1,18 @@
 #pragma once
 // A fixed set of worker threads for the one engine phase that may run in parallel: stepping flight
-// controllers, where each MAV writes only its own state. Work is split into contiguous index ranges;
-// the caller's thread takes the first range. Results do not depend on the thread count.
+// controllers, where each MAV writes only its own state, so results do not depend on the thread count.
+// Each thread owns a contiguous range of indices (cache locality: the same MAVs on the same core tick after tick)
+// and takes it in small chunks; a thread that runs out of its own takes chunks from the others' ranges. So when
+// the machine is busy and a worker is not scheduled, the caller does the work itself instead of waiting a time
+// slice for it (a static split made 2 threads ~9x slower than 1 on a loaded 2-core machine).
 // Workers spin briefly for the next tick's job before sleeping: a tick's work is tens of microseconds,
 // so a condition-variable wake-up per tick would cost more than the parallelism gains.
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -16,6 +21,7 @@ namespace skyweave::engine {
 
 class WorkerPool {
  public:
+  using Job = std::function<void(size_t, size_t)>;
   /// `threads` counts the caller: 1 means no worker threads at all.
   explicit WorkerPool(unsigned threads);
   ~WorkerPool();
@@ -23,20 +29,30 @@ class WorkerPool {
   WorkerPool& operator=(const WorkerPool&) = delete;
 
   unsigned threads() const { return parts_; }
-  /// Calls fn(begin, end) over [0, n) split into threads() ranges; returns when all are done.
-  void run(size_t n, const std::function<void(size_t, size_t)>& fn);
+  /// Calls fn(begin, end) over disjoint ranges covering [0, n) exactly once; returns when all are done.
+  void run(size_t n, const Job& fn);
 
  private:
+  // next unclaimed index of one thread's range, tagged with the job's sequence number so that a worker that wakes
+  // late for an earlier job can never claim indices of a later one
+  struct alignas(64) Cursor {
+    std::atomic<uint64_t> ticket{0};
+  };
   void worker_loop(unsigned index);
+  /// Claims and runs chunks of job `seq`, range `first` first, until no range of that job has any left.
+  void take_chunks(uint64_t seq, unsigned first, const Job& fn, size_t n, size_t chunk);
 
   unsigned parts_;
   std::vector<std::thread> workers_;
+  std::unique_ptr<Cursor[]> cursors_;
+  // the published job, guarded by seq_ as a sequence lock: odd while the caller writes, even once published
+  std::atomic<uint64_t> seq_{0};
+  std::atomic<const Job*> job_{nullptr};
+  std::atomic<size_t> n_{0};
+  std::atomic<size_t> chunk_{1};
+  alignas(64) std::atomic<size_t> done_{0};  // indices finished in the current job
   std::mutex mutex_;
   std::condition_variable start_cv_;
-  const std::function<void(size_t, size_t)>* job_ = nullptr;  // published by generation_ (release/acquire)
-  size_t n_ = 0;
-  std::atomic<unsigned> generation_{0};
-  std::atomic<unsigned> pending_{0};
   std::atomic<bool> stopping_{false};
 };
 
