@@ -1,5 +1,6 @@
 #include "skyweave/net/range_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace skyweave::net {
@@ -15,24 +16,34 @@ RangeConfig range_config_from_settings(const Settings& s) {
 
 RangeModel::RangeModel(const RangeConfig& config, const RngStreams& streams) : config_(config), streams_(streams) {}
 
+RangeModel::Node* RangeModel::find(MavId id) {
+  return id < slot_.size() && slot_[id] != 0 ? &nodes_[slot_[id] - 1] : nullptr;
+}
+
+const RangeModel::Node* RangeModel::find(MavId id) const {
+  return id < slot_.size() && slot_[id] != 0 ? &nodes_[slot_[id] - 1] : nullptr;
+}
+
 void RangeModel::add_node(MavId id, const NodeState& initial) {
-  if (nodes_.count(id)) {
-    nodes_.at(id).state = initial;
+  if (Node* n = find(id)) {
+    n->state = initial;
     return;
   }
-  nodes_.emplace(id, Node{initial, streams_.derive("net/range", id), {}});
+  nodes_.push_back(Node{initial, streams_.derive("net/range", id), {}});
+  if (slot_.size() <= id) slot_.resize(static_cast<size_t>(id) + 1, 0);
+  slot_[id] = static_cast<uint32_t>(nodes_.size());
+  ids_.insert(std::lower_bound(ids_.begin(), ids_.end(), id), id);
 }
 
 void RangeModel::update_node(MavId id, const NodeState& state) {
-  auto it = nodes_.find(id);
-  if (it != nodes_.end()) it->second.state = state;
+  if (Node* n = find(id)) n->state = state;
 }
 
 void RangeModel::submit(const Packet& packet) {
-  auto src = nodes_.find(packet.src);
-  if (src != nodes_.end()) {
-    src->second.counters.data_tx_packets += 1;
-    src->second.counters.data_tx_bytes += packet.size_bytes();
+  Node* src = find(packet.src);
+  if (src) {
+    src->counters.data_tx_packets += 1;
+    src->counters.data_tx_bytes += packet.size_bytes();
   }
   const SimTime due = packet.tx_time + config_.latency;
   auto add_target = [&](MavId dst) {
@@ -44,14 +55,14 @@ void RangeModel::submit(const Packet& packet) {
     r.tx_time = packet.tx_time;
     r.distance_m = NAN;
     r.loss = LossReason::NoSuchNode;
-    auto rx = nodes_.find(dst);
+    Node* rx = find(dst);
     // unknown sender or receiver, or a packet to oneself: lost, distance unknown
-    if (src != nodes_.end() && rx != nodes_.end() && dst != packet.src) {
-      r.distance_m = (rx->second.state.position_ned_m - src->second.state.position_ned_m).norm();
+    if (src && rx && dst != packet.src) {
+      r.distance_m = (rx->state.position_ned_m - src->state.position_ned_m).norm();
       bool ok = r.distance_m <= config_.range_m;
       r.loss = ok ? LossReason::None : LossReason::OutOfRange;
       // draw only for in-range receivers so each receiver's stream advances once per packet it could get
-      if (ok && config_.loss_prob > 0.0 && rx->second.loss_rng.bernoulli(config_.loss_prob)) {
+      if (ok && config_.loss_prob > 0.0 && rx->loss_rng.bernoulli(config_.loss_prob)) {
         ok = false;
         r.loss = LossReason::RandomLoss;
       }
@@ -63,7 +74,7 @@ void RangeModel::submit(const Packet& packet) {
     pending_[Key{due, packet.id, dst}] = Pending{r, due, packet.payload};
   };
   if (packet.dst == kBroadcastId) {
-    for (const auto& [id, node] : nodes_)
+    for (const MavId id : ids_)
       if (id != packet.src) add_target(id);
   } else {
     add_target(packet.dst);
@@ -102,9 +113,9 @@ void RangeModel::finish(SimTime, std::vector<PacketRecord>& records) {
 }
 
 std::optional<TrafficCounters> RangeModel::counters(MavId id) const {
-  auto it = nodes_.find(id);
-  if (it == nodes_.end()) return std::nullopt;
-  return it->second.counters;
+  const Node* n = find(id);
+  if (!n) return std::nullopt;
+  return n->counters;
 }
 
 }  // namespace skyweave::net

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <tuple>
+#include <vector>
 
 #include "skyweave/core/rng.hpp"
 #include "skyweave/core/settings.hpp"
@@ -46,9 +47,16 @@ class RangeModel final : public NetworkModel {
   };
   using Key = std::tuple<SimTime, uint64_t, MavId>;  // (due time, packet id, receiver)
 
+  Node* find(MavId id);
+  const Node* find(MavId id) const;
+
   RangeConfig config_;
   RngStreams streams_;
-  std::map<MavId, Node> nodes_;
+  // nodes in the order they were added, found by id through slot_ (index + 1, 0 = none): the per-tick position
+  // updates of every MAV are an array access, not a tree walk; ids_ keeps them in id order for broadcasts
+  std::vector<Node> nodes_;
+  std::vector<uint32_t> slot_;
+  std::vector<MavId> ids_;
   std::map<Key, Pending> pending_;
 };
 
