@@ -29,8 +29,10 @@ Vehicle::Vehicle(const CopterConfig& config)
     if (const auto problem = param_override_problem(name, value)) throw ConfigError("copter: " + *problem);
     params_.set(*params_.find(name), value);
   }
-  // the physics substeps keep SITL's 1200 Hz at the default 400 Hz loop
-  stack_.physics_substeps = std::max(1, static_cast<int>(std::lround(1200.0 / config.loop_rate_hz)));
+  // physics at >= 400 Hz in whole substeps of the loop: one per period at the default 400 Hz. SITL's 1200 Hz flew the
+  // same within 1 mm and 0.05 deg (three-MAV run; ControlStack.PhysicsAt400HzFliesLike1200Hz) for three times the
+  // physics cost, a quarter of all the instructions of a swarm run (issue 12)
+  stack_.physics_substeps = std::max(1, static_cast<int>(std::lround(400.0 / config.loop_rate_hz)));
   stack_.dynamics.reset(Vec3::Zero(), config.initial_yaw_deg * kPi / 180.0);
   stack_.attitude.reset_to(stack_.state());
   euler_ = euler_from_quaternion(stack_.state().attitude);

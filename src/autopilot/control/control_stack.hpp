@@ -1,6 +1,7 @@
 #pragma once
 // The vehicle's inner loop as one object: attitude/rate control -> motor mixer -> rigid-body physics, run once per
-// control period with `physics_substeps` physics steps (SITL: 400 Hz control, 1200 Hz physics). Flight modes set
+// control period with `physics_substeps` physics steps (the vehicle: one at 400 Hz; SITL steps its physics at
+// 1200 Hz, which flies the same to millimetres, control_stack_test.cpp, at a third of the cost). Flight modes set
 // the attitude and throttle targets (usually through the PositionController) before each run().
 #include "control/attitude_controller.hpp"
 #include "control/motors.hpp"
@@ -14,7 +15,7 @@ struct ControlStack {
   Motors motors;
   AttitudeController attitude;
   PositionController position;
-  int physics_substeps = 3;
+  int physics_substeps = 1;
   /// Throttle demand (thrust fraction) set by the mode for this period; angle boost is applied in run().
   double throttle = 0.0;
   bool angle_boost = true;

@@ -12,7 +12,8 @@ constexpr double kDt = 0.0025;  // 400 Hz
 
 struct Flight {
   ControlStack stack;
-  explicit Flight(double alt_m) {
+  explicit Flight(double alt_m, int physics_substeps = 1) {
+    stack.physics_substeps = physics_substeps;
     stack.dynamics.reset(Vec3(0, 0, -alt_m), 0.0);
     stack.motors.set_armed(true);
     stack.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
@@ -75,6 +76,26 @@ TEST(ControlStack, HorizontalStepFiveMetres) {
   EXPECT_LT(within, 4.0);
   EXPECT_NEAR(f.east(), 5.0, 0.05);
   EXPECT_NEAR(f.alt(), 5.0, 0.05);
+}
+
+// The vehicle steps its physics once per 400 Hz control period (Vehicle: physics at >= 400 Hz); SITL steps it at
+// 1200 Hz. The same climbing, flying step flown both ways stays within millimetres and thousandths of a radian.
+TEST(ControlStack, PhysicsAt400HzFliesLike1200Hz) {
+  Flight one(2.0, 1), three(2.0, 3);
+  double worst_pos_m = 0, worst_vel_m_s = 0, worst_roll_rad = 0;
+  for (int i = 0; i < 400 * 12; ++i) {
+    one.step_to(Vec2(0.0, 5.0), 7.0);
+    three.step_to(Vec2(0.0, 5.0), 7.0);
+    worst_pos_m = std::max(worst_pos_m, (one.stack.state().position_ned_m - three.stack.state().position_ned_m).norm());
+    worst_vel_m_s =
+        std::max(worst_vel_m_s, (one.stack.state().velocity_ned_m_s - three.stack.state().velocity_ned_m_s).norm());
+    worst_roll_rad = std::max(worst_roll_rad, std::fabs(one.stack.dynamics.roll_rad() - three.stack.dynamics.roll_rad()));
+  }
+  EXPECT_LT(worst_pos_m, 0.01);
+  EXPECT_LT(worst_vel_m_s, 0.02);
+  EXPECT_LT(worst_roll_rad, 0.005);
+  EXPECT_NEAR(one.east(), 5.0, 0.05);
+  EXPECT_NEAR(one.alt(), 7.0, 0.05);
 }
 
 }  // namespace
