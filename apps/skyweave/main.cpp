@@ -1,4 +1,5 @@
-// skyweave command line: run | validate | list | analyze | agent. Exit status 0 ok, 2 bad input, 1 other failure.
+// skyweave command line: run | validate | list | analyze | agent. Exit status 0 ok, 2 bad input, 1 other failure;
+// run also 3 when a MAV's mission failed and 128 + N when signal N stopped it (README, "Exit status").
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>

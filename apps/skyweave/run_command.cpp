@@ -195,6 +195,13 @@ void print_summary(const engine::Progress& p, const std::string& name, double wa
               opts.write_tlogs ? " mav-<id>.tlog" : "");
 }
 
+// the run completed, but these MAVs' missions failed (summary.json `failed_mavs`); each is named once
+bool report_failed_missions(const engine::Simulation& sim) {
+  const std::vector<MavId> failed = sim.failed_missions();
+  for (const MavId id : failed) std::fprintf(stderr, "skyweave: MAV %u: mission failed (see events.csv)\n", static_cast<unsigned>(id));
+  return !failed.empty();
+}
+
 }  // namespace
 
 void add_missions_option(CLI::App& cmd, std::vector<std::string>& missions) {
@@ -290,7 +297,8 @@ int run_scenario(const RunArgs& a) {
     report_bridges(bridges);
     report_ncu_ports(ncu_ports);
     print_summary(sim.progress(), sc.name, wall_s, opts);
-    return stop_signal() ? exit_status_for_signal(stop_signal()) : 0;
+    if (stop_signal()) return exit_status_for_signal(stop_signal());
+    return report_failed_missions(sim) ? kExitMissionFailed : 0;
   } catch (const ConfigError& e) {
     std::cerr << "skyweave: " << e.what() << "\n";
     return 2;

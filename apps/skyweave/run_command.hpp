@@ -29,7 +29,11 @@ struct RunArgs {
 /// `--missions FILE.so` (repeatable) on run, validate and list.
 void add_missions_option(CLI::App& cmd, std::vector<std::string>& missions);
 
+/// `skyweave run`'s status when the run completed but at least one MAV's mission failed (README, "Exit status").
+inline constexpr int kExitMissionFailed = 3;
+
 void add_run_options(CLI::App& cmd, RunArgs& args);
+/// 0 done, 2 bad input, 1 other failure, kExitMissionFailed, 128 + signal when a signal stopped it.
 int run_scenario(const RunArgs& args);
 int validate_scenario(const std::string& path, const std::vector<std::string>& missions);
 

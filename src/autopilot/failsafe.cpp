@@ -1,8 +1,9 @@
 // Failsafes after ArduCopter events.cpp / AP_BattMonitor / AC_Fence: battery (BATT_LOW_VOLT for
 // BATT_LOW_TIMER, or BATT_LOW_MAH / BATT_CRT_MAH left; action BATT_FS_LOW_ACT / BATT_FS_CRT_ACT), ground-station
 // heartbeat loss (FS_GCS_ENABLE, FS_GCS_TIMEOUT, FS_OPTIONS bit 4 keeps pilot-controlled modes flying) and the cylinder
-// fence (FENCE_ENABLE, FENCE_TYPE alt/circle, FENCE_RADIUS, FENCE_ALT_MAX, FENCE_ACTION). Landed and armed, a failsafe
-// disarms; in the air it switches mode. While any is active HEARTBEAT reports CRITICAL.
+// fence (FENCE_ENABLE, FENCE_TYPE alt/circle, FENCE_RADIUS, FENCE_ALT_MAX, FENCE_ACTION), and skyweave's lost-companion
+// failsafe (CopterConfig::companion_failsafe: the GCS check watching the onboard computer's HEARTBEAT). Landed and
+// armed, a failsafe disarms; in the air it switches mode. While any is active HEARTBEAT reports CRITICAL.
 #include <cmath>
 #include <cstdio>
 
@@ -68,6 +69,7 @@ void Vehicle::update_failsafes() {
   update_battery_failsafe();
   update_gcs_failsafe();
   update_fence_failsafe();
+  update_companion_failsafe();
 }
 
 Vehicle::BatteryState Vehicle::battery_state() {
@@ -121,6 +123,24 @@ void Vehicle::update_gcs_failsafe() {
   } else if (!gcs_lost && (failsafe_flags_ & kFailsafeGcs)) {
     failsafe_flags_ &= ~kFailsafeGcs;
     send_text(Severity::Warning, "GCS Failsafe Cleared");
+    state_changed_ = true;
+  }
+}
+
+// As ArduCopter's failsafe_gcs_check / failsafe_gcs_on_event: nothing until a first HEARTBEAT was seen, one event
+// when the silence exceeds the timeout (disarmed: only the message; landed: disarm; flying: LAND or RTL), cleared
+// when HEARTBEATs return. FS_OPTIONS (a GCS setting) does not apply: a dead companion is not a pilot.
+void Vehicle::update_companion_failsafe() {
+  using Action = CompanionFailsafe::Action;
+  const CompanionFailsafe& cfg = companion_failsafe_;
+  const bool lost = cfg.action != Action::Off && last_companion_heartbeat_ && now_ - *last_companion_heartbeat_ > cfg.timeout;
+  if (lost && !(failsafe_flags_ & kFailsafeCompanion)) {
+    failsafe_flags_ |= kFailsafeCompanion;
+    send_text(Severity::Warning, "Companion Failsafe");
+    failsafe_action(cfg.action == Action::Land ? 5 : 2, "COMPANION");  // FS_GCS_ENABLE numbering: 5 land, 2 RTL
+  } else if (!lost && (failsafe_flags_ & kFailsafeCompanion)) {
+    failsafe_flags_ &= ~kFailsafeCompanion;
+    send_text(Severity::Warning, "Companion Failsafe Cleared");
     state_changed_ = true;
   }
 }

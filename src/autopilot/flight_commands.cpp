@@ -23,8 +23,11 @@ MavResult accepted_if(bool ok) { return ok ? MavResult::Accepted : MavResult::Fa
 FlightCommands::FlightCommands(Vehicle& vehicle, MessageRouter& router, CommandService& commands) : vehicle_(vehicle) {
   register_mode_commands(commands);
   register_vehicle_commands(commands);
-  router.on<mavlink::Heartbeat>([this](Channel&, const mavlink::Frame& f, const mavlink::Heartbeat&) {
+  router.on<mavlink::Heartbeat>([this](Channel&, const mavlink::Frame& f, const mavlink::Heartbeat& h) {
     if (f.sysid == vehicle_.params().get_int(ParamId::SYSID_MYGCS)) vehicle_.gcs_heartbeat();
+    // the companion shares its vehicle's system id (MAVLink guide, "Companion Computers")
+    if (f.sysid == vehicle_.sysid() && h.type == mavlink::to_wire(mavlink::MavType::OnboardController))
+      vehicle_.companion_heartbeat();
   });
   router.on<mavlink::SetMode>([this](Channel&, const mavlink::Frame&, const mavlink::SetMode& m) {
     if (m.target_system != vehicle_.sysid()) return;

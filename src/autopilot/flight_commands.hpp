@@ -2,7 +2,8 @@
 // The commands that fly the vehicle, with ArduCopter's MAV_RESULT for each case (ArduCopter GCS_Mavlink.cpp):
 // arm/disarm, takeoff, mode changes (DO_SET_MODE, NAV_LAND/RTL/LOITER_UNLIM, MISSION_START, DO_LAND_START),
 // DO_CHANGE_SPEED, DO_SET_HOME, DO_PAUSE_CONTINUE, RUN_PREARM_CHECKS; plus the two messages that steer it without a
-// command: SET_MODE and the ground station's HEARTBEAT (SYSID_MYGCS, for the GCS failsafe).
+// command: SET_MODE and the HEARTBEATs of the ground station (SYSID_MYGCS, for the GCS failsafe) and of the
+// vehicle's companion computer (its own system id, MAV_TYPE_ONBOARD_CONTROLLER, for the lost-companion failsafe).
 #include "command_service.hpp"
 #include "message_router.hpp"
 #include "vehicle.hpp"

@@ -18,7 +18,10 @@ constexpr double kAirborneAltM = 0.2;  // lift-off (the TAKEOFF flight event) is
 }  // namespace
 
 Vehicle::Vehicle(const CopterConfig& config)
-    : sysid_(config.sysid), frame_(config.home), dt_s_(1.0 / config.loop_rate_hz) {
+    : sysid_(config.sysid),
+      frame_(config.home),
+      dt_s_(1.0 / config.loop_rate_hz),
+      companion_failsafe_(config.companion_failsafe) {
   if (!(config.loop_rate_hz > 0.0) || !std::isfinite(config.loop_rate_hz)) {
     throw ConfigError("copter: loop_rate_hz must be positive");
   }

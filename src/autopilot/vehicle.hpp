@@ -161,9 +161,12 @@ class Vehicle {
   double voltage_v() const { return voltage_v_; }
   double consumed_mah() const { return consumed_mah_; }
   int battery_remaining_pct() const;
-  static constexpr uint32_t kFailsafeBatteryLow = 1, kFailsafeBatteryCritical = 2, kFailsafeGcs = 4, kFailsafeFence = 8;
+  static constexpr uint32_t kFailsafeBatteryLow = 1, kFailsafeBatteryCritical = 2, kFailsafeGcs = 4, kFailsafeFence = 8,
+                            kFailsafeCompanion = 16;
   /// A HEARTBEAT from the ground station (SYSID_MYGCS) arrived now.
   void gcs_heartbeat() { last_gcs_heartbeat_ = now_; }
+  /// A HEARTBEAT from this vehicle's onboard computer (the agent) arrived now.
+  void companion_heartbeat() { last_companion_heartbeat_ = now_; }
   /// Bit set of active failsafes (Failsafe enum bits); HEARTBEAT reports CRITICAL while any is set.
   uint32_t failsafe_flags() const { return failsafe_flags_; }
   bool any_failsafe() const { return failsafe_flags_ != 0; }
@@ -187,6 +190,7 @@ class Vehicle {
   void update_battery_failsafe();
   void update_gcs_failsafe();
   void update_fence_failsafe();
+  void update_companion_failsafe();
   void failsafe_action(int action, const char* what);
 
   uint8_t sysid_;
@@ -211,6 +215,8 @@ class Vehicle {
   Vec3 euler_ = Vec3::Zero();
   uint32_t failsafe_flags_ = 0;
   std::optional<SimTime> last_gcs_heartbeat_;
+  CompanionFailsafe companion_failsafe_;
+  std::optional<SimTime> last_companion_heartbeat_;
   std::optional<SimTime> batt_low_voltage_since_;
   double current_a_ = 0.0, voltage_v_ = 12.6, consumed_mah_ = 0.0;
   std::vector<StatusText> texts_;

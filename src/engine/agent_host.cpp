@@ -3,34 +3,89 @@
 #include "recorder.hpp"
 
 namespace skyweave::engine {
+namespace {
 
-AgentHost::AgentHost(MavId id, uint8_t sysid, std::unique_ptr<agent::Agent> agent, Duration start_delay, Services services)
-    : id_(id), agent_(std::move(agent)), start_delay_(start_delay), services_(std::move(services)) {
+// Unwinds out of the MCU once the mission failed inside one of its callbacks: the rest of that call (more frames,
+// the HEARTBEAT of poll()) belongs to a companion that is no longer running.
+struct CompanionStopped {};
+
+}  // namespace
+
+AgentHost::AgentHost(MavId id, uint8_t sysid, std::unique_ptr<agent::Agent> agent, Duration start_delay, Services services,
+                     std::exception_ptr unbuilt)
+    : id_(id),
+      agent_(std::move(agent)),
+      start_delay_(start_delay),
+      services_(std::move(services)),
+      unbuilt_(std::move(unbuilt)) {
   agent::Mcu::Options o;
   o.own_sysid = sysid;
   o.target_sysid = sysid;
   // the MCU runs on the agent clock: the engine time of whatever event or phase is running it
   mcu_ = std::make_unique<agent::Mcu>(static_cast<agent::MavlinkTransport&>(*this), o, [this] { return services_.now; });
   mcu_->on_state_change([this](const agent::VehicleState& prev, const agent::VehicleState& cur) {
-    if (agent_ && !finished_) agent_->on_vehicle_state(*this, prev, cur);
+    if (!agent_ || finished_) return;
+    guarded("on_vehicle_state", [&] { agent_->on_vehicle_state(*this, prev, cur); });
+    if (stopped_) throw CompanionStopped{};
   });
 }
 
 AgentHost::~AgentHost() = default;
 
 void AgentHost::schedule_start() {
+  // a mission that could not be built fails before the companion's first HEARTBEAT, as a program crashing at boot
+  if (unbuilt_) {
+    services_.events.schedule(SimTime(), [this] {
+      guarded("the mission's constructor", [this] { std::rethrow_exception(unbuilt_); });
+    });
+    return;
+  }
   if (!agent_) return;
-  services_.events.schedule(SimTime() + start_delay_, [this] {
-    agent_->on_start(*this);
-    const Duration period = agent_->tick_period();
-    if (period > Duration()) services_.events.schedule(services_.now + period, [this] { tick(); });
-  });
+  services_.events.schedule(SimTime() + start_delay_, [this] { start(); });
+}
+
+void AgentHost::start() {
+  guarded("on_start", [this] { agent_->on_start(*this); });
+  schedule_tick();
 }
 
 void AgentHost::tick() {
   if (finished_) return;
-  agent_->on_tick(*this);
-  services_.events.schedule(services_.now + agent_->tick_period(), [this] { tick(); });
+  guarded("on_tick", [this] { agent_->on_tick(*this); });
+  schedule_tick();
+}
+
+void AgentHost::schedule_tick() {
+  Duration period;
+  guarded("tick_period", [&] { period = agent_->tick_period(); });
+  if (!stopped_ && period > Duration()) services_.events.schedule(services_.now + period, [this] { tick(); });
+}
+
+template <class F>
+void AgentHost::guarded(const char* callback, F&& mission_code) {
+  if (stopped_) return;
+  try {
+    mission_code();
+  } catch (const CompanionStopped&) {
+    // already failed and logged, deeper in this call
+  } catch (const std::exception& e) {
+    crashed(callback, e.what());
+  } catch (...) {
+    crashed(callback, "an exception that is not a std::exception");
+  }
+}
+
+void AgentHost::crashed(const char* callback, std::string_view what) {
+  const std::string detail = std::string(callback) + " threw: " + std::string(what);
+  log("mission_error", detail);
+  fail(detail);
+}
+
+void AgentHost::fail(std::string_view what) {
+  if (stopped_) return;
+  finish("failed: " + std::string(what));  // no-op when the mission had already finished
+  stopped_ = true;
+  services_.recorder.event(services_.now, id_, "COMPANION_STOPPED", "no more HEARTBEAT or commands to the flight controller");
 }
 
 void AgentHost::deliver(const net::Delivery& d) {
@@ -42,17 +97,20 @@ void AgentHost::deliver(const net::Delivery& d) {
   p.rx_time = d.rx_time;
   p.rss_dbm = d.rss_dbm;
   p.hops = d.hops;
-  agent_->on_packet(*this, p);
+  guarded("on_packet", [&] { agent_->on_packet(*this, p); });
 }
 
 void AgentHost::from_flight_controller(std::span<const uint8_t> bytes) {
-  mcu_->on_bytes(bytes);
-  mcu_->poll();
+  // the MCU runs the mission's command, parameter and subscription callbacks
+  guarded("an MCU callback", [&] {
+    mcu_->on_bytes(bytes);
+    if (!stopped_) mcu_->poll();  // a coroutine may have failed in there
+  });
 }
 
 agent::TimerId AgentHost::schedule_after(Duration delay, std::function<void()> fn) {
   return services_.events.schedule(services_.now + delay, [this, f = std::move(fn)] {
-    if (!finished_) f();
+    if (!finished_) guarded("a timer callback", f);
   });
 }
 
@@ -85,6 +143,8 @@ void AgentHost::log(std::string_view event, std::string_view detail) {
   services_.recorder.event(services_.now, id_, std::string(event), std::string(detail));
 }
 
-void AgentHost::write(std::span<const uint8_t> frame) { to_fc_.append(frame); }
+void AgentHost::write(std::span<const uint8_t> frame) {
+  if (!stopped_) to_fc_.append(frame);  // what it wrote before it failed is on the wire already
+}
 
 }  // namespace skyweave::engine

@@ -2,6 +2,7 @@
 // The emulator's implementation of an agent's world: AgentContext plus the NCU, SCU, LU and the MAVLink
 // transport behind the MCU. A real-drone runtime implements the same interfaces over sockets and a
 // serial port, so missions do not know which one they run in.
+#include <exception>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -29,7 +30,9 @@ class AgentHost final : public agent::AgentContext,
     Recorder& recorder;
   };
 
-  AgentHost(MavId id, uint8_t sysid, std::unique_ptr<agent::Agent> agent, Duration start_delay, Services services);
+  /// `unbuilt`: the exception the mission's factory threw (no `agent` then); the mission fails as the run starts.
+  AgentHost(MavId id, uint8_t sysid, std::unique_ptr<agent::Agent> agent, Duration start_delay, Services services,
+            std::exception_ptr unbuilt = nullptr);
   ~AgentHost() override;
 
   /// Schedules on_start at the configured start time.
@@ -40,7 +43,10 @@ class AgentHost final : public agent::AgentContext,
   void from_flight_controller(std::span<const uint8_t> bytes);
   /// Frames the MCU wrote since the last call; the engine moves them to the flight controller.
   mavlink::FrameBuffer& to_flight_controller() { return to_fc_; }
-  bool has_mission() const { return agent_ != nullptr; }
+  bool has_mission() const { return agent_ != nullptr || unbuilt_ != nullptr; }
+  /// The mission threw: this host stopped being the vehicle's companion (no MAVLink to or from the flight
+  /// controller, no more mission callbacks).
+  bool companion_stopped() const { return stopped_; }
   const std::string& outcome() const { return outcome_; }
 
   // AgentContext
@@ -54,6 +60,7 @@ class AgentHost final : public agent::AgentContext,
   void cancel(agent::TimerId id) override;
   void finish(std::string_view outcome) override;
   bool finished() const override { return finished_; }
+  void fail(std::string_view what) override;
 
  private:
   // Ncu
@@ -66,7 +73,13 @@ class AgentHost final : public agent::AgentContext,
   // MavlinkTransport
   void write(std::span<const uint8_t> frame) override;
 
+  void start();
   void tick();
+  void schedule_tick();
+  /// Runs mission code: an exception it lets out fails this MAV's mission (naming `callback`), never the run.
+  template <class F>
+  void guarded(const char* callback, F&& mission_code);
+  void crashed(const char* callback, std::string_view what);
 
   MavId id_;
   std::unique_ptr<agent::Agent> agent_;
@@ -75,7 +88,9 @@ class AgentHost final : public agent::AgentContext,
   std::unique_ptr<agent::Mcu> mcu_;
   mavlink::FrameBuffer to_fc_;
   mutable agent::SensorReadings readings_;
+  std::exception_ptr unbuilt_;
   bool finished_ = false;
+  bool stopped_ = false;
   std::string outcome_;
 };
 

@@ -226,12 +226,37 @@ FcConfig parse_fc(const Reader& r, const YAML::Node& n, const std::string& ctx) 
   return fc;
 }
 
+/// `companion_failsafe: {action: land|rtl|off, timeout_s: 2..120}` over `base` (skyweave's own setting: a silent
+/// companion triggers the built-in flight controller's failsafe; autopilot/companion_failsafe.hpp).
+autopilot::CompanionFailsafe parse_companion_failsafe(const Reader& r, const YAML::Node& n, const std::string& field,
+                                                      autopilot::CompanionFailsafe base) {
+  using Action = autopilot::CompanionFailsafe::Action;
+  r.require_map(n, field);
+  r.check_keys(n, field, {"action", "timeout_s"});
+  if (n["action"]) {
+    const std::string a = r.scalar(n["action"], field + ".action");
+    if (a == "land") {
+      base.action = Action::Land;
+    } else if (a == "rtl") {
+      base.action = Action::Rtl;
+    } else if (a == "off") {
+      base.action = Action::Off;
+    } else {
+      r.fail(n["action"], field + ".action", "expected land, rtl or off, got '" + a + "'");
+    }
+  }
+  // FS_GCS_TIMEOUT's range; the agent sends HEARTBEAT at 1 Hz, so less than 2 s would trip on one late beat
+  if (n["timeout_s"]) base.timeout = Duration::from_seconds(r.number_in(n["timeout_s"], field + ".timeout_s", 2, 120));
+  return base;
+}
+
 std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, size_t index, MavId next_id,
-                                         const std::string& base_dir) {
+                                         const std::string& base_dir, const autopilot::CompanionFailsafe& common_fs) {
   const std::string ctx = "vehicles." + std::to_string(index);
   r.require_map(v, ctx);
   r.check_keys(v, ctx, {"id", "count", "north_m", "east_m", "yaw_deg", "spacing_north_m", "spacing_east_m", "columns",
-                        "mission", "params", "start_s", "autopilot", "defaults", "fc", "net", "ncu_port"});
+                        "mission", "params", "start_s", "autopilot", "defaults", "fc", "net", "ncu_port",
+                        "companion_failsafe"});
   const long long count = v["count"] ? r.integer(v["count"], ctx + ".count", 1, 65000) : 1;
   const long long first_id = v["id"] ? r.integer(v["id"], ctx + ".id", 1, 65534) : next_id;
   VehicleConfig base;
@@ -248,11 +273,16 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
     base.autopilot_params.insert(base.autopilot_params.end(), extra.begin(), extra.end());
   }
   if (v["fc"]) base.fc = parse_fc(r, v["fc"], ctx);
+  base.companion_failsafe = v["companion_failsafe"]
+                                ? parse_companion_failsafe(r, v["companion_failsafe"], ctx + ".companion_failsafe", common_fs)
+                                : common_fs;
   if (base.fc.external()) {
     // one endpoint is one flight controller; and parameters are the external FC's own business
     if (count > 1) r.fail(v["count"], ctx + ".count", "an external flight controller (fc: {connect: ...}) is one vehicle; give each its own entry");
     for (const char* key : {"autopilot", "defaults"})
       if (v[key]) r.fail(v[key], ctx + "." + key, "not applied to an external flight controller; set its parameters on it");
+    if (v["companion_failsafe"])
+      r.fail(v["companion_failsafe"], ctx + ".companion_failsafe", "the built-in flight controller's; an external one applies its own failsafes");
   }
   const double sn = v["spacing_north_m"] ? r.number_in(v["spacing_north_m"], ctx + ".spacing_north_m", -kMaxOffsetM, kMaxOffsetM)
                                           : (count > 1 ? 9.0 : 0.0);
@@ -362,7 +392,7 @@ void parse_vehicles(const YAML::Node& root, const Reader& r, const std::string& 
   std::set<MavId> seen;
   size_t index = 0;
   for (const auto& v : root["vehicles"]) {
-    for (auto& c : parse_vehicle(r, v, index, next_id, base_dir)) {
+    for (auto& c : parse_vehicle(r, v, index, next_id, base_dir, sc.companion_failsafe)) {
       if (!seen.insert(c.id).second) r.fail(v, "vehicles." + std::to_string(index) + ".id", "duplicate vehicle id " + std::to_string(c.id));
       c.autopilot_params.insert(c.autopilot_params.begin(), common.begin(), common.end());
       next_id = static_cast<MavId>(c.id + 1);
@@ -433,7 +463,7 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   if (!root.IsMap()) throw ConfigError(r.file() + ": the scenario must be a YAML mapping (name:, vehicles:, ...)");
   r.check_keys(root, "", {"name", "description", "seed", "duration_s", "stop_when_done", "home", "loop_rate_hz",
                           "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults", "signing_key", "missions",
-                          "follow"});
+                          "follow", "companion_failsafe"});
   parse_identity(root, r, sc);
   parse_run_length(root, r, sc);
   parse_home(root, r, sc);
@@ -441,6 +471,8 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   parse_network(root, r, sc);
   parse_mission_libraries(root, r, base_dir, sc);
   const auto common = parse_common_autopilot(root, r, base_dir);
+  if (root["companion_failsafe"])
+    sc.companion_failsafe = parse_companion_failsafe(r, root["companion_failsafe"], "companion_failsafe", {});
   parse_vehicles(root, r, base_dir, common, sc);
   parse_follow(root, r, sc);
   return sc;

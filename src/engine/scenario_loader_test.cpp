@@ -53,8 +53,9 @@ TEST(ScenarioLoader, ParsesVehiclesCountShorthandAndNetwork) {
 
 TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    nrth_m: 3\n"),
-            "s.yaml:4: field 'vehicles.0.nrth_m': unknown field; expected one of: autopilot, columns, count, defaults, "
-            "east_m, fc, id, mission, ncu_port, net, north_m, params, spacing_east_m, spacing_north_m, start_s, yaw_deg");
+            "s.yaml:4: field 'vehicles.0.nrth_m': unknown field; expected one of: autopilot, columns, companion_failsafe, "
+            "count, defaults, east_m, fc, id, mission, ncu_port, net, north_m, params, spacing_east_m, spacing_north_m, "
+            "start_s, yaw_deg");
   EXPECT_EQ(error_of("name: t\nseed: abc\nvehicles: [{id: 1}]\n"), "s.yaml:2: field 'seed': expected an integer in [0, 18446744073709551615], got 'abc'");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n  - id: 1\n"), "s.yaml:4: field 'vehicles.1.id': duplicate vehicle id 1");
   EXPECT_EQ(error_of("name: t\nhome: {lat_deg: 95}\nvehicles: [{id: 1}]\n"),
@@ -65,6 +66,40 @@ TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
             "s.yaml:4: field 'network.range_m': given twice in the same mapping");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    params: {a: 1, a: 2}\n"),
             "s.yaml:4: field 'vehicles.0.params.a': given twice in the same mapping");
+}
+
+TEST(ScenarioLoader, CompanionFailsafeDefaultsTopLevelAndPerVehicle) {
+  using Action = autopilot::CompanionFailsafe::Action;
+  const ScenarioConfig d = parse_scenario("name: t\nvehicles: [{id: 1}]\n", "s.yaml");
+  EXPECT_EQ(d.vehicles[0].companion_failsafe.action, Action::Land);
+  EXPECT_EQ(d.vehicles[0].companion_failsafe.timeout, Duration::s(5));
+  const ScenarioConfig sc = parse_scenario(
+      "name: t\ncompanion_failsafe: {action: rtl, timeout_s: 8}\nvehicles:\n  - id: 1\n"
+      "  - id: 2\n    companion_failsafe: {action: off}\n  - id: 3\n    companion_failsafe: {timeout_s: 2.5}\n",
+      "s.yaml");
+  EXPECT_EQ(sc.vehicles[0].companion_failsafe.action, Action::Rtl);
+  EXPECT_EQ(sc.vehicles[0].companion_failsafe.timeout, Duration::s(8));
+  EXPECT_EQ(sc.vehicles[1].companion_failsafe.action, Action::Off);
+  EXPECT_EQ(sc.vehicles[1].companion_failsafe.timeout, Duration::s(8)) << "keys left out keep the top level's";
+  EXPECT_EQ(sc.vehicles[2].companion_failsafe.action, Action::Rtl);
+  EXPECT_EQ(sc.vehicles[2].companion_failsafe.timeout, Duration::ms(2500));
+  const ScenarioConfig set = parse_scenario("name: t\nvehicles: [{id: 1}]\n", "s.yaml", {{"companion_failsafe.action", "off"}});
+  EXPECT_EQ(set.vehicles[0].companion_failsafe.action, Action::Off);
+}
+
+TEST(ScenarioLoader, CompanionFailsafeErrorsNameTheField) {
+  EXPECT_EQ(error_of("name: t\ncompanion_failsafe: {action: hover}\nvehicles: [{id: 1}]\n"),
+            "s.yaml:2: field 'companion_failsafe.action': expected land, rtl or off, got 'hover'");
+  EXPECT_EQ(error_of("name: t\ncompanion_failsafe: {timeout_s: 1}\nvehicles: [{id: 1}]\n"),
+            "s.yaml:2: field 'companion_failsafe.timeout_s': value 1 is outside [2, 120]");
+  EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    companion_failsafe: {actoin: land}\n"),
+            "s.yaml:4: field 'vehicles.0.companion_failsafe.actoin': unknown field; expected one of: action, timeout_s");
+  EXPECT_EQ(error_of("name: t\ncompanion_failsafe: land\nvehicles: [{id: 1}]\n"),
+            "s.yaml:2: field 'companion_failsafe': expected a mapping (key: value lines)");
+  EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    fc: {connect: 'tcp:127.0.0.1:5760'}\n"
+                     "    companion_failsafe: {action: rtl}\n"),
+            "s.yaml:5: field 'vehicles.0.companion_failsafe': the built-in flight controller's; an external one applies "
+            "its own failsafes");
 }
 
 TEST(ScenarioLoader, OverridesAndSeed) {

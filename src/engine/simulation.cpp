@@ -177,6 +177,7 @@ autopilot::CopterConfig copter_config(const ScenarioConfig& scenario, const Loca
   cc.loop_rate_hz = scenario.loop_rate_hz;
   cc.param_overrides = v.autopilot_params;
   cc.signing_key = scenario.signing_key;  // checked on ground-station links only (io/gcs_links.cpp)
+  cc.companion_failsafe = v.companion_failsafe;
   return cc;
 }
 
@@ -215,14 +216,22 @@ Simulation::~Simulation() = default;
 
 void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistry& missions) {
   Core& c = *core_;
-  std::unique_ptr<agent::Agent> mission = make_mission(scenario_, v, missions);
+  std::unique_ptr<agent::Agent> mission;
+  std::exception_ptr unbuilt;  // a factory's exception other than bad input fails this MAV's mission, not the run
+  try {
+    mission = make_mission(scenario_, v, missions);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (...) {
+    unbuilt = std::current_exception();
+  }
   const autopilot::CopterConfig cc = copter_config(scenario_, c.frame, v);
   AgentHost::Services services{c.events, now_,
                                [this](MavId src, MavId dst, std::span<const uint8_t> payload) {
                                  return queue_packet(src, dst, payload);
                                },
                                c.recorder};
-  auto host = std::make_unique<AgentHost>(v.id, cc.sysid, std::move(mission), v.start_delay, services);
+  auto host = std::make_unique<AgentHost>(v.id, cc.sysid, std::move(mission), v.start_delay, services, unbuilt);
   std::unique_ptr<FlightController> fc;
   if (v.fc.external()) {
     auto ext = std::make_unique<ExternalFlightController>(v.id, cc.sysid, v.fc.connect, cc.home);
@@ -282,10 +291,30 @@ void check_scenario(const ScenarioConfig& scenario, const agent::MissionRegistry
                     const net::NetworkRegistry& networks) {
   const RngStreams streams(scenario.seed);
   (void)make_network_model(scenario, networks, streams, ".");  // models open trace files only once they run
-  for (const VehicleConfig& v : scenario.vehicles) (void)make_mission(scenario, v, missions);
+  for (const VehicleConfig& v : scenario.vehicles) {
+    try {
+      (void)make_mission(scenario, v, missions);
+    } catch (const ConfigError&) {
+      throw;
+    } catch (...) {
+      // not bad input but a mission that fails: the run records it as that MAV's failure (Simulation::add_vehicle)
+    }
+  }
 }
 
 const std::string& Simulation::network_name() const { return core_->network_name; }
+
+namespace {
+// the outcome convention of docs/missions.md: a mission that threw, or one that said so, starts with "failed"
+bool mission_failed(const std::string& outcome) { return outcome == "failed" || outcome.rfind("failed:", 0) == 0; }
+}  // namespace
+
+std::vector<MavId> Simulation::failed_missions() const {
+  std::vector<MavId> ids;
+  for (const auto& m : core_->mavs)
+    if (m->host().finished() && mission_failed(m->host().outcome())) ids.push_back(m->config().id);
+  return ids;
+}
 
 std::vector<MavId> Simulation::vehicle_ids() const {
   std::vector<MavId> ids;
@@ -603,6 +632,8 @@ void Simulation::write_summary(double wall_seconds) {
     if (m->host().has_mission() && !m->host().finished()) all_done = false;
   }
   j["all_missions_finished"] = all_done && !stop_requested_;
+  // only when some mission failed, so the summaries of runs without a failure stay as they were
+  if (const std::vector<MavId> failed = failed_missions(); !failed.empty()) j["failed_mavs"] = failed;
   j["interrupted"] = stop_requested_;
   j["signal"] = stop_requested_ ? nlohmann::ordered_json(stop_signal_) : nlohmann::ordered_json(nullptr);
   if (c.follow) j["follow"] = c.follow->summary(c.recorder.mav_summaries()[scenario_.follow->steady_mav].event_times_s);

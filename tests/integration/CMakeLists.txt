@@ -34,3 +34,12 @@ if(SKYWEAVE_HAVE_NS3)
 endif()
 gtest_discover_tests(skyweave_leader_follower_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 300 LABELS integration)
+
+# A mission (a plug-in) that throws mid-flight: only its MAV fails, its flight controller's lost-companion failsafe
+# lands or returns it, the others fly on unchanged, exit status 3
+skyweave_add_mission_library(skyweave_test_hover_then_throw hover_then_throw_plugin.cpp)
+target_compile_options(skyweave_test_hover_then_throw PRIVATE ${SKYWEAVE_WARNINGS})
+add_test(NAME Integration.MissionThatThrowsFailsOnlyItsMav
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mission_throws_test.sh $<TARGET_FILE:skyweave>
+                 $<TARGET_FILE:skyweave_test_hover_then_throw> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.MissionThatThrowsFailsOnlyItsMav PROPERTIES LABELS integration TIMEOUT 120)

@@ -38,6 +38,10 @@ class AgentContext {
   /// The mission is over (success or not); the run may end once every agent has finished and landed.
   virtual void finish(std::string_view outcome) = 0;
   virtual bool finished() const = 0;
+  /// The mission ended by an exception it did not catch (`what` says which). It finishes `failed: <what>`; the
+  /// emulator's runtime then also stops being the vehicle's companion computer (no more HEARTBEAT, commands or
+  /// callbacks), as a crashed program would, so the flight controller's lost-companion failsafe takes over.
+  virtual void fail(std::string_view what) { finish("failed: " + std::string(what)); }
 };
 
 class Agent {

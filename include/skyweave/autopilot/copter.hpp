@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "skyweave/autopilot/companion_failsafe.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/core/time.hpp"
 #include "skyweave/mavlink/frame.hpp"
@@ -19,7 +20,8 @@
 namespace skyweave::autopilot {
 
 /// Something that happened to the vehicle, for the event log.
-/// kind: ARM, DISARM, TAKEOFF (lift-off), LAND (touchdown), MODE (detail = new mode name), FAILSAFE (detail = which).
+/// kind: ARM, DISARM, TAKEOFF (lift-off), LAND (touchdown), MODE (detail = new mode name), FAILSAFE (detail = which:
+/// BATTERY, GCS, FENCE, COMPANION).
 struct FlightEvent {
   SimTime time;
   std::string kind;
@@ -47,6 +49,7 @@ struct CopterConfig {
   std::vector<std::pair<std::string, double>> param_overrides;  // ArduPilot names, applied at boot
   /// MAVLink 2 signing secret (MAVLink guide "Message Signing"), checked on require_signing channels; none = off.
   std::optional<std::array<uint8_t, 32>> signing_key;
+  CompanionFailsafe companion_failsafe;
 };
 
 /// How one MAVLink link treats message signing (ArduPilot's behaviour with a signing key loaded).

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "skyweave/autopilot/companion_failsafe.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/core/ids.hpp"
 #include "skyweave/core/settings.hpp"
@@ -50,6 +51,9 @@ struct VehicleConfig {
   /// framing). None = not exposed.
   std::optional<uint16_t> ncu_port;
   std::string ncu_port_where;  // "file:line: field 'vehicles.N.ncu_port'"
+  /// What the built-in flight controller does when the agent stops sending HEARTBEAT (`companion_failsafe:`, the
+  /// scenario's, overridden per vehicle). Not applied to an external flight controller.
+  autopilot::CompanionFailsafe companion_failsafe;
 };
 
 /// `follow:`: how well followers keep their distance, reported in summary.json ("follow"). Distances are 3-D,
@@ -92,6 +96,7 @@ struct ScenarioConfig {
   /// MAVLink 2 signing secret for every vehicle (`signing_key: <64 hex digits>`): ground-station links then accept
   /// only frames signed with it. None = no signing.
   std::optional<std::array<uint8_t, 32>> signing_key;
+  autopilot::CompanionFailsafe companion_failsafe;  // every vehicle's unless its entry says otherwise
   /// True when any vehicle has an external flight controller (the run must then be paced to real time).
   bool has_external_fc() const;
   std::optional<FollowMetricsConfig> follow;  // summary.json "follow" (none without a `follow:` section)

@@ -91,7 +91,8 @@ std::unique_ptr<net::NetworkModel> make_network_model(const ScenarioConfig& scen
 std::unique_ptr<agent::Agent> make_mission(const ScenarioConfig& scenario, const VehicleConfig& vehicle,
                                            const agent::MissionRegistry& missions);
 /// Everything `Simulation` checks before it flies, without flying or writing anything (`skyweave validate`).
-/// Reads `scenario` only: each check brings its own KeyUse, so the same scenario can then be run.
+/// Reads `scenario` only: each check brings its own KeyUse, so the same scenario can then be run. A mission factory
+/// throwing anything but ConfigError is not bad input: the run records it as that MAV's failed mission.
 void check_scenario(const ScenarioConfig& scenario, const agent::MissionRegistry& missions,
                     const net::NetworkRegistry& networks);
 
@@ -122,6 +123,8 @@ class Simulation {
   const std::string& out_dir() const { return options_.out_dir; }
   const std::string& network_name() const;
 
+  /// The vehicles whose mission finished failed (outcome "failed" or "failed: ..."; summary.json `failed_mavs`).
+  std::vector<MavId> failed_missions() const;
   /// Every vehicle's id, in order.
   std::vector<MavId> vehicle_ids() const;
   /// The vehicles with the built-in flight controller (ground-station links attach to these).

@@ -1,5 +1,6 @@
 #include "skyweave/agent/coroutine_mission.hpp"
 
+#include <optional>
 #include <string>
 
 namespace skyweave::agent {
@@ -32,21 +33,24 @@ void CoroutineMission::on_vehicle_state(AgentContext&, const VehicleState& previ
 }
 
 Task<void> CoroutineMission::supervise(MissionContext& m, Task<void> mission) {
-  std::string outcome;
+  std::optional<std::string> failure;  // set when the mission threw (what() may be empty)
   try {
     co_await std::move(mission);
-    outcome = m.outcome();
   } catch (const CommandError& e) {
     m.log("command_failed", e.what());
-    outcome = std::string("failed: ") + e.what();
+    failure = e.what();
   } catch (const std::exception& e) {
     m.log("mission_error", e.what());
-    outcome = std::string("failed: ") + e.what();
+    failure = e.what();
   } catch (...) {
     m.log("mission_error", "unknown exception");
-    outcome = "failed: unknown exception";
+    failure = "unknown exception";
   }
-  m.agent().finish(outcome);
+  if (failure) {
+    m.agent().fail(*failure);
+  } else {
+    m.agent().finish(m.outcome());
+  }
 }
 
 }  // namespace skyweave::agent
