@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,11 @@ class FakeWorld final : public AgentContext, Ncu, Scu, Lu, MavlinkTransport {
     if (!outcome) outcome = std::string(o);
   }
   bool finished() const override { return outcome.has_value(); }
+  void fail(std::string_view what) override {
+    failed_with = std::string(what);
+    AgentContext::fail(what);
+  }
+  std::optional<std::string> failed_with;  // what the mission's uncaught exception said (AgentContext::fail)
 
  private:
   void schedule_tick() {
@@ -149,6 +156,47 @@ TEST(CoroutineMission, RefusedCommandEndsTheMissionNamingIt) {
   EXPECT_EQ(w.outcome, "failed: arm DENIED");
   EXPECT_EQ(w.lines, (std::vector<std::string>{"0 command_failed arm DENIED"}));
   EXPECT_TRUE(mission.done());
+}
+
+// an exception out of the mission body is a failure the runtime hears of as such (AgentHost then stops the
+// companion); a mission that returns only finishes
+TEST(CoroutineMission, EscapingExceptionsReachTheRuntimeAsFailures) {
+  FakeWorld refused;
+  CoroutineMission arm([](MissionContext& m) -> Task<void> { co_await m.vehicle().arm(); });
+  refused.start(arm);
+  refused.ack(MavCmd::ComponentArmDisarm, MavResult::Denied);
+  EXPECT_EQ(refused.failed_with, "arm DENIED");
+
+  struct Case {
+    std::function<void()> raise;
+    std::string what;
+    std::string line;
+  };
+  const std::vector<Case> cases = {
+      {[] { throw std::runtime_error("boom"); }, "boom", "0 mission_error boom"},
+      {[] { throw std::runtime_error(""); }, "", "0 mission_error"},  // an empty what() is still a failure
+      {[] { throw 7; }, "unknown exception", "0 mission_error unknown exception"},
+  };
+  for (const Case& c : cases) {
+    FakeWorld w;
+    CoroutineMission mission([&c](MissionContext&) -> Task<void> {
+      c.raise();
+      co_return;
+    });
+    w.start(mission);
+    EXPECT_EQ(w.failed_with, c.what);
+    EXPECT_EQ(w.outcome, "failed: " + c.what);
+    EXPECT_EQ(w.lines, (std::vector<std::string>{c.line}));
+  }
+
+  FakeWorld ok;
+  CoroutineMission fine([](MissionContext& m) -> Task<void> {
+    m.set_outcome("completed");
+    co_return;
+  });
+  ok.start(fine);
+  EXPECT_EQ(ok.outcome, "completed");
+  EXPECT_FALSE(ok.failed_with.has_value());
 }
 
 TEST(CoroutineMission, MissionCanCatchACommandErrorOrAskForTheResult) {
