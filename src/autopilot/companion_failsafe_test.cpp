@@ -62,32 +62,31 @@ struct CompanionRig {
   mavlink::Heartbeat hb;
 };
 
-TEST(CompanionFailsafe, HeartbeatLossLandsWhereTheVehicleIs) {
-  CompanionRig r(Action::Land);
-  r.take_off_and_leave_home();
-  // silence from here: the default timeout is 5 s after the last HEARTBEAT (sent 1 s before this point)
-  const double t = r.g.run_until([&] { return r.g.copter.truth().mode_name == "LAND"; }, 10.0);
+/// From silence to `mode`: the timeout is 5 s after the last HEARTBEAT, sent 1 s before the silence began; then
+/// the vehicle comes down and disarms within `max_s`.
+void expect_failsafe_into(CompanionRig& r, const std::string& mode, double max_s) {
+  const double t = r.g.run_until([&] { return r.g.copter.truth().mode_name == mode; }, 10.0);
   ASSERT_GT(t, 3.9);
   EXPECT_LT(t, 4.1);
   EXPECT_TRUE(r.g.has_text("Companion Failsafe"));
   EXPECT_TRUE(r.has_event("FAILSAFE", "COMPANION"));
   r.g.run(0.1);
   EXPECT_EQ(r.g.heartbeat->system_status, kHeartbeatStatusCritical);
-  const double landed = r.g.run_until([&] { return !r.g.copter.truth().armed; }, 60.0);
-  ASSERT_GT(landed, 0.0) << "still armed a minute after the failsafe";
-  EXPECT_NEAR(r.g.pos().x(), 20.0, 1.5);  // landed in place, not at home
+  ASSERT_GT(r.g.run_until([&] { return !r.g.copter.truth().armed; }, max_s), 0.0) << "still armed after " << max_s << " s";
   EXPECT_NEAR(r.g.pos().z(), 0.0, 0.2);
+}
+
+TEST(CompanionFailsafe, HeartbeatLossLandsWhereTheVehicleIs) {
+  CompanionRig r(Action::Land);
+  r.take_off_and_leave_home();
+  expect_failsafe_into(r, "LAND", 60.0);
+  EXPECT_NEAR(r.g.pos().x(), 20.0, 1.5);  // landed in place, not at home
 }
 
 TEST(CompanionFailsafe, HeartbeatLossReturnsHomeWithRtl) {
   CompanionRig r(Action::Rtl);
   r.take_off_and_leave_home();
-  const double t = r.g.run_until([&] { return r.g.copter.truth().mode_name == "RTL"; }, 10.0);
-  ASSERT_GT(t, 3.9);
-  EXPECT_LT(t, 4.1);
-  EXPECT_TRUE(r.has_event("FAILSAFE", "COMPANION"));
-  const double landed = r.g.run_until([&] { return !r.g.copter.truth().armed; }, 120.0);
-  ASSERT_GT(landed, 0.0) << "still armed two minutes after the failsafe";
+  expect_failsafe_into(r, "RTL", 120.0);
   EXPECT_LT(r.g.pos().head<2>().norm(), 2.0) << "RTL lands at home";
 }
 
