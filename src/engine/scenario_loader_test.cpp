@@ -53,9 +53,9 @@ TEST(ScenarioLoader, ParsesVehiclesCountShorthandAndNetwork) {
 
 TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    nrth_m: 3\n"),
-            "s.yaml:4: field 'vehicles.0.nrth_m': unknown field; expected one of: autopilot, columns, companion_failsafe, "
-            "count, defaults, east_m, fc, id, mission, ncu_port, net, north_m, params, spacing_east_m, spacing_north_m, "
-            "start_s, yaw_deg");
+            "s.yaml:4: field 'vehicles.0.nrth_m': unknown field (did you mean north_m?); expected one of: autopilot, "
+            "columns, companion_failsafe, count, defaults, east_m, fc, id, mission, ncu_port, net, north_m, params, "
+            "spacing_east_m, spacing_north_m, start_s, yaw_deg");
   EXPECT_EQ(error_of("name: t\nseed: abc\nvehicles: [{id: 1}]\n"), "s.yaml:2: field 'seed': expected an integer in [0, 18446744073709551615], got 'abc'");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n  - id: 1\n"), "s.yaml:4: field 'vehicles.1.id': duplicate vehicle id 1");
   EXPECT_EQ(error_of("name: t\nhome: {lat_deg: 95}\nvehicles: [{id: 1}]\n"),
@@ -93,7 +93,8 @@ TEST(ScenarioLoader, CompanionFailsafeErrorsNameTheField) {
   EXPECT_EQ(error_of("name: t\ncompanion_failsafe: {timeout_s: 1}\nvehicles: [{id: 1}]\n"),
             "s.yaml:2: field 'companion_failsafe.timeout_s': value 1 is outside [2, 120]");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    companion_failsafe: {actoin: land}\n"),
-            "s.yaml:4: field 'vehicles.0.companion_failsafe.actoin': unknown field; expected one of: action, timeout_s");
+            "s.yaml:4: field 'vehicles.0.companion_failsafe.actoin': unknown field (did you mean action?); expected one "
+            "of: action, timeout_s");
   EXPECT_EQ(error_of("name: t\ncompanion_failsafe: land\nvehicles: [{id: 1}]\n"),
             "s.yaml:2: field 'companion_failsafe': expected a mapping (key: value lines)");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    fc: {connect: 'tcp:127.0.0.1:5760'}\n"
