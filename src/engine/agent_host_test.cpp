@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <ostream>
 #include <stdexcept>
 
 #include "skyweave/agent/coroutine_mission.hpp"
@@ -122,10 +123,13 @@ TEST(MissionFailure, OnStartFailsBeforeTheCompanionsFirstHeartbeat) {
 }
 
 struct MidFlightThrow {
+  const char* name;  // the test's name
   ThrowIn where;
   bool not_std;
   const char* detail;  // the mission_error line
 };
+
+void PrintTo(const MidFlightThrow& t, std::ostream* os) { *os << t.name; }
 
 class MissionFailureInFlight : public ::testing::TestWithParam<MidFlightThrow> {};
 
@@ -138,12 +142,14 @@ TEST_P(MissionFailureInFlight, IsLoggedFailsTheMissionAndLands) {
 
 INSTANTIATE_TEST_SUITE_P(
     EveryCallback, MissionFailureInFlight,
-    ::testing::Values(MidFlightThrow{ThrowIn::OnTick, false, "on_tick threw: boom"},
-                      MidFlightThrow{ThrowIn::OnTick, true, "on_tick threw: an exception that is not a std::exception"},
-                      MidFlightThrow{ThrowIn::Timer, false, "a timer callback threw: boom"},
-                      MidFlightThrow{ThrowIn::OnPacket, false, "on_packet threw: boom"},
-                      MidFlightThrow{ThrowIn::CommandCallback, false, "an MCU callback threw: boom"},
-                      MidFlightThrow{ThrowIn::TickPeriod, false, "tick_period threw: boom"}));
+    ::testing::Values(MidFlightThrow{"OnTick", ThrowIn::OnTick, false, "on_tick threw: boom"},
+                      MidFlightThrow{"NotAStdException", ThrowIn::OnTick, true,
+                                     "on_tick threw: an exception that is not a std::exception"},
+                      MidFlightThrow{"Timer", ThrowIn::Timer, false, "a timer callback threw: boom"},
+                      MidFlightThrow{"OnPacket", ThrowIn::OnPacket, false, "on_packet threw: boom"},
+                      MidFlightThrow{"CommandResult", ThrowIn::CommandCallback, false, "an MCU callback threw: boom"},
+                      MidFlightThrow{"TickPeriod", ThrowIn::TickPeriod, false, "tick_period threw: boom"}),
+    [](const ::testing::TestParamInfo<MidFlightThrow>& case_info) { return std::string(case_info.param.name); });
 
 TEST(MissionFailure, OnTickAtTheMomentItThrows) {
   const RunResult r = fly_thrower(ThrowIn::OnTick);
