@@ -37,6 +37,13 @@ uint64_t unix_now_us() {
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
 }
 
+/// --fc udpin: answer only a sender whose datagram holds a whole MAVLink frame (valid checksum), so a stray or
+/// hostile datagram on the port cannot divert the mission's commands (ArduPilot's udpin follows any sender).
+io::ByteLink::Options follow_only_mavlink(io::ByteLink::Options o) {
+  o.adopt_sender = [](std::span<const uint8_t> datagram) { return mavlink::holds_frame(datagram); };
+  return o;
+}
+
 std::string make_log_dir(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -57,7 +64,7 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
         ncu_socket(opt.net),
         log_dir_ready(make_log_dir(opt.log_dir)),
         recorder(opt.log_dir),
-        fc(opt.fc, opt.fc_link),
+        fc(opt.fc, follow_only_mavlink(opt.fc_link)),
         telemetry_period(Duration::from_hz(opt.telemetry_rate_hz)),
         start(SteadyClock::now()) {
     if (opt.write_tlog) tlog = std::make_unique<mavlink::TlogWriter>(opt.log_dir + "/mav-" + std::to_string(opt.id) + ".tlog");

@@ -30,6 +30,7 @@ Json fc_json(const SummaryInputs& in) {
   f["connections"] = in.link_connections;
   f["losses"] = in.link_losses;
   f["dropped_bytes"] = in.fc.dropped_bytes();
+  f["ignored_datagrams"] = in.fc.ignored_datagrams();
   f["frames_received"] = in.mcu.frames_received();
   f["frames_dropped"] = in.mcu.frames_dropped();
   if (in.signing != nullptr) {

@@ -98,6 +98,7 @@ struct ByteLink::Impl {
   bool hearing = false;
   Clock::time_point last_rx{};
   udp::endpoint udp_target;  // udp: where we send; udpin: whoever sent last
+  uint64_t ignored_datagrams = 0;  // udpin: from senders Options::adopt_sender refused
   bool have_target = false;
   udp::endpoint rx_from;
   std::array<uint8_t, 4096> rx_buf{};
@@ -272,7 +273,13 @@ struct ByteLink::Impl {
   }
 
   void heard(size_t n) {
-    received.insert(received.end(), rx_buf.begin(), rx_buf.begin() + static_cast<std::ptrdiff_t>(n));
+    const std::span<const uint8_t> datagram(rx_buf.data(), n);
+    if (ep.kind == Endpoint::Kind::UdpIn && (!have_target || rx_from != udp_target) && opt.adopt_sender &&
+        !opt.adopt_sender(datagram)) {
+      ++ignored_datagrams;  // not from the peer we answer, and not one we would follow: dropped
+      return;
+    }
+    received.insert(received.end(), datagram.begin(), datagram.end());
     last_rx = now;
     if (ep.kind == Endpoint::Kind::UdpIn) {
       udp_target = rx_from;  // answer whoever sent last, as ArduPilot's udpin does
@@ -403,6 +410,7 @@ std::vector<LinkEvent> ByteLink::take_events() {
 }
 
 uint64_t ByteLink::dropped_bytes() const { return impl_->dropped; }
+uint64_t ByteLink::ignored_datagrams() const { return impl_->ignored_datagrams; }
 const Endpoint& ByteLink::endpoint() const { return impl_->ep; }
 int ByteLink::native_handle() const { return impl_->native_handle(); }
 

@@ -298,6 +298,41 @@ TEST(ByteLinkUdpIn, AnswersWhoeverSentLast) {
   EXPECT_EQ(*at_fc, "reply");
 }
 
+TEST(ByteLinkUdpIn, FollowsOnlySendersItsOwnerAccepts) {
+  uint16_t port = 0;
+  {
+    UdpPeer probe;
+    port = probe.port();
+  }
+  ByteLink::Options o;
+  o.adopt_sender = [](std::span<const uint8_t> d) { return text_of(std::vector<uint8_t>(d.begin(), d.end())).rfind("fc:", 0) == 0; };
+  ByteLink link(loopback(Endpoint::Kind::UdpIn, port), o);
+  link.poll(Clock::now());  // bound from here on
+  UdpPeer fc, stranger;
+  stranger.send_to("garbage", port);  // refused: never heard, never answered
+  fc.send_to("fc:hello", port);
+  std::string all;  // everything the link let through
+  const auto heard = [&](const char* what) {
+    std::vector<uint8_t> got;
+    link.take_received(got);
+    all += text_of(got);
+    return all.find(what) != std::string::npos;
+  };
+  ASSERT_TRUE(poll_until(link, [&] { return heard("fc:hello"); }));
+  stranger.send_to("more garbage", port);  // not the peer, refused: the replies stay with the flight controller
+  fc.send_to("then", port);                // the adopted peer's datagrams pass whatever they hold
+  ASSERT_TRUE(poll_until(link, [&] { return heard("then"); }));
+  EXPECT_EQ(all.find("garbage"), std::string::npos) << all;
+  EXPECT_EQ(link.ignored_datagrams(), 2u);
+  link.write(bytes_of("reply"));
+  std::optional<std::string> at_fc;
+  ASSERT_TRUE(poll_until(link, [&] { return at_fc.has_value(); }, [&] {
+    if (!at_fc) at_fc = fc.receive();
+  }));
+  EXPECT_EQ(*at_fc, "reply");
+  EXPECT_FALSE(stranger.receive().has_value());
+}
+
 TEST(ByteLinkSerial, RetriesAMissingDeviceWithoutEvents) {
   ByteLink link(parse_endpoint("serial:/nonexistent/ttyACM9:57600", "--fc"), ByteLink::Options{.retry = 1ms});
   for (int i = 0; i < 5; ++i) {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "skyweave/engine/external_fc.hpp"
+#include "skyweave/mavlink/parser.hpp"
 
 namespace skyweave::io {
 
@@ -52,6 +53,8 @@ struct ExternalFcLinks::Impl {
 };
 
 ExternalFcLinks::ExternalFcLinks(engine::Simulation& sim, ByteLink::Options options) : impl_(std::make_unique<Impl>()) {
+  // udpin: follow only a sender of valid MAVLink, so a stray datagram cannot divert the agent's commands
+  if (!options.adopt_sender) options.adopt_sender = [](std::span<const uint8_t> d) { return mavlink::holds_frame(d); };
   for (engine::ExternalFlightController* fc : sim.external_flight_controllers())
     impl_->pairs.push_back({fc, std::make_unique<ByteLink>(parse_endpoint(fc->endpoint(), "MAV " + std::to_string(fc->id())), options)});
 }

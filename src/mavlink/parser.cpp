@@ -165,4 +165,11 @@ std::optional<Frame> parse_frame(std::span<const uint8_t> bytes) {
   return out;
 }
 
+bool holds_frame(std::span<const uint8_t> bytes) {
+  Parser parser;
+  bool found = false;
+  parser.feed(bytes, [&](const Frame&) { found = true; });
+  return found;
+}
+
 }  // namespace skyweave::mavlink

@@ -313,5 +313,20 @@ TEST(Parser, ParseFrameWantsExactlyOneFrame) {
   EXPECT_FALSE(parse_frame({}).has_value());
 }
 
+TEST(Parser, HoldsFrameFindsAWholeValidFrameAnywhere) {
+  const Bytes f = heartbeat(1);
+  Bytes packed = {0x00, 0xFD, 0x07};  // garbage, then a frame, then another
+  packed.insert(packed.end(), f.begin(), f.end());
+  packed.insert(packed.end(), f.begin(), f.end());
+  EXPECT_TRUE(holds_frame(packed));
+  EXPECT_TRUE(holds_frame(f));
+  Bytes corrupt = f;
+  corrupt[12] ^= 0x40;  // a payload bit: the checksum no longer matches
+  EXPECT_FALSE(holds_frame(corrupt));
+  EXPECT_FALSE(holds_frame(std::span<const uint8_t>(f.data(), f.size() - 1)));
+  const std::string text = "garbage that is not MAVLink";
+  EXPECT_FALSE(holds_frame(Bytes(text.begin(), text.end())));
+}
+
 }  // namespace
 }  // namespace skyweave::mavlink

@@ -5,6 +5,7 @@
 // io_context::poll), so the caller's loop keeps its own timing. Endpoint texts follow MAVProxy's and ArduPilot
 // SITL's conventions (tcp:HOST:PORT, udp:HOST:PORT, udpin:ADDR:PORT, a serial device with its baud rate).
 #include <chrono>
+#include <functional>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -44,6 +45,9 @@ class ByteLink {
     std::chrono::milliseconds retry{1000};        // between connection attempts
     std::chrono::milliseconds udp_silence{3000};  // udp/udpin: "lost" after this long without a byte
     size_t max_queued_bytes = 1 << 20;            // writes beyond this drop the oldest queued bytes (counted)
+    /// udpin: whether a datagram's sender becomes the one we answer (null: any sender, as ArduPilot's udpin).
+    /// The companion asks for a valid MAVLink frame, so a stray or hostile datagram cannot take its commands.
+    std::function<bool(std::span<const uint8_t>)> adopt_sender = nullptr;
   };
   explicit ByteLink(Endpoint endpoint);
   ByteLink(Endpoint endpoint, Options options);
@@ -61,6 +65,8 @@ class ByteLink {
   /// Connected / Lost events since the last call, in order.
   std::vector<LinkEvent> take_events();
   uint64_t dropped_bytes() const;
+  /// udpin: datagrams dropped because Options::adopt_sender refused their sender.
+  uint64_t ignored_datagrams() const;
   const Endpoint& endpoint() const;
   /// The open socket's or serial port's file descriptor (-1 while there is none), so a loop can sleep in poll(2)
   /// until bytes arrive instead of spinning. Only for waiting: reading and writing stay with poll().

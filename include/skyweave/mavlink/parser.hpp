@@ -73,4 +73,8 @@ class Parser {
 /// not exactly one valid frame of a known message.
 [[nodiscard]] std::optional<Frame> parse_frame(std::span<const uint8_t> bytes);
 
+/// True when `bytes` hold at least one complete valid frame of a known message anywhere (e.g. a UDP datagram from a
+/// flight controller, which may pack several).
+[[nodiscard]] bool holds_frame(std::span<const uint8_t> bytes);
+
 }  // namespace skyweave::mavlink

@@ -13,7 +13,11 @@ run() { "$bin" run "$lf" --quiet --no-tlog --out "$@" >"$tmp/log" 2>&1 || fail "
 
 run "$tmp/clean"
 run "$tmp/partition" --set 'network.faults=[{from_s: 46, to_s: 54, partition: [[1]]}]'
-run "$tmp/blackout" --set 'network.faults=[{from_s: 46, to_s: 60, loss: total}]'
+# the followers give up (checked below), so the run ends with exit 3: a MAV's mission failed
+"$bin" run "$lf" --quiet --no-tlog --out "$tmp/blackout" --set 'network.faults=[{from_s: 46, to_s: 60, loss: total}]' \
+  >"$tmp/log" 2>&1
+rc=$?
+[ "$rc" -eq 3 ] || fail "run with 14 s of total loss: exit $rc, want 3 ($(cat "$tmp/log"))"
 
 python3 - "$tmp" <<'PY' || fail "the runs do not show the faults as expected (above)"
 import csv, json, math, sys
