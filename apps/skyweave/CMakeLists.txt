@@ -1,8 +1,19 @@
 add_executable(skyweave main.cpp run_command.cpp list_command.cpp analyze_command.cpp agent_command.cpp registries.cpp mission_plugins.cpp
-  stop_signals.cpp run_folder.cpp net_bridges.cpp)
+  stop_signals.cpp run_folder.cpp net_bridges.cpp sweep_command.cpp sweep_runner.cpp)
 add_executable(skyweave::skyweave ALIAS skyweave)
 skyweave_target_defaults(skyweave)
-target_link_libraries(skyweave PRIVATE skyweave::engine skyweave::io skyweave::companion skyweave::analysis CLI11::CLI11
+# sweeps: the parts that only read and write files and text, apart, so they have unit tests of their own
+add_library(skyweave_sweep STATIC sweep_plan.cpp sweep_files.cpp sweep_table.cpp sweep_emit.cpp)
+skyweave_target_defaults(skyweave_sweep)
+target_link_libraries(skyweave_sweep PUBLIC skyweave::core PRIVATE nlohmann_json::nlohmann_json)
+if(SKYWEAVE_BUILD_TESTS)
+  add_executable(skyweave_sweep_tests sweep_test.cpp)
+  skyweave_target_defaults(skyweave_sweep_tests)
+  target_link_libraries(skyweave_sweep_tests PRIVATE skyweave_sweep GTest::gtest_main)
+  gtest_discover_tests(skyweave_sweep_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endif()
+
+target_link_libraries(skyweave PRIVATE skyweave_sweep skyweave::engine skyweave::io skyweave::companion skyweave::analysis CLI11::CLI11
   skyweave::version ${CMAKE_DL_LIBS})
 if(SKYWEAVE_HAVE_NS3)
   target_link_libraries(skyweave PRIVATE skyweave::net_ns3)

@@ -1,4 +1,4 @@
-// skyweave command line: run | validate | list | analyze | agent. Exit status 0 ok, 2 bad input, 1 other failure.
+// skyweave command line: run | validate | list | analyze | agent | sweep. Exit status 0 ok, 2 bad input, 1 other failure.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
@@ -7,6 +7,7 @@
 #include "analyze_command.hpp"
 #include "list_command.hpp"
 #include "run_command.hpp"
+#include "sweep_command.hpp"
 #include "skyweave/version.hpp"
 
 int main(int argc, char** argv) {
@@ -35,6 +36,10 @@ int main(int argc, char** argv) {
   auto* agent = app.add_subcommand("agent", "Fly a mission on a companion computer beside a real flight controller");
   skyweave::apps::add_agent_options(*agent, agent_args);
 
+  skyweave::apps::SweepArgs sweep_args;
+  auto* sweep = app.add_subcommand("sweep", "Run a parameter sweep (locally, or --emit a Slurm or GNU parallel job); --merge its runs into sweep.csv");
+  skyweave::apps::add_sweep_options(*sweep, sweep_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
@@ -47,5 +52,6 @@ int main(int argc, char** argv) {
   if (*validate) return skyweave::apps::validate_scenario(validate_path, validate_missions);
   if (*list) return skyweave::apps::list_registered(list_missions, list_markdown);
   if (*agent) return skyweave::apps::run_agent(agent_args);
+  if (*sweep) return skyweave::apps::run_sweep_command(sweep_args);
   return 0;  // analyze ran in its callback
 }

@@ -231,13 +231,13 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
 namespace {
 
 // with --speed max the ground stations' heartbeats and commands would arrive seconds of simulated time apart
-bool refuse_unpaced_gcs(const RunArgs& a, double factor) {
+void refuse_unpaced_gcs(const RunArgs& a, double factor) {
   const bool gcs_asked = !a.gcs_udp.empty() || a.gcs_tcp_port.has_value();
-  if (!gcs_asked || factor != 0.0) return false;
-  std::cerr << "skyweave: ground-station links (--gcs, --gcs-tcp-port) need a paced run: add --speed 1 (real time) or\n"
-               "another finite factor such as --speed 2. With --speed max simulated time runs far ahead of any person\n"
-               "or ground station, whose heartbeats and commands would arrive seconds of simulated time apart.\n";
-  return true;
+  if (!gcs_asked || factor != 0.0) return;
+  throw ConfigError(
+      "ground-station links (--gcs, --gcs-tcp-port) need a paced run: add --speed 1 (real time) or\n"
+      "another finite factor such as --speed 2. With --speed max simulated time runs far ahead of any person\n"
+      "or ground station, whose heartbeats and commands would arrive seconds of simulated time apart.");
 }
 
 std::string speed_text(double factor) {
@@ -247,45 +247,65 @@ std::string speed_text(double factor) {
   return os.str();
 }
 
-}  // namespace
+// A run that passed every check `run` makes before it creates its run folder.
+struct CheckedRun {
+  engine::ScenarioConfig sc;
+  Registries reg;  // before the Simulation: it outlives the missions
+  double factor = 0.0;  // 0 = max
+  engine::RunOptions opts;
+  bool with_gcs = false;
+};
 
-int run_scenario(const RunArgs& a) {
+// bad input must not leave a half-made run folder: everything that can be refused is refused here
+CheckedRun checked_run(const RunArgs& a) {
   const std::optional<double> parsed = parse_speed(a.speed.value_or("max"));  // 0 = max
   if (!parsed) {
-    std::cerr << "skyweave: --speed: expected 'max' or a factor of real time in [" << kMinSpeed << ", " << kMaxSpeed
-              << "], got '" << *a.speed << "'\n";
-    return 2;
+    std::ostringstream os;
+    os << "--speed: expected 'max' or a factor of real time in [" << kMinSpeed << ", " << kMaxSpeed << "], got '"
+       << *a.speed << "'";
+    throw ConfigError(os.str());
   }
   // before the scenario is known (an external flight controller implies --speed 1, checked again below)
-  if (a.speed && refuse_unpaced_gcs(a, *parsed)) return 2;
+  if (a.speed) refuse_unpaced_gcs(a, *parsed);
+  CheckedRun r{engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), parse_seed_option(a.seed)), {}, 0.0, {}, false};
+  io::check_external_fc_endpoints(r.sc);
+  r.factor = io::run_speed(r.sc, a.speed ? parsed : std::nullopt);
+  refuse_unpaced_gcs(a, r.factor);
+  if (const auto why = bridge_pacing_error(r.sc, r.factor)) throw ConfigError(*why);
+  r.reg = registries_for(&r.sc, a.missions);
+  apply_command_line(a, r.sc);
+  r.opts = run_options(a, r.sc.name);
+  engine::check_scenario(r.sc, r.reg.missions, r.reg.networks);
+  r.with_gcs = r.factor > 0.0 && !a.no_gcs;
+  if (r.with_gcs) io::check_gcs_options(gcs_options(a), builtin_vehicle_ids(r.sc));
+  io::check_network_sockets(r.sc);  // bridges and NCU ports: a port in use is refused before the run folder exists
+  return r;
+}
+
+}  // namespace
+
+void check_run(const RunArgs& a) { (void)checked_run(a); }
+
+int run_scenario(const RunArgs& a) {
   try {
-    engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), parse_seed_option(a.seed));
-    io::check_external_fc_endpoints(sc);
-    const double factor = io::run_speed(sc, a.speed ? parsed : std::nullopt);
-    if (refuse_unpaced_gcs(a, factor)) return 2;
-    if (const auto why = bridge_pacing_error(sc, factor)) throw ConfigError(*why);
-    const Registries reg = registries_for(&sc, a.missions);  // before the Simulation: it outlives the missions
-    apply_command_line(a, sc);
-    const engine::RunOptions opts = run_options(a, sc.name);
-    engine::check_scenario(sc, reg.missions, reg.networks);  // bad input must not leave a half-made run folder
-    const bool with_gcs = factor > 0.0 && !a.no_gcs;
-    if (with_gcs) io::check_gcs_options(gcs_options(a), builtin_vehicle_ids(sc));
-    io::check_network_sockets(sc);  // bridges and NCU ports: a port in use is refused before the run folder exists
+    CheckedRun r = checked_run(a);
+    const engine::ScenarioConfig& sc = r.sc;
+    const engine::RunOptions& opts = r.opts;
     const RunFolder folder(opts.out_dir, "--out");  // last: every check above leaves nothing behind
     if (folder.replaced() > 0)
       std::cerr << "skyweave: " << opts.out_dir << ": replacing " << folder.replaced() << " files of an earlier run\n";
-    engine::Simulation sim(sc, reg.missions, reg.networks, opts);
+    engine::Simulation sim(sc, r.reg.missions, r.reg.networks, opts);
 
     catch_stop_signals();
     std::cerr << "skyweave: running " << sc.name << " (" << sc.vehicles.size() << " MAVs, network " << sim.network_name()
-              << ", seed " << sc.seed << ", speed " << speed_text(factor) << ")\n";
+              << ", seed " << sc.seed << ", speed " << speed_text(r.factor) << ")\n";
     std::unique_ptr<io::GcsLinks> gcs;
-    if (with_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
+    if (r.with_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
     io::ExternalFcLinks external_fcs(sim);  // --no-gcs does not cut a vehicle off its flight controller
     sim.add_live_link(&external_fcs);
     const auto bridges = open_bridges(sim);
     const auto ncu_ports = open_ncu_ports(sim);
-    const double wall_s = fly(sim, factor, isatty(STDERR_FILENO) && !a.quiet);
+    const double wall_s = fly(sim, r.factor, isatty(STDERR_FILENO) && !a.quiet);
     sim.finish(wall_s);
     report_bridges(bridges);
     report_ncu_ports(ncu_ports);

@@ -31,6 +31,9 @@ void add_missions_option(CLI::App& cmd, std::vector<std::string>& missions);
 
 void add_run_options(CLI::App& cmd, RunArgs& args);
 int run_scenario(const RunArgs& args);
+/// Every check `run` makes before it creates its run folder (scenario and overrides, speed, ground stations,
+/// sockets); throws ConfigError with the message `run` would print. `sweep` checks each combination with it.
+void check_run(const RunArgs& args);
 int validate_scenario(const std::string& path, const std::vector<std::string>& missions);
 
 }  // namespace skyweave::apps

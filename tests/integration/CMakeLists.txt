@@ -34,3 +34,12 @@ if(SKYWEAVE_HAVE_NS3)
 endif()
 gtest_discover_tests(skyweave_leader_follower_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 300 LABELS integration)
+
+# `skyweave sweep` (issue 12, item 4): locally and through GNU parallel (~7 s), and as a Slurm job array on a
+# single-node Slurm the test starts itself (~16 s; skipped, exit 77, where Slurm or munge cannot run)
+add_test(NAME Integration.SweepLocallyAndThroughGnuParallel
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+add_test(NAME Integration.SweepThroughSlurm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.SweepLocallyAndThroughGnuParallel Integration.SweepThroughSlurm
+                     PROPERTIES LABELS integration TIMEOUT 240 SKIP_RETURN_CODE 77)
