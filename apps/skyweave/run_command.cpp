@@ -146,24 +146,48 @@ io::GcsOptions gcs_options(const RunArgs& a) {
   return go;
 }
 
+// MAVs above 255 repeat lower MAVs' system ids: which one each shows, alone on its own port (core/ids.hpp)
+void print_wide_id_mapping(const std::vector<MavId>& ids, const io::GcsLinks& gcs, const io::GcsOptions& go) {
+  std::vector<MavId> wide;
+  for (const MavId id : ids)
+    if (id > kMaxSysidMavId) wide.push_back(id);
+  if (!wide.empty() && go.tcp_base_port > 0) {
+    std::cerr << "skyweave: ground stations: MAVs above 255 show MAVLink system id 1 + (id - 1) mod 255 on their own "
+                 "port (";
+    const size_t shown = std::min<size_t>(wide.size(), 3);
+    for (size_t i = 0; i < shown; ++i)
+      std::cerr << (i ? ", " : "") << "MAV " << wide[i] << " on tcp:" << go.bind_address << ":"
+                << gcs.tcp_port_of(wide[i]) << " as system " << int(mavlink_sysid_of(wide[i]));
+    if (wide.size() > shown)
+      std::cerr << " ... MAV " << wide.back() << " on tcp:" << go.bind_address << ":" << gcs.tcp_port_of(wide.back())
+                << " as system " << int(mavlink_sysid_of(wide.back()));
+    std::cerr << "); one ground station connected to two MAVs with one system id sees them as one vehicle\n";
+  }
+  if (!gcs.not_on_udp().empty())
+    std::cerr << "skyweave: ground stations: the shared UDP link carries MAVs 1..255 only; " << gcs.not_on_udp().size()
+              << " MAVs above 255 (from MAV " << gcs.not_on_udp().front()
+              << ") are left off it, since their system ids repeat lower MAVs'\n";
+}
+
 std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, const RunArgs& a, bool signing) {
   const io::GcsOptions go = gcs_options(a);
   auto gcs = std::make_unique<io::GcsLinks>(sim, go);
   sim.add_live_link(gcs.get());
-  std::vector<MavId> ids = sim.builtin_vehicle_ids();
-  std::erase_if(ids, [&](MavId id) { return gcs->tcp_port_of(id) == 0 && go.tcp_base_port > 0; });  // ids above 255
+  const std::vector<MavId> ids = sim.builtin_vehicle_ids();
   if (ids.empty()) return gcs;  // every vehicle's flight controller is external, with ports of its own
-  std::cerr << "skyweave: ground stations: MAV " << ids.front() << " on tcp:" << go.bind_address << ":"
-            << gcs->tcp_port_of(ids.front());
-  if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
-  if (go.udp_target) std::cerr << "; all MAVs on udp:" << *go.udp_target;
+  std::cerr << "skyweave: ground stations: ";
+  if (go.tcp_base_port > 0) {
+    std::cerr << "MAV " << ids.front() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.front());
+    if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
+  } else {
+    std::cerr << "no TCP ports";
+  }
+  if (go.udp_target) std::cerr << (gcs->not_on_udp().empty() ? "; all MAVs" : "; MAVs 1..255") << " on udp:" << *go.udp_target;
   if (signing) std::cerr << "; MAVLink 2 signing required";
   if (sim.builtin_vehicle_ids().size() < sim.vehicle_ids().size())
     std::cerr << "; none for the vehicles with external flight controllers";
   std::cerr << "\n";
-  if (!gcs->without_link().empty())
-    std::cerr << "skyweave: ground stations: " << gcs->without_link().size() << " MAVs above id 255 (from MAV "
-              << gcs->without_link().front() << ") have no MAVLink system id of their own and get no link\n";
+  print_wide_id_mapping(ids, *gcs, go);
   return gcs;
 }
 

@@ -51,6 +51,22 @@ TEST(ScenarioLoader, ParsesVehiclesCountShorthandAndNetwork) {
   EXPECT_DOUBLE_EQ(sc.network.get_double("range_m", 0), 50.0);
 }
 
+// Ids above 255 (issue 12, item 3): up to 65534 (65535 is kBroadcastId); their flight controllers' MAVLink system ids
+// repeat 1..255
+TEST(ScenarioLoader, VehicleIdsRunTo65534WithEightBitSystemIds) {
+  const ScenarioConfig sc = parse_scenario("name: t\nvehicles:\n  - {id: 255, count: 2}\n  - id: 65534\n", "s.yaml");
+  ASSERT_EQ(sc.vehicles.size(), 3u);
+  EXPECT_EQ(sc.vehicles[1].id, 256);
+  EXPECT_EQ(sc.vehicles[2].id, 65534);
+  EXPECT_EQ(mavlink_sysid_of(255), 255);
+  EXPECT_EQ(mavlink_sysid_of(256), 1);
+  EXPECT_EQ(mavlink_sysid_of(510), 255);
+  EXPECT_EQ(mavlink_sysid_of(511), 1);
+  EXPECT_EQ(mavlink_sysid_of(65534), 1 + 65533 % 255);
+  EXPECT_NE(error_of("name: t\nvehicles: [{id: 65535}]\n").find("field 'vehicles.0.id'"), std::string::npos);
+  EXPECT_NE(error_of("name: t\nvehicles: [{id: 65534, count: 2}]\n").find("vehicles.0"), std::string::npos);
+}
+
 TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    nrth_m: 3\n"),
             "s.yaml:4: field 'vehicles.0.nrth_m': unknown field; expected one of: autopilot, columns, count, defaults, "

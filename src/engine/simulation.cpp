@@ -170,7 +170,7 @@ namespace {
 
 autopilot::CopterConfig copter_config(const ScenarioConfig& scenario, const LocalFrame& frame, const VehicleConfig& v) {
   autopilot::CopterConfig cc;
-  cc.sysid = static_cast<uint8_t>(v.id <= 255 ? v.id : 1 + (v.id - 1) % 255);
+  cc.sysid = mavlink_sysid_of(v.id);  // the agent's link and the ground-station ports see this (core/ids.hpp)
   cc.home = frame.to_geo(Vec3(v.north_m, v.east_m, 0.0));
   cc.home.alt_m = scenario.home.alt_m;
   cc.initial_yaw_deg = v.yaw_deg;

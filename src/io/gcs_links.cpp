@@ -23,8 +23,8 @@ using asio::ip::udp;
 // the port has no room for (GCS_MAVLINK::txspace()).
 constexpr size_t kMaxBacklogBytes = 64 * 1024;
 // MAVLink system ids are 1..255: a MAV above that shares its flight controller's system id with a lower MAV
-// (engine: 1 + (id - 1) % 255), so a ground station could not tell the two apart; such MAVs get no link.
-constexpr MavId kMaxGcsMavId = 255;
+// (mavlink_sysid_of, core/ids.hpp). Its own TCP port carries it alone, so there it is a vehicle like any other; the
+// one shared UDP link would show two vehicles under one system id, so it carries MAVs 1..255 only.
 constexpr Duration kStalledClientLimit = Duration::s(60);
 
 struct TcpClient {
@@ -150,10 +150,7 @@ udp::endpoint udp_target_of(const std::string& t) {
 
 }  // namespace
 
-void check_gcs_options(const GcsOptions& o, const std::vector<MavId>& ids_in) {
-  std::vector<MavId> ids;
-  for (const MavId id : ids_in)
-    if (id <= kMaxGcsMavId) ids.push_back(id);
+void check_gcs_options(const GcsOptions& o, const std::vector<MavId>& ids) {
   const auto address = bind_address_of(o);
   if (o.udp_target) (void)udp_target_of(*o.udp_target);
   if (o.tcp_base_port <= 0) return;
@@ -170,7 +167,7 @@ std::string parse_gcs_udp_spec(const std::string& spec) {
 
 struct GcsLinks::Impl {
   asio::io_context io;
-  std::vector<MavId> beyond_sysids;  // MAVs with no MAVLink system id of their own: no ground-station link
+  std::vector<MavId> off_udp;  // MAVs above 255 when there is a UDP link: their system ids repeat lower MAVs'
   uint64_t dropped_frames = 0;  // of clients already gone
   std::vector<MavServer> mavs;
   std::unique_ptr<udp::socket> udp_socket;
@@ -237,9 +234,11 @@ struct GcsLinks::Impl {
       const size_t n = udp_socket->receive_from(asio::buffer(buf), from, 0, ec);
       if (ec) break;
       udp_peer = from;  // reply to whoever talks to us, as ArduPilot does
-      for (auto& m : mavs) m.copter->receive(m.udp_channel, std::span<const uint8_t>(buf.data(), n));
+      for (auto& m : mavs)
+        if (m.udp_channel >= 0) m.copter->receive(m.udp_channel, std::span<const uint8_t>(buf.data(), n));
     }
     for (auto& m : mavs) {
+      if (m.udp_channel < 0) continue;
       warn_if_dropping(m, m.udp_channel, m.udp_warned, "UDP link");
       auto& out = m.copter->outbox(m.udp_channel);
       out.for_each_frame([&](std::span<const uint8_t> f) {
@@ -255,10 +254,6 @@ GcsLinks::GcsLinks(engine::Simulation& sim, const GcsOptions& o) : impl_(std::ma
   Impl& k = *impl_;
   const auto address = bind_address_of(o);
   for (MavId id : sim.builtin_vehicle_ids()) {  // an external flight controller has ground-station ports of its own
-    if (id > kMaxGcsMavId) {
-      k.beyond_sysids.push_back(id);
-      continue;
-    }
     MavServer m;
     m.id = id;
     m.copter = &sim.copter(id);
@@ -272,7 +267,12 @@ GcsLinks::GcsLinks(engine::Simulation& sim, const GcsOptions& o) : impl_(std::ma
     k.udp_peer = udp_target_of(*o.udp_target);
     k.udp_socket = std::make_unique<udp::socket>(k.io, udp::endpoint(udp::v4(), 0));
     k.udp_socket->non_blocking(true);
-    for (auto& m : k.mavs) m.udp_channel = m.copter->open_channel(gcs_channel_options(*m.copter));
+    for (auto& m : k.mavs) {
+      if (m.id <= kMaxSysidMavId)
+        m.udp_channel = m.copter->open_channel(gcs_channel_options(*m.copter));
+      else
+        k.off_udp.push_back(m.id);
+    }
   }
 }
 
@@ -286,7 +286,7 @@ void GcsLinks::exchange(SimTime now) {
   impl_->pump_udp();
 }
 
-const std::vector<MavId>& GcsLinks::without_link() const { return impl_->beyond_sysids; }
+const std::vector<MavId>& GcsLinks::not_on_udp() const { return impl_->off_udp; }
 
 size_t GcsLinks::client_count() const {
   size_t n = 0;

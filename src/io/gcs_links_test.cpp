@@ -42,15 +42,16 @@ int probe_free_tcp_port() {
   return a.local_endpoint().port();
 }
 
-/// A simulation of `vehicles` MAVs on the ground (no mission, no time limit) with ground-station links opened.
+/// A simulation of `vehicles` MAVs (ids first_id, first_id + 1, ...) on the ground (no mission, no time limit) with
+/// ground-station links opened; the first MAV's TCP port is one the kernel had free.
 class Rig {
  public:
-  explicit Rig(int vehicles, std::optional<std::string> udp_target = std::nullopt, bool tcp = true) {
+  explicit Rig(int vehicles, std::optional<std::string> udp_target = std::nullopt, bool tcp = true, MavId first_id = 1) {
     agent::register_builtin_missions(missions_);
     net::register_builtin_network_models(networks_);
     const auto scenario = engine::parse_scenario(
         "name: gcs-test\nseed: 1\nduration_s: none\nnetwork: {model: range, range_m: 100}\nvehicles:\n  - count: " +
-            std::to_string(vehicles) + "\n    spacing_north_m: 9\n",
+            std::to_string(vehicles) + "\n    id: " + std::to_string(first_id) + "\n    spacing_north_m: 9\n",
         "gcs-test.yaml");
     engine::RunOptions run;
     run.out_dir = ::testing::TempDir() + "/sw-gcs-" + std::to_string(getpid()) + "-" +
@@ -63,8 +64,8 @@ class Rig {
     o.tcp_base_port = 0;
     std::string last_error = "no port probed";
     for (int attempt = 0; tcp && attempt < 20 && !links_; ++attempt) {
-      o.tcp_base_port = probe_free_tcp_port();
-      if (o.tcp_base_port + 10 * (vehicles - 1) > 65535) continue;
+      o.tcp_base_port = probe_free_tcp_port() - 10 * (first_id - 1);  // MAV first_id on the free port
+      if (o.tcp_base_port <= 0 || o.tcp_base_port + 10 * (first_id - 1 + vehicles - 1) > 65535) continue;
       try {
         links_ = std::make_unique<GcsLinks>(*sim_, o);
       } catch (const ConfigError& e) {  // the port (or base + 10 for MAV 2) was taken meanwhile: try another
@@ -247,6 +248,24 @@ TEST(GcsLinks, TcpClientReceivesEachVehiclesHeartbeatOnItsPort) {
     EXPECT_EQ(hb.autopilot, to_wire(mavlink::MavAutopilot::Ardupilotmega));
     EXPECT_FALSE(mavlink::has_flag(hb.base_mode, mavlink::MavModeFlag::SafetyArmed));  // waits on the ground
   }
+}
+
+// Ids above 255 (issue 12, item 3): MAV 300's port carries MAV 300 alone, as MAVLink system 1 + 299 mod 255 = 45,
+// and it answers commands addressed to that system id.
+TEST(GcsLinks, AMavAboveId255IsItsOwnEightBitSystemOnItsPort) {
+  Rig rig(2, std::nullopt, true, 299);
+  const int port = rig.links().tcp_port_of(300);
+  ASSERT_GT(port, 0);
+  EXPECT_EQ(port, rig.links().tcp_port_of(299) + 10);
+  EXPECT_EQ(mavlink_sysid_of(299), 44);
+  TcpGcs gcs(port, 255);
+  const auto poll = [&] { gcs.poll(); };
+  ASSERT_TRUE(rig.run_until([&] { return gcs.inbox.count<mavlink::Heartbeat>() > 0; }, Duration::s(3), poll));
+  for (const auto& f : gcs.inbox.frames) EXPECT_EQ(f.sysid, 45) << "frame " << f.msgid;
+  gcs.send(command(MavCmd::RequestMessage, 45, static_cast<float>(mavlink::AutopilotVersion::kId)));
+  ASSERT_TRUE(rig.run_until([&] { return !gcs.inbox.acks_for(MavCmd::RequestMessage).empty(); }, Duration::s(2), poll));
+  EXPECT_EQ(gcs.inbox.acks_for(MavCmd::RequestMessage).front().result, to_wire(MavResult::Accepted));
+  EXPECT_TRUE(rig.links().not_on_udp().empty());  // no UDP link asked for
 }
 
 TEST(GcsLinks, TwoClientsBothGetTelemetryAndEachGetsItsOwnAcks) {
@@ -497,6 +516,17 @@ TEST(GcsLinks, UdpLinkSendsToItsPeerAndAnswersIt) {
       EXPECT_EQ(f.sysid, 2) << "only the addressed vehicle answers";
       EXPECT_EQ(a->result, to_wire(MavResult::Accepted));
     }
+}
+
+// One UDP link for many MAVs must not show two vehicles under one system id: MAV 256 (system 1) is left off it.
+TEST(GcsLinks, SharedUdpLinkCarriesMavs1To255Only) {
+  UdpGcs gcs;
+  Rig rig(2, gcs.address(), /*tcp=*/false, 255);
+  EXPECT_EQ(rig.links().not_on_udp(), std::vector<MavId>{256});
+  const auto poll = [&] { gcs.poll(); };
+  ASSERT_TRUE(rig.run_until([&] { return gcs.heard_heartbeat_of(255); }, Duration::s(3), poll));
+  rig.run_for(Duration::s(2), poll);  // heartbeats are 1 Hz: MAV 256 would have been heard by now
+  EXPECT_FALSE(gcs.heard_heartbeat_of(1));
 }
 
 TEST(GcsLinks, UdpLinkFollowsAGroundStationThatTalksFromAnotherPort) {

@@ -75,14 +75,14 @@ refuse "--gcs-tcp-port 65530: the ground-station TCP port of MAV 2 would be 6554
   "$bin" run "$three" --speed 1 --gcs-tcp-port 65530 --out "$tmp/never"
 refuse "--gcs udp:127.0.0.1:x: bad address" "$bin" run "$three" --speed 1 --gcs udp:127.0.0.1:x --out "$tmp/never"
 
-# MAVs above id 255 have no MAVLink system id of their own: no ground-station link, and it is said (they shared
-# system ids with lower MAVs before)
+# MAVs above id 255 repeat lower MAVs' MAVLink system ids: the shared UDP link leaves them off, and it is said
+# (they shared system ids with lower MAVs there before); their own TCP ports are tested in src/io/gcs_links_test.cpp
 printf 'name: many\nduration_s: 1\nvehicles:\n  - count: 260\n    spacing_north_m: 3\n    columns: 20\n' > "$tmp/many.yaml"
-# (UDP only, --gcs-tcp-port 0: 255 TCP ports would collide with the port ranges of tests running beside this one)
+# (UDP only, --gcs-tcp-port 0: 260 TCP ports would collide with the port ranges of tests running beside this one)
 out=$(timeout 30 "$bin" run "$tmp/many.yaml" --speed 1 --gcs-tcp-port 0 --gcs udp:127.0.0.1:9 --quiet --no-tlog \
   --out "$tmp/many" 2>&1)
-grep -q "5 MAVs above id 255 (from MAV 256) have no MAVLink system id of their own and get no link" <<<"$out" ||
-  { echo "FAIL: MAVs above 255 on ground-station links: $out"; failures=$((failures + 1)); }
+grep -q "the shared UDP link carries MAVs 1..255 only; 5 MAVs above 255 (from MAV 256) are left off it" <<<"$out" ||
+  { echo "FAIL: MAVs above 255 on the shared UDP link: $out"; failures=$((failures + 1)); }
 
 # run folders that cannot be: an existing file, a path under a file, a dangling symlink (each aborted before)
 touch "$tmp/a-file"

@@ -43,3 +43,7 @@ add_test(NAME Integration.SweepThroughSlurm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.SweepLocallyAndThroughGnuParallel Integration.SweepThroughSlurm
                      PROPERTIES LABELS integration TIMEOUT 240 SKIP_RETURN_CODE 77)
+# more than 255 MAVs (issue 12, item 3): 300 MAVs fly to the end, outputs use the wide ids (~5 s)
+add_test(NAME Integration.ThreeHundredMavsWithIdsAbove255Land
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wide_ids_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.ThreeHundredMavsWithIdsAbove255Land PROPERTIES LABELS integration TIMEOUT 180)

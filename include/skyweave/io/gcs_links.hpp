@@ -1,8 +1,9 @@
 #pragma once
 // Ground-station links: the live edge between real MAVLink tools (QGroundControl, MAVProxy, MAVSDK,
 // pymavlink) and the emulated flight controllers. Each MAV listens on TCP base_port + 10*(id-1) like
-// ArduPilot SITL; optionally all MAVs share one UDP link to a ground station (QGroundControl listens on
-// 14550). Sockets are polled without blocking once per tick from the simulation thread, so they never
+// ArduPilot SITL, and shows its flight controller's 8-bit system id there (mavlink_sysid_of: MAV 256 is system 1,
+// alone on its port); optionally MAVs 1..255 share one UDP link to a ground station (QGroundControl listens on
+// 14550), where every system id must be one vehicle's. Sockets are polled without blocking once per tick from the simulation thread, so they never
 // change what the simulation computes except through the MAVLink bytes they carry.
 #include <cstdint>
 #include <memory>
@@ -36,8 +37,8 @@ class GcsLinks final : public engine::LiveLink {
   /// Connected TCP clients, all MAVs together (for progress displays and tests).
   size_t client_count() const;
   int tcp_port_of(MavId id) const;
-  /// MAVs above 255 (no MAVLink system id of their own): they get no ground-station link.
-  const std::vector<MavId>& without_link() const;
+  /// MAVs above 255 left off the shared UDP link (their system ids repeat lower MAVs'); empty without one.
+  const std::vector<MavId>& not_on_udp() const;
   /// Frames dropped for TCP clients that did not read fast enough (oldest first; see gcs_links.cpp).
   uint64_t dropped_frames() const;
 
