@@ -17,23 +17,10 @@ for tool in munged munge sbatch squeue sinfo slurmctld slurmd python3; do
 done
 [ "$(id -u)" -eq 0 ] || skip "slurmd must run as root to start jobs as their user; this test runs as $(id -un)"
 
-tmp=$(mktemp -d)
+# shellcheck source=sweep_lib.sh
+. "$(dirname "$0")/sweep_lib.sh"
+tmp=$TMP
 chmod 755 "$tmp"  # munged wants every folder above its socket searchable by all
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null; done
-  for p in "${pids[@]}"; do
-    for _ in $(seq 50); do kill -0 "$p" 2>/dev/null || break; sleep 0.1; done
-    kill -9 "$p" 2>/dev/null
-  done
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
 logs() { tail -n 20 "$tmp"/log/*.log "$tmp"/munge/munged.log 2>/dev/null; }
 
 # --- munge with a key of its own
@@ -44,7 +31,7 @@ chmod 600 "$tmp/munge/munge.key"
 socket=$tmp/munge/munge.socket
 munged -F --socket="$socket" --key-file="$tmp/munge/munge.key" --pid-file="$tmp/munge/munged.pid" \
   --log-file="$tmp/munge/munged.log" --seed-file="$tmp/munge/munged.seed" >"$tmp/munge/munged.out" 2>&1 &
-pids+=($!)
+PIDS+=($!)
 for _ in $(seq 50); do [ -S "$socket" ] && break; sleep 0.1; done
 munge -S "$socket" -n | unmunge -S "$socket" >/dev/null 2>&1 || skip "munged did not start here: $(logs)"
 
@@ -97,9 +84,9 @@ PartitionName=sweeptest Nodes=$node Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF=$tmp/slurm.conf
 slurmctld -D -i >"$tmp/log/slurmctld.out" 2>&1 &
-pids+=($!)
+PIDS+=($!)
 slurmd -D -N "$node" >"$tmp/log/slurmd.out" 2>&1 &
-pids+=($!)
+PIDS+=($!)
 state=
 for _ in $(seq 300); do  # the node registers within a few seconds (30 s at most)
   state=$(sinfo -h -n "$node" -o %t 2>/dev/null)
@@ -127,16 +114,6 @@ grep -q "6 runs: 6 finished" "$tmp"/slurm-sweep/slurm/merge-*.out 2>/dev/null ||
 
 "$bin" sweep "$scenario" --set "$axis" --seeds 1..3 --jobs 2 --out "$tmp/local" >"$tmp/local.log" 2>&1 ||
   fail "local sweep: exit $? ($(cat "$tmp/local.log"))"
-without_wall_time() {
-  python3 - "$1" <<'PY'
-import csv, sys
-rows = list(csv.reader(open(sys.argv[1], newline="")))
-assert rows[0][-3:] == ["wall_s", "wall_time_s", "speed_x_real_time"], rows[0][-3:]
-assert len(rows) == 7, len(rows)
-for r in rows:
-    print(",".join(r[:-3]))
-PY
-}
 diff <(without_wall_time "$tmp/local/sweep.csv") <(without_wall_time "$tmp/slurm-sweep/sweep.csv") >"$tmp/diff" ||
   fail "sweep.csv through Slurm differs from the local one: $(head -c 2000 "$tmp/diff")"
 

@@ -6,31 +6,11 @@
 set -u
 bin=$1
 src=$2
-tmp=$(mktemp -d)
-sweep_pid=
-cleanup() {
-  [ -n "$sweep_pid" ] && kill -9 "$sweep_pid" 2>/dev/null
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+# shellcheck source=sweep_lib.sh
+. "$(dirname "$0")/sweep_lib.sh"
+tmp=$TMP
 scenario=$src/scenarios/three-mav.yaml
 axis=vehicles.0.params.loiter_s=5,10
-
-# sweep.csv without its last three columns (wall_s, wall_time_s, speed_x_real_time: the wall clock's)
-without_wall_time() {
-  python3 - "$1" <<'PY'
-import csv, sys
-rows = list(csv.reader(open(sys.argv[1], newline="")))
-assert rows[0][-3:] == ["wall_s", "wall_time_s", "speed_x_real_time"], rows[0][-3:]
-for r in rows:
-    print(",".join(r[:-3]))
-PY
-}
 
 # --- locally, two at once
 "$bin" sweep "$scenario" --set "$axis" --seeds 1..3 --jobs 2 --out "$tmp/local" >"$tmp/local.log" 2>&1 ||
@@ -105,6 +85,7 @@ out=$("$bin" sweep --task "$tmp/local" 6 2>&1)
 "$bin" sweep "$scenario" --set vehicles.0.params.loiter_s=3000,3001 --set duration_s=4000 --seeds 1..2 --jobs 1 \
   --no-tlog --out "$tmp/int" >"$tmp/int.log" 2>&1 &
 sweep_pid=$!
+PIDS+=("$sweep_pid")
 for _ in $(seq 50); do  # until the first run has started (at most 5 s)
   [ -e "$tmp/int/runs/000-vehicles.0.params.loiter_s=3000-duration_s=4000-seed1/run.log" ] && break
   sleep 0.1
@@ -113,7 +94,6 @@ sleep 1
 kill -INT "$sweep_pid"
 wait "$sweep_pid"
 rc=$?
-sweep_pid=
 [ "$rc" -eq 130 ] || fail "SIGINT: sweep exit $rc, want 130 ($(cat "$tmp/int.log"))"
 python3 - "$tmp/int/sweep.csv" <<'PY' || fail "SIGINT: sweep.csv is not 1 interrupted run and 3 not run"
 import csv, sys
