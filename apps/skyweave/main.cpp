@@ -1,5 +1,5 @@
-// skyweave command line: run | validate | list | analyze | agent. Exit status 0 ok, 2 bad input, 1 other failure;
-// run also 3 when a MAV's mission failed and 128 + N when signal N stopped it (README, "Exit status").
+// skyweave command line: run | validate | list | analyze | agent | bench | sweep. Exit status 0 ok, 2 bad input,
+// 1 other failure; run also 3 when a MAV's mission failed and 128 + N when signal N stopped it (README, "Exit status").
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
@@ -9,6 +9,7 @@
 #include "analyze_command.hpp"
 #include "list_command.hpp"
 #include "run_command.hpp"
+#include "sweep_command.hpp"
 #include "skyweave/version.hpp"
 
 int main(int argc, char** argv) {
@@ -40,6 +41,9 @@ int main(int argc, char** argv) {
   skyweave::apps::BenchArgs bench_args;
   auto* bench = app.add_subcommand("bench", "Time the benchmark swarm (scenarios/bench-swarm.yaml) for several sizes and thread counts");
   skyweave::apps::add_bench_options(*bench, bench_args);
+  skyweave::apps::SweepArgs sweep_args;
+  auto* sweep = app.add_subcommand("sweep", "Run a parameter sweep (locally, or --emit a Slurm or GNU parallel job); --merge its runs into sweep.csv");
+  skyweave::apps::add_sweep_options(*sweep, sweep_args);
 
   try {
     app.parse(argc, argv);
@@ -54,5 +58,6 @@ int main(int argc, char** argv) {
   if (*list) return skyweave::apps::list_registered(list_missions, list_markdown);
   if (*agent) return skyweave::apps::run_agent(agent_args);
   if (*bench) return skyweave::apps::run_bench(bench_args);
+  if (*sweep) return skyweave::apps::run_sweep_command(sweep_args);
   return 0;  // analyze ran in its callback
 }

@@ -150,25 +150,49 @@ io::GcsOptions gcs_options(const RunArgs& a) {
   return go;
 }
 
+// MAVs above 255 repeat lower MAVs' system ids: which one each shows, alone on its own port (core/ids.hpp)
+void print_wide_id_mapping(const std::vector<MavId>& ids, const io::GcsLinks& gcs, const io::GcsOptions& go) {
+  std::vector<MavId> wide;
+  for (const MavId id : ids)
+    if (id > kMaxSysidMavId) wide.push_back(id);
+  if (!wide.empty() && go.tcp_base_port > 0) {
+    std::cerr << "skyweave: ground stations: MAVs above 255 show MAVLink system id 1 + (id - 1) mod 255 on their own "
+                 "port (";
+    const size_t shown = std::min<size_t>(wide.size(), 3);
+    for (size_t i = 0; i < shown; ++i)
+      std::cerr << (i ? ", " : "") << "MAV " << wide[i] << " on tcp:" << go.bind_address << ":"
+                << gcs.tcp_port_of(wide[i]) << " as system " << int(mavlink_sysid_of(wide[i]));
+    if (wide.size() > shown)
+      std::cerr << " ... MAV " << wide.back() << " on tcp:" << go.bind_address << ":" << gcs.tcp_port_of(wide.back())
+                << " as system " << int(mavlink_sysid_of(wide.back()));
+    std::cerr << "); one ground station connected to two MAVs with one system id sees them as one vehicle\n";
+  }
+  if (!gcs.not_on_udp().empty())
+    std::cerr << "skyweave: ground stations: the shared UDP link carries MAVs 1..255 only; " << gcs.not_on_udp().size()
+              << " MAVs above 255 (from MAV " << gcs.not_on_udp().front()
+              << ") are left off it, since their system ids repeat lower MAVs'\n";
+}
+
 std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, const RunArgs& a, bool signing) {
   const io::GcsOptions go = gcs_options(a);
   auto gcs = std::make_unique<io::GcsLinks>(sim, go);
   sim.add_live_link(gcs.get());
-  std::vector<MavId> ids = sim.builtin_vehicle_ids();
-  std::erase_if(ids, [&](MavId id) { return gcs->tcp_port_of(id) == 0 && go.tcp_base_port > 0; });  // ids above 255
+  const std::vector<MavId> ids = sim.builtin_vehicle_ids();
   if (ids.empty()) return gcs;  // every vehicle's flight controller is external, with ports of its own
-  std::cerr << "skyweave: ground stations: MAV " << ids.front() << " on tcp:" << go.bind_address << ":"
-            << gcs->tcp_port_of(ids.front());
-  if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
-  if (go.udp_target) std::cerr << "; all MAVs on udp:" << *go.udp_target;
+  std::cerr << "skyweave: ground stations: ";
+  if (go.tcp_base_port > 0) {
+    std::cerr << "MAV " << ids.front() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.front());
+    if (ids.size() > 1) std::cerr << " ... MAV " << ids.back() << " on tcp:" << go.bind_address << ":" << gcs->tcp_port_of(ids.back());
+  } else {
+    std::cerr << "no TCP ports";
+  }
+  if (go.udp_target) std::cerr << (gcs->not_on_udp().empty() ? "; all MAVs" : "; MAVs 1..255") << " on udp:" << *go.udp_target;
   if (signing && (go.signing.tcp || go.signing.udp))
     std::cerr << "; MAVLink 2 signing required on " << (go.signing.tcp && go.signing.udp ? "tcp and udp" : go.signing.tcp ? "tcp" : "udp");
   if (sim.builtin_vehicle_ids().size() < sim.vehicle_ids().size())
     std::cerr << "; none for the vehicles with external flight controllers";
   std::cerr << "\n";
-  if (!gcs->without_link().empty())
-    std::cerr << "skyweave: ground stations: " << gcs->without_link().size() << " MAVs above id 255 (from MAV "
-              << gcs->without_link().front() << ") have no MAVLink system id of their own and get no link\n";
+  print_wide_id_mapping(ids, *gcs, go);
   return gcs;
 }
 
@@ -245,13 +269,13 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
 namespace {
 
 // with --speed max the ground stations' heartbeats and commands would arrive seconds of simulated time apart
-bool refuse_unpaced_gcs(const RunArgs& a, double factor) {
+void refuse_unpaced_gcs(const RunArgs& a, double factor) {
   const bool gcs_asked = !a.gcs_udp.empty() || a.gcs_tcp_port.has_value();
-  if (!gcs_asked || factor != 0.0) return false;
-  std::cerr << "skyweave: ground-station links (--gcs, --gcs-tcp-port) need a paced run: add --speed 1 (real time) or\n"
-               "another finite factor such as --speed 2. With --speed max simulated time runs far ahead of any person\n"
-               "or ground station, whose heartbeats and commands would arrive seconds of simulated time apart.\n";
-  return true;
+  if (!gcs_asked || factor != 0.0) return;
+  throw ConfigError(
+      "ground-station links (--gcs, --gcs-tcp-port) need a paced run: add --speed 1 (real time) or\n"
+      "another finite factor such as --speed 2. With --speed max simulated time runs far ahead of any person\n"
+      "or ground station, whose heartbeats and commands would arrive seconds of simulated time apart.");
 }
 
 std::string speed_text(double factor) {
@@ -261,45 +285,65 @@ std::string speed_text(double factor) {
   return os.str();
 }
 
-}  // namespace
+// A run that passed every check `run` makes before it creates its run folder.
+struct CheckedRun {
+  engine::ScenarioConfig sc;
+  Registries reg;  // before the Simulation: it outlives the missions
+  double factor = 0.0;  // 0 = max
+  engine::RunOptions opts;
+  bool with_gcs = false;
+};
 
-int run_scenario(const RunArgs& a) {
+// bad input must not leave a half-made run folder: everything that can be refused is refused here
+CheckedRun checked_run(const RunArgs& a) {
   const std::optional<double> parsed = parse_speed(a.speed.value_or("max"));  // 0 = max
   if (!parsed) {
-    std::cerr << "skyweave: --speed: expected 'max' or a factor of real time in [" << kMinSpeed << ", " << kMaxSpeed
-              << "], got '" << *a.speed << "'\n";
-    return 2;
+    std::ostringstream os;
+    os << "--speed: expected 'max' or a factor of real time in [" << kMinSpeed << ", " << kMaxSpeed << "], got '"
+       << *a.speed << "'";
+    throw ConfigError(os.str());
   }
   // before the scenario is known (an external flight controller implies --speed 1, checked again below)
-  if (a.speed && refuse_unpaced_gcs(a, *parsed)) return 2;
+  if (a.speed) refuse_unpaced_gcs(a, *parsed);
+  CheckedRun r{engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), parse_seed_option(a.seed)), {}, 0.0, {}, false};
+  io::check_external_fc_endpoints(r.sc);
+  r.factor = io::run_speed(r.sc, a.speed ? parsed : std::nullopt);
+  refuse_unpaced_gcs(a, r.factor);
+  if (const auto why = bridge_pacing_error(r.sc, r.factor)) throw ConfigError(*why);
+  r.reg = registries_for(&r.sc, a.missions);
+  apply_command_line(a, r.sc);
+  r.opts = run_options(a, r.sc.name);
+  engine::check_scenario(r.sc, r.reg.missions, r.reg.networks);
+  r.with_gcs = r.factor > 0.0 && !a.no_gcs;
+  if (r.with_gcs) io::check_gcs_options(gcs_options(a), builtin_vehicle_ids(r.sc));
+  io::check_network_sockets(r.sc);  // bridges and NCU ports: a port in use is refused before the run folder exists
+  return r;
+}
+
+}  // namespace
+
+void check_run(const RunArgs& a) { (void)checked_run(a); }
+
+int run_scenario(const RunArgs& a) {
   try {
-    engine::ScenarioConfig sc = engine::load_scenario(a.scenario, parse_sets(a.sets, a.ns3), parse_seed_option(a.seed));
-    io::check_external_fc_endpoints(sc);
-    const double factor = io::run_speed(sc, a.speed ? parsed : std::nullopt);
-    if (refuse_unpaced_gcs(a, factor)) return 2;
-    if (const auto why = bridge_pacing_error(sc, factor)) throw ConfigError(*why);
-    const Registries reg = registries_for(&sc, a.missions);  // before the Simulation: it outlives the missions
-    apply_command_line(a, sc);
-    const engine::RunOptions opts = run_options(a, sc.name);
-    engine::check_scenario(sc, reg.missions, reg.networks);  // bad input must not leave a half-made run folder
-    const bool with_gcs = factor > 0.0 && !a.no_gcs;
-    if (with_gcs) io::check_gcs_options(gcs_options(a), builtin_vehicle_ids(sc));
-    io::check_network_sockets(sc);  // bridges and NCU ports: a port in use is refused before the run folder exists
+    CheckedRun r = checked_run(a);
+    const engine::ScenarioConfig& sc = r.sc;
+    const engine::RunOptions& opts = r.opts;
     const RunFolder folder(opts.out_dir, "--out");  // last: every check above leaves nothing behind
     if (folder.replaced() > 0)
       std::cerr << "skyweave: " << opts.out_dir << ": replacing " << folder.replaced() << " files of an earlier run\n";
-    engine::Simulation sim(sc, reg.missions, reg.networks, opts);
+    engine::Simulation sim(sc, r.reg.missions, r.reg.networks, opts);
 
     catch_stop_signals();
     std::cerr << "skyweave: running " << sc.name << " (" << sc.vehicles.size() << " MAVs, network " << sim.network_name()
-              << ", seed " << sc.seed << ", speed " << speed_text(factor) << ")\n";
+              << ", seed " << sc.seed << ", speed " << speed_text(r.factor) << ")\n";
     std::unique_ptr<io::GcsLinks> gcs;
-    if (with_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
+    if (r.with_gcs) gcs = attach_ground_stations(sim, a, sc.signing_key.has_value());
     io::ExternalFcLinks external_fcs(sim);  // --no-gcs does not cut a vehicle off its flight controller
     sim.add_live_link(&external_fcs);
     const auto bridges = open_bridges(sim);
     const auto ncu_ports = open_ncu_ports(sim);
-    const double wall_s = fly(sim, factor, isatty(STDERR_FILENO) && !a.quiet);
+    const double wall_s = fly(sim, r.factor, isatty(STDERR_FILENO) && !a.quiet);
     sim.finish(wall_s);
     report_bridges(bridges);
     report_ncu_ports(ncu_ports);

@@ -36,6 +36,9 @@ inline constexpr int kExitMissionFailed = 3;
 void add_run_options(CLI::App& cmd, RunArgs& args);
 /// 0 done, 2 bad input, 1 other failure, kExitMissionFailed, 128 + signal when a signal stopped it.
 int run_scenario(const RunArgs& args);
+/// Every check `run` makes before it creates its run folder (scenario and overrides, speed, ground stations,
+/// sockets); throws ConfigError with the message `run` would print. `sweep` checks each combination with it.
+void check_run(const RunArgs& args);
 int validate_scenario(const std::string& path, const std::vector<std::string>& missions);
 
 }  // namespace skyweave::apps

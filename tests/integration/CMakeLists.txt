@@ -44,3 +44,15 @@ add_test(NAME Integration.MissionThatThrowsFailsOnlyItsMav
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mission_throws_test.sh $<TARGET_FILE:skyweave>
                  $<TARGET_FILE:skyweave_test_hover_then_throw> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.MissionThatThrowsFailsOnlyItsMav PROPERTIES LABELS integration TIMEOUT 120)
+# `skyweave sweep` (issue 12, item 4): locally and through GNU parallel (~7 s), and as a Slurm job array on a
+# single-node Slurm the test starts itself (~16 s; skipped, exit 77, where Slurm or munge cannot run)
+add_test(NAME Integration.SweepLocallyAndThroughGnuParallel
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+add_test(NAME Integration.SweepThroughSlurm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.SweepLocallyAndThroughGnuParallel Integration.SweepThroughSlurm
+                     PROPERTIES LABELS integration TIMEOUT 240 SKIP_RETURN_CODE 77)
+# more than 255 MAVs (issue 12, item 3): 300 MAVs fly to the end, outputs use the wide ids (~5 s)
+add_test(NAME Integration.ThreeHundredMavsWithIdsAbove255Land
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wide_ids_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.ThreeHundredMavsWithIdsAbove255Land PROPERTIES LABELS integration TIMEOUT 180)
