@@ -1,7 +1,8 @@
 # skyweave_add_component(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...] [TESTS ...] [TEST_DEPS ...])
 # One static library per component (skyweave_<name>, alias skyweave::<name>), the project's warnings (errors with
 # SKYWEAVE_WERROR), public headers under include/skyweave/, and, with SKYWEAVE_BUILD_TESTS, one gtest executable
-# for the component's *_test.cpp files. Installed and exported as skyweave::<name> (cmake/SkyweaveInstall.cmake).
+# for the component's *_test.cpp files, whose tests carry the component's name as their ctest label (`ctest -L io`;
+# make tsan picks components that way). Installed and exported as skyweave::<name> (cmake/SkyweaveInstall.cmake).
 if(SKYWEAVE_WERROR)
   set(SKYWEAVE_WARNINGS -Wall -Wextra -Werror -Wpedantic -Wshadow -Wnon-virtual-dtor)
 else()
@@ -29,6 +30,6 @@ function(skyweave_add_component name)
     target_include_directories(skyweave_${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(skyweave_${name}_tests PRIVATE skyweave_${name} ${ARG_TEST_DEPS} GTest::gtest_main GTest::gmock)
     gtest_discover_tests(skyweave_${name}_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+      PROPERTIES ENVIRONMENT "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS ${name})
   endif()
 endfunction()

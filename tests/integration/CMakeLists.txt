@@ -23,6 +23,11 @@ add_test(NAME Integration.RunSignalsLeaveWholeFiles
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_signals_test.sh $<TARGET_FILE:skyweave>
                  $<TARGET_FILE:skyweave_test_tlog_check> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.RunSignalsLeaveWholeFiles PROPERTIES LABELS integration TIMEOUT 120)
+# `skyweave run --threads 2`: same bytes as one thread; paced with a UDP ground-station link and ended by SIGINT
+# (`make tsan` runs it under ThreadSanitizer)
+add_test(NAME Integration.ThreadedRunMatchesOneThreadAndStopsOnSignal
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threaded_run_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Integration.ThreadedRunMatchesOneThreadAndStopsOnSignal PROPERTIES LABELS integration TIMEOUT 300)
 
 # the leader-follower scenarios; the bridged one opens UDP sockets and runs paced to real time (about 40 s)
 add_executable(skyweave_leader_follower_tests run_helpers.cpp leader_follower_test.cpp)
