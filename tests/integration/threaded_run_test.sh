@@ -20,12 +20,28 @@ fail() {
   failures=$((failures + 1))
 }
 
+# 16 MAVs: the engine steps flight controllers on the worker pool only from 16 MAVs on (kParallelMinMavs in
+# src/engine/simulation.cpp); fewer would leave --threads 2 on one thread
+cat >"$tmp/swarm.yaml" <<'YAML'
+name: threads
+seed: 3
+duration_s: 40
+network: {model: range, range_m: 30}
+vehicles:
+  - count: 16
+    spacing_north_m: 6
+    spacing_east_m: 6
+    columns: 4
+    mission: takeoff-loiter-land
+    params: {altitude_m: 4, east_m: 3, loiter_s: 5}
+YAML
+
 # 1. unpaced: the same output bytes for one and two threads
 for n in 1 2; do
-  "$bin" run "$src/scenarios/three-mav.yaml" --threads "$n" --quiet --out "$tmp/t$n" >"$tmp/t$n.log" 2>&1 ||
+  "$bin" run "$tmp/swarm.yaml" --threads "$n" --quiet --out "$tmp/t$n" >"$tmp/t$n.log" 2>&1 ||
     fail "--threads $n: exit $? ($(cat "$tmp/t$n.log"))"
 done
-for f in events.csv telemetry.csv packets.csv traffic.csv mav-1.tlog mav-2.tlog mav-3.tlog; do
+for f in events.csv telemetry.csv packets.csv traffic.csv $(seq -f "mav-%g.tlog" 1 16); do
   [ -s "$tmp/t1/$f" ] || fail "--threads 1 wrote no $f"
   cmp -s "$tmp/t1/$f" "$tmp/t2/$f" || fail "$f differs between --threads 1 and --threads 2"
 done
@@ -40,7 +56,7 @@ import os; os.rename(sys.argv[1] + ".tmp", sys.argv[1])
 s.settimeout(1.0)
 seen = {}
 deadline = time.monotonic() + 90
-while time.monotonic() < deadline and not (len(seen) == 3 and min(seen.values()) >= 3):
+while time.monotonic() < deadline and not (len(seen) == 16 and min(seen.values()) >= 3):
     try:
         data = s.recv(65536)
     except socket.timeout:
@@ -56,17 +72,20 @@ while time.monotonic() < deadline and not (len(seen) == 3 and min(seen.values())
             seen[data[i + 5]] = seen.get(data[i + 5], 0) + 1
         i += 10 + length + 2 + (13 if incompat & 1 else 0)
 open(sys.argv[2], "w").write(" ".join(f"{k}:{v}" for k, v in sorted(seen.items())))
-sys.exit(0 if sorted(seen) == [1, 2, 3] else 1)
+sys.exit(0 if sorted(seen) == list(range(1, 17)) else 1)
 PY
 listener=$!
 pids+=("$listener")
 for _ in $(seq 100); do [ -s "$tmp/port" ] && break; sleep 0.1; done
 [ -s "$tmp/port" ] || fail "the UDP listener did not start"
 
-"$bin" run "$src/scenarios/three-mav.yaml" --threads 2 --speed 4 --gcs "udp:127.0.0.1:$(cat "$tmp/port")" \
+"$bin" run "$tmp/swarm.yaml" --threads 2 --speed 4 --gcs "udp:127.0.0.1:$(cat "$tmp/port")" \
   --gcs-tcp-port 0 --quiet --out "$tmp/paced" >"$tmp/paced.log" 2>&1 &
 run=$!
 pids+=("$run")
+sleep 1
+threads=$(ls "/proc/$run/task" 2>/dev/null | wc -l)
+[ "$threads" -ge 2 ] || fail "the paced --threads 2 run has $threads thread(s): the worker pool is not running"
 wait "$listener" || fail "the ground station did not hear every MAV ($(cat "$tmp/heartbeats" 2>/dev/null))"
 kill -0 "$run" 2>/dev/null || fail "the paced run ended before SIGINT ($(cat "$tmp/paced.log"))"
 kill -s INT "$run"
@@ -79,4 +98,4 @@ ms=$((($(date +%s%N) - start) / 1000000))
 grep -q '"interrupted": true' "$tmp/paced/summary.json" || fail "the paced run's summary.json does not say interrupted"
 
 [ "$failures" -eq 0 ] || exit 1
-echo "--threads 2: same bytes as one thread; paced, heartbeats $(cat "$tmp/heartbeats"), SIGINT ended it in $ms ms"
+echo "--threads 2 (16 MAVs): same bytes as one thread; paced on $threads threads, heartbeats $(cat "$tmp/heartbeats"), SIGINT ended it in $ms ms"
