@@ -43,7 +43,8 @@ user-build: deps
 	$(BUILD_DIR)-user/bin/skyweave --version
 
 # The agent's coroutine and MCU tests (missions cancelled mid-command, destroyed while awaiting an ack) under
-# AddressSanitizer and LeakSanitizer, in a Debug build of their own: no callback may outlive its mission.
+# AddressSanitizer and LeakSanitizer, in a Debug build of their own: no callback may outlive its mission. A quick
+# check while working on missions; CI leaves it out, since make sanitize runs these tests too.
 asan: deps
 	cmake -S . -B $(BUILD_DIR)-asan $(LAUNCHER) -DCMAKE_BUILD_TYPE=Debug -DSKYWEAVE_WERROR=$(WERROR) -DSKYWEAVE_WITH_NS3=OFF \
 	  -DSKYWEAVE_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="-fsanitize=address -fno-omit-frame-pointer"
