@@ -141,8 +141,10 @@ udp::endpoint udp_target_of(const std::string& t) {
   const auto colon = t.rfind(':');
   asio::error_code ec;
   const auto host = asio::ip::make_address(t.substr(0, colon), ec);
+  // named: `end` points into it (into a temporary it would dangle; found by AddressSanitizer, make sanitize)
+  const std::string port_text = t.substr(colon + 1);
   char* end = nullptr;
-  const long port = std::strtol(t.substr(colon + 1).c_str(), &end, 10);
+  const long port = std::strtol(port_text.c_str(), &end, 10);
   if (ec || *end != '\0' || port <= 0 || port > 65535)
     throw ConfigError("--gcs udp:" + t + ": bad address (expected HOST:PORT)");
   return udp::endpoint(host, static_cast<uint16_t>(port));
