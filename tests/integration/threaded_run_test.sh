@@ -5,20 +5,12 @@
 # HEARTBEAT reaches the ground station and SIGINT ends the run promptly with exit 130 and an interrupted summary.
 # Usage: threaded_run_test.sh SKYWEAVE_BIN SOURCE_DIR
 set -u
-bin=$1
+BIN=$1
 src=$2
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
-  rm -rf "$tmp"
-}
+WORK=$(mktemp -d)
+tmp=$WORK
+source "$(dirname "$0")/external_fc_lib.sh"  # cleanup (kills PIDS, removes WORK) and fail (exits 1)
 trap cleanup EXIT
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
 
 # 16 MAVs: the engine steps flight controllers on the worker pool only from 16 MAVs on (kParallelMinMavs in
 # src/engine/simulation.cpp); fewer would leave --threads 2 on one thread
@@ -38,7 +30,7 @@ YAML
 
 # 1. unpaced: the same output bytes for one and two threads
 for n in 1 2; do
-  "$bin" run "$tmp/swarm.yaml" --threads "$n" --quiet --out "$tmp/t$n" >"$tmp/t$n.log" 2>&1 ||
+  "$BIN" run "$tmp/swarm.yaml" --threads "$n" --quiet --out "$tmp/t$n" >"$tmp/t$n.log" 2>&1 ||
     fail "--threads $n: exit $? ($(cat "$tmp/t$n.log"))"
 done
 for f in events.csv telemetry.csv packets.csv traffic.csv $(seq -f "mav-%g.tlog" 1 16); do
@@ -75,14 +67,14 @@ open(sys.argv[2], "w").write(" ".join(f"{k}:{v}" for k, v in sorted(seen.items()
 sys.exit(0 if sorted(seen) == list(range(1, 17)) else 1)
 PY
 listener=$!
-pids+=("$listener")
+PIDS+=("$listener")
 for _ in $(seq 100); do [ -s "$tmp/port" ] && break; sleep 0.1; done
 [ -s "$tmp/port" ] || fail "the UDP listener did not start"
 
-"$bin" run "$tmp/swarm.yaml" --threads 2 --speed 4 --gcs "udp:127.0.0.1:$(cat "$tmp/port")" \
+"$BIN" run "$tmp/swarm.yaml" --threads 2 --speed 4 --gcs "udp:127.0.0.1:$(cat "$tmp/port")" \
   --gcs-tcp-port 0 --quiet --out "$tmp/paced" >"$tmp/paced.log" 2>&1 &
 run=$!
-pids+=("$run")
+PIDS+=("$run")
 sleep 1
 threads=$(ls "/proc/$run/task" 2>/dev/null | wc -l)
 [ "$threads" -ge 2 ] || fail "the paced --threads 2 run has $threads thread(s): the worker pool is not running"
@@ -97,5 +89,4 @@ ms=$((($(date +%s%N) - start) / 1000000))
 [ "$ms" -le 5000 ] || fail "SIGINT took $ms ms to end the run"
 grep -q '"interrupted": true' "$tmp/paced/summary.json" || fail "the paced run's summary.json does not say interrupted"
 
-[ "$failures" -eq 0 ] || exit 1
 echo "--threads 2 (16 MAVs): same bytes as one thread; paced on $threads threads, heartbeats $(cat "$tmp/heartbeats"), SIGINT ended it in $ms ms"
