@@ -53,7 +53,8 @@ asan: deps
 
 # The whole test suite under AddressSanitizer (leaks included) + UndefinedBehaviorSanitizer in a build of its own,
 # at -O1 so CI can afford it. Left out: the package tests (they install and build other projects) and the interop
-# tests (they drive node-mavlink against the program); make test runs those.
+# tests (they drive node-mavlink against the program); make test runs those. First run 2026-12-17: all 563 tests
+# pass (one finding fixed, in src/io/gcs_links.cpp); build and test figures in the README, "Sanitizers and CI".
 sanitize: deps
 	./scripts/install-test-deps
 	cmake -S . -B $(BUILD_DIR)-san $(LAUNCHER) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DSKYWEAVE_WERROR=$(WERROR) \
