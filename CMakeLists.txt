@@ -79,6 +79,7 @@ message(STATUS "skyweave ${PROJECT_VERSION}: ns-3 backend ${SKYWEAVE_HAVE_NS3}, 
 add_subdirectory(src/core)
 add_subdirectory(src/mavlink)
 add_subdirectory(src/mission)
+add_subdirectory(src/planning)
 add_subdirectory(src/autopilot)
 add_subdirectory(src/net)
 if(SKYWEAVE_HAVE_NS3)

@@ -1,8 +1,8 @@
 add_executable(skyweave main.cpp run_command.cpp list_command.cpp analyze_command.cpp agent_command.cpp registries.cpp mission_plugins.cpp
-  stop_signals.cpp run_folder.cpp net_bridges.cpp)
+  stop_signals.cpp run_folder.cpp net_bridges.cpp plan_command.cpp plan_area_file.cpp)
 add_executable(skyweave::skyweave ALIAS skyweave)
 skyweave_target_defaults(skyweave)
-target_link_libraries(skyweave PRIVATE skyweave::engine skyweave::io skyweave::companion skyweave::analysis CLI11::CLI11
+target_link_libraries(skyweave PRIVATE skyweave::engine skyweave::io skyweave::companion skyweave::analysis skyweave::planning yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11
   skyweave::version ${CMAKE_DL_LIBS})
 if(SKYWEAVE_HAVE_NS3)
   target_link_libraries(skyweave PRIVATE skyweave::net_ns3)

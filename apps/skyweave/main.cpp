@@ -1,4 +1,4 @@
-// skyweave command line: run | validate | list | analyze | agent. Exit status 0 ok, 2 bad input, 1 other failure.
+// skyweave command line: run | validate | list | analyze | plan | agent. Exit status 0 ok, 2 bad input, 1 other failure.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
@@ -6,6 +6,7 @@
 #include "agent_command.hpp"
 #include "analyze_command.hpp"
 #include "list_command.hpp"
+#include "plan_command.hpp"
 #include "run_command.hpp"
 #include "skyweave/version.hpp"
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   bool list_markdown = false;
   list->add_flag("--markdown", list_markdown, "Print the missions' parameter tables as Markdown (README.md carries them)");
   skyweave::apps::add_analyze_command(app);
+  skyweave::apps::add_plan_command(app);
 
   skyweave::apps::AgentArgs agent_args;
   auto* agent = app.add_subcommand("agent", "Fly a mission on a companion computer beside a real flight controller");
@@ -47,5 +49,5 @@ int main(int argc, char** argv) {
   if (*validate) return skyweave::apps::validate_scenario(validate_path, validate_missions);
   if (*list) return skyweave::apps::list_registered(list_missions, list_markdown);
   if (*agent) return skyweave::apps::run_agent(agent_args);
-  return 0;  // analyze ran in its callback
+  return 0;  // analyze and plan ran in their callbacks
 }

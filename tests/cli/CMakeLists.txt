@@ -21,3 +21,7 @@ add_test(NAME Cli.BridgedRunsNeedPacingAndNameBadBridges
 add_test(NAME Cli.NetworkInputWritesOnlyIntoTheRunFolder
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/writes_only_run_folder_test.sh $<TARGET_FILE:skyweave>)
 set_tests_properties(Cli.NetworkInputWritesOnlyIntoTheRunFolder PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# skyweave plan coverage: files per drone, the stadium ordering, determinism, bad input (exit 2, nothing written)
+add_test(NAME Cli.PlanCoverageWritesMissionsAndRefusesBadInput
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_cli_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Cli.PlanCoverageWritesMissionsAndRefusesBadInput PROPERTIES TIMEOUT 300)

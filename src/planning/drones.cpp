@@ -1,0 +1,188 @@
+// The multi-drone split of UB-ANC Planner (Modares, Ghanei, Mastronarde, Dantu, "UB-ANC Planner: energy efficient
+// coverage path planning with multiple drones", ICRA 2017): minimise the largest energy any drone needs. Here the
+// cells are split along a visiting order into K contiguous pieces, each flown from the common start (and back
+// when the plan returns); the split points minimise the largest piece's energy exactly (dynamic programming over
+// split points), then each piece is planned again by the chosen algorithm. The orders tried: the single-drone
+// plan both ways round, the open-path plan, the boustrophedon sweep, and bearing sectors around the start; the
+// split with the smallest largest energy after re-planning is kept. (The ICRA paper's split is an integer
+// program; this is a heuristic.)
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "skyweave/core/assert.hpp"
+#include "skyweave/planning/planner.hpp"
+#include "skyweave/planning/tour.hpp"
+
+namespace skyweave::planning {
+namespace {
+
+double turn_j(Connections& conn, int a, int b, int c) {
+  return order_energy_j(conn, {a, b, c}) - conn.get(a, b).energy_j - conn.get(b, c).energy_j;
+}
+
+// Energy of [start, order[i..j], start when returning] for 1 <= i <= j, from prefix sums of the order's inside.
+class PieceEnergy {
+ public:
+  PieceEnergy(Connections& conn, const std::vector<int>& order, bool ret) : conn_(conn), order_(order), ret_(ret) {
+    const size_t n = order.size();
+    edge_prefix_.assign(n, 0.0);  // edge_prefix_[k] = edges order[1..k]
+    turn_prefix_.assign(n, 0.0);  // turn_prefix_[k] = turns at order[2..k] (each with both neighbours inside)
+    for (size_t k = 2; k < n; ++k) {
+      edge_prefix_[k] = edge_prefix_[k - 1] + conn.get(order[k - 1], order[k]).energy_j;
+      turn_prefix_[k] = turn_prefix_[k - 1] + (k + 1 < n ? turn_j(conn, order[k - 1], order[k], order[k + 1]) : 0.0);
+    }
+  }
+
+  double operator()(int i, int j) {
+    const auto at = [&](int k) { return order_[static_cast<size_t>(k)]; };
+    const int s = at(0);
+    double e = conn_.get(s, at(i)).energy_j + edge_prefix_[static_cast<size_t>(j)] - edge_prefix_[static_cast<size_t>(i)];
+    if (j - 1 > i) e += turn_prefix_[static_cast<size_t>(j - 1)] - turn_prefix_[static_cast<size_t>(i)];
+    if (j > i) e += turn_j(conn_, s, at(i), at(i + 1));
+    if (ret_) {
+      e += conn_.get(at(j), s).energy_j + turn_j(conn_, j > i ? at(j - 1) : s, at(j), s);
+    }
+    return e;
+  }
+
+ private:
+  Connections& conn_;
+  const std::vector<int>& order_;
+  bool ret_;
+  std::vector<double> edge_prefix_, turn_prefix_;
+};
+
+// Split points minimising the largest piece: best[k][j] = the smallest largest energy of k pieces covering 1..j.
+std::vector<std::vector<int>> split(Connections& conn, const std::vector<int>& order, int drones, bool ret) {
+  const int n = static_cast<int>(order.size()) - 1;  // cells after the start
+  PieceEnergy piece(conn, order, ret);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> best(static_cast<size_t>(drones + 1), std::vector<double>(static_cast<size_t>(n + 1), inf));
+  std::vector<std::vector<int>> cut(best.size(), std::vector<int>(static_cast<size_t>(n + 1), 0));
+  best[0][0] = 0.0;
+  for (int k = 1; k <= drones; ++k)
+    for (int j = k; j <= n; ++j)
+      for (int i = k; i <= j; ++i) {  // piece i..j
+        const double prev = best[static_cast<size_t>(k - 1)][static_cast<size_t>(i - 1)];
+        if (prev == inf) continue;
+        const double v = std::max(prev, piece(i, j));
+        if (v < best[static_cast<size_t>(k)][static_cast<size_t>(j)]) {
+          best[static_cast<size_t>(k)][static_cast<size_t>(j)] = v;
+          cut[static_cast<size_t>(k)][static_cast<size_t>(j)] = i;
+        }
+      }
+  std::vector<std::vector<int>> pieces(static_cast<size_t>(drones));
+  for (int k = drones, j = n; k >= 1; --k) {
+    const int i = cut[static_cast<size_t>(k)][static_cast<size_t>(j)];
+    pieces[static_cast<size_t>(k - 1)].assign(order.begin() + i, order.begin() + j + 1);
+    j = i - 1;
+  }
+  return pieces;
+}
+
+// Sectors around the start: the cells by bearing from the start (then distance), cut into K contiguous sectors
+// so that the largest sector's boustrophedon energy is smallest. A sector holds the cells near the start on its
+// way out, so a drone flies little that it does not cover.
+std::vector<std::vector<int>> sector_split(Connections& conn, int start, const std::vector<int>& all, int drones,
+                                           bool ret) {
+  const Grid& g = conn.grid();
+  const Cell s = g.cell(start);
+  std::vector<std::tuple<double, double, int>> by_bearing;
+  for (int c : all) {
+    if (c == start) continue;
+    const Cell rc = g.cell(c);
+    const double north = s.row - rc.row, east = rc.col - s.col;
+    by_bearing.emplace_back(std::atan2(east, north), std::hypot(north, east), c);
+  }
+  std::sort(by_bearing.begin(), by_bearing.end());
+  // the widest empty gap of bearings is where the circle is cut open
+  size_t cut_at = 0;
+  double widest = -1.0;
+  for (size_t i = 0; i < by_bearing.size(); ++i) {
+    const double here = std::get<0>(by_bearing[i]);
+    const double before = i == 0 ? std::get<0>(by_bearing.back()) - 2 * M_PI : std::get<0>(by_bearing[i - 1]);
+    if (here - before > widest) {
+      widest = here - before;
+      cut_at = i;
+    }
+  }
+  std::rotate(by_bearing.begin(), by_bearing.begin() + static_cast<long>(cut_at), by_bearing.end());
+  std::vector<int> order;
+  for (const auto& t : by_bearing) order.push_back(std::get<2>(t));
+  const int n = static_cast<int>(order.size());
+  const auto piece_energy = [&](int i, int j) {  // cells order[i..j]
+    std::vector<int> cells{start};
+    cells.insert(cells.end(), order.begin() + i, order.begin() + j + 1);
+    return order_energy_j(conn, plan_boustrophedon(conn, start, cells, ret));
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> best(static_cast<size_t>(drones + 1), std::vector<double>(static_cast<size_t>(n + 1), inf));
+  std::vector<std::vector<int>> cut(best.size(), std::vector<int>(static_cast<size_t>(n + 1), 0));
+  best[0][0] = 0.0;
+  for (int k = 1; k <= drones; ++k)
+    for (int j = k; j <= n; ++j) {
+      if (k == drones && j != n) continue;
+      for (int i = j; i >= k; --i) {  // piece i..j (1-based over order)
+        const double prev = best[static_cast<size_t>(k - 1)][static_cast<size_t>(i - 1)];
+        if (prev == inf) continue;
+        if (prev >= best[static_cast<size_t>(k)][static_cast<size_t>(j)]) continue;
+        const double v = std::max(prev, piece_energy(i - 1, j - 1));
+        if (v < best[static_cast<size_t>(k)][static_cast<size_t>(j)]) {
+          best[static_cast<size_t>(k)][static_cast<size_t>(j)] = v;
+          cut[static_cast<size_t>(k)][static_cast<size_t>(j)] = i;
+        }
+      }
+    }
+  std::vector<std::vector<int>> pieces(static_cast<size_t>(drones));
+  for (int k = drones, j = n; k >= 1; --k) {
+    const int i = cut[static_cast<size_t>(k)][static_cast<size_t>(j)];
+    pieces[static_cast<size_t>(k - 1)].assign(order.begin() + i - 1, order.begin() + j);
+    j = i - 1;
+  }
+  return pieces;
+}
+
+}  // namespace
+
+std::vector<Plan> plan_drones(const Grid& grid, int start, int drones, const PlanOptions& options) {
+  SKYWEAVE_ASSERT(drones >= 1, "at least one drone");
+  const Plan single = plan_path(grid, start, options);
+  if (drones == 1) return {single};
+  const std::vector<int> all = grid.free_cells();
+  SKYWEAVE_ASSERT(static_cast<int>(all.size()) - 1 >= drones, "fewer cells than drones (checked by the caller)");
+  Connections conn(grid, options.model);
+  // candidate splits: along the single-drone plan (both ways round), the open-path plan and the boustrophedon
+  // sweep, and into sectors
+  PlanOptions open_path = options;
+  open_path.return_to_start = false;
+  std::vector<int> reversed = single.order;
+  if (reversed.size() > all.size()) reversed.pop_back();
+  std::reverse(reversed.begin() + 1, reversed.end());
+  std::vector<std::vector<std::vector<int>>> splits;
+  for (auto order : {single.order, reversed, plan_path(grid, start, open_path).order,
+                     plan_boustrophedon(conn, start, all, false)}) {
+    if (order.size() > all.size()) order.pop_back();
+    splits.push_back(split(conn, order, drones, options.return_to_start));
+  }
+  splits.push_back(sector_split(conn, start, all, drones, options.return_to_start));
+  std::vector<Plan> best;
+  double best_max = std::numeric_limits<double>::infinity();
+  for (auto& pieces : splits) {
+    std::vector<Plan> plans;
+    double largest = 0.0;
+    for (auto& piece : pieces) {
+      piece.insert(piece.begin(), start);
+      plans.push_back(plan_path(grid, start, options, piece));
+      largest = std::max(largest, plans.back().metrics.energy_j);
+    }
+    if (largest < best_max) {
+      best_max = largest;
+      best = std::move(plans);
+    }
+  }
+  return best;
+}
+
+}  // namespace skyweave::planning
