@@ -2,6 +2,8 @@
 // (under 60 s wanted), each algorithm with its defaults. One iteration each: the plans are deterministic.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+
 #include "skyweave/planning/instances.hpp"
 #include "skyweave/planning/planner.hpp"
 
@@ -16,11 +18,11 @@ void plan(benchmark::State& state, const Grid& grid, Cell start) {
   for (auto _ : state) {
     const Plan p = plan_path(grid, grid.index(start), o);
     energy = p.metrics.energy_j;
-    benchmark::DoNotOptimize(energy);
+    benchmark::DoNotOptimize(p.walk.data());  // (a double through DoNotOptimize came back as garbage here)
   }
-  state.SetLabel(to_string(o.algorithm));
-  state.counters["energy_j"] = energy;
-  state.counters["cells"] = grid.free_count();
+  char label[96];
+  std::snprintf(label, sizeof label, "%s %d cells %.3f J", to_string(o.algorithm), grid.free_count(), energy);
+  state.SetLabel(label);
 }
 
 void BM_PlanStadium(benchmark::State& state) { plan(state, stadium_grid(), kStadiumStart); }
