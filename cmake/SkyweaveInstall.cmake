@@ -3,12 +3,12 @@
 #   find_package(skyweave REQUIRED)            # or COMPONENTS ns3, when skyweave was built with ns-3
 #   skyweave_add_mission_library(my_missions my_mission.cpp)
 # Exported targets (namespace skyweave::): skyweave (the program; plug-ins link it), headers, version, the
-# components core mavlink mission autopilot net agent engine io analysis testing (MissionRun, the fixture for a
+# components core mavlink mission planning autopilot net agent engine io analysis testing (MissionRun, the fixture for a
 # mission author's unit tests: include/skyweave/testing/mission_test.hpp), and net_ns3 in component ns3.
 include(CMakePackageConfigHelpers)
 
 set(SKYWEAVE_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/skyweave)
-set(SKYWEAVE_EXPORTED_COMPONENTS core mavlink mission autopilot net agent engine io analysis testing)
+set(SKYWEAVE_EXPORTED_COMPONENTS core mavlink mission planning autopilot net agent engine io analysis testing)
 
 set(_skyweave_header_excludes)
 if(NOT SKYWEAVE_HAVE_NS3)

@@ -138,19 +138,8 @@ Connection Connections::search(int from, int to) const {
 std::vector<uint8_t> reachable_from(const Grid& grid, int start) {
   std::vector<uint8_t> seen(static_cast<size_t>(grid.size()), 0);
   if (!grid.is_free(start)) return seen;
-  std::deque<int> queue{start};
-  seen[static_cast<size_t>(start)] = 1;
-  while (!queue.empty()) {
-    const int c = queue.front();
-    queue.pop_front();
-    for (int d = 0; d < kDirCount; ++d) {
-      const int n = grid.step(c, d);
-      if (n >= 0 && !seen[static_cast<size_t>(n)]) {
-        seen[static_cast<size_t>(n)] = 1;
-        queue.push_back(n);
-      }
-    }
-  }
+  const std::vector<int> label = wavefront(grid, start);
+  for (size_t i = 0; i < seen.size(); ++i) seen[i] = label[i] >= 0 ? 1 : 0;
   return seen;
 }
 

@@ -54,32 +54,51 @@ class PieceEnergy {
   std::vector<double> edge_prefix_, turn_prefix_;
 };
 
-// Split points minimising the largest piece: best[k][j] = the smallest largest energy of k pieces covering 1..j.
-std::vector<std::vector<int>> split(Connections& conn, const std::vector<int>& order, int drones, bool ret) {
-  const int n = static_cast<int>(order.size()) - 1;  // cells after the start
-  PieceEnergy piece(conn, order, ret);
+// Split points of n cells (1..n) into `drones` contiguous pieces minimising the largest piece_cost(i, j) (cells
+// i..j, 1-based), by dynamic programming: best[k][j] = the smallest largest cost of k pieces covering 1..j.
+// Returns the first cell of each piece.
+template <typename Cost>
+std::vector<int> min_max_cuts(int n, int drones, Cost&& piece_cost) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<std::vector<double>> best(static_cast<size_t>(drones + 1), std::vector<double>(static_cast<size_t>(n + 1), inf));
   std::vector<std::vector<int>> cut(best.size(), std::vector<int>(static_cast<size_t>(n + 1), 0));
   best[0][0] = 0.0;
   for (int k = 1; k <= drones; ++k)
-    for (int j = k; j <= n; ++j)
-      for (int i = k; i <= j; ++i) {  // piece i..j
+    for (int j = k; j <= n; ++j) {
+      if (k == drones && j != n) continue;
+      for (int i = j; i >= k; --i) {
         const double prev = best[static_cast<size_t>(k - 1)][static_cast<size_t>(i - 1)];
-        if (prev == inf) continue;
-        const double v = std::max(prev, piece(i, j));
-        if (v < best[static_cast<size_t>(k)][static_cast<size_t>(j)]) {
-          best[static_cast<size_t>(k)][static_cast<size_t>(j)] = v;
+        double& here = best[static_cast<size_t>(k)][static_cast<size_t>(j)];
+        if (prev == inf || prev >= here) continue;
+        const double v = std::max(prev, piece_cost(i, j));
+        if (v < here) {
+          here = v;
           cut[static_cast<size_t>(k)][static_cast<size_t>(j)] = i;
         }
       }
-  std::vector<std::vector<int>> pieces(static_cast<size_t>(drones));
+    }
+  std::vector<int> firsts(static_cast<size_t>(drones));
   for (int k = drones, j = n; k >= 1; --k) {
-    const int i = cut[static_cast<size_t>(k)][static_cast<size_t>(j)];
-    pieces[static_cast<size_t>(k - 1)].assign(order.begin() + i, order.begin() + j + 1);
-    j = i - 1;
+    firsts[static_cast<size_t>(k - 1)] = cut[static_cast<size_t>(k)][static_cast<size_t>(j)];
+    j = firsts[static_cast<size_t>(k - 1)] - 1;
+  }
+  return firsts;
+}
+
+// The pieces order[firsts[k]..firsts[k+1]-1] (order[0] is the start and belongs to none).
+std::vector<std::vector<int>> pieces_of(const std::vector<int>& order, const std::vector<int>& firsts) {
+  std::vector<std::vector<int>> pieces;
+  for (size_t k = 0; k < firsts.size(); ++k) {
+    const int end = k + 1 < firsts.size() ? firsts[k + 1] : static_cast<int>(order.size());
+    pieces.emplace_back(order.begin() + firsts[k], order.begin() + end);
   }
   return pieces;
+}
+
+// Pieces of a visiting order (order[0] = start), priced as flown in that order.
+std::vector<std::vector<int>> split(Connections& conn, const std::vector<int>& order, int drones, bool ret) {
+  PieceEnergy piece(conn, order, ret);
+  return pieces_of(order, min_max_cuts(static_cast<int>(order.size()) - 1, drones, piece));
 }
 
 // Sectors around the start: the cells by bearing from the start (then distance), cut into K contiguous sectors
@@ -109,39 +128,14 @@ std::vector<std::vector<int>> sector_split(Connections& conn, int start, const s
     }
   }
   std::rotate(by_bearing.begin(), by_bearing.begin() + static_cast<long>(cut_at), by_bearing.end());
-  std::vector<int> order;
+  std::vector<int> order{start};
   for (const auto& t : by_bearing) order.push_back(std::get<2>(t));
-  const int n = static_cast<int>(order.size());
-  const auto piece_energy = [&](int i, int j) {  // cells order[i..j]
+  const auto piece_energy = [&](int i, int j) {  // cells order[i..j], priced by their boustrophedon plan
     std::vector<int> cells{start};
     cells.insert(cells.end(), order.begin() + i, order.begin() + j + 1);
     return order_energy_j(conn, plan_boustrophedon(conn, start, cells, ret));
   };
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<std::vector<double>> best(static_cast<size_t>(drones + 1), std::vector<double>(static_cast<size_t>(n + 1), inf));
-  std::vector<std::vector<int>> cut(best.size(), std::vector<int>(static_cast<size_t>(n + 1), 0));
-  best[0][0] = 0.0;
-  for (int k = 1; k <= drones; ++k)
-    for (int j = k; j <= n; ++j) {
-      if (k == drones && j != n) continue;
-      for (int i = j; i >= k; --i) {  // piece i..j (1-based over order)
-        const double prev = best[static_cast<size_t>(k - 1)][static_cast<size_t>(i - 1)];
-        if (prev == inf) continue;
-        if (prev >= best[static_cast<size_t>(k)][static_cast<size_t>(j)]) continue;
-        const double v = std::max(prev, piece_energy(i - 1, j - 1));
-        if (v < best[static_cast<size_t>(k)][static_cast<size_t>(j)]) {
-          best[static_cast<size_t>(k)][static_cast<size_t>(j)] = v;
-          cut[static_cast<size_t>(k)][static_cast<size_t>(j)] = i;
-        }
-      }
-    }
-  std::vector<std::vector<int>> pieces(static_cast<size_t>(drones));
-  for (int k = drones, j = n; k >= 1; --k) {
-    const int i = cut[static_cast<size_t>(k)][static_cast<size_t>(j)];
-    pieces[static_cast<size_t>(k - 1)].assign(order.begin() + i - 1, order.begin() + j);
-    j = i - 1;
-  }
-  return pieces;
+  return pieces_of(order, min_max_cuts(static_cast<int>(order.size()) - 1, drones, piece_energy));
 }
 
 }  // namespace
