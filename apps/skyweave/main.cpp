@@ -1,9 +1,11 @@
-// skyweave command line: run | validate | list | analyze | plan | agent. Exit status 0 ok, 2 bad input, 1 other failure.
+// skyweave command line: run | validate | list | analyze | plan | agent | bench. Exit status 0 ok, 2 bad input, 1
+// other failure; run also 3 when a MAV's mission failed and 128 + N when signal N stopped it (README, "Exit status").
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
 #include "agent_command.hpp"
+#include "bench_command.hpp"
 #include "analyze_command.hpp"
 #include "list_command.hpp"
 #include "plan_command.hpp"
@@ -37,6 +39,10 @@ int main(int argc, char** argv) {
   auto* agent = app.add_subcommand("agent", "Fly a mission on a companion computer beside a real flight controller");
   skyweave::apps::add_agent_options(*agent, agent_args);
 
+  skyweave::apps::BenchArgs bench_args;
+  auto* bench = app.add_subcommand("bench", "Time the benchmark swarm (scenarios/bench-swarm.yaml) for several sizes and thread counts");
+  skyweave::apps::add_bench_options(*bench, bench_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
@@ -49,5 +55,6 @@ int main(int argc, char** argv) {
   if (*validate) return skyweave::apps::validate_scenario(validate_path, validate_missions);
   if (*list) return skyweave::apps::list_registered(list_missions, list_markdown);
   if (*agent) return skyweave::apps::run_agent(agent_args);
+  if (*bench) return skyweave::apps::run_bench(bench_args);
   return 0;  // analyze and plan ran in their callbacks
 }
