@@ -90,7 +90,7 @@ int run_plan(const PlanArgs& a) {
   if (!(a.energy_a > 0.0) || !(a.energy_b >= 0.0)) throw ConfigError("--energy-a / --energy-b: a must be > 0, b >= 0");
   o.model = {a.energy_a, a.energy_b};
   if (!(a.altitude_m > 0.0 && a.altitude_m <= 1000.0)) throw ConfigError("--altitude-m: must be in (0, 1000]");
-  if (a.drones < 1 || a.drones >= grid.free_count())
+  if (a.drones < 1 || (a.drones > 1 && a.drones >= grid.free_count()))
     throw ConfigError("--drones: must be 1.." + std::to_string(std::max(1, grid.free_count() - 1)) +
                       " (fewer than the free cells)");
   if (a.out.empty()) throw ConfigError("--out: an output folder is required");

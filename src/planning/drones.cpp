@@ -66,7 +66,7 @@ std::vector<int> min_max_cuts(int n, int drones, Cost&& piece_cost) {
   for (int k = 1; k <= drones; ++k)
     for (int j = k; j <= n; ++j) {
       if (k == drones && j != n) continue;
-      for (int i = j; i >= k; --i) {
+      for (int i = k; i <= j; ++i) {
         const double prev = best[static_cast<size_t>(k - 1)][static_cast<size_t>(i - 1)];
         double& here = best[static_cast<size_t>(k)][static_cast<size_t>(j)];
         if (prev == inf || prev >= here) continue;
@@ -100,6 +100,8 @@ std::vector<std::vector<int>> split(Connections& conn, const std::vector<int>& o
   PieceEnergy piece(conn, order, ret);
   return pieces_of(order, min_max_cuts(static_cast<int>(order.size()) - 1, drones, piece));
 }
+
+constexpr size_t kMaxSectorCells = 300;
 
 // Sectors around the start: the cells by bearing from the start (then distance), cut into K contiguous sectors
 // so that the largest sector's boustrophedon energy is smallest. A sector holds the cells near the start on its
@@ -160,7 +162,8 @@ std::vector<Plan> plan_drones(const Grid& grid, int start, int drones, const Pla
     if (order.size() > all.size()) order.pop_back();
     splits.push_back(split(conn, order, drones, options.return_to_start));
   }
-  splits.push_back(sector_split(conn, start, all, drones, options.return_to_start));
+  // sectors price O(cells^2) pieces by a plan each: only on small areas
+  if (all.size() <= kMaxSectorCells) splits.push_back(sector_split(conn, start, all, drones, options.return_to_start));
   std::vector<Plan> best;
   double best_max = std::numeric_limits<double>::infinity();
   for (auto& pieces : splits) {
