@@ -1,5 +1,5 @@
-// skyweave command line: run | validate | list | analyze | agent | bench | sweep. Exit status 0 ok, 2 bad input,
-// 1 other failure; run also 3 when a MAV's mission failed and 128 + N when signal N stopped it (README, "Exit status").
+// skyweave command line: run | validate | list | analyze | plan | agent | bench | sweep. Exit status 0 ok, 2 bad
+// input, 1 other failure; run also 3 when a MAV's mission failed and 128 + N when signal N stopped it (README).
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
@@ -8,6 +8,7 @@
 #include "bench_command.hpp"
 #include "analyze_command.hpp"
 #include "list_command.hpp"
+#include "plan_command.hpp"
 #include "run_command.hpp"
 #include "sweep_command.hpp"
 #include "skyweave/version.hpp"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   bool list_markdown = false;
   list->add_flag("--markdown", list_markdown, "Print the missions' parameter tables as Markdown (README.md carries them)");
   skyweave::apps::add_analyze_command(app);
+  skyweave::apps::add_plan_command(app);
 
   skyweave::apps::AgentArgs agent_args;
   auto* agent = app.add_subcommand("agent", "Fly a mission on a companion computer beside a real flight controller");
@@ -59,5 +61,5 @@ int main(int argc, char** argv) {
   if (*agent) return skyweave::apps::run_agent(agent_args);
   if (*bench) return skyweave::apps::run_bench(bench_args);
   if (*sweep) return skyweave::apps::run_sweep_command(sweep_args);
-  return 0;  // analyze ran in its callback
+  return 0;  // analyze and plan ran in their callbacks
 }
