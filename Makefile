@@ -62,7 +62,7 @@ sanitize: deps
 	  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 	cmake --build $(BUILD_DIR)-san -j$(JOBS)
 	cd $(BUILD_DIR)-san && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest -j$(JOBS) --output-on-failure -LE "package|interop"
+	  ctest -j$(JOBS) --output-on-failure -LE "package|interop|bench"
 
 # ThreadSanitizer over what runs on more than one thread, in a build of its own (-O1 -g): the engine's parallel
 # flight-controller phase (WorkerPool, SimulationThreads, `skyweave run --threads 2` through the program), and the

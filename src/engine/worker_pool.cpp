@@ -64,10 +64,11 @@ void WorkerPool::run(size_t n, const Job& fn) {
   const uint64_t seq = seq_.load(std::memory_order_relaxed) + 2;  // even: this job's number
   const size_t chunk = std::max<size_t>(1, n / (parts_ * kChunksPerPart));
   seq_.store(seq - 1, std::memory_order_relaxed);  // odd: writing
-  std::atomic_thread_fence(std::memory_order_release);
-  job_.store(&fn, std::memory_order_relaxed);
-  n_.store(n, std::memory_order_relaxed);
-  chunk_.store(chunk, std::memory_order_relaxed);
+  // release stores instead of a release fence (same order; ThreadSanitizer cannot model fences): the odd number
+  // is visible before any of the job's fields
+  job_.store(&fn, std::memory_order_release);
+  n_.store(n, std::memory_order_release);
+  chunk_.store(chunk, std::memory_order_release);
   done_.store(0, std::memory_order_relaxed);
   for (unsigned k = 0; k < parts_; ++k)
     cursors_[k].ticket.store(ticket(seq, slice(n, parts_, k).first), std::memory_order_relaxed);
@@ -104,9 +105,10 @@ void WorkerPool::worker_loop(unsigned index) {
     if (stopping_.load(std::memory_order_acquire)) return;
     // read the job under the sequence lock: unchanged sequence number = a consistent job
     const uint64_t seq = seq_.load(std::memory_order_acquire);
-    const Job* fn = job_.load(std::memory_order_relaxed);
-    const size_t n = n_.load(std::memory_order_relaxed), chunk = chunk_.load(std::memory_order_relaxed);
-    std::atomic_thread_fence(std::memory_order_acquire);
+    // acquire loads instead of an acquire fence (Boehm, "Can seqlocks get along with programming language memory
+    // models?", MSPC 2012): the re-read of the sequence number below cannot move before them
+    const Job* fn = job_.load(std::memory_order_acquire);
+    const size_t n = n_.load(std::memory_order_acquire), chunk = chunk_.load(std::memory_order_acquire);
     if (seq % 2 != 0 || seq_.load(std::memory_order_relaxed) != seq) continue;  // being rewritten: look again
     // a claim succeeds only while job `seq` is unfinished, so `fn` is still alive whenever it is called
     take_chunks(seq, index, *fn, n, chunk);

@@ -21,7 +21,8 @@ add_test(NAME Cli.BridgedRunsNeedPacingAndNameBadBridges
 # instruction counts when valgrind is installed, bad options exit 2
 add_test(NAME Cli.BenchPrintsConsistentTable
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.py $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
-set_tests_properties(Cli.BenchPrintsConsistentTable PROPERTIES TIMEOUT 300)
+# label bench: it runs valgrind (cachegrind) on the program, which a sanitizer build cannot run under
+set_tests_properties(Cli.BenchPrintsConsistentTable PROPERTIES TIMEOUT 300 LABELS bench)
 # no network input makes a run write outside its run folder (strace of a paced run under a hostile client, ~5 s)
 add_test(NAME Cli.NetworkInputWritesOnlyIntoTheRunFolder
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/writes_only_run_folder_test.sh $<TARGET_FILE:skyweave>)
