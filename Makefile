@@ -69,13 +69,15 @@ sanitize: deps
 # I/O layer with the clients, peers and flight controllers its tests run on other threads or processes: every io and
 # companion test (ground-station links, pacer, NCU bridge/port, external-FC links, the `skyweave agent` runtime) and
 # the script tests that fly them through the program (signals, external FCs, `skyweave agent`, an external agent,
-# the bridged leader-follower run). halt_on_error: the first race fails the pass.
+# the bridged leader-follower run). halt_on_error: the first race fails the pass. -Wno-tsan: standalone asio uses
+# atomic_thread_fence, which GCC says ThreadSanitizer cannot model; skyweave drives asio from one thread only (the
+# io layer is polled on the simulation's thread), and its own code uses no fences.
 TSAN_TARGETS := skyweave skyweave_engine_tests skyweave_io_tests skyweave_companion_tests \
   skyweave_leader_follower_tests skyweave_test_tcp_proxy skyweave_test_tlog_check
 TSAN_TESTS := ^(SimulationThreads|WorkerPool)\.|^LeaderFollowerScenario\.Bridged|^Integration\.(ThreadedRun|RunSignals|ExternalFc|Agent)|^Cli\.ExternalAgent
 tsan: deps
 	cmake -S . -B $(BUILD_DIR)-tsan $(LAUNCHER) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
-	  -DSKYWEAVE_WERROR=$(WERROR) -DSKYWEAVE_WITH_NS3=OFF -DSKYWEAVE_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="-fsanitize=thread"
+	  -DSKYWEAVE_WERROR=$(WERROR) -DSKYWEAVE_WITH_NS3=OFF -DSKYWEAVE_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="-fsanitize=thread -Wno-tsan"
 	cmake --build $(BUILD_DIR)-tsan -j$(JOBS) --target $(TSAN_TARGETS)
 	cd $(BUILD_DIR)-tsan && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
 	  ctest -j$(JOBS) --output-on-failure --no-tests=error -L '^(io|companion)$$'
