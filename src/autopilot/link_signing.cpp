@@ -28,23 +28,11 @@ void LinkSigning::advance_clock(SimTime now) {
   if (key_) clock_10us_ = std::max(clock_10us_, mavlink::signing_timestamp(kSimEpochUnixUs + now.micros()));
 }
 
-bool LinkSigning::count_rejection(Link& link, mavlink::VerifyResult result) {
-  switch (result) {
-    case mavlink::VerifyResult::Ok: return false;
-    case mavlink::VerifyResult::NotSigned: ++link.stats.unsigned_dropped; return true;
-    case mavlink::VerifyResult::BadSignature: ++link.stats.bad_signature; return true;
-    case mavlink::VerifyResult::Replayed: ++link.stats.replayed; return true;
-    case mavlink::VerifyResult::TooOld: ++link.stats.too_old; return true;
-  }
-  return true;
-}
-
 bool LinkSigning::accept(const Channel& ch, const mavlink::Frame& f) {
   Link* link = links_.find(ch.id);
   if (link == nullptr || !link->require_signing) return true;
   if (!f.is_signed && f.msgid == mavlink::RadioStatus::kId) return true;
-  if (count_rejection(*link, verifier_->verify(f, clock_10us_))) return false;
-  ++link->stats.accepted;
+  if (!link->stats.count(verifier_->verify(f, clock_10us_))) return false;
   const uint8_t link_id = f.signature[0];
   clock_10us_ = std::max(clock_10us_, verifier_->last_timestamp(f.sysid, f.compid, link_id));
   link->sign_outgoing = true;

@@ -44,7 +44,6 @@ class LinkSigning {
     uint64_t last_signed_10us = 0;  // timestamp of the last frame we signed (strictly increasing)
     SigningStats stats;
   };
-  bool count_rejection(Link& link, mavlink::VerifyResult result);
   void sign_into_wire(Channel& ch, Link& link);
 
   PerChannel<Link> links_;

@@ -23,14 +23,7 @@ std::span<const uint8_t> FcSigning::sign(std::span<const uint8_t> frame, uint64_
 bool FcSigning::accept(const mavlink::Frame& f, uint64_t unix_us) {
   if (!f.is_signed && f.msgid == mavlink::RadioStatus::kId) return true;
   clock_10us_ = std::max(clock_10us_, mavlink::signing_timestamp(unix_us));
-  switch (verifier_.verify(f, clock_10us_)) {
-    case mavlink::VerifyResult::Ok: break;
-    case mavlink::VerifyResult::NotSigned: ++stats_.unsigned_dropped; return false;
-    case mavlink::VerifyResult::BadSignature: ++stats_.bad_signature; return false;
-    case mavlink::VerifyResult::Replayed: ++stats_.replayed; return false;
-    case mavlink::VerifyResult::TooOld: ++stats_.too_old; return false;
-  }
-  ++stats_.accepted;
+  if (!stats_.count(verifier_.verify(f, clock_10us_))) return false;
   clock_10us_ = std::max(clock_10us_, verifier_.last_timestamp(f.sysid, f.compid, f.signature[0]));
   return true;
 }

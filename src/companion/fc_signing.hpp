@@ -14,14 +14,8 @@
 
 namespace skyweave::companion {
 
-struct FcSigningStats {
+struct FcSigningStats : mavlink::SignatureCounts {  // frames from the flight controller, by outcome
   uint64_t signed_sent = 0;
-  uint64_t accepted = 0;
-  uint64_t unsigned_dropped = 0;
-  uint64_t bad_signature = 0;
-  uint64_t replayed = 0;
-  uint64_t too_old = 0;
-  uint64_t dropped() const { return unsigned_dropped + bad_signature + replayed + too_old; }
 };
 
 class FcSigning {

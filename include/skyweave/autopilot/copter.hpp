@@ -14,6 +14,7 @@
 
 #include "skyweave/autopilot/companion_failsafe.hpp"
 #include "skyweave/core/geo.hpp"
+#include "skyweave/mavlink/signing.hpp"
 #include "skyweave/core/time.hpp"
 #include "skyweave/mavlink/frame.hpp"
 
@@ -64,14 +65,7 @@ struct ChannelOptions {
 };
 
 /// Per-channel signing counters (all zero on a channel that does not require signing).
-struct SigningStats {
-  uint64_t accepted = 0;          // validly signed frames handled
-  uint64_t unsigned_dropped = 0;  // unsigned frames (v1 or v2) dropped
-  uint64_t bad_signature = 0;
-  uint64_t replayed = 0;          // timestamp not newer than the last one of that (sysid, compid, link id)
-  uint64_t too_old = 0;           // timestamp more than a minute behind the vehicle's signing clock
-  uint64_t dropped() const { return unsigned_dropped + bad_signature + replayed + too_old; }
-};
+using SigningStats = mavlink::SignatureCounts;  // per ground-station link
 
 class Copter {
  public:

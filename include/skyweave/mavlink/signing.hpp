@@ -49,6 +49,27 @@ size_t encode_signed(const M& msg, const Header& h, const SigningKey& key, uint8
 enum class VerifyResult : uint8_t { Ok, NotSigned, BadSignature, Replayed, TooOld };
 std::string_view to_string(VerifyResult r);
 
+/// What a receiver made of the frames it verified, by outcome (a vehicle's link, a companion's link to its FC).
+struct SignatureCounts {
+  uint64_t accepted = 0;          // validly signed frames handled
+  uint64_t unsigned_dropped = 0;  // unsigned frames (v1 or v2) dropped
+  uint64_t bad_signature = 0;
+  uint64_t replayed = 0;          // timestamp not newer than the last one of that (sysid, compid, link id)
+  uint64_t too_old = 0;           // timestamp more than a minute behind the receiver's signing clock
+  uint64_t dropped() const { return unsigned_dropped + bad_signature + replayed + too_old; }
+  /// Counts `r`; true when the frame is accepted (VerifyResult::Ok).
+  bool count(VerifyResult r) {
+    switch (r) {
+      case VerifyResult::Ok: ++accepted; return true;
+      case VerifyResult::NotSigned: ++unsigned_dropped; return false;
+      case VerifyResult::BadSignature: ++bad_signature; return false;
+      case VerifyResult::Replayed: ++replayed; return false;
+      case VerifyResult::TooOld: ++too_old; return false;
+    }
+    return false;
+  }
+};
+
 /// Receiver side: checks signatures and the replay rule. Keeps the newest accepted timestamp per
 /// (sysid, compid, link_id); a frame must be newer than that and not more than kSigningMaxAge10us behind local time.
 class SignatureVerifier {
