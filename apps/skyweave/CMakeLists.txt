@@ -1,6 +1,6 @@
 add_executable(skyweave main.cpp run_command.cpp list_command.cpp analyze_command.cpp agent_command.cpp registries.cpp mission_plugins.cpp
   stop_signals.cpp run_folder.cpp net_bridges.cpp bench_command.cpp bench_run.cpp sweep_command.cpp sweep_runner.cpp
-  plan_command.cpp plan_area_file.cpp)
+  plan_command.cpp)
 add_executable(skyweave::skyweave ALIAS skyweave)
 skyweave_target_defaults(skyweave)
 # sweeps: the parts that only read and write files and text, apart, so they have unit tests of their own

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "plan_area_file.hpp"
 #include "skyweave/core/settings.hpp"
 #include "skyweave/mission/mission_files.hpp"
+#include "skyweave/planning/area_file.hpp"
 #include "skyweave/planning/mission_export.hpp"
 #include "skyweave/planning/planner.hpp"
 
@@ -47,7 +47,7 @@ planning::Grid make_grid(const PlanArgs& a, std::optional<planning::Cell>& start
   if (!a.area.empty()) {
     if (a.rows || a.cols || !a.obstacles.empty())
       throw ConfigError("--area: give the area either as a file or with --rows/--cols/--obstacle, not both");
-    AreaFile f = read_area_file(a.area);
+    planning::AreaFile f = planning::read_area_file(a.area);
     if (!start) start = f.start;
     return std::move(f.grid);
   }

@@ -143,6 +143,14 @@ void AgentHost::log(std::string_view event, std::string_view detail) {
   services_.recorder.event(services_.now, id_, std::string(event), std::string(detail));
 }
 
+void AgentHost::result(std::string_view key, double value) {
+  services_.recorder.result(id_, std::string(key), value);
+}
+
+void AgentHost::result(std::string_view key, std::string_view text) {
+  services_.recorder.result(id_, std::string(key), std::string(text));
+}
+
 void AgentHost::write(std::span<const uint8_t> frame) {
   if (!stopped_) to_fc_.append(frame);  // what it wrote before it failed is on the wire already
 }

@@ -70,6 +70,8 @@ class AgentHost final : public agent::AgentContext,
   const agent::SensorReadings& readings() const override;
   // Lu
   void log(std::string_view event, std::string_view detail) override;
+  void result(std::string_view key, double value) override;
+  void result(std::string_view key, std::string_view text) override;
   // MavlinkTransport
   void write(std::span<const uint8_t> frame) override;
 

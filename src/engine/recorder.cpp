@@ -45,6 +45,16 @@ void Recorder::event(SimTime t, MavId mav, const std::string& kind, const std::s
   mavs_[mav].event_times_s[kind].push_back(t.seconds());
 }
 
+void Recorder::result(MavId mav, const std::string& key, std::variant<double, std::string> value) {
+  auto& results = mavs_[mav].results;
+  for (auto& [k, v] : results)
+    if (k == key) {
+      v = std::move(value);
+      return;
+    }
+  results.emplace_back(key, std::move(value));
+}
+
 void Recorder::telemetry(SimTime t, const TelemetryRow& r) {
   CsvLine& l = line_;
   l.fixed(t.seconds(), 3).ch(',').integer(r.mav).ch(',').fixed(r.position.lat_deg, 8).ch(',');

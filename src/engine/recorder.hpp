@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "csv_line.hpp"
@@ -55,7 +57,11 @@ class Recorder {
 
   struct MavSummary {
     std::map<std::string, std::vector<double>> event_times_s;  // kind -> times
+    /// The mission's results (agent::Lu::result) in the order first reported.
+    std::vector<std::pair<std::string, std::variant<double, std::string>>> results;
   };
+  /// Records a mission result for summary.json (a key reported again replaces its value in place).
+  void result(MavId mav, const std::string& key, std::variant<double, std::string> value);
   std::map<MavId, MavSummary>& mav_summaries() { return mavs_; }
   uint64_t packets_recorded() const { return packet_rows_; }
   uint64_t packets_delivered() const { return delivered_rows_; }

@@ -593,6 +593,12 @@ nlohmann::ordered_json mav_json(MavObject& m, Recorder::MavSummary& s) {
   nlohmann::ordered_json ev = nlohmann::ordered_json::object();
   for (const auto& [kind, times] : s.event_times_s) ev[kind] = times;
   mj["events"] = ev;
+  if (!s.results.empty()) {  // only missions that report results: other runs' summaries stay as they were
+    nlohmann::ordered_json results = nlohmann::ordered_json::object();
+    for (const auto& [key, value] : s.results)
+      std::visit([&results, &key](const auto& v) { results[key] = v; }, value);
+    mj["results"] = results;
+  }
   return mj;
 }
 

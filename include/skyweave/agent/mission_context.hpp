@@ -374,6 +374,9 @@ class MissionContext {
   /// Where the vehicle took off (arm_and_takeoff), else its home, else where it is now.
   StartPoint start() const;
   void log(std::string_view event, std::string_view detail = {}) { ctx_.lu().log(event, detail); }
+  /// A figure of the mission's outcome: summary.json's `results` for this MAV in the emulator (Lu::result).
+  void result(std::string_view key, double value) { ctx_.lu().result(key, value); }
+  void result(std::string_view key, std::string_view text) { ctx_.lu().result(key, text); }
   /// The outcome reported when the mission returns normally (default "completed").
   void set_outcome(std::string outcome) { outcome_ = std::move(outcome); }
   const std::string& outcome() const { return outcome_; }

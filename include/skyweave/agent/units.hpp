@@ -61,6 +61,13 @@ class Lu {
  public:
   virtual ~Lu() = default;
   virtual void log(std::string_view event, std::string_view detail = {}) = 0;
+  /// A named figure of the mission's outcome (a coverage mission's planned energy, cells reached). The emulator
+  /// puts each in summary.json under the MAV's `results` (a key given again replaces the value); a runtime
+  /// without a summary logs it as an event `result` with detail `key=value`.
+  virtual void result(std::string_view key, double value) { log("result", std::string(key) + "=" + std::to_string(value)); }
+  virtual void result(std::string_view key, std::string_view text) {
+    log("result", std::string(key) + "=" + std::string(text));
+  }
 };
 
 }  // namespace skyweave::agent

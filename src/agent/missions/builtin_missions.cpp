@@ -1,5 +1,6 @@
 #include "skyweave/agent/builtin_missions.hpp"
 
+#include "coverage.hpp"
 #include "fly_mission.hpp"
 #include "leader_follower.hpp"
 #include "link_probe.hpp"
@@ -14,6 +15,7 @@ void register_builtin_missions(MissionRegistry& registry) {
   register_relay_circle(registry);
   register_fly_mission(registry);
   register_leader_follower(registry);
+  register_coverage(registry);
 }
 
 }  // namespace skyweave::agent

@@ -26,57 +26,10 @@ constexpr uint32_t kModeAuto = to_wire(CopterMode::Auto);
 constexpr Duration kLinkWait = Duration::s(30);
 constexpr Duration kArmRetry = Duration::s(2);
 
-std::string resolve(const std::string& file, const std::string& scenario_dir) {
-  const std::filesystem::path p(file);
-  if (p.is_absolute() || scenario_dir.empty()) return p.string();
-  return (std::filesystem::path(scenario_dir) / p).lexically_normal().string();
-}
-
-struct Params {
-  std::string path;  // resolved against the scenario's folder
-  bool start_auto;
-  Duration arm_timeout;
-};
-
-Params read_params(const Settings& p, const std::string& scenario_dir) {
-  return {resolve(p.require_string("file"), scenario_dir), p.get_choice("start", "now", {"now", "auto"}) == "auto",
-          Duration::from_seconds(p.get_double_in("arm_timeout_s", 60.0, 0.0, 3600.0))};
-}
-
-/// The plan and how to start it, checked when the mission is created (ConfigError naming `file`).
-struct FlyPlan {
-  Params params;
-  mission::MissionPlan plan;
-  bool first_nav_is_takeoff = false;
-  bool ends_on_ground = false;  // the last item is NAV_LAND or NAV_RETURN_TO_LAUNCH
-
-  uint16_t last_seq() const { return static_cast<uint16_t>(plan.items.size() - 1); }
-  // "seq 3 NAV_WAYPOINT (of 6)" (appends only: GCC 12 warns falsely on some string operator+ chains)
-  std::string describe(uint16_t seq) const {
-    std::string s = "seq ";
-    s.append(std::to_string(seq));
-    if (seq < plan.items.size()) s.append(" ").append(mission::command_name(plan.items[seq].command));
-    s.append(" (of ").append(std::to_string(last_seq())).append(")");
-    return s;
-  }
-};
-
-FlyPlan load_plan(const Settings& p, Params params) {
-  FlyPlan f{std::move(params), {}};
-  try {
-    f.plan = mission::read_mission_file(f.params.path);
-  } catch (const ConfigError& e) {
-    p.fail("file", e.what());
-  }
-  if (f.plan.items.size() < 2) p.fail("file", f.params.path + ": the mission has no items after home (item 0)");
-  for (size_t i = 1; i < f.plan.items.size(); ++i) {
-    if (mavlink::is_nav_command(f.plan.items[i].command)) {
-      f.first_nav_is_takeoff = f.plan.items[i].command == to_wire(MavCmd::NavTakeoff);
-      break;
-    }
-  }
-  const uint16_t last = f.plan.items.back().command;
-  f.ends_on_ground = last == to_wire(MavCmd::NavLand) || last == to_wire(MavCmd::NavReturnToLaunch);
+FlyPlan load_plan(const Settings& p, const std::string& scenario_dir) {
+  FlyPlan f = load_fly_plan_file(p, "file", scenario_dir);
+  f.start_auto = p.get_choice("start", "now", {"now", "auto"}) == "auto";
+  f.arm_timeout = Duration::from_seconds(p.get_double_in("arm_timeout_s", 60.0, 0.0, 3600.0));
   return f;
 }
 
@@ -89,7 +42,7 @@ void finish(MissionContext& m, std::string outcome) {
 // GUIDED, arm (retrying every 2 s for arm_timeout_s) and MISSION_START, or just AUTO when already flying.
 Task<void> begin(MissionContext& m, const FlyPlan& f) {
   Vehicle& v = m.vehicle();
-  if (f.params.start_auto) {
+  if (f.start_auto) {
     m.log("waiting", "for the vehicle to be switched to AUTO");
     co_await v.wait([&v] { return v.state().custom_mode == kModeAuto; });
     m.log("mission_started", "vehicle switched to AUTO");
@@ -99,7 +52,7 @@ Task<void> begin(MissionContext& m, const FlyPlan& f) {
   try {
     co_await v.start_mission({.arm_attempts = std::numeric_limits<int>::max(),
                               .arm_retry = kArmRetry,
-                              .arm_timeout = f.params.arm_timeout});
+                              .arm_timeout = f.arm_timeout});
   } catch (const CommandError& e) {
     if (e.command() != "MISSION_START" || f.first_nav_is_takeoff) throw;
     throw CommandError(e.command(), e.result(), "the first item after home is not NAV_TAKEOFF");
@@ -123,7 +76,7 @@ void ended_disarmed(MissionContext& m, const FlyPlan& f, bool last_reached, uint
 
 // Logs the flight (mode changes, MISSION_CURRENT, MISSION_ITEM_REACHED) until it ends: a disarm, or the last item
 // of a plan that does not land.
-Task<void> follow(MissionContext& m, const FlyPlan& f) {
+Task<void> follow(MissionContext& m, const FlyPlan& f, const std::function<void(uint16_t)>& on_reached) {
   Vehicle& v = m.vehicle();
   bool last_reached = false, holding = false, disarmed = false;
   uint32_t mode = v.state().custom_mode;
@@ -137,6 +90,7 @@ Task<void> follow(MissionContext& m, const FlyPlan& f) {
   const Subscription reached = v.on_item_reached([&](uint16_t seq) {
     if (seq == 0) return;  // GUIDED arrivals report seq 0
     m.log("item_reached", f.describe(seq));
+    if (on_reached) on_reached(seq);
     last_reached = last_reached || seq == f.last_seq();
     holding = holding || (seq == f.last_seq() && !f.ends_on_ground && v.armed());
   });
@@ -148,24 +102,63 @@ Task<void> follow(MissionContext& m, const FlyPlan& f) {
   finish(m, "completed (the plan does not land: vehicle holds position in AUTO)");
 }
 
-Task<void> fly_mission(MissionContext& m, const FlyPlan& f) {
+}  // namespace
+
+std::string FlyPlan::describe(uint16_t seq) const {  // appends only: GCC 12 warns falsely on some operator+ chains
+  std::string s = "seq ";
+  s.append(std::to_string(seq));
+  if (seq < plan.items.size()) s.append(" ").append(mission::command_name(plan.items[seq].command));
+  s.append(" (of ").append(std::to_string(last_seq())).append(")");
+  return s;
+}
+
+FlyPlan make_fly_plan(const Settings& params, const std::string& field, std::string label, mission::MissionPlan plan) {
+  if (plan.items.size() < 2) params.fail(field, label + ": the mission has no items after home (item 0)");
+  FlyPlan f{std::move(label), std::move(plan)};
+  for (size_t i = 1; i < f.plan.items.size(); ++i) {
+    if (mavlink::is_nav_command(f.plan.items[i].command)) {
+      f.first_nav_is_takeoff = f.plan.items[i].command == to_wire(MavCmd::NavTakeoff);
+      break;
+    }
+  }
+  const uint16_t last = f.plan.items.back().command;
+  f.ends_on_ground = last == to_wire(MavCmd::NavLand) || last == to_wire(MavCmd::NavReturnToLaunch);
+  return f;
+}
+
+std::string resolve_scenario_file(const std::string& file, const std::string& scenario_dir) {
+  const std::filesystem::path p(file);
+  if (p.is_absolute() || scenario_dir.empty()) return p.string();
+  return (std::filesystem::path(scenario_dir) / p).lexically_normal().string();
+}
+
+FlyPlan load_fly_plan_file(const Settings& params, const std::string& field, const std::string& scenario_dir) {
+  const std::string path = resolve_scenario_file(params.require_string(field), scenario_dir);
+  mission::MissionPlan plan;
+  try {
+    plan = mission::read_mission_file(path);
+  } catch (const ConfigError& e) {
+    params.fail(field, e.what());
+  }
+  return make_fly_plan(params, field, path, std::move(plan));
+}
+
+Task<void> fly_plan(MissionContext& m, const FlyPlan& f, std::function<void(uint16_t seq)> on_reached) {
   Vehicle& v = m.vehicle();
   // the autopilot's warnings explain refusals ("Auto: Missing Takeoff Cmd", "PreArm: ...")
   const Subscription warnings = v.on_statustext([&m](uint8_t severity, std::string_view text) {
     if (severity <= to_wire(mavlink::MavSeverity::Warning)) m.log("statustext", text);
   });
-  m.log("plan_loaded", f.params.path + " (" + std::to_string(f.last_seq()) + " items after home)");
-  if (!f.first_nav_is_takeoff && !f.params.start_auto)
+  m.log("plan_loaded", f.label + " (" + std::to_string(f.last_seq()) + " items after home)");
+  if (!f.first_nav_is_takeoff && !f.start_auto)
     m.log("warning", "the first navigation item is not NAV_TAKEOFF: ArduCopter refuses AUTO on the ground");
   if (!co_await m.wait_until([&v] { return v.state().connected; }, kLinkWait))
     throw MissionError("no heartbeat from the flight controller");
   co_await v.upload_mission(f.plan);
   m.log("plan_uploaded", std::to_string(f.plan.items.size()) + " items incl. home");
   co_await begin(m, f);
-  co_await follow(m, f);
+  co_await follow(m, f, on_reached);
 }
-
-}  // namespace
 
 // Declared for `skyweave list` and unknown-key errors; FlyMission's constructor reads them with the same getters.
 static const ParamSpecs& fly_mission_specs() {
@@ -185,8 +178,8 @@ void register_fly_mission(MissionRegistry& r) {
         "AUTO). Ends when the vehicle has landed and disarmed at the mission's end.",
         fly_mission_specs(), [](const MissionSetup& s) {
           fly_mission_specs().read(s.params);  // the declaration's checks, in its order, before the plan is read
-          auto plan = std::make_shared<const FlyPlan>(load_plan(s.params, read_params(s.params, s.scenario_dir)));
-          return std::make_unique<CoroutineMission>([plan](MissionContext& m) { return fly_mission(m, *plan); });
+          auto plan = std::make_shared<const FlyPlan>(load_plan(s.params, s.scenario_dir));
+          return std::make_unique<CoroutineMission>([plan](MissionContext& m) { return fly_plan(m, *plan); });
         });
 }
 

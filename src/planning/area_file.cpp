@@ -1,4 +1,4 @@
-#include "plan_area_file.hpp"
+#include "skyweave/planning/area_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,12 +8,9 @@
 #include "skyweave/core/text_file.hpp"
 #include "skyweave/planning/polygon_area.hpp"
 
-namespace skyweave::apps {
+namespace skyweave::planning {
 namespace {
 
-using planning::Cell;
-using planning::Grid;
-using planning::LatLonDeg;
 
 struct Reader {
   std::string path;
@@ -99,7 +96,7 @@ Grid read_polygon(const Reader& r, const YAML::Node& p) {
       for (size_t k = 0; k < o.size(); ++k) obstacles.back().push_back(r.latlon(o[k], f + "." + std::to_string(k)));
     }
   }
-  return planning::grid_from_polygon(area, obstacles, cell_m, r.path.c_str());
+  return grid_from_polygon(area, obstacles, cell_m, r.path.c_str());
 }
 
 }  // namespace
@@ -121,4 +118,4 @@ AreaFile read_area_file(const std::string& path) {
   return out;
 }
 
-}  // namespace skyweave::apps
+}  // namespace skyweave::planning
