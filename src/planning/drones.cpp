@@ -4,8 +4,9 @@
 // when the plan returns); the split points minimise the largest piece's energy exactly (dynamic programming over
 // split points), then each piece is planned again by the chosen algorithm. The orders tried: the single-drone
 // plan both ways round, the open-path plan, the boustrophedon sweep, and bearing sectors around the start; the
-// split with the smallest largest energy after re-planning is kept. (The ICRA paper's split is an integer
-// program; this is a heuristic.)
+// split with the smallest largest energy after re-planning is kept, and its shares are then balanced by moving
+// boundary cells from the most expensive drone to a neighbouring share (Balancer below). (The ICRA paper's split
+// is an integer program; this is a heuristic.)
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -140,6 +141,91 @@ std::vector<std::vector<int>> sector_split(Connections& conn, int start, const s
   return pieces_of(order, min_max_cuts(static_cast<int>(order.size()) - 1, drones, piece_energy));
 }
 
+// Min-max balancing by boundary-cell transfers (UB-ANC Planner, ICRA 2017, balances the drones' energies; this is
+// a local search in that spirit): while the most expensive drone can give one of its cells to a neighbouring
+// drone's share so that both re-planned shares cost less than it did, give the cell that lowers the larger of the
+// two most. Shares are priced by a quick plan (LKH-D's local search from the boustrophedon order, no kicks), which
+// tracks the full plan closely at a fraction of its time.
+class Balancer {
+ public:
+  Balancer(Connections& conn, int start, bool ret, const PlanOptions& options)
+      : conn_(conn), start_(start), ret_(ret), quick_(options.lkhd), seed_(options.seed) {
+    quick_.restarts = 1;
+    quick_.kicks_per_cell = 0;
+    quick_.min_kicks = 0;
+  }
+
+  double price(const std::vector<int>& share) {  // share holds the start first
+    if (share.size() <= 1) return 0.0;
+    return order_energy_j(conn_, plan_lkhd(conn_, start_, share, ret_, quick_, seed_));
+  }
+
+  /// Improves `shares` (each without the start) in place.
+  void balance(std::vector<std::vector<int>>& shares, int max_moves) {
+    const Grid& g = conn_.grid();
+    std::vector<int> owner(static_cast<size_t>(g.size()), -1);
+    for (size_t k = 0; k < shares.size(); ++k)
+      for (int c : shares[k]) owner[static_cast<size_t>(c)] = static_cast<int>(k);
+    std::vector<double> energy;
+    for (const auto& s : shares) energy.push_back(price(with_start(s)));
+    for (int move = 0; move < max_moves; ++move) {
+      const size_t worst = static_cast<size_t>(std::max_element(energy.begin(), energy.end()) - energy.begin());
+      if (shares[worst].size() <= 1) return;
+      double best = energy[worst] * (1.0 - 1e-9);
+      int best_cell = -1, best_to = -1;
+      double best_from_e = 0, best_to_e = 0;
+      for (int c : shares[worst]) {
+        std::vector<int> tried;  // each neighbouring share once per cell
+        for (int d = 0; d < kDirCount; ++d) {
+          const int n = g.step(c, d);
+          const int to = n < 0 ? -1 : owner[static_cast<size_t>(n)];
+          if (to < 0 || static_cast<size_t>(to) == worst || std::count(tried.begin(), tried.end(), to)) continue;
+          tried.push_back(to);
+          const double to_e = price(with_start(shares[static_cast<size_t>(to)], c));
+          if (to_e >= best) continue;
+          const double from_e = price(with_start(without(shares[worst], c)));
+          if (std::max(from_e, to_e) < best) {
+            best = std::max(from_e, to_e);
+            best_cell = c;
+            best_to = to;
+            best_from_e = from_e;
+            best_to_e = to_e;
+          }
+        }
+      }
+      if (best_cell < 0) return;
+      shares[worst] = without(shares[worst], best_cell);
+      shares[static_cast<size_t>(best_to)].push_back(best_cell);
+      owner[static_cast<size_t>(best_cell)] = best_to;
+      energy[worst] = best_from_e;
+      energy[static_cast<size_t>(best_to)] = best_to_e;
+    }
+  }
+
+ private:
+  std::vector<int> with_start(const std::vector<int>& share, int extra = -1) const {
+    std::vector<int> cells{start_};
+    cells.insert(cells.end(), share.begin(), share.end());
+    if (extra >= 0) cells.push_back(extra);
+    std::sort(cells.begin() + 1, cells.end());  // the same share prices the same whatever its history
+    return cells;
+  }
+  static std::vector<int> without(const std::vector<int>& share, int cell) {
+    std::vector<int> out;
+    for (int c : share)
+      if (c != cell) out.push_back(c);
+    return out;
+  }
+
+  Connections& conn_;
+  int start_;
+  bool ret_;
+  LkhdOptions quick_;
+  uint64_t seed_;
+};
+
+constexpr int kMaxBalanceMoves = 200;
+
 }  // namespace
 
 std::vector<Plan> plan_drones(const Grid& grid, int start, int drones, const PlanOptions& options) {
@@ -179,7 +265,23 @@ std::vector<Plan> plan_drones(const Grid& grid, int start, int drones, const Pla
       best = std::move(plans);
     }
   }
-  return best;
+  // then balance the best split's shares by boundary transfers and plan them again; keep that when it is better
+  std::vector<std::vector<int>> shares;
+  for (const Plan& p : best) {
+    std::vector<int> share;
+    for (int c : p.order)
+      if (c != start && std::find(share.begin(), share.end(), c) == share.end()) share.push_back(c);
+    shares.push_back(share);
+  }
+  Balancer(conn, start, options.return_to_start, options).balance(shares, kMaxBalanceMoves);
+  std::vector<Plan> balanced;
+  double balanced_max = 0.0;
+  for (auto& share : shares) {
+    share.insert(share.begin(), start);
+    balanced.push_back(plan_path(grid, start, options, share));
+    balanced_max = std::max(balanced_max, balanced.back().metrics.energy_j);
+  }
+  return balanced_max < best_max ? balanced : best;
 }
 
 }  // namespace skyweave::planning

@@ -128,10 +128,11 @@ double three_drone_excess(const Grid& g, int start) {
   return largest / (single.metrics.energy_j / 3.0) - 1.0;
 }
 
-// What the split achieves today (54.17 J against 43.49 J, +24.6 %): a guard against it getting worse.
-TEST(Planner, ThreeDronesShareTheStadiumOnceEachAndWithinTwentyFivePercentOfAThird) {
+// What the split achieves today (52.58 J against 43.49 J, +20.9 %, with boundary-cell balancing; +24.6 % without):
+// a guard against it getting worse.
+TEST(Planner, ThreeDronesShareTheStadiumOnceEachAndWithinTwentyTwoPercentOfAThird) {
   const Grid g = stadium_grid();
-  EXPECT_LE(three_drone_excess(g, g.index(kStadiumStart)), 0.25);
+  EXPECT_LE(three_drone_excess(g, g.index(kStadiumStart)), 0.22);
 }
 
 // Issue 13's target (within 15 % of a third) is not met yet; run with --gtest_also_run_disabled_tests.
