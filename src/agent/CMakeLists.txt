@@ -5,8 +5,8 @@ skyweave_add_component(agent
           coro/mission_context.cpp coro/coroutine_mission.cpp
   PUBLIC_DEPS skyweave::core skyweave::mavlink skyweave::mission
   PRIVATE_DEPS skyweave::planning  # the coverage mission plans its path when it is created
-  TEST_DEPS yaml-cpp
-  TESTS mcu_test.cpp missions/follow_geometry_test.cpp missions/leader_follower_test.cpp mission_client_test.cpp mission_params_test.cpp param_client_test.cpp missions/fly_mission_test.cpp
+  TEST_DEPS yaml-cpp nlohmann_json::nlohmann_json
+  TESTS mcu_test.cpp missions/follow_geometry_test.cpp missions/leader_follower_test.cpp mission_client_test.cpp mission_params_test.cpp param_client_test.cpp missions/fly_mission_test.cpp missions/coverage_test.cpp
         coro/task_test.cpp coro/coroutine_mission_test.cpp coro/coroutine_engine_test.cpp
         coro/protocol_awaitables_test.cpp coro/vehicle_events_test.cpp)
 # coroutine missions are also flown in the real engine (coro/coroutine_engine_test.cpp)

@@ -8,6 +8,13 @@ if(SKYWEAVE_HAVE_NS3)
 endif()
 gtest_discover_tests(skyweave_integration_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 600)
+# the coverage mission (issue 13): a 3 x 4 grid and the UB Stadium case with DLS and LKH-D (about 10 s together)
+add_executable(skyweave_coverage_tests run_helpers.cpp coverage_test.cpp)
+skyweave_target_defaults(skyweave_coverage_tests)
+target_link_libraries(skyweave_coverage_tests PRIVATE skyweave::engine skyweave::analysis nlohmann_json::nlohmann_json
+  GTest::gtest_main)
+gtest_discover_tests(skyweave_coverage_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "SKYWEAVE_SOURCE_DIR=${PROJECT_SOURCE_DIR}" TIMEOUT 300 LABELS "integration;coverage")
 add_subdirectory(agent)  # `skyweave agent` script tests (tests/integration/agent/CMakeLists.txt)
 add_subdirectory(faults)  # faults during a run: hostile clients, vanishing ground stations, network faults, signals
 # External flight controllers (issue 10): another skyweave process is MAV 2's flight controller over TCP, paced runs
