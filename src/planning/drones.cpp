@@ -226,6 +226,19 @@ class Balancer {
 
 constexpr int kMaxBalanceMoves = 200;
 
+// Each share (the start added in front) planned with the full options; `largest` gets the largest plan's energy.
+std::vector<Plan> plan_shares(const Grid& grid, int start, const PlanOptions& options,
+                              std::vector<std::vector<int>> shares, double& largest) {
+  std::vector<Plan> plans;
+  largest = 0.0;
+  for (auto& share : shares) {
+    share.insert(share.begin(), start);
+    plans.push_back(plan_path(grid, start, options, share));
+    largest = std::max(largest, plans.back().metrics.energy_j);
+  }
+  return plans;
+}
+
 }  // namespace
 
 std::vector<Plan> plan_drones(const Grid& grid, int start, int drones, const PlanOptions& options) {
@@ -253,13 +266,8 @@ std::vector<Plan> plan_drones(const Grid& grid, int start, int drones, const Pla
   std::vector<Plan> best;
   double best_max = std::numeric_limits<double>::infinity();
   for (auto& pieces : splits) {
-    std::vector<Plan> plans;
     double largest = 0.0;
-    for (auto& piece : pieces) {
-      piece.insert(piece.begin(), start);
-      plans.push_back(plan_path(grid, start, options, piece));
-      largest = std::max(largest, plans.back().metrics.energy_j);
-    }
+    std::vector<Plan> plans = plan_shares(grid, start, options, std::move(pieces), largest);
     if (largest < best_max) {
       best_max = largest;
       best = std::move(plans);
@@ -274,13 +282,8 @@ std::vector<Plan> plan_drones(const Grid& grid, int start, int drones, const Pla
     shares.push_back(share);
   }
   Balancer(conn, start, options.return_to_start, options).balance(shares, kMaxBalanceMoves);
-  std::vector<Plan> balanced;
   double balanced_max = 0.0;
-  for (auto& share : shares) {
-    share.insert(share.begin(), start);
-    balanced.push_back(plan_path(grid, start, options, share));
-    balanced_max = std::max(balanced_max, balanced.back().metrics.energy_j);
-  }
+  std::vector<Plan> balanced = plan_shares(grid, start, options, std::move(shares), balanced_max);
   return balanced_max < best_max ? balanced : best;
 }
 

@@ -186,7 +186,7 @@ static const ParamSpecs& coverage_specs() {
       ParamSpec::integer("drone", 1, "which drone's share this MAV flies (1..drones)").in(1, 64),
       ParamSpec::number("altitude_m", 5.0, "flight altitude above home", "m").in(1.0, 500.0),
       ParamSpec::number("speed_m_s", 5.0, "target ground speed (DO_CHANGE_SPEED after take-off)", "m/s").in(0.5, 20.0),
-      ParamSpec::number("arm_timeout_s", 60.0, "give up when the vehicle has not armed by then", "s").in(0.0, 3600.0),
+      arm_timeout_spec(),
   };
   return specs;
 }

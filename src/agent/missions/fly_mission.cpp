@@ -160,13 +160,17 @@ Task<void> fly_plan(MissionContext& m, const FlyPlan& f, std::function<void(uint
   co_await follow(m, f, on_reached);
 }
 
+ParamSpec arm_timeout_spec() {
+  return ParamSpec::number("arm_timeout_s", 60.0, "give up when the vehicle has not armed by then", "s").in(0.0, 3600.0);
+}
+
 // Declared for `skyweave list` and unknown-key errors; FlyMission's constructor reads them with the same getters.
 static const ParamSpecs& fly_mission_specs() {
   static const ParamSpecs specs{
       ParamSpec::required_text("file", "QGroundControl .plan or QGC WPL .waypoints file, relative to the scenario"),
       ParamSpec::choice("start", "now", {"now", "auto"},
                         "now: GUIDED, arm, MISSION_START; auto: wait for a ground station to switch to AUTO"),
-      ParamSpec::number("arm_timeout_s", 60.0, "give up when the vehicle has not armed by then", "s").in(0.0, 3600.0),
+      arm_timeout_spec(),
   };
   return specs;
 }

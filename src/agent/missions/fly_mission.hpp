@@ -12,6 +12,9 @@ namespace skyweave::agent {
 /// "fly-mission": upload a .plan / .waypoints mission and fly it in AUTO.
 void register_fly_mission(MissionRegistry& r);
 
+/// `arm_timeout_s`, declared alike by the missions that fly a plan.
+ParamSpec arm_timeout_spec();
+
 /// A mission plan to fly in AUTO and how to start it (shared by fly-mission and coverage).
 struct FlyPlan {
   std::string label;  // where the plan came from, for the log: a file name, "coverage plan (lkhd)"
