@@ -123,6 +123,13 @@ for scenario in "$src"/scenarios/*.yaml; do
     external-fc)  # all three fly MAV 2 on the one external controller
       start_external_fc
       interrupt "$name" 6 "$scenario" --gcs-tcp-port @PORT3@ --set "vehicles.1.fc.connect=tcp:127.0.0.1:$fc_base" ;;
+    stadium-coverage*)  # the stadium's plans take seconds before the run starts (the signal would find no run):
+      sets=()           # here each MAV sweeps the 3 x 4 test grid, planned in milliseconds
+      for i in $(seq 0 $(($(grep -c 'mission: coverage' "$scenario") - 1))); do
+        sets+=(--set "vehicles.$i.params.area=../tests/integration/data/coverage-3x4.yaml")
+        sets+=(--set "vehicles.$i.params.algorithm=boustrophedon")
+      done
+      interrupt "$name" 2 "$scenario" --speed 10 --no-gcs "${sets[@]}" ;;
     *) interrupt "$name" 1.5 "$scenario" --speed 10 --no-gcs ;;  # three-mav, fly-mission, leader-follower, ...
   esac
 done
