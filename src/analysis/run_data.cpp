@@ -1,7 +1,8 @@
 #include "skyweave/analysis/run_data.hpp"
 
+#include "csv_reader.hpp"
+
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -10,26 +11,7 @@ namespace {
 
 template <class F>
 void read_csv(const std::string& path, size_t min_columns, F&& on_row, bool required = true) {
-  std::ifstream in(path);
-  if (!in) {
-    if (required) throw ConfigError(path + ": cannot open (is this a skyweave run folder?)");
-    return;
-  }
-  std::string line;
-  int lineno = 0;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (lineno == 1 || line.empty()) continue;  // header
-    auto cols = split_csv_line(line);
-    if (cols.size() < min_columns)
-      throw ConfigError(path + ":" + std::to_string(lineno) + ": expected " + std::to_string(min_columns) + " columns, got " +
-                        std::to_string(cols.size()));
-    try {
-      on_row(cols);
-    } catch (const std::exception& e) {
-      throw ConfigError(path + ":" + std::to_string(lineno) + ": malformed row (" + e.what() + ")");
-    }
-  }
+  detail::read_csv(path, min_columns, [](const std::vector<std::string>&) {}, on_row, required);
 }
 
 std::optional<double> opt_double(const std::string& s) {
