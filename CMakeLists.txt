@@ -91,6 +91,7 @@ add_subdirectory(src/io)
 add_subdirectory(src/companion)
 add_subdirectory(src/analysis)
 add_subdirectory(src/testing)
+add_subdirectory(web/report)
 add_subdirectory(apps/skyweave)
 include(SkyweaveInstall)  # cmake --install: headers, libraries, the program and the skyweave CMake package
 if(SKYWEAVE_BUILD_TESTS)

@@ -1,6 +1,6 @@
 add_executable(skyweave main.cpp run_command.cpp list_command.cpp analyze_command.cpp agent_command.cpp registries.cpp mission_plugins.cpp
   stop_signals.cpp run_folder.cpp net_bridges.cpp bench_command.cpp bench_run.cpp sweep_command.cpp sweep_runner.cpp
-  plan_command.cpp plan_area_file.cpp)
+  plan_command.cpp plan_area_file.cpp report_command.cpp)
 add_executable(skyweave::skyweave ALIAS skyweave)
 skyweave_target_defaults(skyweave)
 # sweeps: the parts that only read and write files and text, apart, so they have unit tests of their own
@@ -15,7 +15,7 @@ if(SKYWEAVE_BUILD_TESTS)
 endif()
 
 target_link_libraries(skyweave PRIVATE skyweave_sweep skyweave::engine skyweave::io skyweave::companion skyweave::analysis
-  skyweave::planning yaml-cpp CLI11::CLI11 skyweave::version nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  skyweave::planning skyweave_report_bundle yaml-cpp CLI11::CLI11 skyweave::version nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 if(SKYWEAVE_HAVE_NS3)
   target_link_libraries(skyweave PRIVATE skyweave::net_ns3)
 endif()

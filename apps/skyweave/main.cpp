@@ -9,6 +9,7 @@
 #include "analyze_command.hpp"
 #include "list_command.hpp"
 #include "plan_command.hpp"
+#include "report_command.hpp"
 #include "run_command.hpp"
 #include "sweep_command.hpp"
 #include "skyweave/version.hpp"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   list->add_flag("--markdown", list_markdown, "Print the missions' parameter tables as Markdown (README.md carries them)");
   skyweave::apps::add_analyze_command(app);
   skyweave::apps::add_plan_command(app);
+  skyweave::apps::add_report_command(app);
 
   skyweave::apps::AgentArgs agent_args;
   auto* agent = app.add_subcommand("agent", "Fly a mission on a companion computer beside a real flight controller");
@@ -61,5 +63,5 @@ int main(int argc, char** argv) {
   if (*agent) return skyweave::apps::run_agent(agent_args);
   if (*bench) return skyweave::apps::run_bench(bench_args);
   if (*sweep) return skyweave::apps::run_sweep_command(sweep_args);
-  return 0;  // analyze and plan ran in their callbacks
+  return 0;  // analyze, plan and report ran in their callbacks
 }
