@@ -61,3 +61,7 @@ set_tests_properties(Integration.SweepLocallyAndThroughGnuParallel Integration.S
 add_test(NAME Integration.ThreeHundredMavsWithIdsAbove255Land
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wide_ids_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.ThreeHundredMavsWithIdsAbove255Land PROPERTIES LABELS integration TIMEOUT 180)
+# skyweave report on a three-MAV and a node-to-node run: the page's data against the run's files; bad run folders exit 2
+add_test(NAME Integration.ReportHoldsTheRunsDataAndRefusesBadFolders
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR} ${SKYWEAVE_HAVE_REPORT})
+set_tests_properties(Integration.ReportHoldsTheRunsDataAndRefusesBadFolders PROPERTIES LABELS "integration;report" TIMEOUT 180)
