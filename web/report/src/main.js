@@ -81,6 +81,9 @@ root.append(
   )
 );
 
+// Room for labels of large numbers (bytes on the air) left and for bar labels right.
+const plot = (options) => Plot.plot({ marginLeft: 64, marginRight: 48, ...options });
+
 // Flattens per-MAV series into one table with a z channel, for one line per MAV.
 function flat(indices, xsOf, ysOf) {
   const x = [], y = [], z = [];
@@ -101,7 +104,7 @@ const ev = data.events;
 plotSection("timeline", "Event timeline", `${ev.t.length} events; hover a dot for its detail`, () => {
   const typeOf = ev.type.map((k) => ev.types[k]);
   const text = ev.t.map((t, i) => `${t.toFixed(3)} s MAV ${ev.mav[i]} ${typeOf[i]} ${ev.detail[i]}`);
-  const figure = Plot.plot({
+  const figure = plot({
     width: WIDTH,
     height: Math.min(600, 120 + 14 * Math.min(mavs.length, 30)),
     x: { label: "time (s)" },
@@ -147,7 +150,7 @@ function quantitySection(q) {
     const f = flat(selected, (i) => q.mavs[i].t, (i) => q.mavs[i].v);
     marks.push(Plot.line(f.x, { x: f.x, y: f.y, z: f.z, stroke: f.z }));
     points += f.n;
-    const figure = Plot.plot({
+    const figure = plot({
       width: WIDTH,
       height: 300,
       x: { label: "time (s)" },
@@ -178,7 +181,7 @@ plotSection("paths", "Paths on the east/north plane", "metres from the first MAV
   const [e0, e1] = extent(all.x), [n0, n1] = extent(all.y);
   const half = Math.max(e1 - e0, n1 - n0, 1) * 0.55;
   const [ce, cn] = [(e0 + e1) / 2, (n0 + n1) / 2];
-  const figure = Plot.plot({
+  const figure = plot({
     width: 640,
     height: 640,
     x: { label: "east (m)", grid: true, domain: [ce - half, ce + half] },
@@ -201,7 +204,7 @@ if (!net) {
 } else {
   const binsPlot = (bins, xlabel) => () => {
     const title = bins.x.map((x, i) => `${x}: ${bins.delivered[i]} of ${bins.sent[i]} delivered`);
-    const figure = Plot.plot({
+    const figure = plot({
       width: WIDTH,
       height: 280,
       x: { label: xlabel },
@@ -226,14 +229,14 @@ if (!net) {
     const s = net.stops;
     plotSection("stops", "Packets received per stop vs distance and RSS (node-to-node)", `${s.sent.length} stops`, () => {
       const withRss = s.mean_rss_dbm.map((r, i) => i).filter((i) => s.mean_rss_dbm[i] !== null);
-      const byD = Plot.plot({
+      const byD = plot({
         width: WIDTH / 2 - 10,
         height: 280,
         x: { label: "distance (m)" },
         y: { label: "packets received", grid: true },
         marks: [Plot.line(s.distance_m, { x: s.distance_m, y: s.received, stroke: "steelblue" }), Plot.dot(s.distance_m, { x: s.distance_m, y: s.received, fill: "steelblue" })],
       });
-      const byR = Plot.plot({
+      const byR = plot({
         width: WIDTH / 2 - 10,
         height: 280,
         x: { label: "mean RSS (dBm)" },
@@ -245,7 +248,7 @@ if (!net) {
   } else skipped("stops", "Packets received per stop (node-to-node)", "not a node-to-node run (no stop_begin events)");
   plotSection("over-time", "Delivery over time", "packets sent and delivered per bin of send time", () => {
     const o = net.over_time;
-    const figure = Plot.plot({
+    const figure = plot({
       width: WIDTH,
       height: 280,
       x: { label: "send time (s)" },
@@ -261,7 +264,7 @@ if (!net) {
   const tr = net.traffic;
   const xMav = { label: "MAV", type: "band", ticks: tr.mav.length > 40 ? [] : undefined };
   plotSection("app-traffic", "Application packets per MAV", "bars: packets sent (a broadcast counts once); black ticks: packets received", () => ({
-    figure: Plot.plot({
+    figure: plot({
       width: WIDTH,
       height: 280,
       x: xMav,
@@ -277,11 +280,11 @@ if (!net) {
     plotSection("air-traffic", "Traffic and routing overhead per MAV", "bytes each MAV put on the air, stacked: data (with retries and forwards) and routing control", () => {
       const x = [...tr.mav, ...tr.mav], y = [...tr.data_tx_bytes, ...tr.routing_tx_bytes];
       const kind = [...tr.mav.map(() => "data"), ...tr.mav.map(() => "routing")];
-      const figure = Plot.plot({
+      const figure = plot({
         width: WIDTH,
         height: 280,
         x: xMav,
-        y: { label: "bytes on the air", grid: true },
+        y: { label: "bytes on the air", grid: true, tickFormat: "s" },
         color: { legend: true },
         marks: [Plot.barY(x, { x, y, fill: kind })],
       });
@@ -296,7 +299,7 @@ if (!net) {
       `lost packets count as infinite delay: the curve ends at the delivery ratio, ${cdf.delivered} of ${cdf.sent} (${((100 * cdf.delivered) / cdf.sent).toFixed(1)} %)`,
       () => {
         const spread = cdf.delay_s[cdf.delay_s.length - 1] / Math.max(cdf.delay_s[0], 1e-9);
-        const figure = Plot.plot({
+        const figure = plot({
           width: WIDTH,
           height: 300,
           x: { label: "delay (s)", type: spread > 100 && cdf.delay_s[0] > 0 ? "log" : "linear" },
@@ -313,7 +316,7 @@ if (!net) {
   const lo = net.losses;
   if (lo.reason.length)
     plotSection("losses", "Loss reasons", "lost packet records by reason (packets.csv loss)", () => ({
-      figure: Plot.plot({
+      figure: plot({
         width: WIDTH,
         height: 60 + 28 * lo.reason.length,
         marginLeft: 120,
