@@ -47,7 +47,7 @@ async function checkReport(browser, file, args, fail) {
         const box = document.querySelector(`[data-plot="${p.id}"]`);
         // Observable Plot draws each mark as a <g aria-label="line|dot|area|bar|..."> with shapes inside
         const marks = box ? box.querySelectorAll('svg g[aria-label] path, svg g[aria-label] circle, svg g[aria-label] rect').length : 0;
-        return { id: p.id, points: p.points, marks };
+        return { id: p.id, points: p.points, marks, ms: p.ms };
       }),
     };
   });
@@ -65,7 +65,7 @@ async function checkReport(browser, file, args, fail) {
   await page.screenshot({ path: shot, fullPage: true });
   console.log(
     `${file}: ${(bytes / 1e6).toFixed(2)} MB, ready ${state.readyMs.toFixed(0)} ms after navigation (${wallMs} ms wall), ` +
-      `${state.plots.length} plots (${state.plots.map((p) => `${p.id}:${p.points}`).join(" ")}), ` +
+      `${state.plots.length} plots (${state.plots.map((p) => `${p.id}:${p.points}:${Math.round(p.ms)}ms`).join(" ")}), ` +
       `skipped ${state.skipped.map((s) => s.id).join(" ") || "none"}; screenshot ${shot}`
   );
   await page.close();

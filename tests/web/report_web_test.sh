@@ -20,9 +20,9 @@ run() { "$bin" run "$@" --quiet --no-tlog > /dev/null 2>&1; }
 run "$src/scenarios/three-mav.yaml" --out "$work/three-mav"
 run "$src/scenarios/node-to-node.yaml" --out "$work/node-to-node" \
   --set vehicles.1.params.packets_per_stop=100 --set vehicles.1.params.rate_hz=20
-# the benchmark swarm at 1000 MAVs (scenarios/bench-swarm.yaml, as `skyweave bench` sizes it), loitering 20 s
+# the benchmark swarm at 1000 MAVs (scenarios/bench-swarm.yaml, as `skyweave bench` sizes it), loitering 10 s
 run "$src/scenarios/bench-swarm.yaml" --out "$work/swarm-1000" --threads 2 \
-  --set vehicles.0.count=1000 --set vehicles.0.columns=32 --set vehicles.0.params.loiter_s=20
+  --set vehicles.0.count=1000 --set vehicles.0.columns=32 --set vehicles.0.params.loiter_s=10
 for r in three-mav node-to-node swarm-1000; do
   "$bin" report "$work/$r" --out "$work/$r/report.html" > /dev/null
   cp "$work/$r/report.html" "$artifacts/$r-report.html"

@@ -25,12 +25,14 @@ function plotSection(id, title, note, draw) {
   const box = el("div", { class: "plot", "data-plot": id });
   const sec = el("section", { id }, el("h3", {}, title), note ? el("p", { class: "note" }, note) : "", box);
   root.append(sec);
-  const entry = { id, title, points: 0 };
+  const entry = { id, title, points: 0, ms: 0 };
   report.plots.push(entry);
   const redraw = () => {
+    const t0 = performance.now();
     const { figure, points } = draw();
     box.replaceChildren(figure);
     entry.points = points;
+    entry.ms = performance.now() - t0;
   };
   redraw();
   redraws.push(redraw);
