@@ -57,6 +57,15 @@ assert sum(net["traffic"]["app_sent"]) > 0
 print("three-mav report data ok")
 PY
 
+# a log line holding markup stays data: the page's data element is not ended early
+cp -r "$work/three" "$work/markup" && rm "$work/markup/report.html"
+printf '%s\n' '58.0,1,note,"</script><script>alert(1)</script><!--"' >> "$work/markup/events.csv"
+"$bin" report "$work/markup" > /dev/null
+data_of "$work/markup/report.html" | python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+assert d["events"]["detail"][-1] == "</script><script>alert(1)</script><!--", d["events"]["detail"][-1]'
+
 # 2. a short node-to-node link test (built-in 802.11b): RSS, stops, losses
 "$bin" run "$src/scenarios/node-to-node.yaml" --quiet --no-tlog --out "$work/n2n" \
   --set vehicles.1.params.packets_per_stop=100 --set vehicles.1.params.rate_hz=20 > /dev/null
