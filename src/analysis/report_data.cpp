@@ -339,9 +339,11 @@ std::string report_json(const RunData& run, const Telemetry& telemetry) {
   quantities.push_back(quantity(telemetry, "speed_m_s", "speed (m/s)", [](const MavTrack& m) -> const auto& {
     return m.speed_m_s;
   }, end_s));
-  for (const auto& name : telemetry.extra_columns)
+  for (const auto& name : telemetry.extra_columns) {
     quantities.push_back(quantity(telemetry, name, name, [&name](const MavTrack& m) -> const auto& { return m.extra.at(name); },
                                   end_s));
+    quantities.back()["column"] = true;  // as telemetry.csv has it (its name may equal a derived one: speed_m_s)
+  }
   j["quantities"] = quantities;
   j["paths"] = paths(telemetry);
   j["network"] = network(run);

@@ -158,6 +158,8 @@ TEST(ReportJson, HoldsEveryPlotsData) {
   EXPECT_EQ(j["events"]["detail"][1], "x");
   ASSERT_EQ(j["quantities"].size(), 4u);  // altitude, speed, current_a, energy_j
   EXPECT_EQ(j["quantities"][2]["name"], "current_a");
+  EXPECT_EQ(j["quantities"][2]["column"], true);
+  EXPECT_FALSE(j["quantities"][0].contains("column"));
   EXPECT_EQ(j["quantities"][0]["mavs"][0]["v"], nlohmann::json::parse("[0,5]"));
   EXPECT_EQ(j["quantities"][0]["band"]["max"].back(), 5);
   EXPECT_EQ(j["paths"].size(), 2u);

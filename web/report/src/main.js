@@ -137,7 +137,9 @@ redraws.push(fillTable);
 
 // ---- altitude, speed, energy ... vs time ----
 function quantitySection(q) {
-  plotSection(`q-${q.name}`, `${q.label} vs time`, "", () => {
+  const id = q.column ? `col-${q.name}` : `q-${q.name}`;
+  const note = q.column ? "telemetry.csv column" : "";
+  plotSection(id, `${q.label} vs time`, note, () => {
     const marks = [];
     let points = 0;
     const b = q.band;
@@ -166,8 +168,8 @@ function quantitySection(q) {
 for (const q of data.quantities) quantitySection(q);
 const energyNames = ["current_a", "energy_j"];
 for (const name of energyNames)
-  if (!data.quantities.some((q) => q.name === name))
-    skipped(`q-${name}`, `${name} vs time`, `this run's telemetry.csv has no ${name} column`);
+  if (!data.quantities.some((q) => q.column && q.name === name))
+    skipped(`col-${name}`, `${name} vs time`, `this run's telemetry.csv has no ${name} column`);
 
 // ---- paths ----
 function extent(values) {
