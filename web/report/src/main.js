@@ -256,7 +256,7 @@ if (!net) {
       width: WIDTH,
       height: 280,
       x: { label: "send time (s)" },
-      y: { label: "packets", grid: true },
+      y: { label: "packets", grid: true, zero: true },
       color: { legend: true },
       marks: [
         Plot.line(o.x, { x: o.x, y: o.sent, stroke: () => "sent" }),
