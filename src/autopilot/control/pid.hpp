@@ -23,7 +23,12 @@ class Pid {
   /// One controller step: returns P + I + D + FF. With `limit` set the integrator only moves towards zero.
   double update(double target, double measurement, double dt_s, bool limit = false);
   void reset() { integrator_ = 0.0; reset_filter_ = true; }
-  void set_integrator(double i) { integrator_ = std::fmax(-gains_.imax, std::fmin(gains_.imax, i)); }
+  /// Limits to +-imax; a NaN becomes +imax (the result std::fmax(-imax, std::fmin(imax, i)) gives), written as
+  /// compares so the per-step path makes no libm calls.
+  void set_integrator(double i) {
+    const double upper = i < gains_.imax ? i : gains_.imax;
+    integrator_ = upper > -gains_.imax ? upper : -gains_.imax;
+  }
   double integrator() const { return integrator_; }
   PidGains& gains() { return gains_; }
   const PidGains& gains() const { return gains_; }

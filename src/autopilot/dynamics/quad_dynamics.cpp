@@ -49,6 +49,7 @@ QuadDynamics::QuadDynamics(const QuadParams& params) : params_(params) {
   const double izz = 0.5 * params_.mass_kg * r * r;
   inertia_ = Eigen::Vector3d(ixx, ixx, izz).asDiagonal();
   inertia_inv_ = Vec3(1.0 / ixx, 1.0 / ixx, 1.0 / izz);
+  angular_damping_per_s_ = (400.0 * kPi / 180.0) / (params_.ref_rot_rate_deg_s * kPi / 180.0);
   // "+" layout: M1 +90 deg CCW, M2 -90 deg CCW, M3 0 deg CW, M4 180 deg CW (angles from the nose, clockwise)
   const std::array<double, 4> angle_deg{90.0, -90.0, 0.0, 180.0};
   for (int i = 0; i < 4; ++i) {
@@ -110,9 +111,10 @@ void QuadDynamics::rotate(const Vec3& torque_body, double dt_s) {
   // rotational dynamics with SITL's angular damping
   QuadState& s = state_;
   const Vec3& w = s.gyro_body_rad_s;
-  const Vec3 gyroscopic = w.cross(inertia_ * w);
+  // the inertia is diagonal: a product with the diagonal is the matrix product without its nine-term sums
+  const Vec3 gyroscopic = w.cross(inertia_.diagonal().cwiseProduct(w));
   Vec3 ang_accel = (torque_body - gyroscopic).cwiseProduct(inertia_inv_);
-  ang_accel -= w * ((400.0 * kPi / 180.0) / (params_.ref_rot_rate_deg_s * kPi / 180.0));
+  ang_accel -= w * angular_damping_per_s_;
   s.gyro_body_rad_s += ang_accel * dt_s;
   for (int k = 0; k < 3; ++k) s.gyro_body_rad_s[k] = clamp(s.gyro_body_rad_s[k], -kMaxGyroRadS, kMaxGyroRadS);
 

@@ -104,6 +104,7 @@ class QuadDynamics {
   double momentum_drag_ = 0.0;      // k of the momentum drag
   Eigen::Matrix3d inertia_ = Eigen::Matrix3d::Identity();
   Vec3 inertia_inv_ = Vec3::Ones();
+  double angular_damping_per_s_ = 0.0;  // SITL's 400 deg/s^2 per refRotRate, fixed by the parameters
   std::array<Vec3, 4> arm_body_m_{};
   std::array<double, 4> yaw_sign_{};
 };
