@@ -304,6 +304,9 @@ void Mcu::Impl::on_command_ack(const mavlink::Frame& f) {
 }
 
 void Mcu::on_bytes(std::span<const uint8_t> bytes) {
+  // most loop periods bring no telemetry: nothing to parse, so no frame and no state change (the parser keeps
+  // a partial frame across calls, and more bytes are what completes it)
+  if (bytes.empty()) return;
   Impl& m = *impl_;
   const SimTime now = m.clock();
   const VehicleState before = state_;

@@ -39,6 +39,7 @@ Vehicle::Vehicle(const CopterConfig& config)
   stack_.dynamics.reset(Vec3::Zero(), config.initial_yaw_deg * kPi / 180.0);
   stack_.attitude.reset_to(stack_.state());
   euler_ = euler_from_quaternion(stack_.state().attitude);
+  heading_ = Heading::from_attitude(stack_.state().attitude);
   home_.geo = config.home;
   home_.ned_m = Vec3::Zero();
   home_.set = true;
@@ -170,6 +171,7 @@ void Vehicle::update(SimTime now) {
   stack_.angle_boost = params_.get_int(ParamId::ATC_ANGLE_BOOST) != 0;
   stack_.run(dt_s_);
   euler_ = euler_from_quaternion(stack_.state().attitude);
+  heading_ = Heading::from_attitude(stack_.state().attitude);
   update_land_detector();
   update_auto_disarm();
   update_battery();

@@ -148,6 +148,8 @@ class Vehicle {
   /// Euler angles (roll, pitch, yaw) of the current attitude, computed once per loop.
   const Vec3& euler() const { return euler_; }
   double yaw_rad() const { return euler_.z(); }
+  /// Cosine and sine of the current yaw, computed once per loop with the Euler angles.
+  const Heading& heading() const { return heading_; }
 
   // --- outputs for the shell ---
   void send_text(Severity severity, std::string text);
@@ -213,6 +215,7 @@ class Vehicle {
   bool state_changed_ = false;
   SimTime auto_disarm_begin_;
   Vec3 euler_ = Vec3::Zero();
+  Heading heading_;
   uint32_t failsafe_flags_ = 0;
   std::optional<SimTime> last_gcs_heartbeat_;
   CompanionFailsafe companion_failsafe_;

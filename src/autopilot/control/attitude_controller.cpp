@@ -11,6 +11,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 double wrap_pi(double a) {
+  if (a >= -kPi && a < kPi) return a;  // the usual case: no fmod, and the angle comes back unrounded
   a = std::fmod(a + kPi, 2.0 * kPi);
   if (a < 0.0) a += 2.0 * kPi;
   return a - kPi;
@@ -65,14 +66,20 @@ void AttitudeController::input_euler_angle_roll_pitch_euler_rate_yaw(double roll
 
 RateOutputs AttitudeController::update(const QuadState& s, const MotorLimits& limits, double dt_s) {
   // attitude error as a body-frame rotation vector (small-angle exact enough for 30 deg leans)
-  const Eigen::Quaterniond q_target = quaternion_from_euler(target_euler_.x(), target_euler_.y(), target_euler_.z());
+  // (quaternion_from_euler written out: its half-angle sines and cosines also give the full angles' below)
+  const double chr = std::cos(target_euler_.x() * 0.5), shr = std::sin(target_euler_.x() * 0.5);
+  const double chp = std::cos(target_euler_.y() * 0.5), shp = std::sin(target_euler_.y() * 0.5);
+  const double chy = std::cos(target_euler_.z() * 0.5), shy = std::sin(target_euler_.z() * 0.5);
+  const Eigen::Quaterniond q_target(chr * chp * chy + shr * shp * shy, shr * chp * chy - chr * shp * shy,
+                                    chr * shp * chy + shr * chp * shy, chr * chp * shy - shr * shp * chy);
   Eigen::Quaterniond q_err = s.attitude.conjugate() * q_target;
   if (q_err.w() < 0.0) q_err.coeffs() = -q_err.coeffs();
   const Vec3 err_body = 2.0 * q_err.vec();
 
   // Euler-rate feed-forward converted to body rates at the target attitude
-  const double sr = std::sin(target_euler_.x()), cr = std::cos(target_euler_.x());
-  const double sp = std::sin(target_euler_.y()), cp = std::cos(target_euler_.y());
+  // sin a = 2 sin(a/2) cos(a/2), cos a = cos^2(a/2) - sin^2(a/2): two sincos fewer per step
+  const double sr = 2.0 * shr * chr, cr = chr * chr - shr * shr;
+  const double sp = 2.0 * shp * chp, cp = chp * chp - shp * shp;
   const Vec3& er = target_euler_rate_;
   const Vec3 ff_body(er.x() - sp * er.z(), cr * er.y() + sr * cp * er.z(), -sr * er.y() + cr * cp * er.z());
 

@@ -10,6 +10,14 @@ double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), 
 
 }  // namespace
 
+Heading Heading::from_attitude(const Eigen::Quaterniond& q) {
+  const double n = 2.0 * (q.w() * q.z() + q.x() * q.y());
+  const double d = 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z());
+  const double h = std::sqrt(n * n + d * d);
+  if (!(h > 0.0)) return {};  // straight up or down: atan2(0, 0) = 0
+  return {d / h, n / h};
+}
+
 PositionController::PositionController(const PositionParams& params)
     : params_(params), vel_x_(params.vel_xy), vel_y_(params.vel_xy), vel_z_(params.vel_z), accel_z_pid_(params.accel_z) {}
 
@@ -38,10 +46,10 @@ void PositionController::init_xy(const QuadState& s, double lean_roll_rad, doubl
   vel_desired_xy_ = s.velocity_ned_m_s.head<2>();
   // acceleration implied by the current lean, so the hand-over does not jerk the vehicle
   const double g = 9.80665;
-  const double yaw = euler_from_quaternion(s.attitude).z();
+  const Heading h = Heading::from_attitude(s.attitude);
   const double fwd = -g * std::tan(lean_pitch_rad);
   const double right = g * std::tan(lean_roll_rad) / std::max(std::cos(lean_pitch_rad), 0.1);
-  accel_desired_xy_ = Vec2(fwd * std::cos(yaw) - right * std::sin(yaw), fwd * std::sin(yaw) + right * std::cos(yaw));
+  accel_desired_xy_ = Vec2(fwd * h.cos_yaw - right * h.sin_yaw, fwd * h.sin_yaw + right * h.cos_yaw);
   if (accel_desired_xy_.norm() > accel_xy_) accel_desired_xy_ *= accel_xy_ / accel_desired_xy_.norm();
   vel_x_.reset();
   vel_y_.reset();
@@ -93,7 +101,7 @@ void PositionController::relax_z_target(const QuadState& s) {
   accel_desired_z_ = 0.0;
 }
 
-Vec2 PositionController::update_xy(const QuadState& s, double yaw_rad, double dt_s) {
+Vec2 PositionController::update_xy(const QuadState& s, const Heading& heading, double dt_s) {
   const Vec2 pos = s.position_ned_m.head<2>();
   const Vec2 vel = s.velocity_ned_m_s.head<2>();
   const Vec2 vel_target = sqrt_controller(Vec2(pos_desired_xy_ - pos), params_.pos_xy_p, accel_xy_, dt_s) + vel_desired_xy_;
@@ -106,11 +114,13 @@ Vec2 PositionController::update_xy(const QuadState& s, double yaw_rad, double dt
   xy_accel_limited_ = accel.norm() > accel_limit;
   if (xy_accel_limited_) accel *= accel_limit / accel.norm();
   // acceleration NE -> lean angles for the heading
-  const double cy = std::cos(yaw_rad), sy = std::sin(yaw_rad);
+  const double cy = heading.cos_yaw, sy = heading.sin_yaw;
   const double fwd = accel.x() * cy + accel.y() * sy;
   const double right = -accel.x() * sy + accel.y() * cy;
-  const double pitch = std::atan(-fwd / g);
-  const double roll = std::atan(right * std::cos(pitch) / g);
+  const double tan_pitch = -fwd / g;
+  const double pitch = std::atan(tan_pitch);
+  // cos(atan(t)) = 1 / sqrt(1 + t^2): one sqrt instead of a cosine
+  const double roll = std::atan(right / (g * std::sqrt(1.0 + tan_pitch * tan_pitch)));
   return {roll, pitch};
 }
 

@@ -22,6 +22,15 @@ struct PositionParams {
   double angle_max_rad = 30.0 * 3.14159265358979323846 / 180.0;
 };
 
+/// Cosine and sine of the heading: what update_xy needs from the yaw. From the attitude they are two ratios of
+/// quaternion terms (yaw = atan2(2(wz + xy), 1 - 2(y^2 + z^2)), ZYX), so a step needs no sincos of an atan2.
+struct Heading {
+  double cos_yaw = 1.0;
+  double sin_yaw = 0.0;
+  static Heading from_yaw(double yaw_rad) { return {std::cos(yaw_rad), std::sin(yaw_rad)}; }
+  static Heading from_attitude(const Eigen::Quaterniond& q);
+};
+
 class PositionController {
  public:
   explicit PositionController(const PositionParams& params = {});
@@ -56,7 +65,8 @@ class PositionController {
   void relax_z_target(const QuadState& s);
 
   /// Tracks the horizontal target; returns (roll, pitch) lean targets in radians for heading `yaw_rad`.
-  Vec2 update_xy(const QuadState& s, double yaw_rad, double dt_s);
+  Vec2 update_xy(const QuadState& s, double yaw_rad, double dt_s) { return update_xy(s, Heading::from_yaw(yaw_rad), dt_s); }
+  Vec2 update_xy(const QuadState& s, const Heading& heading, double dt_s);
   /// Tracks the vertical target; returns throttle (thrust fraction, before angle boost).
   double update_z(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
 

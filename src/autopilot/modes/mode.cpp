@@ -69,7 +69,7 @@ void Mode::land_run(bool disarm_on_land) {
   s.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
   land_run_horizontal_control();
   land_run_vertical_control();
-  const Vec2 rp = s.position.update_xy(s.state(), v_.yaw_rad(), v_.dt());
+  const Vec2 rp = s.position.update_xy(s.state(), v_.heading(), v_.dt());
   s.attitude.input_euler_angle_roll_pitch_yaw(rp.x(), rp.y(), s.attitude.target_yaw_rad(), false, v_.dt());
 }
 
@@ -154,7 +154,7 @@ void Mode::manual_altitude_vertical(double climb_rate) {
 
 void Mode::run_position_controllers(double yaw_rad, bool slew_yaw) {
   ControlStack& s = stack();
-  const Vec2 rp = s.position.update_xy(s.state(), v_.yaw_rad(), v_.dt());
+  const Vec2 rp = s.position.update_xy(s.state(), v_.heading(), v_.dt());
   s.throttle = s.position.update_z(s.state(), s.motors.limits(), v_.tun().hover_throttle, v_.dt());
   s.attitude.input_euler_angle_roll_pitch_yaw(rp.x(), rp.y(), yaw_rad, slew_yaw, v_.dt());
 }

@@ -399,7 +399,7 @@ void ModeAuto::run_land() {
   s.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
   land_run_horizontal_control();
   land_run_vertical_control();
-  const Vec2 rp = s.position.update_xy(s.state(), v_.yaw_rad(), v_.dt());
+  const Vec2 rp = s.position.update_xy(s.state(), v_.heading(), v_.dt());
   s.attitude.input_euler_angle_roll_pitch_yaw(rp.x(), rp.y(), yaw_rad_, true, v_.dt());
 }
 

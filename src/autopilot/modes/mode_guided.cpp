@@ -173,7 +173,7 @@ void ModeGuided::vel_run() {
   s.position.input_vel_accel_xy(target_vel_ned_m_s_.head<2>(), Vec2::Zero(), v_.dt());
   s.position.input_vel_z(-target_vel_ned_m_s_.z(), v_.dt());
   if (use_yaw_rate_) {
-    const Vec2 rp = s.position.update_xy(s.state(), v_.yaw_rad(), v_.dt());
+    const Vec2 rp = s.position.update_xy(s.state(), v_.heading(), v_.dt());
     s.throttle = s.position.update_z(s.state(), s.motors.limits(), v_.tun().hover_throttle, v_.dt());
     s.attitude.input_euler_angle_roll_pitch_euler_rate_yaw(rp.x(), rp.y(), yaw_rate_rad_s_, v_.dt());
     yaw_target_rad_ = s.attitude.target_yaw_rad();

@@ -31,7 +31,7 @@ void ModeLoiter::run() {
   s.position.set_max_speed_accel_xy(t.loit_speed_m_s, sticks ? t.loit_accel_m_s2 : t.loit_brk_accel_m_s2);
   s.position.input_vel_accel_xy(vel, Vec2::Zero(), v_.dt());
   manual_altitude_vertical(climb);
-  const Vec2 rp = s.position.update_xy(s.state(), yaw, v_.dt());
+  const Vec2 rp = s.position.update_xy(s.state(), v_.heading(), v_.dt());
   s.attitude.input_euler_angle_roll_pitch_euler_rate_yaw(rp.x(), rp.y(), yaw_rate, v_.dt());
 }
 

@@ -45,7 +45,7 @@ void ModePosHold::run() {
   const Tunables& t = v_.tun();
   s.position.set_max_speed_accel_xy(t.loit_speed_m_s, t.loit_brk_accel_m_s2);
   s.position.input_vel_accel_xy(Vec2::Zero(), Vec2::Zero(), v_.dt());
-  const Vec2 rp = s.position.update_xy(s.state(), v_.yaw_rad(), v_.dt());
+  const Vec2 rp = s.position.update_xy(s.state(), v_.heading(), v_.dt());
   s.attitude.input_euler_angle_roll_pitch_euler_rate_yaw(rp.x(), rp.y(), yaw_rate, v_.dt());
 }
 

@@ -48,7 +48,7 @@ void AutoTakeoff::run(Vehicle& v, double yaw_rad) {
   s.position.input_vel_accel_xy(Vec2::Zero(), Vec2::Zero(), dt);
   const double target_up = alt_m_ - home_up;  // altitude relative to the start point
   s.position.input_pos_vel_z(target_up, 0.0, dt);
-  const Vec2 rp = s.position.update_xy(s.state(), v.yaw_rad(), dt);
+  const Vec2 rp = s.position.update_xy(s.state(), v.heading(), dt);
   s.throttle = s.position.update_z(s.state(), s.motors.limits(), t.hover_throttle, dt);
   s.attitude.input_euler_angle_roll_pitch_yaw(rp.x(), rp.y(), yaw_rad, true, dt);
 
