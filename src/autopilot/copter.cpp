@@ -99,18 +99,30 @@ void Copter::Impl::send_outputs(SimTime now) {
 
 void Copter::Impl::update_truth() {
   const QuadState& s = vehicle.state();
-  const Vec3& e = vehicle.euler();
   truth.position_ned_m = s.position_ned_m;
   truth.velocity_ned_m_s = s.velocity_ned_m_s;
-  truth.roll_rad = e.x();
-  truth.pitch_rad = e.y();
-  truth.yaw_rad = e.z();
+  truth_attitude_stale = true;  // the Euler angles cost two atan2 and an asin; most steps nobody reads them
   truth.armed = vehicle.armed();
   truth.airborne = vehicle.airborne();
   truth.custom_mode = vehicle.mode_number();
-  if (truth.mode_name != vehicle.current_mode_name()) truth.mode_name = vehicle.current_mode_name();
+  // mode names are the mode table's string literals: a new pointer is a new mode
+  if (truth_mode_name != vehicle.current_mode_name()) {
+    truth_mode_name = vehicle.current_mode_name();
+    truth.mode_name = truth_mode_name;
+  }
   truth.current_a = vehicle.current_a();
   truth.battery_voltage_v = vehicle.voltage_v();
+}
+
+const VehicleTruth& Copter::Impl::truth_now() {
+  if (truth_attitude_stale) {
+    const Vec3& e = vehicle.euler();
+    truth.roll_rad = e.x();
+    truth.pitch_rad = e.y();
+    truth.yaw_rad = e.z();
+    truth_attitude_stale = false;
+  }
+  return truth;
 }
 
 void Copter::Impl::step(SimTime now) {
@@ -156,7 +168,9 @@ mavlink::FrameBuffer& Copter::outbox(ChannelId id) {
   return ch->wire;
 }
 
-const VehicleTruth& Copter::truth() const { return impl_->truth; }
+// fills in the attitude angles on the first call after a step: the engine reads the truth from the thread that
+// steps this copter or after the parallel phase has returned, never while another thread steps it
+const VehicleTruth& Copter::truth() const { return impl_->truth_now(); }
 std::vector<FlightEvent>& Copter::events() { return impl_->vehicle.events(); }
 Duration Copter::loop_period() const { return impl_->loop_period; }
 

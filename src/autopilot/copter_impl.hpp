@@ -41,9 +41,13 @@ struct Copter::Impl {
   GuidedTargets guided;
   RcInput rc;
   TimeSync time_sync;
-  VehicleTruth truth;
+  /// The truth after the last step; its attitude angles are filled in on the first read (truth_now()).
+  const VehicleTruth& truth_now();
 
  private:
+  VehicleTruth truth;
+  bool truth_attitude_stale = true;
+  const char* truth_mode_name = nullptr;  // the mode-table name truth.mode_name was copied from
   void receive_frames();
   void send_statustexts();
   void send_notices();

@@ -38,8 +38,9 @@ Vehicle::Vehicle(const CopterConfig& config)
   stack_.physics_substeps = std::max(1, static_cast<int>(std::lround(400.0 / config.loop_rate_hz)));
   stack_.dynamics.reset(Vec3::Zero(), config.initial_yaw_deg * kPi / 180.0);
   stack_.attitude.reset_to(stack_.state());
-  euler_ = euler_from_quaternion(stack_.state().attitude);
-  heading_ = Heading::from_attitude(stack_.state().attitude);
+  euler_attitude_ = stack_.state().attitude;
+  euler_ = euler_from_quaternion(euler_attitude_);
+  heading_ = Heading::from_attitude(euler_attitude_);
   home_.geo = config.home;
   home_.ned_m = Vec3::Zero();
   home_.set = true;
@@ -170,7 +171,8 @@ void Vehicle::update(SimTime now) {
   mode_->run();
   stack_.angle_boost = params_.get_int(ParamId::ATC_ANGLE_BOOST) != 0;
   stack_.run(dt_s_);
-  euler_ = euler_from_quaternion(stack_.state().attitude);
+  euler_attitude_ = stack_.state().attitude;
+  euler_stale_ = true;
   heading_ = Heading::from_attitude(stack_.state().attitude);
   update_land_detector();
   update_auto_disarm();

@@ -145,9 +145,16 @@ class Vehicle {
   /// Converts a geodetic point to NED relative to the start point.
   Vec3 to_ned(const GeoPoint& p) const { return frame_.to_ned(p); }
   GeoPoint to_geo(const Vec3& ned) const { return frame_.to_geo(ned); }
-  /// Euler angles (roll, pitch, yaw) of the current attitude, computed once per loop.
-  const Vec3& euler() const { return euler_; }
-  double yaw_rad() const { return euler_.z(); }
+  /// Euler angles (roll, pitch, yaw) of the attitude at the end of the last loop. Worked out (two atan2, an asin)
+  /// on first use after a loop: telemetry asks at its stream rates, the flight controllers use heading().
+  const Vec3& euler() const {
+    if (euler_stale_) {
+      euler_ = euler_from_quaternion(euler_attitude_);
+      euler_stale_ = false;
+    }
+    return euler_;
+  }
+  double yaw_rad() const { return euler().z(); }
   /// Cosine and sine of the current yaw, computed once per loop with the Euler angles.
   const Heading& heading() const { return heading_; }
 
@@ -214,7 +221,9 @@ class Vehicle {
   bool airborne_ = false;
   bool state_changed_ = false;
   SimTime auto_disarm_begin_;
-  Vec3 euler_ = Vec3::Zero();
+  Eigen::Quaterniond euler_attitude_ = Eigen::Quaterniond::Identity();  // the attitude euler() describes
+  mutable Vec3 euler_ = Vec3::Zero();
+  mutable bool euler_stale_ = false;
   Heading heading_;
   uint32_t failsafe_flags_ = 0;
   std::optional<SimTime> last_gcs_heartbeat_;
