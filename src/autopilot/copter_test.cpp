@@ -267,13 +267,13 @@ TEST(Copter, GuidedTakeoffGotoLand) {
               "  mission %.1f\n",
               arm_to_liftoff, liftoff_to_4_5, liftoff_to_settled, peak_climb, max_alt - 5.0, goto_time, max_east - 5.0,
               max_err, land_to_touchdown, touchdown_to_disarm, mission);
-  // ArduCopter SITL, mean of three runs: arm->lift-off 4.0 s (incl. script delay), lift-off->4.5 m 3.1 s, ->settled
-  // 5.3 s, climb peak 1.8 m/s, overshoot 0.03 m; go-to 2.9 s, overshoot 0.16 m; LAND->touchdown 10.0 s; ->disarm 2.6 s
-  EXPECT_GT(arm_to_liftoff, 1.5);
-  EXPECT_LT(arm_to_liftoff, 4.0);
-  EXPECT_NEAR(liftoff_to_4_5, 3.1, 0.6);
+  // ArduCopter SITL, mean of three runs: arm->lift-off 4.04 s (2 s ARMING_DELAY_SEC, MOT_SPOOL_TIME, TKOFF_SLEW_TIME
+  // until the land detector releases), lift-off->4.5 m 3.12 s, ->settled 5.3 s, climb peak 1.80 m/s, overshoot
+  // 0.025 m; go-to 2.9 s, overshoot 0.16 m; LAND->touchdown 9.99 s; ->disarm 2.56 s. Issue 15: each within 10 %.
+  EXPECT_NEAR(arm_to_liftoff, 4.04, 0.404);
+  EXPECT_NEAR(liftoff_to_4_5, 3.12, 0.312);
   EXPECT_NEAR(liftoff_to_settled, 5.3, 1.0);
-  EXPECT_NEAR(peak_climb, 1.8, 0.4);
+  EXPECT_NEAR(peak_climb, 1.80, 0.18);
   EXPECT_LT(max_alt - 5.0, 0.15);
   EXPECT_NEAR(goto_time, 2.9, 0.5);
   EXPECT_LT(max_east - 5.0, 0.3);
@@ -286,12 +286,68 @@ TEST(Copter, GuidedTakeoffGotoLand) {
   EXPECT_EQ(kinds, expected);
 }
 
+// ArduCopter's take-off before lift-off: ARMING_DELAY_SEC (2 s, config.h) without the motor interlock, so the motors
+// stay stopped (Copter::motors_output); then GROUND_IDLE spins them up to MOT_SPIN_MIN over MOT_SPOOL_TIME 0.5 s
+// (AP_MotorsMulticopter::output_logic), SPOOLING_UP ends at once because the take-off's throttle is relaxed to zero,
+// and TKOFF_SLEW_TIME slews the throttle until the land detector releases (takeoff.cpp auto_takeoff_run).
+TEST(Copter, MotorsWaitForTheArmingDelayThenSpoolUpForTakeoff) {
+  Gcs g;
+  g.keep_frames = true;
+  ASSERT_EQ(g.command(511, 36.0f, 20000.0f), kAccepted);  // SERVO_OUTPUT_RAW at 50 Hz
+  ASSERT_EQ(g.set_mode(4), kAccepted);
+  ASSERT_EQ(g.arm(), kAccepted);
+  const double armed_at_s = g.now.seconds();
+  ASSERT_EQ(g.takeoff(5.0f), kAccepted);
+  g.run(3.0);
+  int stopped = 0, idle_or_more = 0;
+  for (const auto& m : g.received<mavlink::ServoOutputRaw>()) {
+    const double since_arm_s = static_cast<double>(m.time_usec) * 1e-6 - armed_at_s;
+    if (since_arm_s > 0.05 && since_arm_s < 1.95) {
+      EXPECT_EQ(m.servo1_raw, 1000) << since_arm_s;  // interlock withheld: stopped, not even MOT_SPIN_ARM
+      ++stopped;
+    } else if (since_arm_s > 2.6) {
+      EXPECT_GE(m.servo1_raw, 1150) << since_arm_s;  // MOT_SPIN_MIN 0.15 reached within MOT_SPOOL_TIME
+      ++idle_or_more;
+    }
+  }
+  EXPECT_GT(stopped, 80);
+  EXPECT_GT(idle_or_more, 15);
+  EXPECT_LT(g.rel_alt(), 0.05);  // not off the ground yet: TKOFF_SLEW_TIME's throttle ramp is still below hover
+}
+
+// ArduCopter SITL's start-up (CopterConfig::ekf_warmup_s): arming fails with MAV_RESULT_FAILED and the PreArm text
+// (AP_Arming_Copter::mandatory_gps_checks) until the simulated EKF has a position; SYS_STATUS reports the pre-arm
+// check unhealthy meanwhile. A forced arm (p2 21196) skips the checks, as in ArduPilot.
+TEST(Copter, ArmingWaitsForTheSimulatedEkfWarmup) {
+  CopterConfig cfg = Gcs::make_config();
+  cfg.ekf_warmup_s = 42.0;
+  Gcs g(cfg);
+  g.keep_frames = true;
+  ASSERT_EQ(g.set_mode(4), kAccepted);
+  g.run(41.0);
+  EXPECT_EQ(g.arm(), kFailed);
+  EXPECT_TRUE(g.has_text("PreArm: Need Position Estimate"));
+  EXPECT_FALSE(g.copter.truth().armed);
+  const auto before = g.received<mavlink::SysStatus>();
+  ASSERT_FALSE(before.empty());
+  EXPECT_EQ(before.back().onboard_control_sensors_health & 0x10000000u, 0u);  // PREARM_CHECK unhealthy
+  g.run(1.1);  // 42.1 s after boot
+  EXPECT_EQ(g.arm(), kAccepted);
+  g.run(1.0);
+  EXPECT_NE(g.received<mavlink::SysStatus>().back().onboard_control_sensors_health & 0x10000000u, 0u);
+
+  Gcs forced(cfg);
+  ASSERT_EQ(forced.set_mode(4), kAccepted);
+  EXPECT_EQ(forced.command(400, 1.0f, 21196.0f), kAccepted);
+  EXPECT_TRUE(forced.copter.truth().armed);
+}
+
 TEST(Copter, DisarmInFlightNeedsForce) {
   Gcs g;
   g.set_mode(4);
   g.arm();
   g.takeoff(5.0f);
-  g.run(6.0);
+  g.run(8.0);  // lift-off 4 s after arming
   ASSERT_GT(g.rel_alt(), 3.0);
   EXPECT_EQ(g.command(400, 0.0f), kFailed);
   EXPECT_TRUE(g.copter.truth().armed);

@@ -38,7 +38,8 @@ bool send_sys_status(const Vehicle& v, TelemetryCache&, TelemetryOut& out) {
   if (!v.armed()) enabled |= kPrearmCheck;  // pre-arm checks run while disarmed
   if (v.pilot().valid) enabled |= kRcReceiver;
   m.onboard_control_sensors_enabled = enabled;
-  m.onboard_control_sensors_health = kSensorsPresent;
+  // PREARM_CHECK is healthy when the pre-arm checks pass: not while the simulated EKF is starting up
+  m.onboard_control_sensors_health = v.position_estimate_ok() ? kSensorsPresent : (kSensorsPresent & ~kPrearmCheck);
   m.load = 150;
   m.voltage_battery = static_cast<uint16_t>(std::lround(v.voltage_v() * 1000.0));
   m.current_battery = static_cast<int16_t>(std::lround(v.current_a() * 100.0));

@@ -14,6 +14,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kAirborneAltM = 0.2;  // lift-off (the TAKEOFF flight event) is counted above this height
+// ArduCopter config.h ARMING_DELAY_SEC: for 2 s after arming the motor interlock stays off (Copter::motors_output),
+// so the motors are held shut down (AP_MotorsMulticopter::output_logic) before they start spooling
+constexpr double kArmingDelayS = 2.0;
 
 }  // namespace
 
@@ -21,10 +24,12 @@ Vehicle::Vehicle(const CopterConfig& config)
     : sysid_(config.sysid),
       frame_(config.home),
       dt_s_(1.0 / config.loop_rate_hz),
+      ekf_warmup_ns_(static_cast<int64_t>(std::llround(config.ekf_warmup_s * 1e9))),
       companion_failsafe_(config.companion_failsafe) {
   if (!(config.loop_rate_hz > 0.0) || !std::isfinite(config.loop_rate_hz)) {
     throw ConfigError("copter: loop_rate_hz must be positive");
   }
+  if (!(config.ekf_warmup_s >= 0.0) || config.ekf_warmup_s > 3600.0) throw ConfigError("copter: ekf_warmup_s must be in [0, 3600]");
   params_.set_internal(ParamId::SCHED_LOOP_RATE, config.loop_rate_hz);
   params_.set_internal(ParamId::SYSID_THISMAV, config.sysid);
   for (const auto& [name, value] : config.param_overrides) {
@@ -94,6 +99,12 @@ void Vehicle::set_home_to_current() {
 
 bool Vehicle::arm(ArmMethod method, bool force) {
   if (armed()) return true;
+  // pre-arm checks first (AP_Arming::arm runs pre_arm_checks before arm_checks); the simulated EKF's start-up is the
+  // only position check that can fail here
+  if (!force && !position_estimate_ok()) {
+    send_text(Severity::Critical, "PreArm: Need Position Estimate");
+    return false;
+  }
   if (!force && !mode_->allows_arming(method)) {
     send_text(Severity::Critical, "Arm: Mode not armable");
     return false;
@@ -112,6 +123,8 @@ bool Vehicle::arm(ArmMethod method, bool force) {
   land_.set_land_complete(true);
   auto_armed_ = false;
   auto_disarm_begin_ = now_;
+  armed_at_ = now_;
+  stack_.motors.set_interlock(false);
   send_text(Severity::Info, "Arming motors");
   record_event("ARM", mode_->name());
   state_changed_ = true;
@@ -167,6 +180,7 @@ void Vehicle::update(SimTime now) {
   refresh_tunables();
   update_failsafes();
   mode_->run();
+  update_motor_interlock();
   stack_.angle_boost = params_.get_int(ParamId::ATC_ANGLE_BOOST) != 0;
   stack_.run(dt_s_);
   euler_ = euler_from_quaternion(stack_.state().attitude);
@@ -174,6 +188,10 @@ void Vehicle::update(SimTime now) {
   update_auto_disarm();
   update_battery();
   update_flight_events();
+}
+
+void Vehicle::update_motor_interlock() {
+  stack_.motors.set_interlock(armed() && (now_ - armed_at_).count_ns() > static_cast<int64_t>(kArmingDelayS * 1e9));
 }
 
 void Vehicle::update_land_detector() {

@@ -110,6 +110,8 @@ class Vehicle {
   bool auto_armed() const { return auto_armed_; }
   void set_auto_armed(bool v) { auto_armed_ = v; }
   bool airborne() const { return airborne_; }
+  /// The simulated EKF has a position estimate (CopterConfig::ekf_warmup_s has passed since boot).
+  bool position_estimate_ok() const { return started_ && (now_ - boot_).count_ns() >= ekf_warmup_ns_; }
   uint8_t sysid() const { return sysid_; }
 
   Params& params() { return params_; }
@@ -177,6 +179,7 @@ class Vehicle {
  private:
   void refresh_tunables();
   void update_land_detector();
+  void update_motor_interlock();
   void update_auto_disarm();
   void update_battery();
   void update_flight_events();
@@ -208,10 +211,12 @@ class Vehicle {
   SimTime now_, boot_;
   bool started_ = false;
   double dt_s_;
+  int64_t ekf_warmup_ns_ = 0;
   bool auto_armed_ = false;
   bool airborne_ = false;
   bool state_changed_ = false;
   SimTime auto_disarm_begin_;
+  SimTime armed_at_;  // start of the arming delay (motor interlock withheld)
   Vec3 euler_ = Vec3::Zero();
   uint32_t failsafe_flags_ = 0;
   std::optional<SimTime> last_gcs_heartbeat_;

@@ -273,12 +273,13 @@ autopilot::CompanionFailsafe parse_companion_failsafe(const Reader& r, const YAM
 }
 
 std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, size_t index, MavId next_id,
-                                         const std::string& base_dir, const autopilot::CompanionFailsafe& common_fs) {
+                                         const std::string& base_dir, const autopilot::CompanionFailsafe& common_fs,
+                                         double common_warmup_s) {
   const std::string ctx = "vehicles." + std::to_string(index);
   r.require_map(v, ctx);
   r.check_keys(v, ctx, {"id", "count", "north_m", "east_m", "yaw_deg", "spacing_north_m", "spacing_east_m", "columns",
                         "mission", "params", "start_s", "autopilot", "defaults", "fc", "net", "ncu_port",
-                        "companion_failsafe"});
+                        "companion_failsafe", "ekf_warmup_s"});
   const long long count = v["count"] ? r.integer(v["count"], ctx + ".count", 1, 65000) : 1;
   const long long first_id = v["id"] ? r.integer(v["id"], ctx + ".id", 1, 65534) : next_id;
   VehicleConfig base;
@@ -298,6 +299,7 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
   base.companion_failsafe = v["companion_failsafe"]
                                 ? parse_companion_failsafe(r, v["companion_failsafe"], ctx + ".companion_failsafe", common_fs)
                                 : common_fs;
+  base.ekf_warmup_s = v["ekf_warmup_s"] ? r.number_in(v["ekf_warmup_s"], ctx + ".ekf_warmup_s", 0, 3600) : common_warmup_s;
   if (base.fc.external()) {
     // one endpoint is one flight controller; and parameters are the external FC's own business
     if (count > 1) r.fail(v["count"], ctx + ".count", "an external flight controller (fc: {connect: ...}) is one vehicle; give each its own entry");
@@ -305,6 +307,8 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
       if (v[key]) r.fail(v[key], ctx + "." + key, "not applied to an external flight controller; set its parameters on it");
     if (v["companion_failsafe"])
       r.fail(v["companion_failsafe"], ctx + ".companion_failsafe", "the built-in flight controller's; an external one applies its own failsafes");
+    if (v["ekf_warmup_s"])
+      r.fail(v["ekf_warmup_s"], ctx + ".ekf_warmup_s", "the built-in flight controller's; an external one has its own start-up");
   }
   const double sn = v["spacing_north_m"] ? r.number_in(v["spacing_north_m"], ctx + ".spacing_north_m", -kMaxOffsetM, kMaxOffsetM)
                                           : (count > 1 ? 9.0 : 0.0);
@@ -421,7 +425,7 @@ void parse_vehicles(const YAML::Node& root, const Reader& r, const std::string& 
   std::set<MavId> seen;
   size_t index = 0;
   for (const auto& v : root["vehicles"]) {
-    for (auto& c : parse_vehicle(r, v, index, next_id, base_dir, sc.companion_failsafe)) {
+    for (auto& c : parse_vehicle(r, v, index, next_id, base_dir, sc.companion_failsafe, sc.ekf_warmup_s)) {
       if (!seen.insert(c.id).second) r.fail(v, "vehicles." + std::to_string(index) + ".id", "duplicate vehicle id " + std::to_string(c.id));
       c.autopilot_params.insert(c.autopilot_params.begin(), common.begin(), common.end());
       next_id = static_cast<MavId>(c.id + 1);
@@ -492,7 +496,7 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   if (!root.IsMap()) throw ConfigError(r.file() + ": the scenario must be a YAML mapping (name:, vehicles:, ...)");
   r.check_keys(root, "", {"name", "description", "seed", "duration_s", "stop_when_done", "home", "loop_rate_hz",
                           "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults", "signing_key", "missions",
-                          "follow", "companion_failsafe"});
+                          "follow", "companion_failsafe", "ekf_warmup_s"});
   parse_identity(root, r, sc);
   parse_run_length(root, r, sc);
   parse_home(root, r, sc);
@@ -502,6 +506,7 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   const auto common = parse_common_autopilot(root, r, base_dir);
   if (root["companion_failsafe"])
     sc.companion_failsafe = parse_companion_failsafe(r, root["companion_failsafe"], "companion_failsafe", {});
+  if (root["ekf_warmup_s"]) sc.ekf_warmup_s = r.number_in(root["ekf_warmup_s"], "ekf_warmup_s", 0, 3600);
   parse_vehicles(root, r, base_dir, common, sc);
   check_network_faults(sc);
   parse_follow(root, r, sc);

@@ -70,8 +70,8 @@ TEST(ScenarioLoader, VehicleIdsRunTo65534WithEightBitSystemIds) {
 TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    nrth_m: 3\n"),
             "s.yaml:4: field 'vehicles.0.nrth_m': unknown field (did you mean north_m?); expected one of: autopilot, "
-            "columns, companion_failsafe, count, defaults, east_m, fc, id, mission, ncu_port, net, north_m, params, "
-            "spacing_east_m, spacing_north_m, start_s, yaw_deg");
+            "columns, companion_failsafe, count, defaults, east_m, ekf_warmup_s, fc, id, mission, ncu_port, net, "
+            "north_m, params, spacing_east_m, spacing_north_m, start_s, yaw_deg");
   EXPECT_EQ(error_of("name: t\nseed: abc\nvehicles: [{id: 1}]\n"), "s.yaml:2: field 'seed': expected an integer in [0, 18446744073709551615], got 'abc'");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n  - id: 1\n"), "s.yaml:4: field 'vehicles.1.id': duplicate vehicle id 1");
   EXPECT_EQ(error_of("name: t\nhome: {lat_deg: 95}\nvehicles: [{id: 1}]\n"),
@@ -117,6 +117,20 @@ TEST(ScenarioLoader, CompanionFailsafeErrorsNameTheField) {
                      "    companion_failsafe: {action: rtl}\n"),
             "s.yaml:5: field 'vehicles.0.companion_failsafe': the built-in flight controller's; an external one applies "
             "its own failsafes");
+}
+
+TEST(ScenarioLoader, EkfWarmupIsOffByDefaultTopLevelAndPerVehicle) {
+  EXPECT_EQ(parse_scenario("name: t\nvehicles: [{id: 1}]\n", "s.yaml").vehicles[0].ekf_warmup_s, 0.0);
+  const ScenarioConfig sc =
+      parse_scenario("name: t\nekf_warmup_s: 42\nvehicles:\n  - id: 1\n  - id: 2\n    ekf_warmup_s: 0\n", "s.yaml");
+  EXPECT_EQ(sc.vehicles[0].ekf_warmup_s, 42.0);
+  EXPECT_EQ(sc.vehicles[1].ekf_warmup_s, 0.0);
+  EXPECT_EQ(parse_scenario("name: t\nvehicles: [{id: 1}]\n", "s.yaml", {{"ekf_warmup_s", "30"}}).vehicles[0].ekf_warmup_s, 30.0);
+  EXPECT_EQ(error_of("name: t\nekf_warmup_s: -1\nvehicles: [{id: 1}]\n"),
+            "s.yaml:2: field 'ekf_warmup_s': value -1 is outside [0, 3600]");
+  EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    fc: {connect: 'tcp:127.0.0.1:5760'}\n    ekf_warmup_s: 42\n"),
+            "s.yaml:5: field 'vehicles.0.ekf_warmup_s': the built-in flight controller's; an external one has its own "
+            "start-up");
 }
 
 TEST(ScenarioLoader, OverridesAndSeed) {

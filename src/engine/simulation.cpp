@@ -178,6 +178,7 @@ autopilot::CopterConfig copter_config(const ScenarioConfig& scenario, const Loca
   cc.param_overrides = v.autopilot_params;
   cc.signing_key = scenario.signing_key;  // checked on ground-station links only (io/gcs_links.cpp)
   cc.companion_failsafe = v.companion_failsafe;
+  cc.ekf_warmup_s = v.ekf_warmup_s;
   return cc;
 }
 

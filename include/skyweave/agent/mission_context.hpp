@@ -228,9 +228,10 @@ class VehicleWait : public ParkedAwaiter {
 };
 
 /// How arm_and_takeoff arms: ArduPilot answers MAV_CMD_COMPONENT_ARM_DISARM with MAV_RESULT_FAILED while its
-/// pre-arm checks fail (AP_Arming, e.g. SITL's EKF still settling), so it retries every `arm_retry`.
+/// pre-arm checks fail (AP_Arming, e.g. SITL's EKF still settling), so it retries every `arm_retry`. The default
+/// 90 attempts 1 s apart outlast ArduCopter SITL's GPS/EKF start-up (about 42 s; the scenario's ekf_warmup_s).
 struct TakeoffOptions {
-  int arm_attempts = 10;
+  int arm_attempts = 90;
   Duration arm_retry = Duration::s(1);
   /// Also give up when the next attempt would start later than this after the first one.
   std::optional<Duration> arm_timeout;

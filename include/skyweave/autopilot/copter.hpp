@@ -51,6 +51,10 @@ struct CopterConfig {
   /// MAVLink 2 signing secret (MAVLink guide "Message Signing"), checked on require_signing channels; none = off.
   std::optional<std::array<uint8_t, 32>> signing_key;
   CompanionFailsafe companion_failsafe;
+  /// skyweave's own (not an ArduPilot parameter): the simulated GPS/EKF needs this long after boot before it gives a
+  /// position estimate, as ArduCopter SITL does (about 42 s); until then arming is refused with MAV_RESULT_FAILED
+  /// and "PreArm: Need Position Estimate" (AP_Arming_Copter::mandatory_gps_checks). 0: ready at once.
+  double ekf_warmup_s = 0.0;
 };
 
 /// How one MAVLink link treats message signing (ArduPilot's behaviour with a signing key loaded).

@@ -54,6 +54,9 @@ struct VehicleConfig {
   /// What the built-in flight controller does when the agent stops sending HEARTBEAT (`companion_failsafe:`, the
   /// scenario's, overridden per vehicle). Not applied to an external flight controller.
   autopilot::CompanionFailsafe companion_failsafe;
+  /// `ekf_warmup_s: S` (the scenario's, overridden per vehicle): the built-in flight controller refuses arming for S
+  /// seconds after boot, as ArduCopter SITL does while its GPS/EKF start up (autopilot::CopterConfig). 0 = off.
+  double ekf_warmup_s = 0.0;
 };
 
 /// `follow:`: how well followers keep their distance, reported in summary.json ("follow"). Distances are 3-D,
@@ -97,6 +100,7 @@ struct ScenarioConfig {
   /// only frames signed with it. None = no signing.
   std::optional<std::array<uint8_t, 32>> signing_key;
   autopilot::CompanionFailsafe companion_failsafe;  // every vehicle's unless its entry says otherwise
+  double ekf_warmup_s = 0.0;                         // every vehicle's unless its entry says otherwise
   /// True when any vehicle has an external flight controller (the run must then be paced to real time).
   bool has_external_fc() const;
   std::optional<FollowMetricsConfig> follow;  // summary.json "follow" (none without a `follow:` section)

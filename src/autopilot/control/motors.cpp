@@ -36,9 +36,12 @@ double Motors::thrust_to_command(double t) const {
 }
 
 void Motors::update_spool(double dt_s) {
+  // AP_MotorsMulticopter::output_logic: one ramp step per MOT_SPOOL_TIME
   const double step = params_.spool_time_s > 0.0 ? dt_s / params_.spool_time_s : 1.0;
-  if (!armed_) {
+  if (!armed_ || !interlock_) {
     state_ = SpoolState::ShutDown;
+    spin_up_ratio_ = 0.0;
+    throttle_thrust_max_ = 0.0;
     return;
   }
   switch (state_) {
@@ -55,9 +58,14 @@ void Motors::update_spool(double dt_s) {
           spin_up_ratio_ = 0.0;
           state_ = SpoolState::ShutDown;
         }
-      } else {
+      } else if (desired_ == DesiredSpool::ThrottleUnlimited) {
+        // up to MOT_SPIN_MIN, then the throttle authority ramps (SpoolingUp)
         spin_up_ratio_ = std::min(1.0, spin_up_ratio_ + step);
-        if (desired_ == DesiredSpool::ThrottleUnlimited && spin_up_ratio_ >= 1.0) state_ = SpoolState::SpoolingUp;
+        if (spin_up_ratio_ >= 1.0) state_ = SpoolState::SpoolingUp;
+      } else {
+        // idle at MOT_SPIN_ARM
+        const double idle = params_.spin_min > 0.0 ? params_.spin_arm / params_.spin_min : 0.0;
+        spin_up_ratio_ += clamp(idle - spin_up_ratio_, -step, step);
       }
       break;
     case SpoolState::SpoolingUp:
@@ -65,8 +73,11 @@ void Motors::update_spool(double dt_s) {
         state_ = SpoolState::SpoolingDown;
         break;
       }
+      spin_up_ratio_ = 1.0;
       throttle_thrust_max_ += step;
-      if (throttle_thrust_max_ >= 1.0) {
+      // done once the authority covers the throttle demanded: with the take-off's relaxed (zero) throttle that is
+      // the first step, so lift-off waits for MOT_SPOOL_TIME once, not twice
+      if (throttle_thrust_max_ >= std::min(throttle_in_, 1.0)) {
         throttle_thrust_max_ = 1.0;
         state_ = SpoolState::ThrottleUnlimited;
       }
@@ -181,7 +192,7 @@ MotorCommands Motors::output(double dt_s) {
     case SpoolState::GroundIdle:
       limits_ = MotorLimits{true, true, true, true};
       throttle_out_ = 0.0;
-      cmd.pwm.fill(params_.spin_arm * spin_up_ratio_);
+      cmd.pwm.fill(params_.spin_min * spin_up_ratio_);
       break;
     default: {
       std::array<double, 4> thrust{};

@@ -34,6 +34,10 @@ class Motors {
 
   void set_armed(bool armed);
   bool armed() const { return armed_; }
+  /// Motor interlock (AP_Motors::set_interlock): without it the motors stay shut down even when armed. ArduCopter
+  /// withholds it for ARMING_DELAY_SEC after arming (Vehicle does the same).
+  void set_interlock(bool on) { interlock_ = on; }
+  bool interlock() const { return interlock_; }
   void set_desired_spool(DesiredSpool d) { desired_ = d; }
   DesiredSpool desired_spool() const { return desired_; }
   SpoolState spool_state() const { return state_; }
@@ -65,9 +69,10 @@ class Motors {
 
   MotorsParams params_;
   bool armed_ = false;
+  bool interlock_ = true;
   DesiredSpool desired_ = DesiredSpool::ShutDown;
   SpoolState state_ = SpoolState::ShutDown;
-  double spin_up_ratio_ = 0.0;      // 0..1 towards ground idle
+  double spin_up_ratio_ = 0.0;      // 0..1 of MOT_SPIN_MIN (ground idle is MOT_SPIN_ARM / MOT_SPIN_MIN of it)
   double throttle_thrust_max_ = 0.0;  // 0..1 authority while spooling
   double roll_ = 0.0, pitch_ = 0.0, yaw_ = 0.0;
   double throttle_in_ = 0.0;

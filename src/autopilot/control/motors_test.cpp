@@ -46,9 +46,12 @@ TEST(Motors, GroundIdleRampsToSpinArmInSpoolTime) {
   // first output leaves ShutDown with the motors still stopped
   EXPECT_EQ(m.output(kDt).pwm[0], 0.0);
   EXPECT_EQ(m.spool_state(), SpoolState::GroundIdle);
+  // AP_MotorsMulticopter GROUND_IDLE: the spin-up ratio (of MOT_SPIN_MIN) moves one MOT_SPOOL_TIME ramp step per
+  // output towards MOT_SPIN_ARM / MOT_SPIN_MIN, so the motors reach MOT_SPIN_ARM and stay there
   for (int i = 1; i <= kRampSteps; ++i) {
     const MotorCommands c = m.output(kDt);
-    for (double pwm : c.pwm) EXPECT_DOUBLE_EQ(pwm, m.params().spin_arm * i / kRampSteps);
+    const double expected = std::min(m.params().spin_arm, m.params().spin_min * i / kRampSteps);
+    for (double pwm : c.pwm) EXPECT_NEAR(pwm, expected, 1e-12) << i;
   }
   EXPECT_EQ(m.spool_state(), SpoolState::GroundIdle);
   EXPECT_TRUE(all_limits(m.limits()));
@@ -79,6 +82,35 @@ TEST(Motors, SpoolUpTakesSpoolTimeAndLimitsThrottleMeanwhile) {
   }
   m.output(kDt);
   EXPECT_EQ(m.spool_state(), SpoolState::ThrottleUnlimited);
+}
+
+TEST(Motors, SpoolUpEndsOnceTheAuthorityCoversTheThrottle) {
+  // AP_MotorsMulticopter SPOOLING_UP: done when the ramped authority reaches the throttle demanded; a take-off
+  // relaxes its throttle to zero while spooling, so it takes one step, not another MOT_SPOOL_TIME
+  Motors m;
+  m.set_armed(true);
+  m.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+  m.set_throttle(0.0);
+  for (int i = 0; i <= kRampSteps; ++i) m.output(kDt);  // ShutDown -> GroundIdle -> MOT_SPIN_MIN
+  ASSERT_EQ(m.spool_state(), SpoolState::SpoolingUp);
+  m.output(kDt);
+  EXPECT_EQ(m.spool_state(), SpoolState::ThrottleUnlimited);
+}
+
+TEST(Motors, WithoutInterlockArmedMotorsStayShutDown) {
+  Motors m;
+  m.set_armed(true);
+  m.set_interlock(false);
+  m.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+  m.set_throttle(0.8);
+  for (int i = 0; i < 3 * kRampSteps; ++i) {
+    for (double pwm : m.output(kDt).pwm) EXPECT_EQ(pwm, 0.0);
+  }
+  EXPECT_EQ(m.spool_state(), SpoolState::ShutDown);
+  EXPECT_TRUE(all_limits(m.limits()));
+  m.set_interlock(true);  // the spool starts from the beginning
+  m.output(kDt);
+  EXPECT_EQ(m.spool_state(), SpoolState::GroundIdle);
 }
 
 TEST(Motors, SpoolDownReturnsToGroundIdleThenShutDown) {

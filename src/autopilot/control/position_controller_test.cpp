@@ -112,7 +112,9 @@ TEST(PositionController, AltitudeTargetIsReachedWithinTheVerticalLimits) {
     max_alt = std::max(max_alt, p.pos_target_z());
   }
   EXPECT_NEAR(p.pos_target_z(), 20.0, 1e-3);
-  EXPECT_LE(max_alt, 20.0 + 1e-3);
+  // ArduPilot's shaping (AP_Math/control.cpp: half the stopping acceleration for the position stage, the jerk-limited
+  // velocity stage after it) lets the kinematic target pass a 10 m step by about a centimetre before it settles
+  EXPECT_LE(max_alt, 20.0 + 0.02);
   EXPECT_LE(peak_up, 2.5 + 1e-6);
   for (int i = 0; i < 20 * kSteps1s; ++i) {
     p.input_pos_vel_z(5.0, 0.0, kDt);

@@ -100,21 +100,16 @@ void shape_pos_vel_accel(double pos_target, double vel_target, double accel_ff, 
                          double jerk_max, double dt, bool limit_total) {
   if (vel_min > 0.0 || vel_max < 0.0 || accel_min >= 0.0 || accel_max <= 0.0 || jerk_max <= 0.0) return;
   const double error = pos_target - pos;
-  // the limit that matters is the one used to stop at the target
+  // ArduPilot AP_Math/control.cpp shape_pos_vel_accel: the square-root controller closes the position error with
+  // half the acceleration limit that stops at the target (and half the gain), so the velocity stage that follows
+  // has room to brake; this is what holds ArduCopter's 5 m take-off climb to a 1.8 m/s peak
   const double accel_lim = error > 0.0 ? -accel_min : accel_max;
-  const double k = jerk_max / accel_lim;
-  double vel_corr = sqrt_controller(error, k, accel_lim, dt);
-  vel_corr += sqrt_controller_rate(error, vel_corr, vel - vel_target, k, accel_lim) / k;
-  if (vel_min < 0.0) vel_corr = std::max(vel_corr, vel_min);
-  if (vel_max > 0.0) vel_corr = std::min(vel_corr, vel_max);
-  double v = vel_target + vel_corr;
-  if (limit_total) {
-    if (vel_min < 0.0) v = std::max(v, vel_min);
-    if (vel_max > 0.0) v = std::min(v, vel_max);
-  }
-  double a = clamp((v - vel) * k, accel_min, accel_max) + accel_ff;
-  if (limit_total) a = clamp(a, accel_min, accel_max);
-  shape_accel(a, accel, jerk_max, dt);
+  const double k = 0.5 * jerk_max / accel_lim;
+  double v = sqrt_controller(error, k, 0.5 * accel_lim, dt);
+  if (vel_min < 0.0 || vel_max > 0.0) v = clamp(v, vel_min, vel_max);
+  v += vel_target;
+  if (limit_total) v = clamp(v, vel_min, vel_max);
+  shape_vel_accel(v, accel_ff, vel, accel, accel_min, accel_max, jerk_max, dt, limit_total);
 }
 
 void shape_pos_vel_accel(const Vec2& pos_target, const Vec2& vel_target, const Vec2& accel_ff, const Vec2& pos,
