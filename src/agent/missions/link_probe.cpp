@@ -2,6 +2,9 @@
 // `link-sender` hovers at successive stops step_east_m apart and sends packets_per_stop probes of
 // packet_bytes at rate_hz from each, then flies back next to the receiver and tells it to land.
 // Stops are logged (stop_begin/stop_end with the index) so analysis can group packets.csv rows by stop.
+// Probes go unicast to `peer` (the MAC retries each up to its retry limit: packet success) or, with
+// broadcast: true, as broadcasts (one try each: per-frame reception, what Pei & Henderson's ns-3 curves show);
+// the sender logs which (link_variant) and analyze link reports it.
 #include "link_probe.hpp"
 
 #include <cstring>
@@ -47,6 +50,7 @@ struct SenderParams {
   int stops;
   double step_east_m, settle_s;
   MavId peer;
+  bool broadcast;
 };
 
 const ParamSpecs& sender_specs() {
@@ -59,6 +63,7 @@ const ParamSpecs& sender_specs() {
       ParamSpec::number("step_east_m", 5.0, "distance between stops", "m"),
       ParamSpec::number("settle_s", 2.0, "wait at each stop before probing", "s").in(0.0, 600.0),
       ParamSpec::integer("peer", 1, "the receiving MAV"),
+      ParamSpec::flag("broadcast", false, "send probes as broadcasts (no MAC retries) instead of unicast to peer"),
   };
   return specs;
 }
@@ -79,7 +84,8 @@ SenderParams read_sender_params(const Settings& p) {
           static_cast<int>(v.integer("stops")),
           v.number("step_east_m"),
           v.number("settle_s"),
-          static_cast<MavId>(v.integer("peer"))};
+          static_cast<MavId>(v.integer("peer")),
+          v.flag("broadcast")};
 }
 
 /// 'P', the stop index, the probe's sequence number in its stop (host order), zero padding.
@@ -93,6 +99,7 @@ std::vector<uint8_t> probe(size_t bytes, int stop, long long seq_in_stop) {
 }
 
 Task<void> link_sender(MissionContext& m, SenderParams p) {
+  m.log("link_variant", p.broadcast ? "broadcast" : "unicast");
   m.log("waiting", "for the receiver's READY");
   while (!starts_with(co_await m.net().receive(), kReady)) {
   }
@@ -106,7 +113,12 @@ Task<void> link_sender(MissionContext& m, SenderParams p) {
     }
     m.log("stop_begin", std::to_string(stop));
     for (long long i = 0; i < p.packets_per_stop; ++i) {
-      m.net().send(p.peer, probe(p.packet_bytes, stop, i));
+      const std::vector<uint8_t> payload = probe(p.packet_bytes, stop, i);
+      if (p.broadcast) {
+        m.net().broadcast(payload);
+      } else {
+        m.net().send(p.peer, payload);
+      }
       co_await m.sleep(Duration::from_hz(p.rate_hz));  // the last probe's interval still belongs to this stop
     }
     m.log("stop_end", std::to_string(stop));
