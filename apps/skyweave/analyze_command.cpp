@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "skyweave/analysis/experiments.hpp"
+#include "skyweave/analysis/flight.hpp"
 
 namespace skyweave::apps {
 namespace {
@@ -15,6 +16,10 @@ struct AnalyzeArgs {
   std::string out_dir = ".";
   std::string prefix;
   int src = 1, dst = 7;
+  int mav = 1;
+  analysis::FlightTargets targets;
+  std::string markdown;
+  bool check = false;
 };
 
 int guarded(const std::function<void()>& fn) {
@@ -27,6 +32,13 @@ int guarded(const std::function<void()>& fn) {
   }
 }
 
+void write_text(const std::string& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw ConfigError(path + ": cannot create output file");
+  std::fputs(text.c_str(), f);
+  if (std::fclose(f) != 0) throw ConfigError(path + ": write failed");
+}
+
 }  // namespace
 
 void add_analyze_command(CLI::App& app) {
@@ -37,6 +49,8 @@ void add_analyze_command(CLI::App& app) {
   auto* link = analyze->add_subcommand("link", "Node-to-node: link.csv (model, rate, stop, distance, mean RSS, sent, received)");
   link->add_option("runs", args->runs, "Run folders of node-to-node runs")->required();
   link->add_option("--out", args->out, "Output CSV (default link.csv)");
+  link->add_option("--fidelity", args->markdown,
+                   "Also write the RSS thresholds against plain ns-3.37 (docs/fidelity.md's table) to this Markdown file");
   link->final_callback([args] {
     const int rc = guarded([&] {
       std::vector<analysis::LinkStop> all;
@@ -45,9 +59,42 @@ void add_analyze_command(CLI::App& app) {
         all.insert(all.end(), rows.begin(), rows.end());
       }
       analysis::write_link_csv(args->out, all);
+      if (!args->markdown.empty()) {
+        write_text(args->markdown, analysis::link_fidelity_markdown(all));
+      }
       std::printf("wrote %s (%zu stops from %zu runs)\n", args->out.c_str(), all.size(), args->runs.size());
     });
     if (rc) throw CLI::RuntimeError(rc);
+  });
+
+  auto* flight = analyze->add_subcommand(
+      "flight", "Take-off, step, hold and LAND segments of one MAV against ArduCopter SITL (docs/fidelity.md)");
+  flight->add_option("run", args->run, "Run folder of a takeoff-loiter-land run")->required();
+  flight->add_option("--mav", args->mav, "MAV to measure (default 1)");
+  flight->add_option("--altitude", args->targets.altitude_m, "take-off altitude flown, m (default 5)");
+  flight->add_option("--east", args->targets.east_m, "east step flown, m (default 5)");
+  flight->add_option("--markdown", args->markdown, "Write the table to this file instead of standard output");
+  flight->add_flag("--check", args->check, "Exit 1 when a figure is outside its tolerance");
+  flight->final_callback([args] {
+    bool ok = true;
+    const int rc = guarded([&] {
+      const auto rows = analysis::compare_with_sitl(
+          analysis::measure_flight(args->run, static_cast<MavId>(args->mav), args->targets));
+      const std::string table = analysis::fidelity_markdown(rows);
+      if (args->markdown.empty()) {
+        std::fputs(table.c_str(), stdout);
+      } else {
+        write_text(args->markdown, table);
+      }
+      for (const auto& r : rows) {
+        if (r.within()) continue;
+        ok = false;
+        std::fprintf(stderr, "skyweave: %s: %.3f %s is outside its tolerance of %.3f\n", r.segment.c_str(), r.skyweave,
+                     r.unit.c_str(), r.sitl);
+      }
+    });
+    if (rc) throw CLI::RuntimeError(rc);
+    if (args->check && !ok) throw CLI::RuntimeError(1);
   });
 
   auto* e2e = analyze->add_subcommand("end-to-end", "End-to-end: throughput, time series, overhead and delay CDF");

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
+#include <tuple>
 
 namespace skyweave::analysis {
 namespace {
@@ -27,8 +29,11 @@ std::vector<LinkStop> analyse_link(const RunData& run) {
   };
   std::map<int, Interval> stops;
   MavId sender = 0;
+  std::string variant = "unicast";  // runs from before the link_variant event sent unicast
   for (const auto& e : run.events) {
-    if (e.event == "stop_begin") {
+    if (e.event == "link_variant") {
+      variant = e.detail;
+    } else if (e.event == "stop_begin") {
       stops[std::stoi(e.detail)].begin = e.time_s;
       sender = e.mav;
     } else if (e.event == "stop_end") {
@@ -42,6 +47,7 @@ std::vector<LinkStop> analyse_link(const RunData& run) {
     s.model = setting(run, "model", "range");
     // the PHY mode: the DSSS rate (Mb/s) for 802.11b, the radio's name for 802.15.4 (one rate only)
     s.rate = setting(run, "radio", "wifi") == "802.15.4" ? "802.15.4" : setting(run, "rate", "1");
+    s.variant = variant;
     s.stop = index;
     double dist_sum = 0, rss_sum = 0;
     uint64_t rss_n = 0;
@@ -65,14 +71,95 @@ std::vector<LinkStop> analyse_link(const RunData& run) {
 
 void write_link_csv(const std::string& path, const std::vector<LinkStop>& rows) {
   std::FILE* f = open_out(path);
-  std::fprintf(f, "model,rate,stop,distance_m,mean_rss_dbm,sent,received,success\n");
+  std::fprintf(f, "model,rate,variant,stop,distance_m,mean_rss_dbm,sent,received,success\n");
   for (const auto& r : rows) {
-    std::fprintf(f, "%s,%s,%d,%.2f,", r.model.c_str(), r.rate.c_str(), r.stop, r.distance_m);
+    std::fprintf(f, "%s,%s,%s,%d,%.2f,", r.model.c_str(), r.rate.c_str(), r.variant.c_str(), r.stop, r.distance_m);
     if (!std::isnan(r.mean_rss_dbm)) std::fprintf(f, "%.2f", r.mean_rss_dbm);
     std::fprintf(f, ",%llu,%llu,%.4f\n", static_cast<unsigned long long>(r.sent), static_cast<unsigned long long>(r.received),
                  r.sent ? static_cast<double>(r.received) / static_cast<double>(r.sent) : 0.0);
   }
   std::fclose(f);
+}
+
+double rss_at_success_dbm(std::vector<LinkStop> rows, double share) {
+  std::erase_if(rows, [](const LinkStop& r) { return r.sent == 0 || std::isnan(r.mean_rss_dbm); });
+  std::sort(rows.begin(), rows.end(), [](const LinkStop& a, const LinkStop& b) { return a.mean_rss_dbm > b.mean_rss_dbm; });
+  auto success = [](const LinkStop& r) { return static_cast<double>(r.received) / static_cast<double>(r.sent); };
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const double a = success(rows[i - 1]), b = success(rows[i]);
+    if (a >= share && b < share) {
+      return rows[i - 1].mean_rss_dbm + (a - share) / (a - b) * (rows[i].mean_rss_dbm - rows[i - 1].mean_rss_dbm);
+    }
+  }
+  return NAN;
+}
+
+namespace {
+
+// Plain ns-3.37 802.11b (DsssErrorRateModel, noise over 20 MHz, NF 7 dB, no preamble gate), per-frame reception of
+// the node-to-node probes' 93-byte frames (7 B payload + 22 B header + UDP/IP/LLC + MAC/FCS: 744 bits): the RSS at
+// 50 % and 90 % frame success per DSSS rate, from ns-3's formulas (Proakis; Ferrari & Corazza; Pursley & Royster),
+// checked against ns-3.37 broadcast runs (FixedRssLossModel, 200 frames per point)
+struct Ns3Reference {
+  const char* rate;
+  double rss50_dbm, rss90_dbm;
+};
+constexpr Ns3Reference kNs3Broadcast[] = {{"1", -99.41, -98.27}, {"2", -95.07, -93.77}, {"5.5", -92.31, -91.13},
+                                          {"11", -89.30, -88.12}};
+// issue 15: plain ns-3.37 at 11 Mb/s and 45 m (node-to-node set-up) delivers 11 % of broadcast frames and 53 % of
+// unicast packets with MAC retries (MaxSsrc 7)
+constexpr double kNs3At45mBroadcast = 0.11, kNs3At45mUnicast = 0.53;
+
+std::string dbm(double v) {
+  if (std::isnan(v)) return "—";
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string link_fidelity_markdown(const std::vector<LinkStop>& rows) {
+  // one curve per (variant, model, rate), rates in numeric order
+  std::map<std::tuple<std::string, std::string, double, std::string>, std::vector<LinkStop>> curves;
+  for (const auto& r : rows) curves[{r.variant, r.model, std::strtod(r.rate.c_str(), nullptr), r.rate}].push_back(r);
+  std::string out =
+      "| variant | model | rate (Mb/s) | 50 % RSS (dBm) | ns-3.37 50 % | Δ (dB) | 90 % RSS (dBm) | ns-3.37 90 % | Δ (dB) |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [key, curve] : curves) {
+    const auto& [variant, model, rate_mb_s, rate] = key;
+    (void)rate_mb_s;  // the order only
+    const double r50 = rss_at_success_dbm(curve, 0.5), r90 = rss_at_success_dbm(curve, 0.9);
+    double ref50 = NAN, ref90 = NAN;
+    if (variant == "broadcast") {
+      for (const auto& ref : kNs3Broadcast) {
+        if (rate == ref.rate) {
+          ref50 = ref.rss50_dbm;
+          ref90 = ref.rss90_dbm;
+        }
+      }
+    }
+    out += "| " + variant + " | " + model + " | " + rate + " | " + dbm(r50) + " | " + dbm(ref50) + " | " +
+           dbm(r50 - ref50) + " | " + dbm(r90) + " | " + dbm(ref90) + " | " + dbm(r90 - ref90) + " |\n";
+  }
+  out += "\n| variant | model | rate (Mb/s) | stop distance (m) | mean RSS (dBm) | success | plain ns-3.37 |\n"
+         "|---|---|---|---|---|---|---|\n";
+  for (const auto& [key, curve] : curves) {
+    const auto& [variant, model, rate_mb_s, rate] = key;
+    (void)rate_mb_s;  // the order only
+    if (rate != "11" || curve.empty()) continue;
+    const auto near = std::min_element(curve.begin(), curve.end(), [](const LinkStop& a, const LinkStop& b) {
+      return std::fabs(a.distance_m - 45.0) < std::fabs(b.distance_m - 45.0);
+    });
+    if (std::fabs(near->distance_m - 45.0) > 0.5) continue;
+    char line[256];
+    std::snprintf(line, sizeof line, "| %s | %s | %s | %.2f | %s | %.3f | %.2f |\n", variant.c_str(), model.c_str(),
+                  rate.c_str(), near->distance_m, dbm(near->mean_rss_dbm).c_str(),
+                  static_cast<double>(near->received) / static_cast<double>(near->sent),
+                  variant == "broadcast" ? kNs3At45mBroadcast : kNs3At45mUnicast);
+    out += line;
+  }
+  return out;
 }
 
 EndToEnd analyse_end_to_end(const RunData& run, MavId src, MavId dst) {

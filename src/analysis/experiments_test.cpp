@@ -1,4 +1,6 @@
 #include "skyweave/analysis/experiments.hpp"
+#include "skyweave/analysis/flight.hpp"
+#include "skyweave/core/geo.hpp"
 
 #include <gtest/gtest.h>
 
@@ -46,7 +48,7 @@ std::vector<std::string> rows_of(const std::string& path) {
 }
 
 TEST(LinkAnalysis, GroupsProbesByStop) {
-  const auto dir = make_run("link", "1.0,2,stop_begin,0\n3.0,2,stop_end,0\n5.0,2,stop_begin,1\n7.0,2,stop_end,1\n",
+  const auto dir = make_run("link", "0.0,2,link_variant,broadcast\n1.0,2,stop_begin,0\n3.0,2,stop_end,0\n5.0,2,stop_begin,1\n7.0,2,stop_end,1\n",
                             "1,2,1,7,1.0,1.01,1,5.0,-60.0,,1\n"
                             "2,2,1,7,2.0,,0,5.0,-62.0,,\n"
                             "3,1,2,1,2.5,2.6,1,5.0,,,\n"  // READY from the receiver: not a probe
@@ -56,6 +58,7 @@ TEST(LinkAnalysis, GroupsProbesByStop) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].model, "wifi");
   EXPECT_EQ(rows[0].rate, "11");
+  EXPECT_EQ(rows[0].variant, "broadcast");  // the sender said which
   EXPECT_EQ(rows[0].stop, 0);
   EXPECT_EQ(rows[0].sent, 2u);
   EXPECT_EQ(rows[0].received, 1u);
@@ -69,7 +72,8 @@ TEST(LinkAnalysis, GroupsProbesByStop) {
   EXPECT_EQ(rows[1].rate, "11");
   write_link_csv(dir.path + "/link.csv", rows);
   EXPECT_EQ(rows_of(dir.path + "/link.csv"),
-            (std::vector<std::string>{"wifi,11,0,5.00,-61.00,2,1,0.5000", "wifi,11,1,10.00,-70.00,2,2,1.0000"}));
+            (std::vector<std::string>{"wifi,11,broadcast,0,5.00,-61.00,2,1,0.5000",
+                                      "wifi,11,broadcast,1,10.00,-70.00,2,2,1.0000"}));
 }
 
 TEST(LinkAnalysis, StopsAreHalfOpenAndAnOpenStopRunsToTheEnd) {
@@ -85,6 +89,7 @@ TEST(LinkAnalysis, StopsAreHalfOpenAndAnOpenStopRunsToTheEnd) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].model, "range");
   EXPECT_EQ(rows[0].rate, "802.15.4");  // one PHY rate: the radio names it
+  EXPECT_EQ(rows[0].variant, "unicast");  // no link_variant event: an older run, which sent unicast
   EXPECT_EQ(rows[0].sent, 2u);
   EXPECT_EQ(rows[0].received, 1u);
   EXPECT_DOUBLE_EQ(rows[0].distance_m, 5.0);  // mean over every probe sent, lost ones included
@@ -94,8 +99,8 @@ TEST(LinkAnalysis, StopsAreHalfOpenAndAnOpenStopRunsToTheEnd) {
   EXPECT_DOUBLE_EQ(rows[1].distance_m, 75.0);
   EXPECT_DOUBLE_EQ(rows[1].mean_rss_dbm, -91.0);
   write_link_csv(dir.path + "/link.csv", rows);
-  EXPECT_EQ(rows_of(dir.path + "/link.csv"), (std::vector<std::string>{"range,802.15.4,0,5.00,,2,1,0.5000",
-                                                                   "range,802.15.4,1,75.00,-91.00,2,1,0.5000"}));
+  EXPECT_EQ(rows_of(dir.path + "/link.csv"), (std::vector<std::string>{"range,802.15.4,unicast,0,5.00,,2,1,0.5000",
+                                                                   "range,802.15.4,unicast,1,75.00,-91.00,2,1,0.5000"}));
 }
 
 TEST(LinkAnalysis, RunWithoutStopsIsAConfigError) {
@@ -191,6 +196,72 @@ TEST(RunData, MalformedRowsNameFileAndLine) {
 
 TEST(RunData, SplitsQuotedCsv) {
   EXPECT_EQ(split_csv_line("a,\"b,c\",\"d\"\"e\""), (std::vector<std::string>{"a", "b,c", "d\"e"}));
+}
+
+}  // namespace
+}  // namespace skyweave::analysis
+
+namespace skyweave::analysis {
+namespace {
+
+/// A synthetic take-off, step, hold and LAND flight, piecewise linear, sampled at 10 Hz: climb at 1 m/s from 5 s to
+/// 5 m, 5 m east at 2.5 m/s from 12 s, hold, LAND at 35 s descending at 0.5 m/s.
+std::string synthetic_telemetry(MavId mav) {
+  const LocalFrame frame(GeoPoint{43.0, -78.0, 0.0});
+  std::string out = "time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed\n";
+  for (int i = 0; i <= 500; ++i) {
+    const double t = i * 0.1;
+    double alt = 0, climb = 0, east = 0;
+    if (t > 5 && t < 10) alt = t - 5, climb = 1;
+    if (t >= 10 && t <= 35) alt = 5;
+    if (t > 35 && t < 45) alt = 5 - 0.5 * (t - 35), climb = -0.5;
+    if (t > 12) east = std::min(5.0, 2.5 * (t - 12));
+    const GeoPoint g = frame.to_geo(Vec3(0, east, 0));
+    char line[200];
+    std::snprintf(line, sizeof line, "%.3f,%u,%.9f,%.9f,%.3f,%.4f,0,0,%.3f,0,0,0,GUIDED,1\n", t, static_cast<unsigned>(mav),
+                  g.lat_deg, g.lon_deg, 180 + alt, alt, -climb);
+    out += line;
+  }
+  return out;
+}
+
+TEST(FlightAnalysis, SegmentsOfASyntheticFlightAreExact) {
+  const auto dir = make_run("flight",
+                            "1.0,1,ARM,GUIDED\n12.0,1,reached_altitude,5 m\n15.0,1,loiter_start,\n35.0,1,loiter_end,\n"
+                            "35.0,1,MODE,LAND\n50.0,1,DISARM,LANDED\n",
+                            "");
+  std::ofstream(dir.path + "/telemetry.csv") << synthetic_telemetry(1);
+  const FlightFigures f = measure_flight(dir, 1, {});
+  EXPECT_NEAR(f.arm_to_liftoff_s, 4.2, 1e-6);     // 0.2 m at 5.2 s, interpolated between samples
+  EXPECT_NEAR(f.liftoff_to_4_5_s, 4.3, 1e-6);
+  EXPECT_NEAR(f.land_to_touchdown_s, 9.6, 1e-6);  // 0.2 m at 44.6 s
+  EXPECT_NEAR(f.touchdown_to_disarm_s, 5.4, 1e-6);
+  EXPECT_NEAR(f.climb_peak_m_s, 1.0, 1e-9);
+  EXPECT_NEAR(f.descent_rate_m_s, 0.5, 1e-6);
+  EXPECT_NEAR(f.climb_rise_s, 4.0, 1e-6);
+  EXPECT_NEAR(f.climb_overshoot_m, 0.0, 1e-3);
+  EXPECT_NEAR(f.east_rise_s, 1.6, 1e-3);
+  EXPECT_NEAR(f.east_overshoot_m, 0.0, 1e-3);
+  EXPECT_NEAR(f.hold_error_m, 0.0, 1e-3);
+  EXPECT_NEAR(f.descent_rise_s, 8.0, 1e-6);
+  // against SITL: the synthetic arm-to-lift-off (4.2 s) is within 10 % of 4.04 s, its 4.3 s climb is not of 3.12 s
+  const auto rows = compare_with_sitl(f);
+  EXPECT_TRUE(rows[0].within());
+  EXPECT_FALSE(rows[1].within());
+  EXPECT_NE(fidelity_markdown(rows).find("| lift-off → 4.5 m | relative altitude 0.2 m to 4.5 m | 4.30 s | 3.12 s | ×1.38 | ± 10 % | **no** |"),
+            std::string::npos);
+}
+
+TEST(FlightAnalysis, AFlightWithoutLandIsAConfigErrorNamingWhatIsMissing) {
+  const auto dir = make_run("flight-noland", "1.0,1,ARM,GUIDED\n12.0,1,reached_altitude,5 m\n", "");
+  std::ofstream(dir.path + "/telemetry.csv") << synthetic_telemetry(1);
+  try {
+    (void)measure_flight(dir, 1, {});
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("MODE LAND"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)measure_flight(dir, 2, {}), ConfigError);  // no such MAV in telemetry.csv
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-add_executable(skyweave_integration_tests run_helpers.cpp three_mav_test.cpp fly_mission_test.cpp
+add_executable(skyweave_integration_tests run_helpers.cpp three_mav_test.cpp fly_mission_test.cpp fidelity_test.cpp
   node_to_node_test.cpp determinism_test.cpp)
 skyweave_target_defaults(skyweave_integration_tests)
 target_link_libraries(skyweave_integration_tests PRIVATE skyweave::engine skyweave::analysis GTest::gtest_main)
@@ -61,3 +61,8 @@ set_tests_properties(Integration.SweepLocallyAndThroughGnuParallel Integration.S
 add_test(NAME Integration.ThreeHundredMavsWithIdsAbove255Land
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/wide_ids_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Integration.ThreeHundredMavsWithIdsAbove255Land PROPERTIES LABELS integration TIMEOUT 180)
+# scripts/fidelity --check (issue 15): flies the single-MAV mission and both node-to-node variants, measures them with
+# `skyweave analyze flight` / `analyze link --fidelity`, exit 1 when a flight figure leaves its SITL tolerance (~25 s)
+add_test(NAME Integration.FidelityScriptChecksEverySegment COMMAND ${PROJECT_SOURCE_DIR}/scripts/fidelity --check)
+set_tests_properties(Integration.FidelityScriptChecksEverySegment PROPERTIES LABELS integration TIMEOUT 300
+  ENVIRONMENT "SKYWEAVE_BIN=$<TARGET_FILE:skyweave>;OUT=${CMAKE_CURRENT_BINARY_DIR}/fidelity-out")

@@ -73,7 +73,49 @@ void expect_falls_with_distance_later_at_lower_rate(const std::string& model) {
 
 TEST(NodeToNode, WifiSuccessFallsWithDistanceAndLaterAtLowerRate) { expect_falls_with_distance_later_at_lower_rate("wifi"); }
 
+// The broadcast variant (link-sender broadcast: true) measures per-frame reception, the quantity of Pei & Henderson's
+// ns-3 curves: its 50 % RSS, from a fine sweep across each rate's cliff (0.2-0.3 dB between stops, 300 probes per
+// stop), must lie within 0.5 dB of plain ns-3.37's for the probes' 93-byte frames (DsssErrorRateModel, 20 MHz noise).
+struct Sweep {
+  const char* rate;
+  double start_m, step_m;
+  double ns3_rss50_dbm;
+};
+constexpr Sweep kCliffs[] = {{"1", 82.0, 1.0, -99.41}, {"2", 57.0, 0.75, -95.07}, {"5.5", 46.0, 0.5, -92.31},
+                             {"11", 36.0, 0.5, -89.30}};
+
+std::vector<analysis::LinkStop> broadcast_cliff(const std::string& model, const Sweep& s) {
+  const std::string dir = run_scenario("scenarios/node-to-node.yaml", std::string("n2n-bcast-") + model + "-" + s.rate,
+                                       {{"network.model", model},
+                                        {"network.rate", s.rate},
+                                        {"vehicles.1.east_m", std::to_string(s.start_m)},
+                                        {"vehicles.1.params.step_east_m", std::to_string(s.step_m)},
+                                        {"vehicles.1.params.stops", "20"},
+                                        {"vehicles.1.params.packets_per_stop", "300"},
+                                        {"vehicles.1.params.rate_hz", "50"},
+                                        {"vehicles.1.params.broadcast", "true"}});
+  return analysis::analyse_link(analysis::load_run(dir));
+}
+
+void expect_broadcast_thresholds_match_ns337(const std::string& model) {
+  for (const auto& s : kCliffs) {
+    SCOPED_TRACE(model + " " + s.rate + " Mb/s");
+    const auto rows = broadcast_cliff(model, s);
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows.front().variant, "broadcast");
+    const double rss50 = analysis::rss_at_success_dbm(rows, 0.5);
+    std::printf("  %s broadcast %4s Mb/s: 50 %% at %.2f dBm (ns-3.37 %.2f)\n", model.c_str(), s.rate, rss50,
+                s.ns3_rss50_dbm);
+    ASSERT_FALSE(std::isnan(rss50)) << "the sweep does not span the 50 % point";
+    EXPECT_NEAR(rss50, s.ns3_rss50_dbm, 0.5);
+  }
+}
+
+TEST(NodeToNode, WifiBroadcastThresholdsAreWithinHalfADbOfNs337) { expect_broadcast_thresholds_match_ns337("wifi"); }
+
 #ifdef SKYWEAVE_HAVE_NS3
+TEST(NodeToNode, Ns3BroadcastThresholdsAreWithinHalfADbOfNs337) { expect_broadcast_thresholds_match_ns337("ns3"); }
+
 TEST(NodeToNode, Ns3SuccessFallsWithDistanceAndLaterAtLowerRate) { expect_falls_with_distance_later_at_lower_rate("ns3"); }
 
 TEST(NodeToNode, Ns3AndBuiltInCurvesAgreeWithin005AtEveryStop) {

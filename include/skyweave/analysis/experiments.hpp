@@ -13,6 +13,7 @@ namespace skyweave::analysis {
 struct LinkStop {
   std::string model;
   std::string rate;
+  std::string variant;  // "unicast" (packet success with MAC retries) or "broadcast" (per-frame reception)
   int stop = 0;
   double distance_m = 0;
   double mean_rss_dbm = 0;  // NaN when no packet carried an RSS
@@ -24,6 +25,14 @@ struct LinkStop {
 /// logged them; the receiver is the probes' destination.
 std::vector<LinkStop> analyse_link(const RunData& run);
 void write_link_csv(const std::string& path, const std::vector<LinkStop>& rows);
+
+/// Mean RSS (dBm) at which success first falls to `share` (0..1) as the RSS falls, interpolated linearly between
+/// the two stops around the crossing; NaN when the stops do not span it. `rows` are one curve (model, rate, variant).
+double rss_at_success_dbm(std::vector<LinkStop> rows, double share);
+
+/// The node-to-node part of docs/fidelity.md: per curve the 50 % / 90 % RSS thresholds against plain ns-3.37 and
+/// the success at the stop nearest 45 m (issue 15's per-stop reference figures at 11 Mb/s), as Markdown.
+std::string link_fidelity_markdown(const std::vector<LinkStop>& rows);
 
 struct EndToEnd {
   std::string routing;
