@@ -12,9 +12,9 @@ lf=$src/scenarios/leader-follower.yaml
 run() { "$bin" run "$lf" --quiet --no-tlog --out "$@" >"$tmp/log" 2>&1 || fail "run $*: exit $? ($(cat "$tmp/log"))"; }
 
 run "$tmp/clean"
-run "$tmp/partition" --set 'network.faults=[{from_s: 46, to_s: 54, partition: [[1]]}]'
+run "$tmp/partition" --set 'network.faults=[{from_s: 48, to_s: 56, partition: [[1]]}]'
 # the followers give up (checked below), so the run ends with exit 3: a MAV's mission failed
-"$bin" run "$lf" --quiet --no-tlog --out "$tmp/blackout" --set 'network.faults=[{from_s: 46, to_s: 60, loss: total}]' \
+"$bin" run "$lf" --quiet --no-tlog --out "$tmp/blackout" --set 'network.faults=[{from_s: 48, to_s: 62, loss: total}]' \
   >"$tmp/log" 2>&1
 rc=$?
 [ "$rc" -eq 3 ] || fail "run with 14 s of total loss: exit $rc, want 3 ($(cat "$tmp/log"))"
@@ -46,21 +46,21 @@ def check(cond, what):
     ok = ok and cond
 
 clean, part = gap_error("clean"), gap_error("partition")
-for lo, hi in [(46, 62), (62, 100)]:
+for lo, hi in [(48, 64), (64, 100)]:
     print(f"MAV 2's gap error {lo}-{hi} s: worst {worst(clean, lo, hi):.2f} m undisturbed, {worst(part, lo, hi):.2f} m partitioned")
-check(worst(clean, 46, 62) < 0.6, "undisturbed follower keeps its gap within 0.6 m at 46-62 s")
-check(worst(part, 46, 62) > 2.0, "partitioned follower drifts more than 2 m from its gap during and just after the window")
-check(worst(part, 62, 100) < 0.6, "partitioned follower is back within 0.6 m of its gap from 62 s on")
+check(worst(clean, 48, 64) < 0.6, "undisturbed follower keeps its gap within 0.6 m at 48-64 s")
+check(worst(part, 48, 64) > 2.0, "partitioned follower drifts more than 2 m from its gap during and just after the window")
+check(worst(part, 64, 100) < 0.6, "partitioned follower is back within 0.6 m of its gap from 64 s on")
 
 rows = list(csv.DictReader(open(f"{tmp}/partition/packets.csv")))
 cut = [r for r in rows if r["loss"] == "partition"]
 check(len(cut) > 100, f"{len(cut)} packet records lost to the partition")
-check(all(46 <= float(r["tx_time_s"]) < 54 and r["delivered"] == "0" and r["rx_time_s"] == "" for r in cut),
+check(all(48 <= float(r["tx_time_s"]) < 56 and r["delivered"] == "0" and r["rx_time_s"] == "" for r in cut),
       "every partition loss was sent inside the window and has no receive time")
 check(all((r["src"] == "1") != (r["dst"] == "1") for r in cut), "every partition loss crosses the cut (MAV 1 <-> others)")
-check(not any(r["delivered"] == "1" and 46 <= float(r["tx_time_s"]) < 54 and (r["src"] == "1") != (r["dst"] == "1")
+check(not any(r["delivered"] == "1" and 48 <= float(r["tx_time_s"]) < 56 and (r["src"] == "1") != (r["dst"] == "1")
               for r in rows), "nothing crossed the cut during the window")
-inside = [r for r in rows if 46 <= float(r["tx_time_s"]) < 54 and r["src"] != "1" and r["dst"] != "1"]
+inside = [r for r in rows if 48 <= float(r["tx_time_s"]) < 56 and r["src"] != "1" and r["dst"] != "1"]
 check(inside and all(r["delivered"] == "1" for r in inside), f"{len(inside)} records inside MAV 2-5's group all delivered")
 s = json.load(open(f"{tmp}/partition/summary.json"))
 check(s["packet_losses"] == {"partition": len(cut)}, f"summary.json packet_losses {s['packet_losses']}")
