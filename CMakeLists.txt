@@ -28,6 +28,8 @@ find_package(nlohmann_json REQUIRED)         # QGC plans, summary.json, analysis
 find_package(CLI11 REQUIRED)                 # the command line (apps/skyweave)
 find_package(Threads REQUIRED)               # worker pool (engine), real-time pacing and GCS links (io)
 find_package(Asio 1.12 REQUIRED)             # TCP/UDP ground-station links (io); header-only, cmake/FindAsio.cmake
+# HTTP + WebSocket server of the live view (io/web_server.cpp), header-only over the same standalone asio
+find_path(WEBSOCKETPP_INCLUDE_DIR websocketpp/server.hpp REQUIRED)
 # GeographicLib: WGS84 <-> local NED (core). Debian ships no config package for it (only a FindGeographicLib.cmake
 # outside CMake's module path), so it is found by header and library here.
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)

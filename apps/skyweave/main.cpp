@@ -1,4 +1,4 @@
-// skyweave command line: run | validate | list | analyze | plan | agent | bench | sweep. Exit status 0 ok, 2 bad
+// skyweave command line: run | validate | list | analyze | plan | view | agent | bench | sweep. Exit status 0 ok, 2 bad
 // input, 1 other failure; run also 3 when a MAV's mission failed and 128 + N when signal N stopped it (README).
 #include <CLI/CLI.hpp>
 #include <string>
@@ -11,6 +11,7 @@
 #include "plan_command.hpp"
 #include "run_command.hpp"
 #include "sweep_command.hpp"
+#include "view_command.hpp"
 #include "skyweave/version.hpp"
 
 int main(int argc, char** argv) {
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   list->add_flag("--markdown", list_markdown, "Print the missions' parameter tables as Markdown (README.md carries them)");
   skyweave::apps::add_analyze_command(app);
   skyweave::apps::add_plan_command(app);
+  skyweave::apps::add_view_command(app);
 
   skyweave::apps::AgentArgs agent_args;
   auto* agent = app.add_subcommand("agent", "Fly a mission on a companion computer beside a real flight controller");

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
@@ -19,6 +20,7 @@
 #include "skyweave/io/gcs_links.hpp"
 #include "skyweave/io/pacer.hpp"
 #include "stop_signals.hpp"
+#include "view_command.hpp"
 
 namespace skyweave::apps {
 namespace {
@@ -196,14 +198,23 @@ std::unique_ptr<io::GcsLinks> attach_ground_stations(engine::Simulation& sim, co
   return gcs;
 }
 
+// the live view's page paused the run: the simulation's thread waits here (the engine is not told), and a paced run
+// then goes on at its pace from where it stopped
+void wait_while_paused(const io::LiveView& view, std::optional<io::WallClockPacer>& pacer) {
+  const auto since = std::chrono::steady_clock::now();
+  while (view.paused() && !stop_signal()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (pacer) pacer->hold(std::chrono::steady_clock::now() - since);
+}
+
 // steps the run to its end (paced when factor > 0), with the progress line on a terminal; returns the wall time
-double fly(engine::Simulation& sim, double factor, bool tty) {
+double fly(engine::Simulation& sim, double factor, bool tty, const io::LiveView* view) {
   io::Stopwatch wall;
   std::optional<io::WallClockPacer> pacer;
   if (factor > 0) pacer.emplace(factor);
   double next_progress_s = 0.5;
   while (sim.step()) {
     if (const int sig = stop_signal()) sim.request_stop(signal_name(sig));
+    if (view && view->paused()) wait_while_paused(*view, pacer);
     if (pacer) pacer->wait_until(sim.now());
     if (tty && wall.elapsed_s() >= next_progress_s) {
       print_progress(sim.progress(), wall.elapsed_s(), false);
@@ -263,6 +274,9 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--signing-links", a.signing_links,
                  "Which ground-station links require signing with the key: tcp,udp (default), tcp, udp or none");
   cmd.add_option("--defaults", a.defaults, "ArduPilot .parm file (NAME VALUE or NAME,VALUE) applied to every vehicle; repeatable");
+  cmd.add_option("--view", a.view,
+                 "Serve the live web view on 127.0.0.1:PORT (no PORT: a free one; the address is printed)")
+      ->expected(0, 1);
   add_missions_option(cmd, a.missions);
 }
 
@@ -329,6 +343,8 @@ int run_scenario(const RunArgs& a) {
     CheckedRun r = checked_run(a);
     const engine::ScenarioConfig& sc = r.sc;
     const engine::RunOptions& opts = r.opts;
+    // the view listens before the run folder exists: a busy port is refused with nothing left behind
+    const std::unique_ptr<io::LiveView> view = a.view ? open_live_view(sc, *a.view, r.factor > 0) : nullptr;
     const RunFolder folder(opts.out_dir, "--out");  // last: every check above leaves nothing behind
     if (folder.replaced() > 0)
       std::cerr << "skyweave: " << opts.out_dir << ": replacing " << folder.replaced() << " files of an earlier run\n";
@@ -343,7 +359,12 @@ int run_scenario(const RunArgs& a) {
     sim.add_live_link(&external_fcs);
     const auto bridges = open_bridges(sim);
     const auto ncu_ports = open_ncu_ports(sim);
-    const double wall_s = fly(sim, r.factor, isatty(STDERR_FILENO) && !a.quiet);
+    if (view) sim.set_observer(view.get());
+    const double wall_s = fly(sim, r.factor, isatty(STDERR_FILENO) && !a.quiet, view.get());
+    if (view) {
+      sim.publish_snapshot_now();  // the run's last state, which the view's wall-clock rate may have missed
+      view->finish();
+    }
     sim.finish(wall_s);
     report_bridges(bridges);
     report_ncu_ports(ncu_ports);

@@ -24,6 +24,7 @@ struct RunArgs {
   bool no_gcs = false;
   std::vector<std::string> defaults;  // --defaults FILE: ArduPilot .parm files for every vehicle
   std::string signing_key;            // --signing-key HEX: MAVLink 2 signing key (64 hex digits), overrides the scenario's
+  std::optional<std::string> view;    // --view [PORT]: the live web view ("" = a free port)
   std::vector<std::string> missions;  // --missions FILE.so: mission plug-in libraries, after the scenario's `missions:`
 };
 

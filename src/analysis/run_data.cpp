@@ -112,4 +112,24 @@ RunData load_run(const std::string& dir) {
   return r;
 }
 
+std::vector<TelemetrySample> load_telemetry(const std::string& dir) {
+  std::vector<TelemetrySample> rows;
+  // time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed
+  read_csv(dir + "/telemetry.csv", 14, [&](const std::vector<std::string>& c) {
+    TelemetrySample t;
+    t.time_s = std::stod(c[0]);
+    t.mav = static_cast<MavId>(std::stoul(c[1]));
+    t.lat_deg = std::stod(c[2]);
+    t.lon_deg = std::stod(c[3]);
+    t.rel_alt_m = std::stod(c[5]);
+    t.vn_m_s = std::stod(c[6]);
+    t.ve_m_s = std::stod(c[7]);
+    t.vd_m_s = std::stod(c[8]);
+    t.mode = c[12];
+    t.armed = c[13] == "1";
+    rows.push_back(std::move(t));
+  });
+  return rows;
+}
+
 }  // namespace skyweave::analysis

@@ -43,6 +43,12 @@ void Recorder::event(SimTime t, MavId mav, const std::string& kind, const std::s
   std::fprintf(events_.get(), "%.4f,%u,%s,%s\n", t.seconds(), static_cast<unsigned>(mav), csv_field(kind).c_str(),
                csv_field(detail).c_str());
   mavs_[mav].event_times_s[kind].push_back(t.seconds());
+  if (!pending_) return;
+  if (pending_->events.size() < RunSnapshot::kMaxEvents) {
+    pending_->events.push_back({t, mav, kind, detail});
+  } else {
+    ++pending_->events_left_out;
+  }
 }
 
 void Recorder::telemetry(SimTime t, const TelemetryRow& r) {
@@ -52,6 +58,14 @@ void Recorder::telemetry(SimTime t, const TelemetryRow& r) {
   l.fixed(r.velocity_ned_m_s.x(), 3).ch(',').fixed(r.velocity_ned_m_s.y(), 3).ch(',').fixed(r.velocity_ned_m_s.z(), 3);
   l.ch(',').fixed(r.roll_deg, 2).ch(',').fixed(r.pitch_deg, 2).ch(',').fixed(r.yaw_deg, 2).ch(',').text(r.mode);
   l.ch(',').ch(r.armed ? '1' : '0').ch('\n').write_to(telemetry_.get());
+}
+
+void Recorder::copy_packet(const net::PacketRecord& r) {
+  if (pending_->packets.size() >= RunSnapshot::kMaxPackets) {
+    ++pending_->packets_left_out;
+    return;
+  }
+  pending_->packets.push_back({r.tx_time, r.src, r.dst, r.delivered(), r.rss_dbm});
 }
 
 namespace {
@@ -78,6 +92,7 @@ void Recorder::packet(const net::PacketRecord& r, bool bridged) {
   if (via_column_) l.text(bridged ? ",bridge" : ",sim");
   l.ch('\n').write_to(packets_.get());
   ++packet_rows_;
+  if (pending_) copy_packet(r);
   if (r.delivered()) {
     ++delivered_rows_;
   } else {

@@ -12,6 +12,7 @@
 #include "skyweave/core/geo.hpp"
 #include "skyweave/core/ids.hpp"
 #include "skyweave/core/time.hpp"
+#include "skyweave/engine/run_observer.hpp"
 #include "skyweave/net/network_model.hpp"
 
 namespace skyweave::engine {
@@ -52,6 +53,9 @@ class Recorder {
   /// Called once per tick; flushes files once per simulated second.
   void maybe_flush(SimTime t);
   void flush_all();
+  /// A run observer's snapshot being filled: every event and packet recorded from now on is copied into it too
+  /// (up to its limits). Null stops the copies.
+  void copy_into(RunSnapshot* pending) { pending_ = pending; }
 
   struct MavSummary {
     std::map<std::string, std::vector<double>> event_times_s;  // kind -> times
@@ -63,12 +67,15 @@ class Recorder {
   std::map<std::string, uint64_t> losses() const;
 
  private:
+  void copy_packet(const net::PacketRecord& r);
+
   CsvFile events_;
   CsvFile telemetry_;
   CsvFile packets_;
   CsvLine line_;  // the row being built (telemetry and packets)
   SimTime last_flush_;
   bool via_column_;
+  RunSnapshot* pending_ = nullptr;
   std::map<MavId, MavSummary> mavs_;
   uint64_t packet_rows_ = 0;
   uint64_t delivered_rows_ = 0;

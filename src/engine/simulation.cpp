@@ -121,6 +121,7 @@ struct Simulation::Core {
   std::map<MavId, PacketPort*> bridges;
   std::map<MavId, PacketPort*> ncu_ports;  // external agents: copies of every delivery
   std::map<std::pair<uint64_t, MavId>, net::PacketRecord> bridged_pending;
+  RunSnapshot pending_snapshot;  // what the run observer gets next: events and packets are added as they are recorded
 
   bool bridged(MavId id) const { return bridges.count(id) != 0; }
   double distance_m(MavId a, MavId b) const;
@@ -412,6 +413,7 @@ bool Simulation::step() {
   autopilot_phase(t);
   network_phase();
   record_phase(t);
+  if (observer_ && observer_->wants_snapshot()) publish_snapshot(t);
   return true;
 }
 
@@ -525,6 +527,38 @@ void Simulation::record_telemetry(SimTime t) {
     if (m->fc().has_position()) c.recorder.telemetry(t, telemetry_row(*m));  // no row before an external FC reports one
   if (c.follow) c.follow->sample(t.seconds(), [&c](MavId id) { return c.by_id.at(id)->position_scenario_ned(); });
   c.next_telemetry = c.next_telemetry + c.telemetry_period;
+}
+
+void Simulation::set_observer(RunObserver* observer) {
+  observer_ = observer;
+  core_->pending_snapshot = RunSnapshot{};
+  core_->recorder.copy_into(observer ? &core_->pending_snapshot : nullptr);
+}
+
+// read-only, like the record phase: the MAVs as they are at the end of tick t, and what was recorded since last time
+void Simulation::publish_snapshot(SimTime t) {
+  Core& c = *core_;
+  RunSnapshot& s = c.pending_snapshot;
+  s.now = t;
+  s.mavs.resize(c.mavs.size());
+  for (size_t i = 0; i < c.mavs.size(); ++i) {
+    const MavObject& m = *c.mavs[i];
+    const autopilot::VehicleTruth& truth = m.fc().state();
+    const Vec3 ned = m.position_scenario_ned();
+    MavSample& out = s.mavs[i];
+    out.id = m.config().id;
+    out.north_m = ned.x();
+    out.east_m = ned.y();
+    out.alt_m = -truth.position_ned_m.z();
+    out.speed_m_s = truth.velocity_ned_m_s.norm();
+    out.battery_v = truth.battery_voltage_v;
+    out.mode = truth.mode_name;
+    out.armed = truth.armed;
+    out.airborne = truth.airborne;
+  }
+  observer_->publish(std::move(s));
+  s = RunSnapshot{};
+  s.events.reserve(64);
 }
 
 void Simulation::write_traffic_counters() {

@@ -31,6 +31,17 @@ struct PacketRow {
   MavId lost_at = 0;
 };
 
+/// One telemetry.csv row (the columns a replay needs).
+struct TelemetrySample {
+  double time_s = 0;
+  MavId mav = 0;
+  double lat_deg = 0, lon_deg = 0;
+  double rel_alt_m = 0;
+  double vn_m_s = 0, ve_m_s = 0, vd_m_s = 0;
+  std::string mode;
+  bool armed = false;
+};
+
 struct TrafficRow {
   MavId mav = 0;
   uint64_t data_tx_bytes = 0, routing_tx_bytes = 0, data_tx_packets = 0, routing_tx_packets = 0;
@@ -48,6 +59,9 @@ struct RunData {
 
 /// Loads a run folder. Throws ConfigError on missing or malformed files.
 RunData load_run(const std::string& dir);
+
+/// Reads a run folder's telemetry.csv, in file order (time, then MAV id). Throws ConfigError naming file and line.
+std::vector<TelemetrySample> load_telemetry(const std::string& dir);
 
 /// Splits one CSV line (RFC 4180 quoting).
 std::vector<std::string> split_csv_line(const std::string& line);

@@ -40,6 +40,7 @@ class Copter;
 namespace skyweave::engine {
 
 class ExternalFlightController;
+class RunObserver;
 
 struct RunOptions {
   std::string out_dir;     // run folder; created if missing
@@ -134,6 +135,13 @@ class Simulation {
   /// The external flight controllers (`fc: {connect: ...}`), in id order, for the io layer that carries their bytes.
   const std::vector<ExternalFlightController*>& external_flight_controllers();
   void add_live_link(LiveLink* link) { live_links_.push_back(link); }
+  /// A watcher of the run (run_observer.hpp), asked after every tick whether it wants a snapshot; null detaches.
+  /// `observer` must outlive the run or be detached first.
+  void set_observer(RunObserver* observer);
+  /// Publishes a snapshot to the observer now, asked or not (the run's last state, once it is over).
+  void publish_snapshot_now() {
+    if (observer_) publish_snapshot(now_);
+  }
 
   /// Progressive emulation: the links between bridged MAVs are real. A bridged MAV's packet to another bridged
   /// MAV or to an id outside the scenario goes to its `port` instead of the network model; its broadcasts go to
@@ -168,6 +176,7 @@ class Simulation {
   void record_packets();
   void record_events(SimTime t);
   void record_telemetry(SimTime t);
+  void publish_snapshot(SimTime t);
 
   bool finished_condition() const;
   void write_traffic_counters();
@@ -182,6 +191,7 @@ class Simulation {
   struct Core;
   std::unique_ptr<Core> core_;
   std::vector<LiveLink*> live_links_;
+  RunObserver* observer_ = nullptr;
   std::unique_ptr<WorkerPool> pool_;
 };
 

@@ -13,6 +13,9 @@ class WallClockPacer {
   explicit WallClockPacer(double factor);
   /// Blocks until wall time has caught up with `sim_now` / factor.
   void wait_until(SimTime sim_now);
+  /// The run stood still for `held` (paused from the live view): pacing goes on from where it stopped instead of
+  /// racing to catch up.
+  void hold(std::chrono::steady_clock::duration held) { start_ += held; }
   /// Seconds of wall time since construction.
   double elapsed_s() const;
   /// How far simulated time is behind its pacing target, in simulated seconds (>= 0).

@@ -1,0 +1,246 @@
+// The live view's server and the replay: the page at /, the WebSocket's hello and frames, pause from the page, a
+// busy port refused, publish never waiting, and a run folder replayed at the times asked for.
+#include <gtest/gtest.h>
+
+#include <asio.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <unistd.h>
+
+#include "skyweave/core/settings.hpp"
+#include "skyweave/engine/scenario.hpp"
+#include "skyweave/io/live_view.hpp"
+#include "view_frames.hpp"
+
+namespace skyweave::io {
+namespace {
+
+using asio::ip::tcp;
+
+std::string http_get(uint16_t port, const std::string& path) {
+  asio::io_context io;
+  tcp::socket s(io);
+  s.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
+  const std::string req = "GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
+  asio::write(s, asio::buffer(req));
+  std::string out;
+  std::error_code ec;
+  char buf[4096];
+  for (size_t n; (n = s.read_some(asio::buffer(buf), ec)) > 0 || !ec;) out.append(buf, n);
+  return out;
+}
+
+/// A minimal WebSocket client for the tests (RFC 6455 framing, text frames only): the server under test is
+/// websocketpp, so this only has to speak well enough to be understood.
+class WsClient {
+ public:
+  explicit WsClient(uint16_t port) : s_(io_) {
+    s_.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
+    const std::string req =
+        "GET /ws HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+        "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n";
+    asio::write(s_, asio::buffer(req));
+    asio::read_until(s_, buf_, "\r\n\r\n");
+    std::string head(asio::buffers_begin(buf_.data()), asio::buffers_end(buf_.data()));
+    head = head.substr(0, head.find("\r\n\r\n") + 4);
+    buf_.consume(head.size());
+    status_line = head.substr(0, head.find("\r\n"));
+  }
+  std::string status_line;
+
+  nlohmann::json read() {
+    uint8_t h[2];
+    read_exact(h, 2);
+    uint64_t len = h[1] & 0x7f;
+    if (len == 126) {
+      uint8_t e[2];
+      read_exact(e, 2);
+      len = (uint64_t(e[0]) << 8) | e[1];
+    } else if (len == 127) {
+      uint8_t e[8];
+      read_exact(e, 8);
+      len = 0;
+      for (uint8_t b : e) len = (len << 8) | b;
+    }
+    std::string payload(len, '\0');
+    read_exact(reinterpret_cast<uint8_t*>(payload.data()), len);
+    return nlohmann::json::parse(payload);
+  }
+  void send(const std::string& text) {  // a client's frames are masked (here with a zero key)
+    std::string f;
+    f += char(0x81);
+    f += char(0x80 | text.size());  // short texts only
+    f.append(4, '\0');
+    f += text;
+    asio::write(s_, asio::buffer(f));
+  }
+
+ private:
+  void read_exact(uint8_t* out, size_t n) {
+    while (buf_.size() < n) asio::read(s_, buf_, asio::transfer_at_least(1));
+    asio::buffer_copy(asio::buffer(out, n), buf_.data(), n);
+    buf_.consume(n);
+  }
+  asio::io_context io_;
+  tcp::socket s_;
+  asio::streambuf buf_;
+};
+
+engine::ScenarioConfig two_mavs() {
+  return engine::parse_scenario("name: two\nduration_s: 10\nvehicles:\n  - count: 2\n    spacing_north_m: 5\n", "two.yaml");
+}
+
+engine::RunSnapshot snapshot(double t_s, bool airborne) {
+  engine::RunSnapshot s;
+  s.now = SimTime::from_seconds(t_s);
+  for (MavId id : {1u, 2u}) {
+    engine::MavSample m;
+    m.id = id;
+    m.north_m = 5.0 * (id - 1);
+    m.east_m = t_s;
+    m.alt_m = airborne ? 10 : 0;
+    m.mode = airborne ? "GUIDED" : "STABILIZE";
+    m.armed = m.airborne = airborne;
+    s.mavs.push_back(m);
+  }
+  s.events.push_back({s.now, 2, "FAILSAFE", "BATTERY"});
+  s.packets.push_back({s.now, 1, 2, true, -60.5});
+  return s;
+}
+
+TEST(LiveView, ServesThePageAtRootAndNothingElse) {
+  LiveView view(two_mavs(), "<html>the page</html>", ViewOptions{}, false);
+  ASSERT_GT(view.port(), 0);
+  const std::string page = http_get(view.port(), "/");
+  EXPECT_NE(page.find("200 OK"), std::string::npos) << page;
+  EXPECT_NE(page.find("text/html"), std::string::npos);
+  EXPECT_NE(page.find("<html>the page</html>"), std::string::npos);
+  EXPECT_NE(http_get(view.port(), "/etc/passwd").find("404"), std::string::npos);
+}
+
+TEST(LiveView, ABusyPortIsAConfigErrorNamingIt) {
+  LiveView first(two_mavs(), "x", ViewOptions{}, false);
+  ViewOptions same;
+  same.port = first.port();
+  try {
+    LiveView second(two_mavs(), "x", same, false);
+    FAIL() << "a second view on the same port";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(first.port())), std::string::npos) << e.what();
+  }
+}
+
+TEST(LiveView, APageGetsHelloThenFramesAndCanPauseTheRun) {
+  LiveView view(two_mavs(), "x", ViewOptions{}, true);
+  WsClient ws(view.port());
+  ASSERT_NE(ws.status_line.find("101"), std::string::npos) << ws.status_line;
+  const nlohmann::json hello = ws.read();
+  EXPECT_EQ(hello["type"], "hello");
+  EXPECT_EQ(hello["scenario"], "two");
+  EXPECT_EQ(hello["ids"], nlohmann::json::array({1, 2}));
+  EXPECT_EQ(hello["paced"], true);
+  view.publish(snapshot(1.0, false));
+  nlohmann::json f = ws.read();
+  EXPECT_EQ(f["type"], "frame");
+  EXPECT_EQ(f["t"], 1.0);
+  EXPECT_EQ(f["ids"], nlohmann::json::array({1, 2}));
+  EXPECT_EQ(f["state"], nlohmann::json::array({int(ViewState::Ground), int(ViewState::Failed)}));  // FAILSAFE
+  EXPECT_EQ(f["events"][0][2], "FAILSAFE");
+  EXPECT_EQ(f["packets"][0], nlohmann::json::array({1.0, 1, 2, 1, -60.5}));
+  view.publish(snapshot(2.0, true));
+  f = ws.read();
+  EXPECT_EQ(f["state"][0], int(ViewState::Flying));
+  EXPECT_EQ(f["modes"][f["mode"][0].get<int>()], "GUIDED");
+  EXPECT_EQ(f["airborne"], 2);
+  EXPECT_FALSE(view.paused());
+  ws.send(R"({"cmd":"pause"})");
+  for (int i = 0; i < 200 && !view.paused(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_TRUE(view.paused());
+  ws.send("not json at all");
+  ws.send(R"({"cmd":"resume"})");
+  for (int i = 0; i < 200 && view.paused(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_FALSE(view.paused());
+}
+
+TEST(LiveView, PublishNeverWaitsAndAsksAtTheWallClockRate) {
+  ViewOptions o;
+  o.rate_hz = 20;
+  LiveView view(two_mavs(), "x", o, false);
+  WsClient ws(view.port());  // connected, never reading: its frames pile up and then are dropped
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < 20000; ++i) view.publish(snapshot(i * 0.01, true));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+  int asked = 0;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+  while (std::chrono::steady_clock::now() < until) asked += view.wants_snapshot() ? 1 : 0;
+  EXPECT_GE(asked, 9);  // 20 Hz for half a second (the first at once)
+  EXPECT_LE(asked, 12);
+}
+
+TEST(ViewFrames, StatesFollowArmedAirborneModeAndFailures) {
+  engine::MavSample m;
+  EXPECT_EQ(view_state(m, false), ViewState::Ground);
+  m.armed = true;
+  EXPECT_EQ(view_state(m, false), ViewState::Armed);
+  m.airborne = true;
+  m.mode = "GUIDED";
+  EXPECT_EQ(view_state(m, false), ViewState::Flying);
+  m.mode = "LAND";
+  EXPECT_EQ(view_state(m, false), ViewState::Landing);
+  EXPECT_EQ(view_state(m, true), ViewState::Failed);
+  FailureMarks marks;
+  marks.note({SimTime(), 3, "MISSION_END", "done"});
+  marks.note({SimTime(), 4, "MISSION_END", "failed: no GPS"});
+  marks.note({SimTime(), 5, "mission_error", "threw"});
+  EXPECT_FALSE(marks.failed(3));
+  EXPECT_TRUE(marks.failed(4));
+  EXPECT_TRUE(marks.failed(5));
+}
+
+void write(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+TEST(RunReplay, ServesTheFrameOfTheTimeAskedFor) {
+  const std::string dir = ::testing::TempDir() + "/sw-replay-" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  write(dir + "/summary.json", R"({"scenario": "tiny", "sim_time_s": 2.0, "network": {"model": "range"}})");
+  write(dir + "/events.csv", "time_s,mav,event,detail\n0.5000,1,ARM,\n0.6000,1,TAKEOFF,\n1.5000,1,LAND,\n");
+  write(dir + "/packets.csv",
+        "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops,loss,lost_at\n"
+        "1,1,2,10,0.900000,0.901000,1,5.000,-55.00,,1,,\n");
+  const std::string h = "time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed\n";
+  write(dir + "/telemetry.csv", h +
+        "0.000,1,43.00000000,-78.00000000,180.0,0.000,0,0,0,0,0,0,STABILIZE,0\n"
+        "0.000,2,43.00004500,-78.00000000,180.0,0.000,0,0,0,0,0,0,STABILIZE,0\n"
+        "1.000,1,43.00000000,-78.00000000,190.0,10.000,0,3,4,0,0,0,GUIDED,1\n"
+        "1.000,2,43.00004500,-78.00000000,180.0,0.000,0,0,0,0,0,0,STABILIZE,0\n");
+  RunReplay replay(dir, "x", ViewOptions{});
+  EXPECT_EQ(replay.vehicles(), 2u);
+  EXPECT_EQ(replay.end_s(), 2.0);
+  WsClient ws(replay.port());
+  const nlohmann::json hello = ws.read();
+  EXPECT_EQ(hello["source"], "replay");
+  EXPECT_EQ(hello["log"].size(), 3u);
+  ws.send(R"({"cmd":"seek","t":1.2})");
+  const nlohmann::json f = ws.read();
+  EXPECT_EQ(f["t"], 1.2);
+  EXPECT_EQ(f["alt"], nlohmann::json::array({10.0, 0.0}));
+  EXPECT_EQ(f["speed"][0], 5.0);
+  EXPECT_NEAR(f["north"][1].get<double>(), 5.0, 0.1);  // 0.000045 deg of latitude
+  EXPECT_EQ(f["state"], nlohmann::json::array({int(ViewState::Flying), int(ViewState::Ground)}));
+  EXPECT_EQ(f["packets"].size(), 1u);
+  ws.send(R"({"cmd":"seek","t":0.2})");
+  EXPECT_EQ(ws.read()["state"][0], int(ViewState::Ground));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunReplay, AFolderWithoutARunIsAConfigError) {
+  EXPECT_THROW(RunReplay("/nonexistent/run", "x", ViewOptions{}), ConfigError);
+}
+
+}  // namespace
+}  // namespace skyweave::io

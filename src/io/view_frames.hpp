@@ -1,0 +1,54 @@
+#pragma once
+// The JSON the view's page reads (web/view/PROTOCOL.md says it field by field), shared by the live view and
+// the replay of a finished run, so both draw the same picture from the same facts.
+#include <deque>
+#include <set>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "skyweave/engine/run_observer.hpp"
+
+namespace skyweave::io {
+
+/// What colour a MAV gets. Failed wins: a failsafe or a failed mission (docs/missions.md's outcome convention).
+enum class ViewState : uint8_t { Ground = 0, Armed = 1, Flying = 2, Landing = 3, Failed = 4 };
+inline constexpr const char* kViewStateNames[] = {"ground", "armed", "flying", "landing", "failed"};
+
+/// Landing: airborne in LAND or RTL, the modes in which ArduCopter descends to land on its own.
+ViewState view_state(const engine::MavSample& mav, bool failed);
+
+/// The MAVs marked failed by the events seen so far (FAILSAFE, mission_error, MISSION_END "failed...").
+class FailureMarks {
+ public:
+  void note(const engine::EventSample& e);
+  bool failed(MavId id) const { return failed_.count(id) != 0; }
+
+ private:
+  std::set<MavId> failed_;
+};
+
+/// The last `capacity` events, for a page that connects mid-run (its log panel starts with them).
+class RecentEvents {
+ public:
+  explicit RecentEvents(size_t capacity) : capacity_(capacity) {}
+  void add(const engine::EventSample& e);
+  nlohmann::json to_json() const;
+
+ private:
+  size_t capacity_;
+  std::deque<engine::EventSample> events_;
+};
+
+struct FrameInfo {
+  double speed_x = 0;  // simulated seconds per wall second since the previous frame (0: unknown, e.g. replay)
+  bool paused = false;
+  bool over = false;   // the run has ended
+};
+
+/// One "frame" message: every MAV (columns), the events and packets since the previous frame.
+std::string frame_json(const engine::RunSnapshot& s, const FailureMarks& failures, const FrameInfo& info);
+nlohmann::json event_json(const engine::EventSample& e);
+
+}  // namespace skyweave::io

@@ -1,0 +1,53 @@
+#pragma once
+// A small HTTP + WebSocket server on its own thread (websocketpp over standalone asio, Debian libwebsocketpp-dev):
+// GET / answers with one page, /ws upgrades to a WebSocket. The live view (view_server.cpp) pushes text frames
+// through it; a browser that reads too slowly loses frames instead of holding anything up.
+// This header and web_server.cpp are C++17: websocketpp 0.8 does not compile as C++20 (CMakeLists.txt says how).
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace skyweave::io {
+
+class WebServer {
+ public:
+  using ConnectionId = uint64_t;
+  struct Options {
+    std::string address = "127.0.0.1";
+    uint16_t port = 0;  // 0: the system picks one (port() says which)
+    std::string page;   // served at GET / as text/html
+    /// A connection with more than this many bytes still queued gets no new frames until it drains.
+    size_t max_queued_bytes = 4u << 20;
+  };
+  /// Called on the server's thread. Set them before start().
+  struct Handlers {
+    std::function<void(ConnectionId)> opened;
+    std::function<void(ConnectionId, const std::string&)> message;
+  };
+
+  /// Binds and listens; throws std::runtime_error naming the address when that fails (port in use, bad address).
+  WebServer(Options options, Handlers handlers);
+  ~WebServer();  // stops the thread and closes every connection
+  WebServer(const WebServer&) = delete;
+  WebServer& operator=(const WebServer&) = delete;
+
+  uint16_t port() const;
+  /// Starts the server's thread.
+  void start();
+  /// Runs `task` on the server's thread (from any thread).
+  void post(std::function<void()> task);
+  /// On the server's thread only: one text frame to one connection, or to every open connection that is keeping up
+  /// (send_all returns how many got it).
+  void send(ConnectionId id, const std::string& text);
+  size_t send_all(const std::string& text);
+  /// Frames left out because a connection was too far behind (server's thread).
+  uint64_t frames_dropped() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skyweave::io

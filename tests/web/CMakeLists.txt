@@ -1,0 +1,11 @@
+# The web view end to end in headless Chromium (view_e2e.mjs): live three-MAV and 1000-MAV runs, pause/resume, the
+# replay of `skyweave view`; screenshots and frame rates land in this folder of the build (view-*.png, view-e2e.json).
+# Needs the view in the build (SKYWEAVE_WITH_VIEW) and Debian's chromium (scripts/install-test-deps installs it);
+# without chromium the test is skipped (exit 77), not passed.
+if(SKYWEAVE_WITH_VIEW)
+  add_test(NAME Web.ViewLiveAndReplayInChromium
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_e2e.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR}
+                   ${SKYWEAVE_VIEW_DIR}/node_modules ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(Web.ViewLiveAndReplayInChromium PROPERTIES LABELS "web;integration" TIMEOUT 600
+                       SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()

@@ -1,0 +1,23 @@
+// Watches a live view in headless Chromium until the run ends, then prints the page's frame rate and how many frames
+// it received: node watch_view.mjs NODE_MODULES URL (scripts/view-overhead runs it beside a benchmark run).
+import { join } from 'node:path';
+
+const [nodeModules, url] = process.argv.slice(2);
+const { chromium } = await import(join(nodeModules, 'playwright-core/index.mjs'));
+const browser = await chromium.launch({ executablePath: process.env.SKYWEAVE_CHROMIUM ?? '/usr/bin/chromium', args: ['--no-sandbox'] });
+const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+await page.goto(url);
+const t0 = Date.now();
+let samples = [];
+for (;;) {
+  await page.waitForTimeout(1000);
+  const s = await page.evaluate(() => ({ fps: window.__skyweave.fps, over: window.__skyweave.over, received: window.__skyweave.framesReceived }))
+    .catch(() => null);
+  if (!s || s.over || Date.now() - t0 > 3600e3) break;
+  if (s.received > 0) samples.push(s.fps);
+  samples.last = s.received;
+}
+samples.sort((a, b) => a - b);
+const median = samples.length ? samples[Math.floor(samples.length / 2)] : 0;
+console.log(JSON.stringify({ median_fps: median, min_fps: samples[0] ?? 0, frames_received: samples.last ?? 0 }));
+await browser.close();
