@@ -72,6 +72,10 @@ struct LiveView::Shared {
     }
     last_sim_s = sim_s;
     last_wall_s = wall_s;
+    if (server->connections() == 0) {  // nobody is watching: a page that connects gets the next frame
+      last_frame.clear();
+      return;
+    }
     last_frame = frame_json(*s, failures, FrameInfo{speed_x, paused->load(), false});
     server->send_all(last_frame);
     frames_sent->fetch_add(1, std::memory_order_relaxed);

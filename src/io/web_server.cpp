@@ -135,6 +135,8 @@ size_t WebServer::send_all(const std::string& text) {
   return sent;
 }
 
+size_t WebServer::connections() const { return impl_->open.size(); }
+
 uint64_t WebServer::frames_dropped() const { return impl_->dropped; }
 
 }  // namespace skyweave::io

@@ -42,6 +42,8 @@ class WebServer {
   /// (send_all returns how many got it).
   void send(ConnectionId id, const std::string& text);
   size_t send_all(const std::string& text);
+  /// Open WebSocket connections (server's thread).
+  size_t connections() const;
   /// Frames left out because a connection was too far behind (server's thread).
   uint64_t frames_dropped() const;
 

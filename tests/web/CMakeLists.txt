@@ -9,3 +9,9 @@ if(SKYWEAVE_WITH_VIEW)
   set_tests_properties(Web.ViewLiveAndReplayInChromium PROPERTIES LABELS "web;integration" TIMEOUT 600
                        SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()
+# bad --view / skyweave view input: exit 2 with the option named, no run folder (fixed port 47100: the view's range)
+if(SKYWEAVE_WITH_VIEW)
+  add_test(NAME Web.ViewBadInputExitsTwo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_cli_test.sh $<TARGET_FILE:skyweave>
+                                                 ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Web.ViewBadInputExitsTwo PROPERTIES LABELS "web;cli" TIMEOUT 120)
+endif()
