@@ -8,20 +8,14 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "skyweave/agent/builtin_missions.hpp"
 #include "skyweave/engine/run_observer.hpp"
+#include "run_test_support.hpp"
 #include "skyweave/engine/simulation.hpp"
-#include "skyweave/net/registry.hpp"
 
 namespace skyweave::engine {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing_support::slurp;
 
 /// Wants a snapshot every `every`-th time it is asked, and keeps them all.
 class Keeper final : public RunObserver {
@@ -37,10 +31,7 @@ class Keeper final : public RunObserver {
 };
 
 std::string fly(RunObserver* observer, const std::string& tag) {
-  agent::MissionRegistry missions;
-  agent::register_builtin_missions(missions);
-  net::NetworkRegistry networks;
-  net::register_builtin_network_models(networks);
+  const testing_support::BuiltinRegistries reg;
   const auto sc = parse_scenario(
       "name: t\nseed: 5\nduration_s: 30\nloop_rate_hz: 100\nnetwork: {model: range, range_m: 30}\nvehicles:\n"
       "  - count: 4\n    spacing_north_m: 6\n    mission: takeoff-loiter-land\n"
@@ -50,7 +41,7 @@ std::string fly(RunObserver* observer, const std::string& tag) {
   o.out_dir = ::testing::TempDir() + "/sw-observer-" + std::to_string(getpid()) + "-" + tag;
   std::filesystem::remove_all(o.out_dir);
   o.write_tlogs = false;
-  Simulation sim(sc, missions, networks, o);
+  Simulation sim(sc, reg.missions, reg.networks, o);
   sim.set_observer(observer);
   while (sim.step()) {
   }

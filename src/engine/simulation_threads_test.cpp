@@ -6,9 +6,8 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "skyweave/agent/builtin_missions.hpp"
+#include "run_test_support.hpp"
 #include "skyweave/engine/simulation.hpp"
-#include "skyweave/net/registry.hpp"
 #include "worker_pool.hpp"
 
 #include <algorithm>
@@ -19,18 +18,10 @@
 namespace skyweave::engine {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing_support::slurp;
 
 std::string run(unsigned threads) {
-  agent::MissionRegistry missions;
-  agent::register_builtin_missions(missions);
-  net::NetworkRegistry networks;
-  net::register_builtin_network_models(networks);
+  const testing_support::BuiltinRegistries reg;
   const auto sc = parse_scenario(
       "name: t\nseed: 3\nduration_s: 20\nnetwork: {model: range, range_m: 30}\nvehicles:\n"
       "  - count: 24\n    spacing_north_m: 6\n    spacing_east_m: 6\n    columns: 6\n    mission: takeoff-loiter-land\n"
@@ -40,7 +31,7 @@ std::string run(unsigned threads) {
   o.out_dir = ::testing::TempDir() + "/sw-threads-" + std::to_string(getpid()) + "-" + std::to_string(threads);
   std::filesystem::remove_all(o.out_dir);
   o.threads = threads;
-  Simulation sim(sc, missions, networks, o);
+  Simulation sim(sc, reg.missions, reg.networks, o);
   while (sim.step()) {
   }
   sim.finish(0.0);

@@ -113,18 +113,10 @@ LiveView::LiveView(const engine::ScenarioConfig& sc, std::string page, ViewOptio
               {"duration_s", sc.duration ? nlohmann::json(sc.duration->seconds()) : nlohmann::json(nullptr)},
               {"paced", paced},
               {"states", kViewStateNames}};
-  WebServer::Options wo;
-  wo.address = options.address;
-  wo.port = options.port;
-  wo.page = std::move(page);
   Shared* raw = &sh;  // the server lives inside Shared, so its handlers never outlive it
   WebServer::Handlers handlers{[raw](WebServer::ConnectionId id) { raw->opened(id); },
                                [raw](WebServer::ConnectionId, const std::string& text) { raw->message(text); }};
-  try {
-    sh.server = std::make_unique<WebServer>(std::move(wo), std::move(handlers));
-  } catch (const std::runtime_error& e) {
-    throw ConfigError(std::string("--view: ") + e.what());
-  }
+  sh.server = listen_for_view(options, std::move(page), std::move(handlers), "--view");
   sh.server->start();
 }
 

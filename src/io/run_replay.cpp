@@ -154,18 +154,10 @@ void RunReplay::Impl::message(WebServer::ConnectionId id, const std::string& tex
 RunReplay::RunReplay(const std::string& run_dir, std::string page, ViewOptions options) : impl_(std::make_unique<Impl>()) {
   Impl& im = *impl_;
   im.load(run_dir);
-  WebServer::Options wo;
-  wo.address = options.address;
-  wo.port = options.port;
-  wo.page = std::move(page);
-  Impl* raw = &im;
+  Impl* raw = &im;  // the server lives inside Impl, so its handlers never outlive it
   WebServer::Handlers handlers{[raw](WebServer::ConnectionId id) { raw->server->send(id, raw->hello.dump()); },
                                [raw](WebServer::ConnectionId id, const std::string& text) { raw->message(id, text); }};
-  try {
-    im.server = std::make_unique<WebServer>(std::move(wo), std::move(handlers));
-  } catch (const std::runtime_error& e) {
-    throw ConfigError(std::string("--port: ") + e.what());
-  }
+  im.server = listen_for_view(options, std::move(page), std::move(handlers), "--port");
   im.server->start();
 }
 

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <map>
+#include <stdexcept>
+
+#include "skyweave/core/settings.hpp"
 
 namespace skyweave::io {
 namespace {
@@ -86,6 +89,21 @@ std::string frame_json(const engine::RunSnapshot& s, const FailureMarks& failure
   j["packets"] = std::move(packets);
   j["packets_left_out"] = s.packets_left_out;
   return j.dump();
+}
+
+std::unique_ptr<WebServer> listen_for_view(const ViewOptions& options, std::string page, WebServer::Handlers handlers,
+                                             const char* option) {
+  WebServer::Options wo;
+  wo.address = options.address;
+  wo.port = options.port;
+  wo.page = std::move(page);
+  std::unique_ptr<WebServer> server;
+  try {
+    server = std::make_unique<WebServer>(std::move(wo), std::move(handlers));
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(std::string(option) + ": " + e.what());
+  }
+  return server;
 }
 
 }  // namespace skyweave::io

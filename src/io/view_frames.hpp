@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "skyweave/engine/run_observer.hpp"
+#include "skyweave/io/live_view.hpp"
+#include "web_server.hpp"
 
 namespace skyweave::io {
 
@@ -50,5 +52,10 @@ struct FrameInfo {
 /// One "frame" message: every MAV (columns), the events and packets since the previous frame.
 std::string frame_json(const engine::RunSnapshot& s, const FailureMarks& failures, const FrameInfo& info);
 nlohmann::json event_json(const engine::EventSample& e);
+
+/// The view's server, listening but not started (start() it once the owner holds it: handlers may run at once);
+/// ConfigError naming `option` (and the address) when it cannot listen.
+std::unique_ptr<WebServer> listen_for_view(const ViewOptions& options, std::string page, WebServer::Handlers handlers,
+                                             const char* option);
 
 }  // namespace skyweave::io

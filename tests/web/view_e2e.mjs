@@ -8,14 +8,14 @@
 // usage: node view_e2e.mjs SKYWEAVE SOURCE_DIR NODE_MODULES ARTEFACT_DIR
 import { spawn } from 'node:child_process';
 import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
+import { join, resolve } from 'node:path';
 
 const [skyweave, source, nodeModules, artefacts] = process.argv.slice(2);
 if (!artefacts) {
   console.error('usage: node view_e2e.mjs SKYWEAVE SOURCE_DIR NODE_MODULES ARTEFACT_DIR');
   process.exit(2);
 }
-const { chromium } = await import(join(nodeModules, 'playwright-core/index.mjs'));
+const { chromium } = await import(resolve(nodeModules, 'playwright-core/index.mjs'));
 const CHROMIUM = process.env.SKYWEAVE_CHROMIUM ?? '/usr/bin/chromium';
 const MIN_FPS = 10;
 mkdirSync(artefacts, { recursive: true });

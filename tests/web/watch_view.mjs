@@ -1,9 +1,9 @@
 // Watches a live view in headless Chromium until the run ends, then prints the page's frame rate and how many frames
 // it received: node watch_view.mjs NODE_MODULES URL (scripts/view-overhead runs it beside a benchmark run).
-import { join } from 'node:path';
+import { resolve } from 'node:path';
 
 const [nodeModules, url] = process.argv.slice(2);
-const { chromium } = await import(join(nodeModules, 'playwright-core/index.mjs'));
+const { chromium } = await import(resolve(nodeModules, 'playwright-core/index.mjs'));
 const browser = await chromium.launch({ executablePath: process.env.SKYWEAVE_CHROMIUM ?? '/usr/bin/chromium', args: ['--no-sandbox'] });
 const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
 await page.goto(url);

@@ -180,9 +180,16 @@ function drawMavs(f) {
   }
 }
 
+// at most 30 drawings a second: smooth enough for a swarm that skyweave samples 15 times a second, and the browser
+// leaves the rest of the CPU to the simulation it watches (on a small machine they share the cores)
+const MIN_DRAW_MS = 1000 / 30 - 2;
 let fpsFrames = 0;
 let fpsSince = performance.now();
+let lastDraw = 0;
 function loop(now) {
+  requestAnimationFrame(loop);
+  if (now - lastDraw < MIN_DRAW_MS) return;
+  lastDraw = now;
   draw(now);
   fpsFrames++;
   if (now - fpsSince >= 1000) {
@@ -191,7 +198,6 @@ function loop(now) {
     fpsSince = now;
     $('fps').textContent = `${view.fps.toFixed(0)} frames/s, ${view.frame ? view.frame.ids.length : 0} MAVs`;
   }
-  requestAnimationFrame(loop);
 }
 requestAnimationFrame(loop);
 
