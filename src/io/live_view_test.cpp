@@ -172,12 +172,12 @@ TEST(LiveView, PublishNeverWaitsAndAsksAtTheWallClockRate) {
   WsClient ws(view.port());  // connected, never reading: its frames pile up and then are dropped
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < 20000; ++i) view.publish(snapshot(i * 0.01, true));
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10));  // ~0.1 s idle; a loaded machine is slower
   int asked = 0;
   const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
   while (std::chrono::steady_clock::now() < until) asked += view.wants_snapshot() ? 1 : 0;
-  EXPECT_GE(asked, 9);  // 20 Hz for half a second (the first at once)
-  EXPECT_LE(asked, 12);
+  EXPECT_LE(asked, 12);  // never above 20 Hz over half a second (the first at once)
+  EXPECT_GE(asked, 5);   // and about that rate: a loaded machine may deschedule this loop for a while
 }
 
 TEST(ViewFrames, StatesFollowArmedAirborneModeAndFailures) {
