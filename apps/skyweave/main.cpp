@@ -1,4 +1,4 @@
-// skyweave command line: run | validate | list | analyze | plan | agent | bench | sweep. Exit status 0 ok, 2 bad
+// skyweave command line: run | validate | list | analyze | plan | view | agent | bench | sweep. Exit status 0 ok, 2 bad
 // input, 1 other failure; run also 3 when a MAV's mission failed and 128 + N when signal N stopped it (README).
 #include <CLI/CLI.hpp>
 #include <string>
@@ -12,6 +12,7 @@
 #include "report_command.hpp"
 #include "run_command.hpp"
 #include "sweep_command.hpp"
+#include "view_command.hpp"
 #include "skyweave/version.hpp"
 
 int main(int argc, char** argv) {
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   skyweave::apps::add_analyze_command(app);
   skyweave::apps::add_plan_command(app);
   skyweave::apps::add_report_command(app);
+  skyweave::apps::add_view_command(app);
 
   skyweave::apps::AgentArgs agent_args;
   auto* agent = app.add_subcommand("agent", "Fly a mission on a companion computer beside a real flight controller");
