@@ -252,6 +252,13 @@ void on_sys_status(const mavlink::Frame& f, Inbound& in) {
   in.telemetry.battery_remaining_pct = s->battery_remaining;
 }
 
+void on_battery_status(const mavlink::Frame& f, Inbound& in) {
+  const auto b = mavlink::decode<mavlink::BatteryStatus>(f);
+  if (b->id != 0) return;  // the first battery, as SYS_STATUS reports it
+  if (b->current_consumed >= 0) in.telemetry.consumed_mah = b->current_consumed;  // -1: not measured
+  if (b->energy_consumed >= 0) in.telemetry.energy_j = b->energy_consumed * 100.0;
+}
+
 void on_scaled_pressure(const mavlink::Frame& f, Inbound& in) {
   const auto p = mavlink::decode<mavlink::ScaledPressure>(f);
   in.telemetry.pressure_hpa = p->press_abs;
@@ -273,7 +280,7 @@ struct StateRoute {
   StateHandler handler;
 };
 // message id -> handler for the vehicle-state and telemetry messages (COMMAND_ACK goes to the command queue)
-constexpr std::array<StateRoute, 9> kStateRoutes{{
+constexpr std::array<StateRoute, 10> kStateRoutes{{
     {mavlink::Heartbeat::kId, on_heartbeat},
     {mavlink::ExtendedSysState::kId, on_extended_sys_state},
     {mavlink::GlobalPositionInt::kId, on_global_position_int},
@@ -281,6 +288,7 @@ constexpr std::array<StateRoute, 9> kStateRoutes{{
     {mavlink::VfrHud::kId, on_vfr_hud},
     {mavlink::SysStatus::kId, on_sys_status},
     {mavlink::ScaledPressure::kId, on_scaled_pressure},
+    {mavlink::BatteryStatus::kId, on_battery_status},
     {mavlink::GpsRawInt::kId, on_gps_raw_int},
     {mavlink::HomePosition::kId, on_home_position},
 }};
@@ -424,6 +432,22 @@ void Mcu::go_to_relative_with_velocity(double lat_deg, double lon_deg, double re
   t.type_mask = to_wire(kIgnoreAccelerationMask | PositionTargetTypemask::YawIgnore |
                         PositionTargetTypemask::YawRateIgnore);  // position + velocity
   impl_->send(t);
+}
+
+SensorReadings sensor_readings(const Telemetry& t) {
+  SensorReadings r;
+  r.battery_voltage_v = t.battery_voltage_v;
+  r.battery_current_a = t.battery_current_a;
+  r.battery_remaining_pct = t.battery_remaining_pct;
+  r.consumed_mah = t.consumed_mah;
+  r.energy_j = t.energy_j;
+  r.pressure_hpa = t.pressure_hpa;
+  r.pressure_pa = t.pressure_hpa * 100.0;
+  r.temperature_c = t.temperature_c;
+  r.groundspeed_m_s = t.groundspeed_m_s;
+  r.climb_m_s = t.climb_m_s;
+  r.updated = t.position_time;
+  return r;
 }
 
 }  // namespace skyweave::agent

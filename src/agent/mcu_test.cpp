@@ -205,6 +205,41 @@ TEST(Mcu, BatteryIsConvertedFromSysStatusUnits) {
   EXPECT_EQ(t.battery_current_a, 0.0);
 }
 
+TEST(Mcu, ScuReadingsComeFromBatteryStatusSysStatusPressureAndHud) {
+  Rig rig;
+  mavlink::BatteryStatus b{};
+  b.id = 0;
+  b.current_consumed = 1234;   // mAh
+  b.energy_consumed = 5678;    // hJ
+  rig.from_autopilot(b);
+  mavlink::BatteryStatus other = b;  // a second battery is not the one SYS_STATUS reports
+  other.id = 1;
+  other.energy_consumed = 1;
+  rig.from_autopilot(other);
+  mavlink::SysStatus s{};
+  s.voltage_battery = 15210;
+  s.current_battery = 1825;
+  s.battery_remaining = 64;
+  rig.from_autopilot(s);
+  mavlink::ScaledPressure p{};
+  p.press_abs = 991.25f;
+  rig.from_autopilot(p);
+  mavlink::VfrHud hud{};
+  hud.groundspeed = 5.0f;
+  rig.from_autopilot(hud);
+  const SensorReadings r = sensor_readings(rig.mcu.telemetry());
+  EXPECT_NEAR(r.battery_current_a, 18.25, 1e-9);
+  EXPECT_NEAR(r.battery_voltage_v, 15.21, 1e-9);
+  EXPECT_EQ(r.battery_remaining_pct, 64);
+  EXPECT_EQ(r.consumed_mah, 1234.0);
+  EXPECT_EQ(r.energy_j, 567800.0);
+  EXPECT_NEAR(r.pressure_pa, 99125.0, 0.01);
+  EXPECT_NEAR(r.groundspeed_m_s, 5.0, 1e-9);
+  b.energy_consumed = -1;  // "not measured": keeps the last value
+  rig.from_autopilot(b);
+  EXPECT_EQ(sensor_readings(rig.mcu.telemetry()).energy_j, 567800.0);
+}
+
 TEST(Mcu, PressureGpsAndHomeAreReported) {
   Rig rig;
   const Telemetry& t = rig.mcu.telemetry();

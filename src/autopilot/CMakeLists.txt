@@ -1,6 +1,6 @@
 skyweave_add_component(autopilot
   SOURCES
-    dynamics/quad_dynamics.cpp
+    dynamics/quad_dynamics.cpp power/rotor_power.cpp power/battery.cpp power/barometer.cpp
     control/shaping.cpp control/pid.cpp control/motors.cpp control/attitude_controller.cpp
     control/position_controller.cpp
     params.cpp params_apply.cpp land_detector.cpp vehicle.cpp failsafe.cpp
@@ -13,7 +13,7 @@ skyweave_add_component(autopilot
     copter.cpp
   PUBLIC_DEPS skyweave::core skyweave::mavlink
   TESTS
-    dynamics/quad_dynamics_test.cpp control/shaping_test.cpp control/control_stack_test.cpp
+    dynamics/quad_dynamics_test.cpp power/power_test.cpp battery_failsafe_test.cpp control/shaping_test.cpp control/control_stack_test.cpp
     copter_test.cpp modes_test.cpp param_protocol_test.cpp mission_test.cpp commands_failsafe_test.cpp
     companion_failsafe_test.cpp link_signing_test.cpp message_fuzz_test.cpp
     message_router_test.cpp command_service_test.cpp flight_commands_test.cpp telemetry_service_test.cpp

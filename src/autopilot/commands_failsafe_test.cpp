@@ -149,9 +149,9 @@ TEST(Commands, RunPrearmChecksAndCapabilitiesAndTimesync) {
 
 TEST(Failsafe, BatteryLowByCapacityLands) {
   CopterConfig cfg = Gcs::make_config();
-  cfg.param_overrides = {{"BATT_LOW_MAH", 3250}, {"BATT_FS_LOW_ACT", 1}};
+  cfg.param_overrides = {{"BATT_CAPACITY", 3300}, {"BATT_LOW_MAH", 3250}, {"BATT_FS_LOW_ACT", 1}};
   Gcs g(cfg);
-  g.take_off_guided(10.0f);  // ~30 A: 50 mAh go in about 6 s of hover
+  g.take_off_guided(10.0f);  // ~18 A: 50 mAh go in about 10 s of hover
   const double t = g.run_until([&] { return g.copter.truth().mode_name == "LAND"; }, 30.0);
   ASSERT_GT(t, 0.0);
   g.run(0.1);

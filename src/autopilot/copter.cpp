@@ -111,6 +111,9 @@ void Copter::Impl::update_truth() {
   if (truth.mode_name != vehicle.current_mode_name()) truth.mode_name = vehicle.current_mode_name();
   truth.current_a = vehicle.current_a();
   truth.battery_voltage_v = vehicle.voltage_v();
+  truth.consumed_mah = vehicle.consumed_mah();
+  truth.energy_j = vehicle.energy_j();
+  truth.pressure_pa = vehicle.pressure_pa();
 }
 
 void Copter::Impl::step(SimTime now) {

@@ -95,9 +95,10 @@ void Vehicle::update_battery_failsafe() {
   using P = ParamId;
   const BatteryState battery = battery_state();
   if (params_.get_int(P::BATT_MONITOR) == 0) return;
+  // AP_BattMonitor::check_failsafes: WARNING "Battery %d is %s %.2fV used %.0f mAh"
   auto report = [&](const char* level) {
-    send_text(Severity::Critical, std::string("Battery 1 is ") + level + " " + format_voltage(voltage_v_) +
-                                      "V used " + std::to_string(static_cast<long>(consumed_mah_)) + " mAh");
+    send_text(Severity::Warning, std::string("Battery 1 is ") + level + " " + format_voltage(voltage_v_) +
+                                     "V used " + std::to_string(std::lround(consumed_mah_)) + " mAh");
   };
   if (battery.critical && !(failsafe_flags_ & kFailsafeBatteryCritical)) {
     failsafe_flags_ |= kFailsafeBatteryCritical | kFailsafeBatteryLow;

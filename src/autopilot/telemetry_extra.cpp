@@ -75,22 +75,20 @@ bool send_battery_status(const Vehicle& v, TelemetryCache&, TelemetryOut& out) {
   m.voltages[0] = static_cast<uint16_t>(std::lround(v.voltage_v() * 1000.0));
   m.current_battery = static_cast<int16_t>(std::lround(v.current_a() * 100.0));
   m.current_consumed = static_cast<int32_t>(std::lround(v.consumed_mah()));
-  m.energy_consumed = static_cast<int32_t>(std::lround(v.consumed_mah() * 3.6 * v.voltage_v() / 100.0));
+  m.energy_consumed = static_cast<int32_t>(std::lround(v.energy_j() / 100.0));  // hJ
   m.battery_remaining = static_cast<int8_t>(v.battery_remaining_pct());
   m.time_remaining = 0;
   m.charge_state = 1;  // OK
   return out.send(m);
 }
 
-bool send_scaled_pressure(const Vehicle& v, TelemetryCache& cache, TelemetryOut& out) {
-  // ISA atmosphere at the current altitude
-  const double alt_m = cache.position(v).alt_m;
-  const double p_pa = 101325.0 * std::pow(1.0 - 2.25577e-5 * alt_m, 5.25588);
+bool send_scaled_pressure(const Vehicle& v, TelemetryCache&, TelemetryOut& out) {
+  // the barometer's latest sample (ISA at the altitude plus its noise; power/barometer.hpp)
   mavlink::ScaledPressure m;
   m.time_boot_ms = v.time_boot_ms();
-  m.press_abs = static_cast<float>(p_pa / 100.0);
+  m.press_abs = static_cast<float>(v.pressure_pa() / 100.0);  // hPa
   m.press_diff = 0.0f;
-  m.temperature = 2500;
+  m.temperature = static_cast<int16_t>(std::lround(v.baro_temperature_c() * 100.0));  // cdegC
   return out.send(m);
 }
 

@@ -21,7 +21,7 @@ constexpr std::array<StreamDef, 19> kStreamable{{
     {1, StreamGroup::ExtendedStatus, 500 * kMs},   // SYS_STATUS
     {2, StreamGroup::Extra3, 0},                   // SYSTEM_TIME
     {24, StreamGroup::ExtendedStatus, 500 * kMs},  // GPS_RAW_INT
-    {29, StreamGroup::RawSensors, 0},              // SCALED_PRESSURE
+    {29, StreamGroup::RawSensors, 500 * kMs},      // SCALED_PRESSURE (QGC's RAW_SENSORS rate: the SCU's pressure)
     {30, StreamGroup::Extra1, 100 * kMs},          // ATTITUDE
     {32, StreamGroup::Position, 0},                // LOCAL_POSITION_NED
     {33, StreamGroup::Position, 100 * kMs},        // GLOBAL_POSITION_INT
@@ -31,7 +31,7 @@ constexpr std::array<StreamDef, 19> kStreamable{{
     {65, StreamGroup::RcChannels, 0},              // RC_CHANNELS
     {74, StreamGroup::Extra2, 250 * kMs},          // VFR_HUD
     {87, StreamGroup::ExtendedStatus, 0},          // POSITION_TARGET_GLOBAL_INT
-    {147, StreamGroup::Extra3, 0},                 // BATTERY_STATUS
+    {147, StreamGroup::Extra3, 500 * kMs},         // BATTERY_STATUS (the SCU's consumed energy)
     {193, StreamGroup::Extra3, 0},                 // EKF_STATUS_REPORT
     {241, StreamGroup::Extra3, 0},                 // VIBRATION
     {242, StreamGroup::None, 0},                   // HOME_POSITION

@@ -21,12 +21,18 @@ Vehicle::Vehicle(const CopterConfig& config)
     : sysid_(config.sysid),
       frame_(config.home),
       dt_s_(1.0 / config.loop_rate_hz),
-      companion_failsafe_(config.companion_failsafe) {
+      companion_failsafe_(config.companion_failsafe),
+      battery_(config.battery),
+      baro_(config.sensor_seed),
+      start_alt_amsl_m_(config.home.alt_m) {
   if (!(config.loop_rate_hz > 0.0) || !std::isfinite(config.loop_rate_hz)) {
     throw ConfigError("copter: loop_rate_hz must be positive");
   }
   params_.set_internal(ParamId::SCHED_LOOP_RATE, config.loop_rate_hz);
   params_.set_internal(ParamId::SYSID_THISMAV, config.sysid);
+  // the monitor configured for the simulated pack (CopterConfig::battery); the scenario's parameters still win
+  params_.set_internal(ParamId::BATT_CAPACITY, std::round(config.battery.capacity_mah));
+  params_.set_internal(ParamId::BATT_LOW_VOLT, 3.5 * config.battery.cells);
   for (const auto& [name, value] : config.param_overrides) {
     // the scenario loader reports these with file and line (param_override_problem); this guards direct users
     if (const auto problem = param_override_problem(name, value)) throw ConfigError("copter: " + *problem);
@@ -39,6 +45,8 @@ Vehicle::Vehicle(const CopterConfig& config)
   stack_.dynamics.reset(Vec3::Zero(), config.initial_yaw_deg * kPi / 180.0);
   stack_.attitude.reset_to(stack_.state());
   euler_ = euler_from_quaternion(stack_.state().attitude);
+  current_a_ = battery_.current_a();
+  voltage_v_ = battery_.voltage_v();
   home_.geo = config.home;
   home_.ned_m = Vec3::Zero();
   home_.set = true;
@@ -172,7 +180,7 @@ void Vehicle::update(SimTime now) {
   euler_ = euler_from_quaternion(stack_.state().attitude);
   update_land_detector();
   update_auto_disarm();
-  update_battery();
+  update_sensors();
   update_flight_events();
 }
 
@@ -205,11 +213,19 @@ void Vehicle::update_auto_disarm() {
   if (now_ - auto_disarm_begin_ >= Duration::from_seconds(delay_s)) disarm("DISARM_DELAY");
 }
 
-void Vehicle::update_battery() {
-  // SITL battery: 12.6 V behind 0.01 ohm, unlimited capacity; the monitor counts mAh against BATT_CAPACITY
-  current_a_ = armed() ? stack_.dynamics.total_current_a(12.6) : 0.0;
-  voltage_v_ = 12.6 - 0.01 * current_a_;
-  consumed_mah_ += current_a_ * dt_s_ * (1000.0 / 3600.0);
+void Vehicle::update_sensors() {
+  // the pack delivers what the rotors of this period's physics drew; the monitor counts mAh against BATT_CAPACITY
+  battery_.draw(power_.electrical_power_w(state()), dt_s_);
+  current_a_ = battery_.current_a();
+  voltage_v_ = battery_.voltage_v();
+  consumed_mah_ = battery_.consumed_mah();
+  baro_.update(now_, start_alt_amsl_m_ - state().position_ned_m.z());
+  // an exhausted pack stops the motors wherever the vehicle is (no failsafe configured, or it acted too late)
+  if (battery_.empty() && armed()) {
+    send_text(Severity::Critical, "Battery 1 is empty");
+    record_event("BATTERY_EMPTY", mode_->name());
+    disarm("BATTERY_EMPTY");
+  }
 }
 
 void Vehicle::update_flight_events() {

@@ -15,6 +15,9 @@
 #include "mission.hpp"
 #include "mode_numbers.hpp"
 #include "params.hpp"
+#include "power/barometer.hpp"
+#include "power/battery.hpp"
+#include "power/rotor_power.hpp"
 #include "skyweave/autopilot/copter.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/core/time.hpp"
@@ -159,8 +162,13 @@ class Vehicle {
   /// Total battery current (A), voltage (V), consumed charge (mAh) and remaining (%; -1 unknown).
   double current_a() const { return current_a_; }
   double voltage_v() const { return voltage_v_; }
-  double consumed_mah() const { return consumed_mah_; }
+  double consumed_mah() const { return battery_.consumed_mah(); }
+  /// Electrical energy drawn from the battery since boot, joules.
+  double energy_j() const { return battery_.energy_j(); }
   int battery_remaining_pct() const;
+  /// The barometer's latest reading: absolute pressure (Pa) and temperature (deg C).
+  double pressure_pa() const { return baro_.pressure_pa(); }
+  double baro_temperature_c() const { return baro_.temperature_c(); }
   static constexpr uint32_t kFailsafeBatteryLow = 1, kFailsafeBatteryCritical = 2, kFailsafeGcs = 4, kFailsafeFence = 8,
                             kFailsafeCompanion = 16;
   /// A HEARTBEAT from the ground station (SYSID_MYGCS) arrived now.
@@ -178,7 +186,7 @@ class Vehicle {
   void refresh_tunables();
   void update_land_detector();
   void update_auto_disarm();
-  void update_battery();
+  void update_sensors();
   void update_flight_events();
   // failsafe.cpp
   struct BatteryState {
@@ -218,7 +226,11 @@ class Vehicle {
   CompanionFailsafe companion_failsafe_;
   std::optional<SimTime> last_companion_heartbeat_;
   std::optional<SimTime> batt_low_voltage_since_;
-  double current_a_ = 0.0, voltage_v_ = 12.6, consumed_mah_ = 0.0;
+  double current_a_ = 0.0, voltage_v_ = 0.0, consumed_mah_ = 0.0;
+  RotorPowerModel power_;
+  Battery battery_;
+  Barometer baro_;
+  double start_alt_amsl_m_;
   std::vector<StatusText> texts_;
   std::vector<FlightEvent> events_;
   SpeedOverrides speed_overrides_;

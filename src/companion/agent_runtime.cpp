@@ -139,15 +139,7 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
 
   // ---- SCU / LU / MAVLink transport ----------------------------------------------------------------------
   const agent::SensorReadings& readings() const override {
-    const agent::Telemetry& t = mcu_->telemetry();
-    sensor.battery_voltage_v = t.battery_voltage_v;
-    sensor.battery_current_a = t.battery_current_a;
-    sensor.battery_remaining_pct = t.battery_remaining_pct;
-    sensor.pressure_hpa = t.pressure_hpa;
-    sensor.temperature_c = t.temperature_c;
-    sensor.groundspeed_m_s = t.groundspeed_m_s;
-    sensor.climb_m_s = t.climb_m_s;
-    sensor.updated = t.position_time;
+    sensor = agent::sensor_readings(mcu_->telemetry());
     return sensor;
   }
   void log(std::string_view event, std::string_view detail) override { note(std::string(event), std::string(detail)); }
@@ -318,6 +310,11 @@ struct AgentRuntime::Impl final : agent::AgentContext, agent::Ncu, agent::Scu, a
     row.yaw_deg = t.yaw_rad * kRadToDeg;
     row.mode = agent::copter_mode_name(mcu_->state().custom_mode);
     row.armed = mcu_->state().armed;
+    row.current_a = t.battery_current_a;
+    row.energy_j = t.energy_j;
+    row.pressure_pa = t.pressure_hpa * 100.0;
+    row.speed_m_s = t.groundspeed_m_s;
+    row.battery_v = t.battery_voltage_v;
     recorder.telemetry(now_, row);
   }
 

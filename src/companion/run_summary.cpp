@@ -16,6 +16,7 @@ Json mav_json(const SummaryInputs& in) {
   m["outcome"] = in.result.outcome;
   m["mission_finished"] = in.result.mission_finished;
   m["flight_time_s"] = in.flight_time_s;
+  m["energy_j"] = in.mcu.telemetry().energy_j;  // the flight controller's BATTERY_STATUS (100 J steps)
   Json ev = Json::object();
   for (const auto& [kind, times] : in.recorder.mav_summaries()[in.options.id].event_times_s) ev[kind] = times;
   m["events"] = ev;

@@ -127,15 +127,7 @@ uint64_t AgentHost::send(MavId dst, std::span<const uint8_t> payload) { return s
 uint64_t AgentHost::broadcast(std::span<const uint8_t> payload) { return services_.send(id_, kBroadcastId, payload); }
 
 const agent::SensorReadings& AgentHost::readings() const {
-  const agent::Telemetry& t = mcu_->telemetry();
-  readings_.battery_voltage_v = t.battery_voltage_v;
-  readings_.battery_current_a = t.battery_current_a;
-  readings_.battery_remaining_pct = t.battery_remaining_pct;
-  readings_.pressure_hpa = t.pressure_hpa;
-  readings_.temperature_c = t.temperature_c;
-  readings_.groundspeed_m_s = t.groundspeed_m_s;
-  readings_.climb_m_s = t.climb_m_s;
-  readings_.updated = t.position_time;
+  readings_ = agent::sensor_readings(mcu_->telemetry());
   return readings_;
 }
 

@@ -25,6 +25,8 @@ constexpr StreamRequest kStreamRequests[] = {
     {mavlink::MavDataStream::Position, 10},        // GLOBAL_POSITION_INT: the network model's position
     {mavlink::MavDataStream::Extra1, 10},          // ATTITUDE
     {mavlink::MavDataStream::ExtendedStatus, 2},   // SYS_STATUS, GPS_RAW_INT (the agent's SCU readings)
+    {mavlink::MavDataStream::RawSensors, 2},       // SCALED_PRESSURE (the SCU's and telemetry.csv's pressure)
+    {mavlink::MavDataStream::Extra3, 2},           // BATTERY_STATUS (consumed energy)
 };
 
 std::string mode_name(bool ardupilot, uint32_t custom_mode) {
@@ -56,6 +58,9 @@ void ExternalFcTelemetry::on_frame(const mavlink::Frame& f, SimTime now, std::ve
     case mavlink::GlobalPositionInt::kId: on_global_position(f); break;
     case mavlink::Attitude::kId: on_attitude(f); break;
     case mavlink::ExtendedSysState::kId: on_extended_sys_state(f); break;
+    case mavlink::SysStatus::kId:
+    case mavlink::BatteryStatus::kId:
+    case mavlink::ScaledPressure::kId: on_sensors(f); return;
     default: return;
   }
   update_airborne(now, events);
@@ -99,6 +104,20 @@ void ExternalFcTelemetry::on_attitude(const mavlink::Frame& f) {
   state_.roll_rad = a->roll;
   state_.pitch_rad = a->pitch;
   state_.yaw_rad = a->yaw;
+}
+
+// the sensor columns of telemetry.csv and summary.json's energy_j, as the controller reports them (its own battery
+// monitor and barometer; an external FC's energy is BATTERY_STATUS's, in 100 J steps)
+void ExternalFcTelemetry::on_sensors(const mavlink::Frame& f) {
+  if (const auto s = mavlink::decode<mavlink::SysStatus>(f)) {
+    state_.battery_voltage_v = s->voltage_battery == UINT16_MAX ? 0.0 : s->voltage_battery * 1e-3;
+    state_.current_a = s->current_battery < 0 ? 0.0 : s->current_battery * 0.01;
+  } else if (const auto b = mavlink::decode<mavlink::BatteryStatus>(f); b && b->id == 0) {
+    if (b->current_consumed >= 0) state_.consumed_mah = b->current_consumed;
+    if (b->energy_consumed >= 0) state_.energy_j = b->energy_consumed * 100.0;
+  } else if (const auto p = mavlink::decode<mavlink::ScaledPressure>(f)) {
+    state_.pressure_pa = p->press_abs * 100.0;
+  }
 }
 
 void ExternalFcTelemetry::on_extended_sys_state(const mavlink::Frame& f) {

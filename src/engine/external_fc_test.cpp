@@ -164,7 +164,7 @@ TEST(ExternalFlightController, CarriesBytesOnlyWhileLinkedAndAsksForStreamsOnEac
   fc.on_link_up(SimTime() + Duration::s(1), "connected to tcp:127.0.0.1:5770");
   EXPECT_TRUE(fc.link_up());
   fc.add_own_frames(own);
-  ASSERT_EQ(own.frame_count(), 3u);
+  ASSERT_EQ(own.frame_count(), 5u);
   std::vector<uint8_t> streams;
   own.for_each_frame([&](std::span<const uint8_t> f) {
     const auto parsed = mavlink::parse_frame(f);
@@ -175,7 +175,7 @@ TEST(ExternalFlightController, CarriesBytesOnlyWhileLinkedAndAsksForStreamsOnEac
     EXPECT_EQ(r->start_stop, 1);
     streams.push_back(r->req_stream_id);
   });
-  EXPECT_EQ(streams, (std::vector<uint8_t>{6, 10, 2}));  // POSITION, EXTRA1, EXTENDED_STATUS
+  EXPECT_EQ(streams, (std::vector<uint8_t>{6, 10, 2, 1, 12}));  // POSITION, EXTRA1, EXTENDED_STATUS, RAW_SENSORS, EXTRA3
   own.clear();
   fc.add_own_frames(own);
   EXPECT_TRUE(own.empty());  // once per connection

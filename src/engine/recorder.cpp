@@ -32,7 +32,8 @@ CsvFile::~CsvFile() {
 Recorder::Recorder(const std::string& out_dir, bool via_column)
     : events_(out_dir + "/events.csv", "time_s,mav,event,detail"),
       telemetry_(out_dir + "/telemetry.csv",
-                 "time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed"),
+                 "time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed,"
+                 "current_a,energy_j,pressure_pa,speed_m_s,battery_v"),
       packets_(out_dir + "/packets.csv",
                via_column
                    ? "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops,loss,lost_at,via"
@@ -51,7 +52,8 @@ void Recorder::telemetry(SimTime t, const TelemetryRow& r) {
   l.fixed(r.position.lon_deg, 8).ch(',').fixed(r.position.alt_m, 3).ch(',').fixed(r.rel_alt_m, 3).ch(',');
   l.fixed(r.velocity_ned_m_s.x(), 3).ch(',').fixed(r.velocity_ned_m_s.y(), 3).ch(',').fixed(r.velocity_ned_m_s.z(), 3);
   l.ch(',').fixed(r.roll_deg, 2).ch(',').fixed(r.pitch_deg, 2).ch(',').fixed(r.yaw_deg, 2).ch(',').text(r.mode);
-  l.ch(',').ch(r.armed ? '1' : '0').ch('\n').write_to(telemetry_.get());
+  l.ch(',').ch(r.armed ? '1' : '0').ch(',').fixed(r.current_a, 2).ch(',').fixed(r.energy_j, 1).ch(',');
+  l.fixed(r.pressure_pa, 1).ch(',').fixed(r.speed_m_s, 3).ch(',').fixed(r.battery_v, 3).ch('\n').write_to(telemetry_.get());
 }
 
 namespace {

@@ -24,6 +24,9 @@ struct TelemetryRow {
   double roll_deg = 0, pitch_deg = 0, yaw_deg = 0;
   std::string mode;
   bool armed = false;
+  // the sensors (docs/scenario-format.md "telemetry.csv"): battery current, energy drawn since boot, barometric
+  // pressure, ground speed (horizontal, VFR_HUD.groundspeed) and battery voltage
+  double current_a = 0, energy_j = 0, pressure_pa = 0, speed_m_s = 0, battery_v = 0;
 };
 
 class CsvFile {

@@ -272,13 +272,30 @@ autopilot::CompanionFailsafe parse_companion_failsafe(const Reader& r, const YAM
   return base;
 }
 
+/// `battery: {capacity_mah, cells, internal_resistance_ohm, initial_charge_pct, unlimited}` over `base` (the simulated
+/// pack, autopilot/battery_config.hpp; the flight controller's BATT_* monitor is configured from it).
+autopilot::BatteryConfig parse_battery(const Reader& r, const YAML::Node& n, const std::string& field,
+                                       autopilot::BatteryConfig base) {
+  r.require_map(n, field);
+  r.check_keys(n, field, {"capacity_mah", "cells", "internal_resistance_ohm", "initial_charge_pct", "unlimited"});
+  if (n["capacity_mah"]) base.capacity_mah = r.number_in(n["capacity_mah"], field + ".capacity_mah", 1, 1e6);
+  if (n["cells"]) base.cells = static_cast<int>(r.integer(n["cells"], field + ".cells", 1, 14));  // BATT_LOW_VOLT up to 49 V
+  if (n["internal_resistance_ohm"])
+    base.internal_resistance_ohm = r.number_in(n["internal_resistance_ohm"], field + ".internal_resistance_ohm", 0, 10);
+  if (n["initial_charge_pct"])
+    base.initial_charge_pct = r.number_in(n["initial_charge_pct"], field + ".initial_charge_pct", 0, 100);
+  if (n["unlimited"]) base.unlimited = r.boolean(n["unlimited"], field + ".unlimited");
+  return base;
+}
+
 std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, size_t index, MavId next_id,
-                                         const std::string& base_dir, const autopilot::CompanionFailsafe& common_fs) {
+                                         const std::string& base_dir, const autopilot::CompanionFailsafe& common_fs,
+                                         const autopilot::BatteryConfig& common_battery) {
   const std::string ctx = "vehicles." + std::to_string(index);
   r.require_map(v, ctx);
   r.check_keys(v, ctx, {"id", "count", "north_m", "east_m", "yaw_deg", "spacing_north_m", "spacing_east_m", "columns",
                         "mission", "params", "start_s", "autopilot", "defaults", "fc", "net", "ncu_port",
-                        "companion_failsafe"});
+                        "companion_failsafe", "battery"});
   const long long count = v["count"] ? r.integer(v["count"], ctx + ".count", 1, 65000) : 1;
   const long long first_id = v["id"] ? r.integer(v["id"], ctx + ".id", 1, 65534) : next_id;
   VehicleConfig base;
@@ -298,6 +315,7 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
   base.companion_failsafe = v["companion_failsafe"]
                                 ? parse_companion_failsafe(r, v["companion_failsafe"], ctx + ".companion_failsafe", common_fs)
                                 : common_fs;
+  base.battery = v["battery"] ? parse_battery(r, v["battery"], ctx + ".battery", common_battery) : common_battery;
   if (base.fc.external()) {
     // one endpoint is one flight controller; and parameters are the external FC's own business
     if (count > 1) r.fail(v["count"], ctx + ".count", "an external flight controller (fc: {connect: ...}) is one vehicle; give each its own entry");
@@ -305,6 +323,7 @@ std::vector<VehicleConfig> parse_vehicle(const Reader& r, const YAML::Node& v, s
       if (v[key]) r.fail(v[key], ctx + "." + key, "not applied to an external flight controller; set its parameters on it");
     if (v["companion_failsafe"])
       r.fail(v["companion_failsafe"], ctx + ".companion_failsafe", "the built-in flight controller's; an external one applies its own failsafes");
+    if (v["battery"]) r.fail(v["battery"], ctx + ".battery", "the built-in flight controller's simulated pack; an external one has its own");
   }
   const double sn = v["spacing_north_m"] ? r.number_in(v["spacing_north_m"], ctx + ".spacing_north_m", -kMaxOffsetM, kMaxOffsetM)
                                           : (count > 1 ? 9.0 : 0.0);
@@ -421,7 +440,7 @@ void parse_vehicles(const YAML::Node& root, const Reader& r, const std::string& 
   std::set<MavId> seen;
   size_t index = 0;
   for (const auto& v : root["vehicles"]) {
-    for (auto& c : parse_vehicle(r, v, index, next_id, base_dir, sc.companion_failsafe)) {
+    for (auto& c : parse_vehicle(r, v, index, next_id, base_dir, sc.companion_failsafe, sc.battery)) {
       if (!seen.insert(c.id).second) r.fail(v, "vehicles." + std::to_string(index) + ".id", "duplicate vehicle id " + std::to_string(c.id));
       c.autopilot_params.insert(c.autopilot_params.begin(), common.begin(), common.end());
       next_id = static_cast<MavId>(c.id + 1);
@@ -430,6 +449,16 @@ void parse_vehicles(const YAML::Node& root, const Reader& r, const std::string& 
     ++index;
   }
   std::sort(sc.vehicles.begin(), sc.vehicles.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+}
+
+/// `energy_model: {a_j_per_m, b_j_per_deg}`: the paper's linear model reported beside the simulated energy.
+void parse_energy_model(const YAML::Node& root, const Reader& r, ScenarioConfig& sc) {
+  if (!root["energy_model"]) return;
+  const auto& n = root["energy_model"];
+  r.require_map(n, "energy_model");
+  r.check_keys(n, "energy_model", {"a_j_per_m", "b_j_per_deg"});
+  if (n["a_j_per_m"]) sc.energy_model.a_j_per_m = r.number_in(n["a_j_per_m"], "energy_model.a_j_per_m", 0, 1e6);
+  if (n["b_j_per_deg"]) sc.energy_model.b_j_per_deg = r.number_in(n["b_j_per_deg"], "energy_model.b_j_per_deg", 0, 1e6);
 }
 
 /// `follow: {pairs: [[FOLLOWER, LEADER], ...], steady: {mav, from_event, to_event, settle_s}, gap_m}`.
@@ -492,7 +521,7 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   if (!root.IsMap()) throw ConfigError(r.file() + ": the scenario must be a YAML mapping (name:, vehicles:, ...)");
   r.check_keys(root, "", {"name", "description", "seed", "duration_s", "stop_when_done", "home", "loop_rate_hz",
                           "telemetry_rate_hz", "network", "vehicles", "autopilot", "defaults", "signing_key", "missions",
-                          "follow", "companion_failsafe"});
+                          "follow", "companion_failsafe", "battery", "energy_model"});
   parse_identity(root, r, sc);
   parse_run_length(root, r, sc);
   parse_home(root, r, sc);
@@ -502,6 +531,8 @@ ScenarioConfig parse_root(const YAML::Node& root, const Reader& r, const std::st
   const auto common = parse_common_autopilot(root, r, base_dir);
   if (root["companion_failsafe"])
     sc.companion_failsafe = parse_companion_failsafe(r, root["companion_failsafe"], "companion_failsafe", {});
+  if (root["battery"]) sc.battery = parse_battery(r, root["battery"], "battery", {});
+  parse_energy_model(root, r, sc);
   parse_vehicles(root, r, base_dir, common, sc);
   check_network_faults(sc);
   parse_follow(root, r, sc);

@@ -7,6 +7,7 @@
 #include "agent_host.hpp"
 #include "builtin_fc.hpp"
 #include "follow_metrics.hpp"
+#include "path_meter.hpp"
 #include "recorder.hpp"
 #include "worker_pool.hpp"
 #include "skyweave/agent/agent.hpp"
@@ -76,6 +77,7 @@ class MavObject {
   }
   std::unique_ptr<mavlink::TlogWriter> tlog;
   FlightClock flight;
+  PathMeter path;
 
  private:
   VehicleConfig config_;
@@ -178,6 +180,7 @@ autopilot::CopterConfig copter_config(const ScenarioConfig& scenario, const Loca
   cc.param_overrides = v.autopilot_params;
   cc.signing_key = scenario.signing_key;  // checked on ground-station links only (io/gcs_links.cpp)
   cc.companion_failsafe = v.companion_failsafe;
+  cc.battery = v.battery;
   return cc;
 }
 
@@ -193,6 +196,11 @@ TelemetryRow telemetry_row(const MavObject& m) {
   row.yaw_deg = truth.yaw_rad * kRadToDeg;
   row.mode = truth.mode_name;
   row.armed = truth.armed;
+  row.current_a = truth.current_a;
+  row.energy_j = truth.energy_j;
+  row.pressure_pa = truth.pressure_pa;
+  row.speed_m_s = truth.velocity_ned_m_s.head<2>().norm();
+  row.battery_v = truth.battery_voltage_v;
   return row;
 }
 
@@ -225,7 +233,8 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
   } catch (...) {
     unbuilt = std::current_exception();
   }
-  const autopilot::CopterConfig cc = copter_config(scenario_, c.frame, v);
+  autopilot::CopterConfig cc = copter_config(scenario_, c.frame, v);
+  cc.sensor_seed = c.streams.derive_seed("autopilot/sensors", v.id);  // the barometer's noise
   AgentHost::Services services{c.events, now_,
                                [this](MavId src, MavId dst, std::span<const uint8_t> payload) {
                                  return queue_packet(src, dst, payload);
@@ -515,6 +524,7 @@ void Simulation::record_events(SimTime t) {
     for (const auto& e : events) c.recorder.event(e.time, m->config().id, e.kind, e.detail);
     events.clear();
     m->flight.sample(m->fc().state().airborne, t);
+    m->path.sample(m->fc().state().position_ned_m, m->fc().state().airborne);
   }
 }
 
@@ -581,7 +591,7 @@ void Simulation::finish(double wall_seconds) {
 
 namespace {
 
-nlohmann::ordered_json mav_json(MavObject& m, Recorder::MavSummary& s) {
+nlohmann::ordered_json mav_json(MavObject& m, Recorder::MavSummary& s, const LinearEnergyModel& model) {
   nlohmann::ordered_json mj;
   mj["id"] = m.config().id;
   mj["mission"] = m.config().mission;
@@ -590,6 +600,11 @@ nlohmann::ordered_json mav_json(MavObject& m, Recorder::MavSummary& s) {
   mj["outcome"] = m.host().has_mission() && !m.host().finished() ? std::string("unfinished") : m.host().outcome();
   mj["mission_finished"] = m.host().finished();
   mj["flight_time_s"] = m.flight.total_s();
+  // simulated energy (the battery's, integral of V I) beside the paper's linear model for the path flown
+  mj["energy_j"] = m.fc().state().energy_j;
+  mj["path_length_m"] = m.path.length_m();
+  mj["turning_deg"] = m.path.turning_deg();
+  mj["energy_linear_model_j"] = model.energy_j(m.path.length_m(), m.path.turning_deg());
   nlohmann::ordered_json ev = nlohmann::ordered_json::object();
   for (const auto& [kind, times] : s.event_times_s) ev[kind] = times;
   mj["events"] = ev;
@@ -628,7 +643,7 @@ void Simulation::write_summary(double wall_seconds) {
   bool all_done = true;
   auto& mavs = j["mavs"];
   for (auto& m : c.mavs) {
-    mavs.push_back(mav_json(*m, c.recorder.mav_summaries()[m->config().id]));
+    mavs.push_back(mav_json(*m, c.recorder.mav_summaries()[m->config().id], scenario_.energy_model));
     if (m->host().has_mission() && !m->host().finished()) all_done = false;
   }
   j["all_missions_finished"] = all_done && !stop_requested_;

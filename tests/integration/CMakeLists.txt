@@ -1,7 +1,8 @@
 add_executable(skyweave_integration_tests run_helpers.cpp three_mav_test.cpp fly_mission_test.cpp
   node_to_node_test.cpp determinism_test.cpp)
 skyweave_target_defaults(skyweave_integration_tests)
-target_link_libraries(skyweave_integration_tests PRIVATE skyweave::engine skyweave::analysis GTest::gtest_main)
+target_link_libraries(skyweave_integration_tests PRIVATE skyweave::engine skyweave::analysis nlohmann_json::nlohmann_json
+  GTest::gtest_main)
 if(SKYWEAVE_HAVE_NS3)
   target_link_libraries(skyweave_integration_tests PRIVATE skyweave::net_ns3)
   target_sources(skyweave_integration_tests PRIVATE end_to_end_test.cpp)  # needs routing

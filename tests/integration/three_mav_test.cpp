@@ -5,6 +5,8 @@
 #include <fstream>
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 #include "run_helpers.hpp"
 #include "skyweave/analysis/run_data.hpp"
 
@@ -84,6 +86,67 @@ TEST_F(ThreeMav, ClimbDescentAndLoiterTimesAreArduCopterLike) {
     const double touchdown = first_event(*run_, m, "LAND");
     EXPECT_GE(touchdown - loiter_end, 9.0);
     EXPECT_LE(touchdown - loiter_end, 13.0);
+  }
+}
+
+double isa_pressure_pa(double alt_m) { return 101325.0 * std::pow(1.0 - 0.0065 * alt_m / 288.15, 5.25588); }
+
+TEST_F(ThreeMav, SensorColumnsFollowTheFlight) {
+  std::ifstream in(*dir_ + "/telemetry.csv");
+  std::string line;
+  std::getline(in, line);
+  ASSERT_TRUE(line.ends_with(",mode,armed,current_a,energy_j,pressure_pa,speed_m_s,battery_v")) << line;
+  struct Sums {
+    double climb_a = 0, hover_a = 0;
+    int climb_n = 0, hover_n = 0;
+    double last_energy_j = 0;
+  };
+  std::map<MavId, Sums> sums;
+  while (std::getline(in, line)) {
+    const auto c = analysis::split_csv_line(line);
+    ASSERT_EQ(c.size(), 19u) << line;
+    const MavId m = static_cast<MavId>(std::stoi(c[1]));
+    const double t = std::stod(c[0]), alt_amsl = std::stod(c[4]), rel_alt = std::stod(c[5]);
+    const double vn = std::stod(c[6]), ve = std::stod(c[7]), vd = std::stod(c[8]);
+    const double current = std::stod(c[14]), energy = std::stod(c[15]), pressure = std::stod(c[16]);
+    const double speed = std::stod(c[17]), volts = std::stod(c[18]);
+    SCOPED_TRACE(line);
+    Sums& s = sums[m];
+    ASSERT_GE(energy, s.last_energy_j);  // energy drawn only grows
+    s.last_energy_j = energy;
+    EXPECT_NEAR(speed, std::hypot(vn, ve), 0.002);
+    EXPECT_NEAR(pressure, isa_pressure_pa(alt_amsl), 5.0);  // the barometer: ISA plus ~1 Pa of noise
+    EXPECT_GT(volts, 15.5);  // a full 4S pack sagging a little under load
+    EXPECT_LE(volts, 16.8);
+    if (vd < -1.0) {
+      s.climb_a += current;
+      ++s.climb_n;
+    }
+    if (t > first_event(*run_, m, "loiter_start") + 2 && t < first_event(*run_, m, "loiter_end")) {
+      s.hover_a += current;
+      ++s.hover_n;
+    }
+  }
+  const auto summary = nlohmann::json::parse(read_file(*dir_ + "/summary.json"));
+  for (MavId m = 1; m <= 3; ++m) {
+    SCOPED_TRACE("MAV " + std::to_string(m));
+    const Sums& s = sums[m];
+    ASSERT_GT(s.climb_n, 5);
+    ASSERT_GT(s.hover_n, 100);
+    const double hover_a = s.hover_a / s.hover_n, climb_a = s.climb_a / s.climb_n;
+    EXPECT_GT(hover_a, 15.0);  // ~275 W in hover from ~16.5 V
+    EXPECT_LT(hover_a, 21.0);
+    EXPECT_GT(climb_a, hover_a + 2.0);
+    const auto& mav = summary["mavs"][m - 1];
+    EXPECT_NEAR(mav["energy_j"].get<double>(), s.last_energy_j, 50.0);
+    // ~45 s airborne at ~275 W
+    EXPECT_GT(mav["energy_j"].get<double>(), 0.8 * 275.0 * mav["flight_time_s"].get<double>());
+    // up 5 m, 5 m east, (turn), down 5 m
+    EXPECT_GT(mav["path_length_m"].get<double>(), 13.0);
+    EXPECT_LT(mav["path_length_m"].get<double>(), 20.0);
+    EXPECT_LT(mav["turning_deg"].get<double>(), 60.0);
+    EXPECT_NEAR(mav["energy_linear_model_j"].get<double>(),
+                0.1164 * mav["path_length_m"].get<double>() + 0.0173 * mav["turning_deg"].get<double>(), 1e-9);
   }
 }
 

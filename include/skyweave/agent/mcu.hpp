@@ -13,6 +13,7 @@
 #include <string>
 
 #include "skyweave/agent/clock.hpp"
+#include "skyweave/agent/units.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/mavlink/copter_mode.hpp"
 #include "skyweave/mavlink/frame.hpp"
@@ -46,7 +47,8 @@ struct VehicleState {
   bool operator==(const VehicleState&) const = default;
 };
 
-/// Latest telemetry values (from GLOBAL_POSITION_INT, ATTITUDE, VFR_HUD, SYS_STATUS, HOME_POSITION...).
+/// Latest telemetry values (from GLOBAL_POSITION_INT, ATTITUDE, VFR_HUD, SYS_STATUS, BATTERY_STATUS, SCALED_PRESSURE,
+/// HOME_POSITION...).
 struct Telemetry {
   GeoPoint position;            // AMSL
   double relative_alt_m = 0.0;  // above home
@@ -58,6 +60,8 @@ struct Telemetry {
   double battery_voltage_v = 0.0;
   double battery_current_a = 0.0;
   int battery_remaining_pct = -1;
+  double consumed_mah = 0.0;     // BATTERY_STATUS.current_consumed
+  double energy_j = 0.0;         // BATTERY_STATUS.energy_consumed (hJ on the wire, so 100 J steps)
   double pressure_hpa = 0.0;
   double temperature_c = 0.0;
   uint8_t gps_fix_type = 0;
@@ -65,6 +69,9 @@ struct Telemetry {
   SimTime position_time;        // when `position` was last updated
   bool has_position = false;
 };
+
+/// The SCU's readings from the MCU's latest telemetry (every SCU, in emulation and on a companion computer).
+SensorReadings sensor_readings(const Telemetry& t);
 
 /// Bytes towards the flight controller (serial port, UDP socket or the emulator's in-memory link).
 class MavlinkTransport {

@@ -38,14 +38,19 @@ class Ncu {
   }
 };
 
-/// Sensor control unit: readings a companion computer gets from its flight controller's sensors.
+/// Sensor control unit: readings a companion computer gets from its flight controller's sensors, as the flight
+/// controller streams them over MAVLink (the SCU reads frames, never the vehicle): SYS_STATUS (voltage, current,
+/// remaining), BATTERY_STATUS (consumed charge and energy), SCALED_PRESSURE, VFR_HUD (ground speed, climb).
 struct SensorReadings {
   double battery_voltage_v = 0.0;
   double battery_current_a = 0.0;
   int battery_remaining_pct = -1;
+  double consumed_mah = 0.0;
+  double energy_j = 0.0;         // consumed since boot (BATTERY_STATUS.energy_consumed: 100 J steps)
   double pressure_hpa = 0.0;     // absolute (SCALED_PRESSURE.press_abs)
+  double pressure_pa = 0.0;      // the same in pascals
   double temperature_c = 0.0;
-  double groundspeed_m_s = 0.0;
+  double groundspeed_m_s = 0.0;  // horizontal speed over ground (VFR_HUD.groundspeed)
   double climb_m_s = 0.0;
   SimTime updated;               // sim time of the newest reading
 };

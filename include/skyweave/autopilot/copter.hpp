@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "skyweave/autopilot/battery_config.hpp"
 #include "skyweave/autopilot/companion_failsafe.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/mavlink/signing.hpp"
@@ -40,6 +41,9 @@ struct VehicleTruth {
   std::string mode_name;                 // e.g. "GUIDED"
   double current_a = 0.0;
   double battery_voltage_v = 0.0;
+  double consumed_mah = 0.0;
+  double energy_j = 0.0;       // electrical energy drawn from the battery since boot (integral of V I dt)
+  double pressure_pa = 0.0;    // the barometer's reading (ISA at the altitude plus its noise)
 };
 
 struct CopterConfig {
@@ -51,6 +55,11 @@ struct CopterConfig {
   /// MAVLink 2 signing secret (MAVLink guide "Message Signing"), checked on require_signing channels; none = off.
   std::optional<std::array<uint8_t, 32>> signing_key;
   CompanionFailsafe companion_failsafe;
+  /// The simulated pack; at boot BATT_CAPACITY is set to its capacity and BATT_LOW_VOLT to 3.5 V a cell (ArduPilot's
+  /// default 10.5 V is that for 3S) before param_overrides apply, as a user configures the monitor for the pack.
+  BatteryConfig battery;
+  /// Seed of the sensors' noise (the engine derives it by name from the scenario seed).
+  uint64_t sensor_seed = 0;
 };
 
 /// How one MAVLink link treats message signing (ArduPilot's behaviour with a signing key loaded).

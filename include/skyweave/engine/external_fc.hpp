@@ -34,6 +34,7 @@ class ExternalFcTelemetry {
   void on_global_position(const mavlink::Frame& f);
   void on_attitude(const mavlink::Frame& f);
   void on_extended_sys_state(const mavlink::Frame& f);
+  void on_sensors(const mavlink::Frame& f);
   void update_airborne(SimTime now, std::vector<autopilot::FlightEvent>& events);
 
   uint8_t sysid_;

@@ -7,7 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include "skyweave/autopilot/battery_config.hpp"
 #include "skyweave/autopilot/companion_failsafe.hpp"
+#include "skyweave/core/linear_energy.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/core/ids.hpp"
 #include "skyweave/core/settings.hpp"
@@ -54,6 +56,9 @@ struct VehicleConfig {
   /// What the built-in flight controller does when the agent stops sending HEARTBEAT (`companion_failsafe:`, the
   /// scenario's, overridden per vehicle). Not applied to an external flight controller.
   autopilot::CompanionFailsafe companion_failsafe;
+  /// The simulated battery pack (`battery:`, the scenario's, overridden per vehicle). Not applied to an external
+  /// flight controller.
+  autopilot::BatteryConfig battery;
 };
 
 /// `follow:`: how well followers keep their distance, reported in summary.json ("follow"). Distances are 3-D,
@@ -97,6 +102,10 @@ struct ScenarioConfig {
   /// only frames signed with it. None = no signing.
   std::optional<std::array<uint8_t, 32>> signing_key;
   autopilot::CompanionFailsafe companion_failsafe;  // every vehicle's unless its entry says otherwise
+  autopilot::BatteryConfig battery;                 // every vehicle's unless its entry says otherwise
+  /// The paper's linear model (`energy_model: {a_j_per_m, b_j_per_deg}`) whose prediction for each flown path
+  /// summary.json reports beside the simulated energy.
+  LinearEnergyModel energy_model;
   /// True when any vehicle has an external flight controller (the run must then be paced to real time).
   bool has_external_fc() const;
   std::optional<FollowMetricsConfig> follow;  // summary.json "follow" (none without a `follow:` section)

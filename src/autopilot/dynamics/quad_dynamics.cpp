@@ -157,16 +157,6 @@ void QuadDynamics::apply_ground_contact() {
   s.attitude = quaternion_from_euler(0.0, 0.0, yaw_rad());
 }
 
-double QuadDynamics::total_current_a(double voltage_v) const {
-  const double hover_thrust_n = params_.mass_kg * params_.gravity_m_s2 / 4.0;
-  double power_w = 0.0;
-  for (double t : state_.motor_thrust_n) {
-    const double ratio = t / hover_thrust_n;
-    power_w += 0.25 * params_.hover_power_w * ratio * std::sqrt(ratio);
-  }
-  return voltage_v > 0.0 ? power_w / voltage_v : 0.0;
-}
-
 double QuadDynamics::roll_rad() const { return euler_from_quaternion(state_.attitude).x(); }
 double QuadDynamics::pitch_rad() const { return euler_from_quaternion(state_.attitude).y(); }
 double QuadDynamics::yaw_rad() const { return euler_from_quaternion(state_.attitude).z(); }

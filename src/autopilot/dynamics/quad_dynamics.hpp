@@ -40,8 +40,6 @@ struct QuadParams {
   double yaw_torque_per_n_m = 0.05 * 0.35;
   /// Angular damping: terminal rotation rate (SITL refRotRate).
   double ref_rot_rate_deg_s = 120.0;
-  /// Electrical power in hover (SITL reference: 12.09 V x 29.3 A); power scales with thrust^1.5.
-  double hover_power_w = 12.09 * 29.3;
   double gravity_m_s2 = 9.80665;
 };
 
@@ -78,8 +76,6 @@ class QuadDynamics {
   QuadState& mutable_state() { return state_; }
   const QuadParams& params() const { return params_; }
 
-  /// Electrical current drawn by all motors at the current thrust, amperes at `voltage_v`.
-  double total_current_a(double voltage_v = 12.6) const;
   /// Euler angles (ZYX) of the current attitude.
   double roll_rad() const;
   double pitch_rad() const;

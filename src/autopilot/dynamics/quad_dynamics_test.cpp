@@ -33,8 +33,6 @@ TEST(QuadDynamics, HoverThrottleHoldsLevelHover) {
   EXPECT_NEAR(d.pitch_rad(), 0.0, 1e-9);
   EXPECT_NEAR(d.yaw_rad(), 0.3, 1e-9);  // yaw torques of the CW and CCW pairs cancel
   EXPECT_FALSE(s.on_ground);
-  // SITL reference: about 29 A in hover at 12 V
-  EXPECT_NEAR(d.total_current_a(12.09), 29.3, 0.5);
 }
 
 TEST(QuadDynamics, FreeFallAcceleratesAtG) {
