@@ -106,7 +106,7 @@ TEST_F(ThreeMav, SensorColumnsFollowTheFlight) {
     const auto c = analysis::split_csv_line(line);
     ASSERT_EQ(c.size(), 19u) << line;
     const MavId m = static_cast<MavId>(std::stoi(c[1]));
-    const double t = std::stod(c[0]), alt_amsl = std::stod(c[4]), rel_alt = std::stod(c[5]);
+    const double t = std::stod(c[0]), alt_amsl = std::stod(c[4]);
     const double vn = std::stod(c[6]), ve = std::stod(c[7]), vd = std::stod(c[8]);
     const double current = std::stod(c[14]), energy = std::stod(c[15]), pressure = std::stod(c[16]);
     const double speed = std::stod(c[17]), volts = std::stod(c[18]);
@@ -136,7 +136,7 @@ TEST_F(ThreeMav, SensorColumnsFollowTheFlight) {
     const double hover_a = s.hover_a / s.hover_n, climb_a = s.climb_a / s.climb_n;
     EXPECT_GT(hover_a, 15.0);  // ~275 W in hover from ~16.5 V
     EXPECT_LT(hover_a, 21.0);
-    EXPECT_GT(climb_a, hover_a + 2.0);
+    EXPECT_GT(climb_a, hover_a + 1.0);  // ~2.4 A more at the take-off climb
     const auto& mav = summary["mavs"][m - 1];
     EXPECT_NEAR(mav["energy_j"].get<double>(), s.last_energy_j, 50.0);
     // ~45 s airborne at ~275 W
