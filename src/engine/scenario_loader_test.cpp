@@ -67,10 +67,30 @@ TEST(ScenarioLoader, VehicleIdsRunTo65534WithEightBitSystemIds) {
   EXPECT_NE(error_of("name: t\nvehicles: [{id: 65534, count: 2}]\n").find("vehicles.0"), std::string::npos);
 }
 
+TEST(ScenarioLoader, BatteryAndEnergyModelDefaultsTopLevelAndPerVehicle) {
+  const ScenarioConfig d = parse_scenario("name: t\nvehicles: [{id: 1}]\n", "s.yaml");
+  EXPECT_EQ(d.vehicles[0].battery.capacity_mah, 10000.0);
+  EXPECT_FALSE(d.vehicles[0].battery.unlimited);
+  EXPECT_EQ(d.energy_model.a_j_per_m, 0.1164);
+  const ScenarioConfig sc = parse_scenario(
+      "name: t\nbattery: {capacity_mah: 5000, cells: 3}\nenergy_model: {a_j_per_m: 50, b_j_per_deg: 0.5}\n"
+      "vehicles:\n  - id: 1\n  - {id: 2, battery: {unlimited: true}}\n",
+      "s.yaml");
+  EXPECT_EQ(sc.vehicles[0].battery.capacity_mah, 5000.0);
+  EXPECT_EQ(sc.vehicles[0].battery.cells, 3);
+  EXPECT_EQ(sc.vehicles[1].battery.capacity_mah, 5000.0);  // the top level's, keys left out
+  EXPECT_TRUE(sc.vehicles[1].battery.unlimited);
+  EXPECT_EQ(sc.energy_model.a_j_per_m, 50.0);
+  EXPECT_EQ(sc.energy_model.b_j_per_deg, 0.5);
+  EXPECT_EQ(error_of("name: t\nbattery: {capacity_ma: 5}\nvehicles: [{id: 1}]\n").substr(0, 85),
+            "s.yaml:2: field 'battery.capacity_ma': unknown field (did you mean capacity_mah?); exp");
+  EXPECT_NE(error_of("name: t\nbattery: {cells: 0}\nvehicles: [{id: 1}]\n").find("field 'battery.cells'"), std::string::npos);
+}
+
 TEST(ScenarioLoader, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n    nrth_m: 3\n"),
             "s.yaml:4: field 'vehicles.0.nrth_m': unknown field (did you mean north_m?); expected one of: autopilot, "
-            "columns, companion_failsafe, count, defaults, east_m, fc, id, mission, ncu_port, net, north_m, params, "
+            "battery, columns, companion_failsafe, count, defaults, east_m, fc, id, mission, ncu_port, net, north_m, params, "
             "spacing_east_m, spacing_north_m, start_s, yaw_deg");
   EXPECT_EQ(error_of("name: t\nseed: abc\nvehicles: [{id: 1}]\n"), "s.yaml:2: field 'seed': expected an integer in [0, 18446744073709551615], got 'abc'");
   EXPECT_EQ(error_of("name: t\nvehicles:\n  - id: 1\n  - id: 1\n"), "s.yaml:4: field 'vehicles.1.id': duplicate vehicle id 1");

@@ -144,7 +144,7 @@ TEST(ExternalFcLinks, CarriesBytesBothWaysAndLogsConnectionAndLoss) {
     // the engine's stream requests reach the controller, and the controller's frames the engine
     ASSERT_TRUE(run_until([&] {
       const auto ids = peer.received_msgids();
-      return std::count(ids.begin(), ids.end(), mavlink::RequestDataStream::kId) == 3 &&
+      return std::count(ids.begin(), ids.end(), mavlink::RequestDataStream::kId) == 5 &&
              sim.external_flight_controllers()[0]->has_position();
     }));
     EXPECT_EQ(sim.external_flight_controllers()[0]->state().mode_name, "GUIDED");
