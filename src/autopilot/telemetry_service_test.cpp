@@ -56,24 +56,24 @@ TEST(TelemetryService, GetMessageIntervalReportsOverrideOffAndUnstreamable) {
 TEST(TelemetryService, StreamParameterRatesItsOwnChannel) {
   Gcs g;                                // channel 0
   ExtraLink other(g.copter, 254, 190);  // channel 1
-  g.set_param("SR1_EXTRA3", 5.0f);      // BATTERY_STATUS, SYSTEM_TIME, VIBRATION, EKF_STATUS_REPORT on channel 1
+  g.set_param("SR1_EXTRA3", 5.0f);      // SYSTEM_TIME (not streamed by default), BATTERY_STATUS, VIBRATION, EKF_STATUS_REPORT on channel 1
   g.msgids.clear();
   other.frames.clear();
   run_with(g, other, 2.0);
-  EXPECT_NEAR(count_of(ids_of(other), mavlink::BatteryStatus::kId), 10, 1);
-  EXPECT_EQ(count_of(g.msgids, mavlink::BatteryStatus::kId), 0);
+  EXPECT_NEAR(count_of(ids_of(other), mavlink::SystemTime::kId), 10, 1);
+  EXPECT_EQ(count_of(g.msgids, mavlink::SystemTime::kId), 0);
 }
 
 TEST(TelemetryService, RequestMessageAnswersOnceOnTheAskingLink) {
   Gcs g;
   ExtraLink other(g.copter, 254, 190);
   g.msgids.clear();
-  EXPECT_EQ(g.command(kRequestMessage, mavlink::BatteryStatus::kId), kAccepted);
+  EXPECT_EQ(g.command(kRequestMessage, mavlink::SystemTime::kId), kAccepted);
   other.drain();
   g.run(0.5);
   other.drain();
-  EXPECT_EQ(count_of(g.msgids, mavlink::BatteryStatus::kId), 1);
-  EXPECT_EQ(count_of(ids_of(other), mavlink::BatteryStatus::kId), 0);
+  EXPECT_EQ(count_of(g.msgids, mavlink::SystemTime::kId), 1);
+  EXPECT_EQ(count_of(ids_of(other), mavlink::SystemTime::kId), 0);
   EXPECT_EQ(g.command(kRequestMessage, mavlink::CommandAck::kId), kFailed);  // not a message we build
   g.msgids.clear();
   other.frames.clear();

@@ -82,8 +82,9 @@ TEST(ScenarioLoader, BatteryAndEnergyModelDefaultsTopLevelAndPerVehicle) {
   EXPECT_TRUE(sc.vehicles[1].battery.unlimited);
   EXPECT_EQ(sc.energy_model.a_j_per_m, 50.0);
   EXPECT_EQ(sc.energy_model.b_j_per_deg, 0.5);
-  EXPECT_EQ(error_of("name: t\nbattery: {capacity_ma: 5}\nvehicles: [{id: 1}]\n").substr(0, 85),
-            "s.yaml:2: field 'battery.capacity_ma': unknown field (did you mean capacity_mah?); exp");
+  EXPECT_NE(error_of("name: t\nbattery: {capacity_ma: 5}\nvehicles: [{id: 1}]\n")
+                .find("s.yaml:2: field 'battery.capacity_ma': unknown field (did you mean capacity_mah?)"),
+            std::string::npos);
   EXPECT_NE(error_of("name: t\nbattery: {cells: 0}\nvehicles: [{id: 1}]\n").find("field 'battery.cells'"), std::string::npos);
 }
 

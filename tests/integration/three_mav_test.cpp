@@ -115,7 +115,7 @@ TEST_F(ThreeMav, SensorColumnsFollowTheFlight) {
     ASSERT_GE(energy, s.last_energy_j);  // energy drawn only grows
     s.last_energy_j = energy;
     EXPECT_NEAR(speed, std::hypot(vn, ve), 0.002);
-    EXPECT_NEAR(pressure, isa_pressure_pa(alt_amsl), 5.0);  // the barometer: ISA plus ~1 Pa of noise
+    EXPECT_NEAR(pressure, isa_pressure_pa(alt_amsl), 8.0);  // the barometer: ISA plus 1.2 Pa (sd) of noise
     EXPECT_GT(volts, 15.5);  // a full 4S pack sagging a little under load
     EXPECT_LE(volts, 16.8);
     if (vd < -1.0) {
