@@ -112,6 +112,9 @@ void Copter::Impl::update_truth() {
   }
   truth.current_a = vehicle.current_a();
   truth.battery_voltage_v = vehicle.voltage_v();
+  truth.consumed_mah = vehicle.consumed_mah();
+  truth.energy_j = vehicle.energy_j();
+  truth.pressure_pa = vehicle.pressure_pa();
 }
 
 const VehicleTruth& Copter::Impl::truth_now() {

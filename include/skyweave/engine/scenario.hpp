@@ -7,7 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include "skyweave/autopilot/battery_config.hpp"
 #include "skyweave/autopilot/companion_failsafe.hpp"
+#include "skyweave/core/linear_energy.hpp"
 #include "skyweave/core/geo.hpp"
 #include "skyweave/core/ids.hpp"
 #include "skyweave/core/settings.hpp"
@@ -57,6 +59,9 @@ struct VehicleConfig {
   /// `ekf_warmup_s: S` (the scenario's, overridden per vehicle): the built-in flight controller refuses arming for S
   /// seconds after boot, as ArduCopter SITL does while its GPS/EKF start up (autopilot::CopterConfig). 0 = off.
   double ekf_warmup_s = 0.0;
+  /// The simulated battery pack (`battery:`, the scenario's, overridden per vehicle). Not applied to an external
+  /// flight controller.
+  autopilot::BatteryConfig battery;
 };
 
 /// `follow:`: how well followers keep their distance, reported in summary.json ("follow"). Distances are 3-D,
@@ -101,6 +106,10 @@ struct ScenarioConfig {
   std::optional<std::array<uint8_t, 32>> signing_key;
   autopilot::CompanionFailsafe companion_failsafe;  // every vehicle's unless its entry says otherwise
   double ekf_warmup_s = 0.0;                         // every vehicle's unless its entry says otherwise
+  autopilot::BatteryConfig battery;                 // every vehicle's unless its entry says otherwise
+  /// The paper's linear model (`energy_model: {a_j_per_m, b_j_per_deg}`) whose prediction for each flown path
+  /// summary.json reports beside the simulated energy.
+  LinearEnergyModel energy_model;
   /// True when any vehicle has an external flight controller (the run must then be paced to real time).
   bool has_external_fc() const;
   std::optional<FollowMetricsConfig> follow;  // summary.json "follow" (none without a `follow:` section)
