@@ -94,7 +94,7 @@ RunData load_run(const std::string& dir) {
   return r;
 }
 
-std::vector<TelemetrySample> load_telemetry(const std::string& dir) {
+std::vector<TelemetrySample> load_telemetry_rows(const std::string& dir) {
   std::vector<TelemetrySample> rows;
   // time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed
   read_csv(dir + "/telemetry.csv", 14, [&](const std::vector<std::string>& c) {

@@ -45,7 +45,7 @@ struct RunReplay::Impl {
 
 void RunReplay::Impl::load(const std::string& dir) {
   const analysis::RunData run = analysis::load_run(dir);
-  const std::vector<analysis::TelemetrySample> rows = analysis::load_telemetry(dir);
+  const std::vector<analysis::TelemetrySample> rows = analysis::load_telemetry_rows(dir);
   if (rows.empty()) throw ConfigError(dir + "/telemetry.csv: no telemetry rows to replay");
   for (const auto& r : rows) ids.push_back(r.mav);
   std::sort(ids.begin(), ids.end());

@@ -67,9 +67,14 @@ assert got["failed_mavs"] == [2], got.get("failed_mavs")
 assert "failed_mavs" not in ref, "the run where nothing threw lists failed MAVs"
 mavs = {m["id"]: m for m in got["mavs"]}
 assert mavs[2]["outcome"].startswith("failed: on_tick threw: "), mavs[2]["outcome"]
+# energy_j goes on counting the avionics' draw (4 W) on the ground while the longer run lasts; all else is identical
+idle_s = got["sim_time_s"] - ref["sim_time_s"]
 for m in ref["mavs"]:
     if m["id"] != 2:
-        assert m["outcome"] == "completed" and mavs[m["id"]] == m, (m, mavs[m["id"]])
+        g, r = dict(mavs[m["id"]]), dict(m)
+        got_j, ref_j = g.pop("energy_j"), r.pop("energy_j")
+        assert m["outcome"] == "completed" and g == r, (m, mavs[m["id"]])
+        assert ref_j <= got_j <= ref_j + 5.0 * max(idle_s, 0.0), (ref_j, got_j, idle_s)
 assert got["sim_time_s"] < 200, "the run should end once every MAV is done and disarmed"
 PY
 done

@@ -61,7 +61,7 @@ struct RunData {
 RunData load_run(const std::string& dir);
 
 /// Reads a run folder's telemetry.csv, in file order (time, then MAV id). Throws ConfigError naming file and line.
-std::vector<TelemetrySample> load_telemetry(const std::string& dir);
+std::vector<TelemetrySample> load_telemetry_rows(const std::string& dir);
 
 /// Splits one CSV line (RFC 4180 quoting).
 std::vector<std::string> split_csv_line(const std::string& line);
