@@ -143,7 +143,10 @@ const QGC_PARAMS = [
 const DEFAULTS = {
   WPNAV_SPEED: 1000, WPNAV_SPEED_UP: 250, WPNAV_SPEED_DN: 150, WPNAV_RADIUS: 200, RTL_ALT: 1500, PILOT_TKOFF_ALT: 0,
   LAND_SPEED: 50, DISARM_DELAY: 10, WP_YAW_BEHAVIOR: 2, ANGLE_MAX: 3000, SYSID_MYGCS: 255, RTL_LOIT_TIME: 5000,
-  FS_GCS_ENABLE: 0, FENCE_ENABLE: 0, FENCE_ALT_MAX: 100, BATT_LOW_VOLT: 10.5, GUID_TIMEOUT: 3, LOIT_SPEED: 1250,
+  FS_GCS_ENABLE: 0, FENCE_ENABLE: 0, FENCE_ALT_MAX: 100, GUID_TIMEOUT: 3, LOIT_SPEED: 1250,
+  // not ArduCopter's defaults (3300 mAh, 10.5 V = 3.5 V a cell of 3S): the monitor is configured for the simulated pack,
+  // the scenario's `battery:` (default 10,000 mAh 4S), as a user sets it up for theirs (docs/scenario-format.md)
+  BATT_CAPACITY: 10000, BATT_LOW_VOLT: 14.0,
 }
 
 async function downloadParams(g, { timeoutMs = 30000 } = {}) {
