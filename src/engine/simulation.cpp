@@ -645,8 +645,10 @@ nlohmann::ordered_json mav_json(MavObject& m, Recorder::MavSummary& s, const Lin
   mj["events"] = ev;
   if (!s.results.empty()) {  // only missions that report results: other runs' summaries stay as they were
     nlohmann::ordered_json results = nlohmann::ordered_json::object();
-    for (const auto& [key, value] : s.results)
-      std::visit([&results, &key](const auto& v) { results[key] = v; }, value);
+    for (const auto& result : s.results) {  // no structured binding: clang 14 (make fuzz) cannot capture one
+      const auto& key = result.first;
+      std::visit([&results, &key](const auto& v) { results[key] = v; }, result.second);
+    }
     mj["results"] = results;
   }
   return mj;
