@@ -106,8 +106,8 @@ struct Ns3Reference {
 };
 constexpr Ns3Reference kNs3Broadcast[] = {{"1", -99.41, -98.27}, {"2", -95.07, -93.77}, {"5.5", -92.31, -91.13},
                                           {"11", -89.30, -88.12}};
-// issue 15: plain ns-3.37 at 11 Mb/s and 45 m (node-to-node set-up) delivers 11 % of broadcast frames and 53 % of
-// unicast packets with MAC retries (MaxSsrc 7)
+// plain ns-3.37 (ns3::YansWifiPhy with ns3::DsssErrorRateModel, in scenarios/node-to-node.yaml's set-up) at 11 Mb/s
+// and 45 m delivers 11 % of broadcast frames and 53 % of unicast packets with MAC retries (MaxSsrc 7)
 constexpr double kNs3At45mBroadcast = 0.11, kNs3At45mUnicast = 0.53;
 
 std::string dbm(double v) {

@@ -152,7 +152,7 @@ bool FidelityRow::within() const {
 
 std::vector<FidelityRow> compare_with_sitl(const FlightFigures& f) {
   // ArduCopter 4.7.0-dev SITL (--model +, default copter.parm), the same mission flown by skyweave's agent: MAV 1 of
-  // the three-MAV mission (take off to 5 m, 5 m east, 20 s hold, LAND), issue 15's table
+  // the three-MAV mission (take off to 5 m, 5 m east, 20 s hold, LAND), measured from SITL's telemetry (docs/fidelity.md)
   const double none = NAN;
   return {
       {"arm ACK → lift-off", "ARM to relative altitude > 0.2 m", f.arm_to_liftoff_s, 4.04, "s", 0.10, 0, false},

@@ -31,7 +31,7 @@ void write_link_csv(const std::string& path, const std::vector<LinkStop>& rows);
 double rss_at_success_dbm(std::vector<LinkStop> rows, double share);
 
 /// The node-to-node part of docs/fidelity.md: per curve the 50 % / 90 % RSS thresholds against plain ns-3.37 and
-/// the success at the stop nearest 45 m (issue 15's per-stop reference figures at 11 Mb/s), as Markdown.
+/// the success at the stop nearest 45 m (plain ns-3.37's per-stop figures at 11 Mb/s), as Markdown.
 std::string link_fidelity_markdown(const std::vector<LinkStop>& rows);
 
 struct EndToEnd {
