@@ -73,9 +73,13 @@ class WaypointsReader {
     const double lon = real(line, f, 9);
     it.z = static_cast<float>(real(line, f, 10));
     it.autocontinue = static_cast<uint8_t>(integer(line, f, 11, 0, 255));
-    if (is_global_frame(it.frame) && xy_scale(it.frame, it.command) == 1e7) {
-      if (std::abs(lat) > 90.0) fail_field(line, 8, f[8], "a latitude in [-90, 90]");
-      if (std::abs(lon) > 180.0) fail_field(line, 9, f[9], "a longitude in [-180, 180]");
+    // Line 0 is the home position whatever its frame says (Mission Planner writes it; ArduPilot's AP_Mission
+    // stores command 0 as home), and a .plan keeps it as plannedHomePosition: it must be a latitude/longitude.
+    const bool home = expected_seq == 0;
+    if (home || (is_global_frame(it.frame) && xy_scale(it.frame, it.command) == 1e7)) {
+      const std::string what = home ? " (line 0 is the home position)" : "";
+      if (std::abs(lat) > 90.0) fail_field(line, 8, f[8], "a latitude in [-90, 90]" + what);
+      if (std::abs(lon) > 180.0) fail_field(line, 9, f[9], "a longitude in [-180, 180]" + what);
     }
     if (!it.set_param5(lat)) fail_field(line, 8, f[8], "a value that fits MISSION_ITEM_INT.x");
     if (!it.set_param6(lon)) fail_field(line, 9, f[9], "a value that fits MISSION_ITEM_INT.y");

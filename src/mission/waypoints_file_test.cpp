@@ -96,6 +96,10 @@ TEST(Waypoints, MalformedFilesGiveClearErrors) {
   expect_config_error(
       [] { parse_waypoints("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t91\t2\t3\t1\n", "l.waypoints"); },
       {"l.waypoints:2:", "field 'latitude/x'", "a latitude in [-90, 90]"});
+  // fuzz finding: a home line in a local frame (4) with longitude 478.77 read, then its .plan did not
+  expect_config_error(
+      [] { parse_waypoints("QGC WPL 110\n0\t1\t4\t16\t0\t0\t0\t0\t43.000755\t478.7723\t0\t1\n", "h.waypoints"); },
+      {"h.waypoints:2:", "field 'longitude/y'", "a longitude in [-180, 180] (line 0 is the home position)"});
   expect_config_error(
       [] { parse_waypoints("QGC WPL 110\n0\t1\t0\t70000\t0\t0\t0\t0\t1\t2\t3\t1\n", "cmd.waypoints"); },
       {"cmd.waypoints:2:", "field 'command' (column 4)", "[0, 65535]"});
