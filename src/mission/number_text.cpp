@@ -1,6 +1,7 @@
 #include "number_text.hpp"
 
 #include <charconv>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 
@@ -34,6 +35,8 @@ bool parse_double(std::string_view text, double& out) {
   const auto r = std::from_chars(text.data(), end, out);
   return r.ec == std::errc() && r.ptr == end;
 }
+
+bool fits_float(double v) { return std::isnan(v) || std::abs(v) <= static_cast<double>(FLT_MAX); }
 
 bool parse_int(std::string_view text, long long& out) {
   if (text.empty()) return false;

@@ -14,6 +14,9 @@ std::string format_double(double v);
 double float_as_double(float v);
 /// Whole-string parse (accepts "nan", "inf"); false on anything else.
 bool parse_double(std::string_view text, double& out);
+/// True for NaN (a mission item's "unset") and finite values a 32-bit float holds; false for infinities and
+/// magnitudes above FLT_MAX, which a float field would silently turn into infinity.
+bool fits_float(double v);
 /// Whole-string decimal integer parse; false on anything else (including "1.0").
 bool parse_int(std::string_view text, long long& out);
 

@@ -116,6 +116,13 @@ class PlanReader {
     return v.get<double>();
   }
 
+  // MISSION_ITEM_INT carries param1..4 and z as 32-bit floats: a larger value would become infinity, silently.
+  double single(const json& v, const std::string& pointer) const {
+    const double d = number(v, pointer);
+    if (!detail::fits_float(d)) fail(pointer, v.dump() + " does not fit a 32-bit float (|x| <= 3.4e38)");
+    return d;
+  }
+
   int integer(const json& v, const std::string& pointer, long long lo, long long hi) const {
     if (!v.is_number()) fail(pointer, "expected an integer, got " + type_name(v));
     const double d = v.get<double>();
@@ -149,7 +156,7 @@ class PlanReader {
 
     const json& home = require(m, "/mission", "plannedHomePosition");
     const LatLon h = lat_lon(home, "/mission/plannedHomePosition", 3, 3);
-    plan.items.push_back(make_home_item(h.lat_deg, h.lon_deg, number(home[2], "/mission/plannedHomePosition/2")));
+    plan.items.push_back(make_home_item(h.lat_deg, h.lon_deg, single(home[2], "/mission/plannedHomePosition/2")));
 
     const json& items = require(m, "/mission", "items");
     if (!items.is_array()) fail("/mission/items", "expected an array, got " + type_name(items));
@@ -211,7 +218,7 @@ class PlanReader {
     for (size_t k = 0; k < 7; ++k) {
       const json& pk = params[k];
       if (pk.is_null()) p[k] = std::nan("");
-      else if (pk.is_number()) p[k] = pk.get<double>();
+      else if (pk.is_number()) p[k] = (k == 4 || k == 5) ? pk.get<double>() : single(pk, ptr + "/params/" + std::to_string(k));
       else fail(ptr + "/params/" + std::to_string(k), "expected a number or null, got " + type_name(pk));
     }
     it.param1 = static_cast<float>(p[0]);

@@ -220,6 +220,17 @@ TEST(QgcPlan, MalformedFilesGiveClearErrors) {
   expect_config_error(
       [] { parse_qgc_plan(plan_with_items(simple_item(16, 3, "[0,0,0,0,95.0,-78.0,10]", 1)), "p.plan"); },
       {"field 'mission.items[0].params[4]'", "latitude 95.0 out of range"});
+  // fuzz findings: a float field given a double beyond FLT_MAX turned into infinity and wrote back as null
+  expect_config_error(
+      [] { parse_qgc_plan(plan_with_items(simple_item(16, 3, "[0,0,0,0,45.0,-78.0,1e308]", 1)), "p.plan"); },
+      {"field 'mission.items[0].params[6]'", "1e+308 does not fit a 32-bit float"});
+  expect_config_error(
+      [] {
+        std::string text = plan_with_items(simple_item(16, 3, "[0,0,0,0,45.0,-78.0,10]", 1));
+        text.replace(text.find("180]"), 4, "1e308]");
+        parse_qgc_plan(text, "h.plan");
+      },
+      {"field 'mission.plannedHomePosition[2]'", "does not fit a 32-bit float"});
   expect_config_error(
       [] { parse_qgc_plan(plan_with_items(simple_item(16, 300, "[0,0,0,0,45.0,-78.0,10]", 1)), "p.plan"); },
       {"field 'mission.items[0].frame'", "out of range [0, 255]"});

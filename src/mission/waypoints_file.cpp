@@ -53,6 +53,13 @@ class WaypointsReader {
     return v;
   }
 
+  // MISSION_ITEM_INT carries param1..4 and z as 32-bit floats: a larger value would become infinity, silently.
+  float single(int line, const std::vector<std::string_view>& f, size_t column) const {
+    const double v = real(line, f, column);
+    if (!detail::fits_float(v)) fail_field(line, column, f[column], "a number that fits a 32-bit float (|x| <= 3.4e38)");
+    return static_cast<float>(v);
+  }
+
   MissionItem item(int line, std::string_view text, size_t expected_seq) const {
     const std::vector<std::string_view> f = split_fields(text);
     if (f.size() != 12)
@@ -65,13 +72,13 @@ class WaypointsReader {
     it.current = static_cast<uint8_t>(integer(line, f, 1, 0, 255));
     it.frame = static_cast<uint8_t>(integer(line, f, 2, 0, 255));
     it.command = static_cast<uint16_t>(integer(line, f, 3, 0, 65535));
-    it.param1 = static_cast<float>(real(line, f, 4));
-    it.param2 = static_cast<float>(real(line, f, 5));
-    it.param3 = static_cast<float>(real(line, f, 6));
-    it.param4 = static_cast<float>(real(line, f, 7));
+    it.param1 = single(line, f, 4);
+    it.param2 = single(line, f, 5);
+    it.param3 = single(line, f, 6);
+    it.param4 = single(line, f, 7);
     const double lat = real(line, f, 8);
     const double lon = real(line, f, 9);
-    it.z = static_cast<float>(real(line, f, 10));
+    it.z = single(line, f, 10);
     it.autocontinue = static_cast<uint8_t>(integer(line, f, 11, 0, 255));
     // Line 0 is the home position whatever its frame says (Mission Planner writes it; ArduPilot's AP_Mission
     // stores command 0 as home), and a .plan keeps it as plannedHomePosition: it must be a latitude/longitude.

@@ -101,6 +101,12 @@ TEST(Waypoints, MalformedFilesGiveClearErrors) {
       [] { parse_waypoints("QGC WPL 110\n0\t1\t4\t16\t0\t0\t0\t0\t43.000755\t478.7723\t0\t1\n", "h.waypoints"); },
       {"h.waypoints:2:", "field 'longitude/y'", "a longitude in [-180, 180] (line 0 is the home position)"});
   expect_config_error(
+      [] { parse_waypoints("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t1\t2\t1e39\t1\n", "z.waypoints"); },
+      {"z.waypoints:2:", "field 'altitude/z'", "fits a 32-bit float", "got '1e39'"});
+  expect_config_error(
+      [] { parse_waypoints("QGC WPL 110\n0\t1\t0\t16\tinf\t0\t0\t0\t1\t2\t3\t1\n", "i.waypoints"); },
+      {"i.waypoints:2:", "field 'param1'", "fits a 32-bit float"});
+  expect_config_error(
       [] { parse_waypoints("QGC WPL 110\n0\t1\t0\t70000\t0\t0\t0\t0\t1\t2\t3\t1\n", "cmd.waypoints"); },
       {"cmd.waypoints:2:", "field 'command' (column 4)", "[0, 65535]"});
   expect_config_error(
