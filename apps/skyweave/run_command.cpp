@@ -345,12 +345,13 @@ int run_scenario(const RunArgs& a) {
     const engine::RunOptions& opts = r.opts;
     // the view listens before the run folder exists: a busy port is refused with nothing left behind
     const std::unique_ptr<io::LiveView> view = a.view ? open_live_view(sc, *a.view, r.factor > 0) : nullptr;
+    // Until here a signal ends the process at once (nothing exists yet; the checks may plan coverage paths for
+    // seconds); from the run folder on, it stops the run at its next step with every output whole.
+    catch_stop_signals();
     const RunFolder folder(opts.out_dir, "--out");  // last: every check above leaves nothing behind
     if (folder.replaced() > 0)
       std::cerr << "skyweave: " << opts.out_dir << ": replacing " << folder.replaced() << " files of an earlier run\n";
     engine::Simulation sim(sc, r.reg.missions, r.reg.networks, opts);
-
-    catch_stop_signals();
     std::cerr << "skyweave: running " << sc.name << " (" << sc.vehicles.size() << " MAVs, network " << sim.network_name()
               << ", seed " << sc.seed << ", speed " << speed_text(r.factor) << ")\n";
     std::unique_ptr<io::GcsLinks> gcs;

@@ -53,6 +53,24 @@ PY
   done
 done
 
+# a signal that arrives while a large swarm is being set up (the run folder exists, the Simulation is being built)
+# stops the run at its first step: before the handlers were installed this early, a shell's background job (which
+# starts with SIGINT ignored) lost it and flew the whole run, and a terminal's Ctrl-C left header-only files
+out=$tmp/run-setup
+"$bin" run "$src/scenarios/bench-swarm.yaml" --set vehicles.0.count=1000 --set vehicles.0.columns=32 --quiet \
+  --out "$out" >"$tmp/setup.log" 2>&1 &
+pid=$!
+pids+=("$pid")
+for _ in $(seq 2000); do [ -d "$out" ] && break; sleep 0.005; done
+kill -s INT "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" -eq 130 ] || fail "SIGINT during set-up: exit $rc, want 130 ($(cat "$tmp/setup.log"))"
+grep -q '"interrupted": true' "$out/summary.json" 2>/dev/null || fail "SIGINT during set-up: summary.json missing or not interrupted"
+for f in events.csv telemetry.csv packets.csv; do
+  csv_whole "$out/$f" || fail "SIGINT during set-up: $f has a partial row"
+done
+
 # a run that ends by itself says so
 "$bin" run "$src/scenarios/three-mav.yaml" --no-tlog --quiet --out "$tmp/done" >/dev/null 2>&1 || fail "an uninterrupted run failed"
 grep -q '"interrupted": false' "$tmp/done/summary.json" && grep -q '"signal": null' "$tmp/done/summary.json" ||
