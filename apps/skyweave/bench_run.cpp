@@ -6,12 +6,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,13 +56,23 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-// valgrind's summary line "==123== I   refs:      5,824,426,663"
+// valgrind's summary line "==123== I   refs:      5,824,426,663". Scanned by hand rather than with std::regex:
+// libstdc++ 12's regex compiler trips -Wmaybe-uninitialized under the sanitizer builds' -O1.
 uint64_t instructions_from_log(const std::string& log) {
-  std::smatch m;
-  if (!std::regex_search(log, m, std::regex(R"(I\s+refs:\s+([0-9,]+))"))) return 0;
-  std::string digits = m[1].str();
-  std::erase(digits, ',');
-  return std::stoull(digits);
+  for (size_t at = log.find("I "); at != std::string::npos; at = log.find("I ", at + 1)) {
+    size_t i = log.find_first_not_of(' ', at + 1);
+    if (i == std::string::npos || log.compare(i, 5, "refs:") != 0) continue;
+    i = log.find_first_not_of(' ', i + 5);
+    uint64_t n = 0;
+    bool any = false;
+    for (; i < log.size() && (std::isdigit(static_cast<unsigned char>(log[i])) || log[i] == ','); ++i) {
+      if (log[i] == ',') continue;
+      n = n * 10 + static_cast<uint64_t>(log[i] - '0');
+      any = true;
+    }
+    if (any) return n;
+  }
+  return 0;
 }
 
 std::string fixed_text(double v) {
