@@ -190,6 +190,10 @@ TEST(LoadTelemetry, BadFilesNameFileLineAndColumn) {
   const std::string file = run.dir + "/telemetry.csv";
   EXPECT_EQ(error_of(""), file + ": empty (no header line)");
   EXPECT_EQ(error_of("time_s,mav\n"), file + ":1: missing column 'lat_deg'");
+  // make sanitize finding: a repeated extra column filled its series twice per row and the report read past t_s
+  EXPECT_EQ(error_of(std::string(kTelemetryHeader).insert(std::string(kTelemetryHeader).size() - 1, ",current_a") +
+                     "0.0,1,43.0,-78.0,180,0,0,0,0,0,0,0,GUIDED,1,0.5,0,0.5\n"),
+            file + ":1: column 'current_a' appears twice (columns 15 and 17)");
   EXPECT_EQ(error_of(std::string(kTelemetryHeader) + "0.0,1,43.0,-78.0,180,0,0,0,0,0,0,0,GUIDED,1,0.5,0\n0.1,1,43.0,-7"),
             file + ":3: expected 16 columns, got 4");
   EXPECT_EQ(error_of(std::string(kTelemetryHeader) + "0.0,1,43.0x,-78.0,180,0,0,0,0,0,0,0,GUIDED,1,0.5,0\n"),

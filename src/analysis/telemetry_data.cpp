@@ -41,7 +41,10 @@ Telemetry load_telemetry(const std::string& dir) {
   detail::read_csv(
       path, 1,
       [&](const std::vector<std::string>& header) {
-        for (size_t i = 0; i < header.size(); ++i) index[header[i]] = i;
+        for (size_t i = 0; i < header.size(); ++i)
+          if (const auto [at, fresh] = index.emplace(header[i], i); !fresh)
+            throw ConfigError(path + ":1: column '" + header[i] + "' appears twice (columns " +
+                              std::to_string(at->second + 1) + " and " + std::to_string(i + 1) + ")");
         for (const char* name : kRequired)
           if (!index.count(name)) throw ConfigError(path + ":1: missing column '" + std::string(name) + "'");
         for (size_t i = 0; i < header.size(); ++i)

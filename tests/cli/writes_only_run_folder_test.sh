@@ -12,7 +12,9 @@ tmp=$(mktemp -d)
 trap 'kill -9 $run 2>/dev/null; rm -rf "$tmp"' EXIT
 port=$((34000 + $$ % 900))
 out=$tmp/run
-strace -f -qq -o "$tmp/trace" -e trace=open,openat,creat,mkdir,mkdirat,rename,renameat,renameat2,unlink,unlinkat,link,linkat,symlink,symlinkat,truncate \
+# LeakSanitizer cannot work under ptrace: in the make sanitize build the traced run checks no leaks (every other test
+# of that build does)
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" strace -f -qq -o "$tmp/trace" -e trace=open,openat,creat,mkdir,mkdirat,rename,renameat,renameat2,unlink,unlinkat,link,linkat,symlink,symlinkat,truncate \
   "$bin" run "$(dirname "$0")/../../scenarios/gcs.yaml" --speed 5 --set duration_s=20 --gcs-tcp-port "$port" --quiet \
   --out "$out" >"$tmp/run.log" 2>&1 &
 run=$!

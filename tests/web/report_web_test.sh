@@ -23,20 +23,14 @@ run "$src/scenarios/node-to-node.yaml" --out "$work/node-to-node" \
 # the benchmark swarm at 1000 MAVs (scenarios/bench-swarm.yaml, as `skyweave bench` sizes it), loitering 10 s
 run "$src/scenarios/bench-swarm.yaml" --out "$work/swarm-1000" --threads 2 \
   --set vehicles.0.count=1000 --set vehicles.0.columns=32 --set vehicles.0.params.loiter_s=10
-# the same three-MAV run with energy columns (as a run with the battery model writes them): their plots appear
-cp -r "$work/three-mav" "$work/three-mav-energy"
-awk -F, 'NR == 1 { print $0 ",current_a,energy_j"; next } { print $0 "," (NR % 7) * 1.5 "," NR * 10 }' \
-  "$work/three-mav/telemetry.csv" > "$work/three-mav-energy/telemetry.csv"
-for r in three-mav three-mav-energy node-to-node swarm-1000; do
+for r in three-mav node-to-node swarm-1000; do
   "$bin" report "$work/$r" --out "$work/$r/report.html" > /dev/null
   cp "$work/$r/report.html" "$artifacts/$r-report.html"
 done
 
 node "$src/tests/web/report_test.js" --artifacts "$artifacts" \
-  --expect timeline,q-rel_alt_m,q-speed_m_s,paths,by-distance,over-time,app-traffic,delay-cdf \
+  --expect timeline,q-rel_alt_m,q-speed_m_s,paths,by-distance,over-time,app-traffic,delay-cdf,col-current_a,col-energy_j \
   "$work/three-mav/report.html"
-node "$src/tests/web/report_test.js" --artifacts "$artifacts" --expect col-current_a,col-energy_j \
-  "$work/three-mav-energy/report.html"
 node "$src/tests/web/report_test.js" --artifacts "$artifacts" \
   --expect timeline,q-rel_alt_m,paths,by-distance,by-rss,stops,over-time,app-traffic,air-traffic,delay-cdf,losses \
   "$work/node-to-node/report.html"
