@@ -1,18 +1,16 @@
 // The multi-drone split of UB-ANC Planner (Modares, Ghanei, Mastronarde, Dantu, "UB-ANC Planner: energy efficient
-// coverage path planning with multiple drones", ICRA 2017): minimise the largest energy any drone needs. Here the
-// cells are split along a visiting order into K contiguous pieces, each flown from the common start (and back
-// when the plan returns); the split points minimise the largest piece's energy exactly (dynamic programming over
-// split points), then each piece is planned again by the chosen algorithm. The orders tried: the single-drone
-// plan both ways round, the open-path plan, the boustrophedon sweep, and bearing sectors around the start; the
-// split with the smallest largest energy after re-planning is kept, and its shares are then balanced by moving
-// boundary cells from the most expensive drone to a neighbouring share (Balancer below). (The ICRA paper's split
-// is an integer program; this is a heuristic.)
+// coverage path planning with multiple drones", ICRA 2017): minimise the largest energy any drone needs, each drone
+// flying from the common start (and back when the plan returns). Route first, cluster second, then improve (as for
+// the min-max multiple TSP): a visiting order of all cells is cut into K contiguous pieces whose largest energy is
+// exactly minimal (dynamic programming over the cut points), for three orders (the single-drone plan both ways
+// round and the open-path plan); each cut is then improved by inter-route moves with every changed route
+// re-optimised by LKH-D's local search (RouteSearch below), and the best routes are planned again with the chosen
+// algorithm. (The ICRA paper's split is an integer program; this is a heuristic.)
 #include <algorithm>
-#include <cmath>
 #include <limits>
-#include <tuple>
 
 #include "skyweave/core/assert.hpp"
+#include "skyweave/core/rng.hpp"
 #include "skyweave/planning/planner.hpp"
 #include "skyweave/planning/tour.hpp"
 
@@ -102,119 +100,274 @@ std::vector<std::vector<int>> split(Connections& conn, const std::vector<int>& o
   return pieces_of(order, min_max_cuts(static_cast<int>(order.size()) - 1, drones, piece));
 }
 
-constexpr size_t kMaxSectorCells = 300;
+constexpr double kEps = 1e-9;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Sectors around the start: the cells by bearing from the start (then distance), cut into K contiguous sectors
-// so that the largest sector's boustrophedon energy is smallest. A sector holds the cells near the start on its
-// way out, so a drone flies little that it does not cover.
-std::vector<std::vector<int>> sector_split(Connections& conn, int start, const std::vector<int>& all, int drones,
-                                           bool ret) {
-  const Grid& g = conn.grid();
-  const Cell s = g.cell(start);
-  std::vector<std::tuple<double, double, int>> by_bearing;
-  for (int c : all) {
-    if (c == start) continue;
-    const Cell rc = g.cell(c);
-    const double north = s.row - rc.row, east = rc.col - s.col;
-    by_bearing.emplace_back(std::atan2(east, north), std::hypot(north, east), c);
-  }
-  std::sort(by_bearing.begin(), by_bearing.end());
-  // the widest empty gap of bearings is where the circle is cut open
-  size_t cut_at = 0;
-  double widest = -1.0;
-  for (size_t i = 0; i < by_bearing.size(); ++i) {
-    const double here = std::get<0>(by_bearing[i]);
-    const double before = i == 0 ? std::get<0>(by_bearing.back()) - 2 * M_PI : std::get<0>(by_bearing[i - 1]);
-    if (here - before > widest) {
-      widest = here - before;
-      cut_at = i;
-    }
-  }
-  std::rotate(by_bearing.begin(), by_bearing.begin() + static_cast<long>(cut_at), by_bearing.end());
-  std::vector<int> order{start};
-  for (const auto& t : by_bearing) order.push_back(std::get<2>(t));
-  const auto piece_energy = [&](int i, int j) {  // cells order[i..j], priced by their boustrophedon plan
-    std::vector<int> cells{start};
-    cells.insert(cells.end(), order.begin() + i, order.begin() + j + 1);
-    return order_energy_j(conn, plan_boustrophedon(conn, start, cells, ret));
-  };
-  return pieces_of(order, min_max_cuts(static_cast<int>(order.size()) - 1, drones, piece_energy));
+// Min-max with the sum as the tie-break: the order in which K routes' energies are compared.
+bool better(double max_a, double sum_a, double max_b, double sum_b) {
+  return max_a < max_b - kEps || (max_a < max_b + kEps && sum_a < sum_b - kEps);
+}
+double largest(const std::vector<double>& e) { return *std::max_element(e.begin(), e.end()); }
+double total(const std::vector<double>& e) {
+  double s = 0.0;
+  for (double x : e) s += x;
+  return s;
 }
 
-// Min-max balancing by boundary-cell transfers (UB-ANC Planner, ICRA 2017, balances the drones' energies; this is
-// a local search in that spirit): while the most expensive drone can give one of its cells to a neighbouring
-// drone's share so that both re-planned shares cost less than it did, give the cell that lowers the larger of the
-// two most. Shares are priced by a quick plan (LKH-D's local search from the boustrophedon order, no kicks), which
-// tracks the full plan closely at a fraction of its time.
-class Balancer {
+// K routes from the start: each one's cells without the start, in flying order, and its energy.
+struct Routes {
+  std::vector<std::vector<int>> inner;
+  std::vector<double> energy;
+  bool better_than(const Routes& o) const { return better(largest(energy), total(energy), largest(o.energy), total(o.energy)); }
+};
+
+// Min-max improvement of K routes from the start by inter-route moves, as in local search for the min-max
+// multiple TSP and vehicle routing (Savelsbergh, ORSA J. Computing 4(2), 1992: relocate, exchange, 2-opt* (Potvin
+// and Rousseau, J. Oper. Res. Soc. 46, 1995), cross-exchange (Taillard et al., Transportation Science 31, 1997)).
+// Each move is priced on the routes' current orders; the best move that lowers the largest route energy (or,
+// at an equal largest, the sum) is applied and the two routes it changes are re-optimised by LKH-D's local search
+// from their new orders, which can only lower them further. A local optimum is then perturbed by a random segment
+// relocation (iterated local search), and the best routes seen are kept.
+class RouteSearch {
  public:
-  Balancer(Connections& conn, int start, bool ret, const PlanOptions& options)
-      : conn_(conn), start_(start), ret_(ret), quick_(options.lkhd), seed_(options.seed) {
-    quick_.restarts = 1;
-    quick_.kicks_per_cell = 0;
-    quick_.min_kicks = 0;
-  }
+  RouteSearch(Connections& conn, int start, bool ret, const LkhdOptions& quick, uint64_t seed)
+      : conn_(conn), start_(start), ret_(ret), quick_(quick), seed_(seed) {}
 
-  double price(const std::vector<int>& share) {  // share holds the start first
-    if (share.size() <= 1) return 0.0;
-    return order_energy_j(conn_, plan_lkhd(conn_, start_, share, ret_, quick_, seed_));
-  }
-
-  /// Improves `shares` (each without the start) in place.
-  void balance(std::vector<std::vector<int>>& shares, int max_moves) {
-    const Grid& g = conn_.grid();
-    std::vector<int> owner(static_cast<size_t>(g.size()), -1);
-    for (size_t k = 0; k < shares.size(); ++k)
-      for (int c : shares[k]) owner[static_cast<size_t>(c)] = static_cast<int>(k);
-    std::vector<double> energy;
-    for (const auto& s : shares) energy.push_back(price(with_start(s)));
-    for (int move = 0; move < max_moves; ++move) {
-      const size_t worst = static_cast<size_t>(std::max_element(energy.begin(), energy.end()) - energy.begin());
-      if (shares[worst].size() <= 1) return;
-      double best = energy[worst] * (1.0 - 1e-9);
-      int best_cell = -1, best_to = -1;
-      double best_from_e = 0, best_to_e = 0;
-      for (int c : shares[worst]) {
-        std::vector<int> tried;  // each neighbouring share once per cell
-        for (int d = 0; d < kDirCount; ++d) {
-          const int n = g.step(c, d);
-          const int to = n < 0 ? -1 : owner[static_cast<size_t>(n)];
-          if (to < 0 || static_cast<size_t>(to) == worst || std::count(tried.begin(), tried.end(), to)) continue;
-          tried.push_back(to);
-          const double to_e = price(with_start(shares[static_cast<size_t>(to)], c));
-          if (to_e >= best) continue;
-          const double from_e = price(with_start(without(shares[worst], c)));
-          if (std::max(from_e, to_e) < best) {
-            best = std::max(from_e, to_e);
-            best_cell = c;
-            best_to = to;
-            best_from_e = from_e;
-            best_to_e = to_e;
-          }
-        }
+  /// `inners`: each route's cells without the start, in flying order. Returns the best routes found.
+  Routes run(std::vector<std::vector<int>> inners, int perturbations, Rng& rng) {
+    inner_ = std::move(inners);
+    energy_.assign(inner_.size(), 0.0);
+    for (size_t r = 0; r < inner_.size(); ++r) reoptimise(r);
+    descend();
+    Routes best{inner_, energy_};
+    for (int p = 0; p < perturbations; ++p) {
+      perturb(rng);
+      descend();
+      if (Routes{inner_, energy_}.better_than(best)) {
+        best = {inner_, energy_};
+      } else {
+        inner_ = best.inner;
+        energy_ = best.energy;
       }
-      if (best_cell < 0) return;
-      shares[worst] = without(shares[worst], best_cell);
-      shares[static_cast<size_t>(best_to)].push_back(best_cell);
-      owner[static_cast<size_t>(best_cell)] = best_to;
-      energy[worst] = best_from_e;
-      energy[static_cast<size_t>(best_to)] = best_to_e;
     }
+    return best;
   }
 
  private:
-  std::vector<int> with_start(const std::vector<int>& share, int extra = -1) const {
-    std::vector<int> cells{start_};
-    cells.insert(cells.end(), share.begin(), share.end());
-    if (extra >= 0) cells.push_back(extra);
-    std::sort(cells.begin() + 1, cells.end());  // the same share prices the same whatever its history
-    return cells;
+  static constexpr int kMaxSegment = 3;  // cells relocated or exchanged at once (Or-opt / cross-exchange length)
+  static constexpr int kMaxRuns = 6;
+  static constexpr int kNearCells = 2;  // cells (Chebyshev distance) within which a move may join two cells
+
+  std::vector<int> route(const std::vector<int>& inner) const {
+    std::vector<int> r{start_};
+    r.insert(r.end(), inner.begin(), inner.end());
+    if (ret_) r.push_back(start_);
+    return r;
   }
-  static std::vector<int> without(const std::vector<int>& share, int cell) {
-    std::vector<int> out;
-    for (int c : share)
-      if (c != cell) out.push_back(c);
-    return out;
+
+  void reoptimise(size_t r) {
+    SKYWEAVE_ASSERT(!inner_[r].empty(), "every drone keeps a cell");
+    const std::vector<int> order = improve_lkhd(conn_, route(inner_[r]), ret_, quick_, seed_);
+    energy_[r] = order_energy_j(conn_, order);
+    inner_[r].assign(order.begin() + 1, order.end() - (ret_ ? 1 : 0));
+  }
+
+  // A candidate route: the start, runs of the pair's combined order (see Pair), the start again when returning.
+  struct Candidate {
+    OrderRun runs[kMaxRuns];
+    int count = 0;
+    bool empty = true;  // no cell besides the start: not offered, every drone keeps a cell
+    Candidate& add(int begin, int end, bool reversed = false) {
+      if (begin <= end) {
+        runs[count++] = {begin, end, reversed};
+        empty = false;
+      }
+      return *this;
+    }
+  };
+
+  // Routes a and b laid end to end after the start: combined order [start, a's cells, b's cells], so that any
+  // rearrangement of their pieces is a list of runs priced in O(runs).
+  struct Pair {
+    size_t a, b;
+    int a0, na, b0, nb;  // first positions and lengths of a's and b's cells in the combined order
+    RunPricer pricer;
+  };
+
+  Pair pair(size_t a, size_t b) {
+    std::vector<int> combined{start_};
+    combined.insert(combined.end(), inner_[a].begin(), inner_[a].end());
+    combined.insert(combined.end(), inner_[b].begin(), inner_[b].end());
+    const int na = static_cast<int>(inner_[a].size()), nb = static_cast<int>(inner_[b].size());
+    return {a, b, 1, na, 1 + na, nb, RunPricer(conn_, std::move(combined))};
+  }
+
+  double price(const Pair& p, const Candidate& c) const {
+    OrderRun runs[kMaxRuns + 2];
+    int n = 0;
+    runs[n++] = {0, 0, false};
+    for (int i = 0; i < c.count; ++i) runs[n++] = c.runs[i];
+    if (ret_) runs[n++] = {0, 0, false};
+    return p.pricer.energy_j(runs, n);
+  }
+
+  std::vector<int> cells(const Pair& p, const Candidate& c) const {
+    return apply_runs(p.pricer.order(), std::vector<OrderRun>(c.runs, c.runs + c.count));
+  }
+
+  // The best move found so far in one descent step.
+  struct Move {
+    size_t a = 0, b = 0;
+    std::vector<int> new_a, new_b;
+    double max = 0.0, sum = 0.0;
+    bool found = false;
+  };
+
+  // Routes p.a, p.b replaced by new_a, new_b: kept in `best` when that beats both it and the current routes.
+  // `price_a` / `price_b`: the candidate's energy when already known (a relocation's giving route), else < 0.
+  void offer(Move& best, const Pair& p, const Candidate& new_a, const Candidate& new_b, double price_a = -1.0,
+             double price_b = -1.0) {
+    if (new_a.empty || new_b.empty) return;
+    // neither route may end above the pair's larger one, nor above the best move's largest
+    const double bound = std::min(std::max(energy_[p.a], energy_[p.b]), best.found ? best.max : kInf) + kEps;
+    const double ea = price_a >= 0.0 ? price_a : price(p, new_a);
+    if (ea > bound) return;
+    const double eb = price_b >= 0.0 ? price_b : price(p, new_b);
+    if (eb > bound) return;
+    double mx = std::max(ea, eb), sm = ea + eb;
+    for (size_t r = 0; r < energy_.size(); ++r)
+      if (r != p.a && r != p.b) {
+        mx = std::max(mx, energy_[r]);
+        sm += energy_[r];
+      }
+    if (!better(mx, sm, largest(energy_), total(energy_))) return;
+    if (best.found && !better(mx, sm, best.max, best.sum)) return;
+    best = {p.a, p.b, cells(p, new_a), cells(p, new_b), mx, sm, true};
+  }
+
+  // Whether cells at combined positions x and y are near each other (granular neighbourhoods, Toth and Vigo,
+  // INFORMS J. Computing 15(4), 2003: moves that join far-apart cells are not worth pricing).
+  bool near(const Pair& p, int x, int y) const {
+    const Grid& g = conn_.grid();
+    const Cell cx = g.cell(p.pricer.order()[static_cast<size_t>(x)]), cy = g.cell(p.pricer.order()[static_cast<size_t>(y)]);
+    return std::max(std::abs(cx.row - cy.row), std::abs(cx.col - cy.col)) <= kNearCells;
+  }
+
+  // Relocate: a segment of one route (1..kMaxSegment cells) into the other beside a cell near one of its ends
+  // (or next to the start), either way round.
+  void relocations(Move& best, const Pair& p, bool a_gives) {
+    const int f0 = a_gives ? p.a0 : p.b0, nf = a_gives ? p.na : p.nb;  // the giving route
+    const int t0 = a_gives ? p.b0 : p.a0, nt = a_gives ? p.nb : p.na;  // the taking route
+    for (int i = 0; i < nf; ++i)
+      for (int len = 1; len <= kMaxSegment && i + len <= nf; ++len) {
+        Candidate from;
+        from.add(f0, f0 + i - 1).add(f0 + i + len, f0 + nf - 1);
+        if (from.empty) continue;
+        const double from_price = price(p, from);
+        if (from_price > std::max(energy_[p.a], energy_[p.b]) + kEps) continue;
+        const int first = f0 + i, last = f0 + i + len - 1;
+        for (int at = 0; at <= nt; ++at) {
+          const int before = at == 0 ? 0 : t0 + at - 1, after = at == nt ? 0 : t0 + at;
+          if (!near(p, before, first) && !near(p, before, last) && !near(p, after, first) && !near(p, after, last))
+            continue;
+          for (bool rev : {false, true}) {
+            if (rev && len == 1) continue;
+            Candidate to;
+            to.add(t0, t0 + at - 1).add(first, last, rev).add(t0 + at, t0 + nt - 1);
+            if (a_gives)
+              offer(best, p, from, to, from_price);
+            else
+              offer(best, p, to, from, -1.0, from_price);
+          }
+        }
+      }
+  }
+
+  // Cross-exchange: a segment of a and a segment of b (each 1..kMaxSegment cells, their first cells near each
+  // other) trade places, either way round.
+  void exchanges(Move& best, const Pair& p) {
+    for (int i = 0; i < p.na; ++i)
+      for (int la = 1; la <= kMaxSegment && i + la <= p.na; ++la)
+        for (int j = 0; j < p.nb; ++j)
+          for (int lb = 1; near(p, p.a0 + i, p.b0 + j) && lb <= kMaxSegment && j + lb <= p.nb; ++lb)
+            for (int rev = 0; rev < 4; ++rev) {
+              if (((rev & 1) && lb == 1) || ((rev & 2) && la == 1)) continue;
+              Candidate new_a, new_b;
+              new_a.add(p.a0, p.a0 + i - 1).add(p.b0 + j, p.b0 + j + lb - 1, rev & 1).add(p.a0 + i + la, p.a0 + p.na - 1);
+              new_b.add(p.b0, p.b0 + j - 1).add(p.a0 + i, p.a0 + i + la - 1, rev & 2).add(p.b0 + j + lb, p.b0 + p.nb - 1);
+              offer(best, p, new_a, new_b);
+            }
+  }
+
+  // 2-opt*: the routes trade tails (a's head then b's tail, b's head then a's tail), or a's head joins b's head
+  // flown backwards while a's tail flown backwards joins b's tail.
+  void tail_swaps(Move& best, const Pair& p) {
+    for (int i = 0; i <= p.na; ++i)
+      for (int j = 0; j <= p.nb; ++j) {
+        Candidate a1, b1, a2, b2;
+        a1.add(p.a0, p.a0 + i - 1).add(p.b0 + j, p.b0 + p.nb - 1);
+        b1.add(p.b0, p.b0 + j - 1).add(p.a0 + i, p.a0 + p.na - 1);
+        offer(best, p, a1, b1);
+        a2.add(p.a0, p.a0 + i - 1).add(p.b0, p.b0 + j - 1, true);
+        b2.add(p.a0 + i, p.a0 + p.na - 1, true).add(p.b0 + j, p.b0 + p.nb - 1);
+        offer(best, p, a2, b2);
+      }
+  }
+
+  void scan(Move& best, size_t a, size_t b) {
+    const Pair p = pair(a, b);
+    relocations(best, p, true);
+    relocations(best, p, false);
+    exchanges(best, p);
+    tail_swaps(best, p);
+  }
+
+  // Applies the best improving move until there is none: the most expensive route's pairs first, the other pairs
+  // (which can only lower the sum) when those have none.
+  void descend() {
+    for (;;) {
+      const size_t worst = static_cast<size_t>(std::max_element(energy_.begin(), energy_.end()) - energy_.begin());
+      Move best;
+      for (size_t o = 0; o < inner_.size(); ++o)
+        if (o != worst) scan(best, std::min(worst, o), std::max(worst, o));
+      if (!best.found)
+        for (size_t a = 0; a < inner_.size(); ++a)
+          for (size_t b = a + 1; b < inner_.size(); ++b)
+            if (a != worst && b != worst) scan(best, a, b);
+      if (!best.found) return;
+      inner_[best.a] = std::move(best.new_a);
+      inner_[best.b] = std::move(best.new_b);
+      reoptimise(best.a);
+      reoptimise(best.b);
+    }
+  }
+
+  // A random segment (1..2 kMaxSegment cells) of a random route moved to its cheapest place in another.
+  void perturb(Rng& rng) {
+    const size_t k = inner_.size();
+    const size_t a = static_cast<size_t>(rng.below(k));
+    const size_t b = (a + 1 + static_cast<size_t>(rng.below(k - 1))) % k;
+    std::vector<int>& from = inner_[a];
+    if (from.size() < 2) return;
+    const size_t len = 1 + static_cast<size_t>(rng.below(std::min<size_t>(from.size() - 1, 2 * kMaxSegment)));
+    const size_t i = static_cast<size_t>(rng.below(from.size() - len + 1));
+    const std::vector<int> segment(from.begin() + static_cast<long>(i), from.begin() + static_cast<long>(i + len));
+    from.erase(from.begin() + static_cast<long>(i), from.begin() + static_cast<long>(i + len));
+    std::vector<int>& to = inner_[b];
+    size_t at = 0;
+    double cheapest = std::numeric_limits<double>::infinity();
+    for (size_t pos = 0; pos <= to.size(); ++pos) {
+      std::vector<int> tried = to;
+      tried.insert(tried.begin() + static_cast<long>(pos), segment.begin(), segment.end());
+      const double e = order_energy_j(conn_, route(tried));
+      if (e < cheapest) {
+        cheapest = e;
+        at = pos;
+      }
+    }
+    to.insert(to.begin() + static_cast<long>(at), segment.begin(), segment.end());
+    reoptimise(a);
+    reoptimise(b);
   }
 
   Connections& conn_;
@@ -222,19 +375,27 @@ class Balancer {
   bool ret_;
   LkhdOptions quick_;
   uint64_t seed_;
+  std::vector<std::vector<int>> inner_;
+  std::vector<double> energy_;
 };
 
-constexpr int kMaxBalanceMoves = 200;
+constexpr int kPerturbations = 30;  // random relocations per start, each followed by a descent
 
-// Each share (the start added in front) planned with the full options; `largest` gets the largest plan's energy.
-std::vector<Plan> plan_shares(const Grid& grid, int start, const PlanOptions& options,
-                              std::vector<std::vector<int>> shares, double& largest) {
+// Each route planned again with the full options; with LKH-D, a route's own order is kept when that plan is no
+// better (the route search has already optimised it).
+std::vector<Plan> plan_routes(Connections& conn, int start, const PlanOptions& options, const Routes& routes) {
   std::vector<Plan> plans;
-  largest = 0.0;
-  for (auto& share : shares) {
-    share.insert(share.begin(), start);
-    plans.push_back(plan_path(grid, start, options, share));
-    largest = std::max(largest, plans.back().metrics.energy_j);
+  for (size_t r = 0; r < routes.inner.size(); ++r) {
+    std::vector<int> share{start};
+    share.insert(share.end(), routes.inner[r].begin(), routes.inner[r].end());
+    plans.push_back(plan_path(conn.grid(), start, options, share));
+    if (options.algorithm != Algorithm::Lkhd || plans.back().metrics.energy_j <= routes.energy[r]) continue;
+    Plan own;
+    own.order = share;
+    if (options.return_to_start) own.order.push_back(start);
+    own.walk = expand_walk(conn, own.order);
+    own.metrics = walk_metrics(conn.grid(), options.model, own.walk, static_cast<int>(share.size()));
+    plans.back() = std::move(own);
   }
   return plans;
 }
@@ -248,43 +409,32 @@ std::vector<Plan> plan_drones(const Grid& grid, int start, int drones, const Pla
   const std::vector<int> all = grid.free_cells();
   SKYWEAVE_ASSERT(static_cast<int>(all.size()) - 1 >= drones, "fewer cells than drones (checked by the caller)");
   Connections conn(grid, options.model);
-  // candidate splits: along the single-drone plan (both ways round), the open-path plan and the boustrophedon
-  // sweep, and into sectors
+  // cuts of three orders: the single-drone plan both ways round and the open-path plan
   PlanOptions open_path = options;
   open_path.return_to_start = false;
+  open_path.lkhd.restarts = 1;  // a seed order only
   std::vector<int> reversed = single.order;
   if (reversed.size() > all.size()) reversed.pop_back();
   std::reverse(reversed.begin() + 1, reversed.end());
   std::vector<std::vector<std::vector<int>>> splits;
-  for (auto order : {single.order, reversed, plan_path(grid, start, open_path).order,
-                     plan_boustrophedon(conn, start, all, false)}) {
+  for (auto order : {single.order, reversed, plan_path(grid, start, open_path).order}) {
     if (order.size() > all.size()) order.pop_back();
     splits.push_back(split(conn, order, drones, options.return_to_start));
   }
-  // sectors price O(cells^2) pieces by a plan each: only on small areas
-  if (all.size() <= kMaxSectorCells) splits.push_back(sector_split(conn, start, all, drones, options.return_to_start));
-  std::vector<Plan> best;
-  double best_max = std::numeric_limits<double>::infinity();
-  for (auto& pieces : splits) {
-    double largest = 0.0;
-    std::vector<Plan> plans = plan_shares(grid, start, options, std::move(pieces), largest);
-    if (largest < best_max) {
-      best_max = largest;
-      best = std::move(plans);
-    }
+  // improve each cut by inter-route moves (a random stream per cut) and keep the best routes; a route is
+  // re-optimised after a move by LKH-D's local search alone (no kicks), which keeps a move's price small
+  LkhdOptions quick = options.lkhd;
+  quick.kicks_per_cell = 0;
+  quick.min_kicks = 0;
+  RouteSearch search(conn, start, options.return_to_start, quick, options.seed);
+  const RngStreams streams(options.seed);
+  Routes best;
+  for (size_t k = 0; k < splits.size(); ++k) {
+    Rng rng = streams.derive("planning/drones", k);
+    Routes routes = search.run(std::move(splits[k]), kPerturbations, rng);
+    if (best.inner.empty() || routes.better_than(best)) best = std::move(routes);
   }
-  // then balance the best split's shares by boundary transfers and plan them again; keep that when it is better
-  std::vector<std::vector<int>> shares;
-  for (const Plan& p : best) {
-    std::vector<int> share;
-    for (int c : p.order)
-      if (c != start && std::find(share.begin(), share.end(), c) == share.end()) share.push_back(c);
-    shares.push_back(share);
-  }
-  Balancer(conn, start, options.return_to_start, options).balance(shares, kMaxBalanceMoves);
-  double balanced_max = 0.0;
-  std::vector<Plan> balanced = plan_shares(grid, start, options, std::move(shares), balanced_max);
-  return balanced_max < best_max ? balanced : best;
+  return plan_routes(conn, start, options, best);
 }
 
 }  // namespace skyweave::planning

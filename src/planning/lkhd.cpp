@@ -250,6 +250,36 @@ std::vector<int> random_nearest_order(const Grid& grid, int start, const std::ve
 
 }  // namespace
 
+namespace {
+
+// One restart: the local optimum from `initial`, then kicks, each kept when the order gets cheaper.
+std::vector<int> descend_and_kick(LocalSearch& search, std::vector<int> initial, long kicks, Rng& rng,
+                                  double& energy) {
+  search.set_order(std::move(initial));
+  search.optimise(true);
+  std::vector<int> local = search.order();
+  double local_energy = search.energy();
+  for (long k = 0; k < kicks; ++k) {
+    search.kick(rng);
+    search.optimise(false);
+    if (search.energy() < local_energy - kEps) {
+      local = search.order();
+      local_energy = search.energy();
+    } else {
+      search.set_order(local);
+    }
+  }
+  energy = local_energy;
+  return local;
+}
+
+long kick_count(const LkhdOptions& options, size_t cells) {
+  return std::max(static_cast<long>(options.min_kicks),
+                  static_cast<long>(options.kicks_per_cell) * static_cast<long>(cells));
+}
+
+}  // namespace
+
 std::vector<int> plan_lkhd(Connections& conn, int start, const std::vector<int>& cells, bool return_to_start,
                            const LkhdOptions& options, uint64_t seed) {
   SKYWEAVE_ASSERT(options.restarts >= 1, "LKH-D needs at least one restart");
@@ -265,28 +295,27 @@ std::vector<int> plan_lkhd(Connections& conn, int start, const std::vector<int>&
                                       : random_nearest_order(conn.grid(), start, cells, rng);
     if (r == 0) initial.resize(cells.size());  // drop a return leg; added below
     if (return_to_start) initial.push_back(start);
-    search.set_order(std::move(initial));
-    search.optimise(true);
-    std::vector<int> local = search.order();
-    double local_energy = search.energy();
-    const long kicks = std::max(static_cast<long>(options.min_kicks),
-                                static_cast<long>(options.kicks_per_cell) * static_cast<long>(cells.size()));
-    for (long k = 0; k < kicks; ++k) {
-      search.kick(rng);
-      search.optimise(false);
-      if (search.energy() < local_energy - kEps) {
-        local = search.order();
-        local_energy = search.energy();
-      } else {
-        search.set_order(local);
-      }
-    }
+    double local_energy = 0.0;
+    std::vector<int> local = descend_and_kick(search, std::move(initial), kick_count(options, cells.size()), rng,
+                                              local_energy);
     if (best.empty() || local_energy < best_energy - kEps) {
       best = std::move(local);
       best_energy = local_energy;
     }
   }
   return best;
+}
+
+std::vector<int> improve_lkhd(Connections& conn, std::vector<int> order, bool return_to_start,
+                              const LkhdOptions& options, uint64_t seed) {
+  const size_t cells = order.size() - (return_to_start ? 1 : 0);
+  if (cells <= 2) return order;
+  const std::vector<int> members(order.begin(), order.begin() + static_cast<long>(cells));
+  const auto candidates = candidate_lists(conn.grid(), members, options.extra_candidates);
+  LocalSearch search(conn, candidates, return_to_start);
+  Rng rng = RngStreams(seed).derive("planning/lkhd-improve");
+  double energy = 0.0;
+  return descend_and_kick(search, std::move(order), kick_count(options, cells), rng, energy);
 }
 
 }  // namespace skyweave::planning

@@ -128,17 +128,49 @@ double three_drone_excess(const Grid& g, int start) {
   return largest / (single.metrics.energy_j / 3.0) - 1.0;
 }
 
-// What the split achieves today (52.58 J against 43.49 J, +20.9 %, with boundary-cell balancing; +24.6 % without):
-// a guard against it getting worse.
-TEST(Planner, ThreeDronesShareTheStadiumOnceEachAndWithinTwentyTwoPercentOfAThird) {
-  const Grid g = stadium_grid();
-  EXPECT_LE(three_drone_excess(g, g.index(kStadiumStart)), 0.22);
-}
-
-// Issue 13's target (within 15 % of a third) is not met yet; run with --gtest_also_run_disabled_tests.
-TEST(Planner, DISABLED_ThreeDronesWithinFifteenPercentOfAThird) {
+// Issue 13's target: the largest drone's predicted energy within 15 % of a third of the single-drone plan's.
+// Measured 47.021 J against 43.491 J (+8.1 %) with seed 1; the split of the single plan alone gave +24.6 %.
+TEST(Planner, ThreeDronesShareTheStadiumOnceEachAndWithinFifteenPercentOfAThird) {
   const Grid g = stadium_grid();
   EXPECT_LE(three_drone_excess(g, g.index(kStadiumStart)), 0.15);
+}
+
+// On random grids with obstacles, K = 2..3 drones, with and without return: every free cell in exactly one
+// share, every walk made of allowed steps from the start, and the same seed gives the same split.
+TEST(Planner, DroneSplitsCoverEveryCellOnceOnRandomGrids) {
+  for (uint64_t seed = 1; seed <= 2; ++seed) {
+    const Grid g = random_grid(4 + static_cast<int>(seed % 3), 5 + static_cast<int>(seed % 4), 10.0, 0.15, seed, {0, 0});
+    for (int drones = 2; drones <= 3 && drones < g.free_count(); ++drones)
+      for (bool ret : {true, false}) {
+        PlanOptions o;
+        o.return_to_start = ret;
+        o.seed = seed;
+        o.lkhd.restarts = 1;
+        o.lkhd.min_kicks = 20;
+        const std::vector<Plan> plans = plan_drones(g, 0, drones, o);
+        const std::string what = "seed " + std::to_string(seed) + " drones " + std::to_string(drones) +
+                                 (ret ? " return" : " open");
+        ASSERT_EQ(plans.size(), static_cast<size_t>(drones)) << what;
+        std::vector<int> owner(static_cast<size_t>(g.size()), 0);
+        for (const Plan& p : plans) {
+          for (int c : std::set<int>(p.order.begin(), p.order.end()))
+            if (c != 0) ++owner[static_cast<size_t>(c)];
+          EXPECT_EQ(p.walk.front(), 0) << what;
+          if (ret) {
+            EXPECT_EQ(p.walk.back(), 0) << what;
+          }
+          for (size_t i = 0; i + 1 < p.walk.size(); ++i) EXPECT_NE(g.direction(p.walk[i], p.walk[i + 1]), kNoDir) << what;
+        }
+        for (int c : g.free_cells())
+          if (c != 0) {
+            EXPECT_EQ(owner[static_cast<size_t>(c)], 1) << what << ": " << g.describe(c);
+          }
+        if (seed == 1 && drones == 3 && ret) {
+          const std::vector<Plan> again = plan_drones(g, 0, drones, o);
+          for (size_t k = 0; k < plans.size(); ++k) EXPECT_EQ(again[k].order, plans[k].order) << what;
+        }
+      }
+  }
 }
 
 }  // namespace

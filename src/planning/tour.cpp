@@ -72,6 +72,28 @@ double runs_energy_j(Connections& conn, const std::vector<int>& order, const Ord
   return e;
 }
 
+RunPricer::RunPricer(Connections& conn, std::vector<int> order)
+    : conn_(conn), order_(std::move(order)), edge_prefix_(order_.size() + 1, 0.0), turn_prefix_(order_.size() + 1, 0.0) {
+  const size_t n = order_.size();
+  for (size_t k = 0; k < n; ++k) {
+    const bool edge = k + 1 < n && order_[k] != order_[k + 1];
+    const bool turn = k >= 1 && k + 1 < n && order_[k - 1] != order_[k] && order_[k] != order_[k + 1];
+    edge_prefix_[k + 1] = edge_prefix_[k] + (edge ? edge_j(conn_, order_[k], order_[k + 1], true) : 0.0);
+    turn_prefix_[k + 1] = turn_prefix_[k] + (turn ? turn_j(conn_, order_[k - 1], order_[k], order_[k + 1], true) : 0.0);
+  }
+}
+
+double RunPricer::energy_j(const OrderRun* runs, int count) const {
+  double e = runs_energy_j(conn_, order_, runs, count, true);
+  for (int i = 0; i < count; ++i) {
+    const auto b = static_cast<size_t>(runs[i].begin), end = static_cast<size_t>(runs[i].end);
+    if (end - b + 1 <= 4) continue;
+    // runs_energy_j leaves out the connections b + 1 -> ... -> end - 1 and the turns at b + 1 .. end - 1
+    e += edge_prefix_[end - 1] - edge_prefix_[b + 1] + turn_prefix_[end] - turn_prefix_[b + 1];
+  }
+  return e;
+}
+
 std::vector<int> apply_runs(const std::vector<int>& order, const std::vector<OrderRun>& runs) {
   std::vector<int> out;
   out.reserve(order.size());

@@ -44,6 +44,36 @@ TEST(PlanningTour, JunctionDifferencesAreExactEnergyChanges) {
   }
 }
 
+// The multi-drone route search prices candidate routes as runs of two routes laid end to end (RunPricer):
+// whole energies must equal order_energy_j of the rearranged order, runs dropped, repeated or reversed.
+TEST(PlanningTour, RunPricerGivesWholeEnergiesOfRearrangements) {
+  const EnergyModel model;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const Grid g = random_grid(6, 7, 5.0, 0.2, seed, {0, 0});
+    Connections conn(g, model);
+    std::vector<int> order = g.free_cells();
+    Rng rng = RngStreams(seed).derive("test/run-pricer");
+    if (order.size() < 3) continue;  // the start walled in
+    for (size_t i = order.size() - 1; i > 1; --i) std::swap(order[i], order[1 + rng.below(i)]);
+    const RunPricer pricer(conn, order);
+    const int n = static_cast<int>(order.size());
+    for (int trial = 0; trial < 50; ++trial) {
+      std::vector<OrderRun> runs{{0, 0, false}};  // the start, then 1..4 pieces of the rest, then the start again
+      const int pieces = 1 + static_cast<int>(rng.below(4));
+      for (int k = 0; k < pieces; ++k) {
+        const int b = 1 + static_cast<int>(rng.below(static_cast<uint64_t>(n - 1)));
+        const int e = b + static_cast<int>(rng.below(static_cast<uint64_t>(std::min(n - b, 9))));
+        runs.push_back({b, e, rng.bernoulli(0.5)});
+      }
+      runs.push_back({0, 0, false});
+      std::vector<int> after = apply_runs(order, runs);
+      if (std::adjacent_find(after.begin(), after.end()) != after.end()) continue;  // a cell twice in a row
+      ASSERT_NEAR(pricer.energy_j(runs.data(), static_cast<int>(runs.size())), order_energy_j(conn, after), 1e-9)
+          << "seed " << seed << " trial " << trial;
+    }
+  }
+}
+
 TEST(PlanningTour, WalkMetricsAgreeWithTheOrderEnergy) {
   const Grid g = stadium_grid();
   const EnergyModel model;

@@ -53,6 +53,10 @@ std::vector<int> plan_dls(Connections& conn, int start, const std::vector<int>& 
 std::vector<int> plan_boustrophedon(Connections& conn, int start, const std::vector<int>& cells, bool return_to_start);
 std::vector<int> plan_lkhd(Connections& conn, int start, const std::vector<int>& cells, bool return_to_start,
                            const LkhdOptions& options, uint64_t seed);
+/// LKH-D's local search and kicks (options.restarts unused) from a given order: start first, start again last when
+/// returning, every other cell once. Never returns a costlier order than it was given.
+std::vector<int> improve_lkhd(Connections& conn, std::vector<int> order, bool return_to_start,
+                              const LkhdOptions& options, uint64_t seed);
 
 /// The multi-drone problem of UB-ANC Planner (Modares et al., ICRA 2017): split the free cells among `drones`
 /// drones, all starting at `start`, so that the largest per-drone energy is small, then plan each drone's path.

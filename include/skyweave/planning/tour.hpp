@@ -28,6 +28,22 @@ inline double runs_energy_j(Connections& conn, const std::vector<int>& order, co
   return runs_energy_j(conn, order, runs.data(), static_cast<int>(runs.size()), exact);
 }
 
+/// Whole energies of arrangements of one order's runs (any run flown either way round, a run may repeat): the
+/// junctions by runs_energy_j plus the insides it leaves out, from prefix sums over the order; O(runs) a price.
+/// order_energy_j(conn, apply_runs(order, runs)) is what it returns.
+class RunPricer {
+ public:
+  RunPricer(Connections& conn, std::vector<int> order);
+  const std::vector<int>& order() const { return order_; }
+  double energy_j(const OrderRun* runs, int count) const;
+
+ private:
+  Connections& conn_;
+  std::vector<int> order_;
+  std::vector<double> edge_prefix_;  // edge_prefix_[k]: connections k' -> k' + 1 for k' < k
+  std::vector<double> turn_prefix_;  // turn_prefix_[k]: turns at positions 1 <= k' < k (neighbours k' - 1, k' + 1)
+};
+
 /// The order with its runs laid end to end.
 std::vector<int> apply_runs(const std::vector<int>& order, const std::vector<OrderRun>& runs);
 
