@@ -14,7 +14,9 @@
 namespace skyweave::planning {
 namespace {
 
-double exact_optimum_j(Connections& conn, int start, bool ret) {
+// The exact optimum of every subset of the cells besides the start at once: optimum[mask] over the cells
+// `others[i]` whose bit i is set (Held-Karp's table holds every subset's best path).
+std::vector<double> subset_optima_j(Connections& conn, int start, bool ret) {
   const Grid& g = conn.grid();
   std::vector<int> others;
   for (int c : g.free_cells())
@@ -60,15 +62,33 @@ double exact_optimum_j(Connections& conn, int start, bool ret) {
         }
       }
     }
-  double best = inf;
-  for (int last = 0; last < m; ++last)
-    for (int dir = 0; dir < 8; ++dir) {
-      const double here = at(full - 1, last, dir);
-      if (here == inf) continue;
-      const size_t k = static_cast<size_t>((last + 1) * n);
-      best = std::min(best, ret ? here + cost[k] + b * deflection_deg(dir, leave[k]) : here);
-    }
-  return best;
+  std::vector<double> optimum(full, inf);
+  optimum[0] = 0.0;
+  for (size_t mask = 1; mask < full; ++mask)
+    for (int last = 0; last < m; ++last)
+      for (int dir = 0; dir < 8; ++dir) {
+        const double here = at(mask, last, dir);
+        if (here == inf) continue;
+        const size_t k = static_cast<size_t>((last + 1) * n);
+        optimum[mask] = std::min(optimum[mask], ret ? here + cost[k] + b * deflection_deg(dir, leave[k]) : here);
+      }
+  return optimum;
+}
+
+double exact_optimum_j(Connections& conn, int start, bool ret) { return subset_optima_j(conn, start, ret).back(); }
+
+// The exact min-max split among `drones` drones (UB-ANC Planner's problem, ICRA 2017): over every partition of the
+// cells into non-empty shares, the smallest largest share optimum; dynamic programming over submasks.
+double exact_min_max_j(const std::vector<double>& optimum, int drones) {
+  std::vector<double> best = optimum;  // best[mask]: one drone
+  for (int k = 2; k <= drones; ++k) {
+    std::vector<double> next(optimum.size(), std::numeric_limits<double>::infinity());
+    for (size_t mask = 1; mask < optimum.size(); ++mask)
+      for (size_t share = mask; share > 0; share = (share - 1) & mask)  // this drone's share of mask
+        if (share != mask) next[mask] = std::min(next[mask], std::max(optimum[share], best[mask ^ share]));
+    best = std::move(next);
+  }
+  return best.back();
 }
 
 TEST(PlannerOptimum, LkhdIsWithinTwoPercentOfTheExactOptimumOnSmallGrids) {
@@ -93,6 +113,35 @@ TEST(PlannerOptimum, LkhdIsWithinTwoPercentOfTheExactOptimumOnSmallGrids) {
     }
   }
   std::printf("%d instances x {return, open}: LKH-D worst gap to optimum %.3f %%\n", instances, 100.0 * worst);
+}
+
+// plan_drones against the exact min-max optimum of the same model on small grids with obstacles (9-13 cells
+// besides the start), 2 and 3 drones returning to the start.
+TEST(PlannerOptimum, DroneSplitIsWithinFivePercentOfTheExactMinMaxOnSmallGrids) {
+  int instances = 0;
+  double worst = 0.0;
+  for (uint64_t seed = 1; instances < 6; ++seed) {
+    const int rows = 3 + static_cast<int>(seed % 2), cols = 4 + static_cast<int>((seed / 2) % 2);
+    const Cell start{0, cols - 1};
+    const Grid g = random_grid(rows, cols, 10.0, 0.15, seed, start);
+    if (g.free_count() < 10 || g.free_count() > 14) continue;
+    ++instances;
+    Connections conn(g, EnergyModel{});
+    const std::vector<double> optimum = subset_optima_j(conn, g.index(start), true);
+    for (int drones = 2; drones <= 3; ++drones) {
+      const double exact = exact_min_max_j(optimum, drones);
+      PlanOptions o;
+      o.seed = seed;
+      double largest = 0.0;
+      for (const Plan& p : plan_drones(g, g.index(start), drones, o)) largest = std::max(largest, p.metrics.energy_j);
+      EXPECT_GE(largest, exact - 1e-9) << "seed " << seed;  // the exact split really is a lower bound
+      EXPECT_LE(largest, 1.05 * exact) << "seed " << seed << " " << rows << "x" << cols << " free "
+                                       << g.free_count() << " drones " << drones;
+      worst = std::max(worst, largest / exact - 1.0);
+    }
+  }
+  std::printf("%d instances x {2, 3} drones: plan_drones worst gap to the exact min-max %.3f %%\n", instances,
+              100.0 * worst);
 }
 
 }  // namespace
