@@ -103,27 +103,35 @@ TEST(Planner, StadiumLkhdBeatsDlsByTwentyPercentAndMatchesTheBestOfTwentySeeds) 
               dls.metrics.energy_j, dls.metrics.turns, lkhd.metrics.energy_j, lkhd.metrics.turns, best);
 }
 
-// The largest drone's energy over a third of the single-drone plan's, after checking that every free cell is
-// in exactly one drone's share and every walk is valid.
-double three_drone_excess(const Grid& g, int start) {
-  PlanOptions o;
-  const Plan single = plan_path(g, start, o);
-  const std::vector<Plan> plans = plan_drones(g, start, 3, o);
-  EXPECT_EQ(plans.size(), 3u);
+// Checks a K-drone split: every free cell besides the start in exactly one share, every walk from the start (and
+// back there when returning) made of allowed steps. Returns the largest share's energy.
+double expect_valid_split(const Grid& g, int start, const std::vector<Plan>& plans, bool ret, const std::string& what) {
   std::vector<int> owner(static_cast<size_t>(g.size()), 0);
   double largest = 0.0;
   for (const Plan& p : plans) {
     for (int c : std::set<int>(p.order.begin(), p.order.end()))
       if (c != start) ++owner[static_cast<size_t>(c)];
-    for (size_t i = 0; i + 1 < p.walk.size(); ++i) EXPECT_NE(g.direction(p.walk[i], p.walk[i + 1]), kNoDir);
-    EXPECT_EQ(p.walk.front(), start);
-    EXPECT_EQ(p.walk.back(), start);
+    for (size_t i = 0; i + 1 < p.walk.size(); ++i) EXPECT_NE(g.direction(p.walk[i], p.walk[i + 1]), kNoDir) << what;
+    EXPECT_EQ(p.walk.front(), start) << what;
+    if (ret) {
+      EXPECT_EQ(p.walk.back(), start) << what;
+    }
     largest = std::max(largest, p.metrics.energy_j);
   }
   for (int c : g.free_cells())
     if (c != start) {
-      EXPECT_EQ(owner[static_cast<size_t>(c)], 1) << g.describe(c);
+      EXPECT_EQ(owner[static_cast<size_t>(c)], 1) << what << ": " << g.describe(c);
     }
+  return largest;
+}
+
+// The largest drone's energy over a third of the single-drone plan's, for a valid split.
+double three_drone_excess(const Grid& g, int start) {
+  PlanOptions o;
+  const Plan single = plan_path(g, start, o);
+  const std::vector<Plan> plans = plan_drones(g, start, 3, o);
+  EXPECT_EQ(plans.size(), 3u);
+  const double largest = expect_valid_split(g, start, plans, true, "3 drones");
   std::printf("3 drones: largest %.3f J, single / 3 = %.3f J\n", largest, single.metrics.energy_j / 3.0);
   return largest / (single.metrics.energy_j / 3.0) - 1.0;
 }
@@ -151,20 +159,7 @@ TEST(Planner, DroneSplitsCoverEveryCellOnceOnRandomGrids) {
         const std::string what = "seed " + std::to_string(seed) + " drones " + std::to_string(drones) +
                                  (ret ? " return" : " open");
         ASSERT_EQ(plans.size(), static_cast<size_t>(drones)) << what;
-        std::vector<int> owner(static_cast<size_t>(g.size()), 0);
-        for (const Plan& p : plans) {
-          for (int c : std::set<int>(p.order.begin(), p.order.end()))
-            if (c != 0) ++owner[static_cast<size_t>(c)];
-          EXPECT_EQ(p.walk.front(), 0) << what;
-          if (ret) {
-            EXPECT_EQ(p.walk.back(), 0) << what;
-          }
-          for (size_t i = 0; i + 1 < p.walk.size(); ++i) EXPECT_NE(g.direction(p.walk[i], p.walk[i + 1]), kNoDir) << what;
-        }
-        for (int c : g.free_cells())
-          if (c != 0) {
-            EXPECT_EQ(owner[static_cast<size_t>(c)], 1) << what << ": " << g.describe(c);
-          }
+        expect_valid_split(g, 0, plans, ret, what);
         if (seed == 1 && drones == 3 && ret) {
           const std::vector<Plan> again = plan_drones(g, 0, drones, o);
           for (size_t k = 0; k < plans.size(); ++k) EXPECT_EQ(again[k].order, plans[k].order) << what;

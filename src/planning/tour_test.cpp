@@ -10,6 +10,13 @@
 namespace skyweave::planning {
 namespace {
 
+// The grid's free cells in a random order that keeps the first (the start) first.
+std::vector<int> shuffled_free_cells(const Grid& g, Rng& rng) {
+  std::vector<int> order = g.free_cells();
+  for (size_t i = order.size() - 1; i > 1; --i) std::swap(order[i], order[1 + rng.below(i)]);
+  return order;
+}
+
 // The local search trusts runs_energy_j's junction differences to be exact energy changes: check that on random
 // rearrangements (reversals, moved segments, double bridges) of random orders on grids with obstacles.
 TEST(PlanningTour, JunctionDifferencesAreExactEnergyChanges) {
@@ -17,9 +24,8 @@ TEST(PlanningTour, JunctionDifferencesAreExactEnergyChanges) {
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const Grid g = random_grid(6, 7, 5.0, 0.2, seed, {0, 0});
     Connections conn(g, model);
-    std::vector<int> order = g.free_cells();
     Rng rng = RngStreams(seed).derive("test/tour");
-    for (size_t i = order.size() - 1; i > 1; --i) std::swap(order[i], order[1 + rng.below(i)]);
+    const std::vector<int> order = shuffled_free_cells(g, rng);
     const int n = static_cast<int>(order.size());
     for (int trial = 0; trial < 50; ++trial) {
       // cut into 2..5 runs, shuffle all but the first, reverse some
@@ -51,10 +57,9 @@ TEST(PlanningTour, RunPricerGivesWholeEnergiesOfRearrangements) {
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const Grid g = random_grid(6, 7, 5.0, 0.2, seed, {0, 0});
     Connections conn(g, model);
-    std::vector<int> order = g.free_cells();
+    if (g.free_count() < 3) continue;  // the start walled in
     Rng rng = RngStreams(seed).derive("test/run-pricer");
-    if (order.size() < 3) continue;  // the start walled in
-    for (size_t i = order.size() - 1; i > 1; --i) std::swap(order[i], order[1 + rng.below(i)]);
+    const std::vector<int> order = shuffled_free_cells(g, rng);
     const RunPricer pricer(conn, order);
     const int n = static_cast<int>(order.size());
     for (int trial = 0; trial < 50; ++trial) {
@@ -78,9 +83,8 @@ TEST(PlanningTour, WalkMetricsAgreeWithTheOrderEnergy) {
   const Grid g = stadium_grid();
   const EnergyModel model;
   Connections conn(g, model);
-  std::vector<int> order = g.free_cells();
   Rng rng = RngStreams(3).derive("test/tour");
-  for (size_t i = order.size() - 1; i > 1; --i) std::swap(order[i], order[1 + rng.below(i)]);
+  const std::vector<int> order = shuffled_free_cells(g, rng);
   const std::vector<int> walk = expand_walk(conn, order);
   const PathMetrics m = walk_metrics(g, model, walk, g.free_count());
   EXPECT_NEAR(m.energy_j, order_energy_j(conn, order), 1e-9);
