@@ -131,7 +131,8 @@ struct Routes {
 class RouteSearch {
  public:
   RouteSearch(Connections& conn, int start, bool ret, const LkhdOptions& quick, uint64_t seed)
-      : conn_(conn), start_(start), ret_(ret), quick_(quick), seed_(seed) {}
+      : conn_(conn), start_(start), ret_(ret), quick_(quick), seed_(seed),
+        where_(static_cast<size_t>(conn.grid().size()), -1) {}
 
   /// `inners`: each route's cells without the start, in flying order. Returns the best routes found.
   Routes run(std::vector<std::vector<int>> inners, int perturbations, Rng& rng) {
@@ -245,16 +246,40 @@ class RouteSearch {
     best = {p.a, p.b, cells(p, new_a), cells(p, new_b), mx, sm, true};
   }
 
-  // Whether cells at combined positions x and y are near each other (granular neighbourhoods, Toth and Vigo,
-  // INFORMS J. Computing 15(4), 2003: moves that join far-apart cells are not worth pricing).
-  bool near(const Pair& p, int x, int y) const {
+  // The combined positions in [lo, hi] of the cells near the cell at combined position x, in increasing order
+  // (granular neighbourhoods, Toth and Vigo, INFORMS J. Computing 15(4), 2003: moves that join far-apart cells
+  // are not worth pricing).
+  std::vector<int> near(const Pair& p, int x, int lo, int hi) const {
     const Grid& g = conn_.grid();
-    const Cell cx = g.cell(p.pricer.order()[static_cast<size_t>(x)]), cy = g.cell(p.pricer.order()[static_cast<size_t>(y)]);
-    return std::max(std::abs(cx.row - cy.row), std::abs(cx.col - cy.col)) <= kNearCells;
+    const Cell c = g.cell(p.pricer.order()[static_cast<size_t>(x)]);
+    std::vector<int> out;
+    for (int dr = -kNearCells; dr <= kNearCells; ++dr)
+      for (int dc = -kNearCells; dc <= kNearCells; ++dc) {
+        const Cell n{c.row + dr, c.col + dc};
+        if (!g.inside(n)) continue;
+        const int q = where_[static_cast<size_t>(g.index(n))];
+        if (q >= lo && q <= hi) out.push_back(q);
+      }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  // Cut points k in [0, n] of a route at combined positions r0..r0+n-1 that put one of its cells near x or y
+  // beside the cut (k = q - r0 and q - r0 + 1 for each such cell q), and both ends (beside the start).
+  std::vector<int> cuts_near(const Pair& p, int x, int y, int r0, int n) const {
+    std::vector<int> out{0, n};
+    for (int z : {x, y})
+      for (int q : near(p, z, r0, r0 + n - 1)) {
+        out.push_back(q - r0);
+        out.push_back(q - r0 + 1);
+      }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
   }
 
   // Relocate: a segment of one route (1..kMaxSegment cells) into the other beside a cell near one of its ends
-  // (or next to the start), either way round.
+  // (or beside the start), either way round.
   void relocations(Move& best, const Pair& p, bool a_gives) {
     const int f0 = a_gives ? p.a0 : p.b0, nf = a_gives ? p.na : p.nb;  // the giving route
     const int t0 = a_gives ? p.b0 : p.a0, nt = a_gives ? p.nb : p.na;  // the taking route
@@ -266,10 +291,7 @@ class RouteSearch {
         const double from_price = price(p, from);
         if (from_price > std::max(energy_[p.a], energy_[p.b]) + kEps) continue;
         const int first = f0 + i, last = f0 + i + len - 1;
-        for (int at = 0; at <= nt; ++at) {
-          const int before = at == 0 ? 0 : t0 + at - 1, after = at == nt ? 0 : t0 + at;
-          if (!near(p, before, first) && !near(p, before, last) && !near(p, after, first) && !near(p, after, last))
-            continue;
+        for (int at : cuts_near(p, first, last, t0, nt))
           for (bool rev : {false, true}) {
             if (rev && len == 1) continue;
             Candidate to;
@@ -279,7 +301,6 @@ class RouteSearch {
             else
               offer(best, p, to, from, -1.0, from_price);
           }
-        }
       }
   }
 
@@ -287,9 +308,10 @@ class RouteSearch {
   // other) trade places, either way round.
   void exchanges(Move& best, const Pair& p) {
     for (int i = 0; i < p.na; ++i)
-      for (int la = 1; la <= kMaxSegment && i + la <= p.na; ++la)
-        for (int j = 0; j < p.nb; ++j)
-          for (int lb = 1; near(p, p.a0 + i, p.b0 + j) && lb <= kMaxSegment && j + lb <= p.nb; ++lb)
+      for (int q : near(p, p.a0 + i, p.b0, p.b0 + p.nb - 1)) {
+        const int j = q - p.b0;
+        for (int la = 1; la <= kMaxSegment && i + la <= p.na; ++la)
+          for (int lb = 1; lb <= kMaxSegment && j + lb <= p.nb; ++lb)
             for (int rev = 0; rev < 4; ++rev) {
               if (((rev & 1) && lb == 1) || ((rev & 2) && la == 1)) continue;
               Candidate new_a, new_b;
@@ -297,13 +319,14 @@ class RouteSearch {
               new_b.add(p.b0, p.b0 + j - 1).add(p.a0 + i, p.a0 + i + la - 1, rev & 2).add(p.b0 + j + lb, p.b0 + p.nb - 1);
               offer(best, p, new_a, new_b);
             }
+      }
   }
 
   // 2-opt*: the routes trade tails (a's head then b's tail, b's head then a's tail), or a's head joins b's head
-  // flown backwards while a's tail flown backwards joins b's tail.
+  // flown backwards while a's tail flown backwards joins b's tail; b is cut beside cells near a's cut.
   void tail_swaps(Move& best, const Pair& p) {
     for (int i = 0; i <= p.na; ++i)
-      for (int j = 0; j <= p.nb; ++j) {
+      for (int j : cuts_near(p, i == 0 ? 0 : p.a0 + i - 1, i == p.na ? 0 : p.a0 + i, p.b0, p.nb)) {
         Candidate a1, b1, a2, b2;
         a1.add(p.a0, p.a0 + i - 1).add(p.b0 + j, p.b0 + p.nb - 1);
         b1.add(p.b0, p.b0 + j - 1).add(p.a0 + i, p.a0 + p.na - 1);
@@ -316,10 +339,13 @@ class RouteSearch {
 
   void scan(Move& best, size_t a, size_t b) {
     const Pair p = pair(a, b);
+    const std::vector<int>& combined = p.pricer.order();
+    for (size_t k = 0; k < combined.size(); ++k) where_[static_cast<size_t>(combined[k])] = static_cast<int>(k);
     relocations(best, p, true);
     relocations(best, p, false);
     exchanges(best, p);
     tail_swaps(best, p);
+    for (int c : combined) where_[static_cast<size_t>(c)] = -1;
   }
 
   // Applies the best improving move until there is none: the most expensive route's pairs first, the other pairs
@@ -375,11 +401,19 @@ class RouteSearch {
   bool ret_;
   LkhdOptions quick_;
   uint64_t seed_;
+  std::vector<int> where_;  // a cell's position in the combined order of the pair being scanned, else -1
   std::vector<std::vector<int>> inner_;
   std::vector<double> energy_;
 };
 
-constexpr int kPerturbations = 30;  // random relocations per start, each followed by a descent
+// Random relocations per cut, each followed by a descent: 30 on areas of up to 150 cells, fewer (at least 3) in
+// proportion on larger ones, whose descents cost more, so that larger areas stay tractable.
+int perturbations_for(size_t cells) {
+  constexpr size_t kFullEffortCells = 150;
+  constexpr int kPerturbations = 30;
+  if (cells <= kFullEffortCells) return kPerturbations;
+  return std::max(3, static_cast<int>(kPerturbations * kFullEffortCells / cells));
+}
 
 // Each route planned again with the full options; with LKH-D, a route's own order is kept when that plan is no
 // better (the route search has already optimised it).
@@ -431,7 +465,7 @@ std::vector<Plan> plan_drones(const Grid& grid, int start, int drones, const Pla
   Routes best;
   for (size_t k = 0; k < splits.size(); ++k) {
     Rng rng = streams.derive("planning/drones", k);
-    Routes routes = search.run(std::move(splits[k]), kPerturbations, rng);
+    Routes routes = search.run(std::move(splits[k]), perturbations_for(all.size()), rng);
     if (best.inner.empty() || routes.better_than(best)) best = std::move(routes);
   }
   return plan_routes(conn, start, options, best);
