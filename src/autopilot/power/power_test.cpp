@@ -2,6 +2,7 @@
 // about 30 minutes of flight) and the orderings that make energy follow the flight.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dynamics/quad_dynamics.hpp"
@@ -86,6 +87,31 @@ TEST(RotorPower, InducedVelocityFallsWithEdgewiseSpeed) {
   // far above v_h: v_i -> v_h^2 / V (Glauert)
   EXPECT_NEAR(induced_velocity_m_s(7.35, 0, 30, a, 1.225), vh * vh / 30.0, 0.02);
   EXPECT_LT(induced_velocity_m_s(7.35, 2.0, 0, a, 1.225), vh);  // climbing: the air arrives faster
+}
+
+// the plain 30-step damped iteration the model's early exit must reproduce bit for bit
+double induced_velocity_all_steps(double thrust_n, double axial_m_s, double edgewise_m_s, double area_m2, double rho) {
+  if (!(thrust_n > 0.0)) return 0.0;
+  const double vh2 = thrust_n / (2.0 * rho * area_m2);
+  const double ax = std::max(axial_m_s, 0.0);
+  double vi = std::sqrt(vh2);
+  for (int k = 0; k < 30; ++k) vi = 0.5 * (vi + vh2 / std::sqrt(edgewise_m_s * edgewise_m_s + (ax + vi) * (ax + vi)));
+  return vi;
+}
+
+TEST(RotorPower, InducedVelocityEarlyExitIsExact) {
+  const double a = kPi * 0.25 * 0.381 * 0.381;
+  int checked = 0;
+  for (double thrust_n = 0.0; thrust_n < 20.0; thrust_n += 0.0371)
+    for (double axial_m_s : {-2.0, -0.013, 0.0, 1e-9, 0.3, 2.5, 7.0})
+      for (double edgewise_m_s : {0.0, 1e-7, 0.02, 0.5, 3.0, 5.0, 15.0, 30.0}) {
+        const double got = induced_velocity_m_s(thrust_n, axial_m_s, edgewise_m_s, a, 1.225);
+        const double want = induced_velocity_all_steps(thrust_n, axial_m_s, edgewise_m_s, a, 1.225);
+        ASSERT_EQ(got, want) << thrust_n << " N, axial " << axial_m_s << ", edgewise " << edgewise_m_s;
+        ++checked;
+      }
+  EXPECT_GT(checked, 30000);
+  EXPECT_TRUE(std::isnan(induced_velocity_m_s(7.35, 0.0, NAN, a, 1.225)));
 }
 
 TEST(Battery, VoltageFallsWithChargeAndSagsUnderLoad) {

@@ -16,10 +16,17 @@ double induced_velocity_m_s(double thrust_n, double axial_m_s, double edgewise_m
   // a descent is priced as hover: momentum theory has no solution in the vortex-ring state, and descending a
   // multicopter at 1-2 m/s costs about what hovering does
   const double ax = std::max(axial_m_s, 0.0);
+  // the iterates x_0 = v_h, x_{k+1} = f(x_k); the result is x_30. f is a pure function of its argument, so once an
+  // iterate repeats (a fixed point, or the two-value cycle rounding can settle into) every later one is known and
+  // the loop can stop with exactly the x_30 it would have reached (hover converges in a few steps)
   double vi = std::sqrt(vh2);
+  double before = NAN;  // x_{k-1}; NaN compares unequal, so a NaN input runs all iterations as before
   for (int k = 0; k < kInflowIterations; ++k) {
-    const double next = vh2 / std::sqrt(edgewise_m_s * edgewise_m_s + (ax + vi) * (ax + vi));
-    vi = 0.5 * (vi + next);
+    const double next = 0.5 * (vi + vh2 / std::sqrt(edgewise_m_s * edgewise_m_s + (ax + vi) * (ax + vi)));
+    if (next == vi) return vi;
+    if (next == before) return (kInflowIterations - k - 1) % 2 == 0 ? next : vi;  // x_30 alternates between them
+    before = vi;
+    vi = next;
   }
   return vi;
 }
