@@ -174,6 +174,7 @@ mavlink::FrameBuffer& Copter::outbox(ChannelId id) {
 // fills in the attitude angles on the first call after a step: the engine reads the truth from the thread that
 // steps this copter or after the parallel phase has returned, never while another thread steps it
 const VehicleTruth& Copter::truth() const { return impl_->truth_now(); }
+VehicleMotion Copter::motion() const { return impl_->motion(); }
 std::vector<FlightEvent>& Copter::events() { return impl_->vehicle.events(); }
 Duration Copter::loop_period() const { return impl_->loop_period; }
 

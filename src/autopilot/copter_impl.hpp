@@ -43,6 +43,8 @@ struct Copter::Impl {
   TimeSync time_sync;
   /// The truth after the last step; its attitude angles are filled in on the first read (truth_now()).
   const VehicleTruth& truth_now();
+  /// The truth's fields that are current without truth_now()'s angles.
+  VehicleMotion motion() const { return {truth.position_ned_m, truth.velocity_ned_m_s, truth.armed, truth.airborne}; }
 
  private:
   VehicleTruth truth;

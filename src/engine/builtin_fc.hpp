@@ -14,6 +14,7 @@ class BuiltinFlightController final : public FlightController {
   void step(SimTime now) override { copter_.step(now); }
   mavlink::FrameBuffer& to_agent() override { return copter_.outbox(agent_channel_); }
   const autopilot::VehicleTruth& state() const override { return copter_.truth(); }
+  autopilot::VehicleMotion motion() const override { return copter_.motion(); }
   bool has_position() const override { return true; }
   std::vector<autopilot::FlightEvent>& events() override { return copter_.events(); }
   autopilot::Copter* builtin() override { return &copter_; }

@@ -69,7 +69,9 @@ class MavObject {
   AgentHost& host() { return *host_; }
   const AgentHost& host() const { return *host_; }
   /// Before an external controller reports a position, this is the vehicle's start (state() is zero there).
-  Vec3 position_scenario_ned() const { return home_offset_ned_ + fc_->state().position_ned_m; }
+  Vec3 position_scenario_ned() const { return scenario_ned(fc_->motion()); }
+  /// `motion`'s position (this vehicle's) in the scenario's frame.
+  Vec3 scenario_ned(const autopilot::VehicleMotion& motion) const { return home_offset_ned_ + motion.position_ned_m; }
   const LocalFrame& frame() const { return frame_; }
   /// Logs each frame of `frames` to the tlog (when there is one) at sim time `t`.
   void log_frames(const mavlink::FrameBuffer& frames, SimTime t) {
@@ -410,7 +412,7 @@ bool Simulation::finished_condition() const {
   for (const auto& m : core_->mavs) {
     if (!m->host().has_mission()) continue;
     any_mission = true;
-    if (!m->host().finished() || m->fc().state().armed) return false;
+    if (!m->host().finished() || m->fc().motion().armed) return false;
   }
   return any_mission;
 }
@@ -485,9 +487,10 @@ void Simulation::autopilot_phase(SimTime t) {
 void Simulation::network_phase() {
   Core& c = *core_;
   for (auto& m : c.mavs) {
+    const autopilot::VehicleMotion motion = m->fc().motion();
     net::NodeState s;
-    s.position_ned_m = m->position_scenario_ned();
-    s.velocity_ned_m_s = m->fc().state().velocity_ned_m_s;
+    s.position_ned_m = m->scenario_ned(motion);
+    s.velocity_ned_m_s = motion.velocity_ned_m_s;
     c.network->update_node(m->config().id, s);
   }
   for (auto& o : c.outgoing) {
@@ -526,8 +529,9 @@ void Simulation::record_events(SimTime t) {
     auto& events = m->fc().events();
     for (const auto& e : events) c.recorder.event(e.time, m->config().id, e.kind, e.detail);
     events.clear();
-    m->flight.sample(m->fc().state().airborne, t);
-    m->path.sample(m->fc().state().position_ned_m, m->fc().state().airborne);
+    const autopilot::VehicleMotion motion = m->fc().motion();
+    m->flight.sample(motion.airborne, t);
+    m->path.sample(motion.position_ned_m, motion.airborne);
   }
 }
 
@@ -592,7 +596,7 @@ Progress Simulation::progress() const {
   p.duration = scenario_.duration;
   p.vehicles = core_->mavs.size();
   for (const auto& m : core_->mavs) {
-    const auto& t = m->fc().state();
+    const autopilot::VehicleMotion t = m->fc().motion();
     p.airborne += t.airborne ? 1 : 0;
     p.armed += t.armed ? 1 : 0;
     if (m->host().has_mission()) {

@@ -46,6 +46,15 @@ struct VehicleTruth {
   double pressure_pa = 0.0;    // the barometer's reading (ISA at the altitude plus its noise)
 };
 
+/// The part of the truth the engine reads every tick (network positions, airborne time, path length): unlike the
+/// whole truth it needs no attitude angles (two atan2 and an asin a loop), so reading it costs a few copies.
+struct VehicleMotion {
+  Vec3 position_ned_m = Vec3::Zero();    // as VehicleTruth
+  Vec3 velocity_ned_m_s = Vec3::Zero();
+  bool armed = false;
+  bool airborne = false;
+};
+
 struct CopterConfig {
   uint8_t sysid = 1;
   GeoPoint home;                  // the vehicle's start position (ground level, AMSL)
@@ -106,6 +115,8 @@ class Copter {
   /// Frames produced for that client since the caller last cleared it.
   mavlink::FrameBuffer& outbox(ChannelId);
   const VehicleTruth& truth() const;
+  /// truth()'s position, velocity, armed and airborne, without working out the attitude angles.
+  VehicleMotion motion() const;
   /// Events since the engine last drained (cleared) this list.
   std::vector<FlightEvent>& events();
   Duration loop_period() const;

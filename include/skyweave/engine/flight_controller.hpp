@@ -26,6 +26,12 @@ class FlightController {
   /// What the engine knows of the vehicle: the built-in one's truth, an external one's last reported telemetry.
   /// position_ned_m is relative to the vehicle's start (scenario home + north_m/east_m, ground level).
   virtual const autopilot::VehicleTruth& state() const = 0;
+  /// state()'s position, velocity, armed and airborne: what the engine reads every tick. The built-in one gives them
+  /// without computing the attitude angles state() carries.
+  virtual autopilot::VehicleMotion motion() const {
+    const autopilot::VehicleTruth& s = state();
+    return {s.position_ned_m, s.velocity_ned_m_s, s.armed, s.airborne};
+  }
   /// False while an external flight controller has not reported a position yet (the built-in one always has one).
   virtual bool has_position() const = 0;
   /// Flight events since the engine last drained (cleared) this list.
