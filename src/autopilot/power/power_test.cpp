@@ -89,9 +89,8 @@ TEST(RotorPower, InducedVelocityFallsWithEdgewiseSpeed) {
   EXPECT_LT(induced_velocity_m_s(7.35, 2.0, 0, a, 1.225), vh);  // climbing: the air arrives faster
 }
 
-// the plain 30-step damped iteration the model's early exit must reproduce bit for bit
-double induced_velocity_all_steps(double thrust_n, double axial_m_s, double edgewise_m_s, double area_m2, double rho) {
-  if (!(thrust_n > 0.0)) return 0.0;
+// the damped fixed-point iteration the model used before its Newton solve (30 steps from v_h)
+double induced_velocity_damped(double thrust_n, double axial_m_s, double edgewise_m_s, double area_m2, double rho) {
   const double vh2 = thrust_n / (2.0 * rho * area_m2);
   const double ax = std::max(axial_m_s, 0.0);
   double vi = std::sqrt(vh2);
@@ -99,18 +98,24 @@ double induced_velocity_all_steps(double thrust_n, double axial_m_s, double edge
   return vi;
 }
 
-TEST(RotorPower, InducedVelocityEarlyExitIsExact) {
+TEST(RotorPower, InducedVelocitySolvesGlauertsEquation) {
   const double a = kPi * 0.25 * 0.381 * 0.381;
   int checked = 0;
-  for (double thrust_n = 0.0; thrust_n < 20.0; thrust_n += 0.0371)
+  for (double thrust_n = 0.0371; thrust_n < 20.0; thrust_n += 0.0371)
     for (double axial_m_s : {-2.0, -0.013, 0.0, 1e-9, 0.3, 2.5, 7.0})
       for (double edgewise_m_s : {0.0, 1e-7, 0.02, 0.5, 3.0, 5.0, 15.0, 30.0}) {
-        const double got = induced_velocity_m_s(thrust_n, axial_m_s, edgewise_m_s, a, 1.225);
-        const double want = induced_velocity_all_steps(thrust_n, axial_m_s, edgewise_m_s, a, 1.225);
-        ASSERT_EQ(got, want) << thrust_n << " N, axial " << axial_m_s << ", edgewise " << edgewise_m_s;
+        const double vi = induced_velocity_m_s(thrust_n, axial_m_s, edgewise_m_s, a, 1.225);
+        const double vh2 = thrust_n / (2.0 * 1.225 * a);
+        const double ax = std::max(axial_m_s, 0.0);
+        // v_i sqrt(edgewise^2 + (axial + v_i)^2) = v_h^2, to rounding
+        ASSERT_NEAR(vi * std::sqrt(edgewise_m_s * edgewise_m_s + (ax + vi) * (ax + vi)), vh2, 1e-13 * vh2)
+            << thrust_n << " N, axial " << axial_m_s << ", edgewise " << edgewise_m_s;
+        // and what the damped iteration converged to (it is slowest far from hover: 1e-9 there after 30 steps)
+        ASSERT_NEAR(vi, induced_velocity_damped(thrust_n, axial_m_s, edgewise_m_s, a, 1.225), 1e-9 * std::sqrt(vh2));
         ++checked;
       }
   EXPECT_GT(checked, 30000);
+  EXPECT_EQ(induced_velocity_m_s(0.0, 1.0, 1.0, a, 1.225), 0.0);
   EXPECT_TRUE(std::isnan(induced_velocity_m_s(7.35, 0.0, NAN, a, 1.225)));
 }
 

@@ -6,7 +6,7 @@
 namespace skyweave::autopilot {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kInflowIterations = 30;  // damped fixed point: converges to < 1e-6 m/s from hover to 30 m/s
+constexpr int kMaxNewtonSteps = 30;  // a bound only: from hover to 30 m/s edgewise it settles within 8
 }  // namespace
 
 double induced_velocity_m_s(double thrust_n, double axial_m_s, double edgewise_m_s, double disc_area_m2,
@@ -16,16 +16,19 @@ double induced_velocity_m_s(double thrust_n, double axial_m_s, double edgewise_m
   // a descent is priced as hover: momentum theory has no solution in the vortex-ring state, and descending a
   // multicopter at 1-2 m/s costs about what hovering does
   const double ax = std::max(axial_m_s, 0.0);
-  // the iterates x_0 = v_h, x_{k+1} = f(x_k); the result is x_30. f is a pure function of its argument, so once an
-  // iterate repeats (a fixed point, or the two-value cycle rounding can settle into) every later one is known and
-  // the loop can stop with exactly the x_30 it would have reached (hover converges in a few steps)
+  // Glauert's v_i = v_h^2 / sqrt(edgewise^2 + (axial + v_i)^2) is the root of g(v) = v s(v) - v_h^2 with
+  // s(v) = sqrt(edgewise^2 + (axial + v)^2). g is increasing and convex for v >= 0 and g(v_h) >= 0, so Newton's
+  // method from v_h falls monotonically onto the root: about five steps where a damped fixed-point iteration took
+  // up to 30 (a fifth of a swarm run's instructions, issue 12). It stops when a step no longer lowers v, so the result
+  // is the same on every machine.
   double vi = std::sqrt(vh2);
-  double before = NAN;  // x_{k-1}; NaN compares unequal, so a NaN input runs all iterations as before
-  for (int k = 0; k < kInflowIterations; ++k) {
-    const double next = 0.5 * (vi + vh2 / std::sqrt(edgewise_m_s * edgewise_m_s + (ax + vi) * (ax + vi)));
-    if (next == vi) return vi;
-    if (next == before) return (kInflowIterations - k - 1) % 2 == 0 ? next : vi;  // x_30 alternates between them
-    before = vi;
+  for (int k = 0; k < kMaxNewtonSteps; ++k) {
+    const double w = ax + vi;
+    const double s2 = edgewise_m_s * edgewise_m_s + w * w;
+    const double s = std::sqrt(s2);
+    const double next = vi - (vi * s2 - vh2 * s) / (s2 + vi * w);  // v - g / g', both multiplied by s
+    if (std::isnan(next)) return next;
+    if (!(next < vi)) break;
     vi = next;
   }
   return vi;

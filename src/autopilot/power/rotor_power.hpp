@@ -28,7 +28,7 @@ struct RotorPowerParams {
 
 /// Ideal induced velocity (m/s) of one rotor disc of `disc_area_m2` giving `thrust_n`, with the air meeting the disc
 /// at `axial_m_s` along its axis (positive from above) and `edgewise_m_s` in its plane (Glauert's formula, solved by
-/// a fixed number of damped iterations so the result is the same on every machine).
+/// Newton's method from the hover value until a step no longer lowers it, so the result is the same on every machine).
 double induced_velocity_m_s(double thrust_n, double axial_m_s, double edgewise_m_s, double disc_area_m2,
                             double air_density_kg_m3);
 
