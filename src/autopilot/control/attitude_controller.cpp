@@ -67,9 +67,12 @@ void AttitudeController::input_euler_angle_roll_pitch_euler_rate_yaw(double roll
 RateOutputs AttitudeController::update(const QuadState& s, const MotorLimits& limits, double dt_s) {
   // attitude error as a body-frame rotation vector (small-angle exact enough for 30 deg leans)
   // (quaternion_from_euler written out: its half-angle sines and cosines also give the full angles' below)
-  const double chr = std::cos(target_euler_.x() * 0.5), shr = std::sin(target_euler_.x() * 0.5);
-  const double chp = std::cos(target_euler_.y() * 0.5), shp = std::sin(target_euler_.y() * 0.5);
-  const double chy = std::cos(target_euler_.z() * 0.5), shy = std::sin(target_euler_.z() * 0.5);
+  half_roll_.set(target_euler_.x());
+  half_pitch_.set(target_euler_.y());
+  half_yaw_.set(target_euler_.z());
+  const double chr = half_roll_.cos(), shr = half_roll_.sin();
+  const double chp = half_pitch_.cos(), shp = half_pitch_.sin();
+  const double chy = half_yaw_.cos(), shy = half_yaw_.sin();
   const Eigen::Quaterniond q_target(chr * chp * chy + shr * shp * shy, shr * chp * chy - chr * shp * shy,
                                     chr * shp * chy + shr * chp * shy, chr * chp * shy - shr * shp * chy);
   Eigen::Quaterniond q_err = s.attitude.conjugate() * q_target;

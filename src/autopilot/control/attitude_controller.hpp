@@ -5,6 +5,7 @@
 // Angles in radians, NED/FRD. Pure: dt is passed in.
 #include <Eigen/Geometry>
 
+#include "control/half_angle.hpp"
 #include "control/motors.hpp"
 #include "control/pid.hpp"
 #include "dynamics/quad_dynamics.hpp"
@@ -71,6 +72,7 @@ class AttitudeController {
   Pid rate_roll_, rate_pitch_, rate_yaw_;
   Vec3 target_euler_ = Vec3::Zero();       // roll, pitch, yaw target
   Vec3 target_euler_rate_ = Vec3::Zero();  // shaped Euler rates (feed-forward)
+  HalfAngleSinCos half_roll_, half_pitch_, half_yaw_;  // of target_euler_, for update()
 };
 
 }  // namespace skyweave::autopilot

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace skyweave::autopilot {
 namespace {
@@ -156,7 +157,12 @@ void QuadDynamics::apply_ground_contact() {
   s.velocity_ned_m_s = Vec3::Zero();
   s.accel_ned_m_s2 = Vec3::Zero();
   s.gyro_body_rad_s = Vec3::Zero();
-  s.attitude = quaternion_from_euler(0.0, 0.0, yaw_rad());
+  // the levelled attitude is a pure function of the attitude: the same bits in give the same bits out
+  if (std::memcmp(s.attitude.coeffs().data(), levelled_from_.coeffs().data(), 4 * sizeof(double)) != 0) {
+    levelled_from_ = s.attitude;
+    levelled_to_ = quaternion_from_euler(0.0, 0.0, yaw_rad());
+  }
+  s.attitude = levelled_to_;
 }
 
 double QuadDynamics::roll_rad() const { return euler_from_quaternion(state_.attitude).x(); }

@@ -103,6 +103,9 @@ class QuadDynamics {
   double angular_damping_per_s_ = 0.0;  // SITL's 400 deg/s^2 per refRotRate, fixed by the parameters
   std::array<Vec3, 4> arm_body_m_{};
   std::array<double, 4> yaw_sign_{};
+  // apply_ground_contact's last levelling, input -> output: at rest with the motors off the attitude it levels is the
+  // same loop after loop, and levelling costs two atan2, an asin and three sincos
+  Eigen::Quaterniond levelled_from_{NAN, NAN, NAN, NAN}, levelled_to_ = Eigen::Quaterniond::Identity();
 };
 
 /// Euler angles (roll, pitch, yaw; ZYX convention) of a body -> NED rotation.
