@@ -18,7 +18,7 @@ skyweave_add_component(autopilot
     companion_failsafe_test.cpp link_signing_test.cpp message_fuzz_test.cpp
     message_router_test.cpp command_service_test.cpp flight_commands_test.cpp telemetry_service_test.cpp
     standard_modes_test.cpp mission_protocol_test.cpp guided_targets_test.cpp rc_input_test.cpp time_sync_test.cpp
-    control/pid_test.cpp
+    control/pid_test.cpp control/half_angle_test.cpp
     control/motors_test.cpp
     control/attitude_controller_test.cpp
     control/position_controller_test.cpp
