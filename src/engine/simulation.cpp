@@ -102,6 +102,9 @@ struct Simulation::Core {
   Recorder recorder;
   std::unique_ptr<net::NetworkModel> network;
   std::vector<std::unique_ptr<MavObject>> mavs;  // sorted by id
+  // each MAV's motion as its flight controller left it in phase 3, in the order of mavs: copied while the stepped
+  // state is still in cache, so phases 4 and 5 read one small array instead of every flight controller's state
+  std::vector<autopilot::VehicleMotion> motions;
   std::map<MavId, MavObject*> by_id;
   std::vector<ExternalFlightController*> external_fcs;  // owned by their MAV objects, in id order
   struct Outgoing {
@@ -261,6 +264,7 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
 }
 
 void Simulation::add_nodes_and_schedule_starts() {
+  for (auto& m : core_->mavs) core_->motions.push_back(m->fc().motion());
   for (auto& m : core_->mavs) {
     net::NodeState s;
     s.position_ned_m = m->position_scenario_ned();
@@ -474,6 +478,7 @@ void Simulation::autopilot_phase(SimTime t) {
         to_fc.clear();
       }
       m.fc().step(t);
+      c.motions[i] = m.fc().motion();  // each range writes only its own entries
     }
   };
   if (pool_) {
@@ -486,12 +491,13 @@ void Simulation::autopilot_phase(SimTime t) {
 // 4. true positions, then the packets agents sent in phase 2 (tx time = send time + one tick)
 void Simulation::network_phase() {
   Core& c = *core_;
-  for (auto& m : c.mavs) {
-    const autopilot::VehicleMotion motion = m->fc().motion();
+  for (size_t i = 0; i < c.mavs.size(); ++i) {
+    const MavObject& m = *c.mavs[i];
+    const autopilot::VehicleMotion& motion = c.motions[i];
     net::NodeState s;
-    s.position_ned_m = m->scenario_ned(motion);
+    s.position_ned_m = m.scenario_ned(motion);
     s.velocity_ned_m_s = motion.velocity_ned_m_s;
-    c.network->update_node(m->config().id, s);
+    c.network->update_node(m.config().id, s);
   }
   for (auto& o : c.outgoing) {
     ++c.packets_sent;
@@ -525,13 +531,14 @@ void Simulation::record_packets() {
 
 void Simulation::record_events(SimTime t) {
   Core& c = *core_;
-  for (auto& m : c.mavs) {
-    auto& events = m->fc().events();
-    for (const auto& e : events) c.recorder.event(e.time, m->config().id, e.kind, e.detail);
+  for (size_t i = 0; i < c.mavs.size(); ++i) {
+    MavObject& m = *c.mavs[i];
+    auto& events = m.fc().events();
+    for (const auto& e : events) c.recorder.event(e.time, m.config().id, e.kind, e.detail);
     events.clear();
-    const autopilot::VehicleMotion motion = m->fc().motion();
-    m->flight.sample(motion.airborne, t);
-    m->path.sample(motion.position_ned_m, motion.airborne);
+    const autopilot::VehicleMotion& motion = c.motions[i];
+    m.flight.sample(motion.airborne, t);
+    m.path.sample(motion.position_ned_m, motion.airborne);
   }
 }
 
