@@ -285,6 +285,7 @@ void ParamClient::on_frame(const mavlink::Frame& f) {
 
 void ParamClient::poll() {
   Impl& m = *impl_;
+  if (!m.list_active && m.ops.empty()) return;  // nothing under way: the agent polls every tick
   const SimTime now = m.clock();
   if (m.list_active) m.poll_list(now);
   m.poll_op(now);
