@@ -69,7 +69,9 @@ class MavObject {
   AgentHost& host() { return *host_; }
   const AgentHost& host() const { return *host_; }
   /// Before an external controller reports a position, this is the vehicle's start (state() is zero there).
-  Vec3 position_scenario_ned() const { return home_offset_ned_ + fc_->state().position_ned_m; }
+  Vec3 position_scenario_ned() const { return scenario_ned(fc_->motion()); }
+  /// `motion`'s position (this vehicle's) in the scenario's frame.
+  Vec3 scenario_ned(const autopilot::VehicleMotion& motion) const { return home_offset_ned_ + motion.position_ned_m; }
   const LocalFrame& frame() const { return frame_; }
   /// Logs each frame of `frames` to the tlog (when there is one) at sim time `t`.
   void log_frames(const mavlink::FrameBuffer& frames, SimTime t) {
@@ -100,6 +102,9 @@ struct Simulation::Core {
   Recorder recorder;
   std::unique_ptr<net::NetworkModel> network;
   std::vector<std::unique_ptr<MavObject>> mavs;  // sorted by id
+  // each MAV's motion as its flight controller left it in phase 3, in the order of mavs: copied while the stepped
+  // state is still in cache, so phases 4 and 5 read one small array instead of every flight controller's state
+  std::vector<autopilot::VehicleMotion> motions;
   std::map<MavId, MavObject*> by_id;
   std::vector<ExternalFlightController*> external_fcs;  // owned by their MAV objects, in id order
   struct Outgoing {
@@ -259,6 +264,7 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
 }
 
 void Simulation::add_nodes_and_schedule_starts() {
+  for (auto& m : core_->mavs) core_->motions.push_back(m->fc().motion());
   for (auto& m : core_->mavs) {
     net::NodeState s;
     s.position_ned_m = m->position_scenario_ned();
@@ -410,7 +416,7 @@ bool Simulation::finished_condition() const {
   for (const auto& m : core_->mavs) {
     if (!m->host().has_mission()) continue;
     any_mission = true;
-    if (!m->host().finished() || m->fc().state().armed) return false;
+    if (!m->host().finished() || m->fc().motion().armed) return false;
   }
   return any_mission;
 }
@@ -472,6 +478,7 @@ void Simulation::autopilot_phase(SimTime t) {
         to_fc.clear();
       }
       m.fc().step(t);
+      c.motions[i] = m.fc().motion();  // each range writes only its own entries
     }
   };
   if (pool_) {
@@ -484,11 +491,13 @@ void Simulation::autopilot_phase(SimTime t) {
 // 4. true positions, then the packets agents sent in phase 2 (tx time = send time + one tick)
 void Simulation::network_phase() {
   Core& c = *core_;
-  for (auto& m : c.mavs) {
+  for (size_t i = 0; i < c.mavs.size(); ++i) {
+    const MavObject& m = *c.mavs[i];
+    const autopilot::VehicleMotion& motion = c.motions[i];
     net::NodeState s;
-    s.position_ned_m = m->position_scenario_ned();
-    s.velocity_ned_m_s = m->fc().state().velocity_ned_m_s;
-    c.network->update_node(m->config().id, s);
+    s.position_ned_m = m.scenario_ned(motion);
+    s.velocity_ned_m_s = motion.velocity_ned_m_s;
+    c.network->update_node(m.config().id, s);
   }
   for (auto& o : c.outgoing) {
     ++c.packets_sent;
@@ -522,12 +531,14 @@ void Simulation::record_packets() {
 
 void Simulation::record_events(SimTime t) {
   Core& c = *core_;
-  for (auto& m : c.mavs) {
-    auto& events = m->fc().events();
-    for (const auto& e : events) c.recorder.event(e.time, m->config().id, e.kind, e.detail);
+  for (size_t i = 0; i < c.mavs.size(); ++i) {
+    MavObject& m = *c.mavs[i];
+    auto& events = m.fc().events();
+    for (const auto& e : events) c.recorder.event(e.time, m.config().id, e.kind, e.detail);
     events.clear();
-    m->flight.sample(m->fc().state().airborne, t);
-    m->path.sample(m->fc().state().position_ned_m, m->fc().state().airborne);
+    const autopilot::VehicleMotion& motion = c.motions[i];
+    m.flight.sample(motion.airborne, t);
+    m.path.sample(motion.position_ned_m, motion.airborne);
   }
 }
 
@@ -592,7 +603,7 @@ Progress Simulation::progress() const {
   p.duration = scenario_.duration;
   p.vehicles = core_->mavs.size();
   for (const auto& m : core_->mavs) {
-    const auto& t = m->fc().state();
+    const autopilot::VehicleMotion t = m->fc().motion();
     p.airborne += t.airborne ? 1 : 0;
     p.armed += t.armed ? 1 : 0;
     if (m->host().has_mission()) {
