@@ -55,7 +55,7 @@ TEST(CoverageFlight, StadiumLkhdUsesAtLeastFifteenPercentLessThanDls) {
   EXPECT_LE(time_ratio, 0.85);
   std::printf("stadium: planned lkhd/dls %.3f, flight time %.1f s / %.1f s = %.3f\n", planned_ratio,
               lkhd["flight_time_s"].get<double>(), dls["flight_time_s"].get<double>(), time_ratio);
-  if (!dls.contains("energy_j")) GTEST_SKIP() << "summary.json has no per-MAV energy_j (the energy model is not in)";
+  ASSERT_TRUE(dls.contains("energy_j") && lkhd.contains("energy_j")) << "summary.json lost its per-MAV energy_j";
   const double energy_ratio = lkhd["energy_j"].get<double>() / dls["energy_j"].get<double>();
   std::printf("stadium: flown energy %.0f J / %.0f J = %.3f\n", lkhd["energy_j"].get<double>(),
               dls["energy_j"].get<double>(), energy_ratio);
