@@ -206,6 +206,17 @@ void wait_while_paused(const io::LiveView& view, std::optional<io::WallClockPace
   if (pacer) pacer->hold(std::chrono::steady_clock::now() - since);
 }
 
+// what watching cost (scripts/view-overhead reads this line): CPU time, not wall time, so a busy machine does not
+// blur it
+void report_view_cost(const io::ViewCost& c) {
+  std::fprintf(stderr,
+               "skyweave: view cost: %llu snapshots, %.6f s CPU of the simulation thread (%.1f us each); %llu frames "
+               "sent, %.6f s CPU of the view thread\n",
+               static_cast<unsigned long long>(c.snapshots), c.engine_copy_cpu_s,
+               c.snapshots ? c.engine_copy_cpu_s * 1e6 / static_cast<double>(c.snapshots) : 0.0,
+               static_cast<unsigned long long>(c.frames_sent), c.view_cpu_s);
+}
+
 // steps the run to its end (paced when factor > 0), with the progress line on a terminal; returns the wall time
 double fly(engine::Simulation& sim, double factor, bool tty, const io::LiveView* view) {
   io::Stopwatch wall;
@@ -364,6 +375,7 @@ int run_scenario(const RunArgs& a) {
     if (view) {
       sim.publish_snapshot_now();  // the run's last state, which the view's wall-clock rate may have missed
       view->finish();
+      report_view_cost(view->cost());
     }
     sim.finish(wall_s);
     report_bridges(bridges);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
 #include <unistd.h>
 
 #include "skyweave/engine/run_observer.hpp"
@@ -22,7 +23,7 @@ class Keeper final : public RunObserver {
  public:
   explicit Keeper(int every) : every_(every) {}
   bool wants_snapshot() override { return ++asked_ % every_ == 0; }
-  void publish(RunSnapshot&& s) override { kept.push_back(std::move(s)); }
+  void publish(RunSnapshot& s) override { kept.push_back(std::exchange(s, RunSnapshot{})); }
   std::vector<RunSnapshot> kept;
   int asked_ = 0;
 

@@ -546,7 +546,8 @@ void Simulation::set_observer(RunObserver* observer) {
   core_->recorder.copy_into(observer ? &core_->pending_snapshot : nullptr);
 }
 
-// read-only, like the record phase: the MAVs as they are at the end of tick t, and what was recorded since last time
+// read-only, like the record phase: the MAVs as they are at the end of tick t, and what was recorded since last time.
+// The observer swaps the snapshot for its emptied spare, so in a long run this allocates nothing (events aside).
 void Simulation::publish_snapshot(SimTime t) {
   Core& c = *core_;
   RunSnapshot& s = c.pending_snapshot;
@@ -558,18 +559,19 @@ void Simulation::publish_snapshot(SimTime t) {
     const Vec3 ned = m.position_scenario_ned();
     MavSample& out = s.mavs[i];
     out.id = m.config().id;
-    out.north_m = ned.x();
-    out.east_m = ned.y();
-    out.alt_m = -truth.position_ned_m.z();
-    out.speed_m_s = truth.velocity_ned_m_s.norm();
-    out.battery_v = truth.battery_voltage_v;
-    out.mode = truth.mode_name;
+    out.north_m = static_cast<float>(ned.x());
+    out.east_m = static_cast<float>(ned.y());
+    out.alt_m = static_cast<float>(-truth.position_ned_m.z());
+    out.speed_m_s = static_cast<float>(truth.velocity_ned_m_s.norm());
+    out.battery_v = static_cast<float>(truth.battery_voltage_v);
+    out.mode.assign(truth.mode_name);
     out.armed = truth.armed;
     out.airborne = truth.airborne;
   }
-  observer_->publish(std::move(s));
-  s = RunSnapshot{};
-  s.events.reserve(64);
+  observer_->publish(s);
+  s.events.clear();  // the spare should come back empty; what the recorder adds from here on is the next one's
+  s.packets.clear();
+  s.events_left_out = s.packets_left_out = 0;
 }
 
 void Simulation::write_traffic_counters() {

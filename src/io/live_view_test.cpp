@@ -4,6 +4,8 @@
 
 #include <asio.hpp>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -33,6 +35,39 @@ std::string http_get(uint16_t port, const std::string& path) {
   return out;
 }
 
+/// The binary frame read back as the page reads it (web/view/src/frame.js, PROTOCOL.md), into the JSON shape the
+/// page's code then sees: the head's JSON part plus one array per column and packets as [tx_s, src, dst, ok, rss].
+nlohmann::json decode_frame(const std::string& bytes) {
+  auto u32 = [&bytes](size_t at) {
+    uint32_t v;
+    std::memcpy(&v, bytes.data() + at, 4);
+    return v;
+  };
+  EXPECT_EQ(u32(0), kFrameMagic);
+  const size_t json_bytes = u32(4), n = u32(8), p = u32(12);
+  EXPECT_EQ(json_bytes % 4, 0u);
+  nlohmann::json f = nlohmann::json::parse(bytes.substr(16, json_bytes));
+  size_t at = 16 + json_bytes;
+  auto take = [&]<class T>(T, size_t count) {
+    std::vector<T> out(count);
+    std::memcpy(out.data(), bytes.data() + at, count * sizeof(T));
+    at += count * sizeof(T);
+    return out;
+  };
+  for (const char* k : {"north", "east", "alt", "speed", "battery"}) f[k] = take(float{}, n);
+  const auto tx = take(float{}, p), rss = take(float{}, p);
+  f["ids"] = take(uint16_t{}, n);
+  const auto src = take(uint16_t{}, p), dst = take(uint16_t{}, p);
+  at = (at + 3) / 4 * 4;
+  for (const char* k : {"state", "armed", "mode"}) f[k] = take(uint8_t{}, n);
+  const auto ok = take(uint8_t{}, p);
+  EXPECT_EQ(at, bytes.size());
+  f["packets"] = nlohmann::json::array();
+  for (size_t k = 0; k < p; ++k)
+    f["packets"].push_back({tx[k], src[k], dst[k], ok[k], std::isnan(rss[k]) ? nlohmann::json(nullptr) : nlohmann::json(rss[k])});
+  return f;
+}
+
 /// A minimal WebSocket client for the tests (RFC 6455 framing, text frames only): the server under test is
 /// websocketpp, so this only has to speak well enough to be understood.
 class WsClient {
@@ -51,7 +86,13 @@ class WsClient {
   }
   std::string status_line;
 
+  /// The next message as JSON: a text one parsed, a binary frame decoded (decode_frame).
   nlohmann::json read() {
+    bool binary = false;
+    const std::string payload = read_payload(binary);
+    return binary ? decode_frame(payload) : nlohmann::json::parse(payload);
+  }
+  std::string read_payload(bool& binary) {
     uint8_t h[2];
     read_exact(h, 2);
     uint64_t len = h[1] & 0x7f;
@@ -67,7 +108,8 @@ class WsClient {
     }
     std::string payload(len, '\0');
     read_exact(reinterpret_cast<uint8_t*>(payload.data()), len);
-    return nlohmann::json::parse(payload);
+    binary = (h[0] & 0x0f) == 0x2;
+    return payload;
   }
   void send(const std::string& text) {  // a client's frames are masked (here with a zero key)
     std::string f;
@@ -142,7 +184,9 @@ TEST(LiveView, APageGetsHelloThenFramesAndCanPauseTheRun) {
   EXPECT_EQ(hello["scenario"], "two");
   EXPECT_EQ(hello["ids"], nlohmann::json::array({1, 2}));
   EXPECT_EQ(hello["paced"], true);
-  view.publish(snapshot(1.0, false));
+  engine::RunSnapshot s = snapshot(1.0, false);
+  view.publish(s);
+  EXPECT_TRUE(s.mavs.empty() && s.events.empty() && s.packets.empty());  // the view's spare, empty
   nlohmann::json f = ws.read();
   EXPECT_EQ(f["type"], "frame");
   EXPECT_EQ(f["t"], 1.0);
@@ -150,7 +194,8 @@ TEST(LiveView, APageGetsHelloThenFramesAndCanPauseTheRun) {
   EXPECT_EQ(f["state"], nlohmann::json::array({int(ViewState::Ground), int(ViewState::Failed)}));  // FAILSAFE
   EXPECT_EQ(f["events"][0][2], "FAILSAFE");
   EXPECT_EQ(f["packets"][0], nlohmann::json::array({1.0, 1, 2, 1, -60.5}));
-  view.publish(snapshot(2.0, true));
+  s = snapshot(2.0, true);
+  view.publish(s);
   f = ws.read();
   EXPECT_EQ(f["state"][0], int(ViewState::Flying));
   EXPECT_EQ(f["modes"][f["mode"][0].get<int>()], "GUIDED");
@@ -165,19 +210,73 @@ TEST(LiveView, APageGetsHelloThenFramesAndCanPauseTheRun) {
   EXPECT_FALSE(view.paused());
 }
 
+// how often the view asks for a snapshot over `ms` of wall time, answering each ask as the engine does
+int asks_over(LiveView& view, int ms) {
+  int asked = 0;
+  engine::RunSnapshot s;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
+  while (std::chrono::steady_clock::now() < until) {
+    // a tick of the simulation each millisecond: a loop spinning flat out would starve the view's thread, which
+    // runs at a lower priority, on a loaded machine
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (!view.wants_snapshot()) continue;
+    ++asked;
+    s = snapshot(1.0, true);
+    view.publish(s);
+  }
+  return asked;
+}
+
 TEST(LiveView, PublishNeverWaitsAndAsksAtTheWallClockRate) {
   ViewOptions o;
   o.rate_hz = 20;
+  o.idle_rate_hz = 4;
   LiveView view(two_mavs(), "x", o, false);
-  WsClient ws(view.port());  // connected, never reading: its frames pile up and then are dropped
+  // nobody watching: the idle rate, which only keeps the log for a page that connects later
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const int idle = asks_over(view, 1000);
+  EXPECT_LE(idle, 6);  // 4 Hz over a second (and one at the start)
+  EXPECT_GE(idle, 2);  // a loaded machine may deschedule the view's thread for a while
+  WsClient ws(view.port());  // connected, never reading
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < 20000; ++i) view.publish(snapshot(i * 0.01, true));
+  for (int i = 0; i < 20000; ++i) {
+    engine::RunSnapshot s = snapshot(i * 0.01, true);
+    view.publish(s);  // unasked: piles up in the slot, events and packets carried over, never waiting
+  }
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10));  // ~0.1 s idle; a loaded machine is slower
-  int asked = 0;
-  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
-  while (std::chrono::steady_clock::now() < until) asked += view.wants_snapshot() ? 1 : 0;
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const int asked = asks_over(view, 500);
   EXPECT_LE(asked, 12);  // never above 20 Hz over half a second (the first at once)
   EXPECT_GE(asked, 5);   // and about that rate: a loaded machine may deschedule this loop for a while
+  const ViewCost cost = view.cost();
+  EXPECT_EQ(cost.snapshots, static_cast<uint64_t>(idle + asked));  // only the asked ones are timed
+  EXPECT_GT(cost.engine_copy_cpu_s, 0.0);
+  EXPECT_GT(cost.view_cpu_s, 0.0);
+}
+
+TEST(LiveView, CarriedOverEventsAndPacketsStayWithinTheirCaps) {
+  LiveView view(two_mavs(), "x", ViewOptions{}, false);
+  WsClient ws(view.port());
+  (void)ws.read();  // hello
+  engine::RunSnapshot s;
+  for (int i = 0; i < 3; ++i) {  // three unasked snapshots in a row, before the view's thread takes any
+    s = snapshot(1.0 + i, true);
+    s.events.assign(engine::RunSnapshot::kMaxEvents / 2, {s.now, 1, "E", ""});
+    s.packets.assign(engine::RunSnapshot::kMaxPackets / 2, {s.now, 1, 2, true, -70});
+    view.publish(s);
+  }
+  size_t events = 0, packets = 0;  // the view's thread may have taken one between two: count over every frame
+  for (double t = 0; t < 3.0;) {
+    const nlohmann::json f = ws.read();
+    ASSERT_EQ(f["type"], "frame");
+    t = f["t"].get<double>();
+    EXPECT_LE(f["events"].size(), engine::RunSnapshot::kMaxEvents);
+    EXPECT_LE(f["packets"].size(), engine::RunSnapshot::kMaxPackets);
+    events += f["events"].size() + f["events_left_out"].get<size_t>();
+    packets += f["packets"].size() + f["packets_left_out"].get<size_t>();
+  }
+  EXPECT_EQ(events, 3 * (engine::RunSnapshot::kMaxEvents / 2));
+  EXPECT_EQ(packets, 3 * (engine::RunSnapshot::kMaxPackets / 2));
 }
 
 TEST(ViewFrames, StatesFollowArmedAirborneModeAndFailures) {

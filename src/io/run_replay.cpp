@@ -35,6 +35,7 @@ struct RunReplay::Impl {
   std::map<MavId, std::vector<std::pair<double, bool>>> airborne_changes;  // TAKEOFF (true) / LAND (false)
   std::vector<engine::PacketSample> packets;        // by tx time
   nlohmann::json hello;
+  std::string frame_bytes;  // the last frame sent (its buffer reused)
   std::unique_ptr<WebServer> server;  // last: its thread stops before the data goes
 
   void load(const std::string& dir);
@@ -118,7 +119,7 @@ engine::RunSnapshot RunReplay::Impl::snapshot_at(double t) const {
     m.east_m = c.east_m;
     m.alt_m = c.alt_m;
     m.speed_m_s = c.speed_m_s;
-    m.mode = modes[c.mode];
+    m.mode.assign(modes[c.mode]);
     m.armed = c.armed;
     m.airborne = airborne(m.id, t);
     s.mavs.push_back(std::move(m));
@@ -148,7 +149,8 @@ void RunReplay::Impl::message(WebServer::ConnectionId id, const std::string& tex
     if (e.time > s.now) break;
     failures.note(e);
   }
-  server->send(id, frame_json(s, failures, FrameInfo{}));
+  frame_binary(s, failures, FrameInfo{}, frame_bytes);
+  server->send(id, frame_bytes, true);
 }
 
 RunReplay::RunReplay(const std::string& run_dir, std::string page, ViewOptions options) : impl_(std::make_unique<Impl>()) {

@@ -1,15 +1,26 @@
 #include "view_frames.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
-#include <map>
 #include <stdexcept>
 
 #include "skyweave/core/settings.hpp"
 
 namespace skyweave::io {
 namespace {
-// a tenth of a metre (or m/s, V) is finer than the page can show for a swarm, and keeps frames small
-double tenths(double v) { return std::isfinite(v) ? std::round(v * 10.0) / 10.0 : 0.0; }
+// little-endian on every machine skyweave builds for (x86-64, aarch64); the page reads with DataView/typed arrays
+static_assert(std::endian::native == std::endian::little, "the view's binary frames are little-endian");
+
+template <class T>
+void put(std::string& out, T v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+void pad4(std::string& out, char with) { out.append((4 - out.size() % 4) % 4, with); }
+template <class Sample, class Get>
+void column(std::string& out, const std::vector<Sample>& items, Get get) {
+  for (const auto& x : items) put(out, get(x));
+}
 }  // namespace
 
 ViewState view_state(const engine::MavSample& m, bool failed) {
@@ -38,57 +49,57 @@ nlohmann::json event_json(const engine::EventSample& e) {
   return nlohmann::json::array({std::round(e.time.seconds() * 1000.0) / 1000.0, e.mav, e.kind, e.detail});
 }
 
-std::string frame_json(const engine::RunSnapshot& s, const FailureMarks& failures, const FrameInfo& info) {
+// Layout (PROTOCOL.md): a 16-byte head (magic, JSON length, MAVs, packets), the JSON part (scalars, mode names,
+// events), then the columns: float32 first, uint16 next, uint8 last, so every typed array is aligned for the page.
+void frame_binary(const engine::RunSnapshot& s, const FailureMarks& failures, const FrameInfo& info, std::string& out) {
+  std::vector<std::string_view> modes;  // each mode name once per frame, in order of first use
+  std::string mode_index;               // one byte per MAV
+  mode_index.reserve(s.mavs.size());
+  size_t airborne = 0;
+  for (const engine::MavSample& m : s.mavs) {
+    const size_t k = static_cast<size_t>(std::find(modes.begin(), modes.end(), m.mode.view()) - modes.begin());
+    if (k == modes.size()) modes.push_back(m.mode.view());
+    mode_index.push_back(static_cast<char>(std::min<size_t>(k, 255)));
+    airborne += m.airborne ? 1 : 0;
+  }
   nlohmann::json j;
   j["type"] = "frame";
   j["t"] = std::round(s.now.seconds() * 1000.0) / 1000.0;
   j["speed_x"] = std::round(info.speed_x * 10.0) / 10.0;
   j["paused"] = info.paused;
   j["over"] = info.over;
-  nlohmann::json ids = nlohmann::json::array(), north = nlohmann::json::array(), east = nlohmann::json::array(),
-                 alt = nlohmann::json::array(), speed = nlohmann::json::array(), battery = nlohmann::json::array(),
-                 state = nlohmann::json::array(), armed = nlohmann::json::array(), mode = nlohmann::json::array(),
-                 modes = nlohmann::json::array();
-  std::map<std::string, int> mode_index;  // each mode name once per frame
-  size_t airborne = 0;
-  for (const engine::MavSample& m : s.mavs) {
-    ids.push_back(m.id);
-    north.push_back(tenths(m.north_m));
-    east.push_back(tenths(m.east_m));
-    alt.push_back(tenths(m.alt_m));
-    speed.push_back(tenths(m.speed_m_s));
-    battery.push_back(std::round(m.battery_v * 100.0) / 100.0);
-    state.push_back(static_cast<int>(view_state(m, failures.failed(m.id))));
-    armed.push_back(m.armed ? 1 : 0);
-    const auto [it, added] = mode_index.emplace(m.mode, static_cast<int>(modes.size()));
-    if (added) modes.push_back(m.mode);
-    mode.push_back(it->second);
-    airborne += m.airborne ? 1 : 0;
-  }
   j["airborne"] = airborne;
-  j["ids"] = std::move(ids);
-  j["north"] = std::move(north);
-  j["east"] = std::move(east);
-  j["alt"] = std::move(alt);
-  j["speed"] = std::move(speed);
-  j["battery"] = std::move(battery);
-  j["state"] = std::move(state);
-  j["armed"] = std::move(armed);
-  j["mode"] = std::move(mode);
-  j["modes"] = std::move(modes);
+  j["modes"] = std::vector<std::string>(modes.begin(), modes.end());
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : s.events) events.push_back(event_json(e));
   j["events"] = std::move(events);
   j["events_left_out"] = s.events_left_out;
-  nlohmann::json packets = nlohmann::json::array();
-  for (const auto& p : s.packets) {
-    nlohmann::json rss = std::isnan(p.rss_dbm) ? nlohmann::json(nullptr) : nlohmann::json(std::round(p.rss_dbm * 10) / 10);
-    packets.push_back(nlohmann::json::array({std::round(p.tx_time.seconds() * 1000.0) / 1000.0, p.src, p.dst,
-                                             p.delivered ? 1 : 0, rss}));
-  }
-  j["packets"] = std::move(packets);
   j["packets_left_out"] = s.packets_left_out;
-  return j.dump();
+  const std::string head = j.dump();
+
+  out.clear();
+  put<uint32_t>(out, kFrameMagic);
+  put<uint32_t>(out, static_cast<uint32_t>((head.size() + 3) / 4 * 4));
+  put<uint32_t>(out, static_cast<uint32_t>(s.mavs.size()));
+  put<uint32_t>(out, static_cast<uint32_t>(s.packets.size()));
+  out += head;
+  pad4(out, ' ');
+  using engine::MavSample, engine::PacketSample;
+  column(out, s.mavs, [](const MavSample& m) { return m.north_m; });
+  column(out, s.mavs, [](const MavSample& m) { return m.east_m; });
+  column(out, s.mavs, [](const MavSample& m) { return m.alt_m; });
+  column(out, s.mavs, [](const MavSample& m) { return m.speed_m_s; });
+  column(out, s.mavs, [](const MavSample& m) { return m.battery_v; });
+  column(out, s.packets, [](const PacketSample& p) { return static_cast<float>(p.tx_time.seconds()); });
+  column(out, s.packets, [](const PacketSample& p) { return static_cast<float>(p.rss_dbm); });  // NaN: no radio
+  column(out, s.mavs, [](const MavSample& m) { return static_cast<uint16_t>(m.id); });
+  column(out, s.packets, [](const PacketSample& p) { return static_cast<uint16_t>(p.src); });
+  column(out, s.packets, [](const PacketSample& p) { return static_cast<uint16_t>(p.dst); });
+  pad4(out, '\0');
+  column(out, s.mavs, [&failures](const MavSample& m) { return static_cast<uint8_t>(view_state(m, failures.failed(m.id))); });
+  column(out, s.mavs, [](const MavSample& m) { return static_cast<uint8_t>(m.armed ? 1 : 0); });
+  out += mode_index;
+  column(out, s.packets, [](const PacketSample& p) { return static_cast<uint8_t>(p.delivered ? 1 : 0); });
 }
 
 std::unique_ptr<WebServer> listen_for_view(const ViewOptions& options, std::string page, WebServer::Handlers handlers,

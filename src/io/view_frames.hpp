@@ -1,6 +1,7 @@
 #pragma once
-// The JSON the view's page reads (web/view/PROTOCOL.md says it field by field), shared by the live view and
-// the replay of a finished run, so both draw the same picture from the same facts.
+// The messages the view's page reads (web/view/PROTOCOL.md says them field by field), shared by the live view and
+// the replay of a finished run, so both draw the same picture from the same facts: JSON for the rare ones (hello,
+// end), a binary frame of typed columns for the 15-a-second one, which the page reads without parsing.
 #include <deque>
 #include <set>
 #include <string>
@@ -49,8 +50,11 @@ struct FrameInfo {
   bool over = false;   // the run has ended
 };
 
-/// One "frame" message: every MAV (columns), the events and packets since the previous frame.
-std::string frame_json(const engine::RunSnapshot& s, const FailureMarks& failures, const FrameInfo& info);
+/// The binary frame's first four bytes, "SWF1" read as a little-endian uint32 (PROTOCOL.md).
+inline constexpr uint32_t kFrameMagic = 0x31465753;
+/// One frame message, binary: every MAV (columns), the events and packets since the previous frame. Written into
+/// `out` (its capacity kept from frame to frame).
+void frame_binary(const engine::RunSnapshot& s, const FailureMarks& failures, const FrameInfo& info, std::string& out);
 nlohmann::json event_json(const engine::EventSample& e);
 
 /// The view's server, listening but not started (start() it once the owner holds it: handlers may run at once);

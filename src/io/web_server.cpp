@@ -6,7 +6,10 @@
 #include <chrono>
 #include <map>
 #include <stdexcept>
+#include <pthread.h>
+#include <sys/resource.h>
 #include <thread>
+#include <unistd.h>
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
@@ -104,21 +107,55 @@ uint16_t WebServer::port() const {
   return ec ? 0 : endpoint.port();
 }
 
+namespace {
+// The simulation's thread should win the CPU from this one when they share a core. nice +10 (a tenth of a nice-0
+// thread's CFS weight, sched(7)) rather than SCHED_IDLE or +19: on a machine busy with other work an idle-class
+// thread gets almost no time and the page would stop moving, while the view needs well under 1 % of a core.
+// On Linux the nice value is a thread's own (setpriority(2), "a per-thread attribute"); a failure leaves it at 0.
+void lower_this_threads_priority() {
+  (void)setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+  (void)pthread_setname_np(pthread_self(), "sw-view");  // so top -H and /proc/PID/task/*/comm tell it apart
+}
+websocketpp::frame::opcode::value opcode(bool binary) {
+  return binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text;
+}
+}  // namespace
+
 void WebServer::start() {
   Impl& s = *impl_;
-  s.thread = std::thread([&s] { s.server.run(); });
+  s.thread = std::thread([&s] {
+    lower_this_threads_priority();
+    s.server.run();
+  });
 }
 
 void WebServer::post(std::function<void()> task) { impl_->server.get_io_service().post(std::move(task)); }
 
-void WebServer::send(ConnectionId id, const std::string& text) {
+void WebServer::after(long delay_ms, std::function<void()> task) {
+  impl_->server.set_timer(delay_ms, [task = std::move(task)](const std::error_code& ec) {
+    if (!ec) task();  // cancelled when the server stops
+  });
+}
+
+void WebServer::send(ConnectionId id, const std::string& data, bool binary) {
   const auto it = impl_->open.find(id);
   if (it == impl_->open.end()) return;
   std::error_code ec;
-  impl_->server.send(it->second, text, websocketpp::frame::opcode::text, ec);  // a closing connection: nothing to do
+  impl_->server.send(it->second, data, opcode(binary), ec);  // a closing connection: nothing to do
 }
 
-size_t WebServer::send_all(const std::string& text) {
+size_t WebServer::idle_connections() const {
+  Impl& s = *impl_;
+  size_t idle = 0;
+  for (const auto& [id, h] : s.open) {
+    std::error_code ec;
+    Server::connection_ptr con = s.server.get_con_from_hdl(h, ec);
+    if (!ec && con->get_buffered_amount() == 0) ++idle;
+  }
+  return idle;
+}
+
+size_t WebServer::send_all(const std::string& data, bool binary) {
   Impl& s = *impl_;
   size_t sent = 0;
   for (const auto& [id, h] : s.open) {
@@ -129,7 +166,7 @@ size_t WebServer::send_all(const std::string& text) {
       ++s.dropped;
       continue;
     }
-    con->send(text, websocketpp::frame::opcode::text);
+    con->send(data, opcode(binary));
     ++sent;
   }
   return sent;

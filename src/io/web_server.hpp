@@ -1,7 +1,8 @@
 #pragma once
 // A small HTTP + WebSocket server on its own thread (websocketpp over standalone asio, Debian libwebsocketpp-dev):
-// GET / answers with one page, /ws upgrades to a WebSocket. The live view (view_server.cpp) pushes text frames
-// through it; a browser that reads too slowly loses frames instead of holding anything up.
+// GET / answers with one page, /ws upgrades to a WebSocket. The live view (live_view.cpp) pushes frames through it;
+// a browser that reads too slowly loses frames instead of holding anything up. Its thread (named "sw-view") runs at
+// a lower priority than the simulation's (nice +10), so on a small machine it yields to the engine.
 // This header and web_server.cpp are C++17: websocketpp 0.8 does not compile as C++20 (CMakeLists.txt says how).
 #include <cstddef>
 #include <cstdint>
@@ -38,12 +39,16 @@ class WebServer {
   void start();
   /// Runs `task` on the server's thread (from any thread).
   void post(std::function<void()> task);
-  /// On the server's thread only: one text frame to one connection, or to every open connection that is keeping up
-  /// (send_all returns how many got it).
-  void send(ConnectionId id, const std::string& text);
-  size_t send_all(const std::string& text);
+  /// Runs `task` on the server's thread after `delay_ms` (from the server's thread).
+  void after(long delay_ms, std::function<void()> task);
+  /// On the server's thread only: one frame (text, or binary when `binary`) to one connection, or to every open
+  /// connection that is keeping up (send_all returns how many got it).
+  void send(ConnectionId id, const std::string& data, bool binary = false);
+  size_t send_all(const std::string& data, bool binary = false);
   /// Open WebSocket connections (server's thread).
   size_t connections() const;
+  /// Open connections whose queue of unsent frames is empty: they would take a new frame at once (server's thread).
+  size_t idle_connections() const;
   /// Frames left out because a connection was too far behind (server's thread).
   uint64_t frames_dropped() const;
 

@@ -71,7 +71,7 @@ async function measureFps(page, ms) {
 const state = (page) => page.evaluate(() => {
   const v = window.__skyweave;
   const f = v.frame;
-  return f && { t: f.t, n: f.ids.length, states: f.state.map((s) => v.hello.states[s]), seen: [...v.statesSeen],
+  return f && { t: f.t, n: f.ids.length, states: Array.from(f.state, (s) => v.hello.states[s]), seen: [...v.statesSeen],
                 received: v.framesReceived, over: v.over, log: v.log.length };
 });
 

@@ -4,6 +4,7 @@
 const WINDOW_S = 5;
 const MAX_LINKS = 3000;
 const MAX_DOTS = 600;
+const DOT_LIFE_MS = 700;  // a dot's time from sender to receiver
 
 function ramp(u) {  // 0 red .. 1 green
   const v = Math.max(0, Math.min(1, u));
@@ -81,9 +82,12 @@ export class Links {
     ctx.globalAlpha = 1;
   }
 
+  // a dot is still on its way: the picture changes without a new frame
+  moving(now) { return this.dots.length > 0 && now - this.dots[this.dots.length - 1].born < DOT_LIFE_MS; }
+
   drawPackets(plane, f, now) {
     const ctx = plane.ctx;
-    const life = 700;  // ms a dot takes from sender to receiver
+    const life = DOT_LIFE_MS;
     this.dots = this.dots.filter((d) => now - d.born < life);
     for (const ok of [1, 0]) {
       ctx.fillStyle = ok ? '#ffffff' : '#ff5252';

@@ -4,6 +4,7 @@
 // Everything is drawn on one canvas in batches per colour, so 1000 MAVs cost a few draw calls, not 1000 nodes.
 import { Plane } from './plane.js';
 import { Links } from './links.js';
+import { decodeFrame } from './frame.js';
 
 const STATE_COLOURS = ['#7d8a96', '#e0b050', '#4fc3f7', '#ba68c8', '#ef5350']; // ground armed flying landing failed
 const $ = (id) => document.getElementById(id);
@@ -66,12 +67,13 @@ function onFrame(f) {
   }
   view.frame = f;
   view.framesReceived++;
+  view.dirty = true;
   for (const s of f.state) view.statesSeen.add(view.hello.states[s]);
   for (const e of f.events) view.log.push(e);
   if (view.log.length > 50000) view.log.splice(0, view.log.length - 50000);
   addToTrails(f);
   const idx = new Map();
-  f.ids.forEach((id, i) => idx.set(id, i));
+  for (let i = 0; i < f.ids.length; i++) idx.set(f.ids[i], i);
   f.index = idx;
   if (view.hello.source === 'replay') links.replace(f.packets, f.t, view.hello.packet_window_s);
   else links.add(f.packets, f.t);
@@ -180,26 +182,32 @@ function drawMavs(f) {
   }
 }
 
-// at most 30 drawings a second: smooth enough for a swarm that skyweave samples 15 times a second, and the browser
-// leaves the rest of the CPU to the simulation it watches (on a small machine they share the cores)
-const MIN_DRAW_MS = 1000 / 30 - 2;
+// Draw only when the picture changes (a new frame, a packet dot on its way, the user zooming, panning or choosing),
+// and at most 20 times a second: smooth enough for a swarm that skyweave samples 15 times a second, and the browser
+// leaves the rest of the CPU to the simulation it watches (on a small machine they share the cores).
+const MIN_DRAW_MS = 1000 / 20 - 2;
 let fpsFrames = 0;
 let fpsSince = performance.now();
 let lastDraw = 0;
+view.dirty = true;
 function loop(now) {
   requestAnimationFrame(loop);
-  if (now - lastDraw < MIN_DRAW_MS) return;
-  lastDraw = now;
-  draw(now);
-  fpsFrames++;
   if (now - fpsSince >= 1000) {
     view.fps = (fpsFrames * 1000) / (now - fpsSince);
     fpsFrames = 0;
     fpsSince = now;
     $('fps').textContent = `${view.fps.toFixed(0)} frames/s, ${view.frame ? view.frame.ids.length : 0} MAVs`;
   }
+  if (now - lastDraw < MIN_DRAW_MS || !(view.dirty || links.moving(now))) return;
+  lastDraw = now;
+  view.dirty = false;
+  draw(now);
+  fpsFrames++;
 }
 requestAnimationFrame(loop);
+for (const ev of ['wheel', 'mousemove', 'dblclick']) canvas.addEventListener(ev, () => { view.dirty = true; });
+window.addEventListener('resize', () => { view.dirty = true; });
+$('linkcolour').addEventListener('change', () => { view.dirty = true; });
 
 canvas.addEventListener('click', (ev) => {
   const f = view.frame;
@@ -217,6 +225,7 @@ canvas.addEventListener('click', (ev) => {
 
 function select(id) {
   view.selected = id;
+  view.dirty = true;
   $('log').dataset.key = '';
   mavPanel();
 }
@@ -226,10 +235,15 @@ view.select = select;
 let socket = null;
 function connect() {
   socket = new WebSocket(`ws://${location.host}/ws`);
+  socket.binaryType = 'arraybuffer';
   socket.onmessage = (ev) => {
+    if (typeof ev.data !== 'string') {  // frames are binary (PROTOCOL.md); hello and end are JSON
+      const f = decodeFrame(ev.data);
+      if (f && view.hello) onFrame(f);
+      return;
+    }
     const m = JSON.parse(ev.data);
     if (m.type === 'hello') hello(m);
-    else if (m.type === 'frame') onFrame(m);
     else if (m.type === 'end') ended();
   };
   socket.onclose = () => {
