@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
+#include "skyweave/core/assert.hpp"
 #include "skyweave/core/settings.hpp"
 
 namespace skyweave::io {
@@ -12,15 +14,30 @@ namespace {
 // little-endian on every machine skyweave builds for (x86-64, aarch64); the page reads with DataView/typed arrays
 static_assert(std::endian::native == std::endian::little, "the view's binary frames are little-endian");
 
-template <class T>
-void put(std::string& out, T v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-void pad4(std::string& out, char with) { out.append((4 - out.size() % 4) % 4, with); }
-template <class Sample, class Get>
-void column(std::string& out, const std::vector<Sample>& items, Get get) {
-  for (const auto& x : items) put(out, get(x));
-}
+// The frame is sized first and filled through a cursor: one memcpy of a known size per value, which the compiler
+// turns into a plain store (std::string::append per value cost ~25 instructions; 13 columns of 1000 MAVs add up).
+class Cursor {
+ public:
+  explicit Cursor(char* at) : at_(at) {}
+  template <class T>
+  void put(T v) {
+    std::memcpy(at_, &v, sizeof v);
+    at_ += sizeof v;
+  }
+  template <class Item, class Get>
+  void column(const std::vector<Item>& items, Get get) {
+    for (const auto& x : items) put(get(x));
+  }
+  void bytes(std::string_view b) {
+    std::memcpy(at_, b.data(), b.size());
+    at_ += b.size();
+  }
+  char* at() const { return at_; }
+
+ private:
+  char* at_;
+};
+size_t up4(size_t n) { return (n + 3) / 4 * 4; }
 }  // namespace
 
 ViewState view_state(const engine::MavSample& m, bool failed) {
@@ -77,29 +94,36 @@ void frame_binary(const engine::RunSnapshot& s, const FailureMarks& failures, co
   j["packets_left_out"] = s.packets_left_out;
   const std::string head = j.dump();
 
-  out.clear();
-  put<uint32_t>(out, kFrameMagic);
-  put<uint32_t>(out, static_cast<uint32_t>((head.size() + 3) / 4 * 4));
-  put<uint32_t>(out, static_cast<uint32_t>(s.mavs.size()));
-  put<uint32_t>(out, static_cast<uint32_t>(s.packets.size()));
-  out += head;
-  pad4(out, ' ');
+  const size_t n = s.mavs.size(), p = s.packets.size(), json_bytes = up4(head.size());
+  const size_t columns_at = 16 + json_bytes, small_at = columns_at + 4 * (5 * n + 2 * p) + 2 * (n + 2 * p);
+  out.assign(up4(small_at) + 3 * n + p, '\0');  // keeps its capacity: no allocation once frames stop growing
+  Cursor c(out.data());
+  c.put<uint32_t>(kFrameMagic);
+  c.put(static_cast<uint32_t>(json_bytes));
+  c.put(static_cast<uint32_t>(n));
+  c.put(static_cast<uint32_t>(p));
+  c.bytes(head);
+  std::memset(c.at(), ' ', json_bytes - head.size());
+  Cursor cols(out.data() + columns_at);
   using engine::MavSample, engine::PacketSample;
-  column(out, s.mavs, [](const MavSample& m) { return m.north_m; });
-  column(out, s.mavs, [](const MavSample& m) { return m.east_m; });
-  column(out, s.mavs, [](const MavSample& m) { return m.alt_m; });
-  column(out, s.mavs, [](const MavSample& m) { return m.speed_m_s; });
-  column(out, s.mavs, [](const MavSample& m) { return m.battery_v; });
-  column(out, s.packets, [](const PacketSample& p) { return static_cast<float>(p.tx_time.seconds()); });
-  column(out, s.packets, [](const PacketSample& p) { return static_cast<float>(p.rss_dbm); });  // NaN: no radio
-  column(out, s.mavs, [](const MavSample& m) { return static_cast<uint16_t>(m.id); });
-  column(out, s.packets, [](const PacketSample& p) { return static_cast<uint16_t>(p.src); });
-  column(out, s.packets, [](const PacketSample& p) { return static_cast<uint16_t>(p.dst); });
-  pad4(out, '\0');
-  column(out, s.mavs, [&failures](const MavSample& m) { return static_cast<uint8_t>(view_state(m, failures.failed(m.id))); });
-  column(out, s.mavs, [](const MavSample& m) { return static_cast<uint8_t>(m.armed ? 1 : 0); });
-  out += mode_index;
-  column(out, s.packets, [](const PacketSample& p) { return static_cast<uint8_t>(p.delivered ? 1 : 0); });
+  cols.column(s.mavs, [](const MavSample& m) { return m.north_m; });
+  cols.column(s.mavs, [](const MavSample& m) { return m.east_m; });
+  cols.column(s.mavs, [](const MavSample& m) { return m.alt_m; });
+  cols.column(s.mavs, [](const MavSample& m) { return m.speed_m_s; });
+  cols.column(s.mavs, [](const MavSample& m) { return m.battery_v; });
+  cols.column(s.packets, [](const PacketSample& q) { return static_cast<float>(q.tx_time.seconds()); });
+  cols.column(s.packets, [](const PacketSample& q) { return static_cast<float>(q.rss_dbm); });  // NaN: no radio
+  cols.column(s.mavs, [](const MavSample& m) { return static_cast<uint16_t>(m.id); });
+  cols.column(s.packets, [](const PacketSample& q) { return static_cast<uint16_t>(q.src); });
+  cols.column(s.packets, [](const PacketSample& q) { return static_cast<uint16_t>(q.dst); });
+  Cursor small(out.data() + up4(small_at));  // the zero bytes between are the padding
+  small.column(s.mavs, [&failures](const MavSample& m) {
+    return static_cast<uint8_t>(view_state(m, failures.failed(m.id)));
+  });
+  small.column(s.mavs, [](const MavSample& m) { return static_cast<uint8_t>(m.armed ? 1 : 0); });
+  small.bytes(mode_index);
+  small.column(s.packets, [](const PacketSample& q) { return static_cast<uint8_t>(q.delivered ? 1 : 0); });
+  SKYWEAVE_ASSERT(small.at() == out.data() + out.size(), "view frame: columns and size disagree");
 }
 
 std::unique_ptr<WebServer> listen_for_view(const ViewOptions& options, std::string page, WebServer::Handlers handlers,

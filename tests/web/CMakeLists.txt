@@ -17,6 +17,14 @@ if(SKYWEAVE_WITH_VIEW)
   set_tests_properties(Web.ViewLiveAndReplayInChromium PROPERTIES LABELS "web;integration" TIMEOUT 600
                        SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()
+# --view changes no output file, with nobody watching and with headless Chromium watching (300 MAVs, ~10 s each)
+if(SKYWEAVE_WITH_VIEW)
+  add_test(NAME Web.ViewLeavesOutputsByteIdentical
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_outputs_test.sh $<TARGET_FILE:skyweave> ${PROJECT_SOURCE_DIR}
+                   ${SKYWEAVE_VIEW_DIR}/node_modules ${CMAKE_CURRENT_BINARY_DIR}/view-outputs)
+  set_tests_properties(Web.ViewLeavesOutputsByteIdentical PROPERTIES LABELS "web;integration" TIMEOUT 300
+                       SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()
 # bad --view / skyweave view input: exit 2 with the option named, no run folder (fixed port 47100: the view's range)
 if(SKYWEAVE_WITH_VIEW)
   add_test(NAME Web.ViewBadInputExitsTwo COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_cli_test.sh $<TARGET_FILE:skyweave>

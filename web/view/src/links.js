@@ -82,9 +82,6 @@ export class Links {
     ctx.globalAlpha = 1;
   }
 
-  // a dot is still on its way: the picture changes without a new frame
-  moving(now) { return this.dots.length > 0 && now - this.dots[this.dots.length - 1].born < DOT_LIFE_MS; }
-
   drawPackets(plane, f, now) {
     const ctx = plane.ctx;
     const life = DOT_LIFE_MS;

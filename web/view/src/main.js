@@ -182,10 +182,11 @@ function drawMavs(f) {
   }
 }
 
-// Draw only when the picture changes (a new frame, a packet dot on its way, the user zooming, panning or choosing),
-// and at most 20 times a second: smooth enough for a swarm that skyweave samples 15 times a second, and the browser
-// leaves the rest of the CPU to the simulation it watches (on a small machine they share the cores).
-const MIN_DRAW_MS = 1000 / 20 - 2;
+// Draw only when the picture changes: a new frame (at most 15 a second from skyweave; packet dots move on with
+// each), or the user zooming, panning, choosing. The browser then leaves the rest of the CPU to the simulation it
+// watches (on a small machine they share the cores): a headless Chromium drawing 1000 MAVs costs about 20 ms of CPU
+// a drawing, most of it rasterising and compositing.
+const MIN_DRAW_MS = 1000 / 30 - 2;  // while the user drags or zooms
 let fpsFrames = 0;
 let fpsSince = performance.now();
 let lastDraw = 0;
@@ -198,14 +199,15 @@ function loop(now) {
     fpsSince = now;
     $('fps').textContent = `${view.fps.toFixed(0)} frames/s, ${view.frame ? view.frame.ids.length : 0} MAVs`;
   }
-  if (now - lastDraw < MIN_DRAW_MS || !(view.dirty || links.moving(now))) return;
+  if (now - lastDraw < MIN_DRAW_MS || !view.dirty) return;
   lastDraw = now;
   view.dirty = false;
   draw(now);
   fpsFrames++;
 }
 requestAnimationFrame(loop);
-for (const ev of ['wheel', 'mousemove', 'dblclick']) canvas.addEventListener(ev, () => { view.dirty = true; });
+for (const ev of ['wheel', 'dblclick']) canvas.addEventListener(ev, () => { view.dirty = true; });
+window.addEventListener('mousemove', (ev) => { if (ev.buttons) view.dirty = true; });  // a drag pans the plane
 window.addEventListener('resize', () => { view.dirty = true; });
 $('linkcolour').addEventListener('change', () => { view.dirty = true; });
 
