@@ -43,7 +43,7 @@ nlohmann::json decode_frame(const std::string& bytes) {
     std::memcpy(&v, bytes.data() + at, 4);
     return v;
   };
-  EXPECT_EQ(u32(0), kFrameMagic);
+  EXPECT_EQ(u32(0), kViewFrameMagic);
   const size_t json_bytes = u32(4), n = u32(8), p = u32(12);
   EXPECT_EQ(json_bytes % 4, 0u);
   nlohmann::json f = nlohmann::json::parse(bytes.substr(16, json_bytes));

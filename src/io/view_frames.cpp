@@ -98,7 +98,7 @@ void frame_binary(const engine::RunSnapshot& s, const FailureMarks& failures, co
   const size_t columns_at = 16 + json_bytes, small_at = columns_at + 4 * (5 * n + 2 * p) + 2 * (n + 2 * p);
   out.assign(up4(small_at) + 3 * n + p, '\0');  // keeps its capacity: no allocation once frames stop growing
   Cursor c(out.data());
-  c.put<uint32_t>(kFrameMagic);
+  c.put<uint32_t>(kViewFrameMagic);
   c.put(static_cast<uint32_t>(json_bytes));
   c.put(static_cast<uint32_t>(n));
   c.put(static_cast<uint32_t>(p));

@@ -51,7 +51,7 @@ struct FrameInfo {
 };
 
 /// The binary frame's first four bytes, "SWF1" read as a little-endian uint32 (PROTOCOL.md).
-inline constexpr uint32_t kFrameMagic = 0x31465753;
+inline constexpr uint32_t kViewFrameMagic = 0x31465753;
 /// One frame message, binary: every MAV (columns), the events and packets since the previous frame. Written into
 /// `out` (its capacity kept from frame to frame).
 void frame_binary(const engine::RunSnapshot& s, const FailureMarks& failures, const FrameInfo& info, std::string& out);

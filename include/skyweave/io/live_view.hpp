@@ -55,9 +55,9 @@ class LiveView final : public engine::RunObserver {
 
  private:
   struct Shared;
-  std::shared_ptr<Shared> shared_;
-  std::atomic<bool> paused_{false};
+  std::atomic<bool> paused_{false};       // before shared_: the server's thread uses these until shared_ is gone
   std::atomic<uint64_t> frames_sent_{0};
+  std::shared_ptr<Shared> shared_;
   int64_t copy_started_ns_ = -1;  // the engine thread's CPU clock when it was last told yes (-1: not copying)
 };
 
