@@ -4,6 +4,7 @@
 const WINDOW_S = 5;
 const MAX_LINKS = 3000;
 const MAX_DOTS = 600;
+const DOT_LIFE_MS = 700;  // a dot's time from sender to receiver
 
 function ramp(u) {  // 0 red .. 1 green
   const v = Math.max(0, Math.min(1, u));
@@ -83,7 +84,7 @@ export class Links {
 
   drawPackets(plane, f, now) {
     const ctx = plane.ctx;
-    const life = 700;  // ms a dot takes from sender to receiver
+    const life = DOT_LIFE_MS;
     this.dots = this.dots.filter((d) => now - d.born < life);
     for (const ok of [1, 0]) {
       ctx.fillStyle = ok ? '#ffffff' : '#ff5252';
