@@ -3,6 +3,7 @@
 #include "csv_reader.hpp"
 
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -96,21 +97,33 @@ RunData load_run(const std::string& dir) {
 
 std::vector<TelemetrySample> load_telemetry_rows(const std::string& dir) {
   std::vector<TelemetrySample> rows;
-  // time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed
-  read_csv(dir + "/telemetry.csv", 14, [&](const std::vector<std::string>& c) {
-    TelemetrySample t;
-    t.time_s = std::stod(c[0]);
-    t.mav = static_cast<MavId>(std::stoul(c[1]));
-    t.lat_deg = std::stod(c[2]);
-    t.lon_deg = std::stod(c[3]);
-    t.rel_alt_m = std::stod(c[5]);
-    t.vn_m_s = std::stod(c[6]);
-    t.ve_m_s = std::stod(c[7]);
-    t.vd_m_s = std::stod(c[8]);
-    t.mode = c[12];
-    t.armed = c[13] == "1";
-    rows.push_back(std::move(t));
-  });
+  // by column name: telemetry.csv gains columns over time (the energy model added five at its end)
+  std::map<std::string, size_t> at;
+  detail::read_csv(
+      dir + "/telemetry.csv", 14,
+      [&](const std::vector<std::string>& header) {
+        for (size_t i = 0; i < header.size(); ++i) at.emplace(header[i], i);
+        for (const char* name : {"time_s", "mav", "lat_deg", "lon_deg", "rel_alt_m", "vn_m_s", "ve_m_s", "vd_m_s", "mode",
+                                 "armed"})
+          if (!at.count(name))
+            throw ConfigError(dir + "/telemetry.csv:1: missing column '" + std::string(name) + "'");
+      },
+      [&](const std::vector<std::string>& c) {
+        auto col = [&](const char* name) -> const std::string& { return c.at(at.at(name)); };
+        TelemetrySample t;
+        t.time_s = std::stod(col("time_s"));
+        t.mav = static_cast<MavId>(std::stoul(col("mav")));
+        t.lat_deg = std::stod(col("lat_deg"));
+        t.lon_deg = std::stod(col("lon_deg"));
+        t.rel_alt_m = std::stod(col("rel_alt_m"));
+        t.vn_m_s = std::stod(col("vn_m_s"));
+        t.ve_m_s = std::stod(col("ve_m_s"));
+        t.vd_m_s = std::stod(col("vd_m_s"));
+        t.mode = col("mode");
+        t.armed = col("armed") == "1";
+        if (at.count("battery_v") && !col("battery_v").empty()) t.battery_v = std::stod(col("battery_v"));
+        rows.push_back(std::move(t));
+      });
   return rows;
 }
 

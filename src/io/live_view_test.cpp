@@ -311,12 +311,14 @@ TEST(RunReplay, ServesTheFrameOfTheTimeAskedFor) {
   write(dir + "/packets.csv",
         "packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m,rss_dbm,snr_db,hops,loss,lost_at\n"
         "1,1,2,10,0.900000,0.901000,1,5.000,-55.00,,1,,\n");
-  const std::string h = "time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed\n";
+  // columns found by name: the energy model's five columns come after `armed`
+  const std::string h = "time_s,mav,lat_deg,lon_deg,alt_m,rel_alt_m,vn_m_s,ve_m_s,vd_m_s,roll_deg,pitch_deg,yaw_deg,mode,armed,"
+                        "current_a,energy_j,pressure_pa,speed_m_s,battery_v\n";
   write(dir + "/telemetry.csv", h +
-        "0.000,1,43.00000000,-78.00000000,180.0,0.000,0,0,0,0,0,0,STABILIZE,0\n"
-        "0.000,2,43.00004500,-78.00000000,180.0,0.000,0,0,0,0,0,0,STABILIZE,0\n"
-        "1.000,1,43.00000000,-78.00000000,190.0,10.000,0,3,4,0,0,0,GUIDED,1\n"
-        "1.000,2,43.00004500,-78.00000000,180.0,0.000,0,0,0,0,0,0,STABILIZE,0\n");
+        "0.000,1,43.00000000,-78.00000000,180.0,0.000,0,0,0,0,0,0,STABILIZE,0,0.5,0,101300,0,16.75\n"
+        "0.000,2,43.00004500,-78.00000000,180.0,0.000,0,0,0,0,0,0,STABILIZE,0,0.5,0,101300,0,16.75\n"
+        "1.000,1,43.00000000,-78.00000000,190.0,10.000,0,3,4,0,0,0,GUIDED,1,19.2,300,101180,5,16.25\n"
+        "1.000,2,43.00004500,-78.00000000,180.0,0.000,0,0,0,0,0,0,STABILIZE,0,0.5,0,101300,0,16.75\n");
   RunReplay replay(dir, "x", ViewOptions{});
   EXPECT_EQ(replay.vehicles(), 2u);
   EXPECT_EQ(replay.end_s(), 2.0);
@@ -329,6 +331,7 @@ TEST(RunReplay, ServesTheFrameOfTheTimeAskedFor) {
   EXPECT_EQ(f["t"], 1.2);
   EXPECT_EQ(f["alt"], nlohmann::json::array({10.0, 0.0}));
   EXPECT_EQ(f["speed"][0], 5.0);
+  EXPECT_EQ(f["battery"], nlohmann::json::array({16.25, 16.75}));
   EXPECT_NEAR(f["north"][1].get<double>(), 5.0, 0.1);  // 0.000045 deg of latitude
   EXPECT_EQ(f["state"], nlohmann::json::array({int(ViewState::Flying), int(ViewState::Ground)}));
   EXPECT_EQ(f["packets"].size(), 1u);

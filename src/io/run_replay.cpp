@@ -18,8 +18,8 @@ namespace {
 // draws links from them, as it does from the live view's recent packets)
 constexpr double kPacketWindowS = 2.0;
 
-struct CompactSample {  // one MAV at one telemetry time: 20 bytes, so a 1000-MAV run's samples fit easily
-  float north_m = 0, east_m = 0, alt_m = 0, speed_m_s = 0;
+struct CompactSample {  // one MAV at one telemetry time: 24 bytes, so a 1000-MAV run's samples fit easily
+  float north_m = 0, east_m = 0, alt_m = 0, speed_m_s = 0, battery_v = 0;
   uint16_t mode = 0;
   bool armed = false;
   bool present = false;  // false before the MAV's first row
@@ -68,6 +68,7 @@ void RunReplay::Impl::load(const std::string& dir) {
     c.east_m = static_cast<float>(ned.y());
     c.alt_m = static_cast<float>(r.rel_alt_m);
     c.speed_m_s = static_cast<float>(std::sqrt(r.vn_m_s * r.vn_m_s + r.ve_m_s * r.ve_m_s + r.vd_m_s * r.vd_m_s));
+    c.battery_v = static_cast<float>(r.battery_v);
     c.mode = it->second;
     c.armed = r.armed;
     c.present = true;
@@ -119,6 +120,7 @@ engine::RunSnapshot RunReplay::Impl::snapshot_at(double t) const {
     m.east_m = c.east_m;
     m.alt_m = c.alt_m;
     m.speed_m_s = c.speed_m_s;
+    m.battery_v = c.battery_v;
     m.mode.assign(modes[c.mode]);
     m.armed = c.armed;
     m.airborne = airborne(m.id, t);

@@ -40,6 +40,7 @@ struct TelemetrySample {
   double vn_m_s = 0, ve_m_s = 0, vd_m_s = 0;
   std::string mode;
   bool armed = false;
+  double battery_v = 0;  // 0 where telemetry.csv has no battery_v column (runs before the energy model)
 };
 
 struct TrafficRow {
