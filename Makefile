@@ -44,7 +44,7 @@ user-build: deps
 
 # The agent's coroutine and MCU tests (missions cancelled mid-command, destroyed while awaiting an ack) under
 # AddressSanitizer and LeakSanitizer, in a Debug build of their own: no callback may outlive its mission. A quick
-# check while working on missions; CI leaves it out, since make sanitize runs these tests too.
+# check while working on missions; CI runs make sanitize, which runs these tests too.
 asan: deps
 	cmake -S . -B $(BUILD_DIR)-asan $(LAUNCHER) -DCMAKE_BUILD_TYPE=Debug -DSKYWEAVE_WERROR=$(WERROR) -DSKYWEAVE_WITH_NS3=OFF \
 	  -DSKYWEAVE_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="-fsanitize=address -fno-omit-frame-pointer"
@@ -53,8 +53,8 @@ asan: deps
 
 # The whole test suite under AddressSanitizer (leaks included) + UndefinedBehaviorSanitizer in a build of its own,
 # at -O1 so CI can afford it. Left out: the package tests (they install and build other projects) and the interop
-# tests (they drive node-mavlink against the program); make test runs those. First run 2026-12-17: all 563 tests
-# pass (one finding fixed, in src/io/gcs_links.cpp); build and test figures in the README, "Sanitizers and CI".
+# tests (they drive node-mavlink against the program); make test runs those. In CI since 2026-12-18 (figures in the
+# README, "Sanitizers and CI").
 sanitize: deps
 	./scripts/install-test-deps
 	cmake -S . -B $(BUILD_DIR)-san $(LAUNCHER) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DSKYWEAVE_WERROR=$(WERROR) \
