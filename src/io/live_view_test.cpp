@@ -50,7 +50,7 @@ nlohmann::json decode_frame(const std::string& bytes) {
   size_t at = 16 + json_bytes;
   auto take = [&]<class T>(T, size_t count) {
     std::vector<T> out(count);
-    std::memcpy(out.data(), bytes.data() + at, count * sizeof(T));
+    if (count > 0) std::memcpy(out.data(), bytes.data() + at, count * sizeof(T));  // no null pointer to memcpy
     at += count * sizeof(T);
     return out;
   };

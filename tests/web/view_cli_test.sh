@@ -45,7 +45,7 @@ echo '{"scenario": "x"}' >"$work/half/summary.json"
 printf 'time_s,mav,event,detail\n' >"$work/half/events.csv"
 printf 'packet_id,src,dst,size_bytes,tx_time_s,rx_time_s,delivered,distance_m\n' >"$work/half/packets.csv"
 printf 'time_s,mav\n1.0,1\n' >"$work/half/telemetry.csv"
-expect "replay of a malformed telemetry.csv" 2 "telemetry.csv:2: expected 14 columns" -- "$sw" view "$work/half"
+expect "replay of a malformed telemetry.csv" 2 "telemetry.csv:1: missing column 'lat_deg'" -- "$sw" view "$work/half"
 expect "replay port not a number" 2 "--port: expected a TCP port" -- "$sw" view "$work/half" --port x
 
 [ "$failures" -eq 0 ] && echo "all view CLI checks passed" || exit 1
