@@ -112,8 +112,10 @@ for scenario in "$src"/scenarios/*.yaml; do
   if needs_ns3 "$scenario"; then [ "$which" = ns3 ] || continue; else [ "$which" = plain ] || continue; fi
   count=$((count + 1))
   case $name in
-    end-to-end | node-to-node-802154) interrupt "$name" 3 "$scenario" --set network.pcap=true ;;
-    node-to-node) interrupt "$name" 1.5 "$scenario" ;;
+    # paced, so the signal finds them flying however fast the machine is (unpaced, end-to-end's 300 s took 2.9 s
+    # on an idle machine and ended before its signal at 3 s)
+    end-to-end | node-to-node-802154) interrupt "$name" 3 "$scenario" --speed 20 --no-gcs --set network.pcap=true ;;
+    node-to-node) interrupt "$name" 1.5 "$scenario" --speed 20 --no-gcs ;;
     gcs) interrupt "$name" 1.5 "$scenario" --speed 10 --gcs-tcp-port @PORT3@ ;;
     external-agent) interrupt "$name" 2 "$scenario" --speed 5 --no-gcs --set "vehicles.1.ncu_port=@UDP1@" ;;
     leader-follower-bridge)
