@@ -1,6 +1,8 @@
 #pragma once
 // Reading one CSV file of a run folder row by row, naming file and line in every error (ConfigError).
 #include <fstream>
+#include <initializer_list>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,19 @@ void read_csv(const std::string& path, size_t min_columns, H&& on_header, F&& on
       throw ConfigError(path + ":" + std::to_string(lineno) + ": malformed row (" + e.what() + ")");
     }
   }
+}
+
+/// Column name -> index of a header line: a repeated name or a missing required one is a ConfigError "<path>:1: ...".
+inline std::map<std::string, size_t> column_index(const std::vector<std::string>& header,
+                                                 std::initializer_list<const char*> required, const std::string& path) {
+  std::map<std::string, size_t> index;
+  for (size_t i = 0; i < header.size(); ++i)
+    if (const auto [at, fresh] = index.emplace(header[i], i); !fresh)
+      throw ConfigError(path + ":1: column '" + header[i] + "' appears twice (columns " + std::to_string(at->second + 1) +
+                        " and " + std::to_string(i + 1) + ")");
+  for (const char* name : required)
+    if (!index.count(name)) throw ConfigError(path + ":1: missing column '" + std::string(name) + "'");
+  return index;
 }
 
 }  // namespace skyweave::analysis::detail

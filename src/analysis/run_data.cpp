@@ -102,11 +102,9 @@ std::vector<TelemetrySample> load_telemetry_rows(const std::string& dir) {
   detail::read_csv(
       dir + "/telemetry.csv", 14,
       [&](const std::vector<std::string>& header) {
-        for (size_t i = 0; i < header.size(); ++i) at.emplace(header[i], i);
-        for (const char* name : {"time_s", "mav", "lat_deg", "lon_deg", "rel_alt_m", "vn_m_s", "ve_m_s", "vd_m_s", "mode",
-                                 "armed"})
-          if (!at.count(name))
-            throw ConfigError(dir + "/telemetry.csv:1: missing column '" + std::string(name) + "'");
+        at = detail::column_index(
+            header, {"time_s", "mav", "lat_deg", "lon_deg", "rel_alt_m", "vn_m_s", "ve_m_s", "vd_m_s", "mode", "armed"},
+            dir + "/telemetry.csv");
       },
       [&](const std::vector<std::string>& c) {
         auto col = [&](const char* name) -> const std::string& { return c.at(at.at(name)); };

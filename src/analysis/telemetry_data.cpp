@@ -14,7 +14,8 @@ namespace {
 // Columns every telemetry.csv has that are not plotted as extra series (README "Outputs").
 const std::set<std::string> kBaseColumns = {"time_s",   "mav",     "lat_deg", "lon_deg", "alt_m",   "rel_alt_m", "vn_m_s",
                                             "ve_m_s",   "vd_m_s",  "roll_deg", "pitch_deg", "yaw_deg", "mode",  "armed"};
-const char* const kRequired[] = {"time_s", "mav", "lat_deg", "lon_deg", "alt_m", "rel_alt_m", "vn_m_s", "ve_m_s", "vd_m_s"};
+constexpr std::initializer_list<const char*> kRequired = {"time_s", "mav",    "lat_deg", "lon_deg", "alt_m",
+                                                          "rel_alt_m", "vn_m_s", "ve_m_s",  "vd_m_s"};
 
 // A whole-field number: "12abc" or "" is an error, not a silent 12 or 0.
 double parse_number(const std::string& s, const std::string& column) {
@@ -41,12 +42,7 @@ Telemetry load_telemetry(const std::string& dir) {
   detail::read_csv(
       path, 1,
       [&](const std::vector<std::string>& header) {
-        for (size_t i = 0; i < header.size(); ++i)
-          if (const auto [at, fresh] = index.emplace(header[i], i); !fresh)
-            throw ConfigError(path + ":1: column '" + header[i] + "' appears twice (columns " +
-                              std::to_string(at->second + 1) + " and " + std::to_string(i + 1) + ")");
-        for (const char* name : kRequired)
-          if (!index.count(name)) throw ConfigError(path + ":1: missing column '" + std::string(name) + "'");
+        index = detail::column_index(header, kRequired, path);
         for (size_t i = 0; i < header.size(); ++i)
           if (!kBaseColumns.count(header[i])) {
             extras.emplace_back(header[i], i);
