@@ -2,11 +2,11 @@
 // The Copter's MAVLink links as the services see them: one Channel per client (parser, sender, outboxes), the set
 // of open channels in id order, and PerChannel<T> for state a service keeps per link (created on open, dropped on
 // close). Not a public header.
-#include <map>
 #include <memory>
 #include <vector>
 
 #include "skyweave/mavlink/codec.hpp"
+#include "skyweave/core/assert.hpp"
 #include "skyweave/mavlink/parser.hpp"
 
 namespace skyweave::autopilot {
@@ -51,28 +51,37 @@ class ChannelSet {
   int next_id_ = 0;
 };
 
-/// A service's state for each open channel, by channel id.
+/// A service's state for each open channel, by channel id. Ids are small and never reused (ChannelSet), so a slot
+/// per id: find() is an index, not a tree walk, and it runs several times a loop. Slots keep their address.
 template <class T>
 class PerChannel {
  public:
-  T& open(int id) { return slots_[id]; }
-  void close(int id) { slots_.erase(id); }
+  T& open(int id) {
+    SKYWEAVE_ASSERT(id >= 0, "channel ids start at 0");
+    const auto slot = static_cast<size_t>(id);
+    if (slot >= slots_.size()) slots_.resize(slot + 1);
+    if (!slots_[slot]) slots_[slot] = std::make_unique<T>();
+    return *slots_[slot];
+  }
+  void close(int id) {
+    if (id >= 0 && static_cast<size_t>(id) < slots_.size()) slots_[static_cast<size_t>(id)].reset();
+  }
   T* find(int id) {
-    auto it = slots_.find(id);
-    return it == slots_.end() ? nullptr : &it->second;
+    return id >= 0 && static_cast<size_t>(id) < slots_.size() ? slots_[static_cast<size_t>(id)].get() : nullptr;
   }
   const T* find(int id) const {
-    auto it = slots_.find(id);
-    return it == slots_.end() ? nullptr : &it->second;
+    return id >= 0 && static_cast<size_t>(id) < slots_.size() ? slots_[static_cast<size_t>(id)].get() : nullptr;
   }
   /// Calls fn(id, state) in channel-id order.
   template <class F>
   void for_each(F&& fn) {
-    for (auto& [id, state] : slots_) fn(id, state);
+    for (size_t i = 0; i < slots_.size(); ++i) {
+      if (slots_[i]) fn(static_cast<int>(i), *slots_[i]);
+    }
   }
 
  private:
-  std::map<int, T> slots_;
+  std::vector<std::unique_ptr<T>> slots_;
 };
 
 }  // namespace skyweave::autopilot

@@ -25,7 +25,6 @@ Copter::Impl::Impl(const CopterConfig& cfg)
       rc(vehicle, router),
       time_sync(vehicle, router) {
   params.on_set([this](const std::string& name, double value) { telemetry.apply_stream_param(name, value); });
-  update_truth();
 }
 
 Channel& Copter::Impl::open_channel(bool require_signing) {
@@ -57,6 +56,7 @@ void Copter::Impl::receive_frames() {
 
 void Copter::Impl::send_statustexts() {
   auto& texts = vehicle.texts();
+  if (texts.empty()) return;
   for (const StatusText& t : texts) {
     mavlink::Statustext m;
     m.severity = static_cast<uint8_t>(t.severity);
@@ -86,6 +86,8 @@ void Copter::Impl::broadcast_item_reached(uint16_t seq) {
 }
 
 void Copter::Impl::send_outputs(SimTime now) {
+  // each of these costs a compare when it has nothing to send, which is most loops (telemetry is due every
+  // 100 ms at most by default, i.e. once in 40 loops)
   mission.update();
   send_statustexts();
   if (vehicle.take_state_changed()) channels.broadcast(make_heartbeat(vehicle));
@@ -97,11 +99,19 @@ void Copter::Impl::send_outputs(SimTime now) {
   });
 }
 
+VehicleMotion Copter::Impl::motion() const {
+  const QuadState& s = vehicle.state();
+  return {s.position_ned_m, s.velocity_ned_m_s, vehicle.armed(), vehicle.airborne()};
+}
+
 void Copter::Impl::update_truth() {
   const QuadState& s = vehicle.state();
   truth.position_ned_m = s.position_ned_m;
   truth.velocity_ned_m_s = s.velocity_ned_m_s;
-  truth_attitude_stale = true;  // the Euler angles cost two atan2 and an asin; most steps nobody reads them
+  const Vec3& e = vehicle.euler();
+  truth.roll_rad = e.x();
+  truth.pitch_rad = e.y();
+  truth.yaw_rad = e.z();
   truth.armed = vehicle.armed();
   truth.airborne = vehicle.airborne();
   truth.custom_mode = vehicle.mode_number();
@@ -118,12 +128,9 @@ void Copter::Impl::update_truth() {
 }
 
 const VehicleTruth& Copter::Impl::truth_now() {
-  if (truth_attitude_stale) {
-    const Vec3& e = vehicle.euler();
-    truth.roll_rad = e.x();
-    truth.pitch_rad = e.y();
-    truth.yaw_rad = e.z();
-    truth_attitude_stale = false;
+  if (truth_stale) {
+    update_truth();
+    truth_stale = false;
   }
   return truth;
 }
@@ -138,7 +145,9 @@ void Copter::Impl::step(SimTime now) {
   vehicle.update(now);
   telemetry.invalidate_cache();
   send_outputs(now);
-  update_truth();
+  // the engine reads motion() every step and the whole truth rarely (its attitude costs two atan2 and an asin):
+  // the truth is copied out on its first read after a step; between steps nothing but step() changes the vehicle
+  truth_stale = true;
 }
 
 // --- public API ---
@@ -171,8 +180,8 @@ mavlink::FrameBuffer& Copter::outbox(ChannelId id) {
   return ch->wire;
 }
 
-// fills in the attitude angles on the first call after a step: the engine reads the truth from the thread that
-// steps this copter or after the parallel phase has returned, never while another thread steps it
+// copies the truth out on the first call after a step: the engine reads the truth from the thread that steps this
+// copter or after the parallel phase has returned, never while another thread steps it
 const VehicleTruth& Copter::truth() const { return impl_->truth_now(); }
 VehicleMotion Copter::motion() const { return impl_->motion(); }
 std::vector<FlightEvent>& Copter::events() { return impl_->vehicle.events(); }

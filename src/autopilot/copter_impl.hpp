@@ -41,14 +41,14 @@ struct Copter::Impl {
   GuidedTargets guided;
   RcInput rc;
   TimeSync time_sync;
-  /// The truth after the last step; its attitude angles are filled in on the first read (truth_now()).
+  /// The truth after the last step, copied out of the vehicle on the first read after it (truth_now()).
   const VehicleTruth& truth_now();
-  /// The truth's fields that are current without truth_now()'s angles.
-  VehicleMotion motion() const { return {truth.position_ned_m, truth.velocity_ned_m_s, truth.armed, truth.airborne}; }
+  /// The truth's position, velocity, armed and airborne, read straight from the vehicle.
+  VehicleMotion motion() const;
 
  private:
   VehicleTruth truth;
-  bool truth_attitude_stale = true;
+  bool truth_stale = true;
   const char* truth_mode_name = nullptr;  // the mode-table name truth.mode_name was copied from
   void receive_frames();
   void send_statustexts();

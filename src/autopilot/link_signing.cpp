@@ -40,8 +40,7 @@ bool LinkSigning::accept(const Channel& ch, const mavlink::Frame& f) {
   return true;
 }
 
-void LinkSigning::flush(Channel& ch) {
-  if (ch.outbox.empty()) return;
+void LinkSigning::move_to_wire(Channel& ch) {
   Link* link = links_.find(ch.id);
   if (link != nullptr && link->sign_outgoing) {
     sign_into_wire(ch, *link);

@@ -33,8 +33,11 @@ class LinkSigning {
   void advance_clock(SimTime now);
   /// On a signing channel: checks `f` and counts it; false = drop. Always true elsewhere.
   bool accept(const Channel& ch, const mavlink::Frame& f);
-  /// Moves this step's frames from ch.outbox to ch.wire, signing them once the channel signs.
-  void flush(Channel& ch);
+  /// Moves this step's frames from ch.outbox to ch.wire, signing them once the channel signs. Inline: most loops
+  /// the outbox is empty.
+  void flush(Channel& ch) {
+    if (!ch.outbox.empty()) move_to_wire(ch);
+  }
 
  private:
   struct Link {
@@ -44,6 +47,7 @@ class LinkSigning {
     uint64_t last_signed_10us = 0;  // timestamp of the last frame we signed (strictly increasing)
     SigningStats stats;
   };
+  void move_to_wire(Channel& ch);
   void sign_into_wire(Channel& ch, Link& link);
 
   PerChannel<Link> links_;

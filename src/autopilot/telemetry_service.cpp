@@ -106,12 +106,10 @@ void TelemetryService::apply_stream_param(const std::string& name, double value)
   }
 }
 
-void TelemetryService::emit(Channel& ch, SimTime now) {
-  Link* link = links_.find(ch.id);
-  if (link == nullptr) return;
-  for (uint32_t id : link->queued) send_now(ch, id);
-  link->queued.clear();
-  link->streams.poll(now, [&](uint32_t id) { send_now(ch, id); });
+void TelemetryService::emit_due(Channel& ch, Link& link, SimTime now) {
+  for (uint32_t id : link.queued) send_now(ch, id);
+  link.queued.clear();
+  link.streams.poll(now, [&](uint32_t id) { send_now(ch, id); });
 }
 
 }  // namespace skyweave::autopilot

@@ -38,8 +38,12 @@ class TelemetryService {
   void queue_everywhere(uint32_t msgid);
   /// SRn_<stream> parameter written: re-rates that stream on channel n (ArduPilot's per-link stream rates).
   void apply_stream_param(const std::string& name, double value);
-  /// End of a step on `ch`: queued messages, then every stream message due at `now`.
-  void emit(Channel& ch, SimTime now);
+  /// End of a step on `ch`: queued messages, then every stream message due at `now`. Inline: most loops nothing
+  /// is queued or due, and that costs two compares.
+  void emit(Channel& ch, SimTime now) {
+    Link* link = links_.find(ch.id);
+    if (link != nullptr && (!link->queued.empty() || link->streams.due(now))) emit_due(ch, *link, now);
+  }
 
  private:
   struct Link {
@@ -49,6 +53,7 @@ class TelemetryService {
   void register_commands(CommandService& commands);
   MavResult request_message(Channel& ch, const CommandRequest& cmd);
   MavResult queue(Channel& ch, uint32_t msgid);
+  void emit_due(Channel& ch, Link& link, SimTime now);
 
   const Vehicle& vehicle_;
   TelemetryCache cache_;

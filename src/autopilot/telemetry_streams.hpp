@@ -32,10 +32,12 @@ class TelemetryStreams {
   /// Stream group of a message (None for interval-only messages).
   static StreamGroup group_of(uint32_t msgid);
 
+  /// True when poll() at `now` would send something.
+  bool due(SimTime now) const { return now >= next_due_; }
   /// Calls send(msgid) for every message due at `now` and reschedules it.
   template <class F>
   void poll(SimTime now, F&& send) {
-    if (now < next_due_) return;
+    if (!due(now)) return;
     SimTime next = SimTime::max();
     for (Entry& e : entries_) {
       const int64_t iv = effective_ns(e);

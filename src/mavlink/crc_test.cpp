@@ -31,5 +31,18 @@ TEST(Crc, SingleBitChangesChecksum) {
   EXPECT_NE(crc16(digits), 0x6F91);
 }
 
+TEST(Crc, TablesAgreeWithTheBytewiseFoldForEveryLengthAndStart) {
+  // the sliced path takes 8 bytes at a time with a tail: every length 0..40 and several start registers
+  std::array<uint8_t, 40> bytes{};
+  for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<uint8_t>(i * 37 + 11);
+  for (uint16_t start : {kCrcInit, uint16_t{0}, uint16_t{0x1234}, uint16_t{0xA5C3}}) {
+    for (size_t len = 0; len <= bytes.size(); ++len) {
+      uint16_t bytewise = start;
+      for (size_t i = 0; i < len; ++i) bytewise = crc_accumulate(bytes[i], bytewise);
+      EXPECT_EQ(crc_accumulate(std::span<const uint8_t>(bytes.data(), len), start), bytewise) << len;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace skyweave::mavlink
