@@ -56,7 +56,6 @@ void Copter::Impl::receive_frames() {
 
 void Copter::Impl::send_statustexts() {
   auto& texts = vehicle.texts();
-  if (texts.empty()) return;
   for (const StatusText& t : texts) {
     mavlink::Statustext m;
     m.severity = static_cast<uint8_t>(t.severity);
@@ -66,8 +65,7 @@ void Copter::Impl::send_statustexts() {
   texts.clear();
 }
 
-void Copter::Impl::send_notices() {
-  const bool guided_arrived = guided.take_arrival();  // drained every step, so a stale arrival is never reported
+void Copter::Impl::send_notices(bool guided_arrived) {
   if (vehicle.has_notices()) {
     const VehicleNotices notices = vehicle.take_notices();
     for (uint16_t seq : notices.reached_items) broadcast_item_reached(seq);
@@ -89,9 +87,10 @@ void Copter::Impl::send_outputs(SimTime now) {
   // each of these costs a compare when it has nothing to send, which is most loops (telemetry is due every
   // 100 ms at most by default, i.e. once in 40 loops)
   mission.update();
-  send_statustexts();
+  if (!vehicle.texts().empty()) send_statustexts();
   if (vehicle.take_state_changed()) channels.broadcast(make_heartbeat(vehicle));
-  send_notices();
+  const bool guided_arrived = guided.take_arrival();  // drained every step, so a stale arrival is never reported
+  if (guided_arrived || vehicle.has_notices()) send_notices(guided_arrived);
   params.pump();
   channels.for_each([&](Channel& ch) {
     telemetry.emit(ch, now);

@@ -52,7 +52,8 @@ struct Copter::Impl {
   const char* truth_mode_name = nullptr;  // the mode-table name truth.mode_name was copied from
   void receive_frames();
   void send_statustexts();
-  void send_notices();
+  /// The vehicle's notices and GUIDED's arrival (taken by the caller) as MAVLink messages.
+  void send_notices(bool guided_arrived);
   void broadcast_item_reached(uint16_t seq);
   void send_outputs(SimTime now);
   void update_truth();

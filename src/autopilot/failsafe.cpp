@@ -6,12 +6,18 @@
 // armed, a failsafe disarms; in the air it switches mode. While any is active HEARTBEAT reports CRITICAL.
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "modes/mode.hpp"
 #include "vehicle.hpp"
 
 namespace skyweave::autopilot {
 namespace {
+
+/// ArduCopter failsafe_gcs_check's condition: enabled, a HEARTBEAT seen once, and silence longer than the timeout.
+bool heartbeat_lost(bool enabled, const std::optional<SimTime>& last, SimTime now, Duration timeout) {
+  return enabled && last && now - *last > timeout;
+}
 
 std::string format_voltage(double v) {
   char buf[16];
@@ -66,10 +72,17 @@ void Vehicle::failsafe_action(int action, const char* what) {
 }
 
 void Vehicle::update_failsafes() {
+  // The GCS, fence and companion checks act only when their condition differs from their flag (a new event or a
+  // clearance), so each is entered only then: most loops this is three compares, not three calls.
+  using P = ParamId;
   update_battery_failsafe();
-  update_gcs_failsafe();
-  update_fence_failsafe();
-  update_companion_failsafe();
+  const bool gcs_lost = heartbeat_lost(params_.get_int(P::FS_GCS_ENABLE) != 0, last_gcs_heartbeat_, now_,
+                                       Duration::from_seconds(params_.get(P::FS_GCS_TIMEOUT)));
+  if (gcs_lost != ((failsafe_flags_ & kFailsafeGcs) != 0)) update_gcs_failsafe();
+  if (params_.get_int(P::FENCE_ENABLE) != 0 || (failsafe_flags_ & kFailsafeFence) != 0) update_fence_failsafe();
+  const bool companion_lost = heartbeat_lost(companion_failsafe_.action != CompanionFailsafe::Action::Off,
+                                             last_companion_heartbeat_, now_, companion_failsafe_.timeout);
+  if (companion_lost != ((failsafe_flags_ & kFailsafeCompanion) != 0)) update_companion_failsafe();
 }
 
 Vehicle::BatteryState Vehicle::battery_state() {
@@ -114,8 +127,8 @@ void Vehicle::update_battery_failsafe() {
 void Vehicle::update_gcs_failsafe() {
   using P = ParamId;
   const int gcs_action = params_.get_int(P::FS_GCS_ENABLE);
-  const bool gcs_lost = gcs_action != 0 && last_gcs_heartbeat_ &&
-                        now_ - *last_gcs_heartbeat_ > Duration::from_seconds(params_.get(P::FS_GCS_TIMEOUT));
+  const bool gcs_lost = heartbeat_lost(gcs_action != 0, last_gcs_heartbeat_, now_,
+                                       Duration::from_seconds(params_.get(P::FS_GCS_TIMEOUT)));
   if (gcs_lost && !(failsafe_flags_ & kFailsafeGcs)) {
     failsafe_flags_ |= kFailsafeGcs;
     send_text(Severity::Warning, "GCS Failsafe");
@@ -134,7 +147,7 @@ void Vehicle::update_gcs_failsafe() {
 void Vehicle::update_companion_failsafe() {
   using Action = CompanionFailsafe::Action;
   const CompanionFailsafe& cfg = companion_failsafe_;
-  const bool lost = cfg.action != Action::Off && last_companion_heartbeat_ && now_ - *last_companion_heartbeat_ > cfg.timeout;
+  const bool lost = heartbeat_lost(cfg.action != Action::Off, last_companion_heartbeat_, now_, cfg.timeout);
   if (lost && !(failsafe_flags_ & kFailsafeCompanion)) {
     failsafe_flags_ |= kFailsafeCompanion;
     send_text(Severity::Warning, "Companion Failsafe");

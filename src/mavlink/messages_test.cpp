@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -218,6 +219,16 @@ TEST(Messages, RegistryIsSortedAndRejectsUnknownIds) {
   EXPECT_EQ(find_message(256), nullptr);  // SETUP_SIGNING is not in skyweave's set
   EXPECT_EQ(find_message(0xFFFFFF), nullptr);
   EXPECT_EQ(find_message(438), nullptr);
+}
+
+TEST(Messages, LookupFindsEveryRegisteredIdAndNoOther) {
+  // ids below 256 take the direct index, the rest the binary search: both must agree with the table
+  const auto all = all_messages();
+  for (const MessageInfo& m : all) EXPECT_EQ(find_message(m.id), &m) << m.id;
+  for (uint32_t id = 0; id < 1024; ++id) {
+    const bool registered = std::any_of(all.begin(), all.end(), [id](const MessageInfo& m) { return m.id == id; });
+    EXPECT_EQ(find_message(id) != nullptr, registered) << id;
+  }
 }
 
 TEST(Messages, OffsetsFollowWireOrderWithoutPadding) {

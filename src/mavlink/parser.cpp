@@ -73,8 +73,9 @@ uint32_t Parser::candidate_msgid() const {
 bool Parser::candidate_signed() const { return is_v2() && (frame_.raw[2] & kIncompatFlagSigned) != 0; }
 
 Parser::Decision Parser::decide() {
-  const MessageInfo* info = find_message(candidate_msgid());
-  return needed_ == 0 ? check_header(info) : check_checksum(*info);
+  // the header's look-up is kept for the checksum, so a frame costs one registry search
+  if (needed_ == 0) return check_header(find_message(candidate_msgid()));
+  return check_checksum(*info_);
 }
 
 Parser::Decision Parser::check_header(const MessageInfo* info) {
@@ -88,6 +89,7 @@ Parser::Decision Parser::check_header(const MessageInfo* info) {
     return Decision::Reject;
   }
   needed_ = header_len() + frame_.raw[1] + kChecksumLen + (candidate_signed() ? kSignatureLen : 0);
+  info_ = info;
   return Decision::NeedMore;
 }
 

@@ -65,6 +65,7 @@ class Parser {
   Frame frame_;           // frame_.raw doubles as the assembly buffer
   size_t buffered_ = 0;   // bytes held in frame_.raw
   size_t needed_ = 0;     // bytes the current candidate needs before the next decision
+  const MessageInfo* info_ = nullptr;  // the candidate's message, once its header passed (needed_ != 0)
   bool frame_ready_ = false;
   Stats stats_;
 };
