@@ -163,6 +163,10 @@ struct Mcu::Impl {
 
   /// COMMAND_ACK for the command in flight: completes it, or (MAV_RESULT_IN_PROGRESS) restarts its ack timer.
   void on_command_ack(const mavlink::Frame& f);
+  /// Parses `bytes` and applies every frame from the flight controller. Not inlined into on_bytes(), whose
+  /// common case (no bytes this loop) then costs a compare instead of this function's stack frame.
+  [[gnu::noinline]] void on_frames(std::span<const uint8_t> bytes, VehicleState& state, Telemetry& telemetry,
+                                   const StateCallback& state_cb);
 
   void enqueue(uint16_t command, const std::array<float, 7>& p, ResultCallback done) {
     mavlink::CommandLong c{};
@@ -311,23 +315,26 @@ void Mcu::Impl::on_command_ack(const mavlink::Frame& f) {
   }
 }
 
+void Mcu::Impl::on_frames(std::span<const uint8_t> bytes, VehicleState& state, Telemetry& telemetry,
+                          const StateCallback& state_cb) {
+  const SimTime now = clock();
+  const VehicleState before = state;
+  Inbound in{state, telemetry, last_heartbeat_rx, now};
+  parser.feed(bytes, [&](const mavlink::Frame& f) {
+    if (f.sysid != options.target_sysid || f.compid != options.target_compid) return;
+    if (const StateHandler h = state_handler(f.msgid)) h(f, in);
+    if (f.msgid == mavlink::CommandAck::kId) on_command_ack(f);
+    missions.on_frame(f);
+    params.on_frame(f);
+    for (auto& l : listeners) l(f, now);
+  });
+  if (!(before == state) && state_cb) state_cb(before, state);
+}
+
 void Mcu::on_bytes(std::span<const uint8_t> bytes) {
   // most loop periods bring no telemetry: nothing to parse, so no frame and no state change (the parser keeps
   // a partial frame across calls, and more bytes are what completes it)
-  if (bytes.empty()) return;
-  Impl& m = *impl_;
-  const SimTime now = m.clock();
-  const VehicleState before = state_;
-  Inbound in{state_, telemetry_, m.last_heartbeat_rx, now};
-  m.parser.feed(bytes, [&](const mavlink::Frame& f) {
-    if (f.sysid != m.options.target_sysid || f.compid != m.options.target_compid) return;
-    if (const StateHandler h = state_handler(f.msgid)) h(f, in);
-    if (f.msgid == mavlink::CommandAck::kId) m.on_command_ack(f);
-    m.missions.on_frame(f);
-    m.params.on_frame(f);
-    for (auto& l : m.listeners) l(f, now);
-  });
-  if (!(before == state_) && state_cb_) state_cb_(before, state_);
+  if (!bytes.empty()) impl_->on_frames(bytes, state_, telemetry_, state_cb_);
 }
 
 void Mcu::poll() {
