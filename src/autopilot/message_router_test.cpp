@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
 #include <vector>
 
 #include "skyweave/mavlink/parser.hpp"
@@ -90,6 +91,26 @@ TEST(ChannelSet, IdsAreNeverReusedAndBroadcastReachesOpenChannels) {
   EXPECT_EQ(state.find(b), nullptr);
   ASSERT_NE(state.find(c), nullptr);
   EXPECT_EQ(*state.find(c), 6);
+}
+
+TEST(PerChannel, SlotsByIdVisitedInIdOrderAndUnknownIdsIgnored) {
+  PerChannel<int> state;
+  state.open(3) = 30;
+  state.open(0) = 0;
+  state.open(1) = 10;
+  int* three = state.find(3);
+  state.open(7) = 70;  // growing the slot table keeps earlier slots where they are
+  EXPECT_EQ(state.find(3), three);
+  EXPECT_EQ(state.open(1), 10);  // opening an open id keeps its state
+  state.close(0);
+  state.close(42);  // never opened: ignored
+  state.close(-1);
+  EXPECT_EQ(state.find(2), nullptr);
+  EXPECT_EQ(state.find(-1), nullptr);
+  EXPECT_EQ(state.find(8), nullptr);
+  std::vector<std::pair<int, int>> seen;
+  state.for_each([&](int id, int& v) { seen.emplace_back(id, v); });
+  EXPECT_EQ(seen, (std::vector<std::pair<int, int>>{{1, 10}, {3, 30}, {7, 70}}));
 }
 
 }  // namespace
