@@ -17,6 +17,11 @@ constexpr double kAirborneAltM = 0.2;  // lift-off (the TAKEOFF flight event) is
 // ArduCopter config.h ARMING_DELAY_SEC: for 2 s after arming the motor interlock stays off (Copter::motors_output),
 // so the motors are held shut down (AP_MotorsMulticopter::output_logic) before they start spooling
 constexpr double kArmingDelayS = 2.0;
+// ArduCopter reads its battery monitor at 10 Hz (Copter.cpp scheduler table: SCHED_TASK_CLASS(AP_BattMonitor,
+// &copter.battery, read, 10, ...)) and each read counts the current it measures over the time since the previous
+// one (AP_BattMonitor_Backend::update_consumed). The pack and its rotor power model follow that rate: evaluated every
+// loop they cost a seventh of a swarm run's instructions (issue 12) for the same energy within 0.1 %.
+constexpr double kBatteryReadHz = 10.0;
 
 }  // namespace
 
@@ -47,6 +52,7 @@ Vehicle::Vehicle(const CopterConfig& config)
   // same within 1 mm and 0.05 deg (three-MAV run; ControlStack.PhysicsAt400HzFliesLike1200Hz) for three times the
   // physics cost, a quarter of all the instructions of a swarm run (issue 12)
   stack_.physics_substeps = std::max(1, static_cast<int>(std::lround(400.0 / config.loop_rate_hz)));
+  battery_period_loops_ = std::max(1, static_cast<int>(std::lround(config.loop_rate_hz / kBatteryReadHz)));
   stack_.dynamics.reset(Vec3::Zero(), config.initial_yaw_deg * kPi / 180.0);
   stack_.attitude.reset_to(stack_.state());
   euler_attitude_ = stack_.state().attitude;
@@ -236,11 +242,7 @@ void Vehicle::update_auto_disarm() {
 }
 
 void Vehicle::update_sensors() {
-  // the pack delivers what the rotors of this period's physics drew; the monitor counts mAh against BATT_CAPACITY
-  battery_.draw(power_.electrical_power_w(state()), dt_s_);
-  current_a_ = battery_.current_a();
-  voltage_v_ = battery_.voltage_v();
-  consumed_mah_ = battery_.consumed_mah();
+  read_battery();
   baro_.update(now_, start_alt_amsl_m_ - state().position_ned_m.z());
   // an exhausted pack stops the motors wherever the vehicle is (no failsafe configured, or it acted too late)
   if (battery_.empty() && armed()) {
@@ -248,6 +250,20 @@ void Vehicle::update_sensors() {
     record_event("BATTERY_EMPTY", mode_->name());
     disarm("BATTERY_EMPTY");
   }
+}
+
+void Vehicle::read_battery() {
+  // the first loop reads at once (the monitor has a current from the start), then every battery_period_loops_
+  ++battery_loops_pending_;
+  if (battery_read_ && battery_loops_pending_ < battery_period_loops_) return;
+  battery_read_ = true;
+  // the pack delivers the power the rotors draw now for the loops since the last read (AP_BattMonitor: current at the
+  // read x the time since the previous read); the monitor counts mAh against BATT_CAPACITY
+  battery_.draw(power_.electrical_power_w(state()), battery_loops_pending_ * dt_s_);
+  battery_loops_pending_ = 0;
+  current_a_ = battery_.current_a();
+  voltage_v_ = battery_.voltage_v();
+  consumed_mah_ = battery_.consumed_mah();
 }
 
 void Vehicle::update_flight_events() {

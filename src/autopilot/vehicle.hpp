@@ -199,6 +199,7 @@ class Vehicle {
   void update_motor_interlock();
   void update_auto_disarm();
   void update_sensors();
+  void read_battery();
   void update_flight_events();
   // failsafe.cpp
   struct BatteryState {
@@ -246,6 +247,10 @@ class Vehicle {
   double current_a_ = 0.0, voltage_v_ = 0.0, consumed_mah_ = 0.0;
   RotorPowerModel power_;
   Battery battery_;
+  // the battery monitor's read period in whole loops (kBatteryReadHz) and the loops since its last read
+  int battery_period_loops_ = 1;
+  int battery_loops_pending_ = 0;
+  bool battery_read_ = false;
   Barometer baro_;
   double start_alt_amsl_m_;
   std::vector<StatusText> texts_;

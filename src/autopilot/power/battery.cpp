@@ -75,12 +75,15 @@ void Battery::draw(double power_w, double dt_s) {
     i = v_rest > 0.0 ? p / v_rest : 0.0;
   }
   if (empty()) i = 0.0;
-  current_a_ = i;
-  voltage_v_ = empty() ? 0.0 : v_rest - r * i;
+  const double v = empty() ? 0.0 : v_rest - r * i;
   const double mah = i * dt_s * (1000.0 / 3600.0);
   consumed_mah_ += mah;
-  energy_j_ += voltage_v_ * i * dt_s;
+  energy_j_ += v * i * dt_s;
   if (!config_.unlimited) remaining_mah_ = std::max(0.0, remaining_mah_ - mah);
+  // current and voltage as at the end of the period: a pack that ran out during it delivers nothing now (the monitor
+  // reads at 10 Hz, so the period can be a tenth of a second)
+  current_a_ = empty() ? 0.0 : i;
+  voltage_v_ = empty() ? 0.0 : v;
 }
 
 }  // namespace skyweave::autopilot

@@ -19,8 +19,9 @@ class Battery {
   /// Delivers `power_w` for `dt_s` seconds.
   void draw(double power_w, double dt_s);
 
+  /// Current of the last draw (0 once the pack is empty).
   double current_a() const { return current_a_; }
-  /// Terminal voltage under the present load.
+  /// Terminal voltage under the last draw's load (0 once the pack is empty).
   double voltage_v() const { return voltage_v_; }
   double resting_voltage_v() const;
   double consumed_mah() const { return consumed_mah_; }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "copter_test_support.hpp"
 #include "dynamics/quad_dynamics.hpp"
 #include "power/barometer.hpp"
 #include "power/battery.hpp"
@@ -175,6 +176,38 @@ TEST(Battery, PaperDroneHoversAboutThirtyMinutes) {
   EXPECT_LT(t_s / 60.0, 36.0);
   EXPECT_GT(b.current_a(), 15.0);  // ~18 A from a 4S pack in hover
   EXPECT_LT(b.current_a(), 25.0);
+}
+
+TEST(BatteryMonitor, ReadsAtTenHertzAndCountsEveryLoopsTime) {
+  // AP_BattMonitor::read at 10 Hz: the first loop reads, then every 40th at 400 Hz, each over the loops since the
+  // last read. Disarmed on the ground only the avionics draw (RotorPowerParams::avionics_w, P = V I exactly).
+  testing::Gcs g;
+  const double dt_s = 1.0 / 400.0, avionics_w = RotorPowerParams{}.avionics_w;
+  g.step();
+  const VehicleTruth& t = g.copter.truth();
+  EXPECT_NEAR(t.energy_j, avionics_w * dt_s, 1e-12);
+  EXPECT_NEAR(t.current_a * t.battery_voltage_v, avionics_w, 1e-9);
+  const double first_j = t.energy_j, first_mah = t.consumed_mah;
+  for (int loop = 2; loop <= 40; ++loop) {
+    g.step();
+    ASSERT_EQ(g.copter.truth().energy_j, first_j) << "loop " << loop;
+    ASSERT_EQ(g.copter.truth().consumed_mah, first_mah) << "loop " << loop;
+  }
+  g.step();  // loop 41: loops 2..41 at once
+  EXPECT_NEAR(g.copter.truth().energy_j, avionics_w * 41 * dt_s, 1e-9);
+  for (int loop = 42; loop <= 4001; ++loop) g.step();
+  EXPECT_NEAR(g.copter.truth().energy_j, avionics_w * 4001 * dt_s, 1e-9);
+}
+
+TEST(BatteryMonitor, ReadPeriodIsInWholeLoopsAtOtherLoopRates) {
+  CopterConfig cfg = testing::Gcs::make_config();
+  cfg.loop_rate_hz = 50.0;  // reads every 5th loop
+  testing::Gcs g(cfg);
+  const double avionics_w = RotorPowerParams{}.avionics_w;
+  for (int loop = 1; loop <= 5; ++loop) g.step();
+  EXPECT_NEAR(g.copter.truth().energy_j, avionics_w * 1 / 50.0, 1e-12);
+  g.step();
+  EXPECT_NEAR(g.copter.truth().energy_j, avionics_w * 6 / 50.0, 1e-12);
 }
 
 TEST(Barometer, IsaAtSeaLevelAndHundredMetres) {
