@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "control/shaping.hpp"
 
@@ -22,7 +23,13 @@ double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), 
 }  // namespace
 
 void AttitudeController::reset_to(const QuadState& s) {
-  target_euler_ = euler_from_quaternion(s.attitude);
+  // the modes reset every loop on the ground, where the attitude is the same levelled one loop after loop: its Euler
+  // angles (two atan2, an asin) are a pure function of its bits
+  if (std::memcmp(s.attitude.coeffs().data(), reset_from_.coeffs().data(), 4 * sizeof(double)) != 0) {
+    reset_from_ = s.attitude;
+    reset_euler_ = euler_from_quaternion(s.attitude);
+  }
+  target_euler_ = reset_euler_;
   target_euler_rate_ = Vec3::Zero();
 }
 

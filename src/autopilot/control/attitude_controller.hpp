@@ -73,6 +73,9 @@ class AttitudeController {
   Vec3 target_euler_ = Vec3::Zero();       // roll, pitch, yaw target
   Vec3 target_euler_rate_ = Vec3::Zero();  // shaped Euler rates (feed-forward)
   HalfAngleSinCos half_roll_, half_pitch_, half_yaw_;  // of target_euler_, for update()
+  // reset_to's last attitude and its Euler angles
+  Eigen::Quaterniond reset_from_{NAN, NAN, NAN, NAN};
+  Vec3 reset_euler_ = Vec3::Zero();
 };
 
 }  // namespace skyweave::autopilot

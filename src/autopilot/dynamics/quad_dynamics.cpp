@@ -53,12 +53,17 @@ QuadDynamics::QuadDynamics(const QuadParams& params) : params_(params) {
   angular_damping_per_s_ = (400.0 * kPi / 180.0) / (params_.ref_rot_rate_deg_s * kPi / 180.0);
   // "+" layout: M1 +90 deg CCW, M2 -90 deg CCW, M3 0 deg CW, M4 180 deg CW (angles from the nose, clockwise)
   const std::array<double, 4> angle_deg{90.0, -90.0, 0.0, 180.0};
+  std::array<Vec3, 4> arm_body_m{};
   for (int i = 0; i < 4; ++i) {
     const double a = angle_deg[i] * kPi / 180.0;
-    arm_body_m_[i] = Vec3(r * std::cos(a), r * std::sin(a), 0.0);
+    arm_body_m[i] = Vec3(r * std::cos(a), r * std::sin(a), 0.0);
   }
   // CCW props push the body clockwise (positive NED yaw)
-  yaw_sign_ = {1.0, 1.0, -1.0, -1.0};
+  const std::array<double, 4> yaw_sign{1.0, 1.0, -1.0, -1.0};
+  for (int i = 0; i < 4; ++i) {
+    torque_per_n_[i] = Vec3(-arm_body_m[i].y(), arm_body_m[i].x(), yaw_sign[i] * params_.yaw_torque_per_n_m);
+  }
+  inv_pwm_span_ = 1.0 / (params_.pwm_thrust_max - params_.pwm_thrust_min);
   reset(Vec3::Zero(), 0.0);
 }
 
@@ -87,23 +92,19 @@ double QuadDynamics::run_motors(const MotorCommands& cmd, double dt_s, double cl
   // (climb_in_m_s: air entering the discs from above)
   QuadState& s = state_;
   const double max_change = params_.motor_slew_per_s * dt_s;
-  const double span = params_.pwm_thrust_max - params_.pwm_thrust_min;
   const double inflow_loss = inflow_loss_n(climb_in_m_s);
+  // thrust = max_thrust ((1 - e) c + e c^2) = c (linear + quadratic c), coefficients fixed by the parameters
+  const double linear_n = max_thrust_n_ * (1.0 - params_.thrust_expo), quadratic_n = max_thrust_n_ * params_.thrust_expo;
   double total_thrust_n = 0.0;
   for (int i = 0; i < 4; ++i) {
     const double demand = clamp(cmd.pwm[i], 0.0, 1.0);
     s.motor_pwm[i] = clamp(demand, s.motor_pwm[i] - max_change, s.motor_pwm[i] + max_change);
-    const double c = clamp((s.motor_pwm[i] - params_.pwm_thrust_min) / span, 0.0, 1.0);
-    const double fraction = (1.0 - params_.thrust_expo) * c + params_.thrust_expo * c * c;
-    double thrust = fraction > 0.0 ? max_thrust_n_ * fraction - inflow_loss : 0.0;
-    thrust = std::max(thrust, 0.0);
+    const double c = clamp((s.motor_pwm[i] - params_.pwm_thrust_min) * inv_pwm_span_, 0.0, 1.0);
+    const double thrust = c > 0.0 ? std::max(c * (linear_n + quadratic_n * c) - inflow_loss, 0.0) : 0.0;
     s.motor_thrust_n[i] = thrust;
     total_thrust_n += thrust;
-    // thrust acts along -z body at the arm: torque = r x (0, 0, -T)
-    const Vec3& arm = arm_body_m_[i];
-    torque_body.x() += -arm.y() * thrust;
-    torque_body.y() += arm.x() * thrust;
-    torque_body.z() += yaw_sign_[i] * params_.yaw_torque_per_n_m * thrust;
+    // thrust acts along -z body at the arm: torque = r x (0, 0, -T), plus the rotor's reaction torque
+    torque_body += torque_per_n_[i] * thrust;
   }
   return total_thrust_n;
 }
