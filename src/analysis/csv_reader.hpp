@@ -1,9 +1,13 @@
 #pragma once
 // Reading one CSV file of a run folder row by row, naming file and line in every error (ConfigError).
+#include <charconv>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 #include <map>
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "skyweave/analysis/run_data.hpp"
@@ -54,6 +58,38 @@ inline std::map<std::string, size_t> column_index(const std::vector<std::string>
   for (const char* name : required)
     if (!index.count(name)) throw ConfigError(path + ":1: missing column '" + std::string(name) + "'");
   return index;
+}
+
+/// A whole field as a number: "12abc", "" or " 12" is a ConfigError naming the column, never a silent 12 or 0
+/// (std::stod stops at the first character it cannot read). "nan" and "inf" are numbers, as the writers print them.
+inline double number(const std::string& s, const char* column) {
+  double v = 0;
+  const char* end = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(s.data(), end, v);
+  if (s.empty() || ec != std::errc() || ptr != end)
+    throw ConfigError("column '" + std::string(column) + "': not a number: '" + s + "'");
+  return v;
+}
+
+/// An empty field is "no value" (a packet never received has no rx_time_s); anything else must be a whole number.
+inline std::optional<double> optional_number(const std::string& s, const char* column) {
+  if (s.empty()) return std::nullopt;
+  return number(s, column);
+}
+
+/// A whole field as an integer of type T, range-checked: "70000" is not a 16-bit MAV id, "-1" not a count.
+template <class T>
+T integer(const std::string& s, const char* column) {
+  static_assert(std::is_integral_v<T>);
+  T v{};
+  const char* end = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(s.data(), end, v);
+  if (ec == std::errc::result_out_of_range)
+    throw ConfigError("column '" + std::string(column) + "': " + s + " is out of range (" +
+                      std::to_string(std::numeric_limits<T>::min()) + ".." + std::to_string(std::numeric_limits<T>::max()) + ")");
+  if (s.empty() || ec != std::errc() || ptr != end)
+    throw ConfigError("column '" + std::string(column) + "': not a whole number: '" + s + "'");
+  return v;
 }
 
 }  // namespace skyweave::analysis::detail

@@ -194,6 +194,35 @@ TEST(RunData, MalformedRowsNameFileAndLine) {
   }
 }
 
+// std::stod / std::stoul read "1.5x" as 1.5 and 70000 as a MAV id that wrapped; every field is read whole and in range
+TEST(RunData, FieldsAreReadWholeAndInRange) {
+  auto error_of = [](const std::string& name, const std::string& events, const std::string& packets,
+                     const std::string& traffic = "") {
+    try {
+      (void)load_run(make_run(name, events, packets, traffic).path);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string good_packet = "1,2,1,7,1.0,1.01,1,5.0,-60.0,,1\n";
+  auto tail = [](const std::string& s) { return s.substr(s.find("/sw-analysis-") + std::string("/sw-analysis-").size()); };
+  EXPECT_EQ(error_of("ok", "1.0,2,ARM,\n", good_packet), "no error");
+  EXPECT_NE(tail(error_of("t", "1.5x,2,ARM,\n", good_packet)).find("events.csv:2: column 'time_s': not a number: '1.5x'"),
+            std::string::npos);
+  EXPECT_NE(tail(error_of("id", "1.0,70000,ARM,\n", good_packet)).find("events.csv:2: column 'mav': 70000 is out of range"),
+            std::string::npos);
+  EXPECT_NE(tail(error_of("src", "1.0,2,ARM,\n", "1,2x,1,7,1.0,1.01,1,5.0,-60.0,,1\n"))
+                .find("packets.csv:2: column 'src': not a whole number: '2x'"),
+            std::string::npos);
+  EXPECT_NE(tail(error_of("rx", "1.0,2,ARM,\n", "1,2,1,7,1.0,1.0.1,1,5.0,-60.0,,1\n"))
+                .find("packets.csv:2: column 'rx_time_s': not a number: '1.0.1'"),
+            std::string::npos);
+  EXPECT_NE(tail(error_of("traffic", "1.0,2,ARM,\n", good_packet, "1,-5,0,0,0\n"))
+                .find("traffic.csv:2: column 'data_tx_bytes': not a whole number: '-5'"),
+            std::string::npos);
+}
+
 TEST(RunData, SplitsQuotedCsv) {
   EXPECT_EQ(split_csv_line("a,\"b,c\",\"d\"\"e\""), (std::vector<std::string>{"a", "b,c", "d\"e"}));
 }

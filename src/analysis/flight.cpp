@@ -1,5 +1,7 @@
 #include "skyweave/analysis/flight.hpp"
 
+#include "csv_reader.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -89,13 +91,14 @@ std::vector<TrackPoint> load_track(const std::string& run_dir, MavId mav) {
     const auto c = split_csv_line(line);
     if (c.size() < 9) throw ConfigError(path + ":" + std::to_string(lineno) + ": expected at least 9 columns");
     try {
-      if (static_cast<MavId>(std::stoul(c[1])) != mav) continue;
-      const GeoPoint g{std::stod(c[2]), std::stod(c[3]), std::stod(c[4])};
+      if (detail::integer<MavId>(c[1], "mav") != mav) continue;
+      const GeoPoint g{detail::number(c[2], "lat_deg"), detail::number(c[3], "lon_deg"), detail::number(c[4], "alt_m")};
       if (!frame) frame.emplace(GeoPoint{g.lat_deg, g.lon_deg, 0.0});
       const Vec3 ned = frame->to_ned(GeoPoint{g.lat_deg, g.lon_deg, 0.0});
-      out.push_back({std::stod(c[0]), ned.x(), ned.y(), std::stod(c[5]), -std::stod(c[8])});
-    } catch (const std::logic_error& e) {
-      throw ConfigError(path + ":" + std::to_string(lineno) + ": malformed row (" + e.what() + ")");
+      out.push_back({detail::number(c[0], "time_s"), ned.x(), ned.y(), detail::number(c[5], "rel_alt_m"),
+                     -detail::number(c[8], "vd_m_s")});
+    } catch (const ConfigError& e) {
+      throw ConfigError(path + ":" + std::to_string(lineno) + ": " + e.what());
     }
   }
   if (out.size() < 2) throw ConfigError(path + ": fewer than two samples of MAV " + std::to_string(mav));

@@ -15,11 +15,6 @@ void read_csv(const std::string& path, size_t min_columns, F&& on_row, bool requ
   detail::read_csv(path, min_columns, [](const std::vector<std::string>&) {}, on_row, required);
 }
 
-std::optional<double> opt_double(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  return std::stod(s);
-}
-
 }  // namespace
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -68,28 +63,30 @@ RunData load_run(const std::string& dir) {
     }
   }
   read_csv(dir + "/events.csv", 4, [&](const std::vector<std::string>& c) {
-    r.events.push_back({std::stod(c[0]), static_cast<MavId>(std::stoul(c[1])), c[2], c[3]});
+    r.events.push_back({detail::number(c[0], "time_s"), detail::integer<MavId>(c[1], "mav"), c[2], c[3]});
   });
   read_csv(dir + "/packets.csv", 8, [&](const std::vector<std::string>& c) {
     PacketRow p;
-    p.packet_id = std::stoull(c[0]);
-    p.src = static_cast<MavId>(std::stoul(c[1]));
-    p.dst = static_cast<MavId>(std::stoul(c[2]));
-    p.size_bytes = std::stoul(c[3]);
-    p.tx_time_s = std::stod(c[4]);
-    p.rx_time_s = opt_double(c[5]);
-    p.distance_m = c[7].empty() ? NAN : std::stod(c[7]);
-    if (c.size() > 8) p.rss_dbm = opt_double(c[8]);
-    if (c.size() > 10 && !c[10].empty()) p.hops = std::stoi(c[10]);
+    p.packet_id = detail::integer<uint64_t>(c[0], "packet_id");
+    p.src = detail::integer<MavId>(c[1], "src");
+    p.dst = detail::integer<MavId>(c[2], "dst");
+    p.size_bytes = detail::integer<decltype(p.size_bytes)>(c[3], "size_bytes");
+    p.tx_time_s = detail::number(c[4], "tx_time_s");
+    p.rx_time_s = detail::optional_number(c[5], "rx_time_s");
+    p.distance_m = detail::optional_number(c[7], "distance_m").value_or(NAN);
+    if (c.size() > 8) p.rss_dbm = detail::optional_number(c[8], "rss_dbm");
+    if (c.size() > 10 && !c[10].empty()) p.hops = detail::integer<int>(c[10], "hops");
     if (c.size() > 11) p.loss = c[11];
-    if (c.size() > 12 && !c[12].empty()) p.lost_at = static_cast<MavId>(std::stoul(c[12]));
+    if (c.size() > 12 && !c[12].empty()) p.lost_at = detail::integer<MavId>(c[12], "lost_at");
     r.packets.push_back(p);
   });
   read_csv(
       dir + "/traffic.csv", 5,
       [&](const std::vector<std::string>& c) {
-        r.traffic.push_back({static_cast<MavId>(std::stoul(c[0])), std::stoull(c[1]), std::stoull(c[2]), std::stoull(c[3]),
-                             std::stoull(c[4])});
+        r.traffic.push_back({detail::integer<MavId>(c[0], "mav"), detail::integer<uint64_t>(c[1], "data_tx_bytes"),
+                             detail::integer<uint64_t>(c[2], "routing_tx_bytes"),
+                             detail::integer<uint64_t>(c[3], "data_tx_packets"),
+                             detail::integer<uint64_t>(c[4], "routing_tx_packets")});
       },
       false);
   return r;
@@ -109,17 +106,18 @@ std::vector<TelemetrySample> load_telemetry_rows(const std::string& dir) {
       [&](const std::vector<std::string>& c) {
         auto col = [&](const char* name) -> const std::string& { return c.at(at.at(name)); };
         TelemetrySample t;
-        t.time_s = std::stod(col("time_s"));
-        t.mav = static_cast<MavId>(std::stoul(col("mav")));
-        t.lat_deg = std::stod(col("lat_deg"));
-        t.lon_deg = std::stod(col("lon_deg"));
-        t.rel_alt_m = std::stod(col("rel_alt_m"));
-        t.vn_m_s = std::stod(col("vn_m_s"));
-        t.ve_m_s = std::stod(col("ve_m_s"));
-        t.vd_m_s = std::stod(col("vd_m_s"));
+        auto num = [&](const char* name) { return detail::number(col(name), name); };
+        t.time_s = num("time_s");
+        t.mav = detail::integer<MavId>(col("mav"), "mav");
+        t.lat_deg = num("lat_deg");
+        t.lon_deg = num("lon_deg");
+        t.rel_alt_m = num("rel_alt_m");
+        t.vn_m_s = num("vn_m_s");
+        t.ve_m_s = num("ve_m_s");
+        t.vd_m_s = num("vd_m_s");
         t.mode = col("mode");
         t.armed = col("armed") == "1";
-        if (at.count("battery_v") && !col("battery_v").empty()) t.battery_v = std::stod(col("battery_v"));
+        if (at.count("battery_v") && !col("battery_v").empty()) t.battery_v = num("battery_v");
         rows.push_back(std::move(t));
       });
   return rows;

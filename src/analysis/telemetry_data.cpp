@@ -17,19 +17,6 @@ const std::set<std::string> kBaseColumns = {"time_s",   "mav",     "lat_deg", "l
 constexpr std::initializer_list<const char*> kRequired = {"time_s", "mav",    "lat_deg", "lon_deg", "alt_m",
                                                           "rel_alt_m", "vn_m_s", "ve_m_s",  "vd_m_s"};
 
-// A whole-field number: "12abc" or "" is an error, not a silent 12 or 0.
-double parse_number(const std::string& s, const std::string& column) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != s.size()) throw ConfigError("column '" + column + "': not a number: '" + s + "'");
-  return v;
-}
-
 }  // namespace
 
 Telemetry load_telemetry(const std::string& dir) {
@@ -54,13 +41,13 @@ Telemetry load_telemetry(const std::string& dir) {
         if (columns == 0) throw ConfigError("no header line");
         if (c.size() != columns)
           throw ConfigError("expected " + std::to_string(columns) + " columns, got " + std::to_string(c.size()));
-        auto num = [&](const char* name) { return parse_number(c[index.at(name)], name); };
+        auto num = [&](const char* name) { return detail::number(c[index.at(name)], name); };
         const GeoPoint p{num("lat_deg"), num("lon_deg"), num("alt_m")};
         if (!frame) frame.emplace(p);
         const Vec3 ned = frame->to_ned(p);
-        const double mav = num("mav");
-        if (mav < 1 || mav != std::floor(mav)) throw ConfigError("column 'mav': not a MAV id: '" + c[index.at("mav")] + "'");
-        auto& track = out.mavs[static_cast<MavId>(mav)];
+        const MavId mav = detail::integer<MavId>(c[index.at("mav")], "mav");
+        if (mav < 1) throw ConfigError("column 'mav': not a MAV id: '" + c[index.at("mav")] + "'");
+        auto& track = out.mavs[mav];
         const double t = num("time_s");
         if (!track.t_s.empty() && t < track.t_s.back()) throw ConfigError("column 'time_s': goes back in time");
         track.t_s.push_back(t);
@@ -72,7 +59,7 @@ Telemetry load_telemetry(const std::string& dir) {
           // extra columns may be text (a state name) or empty; only numbers are kept, the rest as NaN
           double v = NAN;
           try {
-            v = parse_number(c[i], name);
+            v = detail::number(c[i], name.c_str());
           } catch (const ConfigError&) {
           }
           track.extra[name].push_back(v);
