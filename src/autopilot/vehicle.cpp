@@ -20,7 +20,8 @@ constexpr double kArmingDelayS = 2.0;
 // ArduCopter reads its battery monitor at 10 Hz (Copter.cpp scheduler table: SCHED_TASK_CLASS(AP_BattMonitor,
 // &copter.battery, read, 10, ...)) and each read counts the current it measures over the time since the previous
 // one (AP_BattMonitor_Backend::update_consumed). The pack and its rotor power model follow that rate: evaluated every
-// loop they cost a seventh of a swarm run's instructions (issue 12) for the same energy within 0.1 %.
+// loop they cost a seventh of a swarm run's instructions (issue 12) for the same energy within 0.01 % (fly-mission,
+// stadium-coverage, three-mav).
 constexpr double kBatteryReadHz = 10.0;
 
 }  // namespace
