@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <string>
 #include <string_view>
 
 #include "skyweave/core/assert.hpp"
@@ -24,6 +25,11 @@ class CsvLine {
   }
   CsvLine& ch(char c) { return text(std::string_view(&c, 1)); }
   std::string_view view() const { return {buf_, static_cast<size_t>(end_ - buf_)}; }
+  /// Appends the line to `out` (reusing its capacity) and starts a new one: rows formatted on worker threads.
+  void move_to(std::string& out) {
+    out.append(buf_, static_cast<size_t>(end_ - buf_));
+    end_ = buf_;
+  }
   /// Writes the line (the caller adds the '\n') and starts a new one.
   void write_to(std::FILE* f) {
     std::fwrite(buf_, 1, static_cast<size_t>(end_ - buf_), f);

@@ -62,14 +62,18 @@ void Recorder::result(MavId mav, const std::string& key, std::variant<double, st
   results.emplace_back(key, std::move(value));
 }
 
-void Recorder::telemetry(SimTime t, const TelemetryRow& r) {
-  CsvLine& l = line_;
+void format_telemetry(CsvLine& l, SimTime t, const TelemetryRow& r) {
   l.fixed(t.seconds(), 3).ch(',').integer(r.mav).ch(',').fixed(r.position.lat_deg, 8).ch(',');
   l.fixed(r.position.lon_deg, 8).ch(',').fixed(r.position.alt_m, 3).ch(',').fixed(r.rel_alt_m, 3).ch(',');
   l.fixed(r.velocity_ned_m_s.x(), 3).ch(',').fixed(r.velocity_ned_m_s.y(), 3).ch(',').fixed(r.velocity_ned_m_s.z(), 3);
   l.ch(',').fixed(r.roll_deg, 2).ch(',').fixed(r.pitch_deg, 2).ch(',').fixed(r.yaw_deg, 2).ch(',').text(r.mode);
   l.ch(',').ch(r.armed ? '1' : '0').ch(',').fixed(r.current_a, 2).ch(',').fixed(r.energy_j, 1).ch(',');
-  l.fixed(r.pressure_pa, 1).ch(',').fixed(r.speed_m_s, 3).ch(',').fixed(r.battery_v, 3).ch('\n').write_to(telemetry_.get());
+  l.fixed(r.pressure_pa, 1).ch(',').fixed(r.speed_m_s, 3).ch(',').fixed(r.battery_v, 3).ch('\n');
+}
+
+void Recorder::telemetry(SimTime t, const TelemetryRow& r) {
+  format_telemetry(line_, t, r);
+  line_.write_to(telemetry_.get());
 }
 
 void Recorder::copy_packet(const net::PacketRecord& r) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -53,6 +54,8 @@ class Recorder {
 
   void event(SimTime t, MavId mav, const std::string& kind, const std::string& detail);
   void telemetry(SimTime t, const TelemetryRow& row);
+  /// Rows formatted by format_telemetry, written as they are (the engine formats them on the worker pool).
+  void telemetry_rows(std::string_view rows) { std::fwrite(rows.data(), 1, rows.size(), telemetry_.get()); }
   /// `bridged`: the packet travelled over a MAV's real UDP bridge, not the network model.
   void packet(const net::PacketRecord& r, bool bridged = false);
   /// Called once per tick; flushes files once per simulated second.
@@ -90,6 +93,9 @@ class Recorder {
   uint64_t delivered_rows_ = 0;
   std::array<uint64_t, net::kLossReasonCount> losses_{};  // by LossReason: counted per record, named at the end
 };
+
+/// One telemetry.csv row, '\n' included, into `l`: touches nothing else, so any thread may format rows.
+void format_telemetry(CsvLine& l, SimTime t, const TelemetryRow& r);
 
 /// Quotes a CSV field when it contains a comma, quote or newline.
 std::string csv_field(const std::string& s);

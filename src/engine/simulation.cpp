@@ -105,6 +105,15 @@ struct Simulation::Core {
   // each MAV's motion as its flight controller left it in phase 3, in the order of mavs: copied while the stepped
   // state is still in cache, so phases 4 and 5 read one small array instead of every flight controller's state
   std::vector<autopilot::VehicleMotion> motions;
+  // what each MAV's step in the parallel pass leaves for the serial phases, in the order of mavs (each range writes
+  // only its own entries): the frames its agent read in phase 2, logged to the tlog in phase 3; its telemetry row
+  // (empty when there is none this tick); whether its flight controller has events to record
+  struct TickOutput {
+    mavlink::FrameBuffer read_from_fc;
+    std::string telemetry_row;
+    bool has_events = false;
+  };
+  std::vector<TickOutput> outputs;
   std::map<MavId, MavObject*> by_id;
   std::vector<ExternalFlightController*> external_fcs;  // owned by their MAV objects, in id order
   struct Outgoing {
@@ -265,6 +274,7 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
 
 void Simulation::add_nodes_and_schedule_starts() {
   for (auto& m : core_->mavs) core_->motions.push_back(m->fc().motion());
+  core_->outputs.resize(core_->mavs.size());
   for (auto& m : core_->mavs) {
     net::NodeState s;
     s.position_ned_m = m->position_scenario_ned();
@@ -450,26 +460,36 @@ void Simulation::deliver_phase(SimTime t) {
   record_packets();
 }
 
-// 2. agent timers and deliveries in time order, then each MCU reads last tick's frames; then live links
+// 2. agent timers and deliveries in time order, then each MCU reads last tick's frames; then live links.
+// Serial: mission code runs in here and may send packets (whose ids it is given at once), set timers and record
+// events, all shared. The frames read are kept for phase 3 to log in parallel (same tlog order: they precede
+// the frames to the flight controller of this tick).
 void Simulation::agent_phase(SimTime t) {
   Core& c = *core_;
   c.events.run_until(t, now_);
   now_ = t;
-  for (auto& m : c.mavs) {
-    mavlink::FrameBuffer& from_fc = m->fc().to_agent();
-    m->log_frames(from_fc, t);
-    m->host().from_flight_controller(from_fc.bytes());
-    from_fc.clear();
+  for (size_t i = 0; i < c.mavs.size(); ++i) {
+    MavObject& m = *c.mavs[i];
+    mavlink::FrameBuffer& from_fc = m.fc().to_agent();
+    m.host().from_flight_controller(from_fc.bytes());
+    std::swap(from_fc, c.outputs[i].read_from_fc);  // an empty buffer (cleared in phase 3) for the next frames
   }
   for (LiveLink* l : live_links_) l->exchange(t);
 }
 
-// 3. commands in, one control + physics step; each MAV touches only its own state, so ranges may run in parallel
+// 3. commands in, one control + physics step; each MAV touches only its own state, so ranges may run in parallel.
+// Also the read-only per-MAV work of phases 4 and 5, while the MAV is in cache: nothing between here and there
+// changes a flight controller's truth (phase 4 moves packets, phase 5 only reads and clears events).
 void Simulation::autopilot_phase(SimTime t) {
   Core& c = *core_;
+  const bool telemetry_tick = t >= c.next_telemetry;
   auto step_range = [&](size_t begin, size_t end) {
+    CsvLine line;
     for (size_t i = begin; i < end; ++i) {
       MavObject& m = *c.mavs[i];
+      Core::TickOutput& out = c.outputs[i];
+      m.log_frames(out.read_from_fc, t);
+      out.read_from_fc.clear();
       mavlink::FrameBuffer& to_fc = m.host().to_flight_controller();
       m.fc().add_own_frames(to_fc);
       if (!to_fc.empty()) {
@@ -478,7 +498,15 @@ void Simulation::autopilot_phase(SimTime t) {
         to_fc.clear();
       }
       m.fc().step(t);
-      c.motions[i] = m.fc().motion();  // each range writes only its own entries
+      const autopilot::VehicleMotion& motion = c.motions[i] = m.fc().motion();
+      m.flight.sample(motion.airborne, t);
+      m.path.sample(motion.position_ned_m, motion.airborne);
+      out.has_events = !m.fc().events().empty();
+      out.telemetry_row.clear();
+      if (telemetry_tick && m.fc().has_position()) {  // no row before an external FC reports one
+        format_telemetry(line, t, telemetry_row(m));
+        line.move_to(out.telemetry_row);
+      }
     }
   };
   if (pool_) {
@@ -529,24 +557,23 @@ void Simulation::record_packets() {
   }
 }
 
-void Simulation::record_events(SimTime t) {
+// the airborne time and path were sampled in phase 3; here only the MAVs with events are visited
+void Simulation::record_events(SimTime) {
   Core& c = *core_;
   for (size_t i = 0; i < c.mavs.size(); ++i) {
+    if (!c.outputs[i].has_events) continue;
     MavObject& m = *c.mavs[i];
     auto& events = m.fc().events();
     for (const auto& e : events) c.recorder.event(e.time, m.config().id, e.kind, e.detail);
     events.clear();
-    const autopilot::VehicleMotion& motion = c.motions[i];
-    m.flight.sample(motion.airborne, t);
-    m.path.sample(motion.position_ned_m, motion.airborne);
   }
 }
 
+// the rows were formatted in phase 3; written here in MAV order
 void Simulation::record_telemetry(SimTime t) {
   Core& c = *core_;
   if (t < c.next_telemetry) return;
-  for (const auto& m : c.mavs)
-    if (m->fc().has_position()) c.recorder.telemetry(t, telemetry_row(*m));  // no row before an external FC reports one
+  for (const Core::TickOutput& out : c.outputs) c.recorder.telemetry_rows(out.telemetry_row);
   if (c.follow) c.follow->sample(t.seconds(), [&c](MavId id) { return c.by_id.at(id)->position_scenario_ned(); });
   c.next_telemetry = c.next_telemetry + c.telemetry_period;
 }
