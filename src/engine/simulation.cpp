@@ -57,11 +57,11 @@ class MavObject {
  public:
   MavObject(const VehicleConfig& cfg, std::unique_ptr<AgentHost> host, const GeoPoint& start,
             std::unique_ptr<FlightController> fc)
-      : config_(cfg),
+      : fc_(std::move(fc)),
+        host_(std::move(host)),
         home_offset_ned_(cfg.north_m, cfg.east_m, 0.0),
         frame_(start),
-        fc_(std::move(fc)),
-        host_(std::move(host)) {}
+        config_(cfg) {}
 
   const VehicleConfig& config() const { return config_; }
   FlightController& fc() { return *fc_; }
@@ -77,16 +77,17 @@ class MavObject {
   void log_frames(const mavlink::FrameBuffer& frames, SimTime t) {
     if (tlog) frames.for_each_frame([&](std::span<const uint8_t> f) { tlog->write(kSimEpochUnixUs + t.micros(), f); });
   }
+  // what every tick touches first, the scenario's settings (cold) last
   std::unique_ptr<mavlink::TlogWriter> tlog;
   FlightClock flight;
   PathMeter path;
 
  private:
-  VehicleConfig config_;
-  Vec3 home_offset_ned_;
-  LocalFrame frame_;
   std::unique_ptr<FlightController> fc_;
   std::unique_ptr<AgentHost> host_;
+  Vec3 home_offset_ned_;
+  LocalFrame frame_;
+  VehicleConfig config_;
 };
 
 struct Simulation::Core {
@@ -114,6 +115,13 @@ struct Simulation::Core {
     bool has_events = false;
   };
   std::vector<TickOutput> outputs;
+  // phase 4's input from phase 3, compact: each MAV's id and its true position and velocity in the scenario's frame
+  std::vector<MavId> ids;
+  std::vector<net::NodeState> nodes;
+  // the stop-when-done check (every tick): indices of the MAVs with a mission, and how many of them, from the
+  // first, are known finished (a host never unfinishes), so a tick looks at one host until all have finished
+  std::vector<size_t> mission_mavs;
+  size_t finished_missions = 0;
   std::map<MavId, MavObject*> by_id;
   std::vector<ExternalFlightController*> external_fcs;  // owned by their MAV objects, in id order
   struct Outgoing {
@@ -275,6 +283,10 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
 void Simulation::add_nodes_and_schedule_starts() {
   for (auto& m : core_->mavs) core_->motions.push_back(m->fc().motion());
   core_->outputs.resize(core_->mavs.size());
+  core_->nodes.resize(core_->mavs.size());
+  for (auto& m : core_->mavs) core_->ids.push_back(m->config().id);
+  for (size_t i = 0; i < core_->mavs.size(); ++i)
+    if (core_->mavs[i]->host().has_mission()) core_->mission_mavs.push_back(i);
   for (auto& m : core_->mavs) {
     net::NodeState s;
     s.position_ned_m = m->position_scenario_ned();
@@ -422,13 +434,13 @@ bool Simulation::finished_condition() const {
   if (stop_requested_) return true;
   if (scenario_.duration && now_ - SimTime() >= *scenario_.duration) return true;
   if (!scenario_.stop_when_done) return false;
-  bool any_mission = false;
-  for (const auto& m : core_->mavs) {
-    if (!m->host().has_mission()) continue;
-    any_mission = true;
-    if (!m->host().finished() || m->fc().motion().armed) return false;
-  }
-  return any_mission;
+  Core& c = *core_;
+  for (; c.finished_missions < c.mission_mavs.size(); ++c.finished_missions)
+    if (!c.mavs[c.mission_mavs[c.finished_missions]]->host().finished()) return false;
+  // every mission finished: done once all their vehicles are disarmed (motions: as phase 3 of the last tick left them)
+  for (size_t i : c.mission_mavs)
+    if (c.motions[i].armed) return false;
+  return !c.mission_mavs.empty();
 }
 
 bool Simulation::step() {
@@ -501,6 +513,7 @@ void Simulation::autopilot_phase(SimTime t) {
       const autopilot::VehicleMotion& motion = c.motions[i] = m.fc().motion();
       m.flight.sample(motion.airborne, t);
       m.path.sample(motion.position_ned_m, motion.airborne);
+      c.nodes[i] = net::NodeState{m.scenario_ned(motion), motion.velocity_ned_m_s};
       out.has_events = !m.fc().events().empty();
       out.telemetry_row.clear();
       if (telemetry_tick && m.fc().has_position()) {  // no row before an external FC reports one
@@ -516,17 +529,10 @@ void Simulation::autopilot_phase(SimTime t) {
   }
 }
 
-// 4. true positions, then the packets agents sent in phase 2 (tx time = send time + one tick)
+// 4. true positions (from phase 3), then the packets agents sent in phase 2 (tx time = send time + one tick)
 void Simulation::network_phase() {
   Core& c = *core_;
-  for (size_t i = 0; i < c.mavs.size(); ++i) {
-    const MavObject& m = *c.mavs[i];
-    const autopilot::VehicleMotion& motion = c.motions[i];
-    net::NodeState s;
-    s.position_ned_m = m.scenario_ned(motion);
-    s.velocity_ned_m_s = motion.velocity_ned_m_s;
-    c.network->update_node(m.config().id, s);
-  }
+  for (size_t i = 0; i < c.nodes.size(); ++i) c.network->update_node(c.ids[i], c.nodes[i]);
   for (auto& o : c.outgoing) {
     ++c.packets_sent;
     const auto port = c.bridges.find(o.src);

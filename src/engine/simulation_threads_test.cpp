@@ -49,6 +49,35 @@ TEST(SimulationThreads, TwoThreadsGiveTheSameBytesAsOne) {
   }
 }
 
+// The stop-when-done check keeps a cursor over finished missions and reads the vehicles' armed flags from phase 3's
+// copy: it must still end the run at the first tick after which every mission is finished and every MAV disarmed,
+// here with missions finishing out of id order (MAV 1 loiters longest) beside a MAV without a mission.
+TEST(SimulationThreads, StopsAtTheFirstTickAllMissionsAreDoneAndAllDisarmed) {
+  const testing_support::BuiltinRegistries reg;
+  const auto sc = parse_scenario(
+      "name: t\nseed: 3\nduration_s: 120\nnetwork: {model: range, range_m: 30}\nvehicles:\n"
+      "  - id: 1\n    mission: takeoff-loiter-land\n    params: {altitude_m: 3, east_m: 0, loiter_s: 6}\n"
+      "  - id: 2\n    north_m: 6\n    mission: takeoff-loiter-land\n    params: {altitude_m: 3, east_m: 0, loiter_s: 1}\n"
+      "  - id: 3\n    north_m: 12\n",
+      "t.yaml");
+  RunOptions o;
+  o.out_dir = ::testing::TempDir() + "/sw-stop-" + std::to_string(getpid());
+  std::filesystem::remove_all(o.out_dir);
+  Simulation sim(sc, reg.missions, reg.networks, o);
+  int ticks = 0;
+  for (;;) {
+    const Progress p = sim.progress();  // reads every host and flight controller afresh
+    const bool done = p.agents_total == 2 && p.agents_finished == 2 && p.armed == 0;
+    const bool stepped = sim.step();
+    ASSERT_EQ(stepped, !done) << "at " << p.now.seconds() << " s";
+    if (!stepped) break;
+    ++ticks;
+  }
+  sim.finish(0.0);
+  EXPECT_LT(sim.progress().now.seconds(), 100.0);  // ended by the missions, not the duration
+  EXPECT_GT(ticks, 0);
+}
+
 TEST(WorkerPool, CoversEveryIndexExactlyOnce) {
   for (unsigned threads : {1u, 2u, 4u}) {
     WorkerPool pool(threads);
