@@ -13,7 +13,10 @@
 //                MAV's packets for bridged links go to its PacketPort instead (see attach_bridge)
 //   5. Record    telemetry rows, flight events, packet records (read-only)
 // MAVs are visited in id order in every phase, so results never depend on container iteration order.
-// Phase 3 alone may run on several threads (RunOptions::threads): each MAV writes only its own state.
+// Phase 3 alone may run on several threads (RunOptions::threads): each MAV writes only its own state. It also does
+// the per-MAV read-only work of phases 4 and 5 (node states, telemetry rows formatted, airborne time and path
+// sampled) and logs the frames phase 2's agent read to its tlog; the serial phases then only pass those on in id
+// order. Phase 2 stays serial: mission code gets packet and timer ids from shared counters as it runs.
 #include <functional>
 #include <map>
 #include <memory>
