@@ -35,13 +35,13 @@ AgentHost::~AgentHost() = default;
 void AgentHost::schedule_start() {
   // a mission that could not be built fails before the companion's first HEARTBEAT, as a program crashing at boot
   if (unbuilt_) {
-    services_.events.schedule(SimTime(), [this] {
+    events().schedule(SimTime(), [this] {
       guarded("the mission's constructor", [this] { std::rethrow_exception(unbuilt_); });
     });
     return;
   }
   if (!agent_) return;
-  services_.events.schedule(SimTime() + start_delay_, [this] { start(); });
+  events().schedule(SimTime() + start_delay_, [this] { start(); });
 }
 
 void AgentHost::start() {
@@ -58,7 +58,7 @@ void AgentHost::tick() {
 void AgentHost::schedule_tick() {
   Duration period;
   guarded("tick_period", [&] { period = agent_->tick_period(); });
-  if (!stopped_ && period > Duration()) services_.events.schedule(services_.now + period, [this] { tick(); });
+  if (!stopped_ && period > Duration()) events().schedule(services_.now + period, [this] { tick(); });
 }
 
 template <class F>
@@ -85,7 +85,7 @@ void AgentHost::fail(std::string_view what) {
   if (stopped_) return;
   finish("failed: " + std::string(what));  // no-op when the mission had already finished
   stopped_ = true;
-  services_.recorder.event(services_.now, id_, "COMPANION_STOPPED", "no more HEARTBEAT or commands to the flight controller");
+  recorder().event(services_.now, id_, "COMPANION_STOPPED", "no more HEARTBEAT or commands to the flight controller");
 }
 
 void AgentHost::deliver(const net::Delivery& d) {
@@ -109,22 +109,28 @@ void AgentHost::from_flight_controller(std::span<const uint8_t> bytes) {
 }
 
 agent::TimerId AgentHost::schedule_after(Duration delay, std::function<void()> fn) {
-  return services_.events.schedule(services_.now + delay, [this, f = std::move(fn)] {
+  return events().schedule(services_.now + delay, [this, f = std::move(fn)] {
     if (!finished_) guarded("a timer callback", f);
   });
 }
 
-void AgentHost::cancel(agent::TimerId id) { services_.events.cancel(id); }
+void AgentHost::cancel(agent::TimerId id) { events().cancel(id); }
 
 void AgentHost::finish(std::string_view outcome) {
   if (finished_) return;
   finished_ = true;
   outcome_ = std::string(outcome);
-  services_.recorder.event(services_.now, id_, "MISSION_END", outcome_);
+  recorder().event(services_.now, id_, "MISSION_END", outcome_);
 }
 
-uint64_t AgentHost::send(MavId dst, std::span<const uint8_t> payload) { return services_.send(id_, dst, payload); }
-uint64_t AgentHost::broadcast(std::span<const uint8_t> payload) { return services_.send(id_, kBroadcastId, payload); }
+uint64_t AgentHost::send(MavId dst, std::span<const uint8_t> payload) {
+  in_order();
+  return services_.send(id_, dst, payload);
+}
+uint64_t AgentHost::broadcast(std::span<const uint8_t> payload) {
+  in_order();
+  return services_.send(id_, kBroadcastId, payload);
+}
 
 const agent::SensorReadings& AgentHost::readings() const {
   readings_ = agent::sensor_readings(mcu_->telemetry());
@@ -132,15 +138,15 @@ const agent::SensorReadings& AgentHost::readings() const {
 }
 
 void AgentHost::log(std::string_view event, std::string_view detail) {
-  services_.recorder.event(services_.now, id_, std::string(event), std::string(detail));
+  recorder().event(services_.now, id_, std::string(event), std::string(detail));
 }
 
 void AgentHost::result(std::string_view key, double value) {
-  services_.recorder.result(id_, std::string(key), value);
+  recorder().result(id_, std::string(key), value);
 }
 
 void AgentHost::result(std::string_view key, std::string_view text) {
-  services_.recorder.result(id_, std::string(key), std::string(text));
+  recorder().result(id_, std::string(key), std::string(text));
 }
 
 void AgentHost::write(std::span<const uint8_t> frame) {

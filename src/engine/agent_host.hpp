@@ -35,6 +35,9 @@ class AgentHost final : public agent::AgentContext,
             std::exception_ptr unbuilt = nullptr);
   ~AgentHost() override;
 
+  /// `wait` runs before each use of what this host shares with the others (event queue, packet ids, recorder): the
+  /// engine's parallel phase 2 waits there for every MAV before this one, so shared effects keep the serial order.
+  void set_in_order(std::function<void()> wait) { in_order_ = std::move(wait); }
   /// Schedules on_start at the configured start time.
   void schedule_start();
   /// A network delivery for this MAV (runs in the event phase).
@@ -82,11 +85,24 @@ class AgentHost final : public agent::AgentContext,
   template <class F>
   void guarded(const char* callback, F&& mission_code);
   void crashed(const char* callback, std::string_view what);
+  // the shared services, reached only through these
+  void in_order() {
+    if (in_order_) in_order_();
+  }
+  EventQueue& events() {
+    in_order();
+    return services_.events;
+  }
+  Recorder& recorder() {
+    in_order();
+    return services_.recorder;
+  }
 
   MavId id_;
   std::unique_ptr<agent::Agent> agent_;
   Duration start_delay_;
   Services services_;
+  std::function<void()> in_order_;
   std::unique_ptr<agent::Mcu> mcu_;
   mavlink::FrameBuffer to_fc_;
   mutable agent::SensorReadings readings_;

@@ -1,7 +1,9 @@
 #include "skyweave/engine/simulation.hpp"
 
 #include <cmath>
+#include <atomic>
 #include <filesystem>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "agent_host.hpp"
@@ -122,6 +124,14 @@ struct Simulation::Core {
   // first, are known finished (a host never unfinishes), so a tick looks at one host until all have finished
   std::vector<size_t> mission_mavs;
   size_t finished_missions = 0;
+  // parallel phase 2: agent_done[i] == agent_tick once MAV i's agent has read its frames this tick; agent_prefix:
+  // how many MAVs from the first are known done (only grows within a tick)
+  bool agents_parallel = false;
+  uint64_t agent_tick = 0;
+  std::unique_ptr<std::atomic<uint64_t>[]> agent_done;
+  std::atomic<size_t> agent_prefix{0};
+  /// Returns once the agents of MAVs 0..i-1 have read their frames this tick (at once outside parallel phase 2).
+  void wait_for_agents_before(size_t i);
   std::map<MavId, MavObject*> by_id;
   std::vector<ExternalFlightController*> external_fcs;  // owned by their MAV objects, in id order
   struct Outgoing {
@@ -153,6 +163,21 @@ struct Simulation::Core {
   void send_over_bridge(PacketPort& port, const Outgoing& o);
   void deliver_to(MavObject& mav, const net::Delivery& d);
 };
+
+void Simulation::Core::wait_for_agents_before(size_t i) {
+  if (!agents_parallel) return;
+  size_t p = agent_prefix.load(std::memory_order_acquire);
+  for (int spins = 0; p < i;) {
+    if (agent_done[p].load(std::memory_order_acquire) == agent_tick) {
+      ++p;
+      continue;
+    }
+    if (++spins > 64) std::this_thread::yield();  // the MAV before may be on a thread the OS has not scheduled
+  }
+  size_t known = agent_prefix.load(std::memory_order_relaxed);
+  while (known < p && !agent_prefix.compare_exchange_weak(known, p, std::memory_order_release)) {
+  }
+}
 
 void Simulation::Core::deliver_to(MavObject& mav, const net::Delivery& d) {
   mav.host().deliver(d);
@@ -265,6 +290,7 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
                                },
                                c.recorder};
   auto host = std::make_unique<AgentHost>(v.id, cc.sysid, std::move(mission), v.start_delay, services, unbuilt);
+  host->set_in_order([&c, index = c.mavs.size()] { c.wait_for_agents_before(index); });
   std::unique_ptr<FlightController> fc;
   if (v.fc.external()) {
     auto ext = std::make_unique<ExternalFlightController>(v.id, cc.sysid, v.fc.connect, cc.home);
@@ -284,6 +310,7 @@ void Simulation::add_nodes_and_schedule_starts() {
   for (auto& m : core_->mavs) core_->motions.push_back(m->fc().motion());
   core_->outputs.resize(core_->mavs.size());
   core_->nodes.resize(core_->mavs.size());
+  core_->agent_done = std::make_unique<std::atomic<uint64_t>[]>(core_->mavs.size());
   for (auto& m : core_->mavs) core_->ids.push_back(m->config().id);
   for (size_t i = 0; i < core_->mavs.size(); ++i)
     if (core_->mavs[i]->host().has_mission()) core_->mission_mavs.push_back(i);
@@ -473,18 +500,31 @@ void Simulation::deliver_phase(SimTime t) {
 }
 
 // 2. agent timers and deliveries in time order, then each MCU reads last tick's frames; then live links.
-// Serial: mission code runs in here and may send packets (whose ids it is given at once), set timers and record
-// events, all shared. The frames read are kept for phase 3 to log in parallel (same tlog order: they precede
-// the frames to the flight controller of this tick).
+// The MCUs read in parallel: each touches its own host, mission and buffers, and whatever is shared (packet and
+// timer ids, the event queue, the recorder) only through AgentHost's in_order gate, which waits for every MAV
+// before it, so shared effects come in MAV order as on one thread. The frames read are kept for phase 3 to log
+// (same tlog order: they precede the frames to the flight controller of this tick).
 void Simulation::agent_phase(SimTime t) {
   Core& c = *core_;
   c.events.run_until(t, now_);
   now_ = t;
-  for (size_t i = 0; i < c.mavs.size(); ++i) {
-    MavObject& m = *c.mavs[i];
-    mavlink::FrameBuffer& from_fc = m.fc().to_agent();
-    m.host().from_flight_controller(from_fc.bytes());
-    std::swap(from_fc, c.outputs[i].read_from_fc);  // an empty buffer (cleared in phase 3) for the next frames
+  auto read_range = [&c](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      MavObject& m = *c.mavs[i];
+      mavlink::FrameBuffer& from_fc = m.fc().to_agent();
+      m.host().from_flight_controller(from_fc.bytes());
+      std::swap(from_fc, c.outputs[i].read_from_fc);  // an empty buffer (cleared in phase 3) for the next frames
+      c.agent_done[i].store(c.agent_tick, std::memory_order_release);
+    }
+  };
+  if (pool_) {
+    ++c.agent_tick;
+    c.agent_prefix.store(0, std::memory_order_relaxed);
+    c.agents_parallel = true;
+    pool_->run(c.mavs.size(), read_range);
+    c.agents_parallel = false;
+  } else {
+    read_range(0, c.mavs.size());
   }
   for (LiveLink* l : live_links_) l->exchange(t);
 }

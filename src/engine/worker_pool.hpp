@@ -1,6 +1,7 @@
 #pragma once
-// A fixed set of worker threads for the one engine phase that may run in parallel: stepping flight
-// controllers, where each MAV writes only its own state, so results do not depend on the thread count.
+// A fixed set of worker threads for the engine phases that run in parallel: the agents reading their frames and
+// the flight controllers stepping, where each MAV writes only its own state (phase 2's shared effects wait their
+// turn, simulation.cpp), so results do not depend on the thread count.
 // Each thread owns a contiguous range of indices (cache locality: the same MAVs on the same core tick after tick)
 // and takes it in small chunks; a thread that runs out of its own takes chunks from the others' ranges. So when
 // the machine is busy and a worker is not scheduled, the caller does the work itself instead of waiting a time
