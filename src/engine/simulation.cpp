@@ -510,10 +510,17 @@ void Simulation::agent_phase(SimTime t) {
   now_ = t;
   auto read_range = [&c](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
-      MavObject& m = *c.mavs[i];
-      mavlink::FrameBuffer& from_fc = m.fc().to_agent();
-      m.host().from_flight_controller(from_fc.bytes());
-      std::swap(from_fc, c.outputs[i].read_from_fc);  // an empty buffer (cleared in phase 3) for the next frames
+      try {
+        MavObject& m = *c.mavs[i];
+        mavlink::FrameBuffer& from_fc = m.fc().to_agent();
+        m.host().from_flight_controller(from_fc.bytes());
+        std::swap(from_fc, c.outputs[i].read_from_fc);  // an empty buffer (cleared in phase 3) for the next frames
+      } catch (...) {
+        // the run ends with this error (WorkerPool::run rethrows it); the rest of the range counts as done so that
+        // no MAV after it waits forever for its turn
+        for (size_t j = i; j < end; ++j) c.agent_done[j].store(c.agent_tick, std::memory_order_release);
+        throw;
+      }
       c.agent_done[i].store(c.agent_tick, std::memory_order_release);
     }
   };

@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 namespace skyweave::engine {
@@ -127,6 +129,32 @@ TEST(WorkerPool, CallerTakesTheRangeOfAStalledWorker) {
   if (!stalled.load()) GTEST_SKIP() << "the worker never woke during the job";
   EXPECT_GT(mine, 300) << "the caller should have taken the stalled worker's remaining chunks";
   EXPECT_EQ(std::count(by.begin(), by.end(), std::thread::id()), 0);
+}
+
+// an exception on any thread (a failed tlog write in a worker) reaches the caller of run(), the lowest range's when
+// several throw, after every range has ended; the pool keeps working afterwards
+TEST(WorkerPool, AnExceptionOnAnyThreadReachesTheCaller) {
+  for (unsigned threads : {1u, 2u, 3u}) {
+    WorkerPool pool(threads);
+    for (int rep = 0; rep < 200; ++rep) {
+      std::vector<std::atomic<int>> hits(64);
+      try {
+        pool.run(hits.size(), [&](size_t b, size_t e) {
+          for (size_t i = b; i < e; ++i) {
+            hits[i].fetch_add(1);
+            if (i == 40 || i == 50) throw std::runtime_error("index " + std::to_string(i));
+          }
+        });
+        ADD_FAILURE() << "no exception, threads " << threads;
+      } catch (const std::runtime_error& e) {
+        ASSERT_EQ(std::string(e.what()), "index 40") << "threads " << threads << " rep " << rep;
+      }
+      for (size_t i = 0; i < hits.size(); ++i) ASSERT_LE(hits[i].load(), 1) << "index " << i << " ran twice";
+      std::atomic<size_t> after{0};
+      pool.run(100, [&](size_t b, size_t e) { after.fetch_add(e - b); });
+      ASSERT_EQ(after.load(), 100u);
+    }
+  }
 }
 
 }  // namespace

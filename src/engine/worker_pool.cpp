@@ -1,6 +1,7 @@
 #include "worker_pool.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "skyweave/core/assert.hpp"
 
@@ -48,10 +49,22 @@ void WorkerPool::take_chunks(uint64_t seq, unsigned first, const Job& fn, size_t
     while ((t >> kIndexBits) == seq && (t & kIndexMask) < end) {
       const size_t begin = t & kIndexMask, stop = std::min(begin + chunk, end);
       if (!cursor.compare_exchange_weak(t, ticket(seq, stop), std::memory_order_acq_rel)) continue;
-      fn(begin, stop);
+      try {
+        fn(begin, stop);
+      } catch (...) {
+        keep_error(begin, std::current_exception());
+      }
       done_.fetch_add(stop - begin, std::memory_order_release);
       t = cursor.load(std::memory_order_acquire);
     }
+  }
+}
+
+void WorkerPool::keep_error(size_t begin, std::exception_ptr error) {
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  if (!error_ || begin < error_begin_) {
+    error_ = std::move(error);
+    error_begin_ = begin;
   }
 }
 
@@ -87,6 +100,8 @@ void WorkerPool::run(size_t n, const Job& fn) {
       std::this_thread::yield();
     }
   }
+  // every chunk has ended, so no thread writes error_ any more
+  if (std::exception_ptr error = std::exchange(error_, nullptr)) std::rethrow_exception(error);
 }
 
 void WorkerPool::worker_loop(unsigned index) {

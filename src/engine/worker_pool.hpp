@@ -12,6 +12,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -30,7 +31,10 @@ class WorkerPool {
   WorkerPool& operator=(const WorkerPool&) = delete;
 
   unsigned threads() const { return parts_; }
-  /// Calls fn(begin, end) over disjoint ranges covering [0, n) exactly once; returns when all are done.
+  /// Calls fn(begin, end) over disjoint ranges covering [0, n) exactly once; returns when all are done. An exception
+  /// fn throws on any thread (a tlog or CSV write that failed) is rethrown here, on the caller's thread, once every
+  /// range has ended: the one of the lowest range when several threw. On a worker thread it would end the process
+  /// without the run's message and exit code.
   void run(size_t n, const Job& fn);
 
  private:
@@ -42,6 +46,8 @@ class WorkerPool {
   void worker_loop(unsigned index);
   /// Claims and runs chunks of job `seq`, range `first` first, until no range of that job has any left.
   void take_chunks(uint64_t seq, unsigned first, const Job& fn, size_t n, size_t chunk);
+  /// Keeps the exception of the lowest range of the current job.
+  void keep_error(size_t begin, std::exception_ptr error);
 
   unsigned parts_;
   std::vector<std::thread> workers_;
@@ -54,6 +60,9 @@ class WorkerPool {
   alignas(64) std::atomic<size_t> done_{0};  // indices finished in the current job
   std::mutex mutex_;
   std::condition_variable start_cv_;
+  std::mutex error_mutex_;
+  std::exception_ptr error_;  // of the current job; guarded by error_mutex_
+  size_t error_begin_ = 0;
   std::atomic<bool> stopping_{false};
 };
 
