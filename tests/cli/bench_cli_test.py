@@ -52,7 +52,8 @@ def check_row(row, counted, csv_runs):
         fail(f"row {row}: runs {runs}, simulated {sim_s}")
     if not (0 < wall_min <= wall_med <= wall_max) or min(xrt, vps, rss_kib, pkts) <= 0:
         fail(f"row {row}: figures must be positive and the median within its spread")
-    close(xrt, sim_s / wall_med, 0.02, "x real time vs simulated / wall")
+    # the table prints wall s to 3 decimals: for a run of ~20 ms that rounding alone is 2.5 %, so it widens the 2 %
+    close(xrt, sim_s / wall_med, 0.02 + 0.0005 / wall_med, "x real time vs simulated / wall")
     close(vps, mavs * xrt, 0.02, "vehicle-s per wall s vs MAVs x real time")
     mine = [r for r in csv_runs if int(r["mavs"]) == mavs and int(r["threads"]) == threads and r["repetition"] != "instructions"]
     if len(mine) != REPEAT:
