@@ -1,7 +1,9 @@
 #include "skyweave/engine/simulation.hpp"
 
 #include <cmath>
+#include <atomic>
 #include <filesystem>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "agent_host.hpp"
@@ -57,11 +59,11 @@ class MavObject {
  public:
   MavObject(const VehicleConfig& cfg, std::unique_ptr<AgentHost> host, const GeoPoint& start,
             std::unique_ptr<FlightController> fc)
-      : config_(cfg),
+      : fc_(std::move(fc)),
+        host_(std::move(host)),
         home_offset_ned_(cfg.north_m, cfg.east_m, 0.0),
         frame_(start),
-        fc_(std::move(fc)),
-        host_(std::move(host)) {}
+        config_(cfg) {}
 
   const VehicleConfig& config() const { return config_; }
   FlightController& fc() { return *fc_; }
@@ -77,16 +79,17 @@ class MavObject {
   void log_frames(const mavlink::FrameBuffer& frames, SimTime t) {
     if (tlog) frames.for_each_frame([&](std::span<const uint8_t> f) { tlog->write(kSimEpochUnixUs + t.micros(), f); });
   }
+  // what every tick touches first, the scenario's settings (cold) last
   std::unique_ptr<mavlink::TlogWriter> tlog;
   FlightClock flight;
   PathMeter path;
 
  private:
-  VehicleConfig config_;
-  Vec3 home_offset_ned_;
-  LocalFrame frame_;
   std::unique_ptr<FlightController> fc_;
   std::unique_ptr<AgentHost> host_;
+  Vec3 home_offset_ned_;
+  LocalFrame frame_;
+  VehicleConfig config_;
 };
 
 struct Simulation::Core {
@@ -105,6 +108,30 @@ struct Simulation::Core {
   // each MAV's motion as its flight controller left it in phase 3, in the order of mavs: copied while the stepped
   // state is still in cache, so phases 4 and 5 read one small array instead of every flight controller's state
   std::vector<autopilot::VehicleMotion> motions;
+  // what each MAV's step in the parallel pass leaves for the serial phases, in the order of mavs (each range writes
+  // only its own entries): the frames its agent read in phase 2, logged to the tlog in phase 3; its telemetry row
+  // (empty when there is none this tick); whether its flight controller has events to record
+  struct TickOutput {
+    mavlink::FrameBuffer read_from_fc;
+    std::string telemetry_row;
+    bool has_events = false;
+  };
+  std::vector<TickOutput> outputs;
+  // phase 4's input from phase 3, compact: each MAV's id and its true position and velocity in the scenario's frame
+  std::vector<MavId> ids;
+  std::vector<net::NodeState> nodes;
+  // the stop-when-done check (every tick): indices of the MAVs with a mission, and how many of them, from the
+  // first, are known finished (a host never unfinishes), so a tick looks at one host until all have finished
+  std::vector<size_t> mission_mavs;
+  size_t finished_missions = 0;
+  // parallel phase 2: agent_done[i] == agent_tick once MAV i's agent has read its frames this tick; agent_prefix:
+  // how many MAVs from the first are known done (only grows within a tick)
+  bool agents_parallel = false;
+  uint64_t agent_tick = 0;
+  std::unique_ptr<std::atomic<uint64_t>[]> agent_done;
+  std::atomic<size_t> agent_prefix{0};
+  /// Returns once the agents of MAVs 0..i-1 have read their frames this tick (at once outside parallel phase 2).
+  void wait_for_agents_before(size_t i);
   std::map<MavId, MavObject*> by_id;
   std::vector<ExternalFlightController*> external_fcs;  // owned by their MAV objects, in id order
   struct Outgoing {
@@ -136,6 +163,21 @@ struct Simulation::Core {
   void send_over_bridge(PacketPort& port, const Outgoing& o);
   void deliver_to(MavObject& mav, const net::Delivery& d);
 };
+
+void Simulation::Core::wait_for_agents_before(size_t i) {
+  if (!agents_parallel) return;
+  size_t p = agent_prefix.load(std::memory_order_acquire);
+  for (int spins = 0; p < i;) {
+    if (agent_done[p].load(std::memory_order_acquire) == agent_tick) {
+      ++p;
+      continue;
+    }
+    if (++spins > 64) std::this_thread::yield();  // the MAV before may be on a thread the OS has not scheduled
+  }
+  size_t known = agent_prefix.load(std::memory_order_relaxed);
+  while (known < p && !agent_prefix.compare_exchange_weak(known, p, std::memory_order_release)) {
+  }
+}
 
 void Simulation::Core::deliver_to(MavObject& mav, const net::Delivery& d) {
   mav.host().deliver(d);
@@ -248,6 +290,7 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
                                },
                                c.recorder};
   auto host = std::make_unique<AgentHost>(v.id, cc.sysid, std::move(mission), v.start_delay, services, unbuilt);
+  host->set_in_order([&c, index = c.mavs.size()] { c.wait_for_agents_before(index); });
   std::unique_ptr<FlightController> fc;
   if (v.fc.external()) {
     auto ext = std::make_unique<ExternalFlightController>(v.id, cc.sysid, v.fc.connect, cc.home);
@@ -265,6 +308,12 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
 
 void Simulation::add_nodes_and_schedule_starts() {
   for (auto& m : core_->mavs) core_->motions.push_back(m->fc().motion());
+  core_->outputs.resize(core_->mavs.size());
+  core_->nodes.resize(core_->mavs.size());
+  core_->agent_done = std::make_unique<std::atomic<uint64_t>[]>(core_->mavs.size());
+  for (auto& m : core_->mavs) core_->ids.push_back(m->config().id);
+  for (size_t i = 0; i < core_->mavs.size(); ++i)
+    if (core_->mavs[i]->host().has_mission()) core_->mission_mavs.push_back(i);
   for (auto& m : core_->mavs) {
     net::NodeState s;
     s.position_ned_m = m->position_scenario_ned();
@@ -412,13 +461,13 @@ bool Simulation::finished_condition() const {
   if (stop_requested_) return true;
   if (scenario_.duration && now_ - SimTime() >= *scenario_.duration) return true;
   if (!scenario_.stop_when_done) return false;
-  bool any_mission = false;
-  for (const auto& m : core_->mavs) {
-    if (!m->host().has_mission()) continue;
-    any_mission = true;
-    if (!m->host().finished() || m->fc().motion().armed) return false;
-  }
-  return any_mission;
+  Core& c = *core_;
+  for (; c.finished_missions < c.mission_mavs.size(); ++c.finished_missions)
+    if (!c.mavs[c.mission_mavs[c.finished_missions]]->host().finished()) return false;
+  // every mission finished: done once all their vehicles are disarmed (motions: as phase 3 of the last tick left them)
+  for (size_t i : c.mission_mavs)
+    if (c.motions[i].armed) return false;
+  return !c.mission_mavs.empty();
 }
 
 bool Simulation::step() {
@@ -450,26 +499,56 @@ void Simulation::deliver_phase(SimTime t) {
   record_packets();
 }
 
-// 2. agent timers and deliveries in time order, then each MCU reads last tick's frames; then live links
+// 2. agent timers and deliveries in time order, then each MCU reads last tick's frames; then live links.
+// The MCUs read in parallel: each touches its own host, mission and buffers, and whatever is shared (packet and
+// timer ids, the event queue, the recorder) only through AgentHost's in_order gate, which waits for every MAV
+// before it, so shared effects come in MAV order as on one thread. The frames read are kept for phase 3 to log
+// (same tlog order: they precede the frames to the flight controller of this tick).
 void Simulation::agent_phase(SimTime t) {
   Core& c = *core_;
   c.events.run_until(t, now_);
   now_ = t;
-  for (auto& m : c.mavs) {
-    mavlink::FrameBuffer& from_fc = m->fc().to_agent();
-    m->log_frames(from_fc, t);
-    m->host().from_flight_controller(from_fc.bytes());
-    from_fc.clear();
+  auto read_range = [&c](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      try {
+        MavObject& m = *c.mavs[i];
+        mavlink::FrameBuffer& from_fc = m.fc().to_agent();
+        m.host().from_flight_controller(from_fc.bytes());
+        std::swap(from_fc, c.outputs[i].read_from_fc);  // an empty buffer (cleared in phase 3) for the next frames
+      } catch (...) {
+        // the run ends with this error (WorkerPool::run rethrows it); the rest of the range counts as done so that
+        // no MAV after it waits forever for its turn
+        for (size_t j = i; j < end; ++j) c.agent_done[j].store(c.agent_tick, std::memory_order_release);
+        throw;
+      }
+      c.agent_done[i].store(c.agent_tick, std::memory_order_release);
+    }
+  };
+  if (pool_) {
+    ++c.agent_tick;
+    c.agent_prefix.store(0, std::memory_order_relaxed);
+    c.agents_parallel = true;
+    pool_->run(c.mavs.size(), read_range);
+    c.agents_parallel = false;
+  } else {
+    read_range(0, c.mavs.size());
   }
   for (LiveLink* l : live_links_) l->exchange(t);
 }
 
-// 3. commands in, one control + physics step; each MAV touches only its own state, so ranges may run in parallel
+// 3. commands in, one control + physics step; each MAV touches only its own state, so ranges may run in parallel.
+// Also the read-only per-MAV work of phases 4 and 5, while the MAV is in cache: nothing between here and there
+// changes a flight controller's truth (phase 4 moves packets, phase 5 only reads and clears events).
 void Simulation::autopilot_phase(SimTime t) {
   Core& c = *core_;
+  const bool telemetry_tick = t >= c.next_telemetry;
   auto step_range = [&](size_t begin, size_t end) {
+    CsvLine line;
     for (size_t i = begin; i < end; ++i) {
       MavObject& m = *c.mavs[i];
+      Core::TickOutput& out = c.outputs[i];
+      m.log_frames(out.read_from_fc, t);
+      out.read_from_fc.clear();
       mavlink::FrameBuffer& to_fc = m.host().to_flight_controller();
       m.fc().add_own_frames(to_fc);
       if (!to_fc.empty()) {
@@ -478,7 +557,16 @@ void Simulation::autopilot_phase(SimTime t) {
         to_fc.clear();
       }
       m.fc().step(t);
-      c.motions[i] = m.fc().motion();  // each range writes only its own entries
+      const autopilot::VehicleMotion& motion = c.motions[i] = m.fc().motion();
+      m.flight.sample(motion.airborne, t);
+      m.path.sample(motion.position_ned_m, motion.airborne);
+      c.nodes[i] = net::NodeState{m.scenario_ned(motion), motion.velocity_ned_m_s};
+      out.has_events = !m.fc().events().empty();
+      out.telemetry_row.clear();
+      if (telemetry_tick && m.fc().has_position()) {  // no row before an external FC reports one
+        format_telemetry(line, t, telemetry_row(m));
+        line.move_to(out.telemetry_row);
+      }
     }
   };
   if (pool_) {
@@ -488,17 +576,10 @@ void Simulation::autopilot_phase(SimTime t) {
   }
 }
 
-// 4. true positions, then the packets agents sent in phase 2 (tx time = send time + one tick)
+// 4. true positions (from phase 3), then the packets agents sent in phase 2 (tx time = send time + one tick)
 void Simulation::network_phase() {
   Core& c = *core_;
-  for (size_t i = 0; i < c.mavs.size(); ++i) {
-    const MavObject& m = *c.mavs[i];
-    const autopilot::VehicleMotion& motion = c.motions[i];
-    net::NodeState s;
-    s.position_ned_m = m.scenario_ned(motion);
-    s.velocity_ned_m_s = motion.velocity_ned_m_s;
-    c.network->update_node(m.config().id, s);
-  }
+  for (size_t i = 0; i < c.nodes.size(); ++i) c.network->update_node(c.ids[i], c.nodes[i]);
   for (auto& o : c.outgoing) {
     ++c.packets_sent;
     const auto port = c.bridges.find(o.src);
@@ -529,24 +610,23 @@ void Simulation::record_packets() {
   }
 }
 
-void Simulation::record_events(SimTime t) {
+// the airborne time and path were sampled in phase 3; here only the MAVs with events are visited
+void Simulation::record_events(SimTime) {
   Core& c = *core_;
   for (size_t i = 0; i < c.mavs.size(); ++i) {
+    if (!c.outputs[i].has_events) continue;
     MavObject& m = *c.mavs[i];
     auto& events = m.fc().events();
     for (const auto& e : events) c.recorder.event(e.time, m.config().id, e.kind, e.detail);
     events.clear();
-    const autopilot::VehicleMotion& motion = c.motions[i];
-    m.flight.sample(motion.airborne, t);
-    m.path.sample(motion.position_ned_m, motion.airborne);
   }
 }
 
+// the rows were formatted in phase 3; written here in MAV order
 void Simulation::record_telemetry(SimTime t) {
   Core& c = *core_;
   if (t < c.next_telemetry) return;
-  for (const auto& m : c.mavs)
-    if (m->fc().has_position()) c.recorder.telemetry(t, telemetry_row(*m));  // no row before an external FC reports one
+  for (const Core::TickOutput& out : c.outputs) c.recorder.telemetry_rows(out.telemetry_row);
   if (c.follow) c.follow->sample(t.seconds(), [&c](MavId id) { return c.by_id.at(id)->position_scenario_ned(); });
   c.next_telemetry = c.next_telemetry + c.telemetry_period;
 }

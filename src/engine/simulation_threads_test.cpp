@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 namespace skyweave::engine {
@@ -47,6 +49,35 @@ TEST(SimulationThreads, TwoThreadsGiveTheSameBytesAsOne) {
     EXPECT_EQ(a, slurp(two + "/" + f)) << f;
     EXPECT_EQ(a, slurp(three + "/" + f)) << f;
   }
+}
+
+// The stop-when-done check keeps a cursor over finished missions and reads the vehicles' armed flags from phase 3's
+// copy: it must still end the run at the first tick after which every mission is finished and every MAV disarmed,
+// here with missions finishing out of id order (MAV 1 loiters longest) beside a MAV without a mission.
+TEST(SimulationThreads, StopsAtTheFirstTickAllMissionsAreDoneAndAllDisarmed) {
+  const testing_support::BuiltinRegistries reg;
+  const auto sc = parse_scenario(
+      "name: t\nseed: 3\nduration_s: 120\nnetwork: {model: range, range_m: 30}\nvehicles:\n"
+      "  - id: 1\n    mission: takeoff-loiter-land\n    params: {altitude_m: 3, east_m: 0, loiter_s: 6}\n"
+      "  - id: 2\n    north_m: 6\n    mission: takeoff-loiter-land\n    params: {altitude_m: 3, east_m: 0, loiter_s: 1}\n"
+      "  - id: 3\n    north_m: 12\n",
+      "t.yaml");
+  RunOptions o;
+  o.out_dir = ::testing::TempDir() + "/sw-stop-" + std::to_string(getpid());
+  std::filesystem::remove_all(o.out_dir);
+  Simulation sim(sc, reg.missions, reg.networks, o);
+  int ticks = 0;
+  for (;;) {
+    const Progress p = sim.progress();  // reads every host and flight controller afresh
+    const bool done = p.agents_total == 2 && p.agents_finished == 2 && p.armed == 0;
+    const bool stepped = sim.step();
+    ASSERT_EQ(stepped, !done) << "at " << p.now.seconds() << " s";
+    if (!stepped) break;
+    ++ticks;
+  }
+  sim.finish(0.0);
+  EXPECT_LT(sim.progress().now.seconds(), 100.0);  // ended by the missions, not the duration
+  EXPECT_GT(ticks, 0);
 }
 
 TEST(WorkerPool, CoversEveryIndexExactlyOnce) {
@@ -98,6 +129,32 @@ TEST(WorkerPool, CallerTakesTheRangeOfAStalledWorker) {
   if (!stalled.load()) GTEST_SKIP() << "the worker never woke during the job";
   EXPECT_GT(mine, 300) << "the caller should have taken the stalled worker's remaining chunks";
   EXPECT_EQ(std::count(by.begin(), by.end(), std::thread::id()), 0);
+}
+
+// an exception on any thread (a failed tlog write in a worker) reaches the caller of run(), the lowest range's when
+// several throw, after every range has ended; the pool keeps working afterwards
+TEST(WorkerPool, AnExceptionOnAnyThreadReachesTheCaller) {
+  for (unsigned threads : {1u, 2u, 3u}) {
+    WorkerPool pool(threads);
+    for (int rep = 0; rep < 200; ++rep) {
+      std::vector<std::atomic<int>> hits(64);
+      try {
+        pool.run(hits.size(), [&](size_t b, size_t e) {
+          for (size_t i = b; i < e; ++i) {
+            hits[i].fetch_add(1);
+            if (i == 40 || i == 50) throw std::runtime_error("index " + std::to_string(i));
+          }
+        });
+        ADD_FAILURE() << "no exception, threads " << threads;
+      } catch (const std::runtime_error& e) {
+        ASSERT_EQ(std::string(e.what()), "index 40") << "threads " << threads << " rep " << rep;
+      }
+      for (size_t i = 0; i < hits.size(); ++i) ASSERT_LE(hits[i].load(), 1) << "index " << i << " ran twice";
+      std::atomic<size_t> after{0};
+      pool.run(100, [&](size_t b, size_t e) { after.fetch_add(e - b); });
+      ASSERT_EQ(after.load(), 100u);
+    }
+  }
 }
 
 }  // namespace
