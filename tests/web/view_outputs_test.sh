@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `--view` never changes what a run writes (README "Watching a run"): the benchmark swarm (300 MAVs, 15 s simulated,
 # tlogs on) flown without the view, with the view and nobody watching, and with headless Chromium watching
-# (watch_view.mjs) writes byte-identical files, summary.json less its two wall-clock fields. The watched run must
+# (watch_view.mjs, paced so that the browser sees it fly) writes byte-identical files, summary.json less its two
+# wall-clock fields. The watched run must
 # have sent frames (its "view cost" line), so the frame path really ran beside the engine. Skipped (77) without
 # chromium.
 # usage: view_outputs_test.sh SKYWEAVE SOURCE_DIR NODE_MODULES WORK_DIR
@@ -20,7 +21,8 @@ fly() {  # NAME [--view]
 }
 fly plain
 fly unwatched --view
-fly watched --view &
+# paced (5x real time, no ground-station ports): unpaced, the run now ends before headless Chromium has connected
+fly watched --view --speed 5 --no-gcs &
 pid=$!
 url=""
 for _ in $(seq 300); do
