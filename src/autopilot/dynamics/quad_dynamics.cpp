@@ -18,8 +18,12 @@ Vec3 euler_from_quaternion(const Eigen::Quaterniond& q) {
   const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
   const double roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
   const double pitch = std::asin(clamp(2.0 * (w * y - z * x), -1.0, 1.0));
-  const double yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
-  return {roll, pitch, yaw};
+  return {roll, pitch, yaw_from_quaternion(q)};
+}
+
+double yaw_from_quaternion(const Eigen::Quaterniond& q) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
 }
 
 Eigen::Quaterniond quaternion_from_euler(double roll_rad, double pitch_rad, double yaw_rad) {
@@ -161,13 +165,13 @@ void QuadDynamics::apply_ground_contact() {
   // the levelled attitude is a pure function of the attitude: the same bits in give the same bits out
   if (std::memcmp(s.attitude.coeffs().data(), levelled_from_.coeffs().data(), 4 * sizeof(double)) != 0) {
     levelled_from_ = s.attitude;
-    levelled_to_ = quaternion_from_euler(0.0, 0.0, yaw_rad());
+    levelled_to_ = quaternion_from_euler(0.0, 0.0, yaw_from_quaternion(s.attitude));
   }
   s.attitude = levelled_to_;
 }
 
 double QuadDynamics::roll_rad() const { return euler_from_quaternion(state_.attitude).x(); }
 double QuadDynamics::pitch_rad() const { return euler_from_quaternion(state_.attitude).y(); }
-double QuadDynamics::yaw_rad() const { return euler_from_quaternion(state_.attitude).z(); }
+double QuadDynamics::yaw_rad() const { return yaw_from_quaternion(state_.attitude); }
 
 }  // namespace skyweave::autopilot

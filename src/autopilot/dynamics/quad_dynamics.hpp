@@ -110,6 +110,8 @@ class QuadDynamics {
 
 /// Euler angles (roll, pitch, yaw; ZYX convention) of a body -> NED rotation.
 Vec3 euler_from_quaternion(const Eigen::Quaterniond& q);
+/// The yaw of euler_from_quaternion alone, with the same bits (one atan2 instead of two atan2 and an asin).
+double yaw_from_quaternion(const Eigen::Quaterniond& q);
 Eigen::Quaterniond quaternion_from_euler(double roll_rad, double pitch_rad, double yaw_rad);
 
 }  // namespace skyweave::autopilot

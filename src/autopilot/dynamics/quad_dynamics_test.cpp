@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace skyweave::autopilot {
 namespace {
@@ -128,6 +130,23 @@ TEST(QuadDynamics, ReferenceSpeedIsSteadyAtReferenceLean) {
   EXPECT_NEAR(d.state().accel_ned_m_s2.x(), 0.0, 0.05);
   // (the momentum drag also lifts a little along the tilted body x axis; the altitude controller trims that)
   EXPECT_LT(d.state().accel_ned_m_s2.z(), 0.0);
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot
+
+namespace skyweave::autopilot {
+namespace {
+
+TEST(QuadDynamics, YawFromQuaternionHasTheBitsOfTheEulerYaw) {
+  // the ground contact's levelling uses the yaw alone; it must be the same number as the full Euler conversion's
+  for (int i = 0; i < 2000; ++i) {
+    const double t = i * 0.01;
+    const Eigen::Quaterniond q =
+        Eigen::Quaterniond(std::cos(t), 0.3 * std::sin(3.1 * t), -0.2 * std::cos(1.7 * t), std::sin(0.9 * t)).normalized();
+    EXPECT_EQ(std::bit_cast<uint64_t>(yaw_from_quaternion(q)), std::bit_cast<uint64_t>(euler_from_quaternion(q).z()))
+        << i;
+  }
 }
 
 }  // namespace
