@@ -25,27 +25,6 @@ double sqrt_controller_rate(double error, double rate_cmd, double rate_state, do
 
 }  // namespace
 
-double sqrt_controller(double error, double p, double second_order_limit, double dt) {
-  double rate;
-  if (second_order_limit <= 0.0) {
-    rate = error * p;
-  } else if (p <= 0.0) {
-    rate = std::copysign(std::sqrt(2.0 * second_order_limit * std::fabs(error)), error);
-  } else {
-    const double linear_dist = second_order_limit / (p * p);
-    if (std::fabs(error) > linear_dist) {
-      rate = std::copysign(std::sqrt(2.0 * second_order_limit * (std::fabs(error) - 0.5 * linear_dist)), error);
-    } else {
-      rate = error * p;
-    }
-  }
-  if (dt > 0.0) {
-    const double max_rate = std::fabs(error) / dt;
-    rate = clamp(rate, -max_rate, max_rate);
-  }
-  return rate;
-}
-
 Vec2 sqrt_controller(const Vec2& error, double p, double second_order_limit, double dt) {
   const double len = error.norm();
   if (len <= 0.0) return Vec2::Zero();

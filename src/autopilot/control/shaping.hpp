@@ -2,6 +2,9 @@
 // Kinematic input shaping after ArduPilot's AP_Math/control: a square-root controller (linear near the target,
 // constant-deceleration far away) and jerk-limited shaping of a (position, velocity, acceleration) target.
 // All functions are pure; units are whatever the caller uses consistently (here metres and seconds).
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Core>
 
 namespace skyweave::autopilot {
@@ -10,7 +13,27 @@ using Vec2 = Eigen::Vector2d;
 
 /// Rate that closes `error`: p * error near zero, sqrt(2 a |error|) beyond a / p^2 (a = second_order_limit).
 /// With dt > 0 the result never overshoots the error within one step.
-double sqrt_controller(double error, double p, double second_order_limit, double dt);
+// inline: about five calls in every 400 Hz loop, from three files, each only ~28 instructions (issue 12)
+inline double sqrt_controller(double error, double p, double second_order_limit, double dt) {
+  double rate;
+  if (second_order_limit <= 0.0) {
+    rate = error * p;
+  } else if (p <= 0.0) {
+    rate = std::copysign(std::sqrt(2.0 * second_order_limit * std::fabs(error)), error);
+  } else {
+    const double linear_dist = second_order_limit / (p * p);
+    if (std::fabs(error) > linear_dist) {
+      rate = std::copysign(std::sqrt(2.0 * second_order_limit * (std::fabs(error) - 0.5 * linear_dist)), error);
+    } else {
+      rate = error * p;
+    }
+  }
+  if (dt > 0.0) {
+    const double max_rate = std::fabs(error) / dt;
+    rate = std::min(std::max(rate, -max_rate), max_rate);
+  }
+  return rate;
+}
 Vec2 sqrt_controller(const Vec2& error, double p, double second_order_limit, double dt);
 /// Inverse of sqrt_controller: the error that yields `output`; with output = speed it is the stopping distance.
 double inv_sqrt_controller(double output, double p, double second_order_limit);
