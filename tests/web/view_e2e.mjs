@@ -117,12 +117,15 @@ try {
     await page.close();
   }
 
-  // ---- 2. 1000 MAVs, live, --speed max ----
+  // ---- 2. 1000 MAVs, live, paced at 4x real time ----
+  // paced (no ground-station ports) for 60 s simulated: unpaced, the swarm now flies its 20 s in a few wall seconds
+  // and the run ended while the flying frame rate was being measured (3.7 frames/s of a run that had stopped)
   {
     const out = join(artefacts, 'swarm-1000');
     rmSync(out, { recursive: true, force: true });
     const run = start(['run', 'scenarios/bench-swarm.yaml', '--out', out, '--set', 'vehicles.0.count=1000',
-                       '--set', 'vehicles.0.columns=32', '--set', 'duration_s=20', '--no-tlog', '--quiet', '--view'], 'swarm-1000');
+                       '--set', 'vehicles.0.columns=32', '--set', 'duration_s=60', '--speed', '4', '--no-gcs', '--no-tlog',
+                       '--quiet', '--view'], 'swarm-1000');
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     await page.goto(await run.url);
     await waitFor(page, () => window.__skyweave.frame && window.__skyweave.frame.ids.length === 1000, null, 60000, '1000 MAVs');
