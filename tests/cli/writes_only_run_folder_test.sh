@@ -12,20 +12,8 @@ tmp=$(mktemp -d)
 trap 'kill -9 $run 2>/dev/null; rm -rf "$tmp"' EXIT
 # a base port in this test's range 34000-34999 whose ports BASE + 10*i (one per MAV) are free just now: a port derived
 # from the pid alone collided with other tests running in parallel
-port=$(python3 - <<'PY'
-import random, socket, sys
-for base in random.sample(range(34000, 34900, 10), 90):
-    try:
-        held = []
-        for i in range(10):
-            s = socket.socket(); s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-            s.bind(("127.0.0.1", base + 10 * i)); held.append(s)
-        print(base); sys.exit(0)
-    except OSError:
-        pass
-sys.exit(1)
-PY
-) || { echo "FAIL: no free TCP ports in 34000-34999"; exit 1; }
+source "$(dirname "$0")/../lib/ports.sh"
+port=$(free_tcp_base_in 34000 35000 10) || { echo "FAIL: no free TCP ports in 34000-34999"; exit 1; }
 out=$tmp/run
 # LeakSanitizer cannot work under ptrace: in the make sanitize build the traced run checks no leaks (every other test
 # of that build does)

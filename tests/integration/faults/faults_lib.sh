@@ -20,22 +20,8 @@ hostile=$here/hostile_client.py  # executable, so that $! of "$hostile ... &" is
 # free_udp_port: a UDP port the kernel had free just now
 free_udp_port() { python3 -c 'import socket; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
 # free_tcp_base N: a base port in 30000-31999 (this test family's range) with BASE + 10*i free for i < N
-free_tcp_base() {
-  python3 - "$1" <<'PY'
-import random, socket, sys
-n = int(sys.argv[1])
-for base in random.sample(range(30000, 32000 - 10 * n, 10), 150):
-    try:
-        held = []
-        for i in range(n):
-            s = socket.socket(); s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-            s.bind(("127.0.0.1", base + 10 * i)); held.append(s)
-        print(base); sys.exit(0)
-    except OSError:
-        pass
-sys.exit(1)
-PY
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../../lib/ports.sh"
+free_tcp_base() { free_tcp_base_in 30000 32000 "$1"; }
 
 # wait_listening PORT: until a TCP port accepts (the run has opened its ground-station ports), at most 10 s
 wait_listening() {
