@@ -244,10 +244,11 @@ TEST(LiveView, PublishNeverWaitsAndAsksAtTheWallClockRate) {
     view.publish(s);  // unasked: piles up in the slot, events and packets carried over, never waiting
   }
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10));  // ~0.1 s idle; a loaded machine is slower
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const int asked = asks_over(view, 500);
-  EXPECT_LE(asked, 12);  // never above 20 Hz over half a second (the first at once)
-  EXPECT_GE(asked, 5);   // and about that rate: a loaded machine may deschedule this loop for a while
+  // time to send what piled up (ThreadSanitizer's CI pass asked only 3 times in the half second after 200 ms)
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const int asked = asks_over(view, 1000);
+  EXPECT_LE(asked, 22);  // never above 20 Hz over a second (the first at once)
+  EXPECT_GE(asked, 7);   // and well above the idle 4 Hz: a loaded machine may deschedule this loop for a while
   const ViewCost cost = view.cost();
   EXPECT_EQ(cost.snapshots, static_cast<uint64_t>(idle + asked));  // only the asked ones are timed
   EXPECT_GT(cost.engine_copy_cpu_s, 0.0);
