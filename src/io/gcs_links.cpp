@@ -26,6 +26,10 @@ constexpr size_t kMaxBacklogBytes = 64 * 1024;
 // (mavlink_sysid_of, core/ids.hpp). Its own TCP port carries it alone, so there it is a vehicle like any other; the
 // one shared UDP link would show two vehicles under one system id, so it carries MAVs 1..255 only.
 constexpr Duration kStalledClientLimit = Duration::s(60);
+// The kernel's share of a client's backlog, fixed: Linux otherwise grows a TCP send buffer (tcp_wmem, up to 4 MiB)
+// as ACKs arrive in wall-clock time, so when a slow ground station's frames start being dropped, and how stale the
+// telemetry it finally reads is, would depend on the machine's load. The kernel doubles the value for bookkeeping.
+constexpr int kClientSendBufferBytes = 64 * 1024;
 // What one tick takes in from one TCP client, and datagrams from the shared UDP link: reading "until the socket is
 // empty" never ended under an endless flood (the engine stopped and ignored SIGINT). 16 KiB a tick at 400 Hz is
 // 6.4 MB/s, hundreds of times a ground station's needs (a 115200-baud telemetry radio carries 11.5 kB/s); the rest
@@ -208,6 +212,7 @@ struct GcsLinks::Impl {
       if (ec) return;  // would_block: nobody waiting
       s.non_blocking(true);
       s.set_option(tcp::no_delay(true), ec);
+      s.set_option(asio::socket_base::send_buffer_size(kClientSendBufferBytes), ec);
       auto client = std::make_unique<TcpClient>(TcpClient{std::move(s), m.copter->open_channel(gcs_channel_options(*m.copter, signing.tcp))});
       client->last_progress = now;
       m.clients.push_back(std::move(client));

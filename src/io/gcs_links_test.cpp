@@ -409,12 +409,13 @@ TEST(GcsLinks, AClientStuckForAMinuteIsDisconnectedAndItsDropsCounted) {
   ASSERT_TRUE(rig.run_until([&] { return staying.inbox.count<mavlink::Heartbeat>() > 0 && rig.links().client_count() == 2; },
                             Duration::s(3), [&] { staying.poll(); }));
   stuck.send(every_stream_at_400_hz());
-  // the kernel's socket buffers take bytes for a while (~20 s here); from then on the client takes nothing
+  // the kernel's socket buffers take bytes for a few seconds (the vehicle fixes its send buffer, so how much they
+  // take does not follow the machine's load); from then on the client takes nothing
   rig.run_for(Duration::s(60), [&] { staying.poll(); });
   EXPECT_GT(rig.links().dropped_frames(), 0u);
   EXPECT_EQ(rig.links().client_count(), 2u);  // not yet: the limit is 60 s without a byte taken
-  rig.run_for(Duration::s(60), [&] { staying.poll(); });
-  ASSERT_EQ(rig.links().client_count(), 1u);
+  // disconnected 60 s after the kernel's buffers filled, i.e. well within 60 s + 20 s of the request
+  ASSERT_TRUE(rig.run_until([&] { return rig.links().client_count() == 1; }, Duration::s(20), [&] { staying.poll(); }));
   const size_t heartbeats = staying.inbox.count<mavlink::Heartbeat>();
   rig.run_for(Duration::s(3), [&] { staying.poll(); });
   EXPECT_GE(staying.inbox.count<mavlink::Heartbeat>(), heartbeats + 2);
