@@ -1,10 +1,13 @@
 #include "skyweave/analysis/experiments.hpp"
 
+#include "csv_reader.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <sstream>
 #include <tuple>
 
 namespace skyweave::analysis {
@@ -13,6 +16,20 @@ namespace {
 std::string setting(const RunData& run, const std::string& key, const std::string& fallback) {
   auto it = run.network.find(key);
   return it == run.network.end() ? fallback : it->second;
+}
+
+/// The stop index a stop_begin / stop_end event carries: a whole non-negative number, or a ConfigError naming the
+/// file and the event (std::stoi read "1x" as stop 1 and threw a bare std::invalid_argument at "x").
+int stop_index(const RunData& run, const EventRow& e) {
+  try {
+    const int index = detail::integer<int>(e.detail, "detail");
+    if (index < 0) throw ConfigError("column 'detail': a stop index is >= 0, got " + e.detail);
+    return index;
+  } catch (const ConfigError& err) {
+    std::ostringstream at;
+    at << e.time_s;
+    throw ConfigError(run.dir + "/events.csv: " + e.event + " at " + at.str() + " s: " + err.what());
+  }
 }
 
 std::FILE* open_out(const std::string& path) {
@@ -34,10 +51,10 @@ std::vector<LinkStop> analyse_link(const RunData& run) {
     if (e.event == "link_variant") {
       variant = e.detail;
     } else if (e.event == "stop_begin") {
-      stops[std::stoi(e.detail)].begin = e.time_s;
+      stops[stop_index(run, e)].begin = e.time_s;
       sender = e.mav;
     } else if (e.event == "stop_end") {
-      stops[std::stoi(e.detail)].end = e.time_s;
+      stops[stop_index(run, e)].end = e.time_s;
     }
   }
   if (stops.empty()) throw ConfigError(run.dir + "/events.csv: no stop_begin events (not a node-to-node run?)");

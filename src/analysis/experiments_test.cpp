@@ -108,6 +108,20 @@ TEST(LinkAnalysis, RunWithoutStopsIsAConfigError) {
   EXPECT_THROW((void)analyse_link(load_run(dir)), ConfigError);
 }
 
+TEST(LinkAnalysis, AStopIndexThatIsNotAWholeNumberNamesTheFileAndEvent) {
+  for (const char* bad : {"1x", "x", "", "-1", "99999999999"}) {
+    const auto dir = make_run("link-bad", std::string("1.0,2,stop_begin,") + bad + "\n", "1,2,1,7,1.0,1.01,1,5.0,,,1\n");
+    try {
+      (void)analyse_link(load_run(dir));
+      ADD_FAILURE() << "stop index '" << bad << "' was accepted";
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("events.csv: stop_begin at 1 s: "), std::string::npos) << what;
+      EXPECT_NE(what.find("column 'detail'"), std::string::npos) << what;
+    }
+  }
+}
+
 TEST(EndToEndAnalysis, RatesDelaysAndLostAsInfinite) {
   const auto dir = make_run("e2e", "", "1,1,7,100,10.0,10.05,1,200,,,6,,\n2,1,7,100,11.0,,0,200,,,,retry_limit,4\n"
                                        "3,1,7,100,12.0,12.02,1,200,,,6,,\n4,1,7,100,13.0,13.5,1,200,,,6,,\n",
