@@ -8,38 +8,16 @@ namespace {
 
 double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
 
-}  // namespace
+// tan and cos of a lean angle, with the exact values for a level start: the ground hand-overs (disarmed, spooling,
+// throttle slew before lift-off) call init_xy with zero leans every loop. tan(+-0) = +-0 and cos(+-0) = 1 exactly,
+// so the results are the libm ones bit for bit (issue 12).
+double tan_of_lean(double rad) { return rad == 0.0 ? rad : std::tan(rad); }
+double cos_of_lean(double rad) { return rad == 0.0 ? 1.0 : std::cos(rad); }
 
-Heading Heading::from_attitude(const Eigen::Quaterniond& q) {
-  const double n = 2.0 * (q.w() * q.z() + q.x() * q.y());
-  const double d = 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z());
-  const double h = std::sqrt(n * n + d * d);
-  if (!(h > 0.0)) return {};  // straight up or down: atan2(0, 0) = 0
-  return {d / h, n / h};
-}
+}  // namespace
 
 PositionController::PositionController(const PositionParams& params)
     : params_(params), vel_x_(params.vel_xy), vel_y_(params.vel_xy), vel_z_(params.vel_z), accel_z_pid_(params.accel_z) {}
-
-double PositionController::lean_accel_limit() {
-  if (params_.angle_max_rad != tan_angle_for_) {
-    tan_angle_for_ = params_.angle_max_rad;
-    accel_lean_limit_ = 9.80665 * std::tan(params_.angle_max_rad);
-  }
-  return accel_lean_limit_;
-}
-
-void PositionController::set_max_speed_accel_xy(double speed_m_s, double accel_m_s2) {
-  speed_xy_ = std::max(speed_m_s, 0.1);
-  // never shape more acceleration than the lean limit can give
-  accel_xy_ = std::clamp(accel_m_s2, 0.1, lean_accel_limit());
-}
-
-void PositionController::set_max_speed_accel_z(double speed_down_m_s, double speed_up_m_s, double accel_m_s2) {
-  speed_down_ = std::max(std::fabs(speed_down_m_s), 0.05);
-  speed_up_ = std::max(std::fabs(speed_up_m_s), 0.05);
-  accel_z_ = std::max(accel_m_s2, 0.1);
-}
 
 void PositionController::init_xy(const QuadState& s, double lean_roll_rad, double lean_pitch_rad) {
   pos_desired_xy_ = s.position_ned_m.head<2>();
@@ -47,10 +25,11 @@ void PositionController::init_xy(const QuadState& s, double lean_roll_rad, doubl
   // acceleration implied by the current lean, so the hand-over does not jerk the vehicle
   const double g = 9.80665;
   const Heading h = Heading::from_attitude(s.attitude);
-  const double fwd = -g * std::tan(lean_pitch_rad);
-  const double right = g * std::tan(lean_roll_rad) / std::max(std::cos(lean_pitch_rad), 0.1);
+  const double fwd = -g * tan_of_lean(lean_pitch_rad);
+  const double right = g * tan_of_lean(lean_roll_rad) / std::max(cos_of_lean(lean_pitch_rad), 0.1);
   accel_desired_xy_ = Vec2(fwd * h.cos_yaw - right * h.sin_yaw, fwd * h.sin_yaw + right * h.cos_yaw);
-  if (accel_desired_xy_.norm() > accel_xy_) accel_desired_xy_ *= accel_xy_ / accel_desired_xy_.norm();
+  const double accel_len = accel_desired_xy_.norm();
+  if (accel_len > accel_xy_) accel_desired_xy_ *= accel_xy_ / accel_len;
   vel_x_.reset();
   vel_y_.reset();
   xy_active_ = true;
@@ -75,7 +54,8 @@ void PositionController::input_pos_xy(const Vec2& pos_ne_m, double dt_s, const V
 void PositionController::input_vel_accel_xy(const Vec2& vel_ne_m_s, const Vec2& accel_ne_m_s2, double dt_s) {
   update_pos_vel_accel(pos_desired_xy_, vel_desired_xy_, accel_desired_xy_, dt_s);
   Vec2 vel = vel_ne_m_s;
-  if (vel.norm() > speed_xy_) vel *= speed_xy_ / vel.norm();
+  const double speed = vel.norm();
+  if (speed > speed_xy_) vel *= speed_xy_ / speed;
   shape_vel_accel(vel, accel_ne_m_s2, vel_desired_xy_, accel_desired_xy_, accel_xy_, params_.jerk_xy_m_s3, dt_s, false);
 }
 

@@ -3,6 +3,9 @@
 // with jerk and acceleration limits; the vehicle tracks it with position P (sqrt controller) -> velocity PID ->
 // acceleration, which becomes lean angles (horizontal) or throttle around the hover throttle (vertical).
 // Horizontal axes are NE metres; vertical is altitude UP in metres (alt = -z_ned). Pure: dt is passed in.
+#include <algorithm>
+#include <cmath>
+
 #include "control/motors.hpp"
 #include "control/pid.hpp"
 #include "control/shaping.hpp"
@@ -28,16 +31,32 @@ struct Heading {
   double cos_yaw = 1.0;
   double sin_yaw = 0.0;
   static Heading from_yaw(double yaw_rad) { return {std::cos(yaw_rad), std::sin(yaw_rad)}; }
-  static Heading from_attitude(const Eigen::Quaterniond& q);
+  // inline: the vehicle works it out after every loop (issue 12)
+  static Heading from_attitude(const Eigen::Quaterniond& q) {
+    const double n = 2.0 * (q.w() * q.z() + q.x() * q.y());
+    const double d = 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z());
+    const double h = std::sqrt(n * n + d * d);
+    if (!(h > 0.0)) return {};  // straight up or down: atan2(0, 0) = 0
+    return {d / h, n / h};
+  }
 };
 
 class PositionController {
  public:
   explicit PositionController(const PositionParams& params = {});
 
-  // limits (SI): horizontal speed and acceleration; vertical speeds down/up (positive numbers) and acceleration
-  void set_max_speed_accel_xy(double speed_m_s, double accel_m_s2);
-  void set_max_speed_accel_z(double speed_down_m_s, double speed_up_m_s, double accel_m_s2);
+  // limits (SI): horizontal speed and acceleration; vertical speeds down/up (positive numbers) and acceleration.
+  // inline: the position modes set them every loop (ArduCopter's set_max_speed_accel_xy/z calls; issue 12)
+  void set_max_speed_accel_xy(double speed_m_s, double accel_m_s2) {
+    speed_xy_ = std::max(speed_m_s, 0.1);
+    // never shape more acceleration than the lean limit can give
+    accel_xy_ = std::clamp(accel_m_s2, 0.1, lean_accel_limit());
+  }
+  void set_max_speed_accel_z(double speed_down_m_s, double speed_up_m_s, double accel_m_s2) {
+    speed_down_ = std::max(std::fabs(speed_down_m_s), 0.05);
+    speed_up_ = std::max(std::fabs(speed_up_m_s), 0.05);
+    accel_z_ = std::max(accel_m_s2, 0.1);
+  }
   double max_speed_xy() const { return speed_xy_; }
   double max_accel_xy() const { return accel_xy_; }
   double max_speed_up() const { return speed_up_; }
@@ -95,7 +114,13 @@ class PositionController {
   bool xy_active_ = false;
   bool xy_accel_limited_ = false;
   double tan_angle_for_ = -1.0, accel_lean_limit_ = 0.0;  // g tan(angle_max), cached
-  double lean_accel_limit();
+  double lean_accel_limit() {
+    if (params_.angle_max_rad != tan_angle_for_) {
+      tan_angle_for_ = params_.angle_max_rad;
+      accel_lean_limit_ = 9.80665 * std::tan(params_.angle_max_rad);
+    }
+    return accel_lean_limit_;
+  }
   // shaped kinematic targets
   Vec2 pos_desired_xy_ = Vec2::Zero(), vel_desired_xy_ = Vec2::Zero(), accel_desired_xy_ = Vec2::Zero();
   double alt_desired_ = 0.0, vel_desired_z_ = 0.0, accel_desired_z_ = 0.0;

@@ -124,6 +124,29 @@ TEST(PositionController, AltitudeTargetIsReachedWithinTheVerticalLimits) {
   EXPECT_GE(peak_down, -1.5 - 1e-6);
 }
 
+// init_xy turns the current lean into the starting acceleration, so the first update_xy at the target asks for
+// the same lean (fwd = -g tan(pitch), right = g tan(roll) / cos(pitch) and back); a level start (the ground
+// hand-overs, which skip tan and cos) asks for exactly none, for any heading
+TEST(PositionController, InitXyCarriesTheCurrentLeanIntoTheFirstStep) {
+  for (const double yaw : {0.0, 0.7, -2.5}) {
+    const QuadState s = state_at(Vec3(1.0, 2.0, -3.0), yaw);
+    PositionController p;
+    p.set_max_speed_accel_xy(4.0, 5.0);
+    p.init_xy(s, 0.1, -0.15);
+    Vec2 rp = p.update_xy(s, Heading::from_attitude(s.attitude), kDt);
+    EXPECT_NEAR(rp.x(), 0.1, 1e-9) << "yaw " << yaw;
+    EXPECT_NEAR(rp.y(), -0.15, 1e-9) << "yaw " << yaw;
+    p.init_xy(s, 0.0, 0.2);  // pitch alone: no roll
+    rp = p.update_xy(s, Heading::from_attitude(s.attitude), kDt);
+    EXPECT_NEAR(rp.x(), 0.0, 1e-9) << "yaw " << yaw;
+    EXPECT_NEAR(rp.y(), 0.2, 1e-9) << "yaw " << yaw;
+    p.init_xy(s, 0.0, 0.0);
+    rp = p.update_xy(s, Heading::from_attitude(s.attitude), kDt);
+    EXPECT_EQ(rp.x(), 0.0) << "yaw " << yaw;
+    EXPECT_EQ(rp.y(), 0.0) << "yaw " << yaw;
+  }
+}
+
 TEST(PositionController, LeansTowardsTheTargetForTheHeading) {
   const QuadState at_target = state_at(Vec3::Zero());
   PositionController p = controller_at(at_target);

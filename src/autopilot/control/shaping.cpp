@@ -25,12 +25,6 @@ double sqrt_controller_rate(double error, double rate_cmd, double rate_state, do
 
 }  // namespace
 
-Vec2 sqrt_controller(const Vec2& error, double p, double second_order_limit, double dt) {
-  const double len = error.norm();
-  if (len <= 0.0) return Vec2::Zero();
-  return error * (sqrt_controller(len, p, second_order_limit, dt) / len);
-}
-
 double inv_sqrt_controller(double output, double p, double second_order_limit) {
   if (second_order_limit > 0.0 && p <= 0.0) return output * output / (2.0 * second_order_limit);
   if (second_order_limit <= 0.0) return p > 0.0 ? output / p : 0.0;
@@ -113,16 +107,6 @@ void shape_pos_vel_accel(const Vec2& pos_target, const Vec2& vel_target, const V
   a += accel_ff;
   if (limit_total) limit_length(a, accel_max);
   shape_accel(a, accel, jerk_max, dt);
-}
-
-void update_pos_vel_accel(double& pos, double& vel, double accel, double dt) {
-  pos += vel * dt + 0.5 * accel * dt * dt;
-  vel += accel * dt;
-}
-
-void update_pos_vel_accel(Vec2& pos, Vec2& vel, const Vec2& accel, double dt) {
-  pos += vel * dt + 0.5 * accel * dt * dt;
-  vel += accel * dt;
 }
 
 void limit_accel_braking_first(const Vec2& vel, Vec2& accel, double accel_max) {

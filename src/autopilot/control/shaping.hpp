@@ -34,7 +34,13 @@ inline double sqrt_controller(double error, double p, double second_order_limit,
   }
   return rate;
 }
-Vec2 sqrt_controller(const Vec2& error, double p, double second_order_limit, double dt);
+/// The same along the error vector (the length is shaped, the direction kept).
+// inline: update_xy and the 2-D velocity shaping call it every loop (issue 12)
+inline Vec2 sqrt_controller(const Vec2& error, double p, double second_order_limit, double dt) {
+  const double len = error.norm();
+  if (len <= 0.0) return Vec2::Zero();
+  return error * (sqrt_controller(len, p, second_order_limit, dt) / len);
+}
 /// Inverse of sqrt_controller: the error that yields `output`; with output = speed it is the stopping distance.
 double inv_sqrt_controller(double output, double p, double second_order_limit);
 
@@ -58,8 +64,16 @@ void shape_pos_vel_accel(const Vec2& pos_target, const Vec2& vel_target, const V
                          double dt, bool limit_total);
 
 /// Integrates a kinematic target forward by dt (constant acceleration over the step).
-void update_pos_vel_accel(double& pos, double& vel, double accel, double dt);
-void update_pos_vel_accel(Vec2& pos, Vec2& vel, const Vec2& accel, double dt);
+// inline: both run before every shaping call, a handful of multiplies each (issue 12; -ffp-contract=off keeps
+// the rounding of the out-of-line version)
+inline void update_pos_vel_accel(double& pos, double& vel, double accel, double dt) {
+  pos += vel * dt + 0.5 * accel * dt * dt;
+  vel += accel * dt;
+}
+inline void update_pos_vel_accel(Vec2& pos, Vec2& vel, const Vec2& accel, double dt) {
+  pos += vel * dt + 0.5 * accel * dt * dt;
+  vel += accel * dt;
+}
 
 /// Limits |accel| to accel_max, giving braking along `vel` priority over the cross-track part.
 void limit_accel_braking_first(const Vec2& vel, Vec2& accel, double accel_max);

@@ -148,10 +148,11 @@ void ModeGuided::pos_run() {
   s.position.input_pos_xy(target_ned_m_.head<2>(), v_.dt());
   s.position.input_pos_vel_z(-target_ned_m_.z(), 0.0, v_.dt());
   run_position_controllers(auto_yaw(true), true);
-  // arrival: the shaped target has come to rest on the destination
+  // arrival: the shaped target has come to rest on the destination (checked only until it has)
+  if (arrived_) return;
   const double dist = (Vec2(s.position.pos_target_xy() - target_ned_m_.head<2>())).norm() +
                       std::fabs(s.position.pos_target_z() + target_ned_m_.z());
-  if (!arrived_ && dist < 0.01 && s.position.vel_desired_xy().norm() < 0.05) {
+  if (dist < 0.01 && s.position.vel_desired_xy().norm() < 0.05) {
     arrived_ = true;
     arrival_pending_ = true;
   }
