@@ -35,26 +35,11 @@ double inv_sqrt_controller(double output, double p, double second_order_limit) {
   return output > 0.0 ? dist : -dist;
 }
 
-void shape_accel(double accel_target, double& accel, double jerk_max, double dt) {
-  if (dt <= 0.0 || jerk_max <= 0.0) return;
-  accel += clamp(accel_target - accel, -jerk_max * dt, jerk_max * dt);
-}
-
 void shape_accel(const Vec2& accel_target, Vec2& accel, double jerk_max, double dt) {
   if (dt <= 0.0 || jerk_max <= 0.0) return;
   Vec2 delta = accel_target - accel;
   limit_length(delta, jerk_max * dt);
   accel += delta;
-}
-
-void shape_vel_accel(double vel_target, double accel_ff, double vel, double& accel, double accel_min,
-                     double accel_max, double jerk_max, double dt, bool limit_total) {
-  if (accel_min >= 0.0 || accel_max <= 0.0 || jerk_max <= 0.0) return;
-  const double vel_error = vel_target - vel;
-  const double k = jerk_max / (vel_error > 0.0 ? accel_max : -accel_min);
-  double a = clamp(sqrt_controller(vel_error, k, jerk_max, dt), accel_min, accel_max) + accel_ff;
-  if (limit_total) a = clamp(a, accel_min, accel_max);
-  shape_accel(a, accel, jerk_max, dt);
 }
 
 void shape_vel_accel(const Vec2& vel_target, const Vec2& accel_ff, const Vec2& vel, Vec2& accel,
@@ -66,23 +51,6 @@ void shape_vel_accel(const Vec2& vel_target, const Vec2& accel_ff, const Vec2& v
   a += accel_ff;
   if (limit_total) limit_length(a, accel_max);
   shape_accel(a, accel, jerk_max, dt);
-}
-
-void shape_pos_vel_accel(double pos_target, double vel_target, double accel_ff, double pos, double vel,
-                         double& accel, double vel_min, double vel_max, double accel_min, double accel_max,
-                         double jerk_max, double dt, bool limit_total) {
-  if (vel_min > 0.0 || vel_max < 0.0 || accel_min >= 0.0 || accel_max <= 0.0 || jerk_max <= 0.0) return;
-  const double error = pos_target - pos;
-  // ArduPilot AP_Math/control.cpp shape_pos_vel_accel: the square-root controller closes the position error with
-  // half the acceleration limit that stops at the target (and half the gain), so the velocity stage that follows
-  // has room to brake; this is what holds ArduCopter's 5 m take-off climb to a 1.8 m/s peak
-  const double accel_lim = error > 0.0 ? -accel_min : accel_max;
-  const double k = 0.5 * jerk_max / accel_lim;
-  double v = sqrt_controller(error, k, 0.5 * accel_lim, dt);
-  if (vel_min < 0.0 || vel_max > 0.0) v = clamp(v, vel_min, vel_max);
-  v += vel_target;
-  if (limit_total) v = clamp(v, vel_min, vel_max);
-  shape_vel_accel(v, accel_ff, vel, accel, accel_min, accel_max, jerk_max, dt, limit_total);
 }
 
 void shape_pos_vel_accel(const Vec2& pos_target, const Vec2& vel_target, const Vec2& accel_ff, const Vec2& pos,

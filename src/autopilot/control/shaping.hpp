@@ -45,20 +45,45 @@ inline Vec2 sqrt_controller(const Vec2& error, double p, double second_order_lim
 double inv_sqrt_controller(double output, double p, double second_order_limit);
 
 /// Moves `accel` towards `accel_target` by at most jerk_max * dt.
-void shape_accel(double accel_target, double& accel, double jerk_max, double dt);
+// the scalar shapers are inline: the vertical axis runs them every loop with constant feed-forward and limit_total
+// arguments, and a call with thirteen arguments costs more than the arithmetic (issue 12)
+inline void shape_accel(double accel_target, double& accel, double jerk_max, double dt) {
+  if (dt <= 0.0 || jerk_max <= 0.0) return;
+  accel += std::min(std::max(accel_target - accel, -jerk_max * dt), jerk_max * dt);
+}
 void shape_accel(const Vec2& accel_target, Vec2& accel, double jerk_max, double dt);
 
 /// Jerk-limited acceleration that brings velocity `vel` to `vel_target` (plus feed-forward accel).
-void shape_vel_accel(double vel_target, double accel_ff, double vel, double& accel, double accel_min,
-                     double accel_max, double jerk_max, double dt, bool limit_total);
+inline void shape_vel_accel(double vel_target, double accel_ff, double vel, double& accel, double accel_min,
+                            double accel_max, double jerk_max, double dt, bool limit_total) {
+  if (accel_min >= 0.0 || accel_max <= 0.0 || jerk_max <= 0.0) return;
+  const double vel_error = vel_target - vel;
+  const double k = jerk_max / (vel_error > 0.0 ? accel_max : -accel_min);
+  double a = std::min(std::max(sqrt_controller(vel_error, k, jerk_max, dt), accel_min), accel_max) + accel_ff;
+  if (limit_total) a = std::min(std::max(a, accel_min), accel_max);
+  shape_accel(a, accel, jerk_max, dt);
+}
 void shape_vel_accel(const Vec2& vel_target, const Vec2& accel_ff, const Vec2& vel, Vec2& accel,
                      double accel_max, double jerk_max, double dt, bool limit_total);
 
 /// Jerk-limited acceleration that brings (pos, vel) to (pos_target, vel_target) within the speed limits
 /// vel_min <= v <= vel_max (vel_min <= 0) and acceleration limits accel_min < 0 < accel_max.
-void shape_pos_vel_accel(double pos_target, double vel_target, double accel_ff, double pos, double vel,
-                         double& accel, double vel_min, double vel_max, double accel_min, double accel_max,
-                         double jerk_max, double dt, bool limit_total);
+inline void shape_pos_vel_accel(double pos_target, double vel_target, double accel_ff, double pos, double vel,
+                                double& accel, double vel_min, double vel_max, double accel_min, double accel_max,
+                                double jerk_max, double dt, bool limit_total) {
+  if (vel_min > 0.0 || vel_max < 0.0 || accel_min >= 0.0 || accel_max <= 0.0 || jerk_max <= 0.0) return;
+  const double error = pos_target - pos;
+  // ArduPilot AP_Math/control.cpp shape_pos_vel_accel: the square-root controller closes the position error with
+  // half the acceleration limit that stops at the target (and half the gain), so the velocity stage that follows
+  // has room to brake; this is what holds ArduCopter's 5 m take-off climb to a 1.8 m/s peak
+  const double accel_lim = error > 0.0 ? -accel_min : accel_max;
+  const double k = 0.5 * jerk_max / accel_lim;
+  double v = sqrt_controller(error, k, 0.5 * accel_lim, dt);
+  if (vel_min < 0.0 || vel_max > 0.0) v = std::min(std::max(v, vel_min), vel_max);
+  v += vel_target;
+  if (limit_total) v = std::min(std::max(v, vel_min), vel_max);
+  shape_vel_accel(v, accel_ff, vel, accel, accel_min, accel_max, jerk_max, dt, limit_total);
+}
 void shape_pos_vel_accel(const Vec2& pos_target, const Vec2& vel_target, const Vec2& accel_ff, const Vec2& pos,
                          const Vec2& vel, Vec2& accel, double vel_max, double accel_max, double jerk_max,
                          double dt, bool limit_total);
