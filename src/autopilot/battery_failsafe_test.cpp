@@ -74,6 +74,31 @@ TEST(BatteryFailsafe, WithoutAnActionTheFlightEndsWhenThePackIsEmpty) {
   EXPECT_GT(g.copter.truth().consumed_mah, 149.0);
 }
 
+// The battery failsafe re-evaluates only when a reading, a parameter or its flags change, or a low voltage's
+// BATT_LOW_TIMER runs out (failsafe.cpp): these catch a check that waits for the next 10 Hz battery read instead.
+TEST(BatteryFailsafe, ParameterSetInFlightActsInTheSameLoop) {
+  Gcs g(small_battery(5000, {{"BATT_FS_LOW_ACT", 2}}));
+  g.take_off_guided(10.0f);
+  g.run(2.0);
+  ASSERT_FALSE(text_starts(g, "Battery 1 is low"));
+  g.set_param("BATT_LOW_MAH", 4990.0f);  // already less than that left: low at once
+  const double t = g.run_until([&] { return text_starts(g, "Battery 1 is low"); }, 1.0);
+  ASSERT_GE(t, 0.0);
+  EXPECT_LE(t, 2 * g.copter.loop_period().seconds() + 1e-9);
+}
+
+TEST(BatteryFailsafe, LowVoltageActsWhenItsTimerRunsOutToTheLoop) {
+  Gcs g(small_battery(5000, {{"BATT_FS_LOW_ACT", 2}, {"BATT_LOW_TIMER", 2}}));
+  g.take_off_guided(10.0f);
+  g.run(2.0);
+  g.set_param("BATT_LOW_VOLT", 30.0f);  // above the pack's voltage from this loop on: low once 2 s have passed
+  const double t = g.run_until([&] { return text_starts(g, "Battery 1 is low"); }, 5.0);
+  const double loop_s = g.copter.loop_period().seconds();
+  ASSERT_GE(t, 0.0);
+  EXPECT_GE(t, 2.0 - loop_s - 1e-9);
+  EXPECT_LE(t, 2.0 + loop_s + 1e-9);  // not at the 10 Hz battery read after it
+}
+
 TEST(BatteryFailsafe, HoverCurrentAndEnergyReachTheTruth) {
   Gcs g;
   g.take_off_guided(10.0f);

@@ -74,12 +74,15 @@ void Vehicle::failsafe_action(int action, const char* what) {
 void Vehicle::update_failsafes() {
   // The GCS, fence and companion checks act only when their condition differs from their flag (a new event or a
   // clearance), so each is entered only then: most loops this is three compares, not three calls.
-  using P = ParamId;
-  update_battery_failsafe();
-  const bool gcs_lost = heartbeat_lost(params_.get_int(P::FS_GCS_ENABLE) != 0, last_gcs_heartbeat_, now_,
-                                       Duration::from_seconds(params_.get(P::FS_GCS_TIMEOUT)));
+  // the battery check's early-out here, where it is inlined (a call costs its frame: about half the check)
+  constexpr uint32_t kBatteryFlags = kFailsafeBatteryLow | kFailsafeBatteryCritical;
+  if (battery_check_pending_ || (failsafe_flags_ & kBatteryFlags) != battery_flags_seen_ || now_ >= battery_check_due_) {
+    update_battery_failsafe();
+  }
+  // (the parameters as refresh_tunables left them this loop)
+  const bool gcs_lost = heartbeat_lost(loop_params_.gcs_enabled, last_gcs_heartbeat_, now_, loop_params_.gcs_timeout);
   if (gcs_lost != ((failsafe_flags_ & kFailsafeGcs) != 0)) update_gcs_failsafe();
-  if (params_.get_int(P::FENCE_ENABLE) != 0 || (failsafe_flags_ & kFailsafeFence) != 0) update_fence_failsafe();
+  if (loop_params_.fence_enabled || (failsafe_flags_ & kFailsafeFence) != 0) update_fence_failsafe();
   const bool companion_lost = heartbeat_lost(companion_failsafe_.action != CompanionFailsafe::Action::Off,
                                              last_companion_heartbeat_, now_, companion_failsafe_.timeout);
   if (companion_lost != ((failsafe_flags_ & kFailsafeCompanion) != 0)) update_companion_failsafe();
@@ -95,8 +98,10 @@ Vehicle::BatteryState Vehicle::battery_state() {
     batt_low_voltage_since_.reset();
   }
   // the voltage must stay low for BATT_LOW_TIMER; the critical voltage counts only once that is so
-  const bool low_by_volt = batt_low_voltage_since_ &&
-                           now_ - *batt_low_voltage_since_ >= Duration::from_seconds(params_.get(P::BATT_LOW_TIMER));
+  const Duration low_timer = Duration::from_seconds(params_.get(P::BATT_LOW_TIMER));
+  const bool low_by_volt = batt_low_voltage_since_ && now_ - *batt_low_voltage_since_ >= low_timer;
+  // the one change time alone brings: the low voltage's timer running out (now - since >= timer <=> now >= due)
+  battery_check_due_ = batt_low_voltage_since_ && !low_by_volt ? *batt_low_voltage_since_ + low_timer : SimTime::max();
   const bool low_by_mah = params_.get(P::BATT_LOW_MAH) > 0.0 && left_mah < params_.get(P::BATT_LOW_MAH);
   const bool crit_by_mah = params_.get(P::BATT_CRT_MAH) > 0.0 && left_mah < params_.get(P::BATT_CRT_MAH);
   const double crt_volt = params_.get(P::BATT_CRT_VOLT);
@@ -106,6 +111,11 @@ Vehicle::BatteryState Vehicle::battery_state() {
 
 void Vehicle::update_battery_failsafe() {
   using P = ParamId;
+  // called only when its inputs (reading, parameters, flags) changed or its time window ended (update_failsafes):
+  // else the answer is the last evaluation's, which acted already
+  constexpr uint32_t kBatteryFlags = kFailsafeBatteryLow | kFailsafeBatteryCritical;
+  battery_check_pending_ = false;
+  battery_flags_seen_ = failsafe_flags_ & kBatteryFlags;  // a flag set below makes the next loop look again
   const BatteryState battery = battery_state();
   if (params_.get_int(P::BATT_MONITOR) == 0) return;
   // AP_BattMonitor::check_failsafes: WARNING "Battery %d is %s %.2fV used %.0f mAh"

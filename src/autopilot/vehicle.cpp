@@ -24,6 +24,14 @@ constexpr double kArmingDelayS = 2.0;
 // stadium-coverage, three-mav).
 constexpr double kBatteryReadHz = 10.0;
 
+// an exhausted pack stops the motors wherever the vehicle is (no failsafe configured, or it acted too late); out of
+// line so that update_sensors, run every loop, needs no frame for the strings
+[[gnu::noinline]] void stop_on_empty_battery(Vehicle& v) {
+  v.send_text(Severity::Critical, "Battery 1 is empty");
+  v.record_event("BATTERY_EMPTY", v.mode().name());
+  v.disarm("BATTERY_EMPTY");
+}
+
 }  // namespace
 
 Vehicle::Vehicle(const CopterConfig& config)
@@ -86,6 +94,13 @@ void Vehicle::refresh_tunables() {
   if (params_generation_ == params_.generation()) return;
   params_generation_ = params_.generation();
   apply_params(params_, stack_, tun_);
+  using P = ParamId;
+  loop_params_.angle_boost = params_.get_int(P::ATC_ANGLE_BOOST) != 0;
+  loop_params_.gcs_enabled = params_.get_int(P::FS_GCS_ENABLE) != 0;
+  loop_params_.gcs_timeout = Duration::from_seconds(params_.get(P::FS_GCS_TIMEOUT));
+  loop_params_.fence_enabled = params_.get_int(P::FENCE_ENABLE) != 0;
+  loop_params_.disarm_delay = Duration::from_seconds(tun_.disarm_delay_s);
+  battery_check_pending_ = true;  // the battery failsafe's thresholds may have changed
 }
 
 void Vehicle::send_text(Severity severity, std::string text) { texts_.push_back({severity, std::move(text)}); }
@@ -198,7 +213,7 @@ void Vehicle::update(SimTime now) {
   update_failsafes();
   mode_->run();
   update_motor_interlock();
-  stack_.angle_boost = params_.get_int(ParamId::ATC_ANGLE_BOOST) != 0;
+  stack_.angle_boost = loop_params_.angle_boost;
   stack_.run(dt_s_);
   euler_attitude_ = stack_.state().attitude;
   euler_stale_ = true;
@@ -214,16 +229,21 @@ void Vehicle::update_motor_interlock() {
 }
 
 void Vehicle::update_land_detector() {
+  // LandDetector::update reads the take-off inputs while landed and the landing inputs while flying, and the throttle
+  // mix only with the motors at their lower limit: only those are worked out (three are virtual calls into the mode)
   LandDetectorInputs in;
   in.armed = armed();
-  in.motor_at_lower_limit = stack_.motors.limits().throttle_lower;
-  in.throttle_mix_at_min = throttle_mix_min();
-  in.taking_off = mode_->is_taking_off();
-  in.throttle_unlimited = stack_.motors.spool_state() == SpoolState::ThrottleUnlimited;
-  in.throttle_out = stack_.motors.throttle_out();
-  in.hover_throttle = tun_.hover_throttle;
   in.accel_ned_m_s2 = state().accel_ned_m_s2;
-  in.climb_rate_m_s = -state().velocity_ned_m_s.z();
+  if (in.armed && land_.land_complete()) {
+    in.taking_off = mode_->is_taking_off();
+    in.throttle_unlimited = stack_.motors.spool_state() == SpoolState::ThrottleUnlimited;
+    in.throttle_out = stack_.motors.throttle_out();
+    in.hover_throttle = tun_.hover_throttle;
+  } else if (in.armed) {
+    in.motor_at_lower_limit = stack_.motors.limits().throttle_lower;
+    in.throttle_mix_at_min = in.motor_at_lower_limit && throttle_mix_min();
+    in.climb_rate_m_s = -state().velocity_ned_m_s.z();
+  }
   land_.update(in, dt_s_);
 }
 
@@ -239,18 +259,13 @@ void Vehicle::update_auto_disarm() {
     auto_disarm_begin_ = now_;
     return;
   }
-  if (now_ - auto_disarm_begin_ >= Duration::from_seconds(delay_s)) disarm("DISARM_DELAY");
+  if (now_ - auto_disarm_begin_ >= loop_params_.disarm_delay) disarm("DISARM_DELAY");
 }
 
 void Vehicle::update_sensors() {
   read_battery();
   baro_.update(now_, start_alt_amsl_m_ - state().position_ned_m.z());
-  // an exhausted pack stops the motors wherever the vehicle is (no failsafe configured, or it acted too late)
-  if (battery_.empty() && armed()) {
-    send_text(Severity::Critical, "Battery 1 is empty");
-    record_event("BATTERY_EMPTY", mode_->name());
-    disarm("BATTERY_EMPTY");
-  }
+  if (battery_.empty() && armed()) stop_on_empty_battery(*this);
 }
 
 void Vehicle::read_battery() {
@@ -265,6 +280,7 @@ void Vehicle::read_battery() {
   current_a_ = battery_.current_a();
   voltage_v_ = battery_.voltage_v();
   consumed_mah_ = battery_.consumed_mah();
+  battery_check_pending_ = true;  // the battery failsafe sees the new reading
 }
 
 void Vehicle::update_flight_events() {

@@ -219,6 +219,14 @@ class Vehicle {
   Params params_;
   uint32_t params_generation_ = ~0u;
   Tunables tun_;
+  // the per-loop checks' parameters in the units they compare, refreshed with the tunables (refresh_tunables)
+  struct LoopParams {
+    bool angle_boost = true;         // ATC_ANGLE_BOOST
+    bool gcs_enabled = false;        // FS_GCS_ENABLE != 0
+    Duration gcs_timeout;            // FS_GCS_TIMEOUT
+    bool fence_enabled = false;      // FENCE_ENABLE != 0
+    Duration disarm_delay;           // DISARM_DELAY
+  } loop_params_;
   ControlStack stack_;
   LandDetector land_;
   PilotInput pilot_;
@@ -244,6 +252,11 @@ class Vehicle {
   CompanionFailsafe companion_failsafe_;
   std::optional<SimTime> last_companion_heartbeat_;
   std::optional<SimTime> batt_low_voltage_since_;
+  // update_battery_failsafe's answer changes only with its inputs (a battery read, a parameter, its own flags) or when
+  // the BATT_LOW_TIMER of a low voltage runs out: it re-evaluates then, and the other loops keep the last answer
+  bool battery_check_pending_ = true;
+  uint32_t battery_flags_seen_ = 0;  // its flags (failsafe_flags_ battery bits) when it last evaluated
+  SimTime battery_check_due_ = SimTime::max();
   double current_a_ = 0.0, voltage_v_ = 0.0, consumed_mah_ = 0.0;
   RotorPowerModel power_;
   Battery battery_;

@@ -68,6 +68,9 @@ QuadDynamics::QuadDynamics(const QuadParams& params) : params_(params) {
     torque_per_n_[i] = Vec3(-arm_body_m[i].y(), arm_body_m[i].x(), yaw_sign[i] * params_.yaw_torque_per_n_m);
   }
   inv_pwm_span_ = 1.0 / (params_.pwm_thrust_max - params_.pwm_thrust_min);
+  // translate()'s products of parameters, in the order it multiplied them (the same bits)
+  max_accel_m_s2_ = 64.0 * params_.gravity_m_s2;
+  drag_per_speed_ = -0.5 * params_.air_density_kg_m3 * params_.area_cd_m2;
   reset(Vec3::Zero(), 0.0);
 }
 
@@ -100,6 +103,8 @@ double QuadDynamics::run_motors(const MotorCommands& cmd, double dt_s, double cl
   // thrust = max_thrust ((1 - e) c + e c^2) = c (linear + quadratic c), coefficients fixed by the parameters
   const double linear_n = max_thrust_n_ * (1.0 - params_.thrust_expo), quadratic_n = max_thrust_n_ * params_.thrust_expo;
   double total_thrust_n = 0.0;
+  // summed in a local: through the reference the compiler stores and reloads it for every motor (it may alias s)
+  Vec3 torque = torque_body;
   for (int i = 0; i < 4; ++i) {
     const double demand = clamp(cmd.pwm[i], 0.0, 1.0);
     s.motor_pwm[i] = clamp(demand, s.motor_pwm[i] - max_change, s.motor_pwm[i] + max_change);
@@ -108,8 +113,9 @@ double QuadDynamics::run_motors(const MotorCommands& cmd, double dt_s, double cl
     s.motor_thrust_n[i] = thrust;
     total_thrust_n += thrust;
     // thrust acts along -z body at the arm: torque = r x (0, 0, -T), plus the rotor's reaction torque
-    torque_body += torque_per_n_[i] * thrust;
+    torque += torque_per_n_[i] * thrust;
   }
+  torque_body = torque;
   return total_thrust_n;
 }
 
@@ -139,9 +145,8 @@ void QuadDynamics::translate(const Eigen::Matrix3d& r_body_to_ned, const Vec3& a
   force_body.x() -= mom * air_vel_body.x();
   force_body.y() -= mom * air_vel_body.y();
   Vec3 accel_body = force_body / params_.mass_kg;
-  const double kMaxAccel = 64.0 * params_.gravity_m_s2;
-  for (int k = 0; k < 3; ++k) accel_body[k] = clamp(accel_body[k], -kMaxAccel, kMaxAccel);
-  const Vec3 drag_ned = air_vel_ned * (-0.5 * params_.air_density_kg_m3 * params_.area_cd_m2 * air_vel_ned.norm());
+  for (int k = 0; k < 3; ++k) accel_body[k] = clamp(accel_body[k], -max_accel_m_s2_, max_accel_m_s2_);
+  const Vec3 drag_ned = air_vel_ned * (drag_per_speed_ * air_vel_ned.norm());
   Vec3 accel_ned = r_body_to_ned * accel_body + drag_ned / params_.mass_kg;
   accel_ned.z() += params_.gravity_m_s2;
 

@@ -103,6 +103,8 @@ class QuadDynamics {
   double angular_damping_per_s_ = 0.0;  // SITL's 400 deg/s^2 per refRotRate, fixed by the parameters
   std::array<Vec3, 4> torque_per_n_{};  // body torque (N m) per newton of each motor's thrust: arm x (0, 0, -1), yaw
   double inv_pwm_span_ = 1.0;            // 1 / (pwm_thrust_max - pwm_thrust_min)
+  double max_accel_m_s2_ = 0.0;          // 64 g: the body acceleration's clamp
+  double drag_per_speed_ = 0.0;          // -0.5 rho CdA: body drag force per (m/s)^2 of air speed, as -F / (|v| v)
   // apply_ground_contact's last levelling, input -> output: at rest with the motors off the attitude it levels is the
   // same loop after loop, and levelling costs two atan2, an asin and three sincos
   Eigen::Quaterniond levelled_from_{NAN, NAN, NAN, NAN}, levelled_to_ = Eigen::Quaterniond::Identity();

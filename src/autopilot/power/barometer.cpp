@@ -15,8 +15,7 @@ double isa_temperature_c(double alt_m) { return kSeaLevelK - kLapseK_m * alt_m -
 
 Barometer::Barometer(uint64_t seed, const BarometerParams& params) : params_(params), rng_(seed) {}
 
-void Barometer::update(SimTime now, double alt_amsl_m) {
-  if (sampled_ && now < next_sample_) return;
+void Barometer::sample(SimTime now, double alt_amsl_m) {
   sampled_ = true;
   next_sample_ = now + Duration::from_seconds(params_.sample_period_s);
   pressure_pa_ = isa_pressure_pa(alt_amsl_m + rng_.normal(0.0, params_.noise_m));

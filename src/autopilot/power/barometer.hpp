@@ -25,11 +25,16 @@ class Barometer {
  public:
   explicit Barometer(uint64_t seed, const BarometerParams& params = {});
   /// Samples when a period has passed since the last sample (the first call always samples).
-  void update(SimTime now, double alt_amsl_m);
+  void update(SimTime now, double alt_amsl_m) {
+    // inline: the vehicle calls this every loop and it samples every 40th (400 Hz loop, 10 Hz sampling)
+    if (!sampled_ || now >= next_sample_) sample(now, alt_amsl_m);
+  }
   double pressure_pa() const { return pressure_pa_; }
   double temperature_c() const { return temperature_c_; }
 
  private:
+  void sample(SimTime now, double alt_amsl_m);
+
   BarometerParams params_;
   Rng rng_;
   bool sampled_ = false;
