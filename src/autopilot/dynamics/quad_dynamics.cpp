@@ -12,6 +12,18 @@ constexpr double kMaxGyroRadS = 2000.0 * kPi / 180.0;
 
 double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
 
+// bit-for-bit equality (== would call -0 and 0 equal and NaN unequal to itself)
+bool same_bits(const double* a, const double* b, size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+bool same_bits(const QuadState& a, const QuadState& b) {
+  return a.on_ground == b.on_ground && same_bits(a.position_ned_m.data(), b.position_ned_m.data(), 3) &&
+         same_bits(a.velocity_ned_m_s.data(), b.velocity_ned_m_s.data(), 3) &&
+         same_bits(a.accel_ned_m_s2.data(), b.accel_ned_m_s2.data(), 3) &&
+         same_bits(a.attitude.coeffs().data(), b.attitude.coeffs().data(), 4) &&
+         same_bits(a.gyro_body_rad_s.data(), b.gyro_body_rad_s.data(), 3) &&
+         same_bits(a.motor_pwm.data(), b.motor_pwm.data(), 4) &&
+         same_bits(a.motor_thrust_n.data(), b.motor_thrust_n.data(), 4);
+}
+
 }  // namespace
 
 Vec3 euler_from_quaternion(const Eigen::Quaterniond& q) {
@@ -82,6 +94,31 @@ void QuadDynamics::reset(const Vec3& position_ned_m, double yaw_rad) {
 }
 
 void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s) {
+  last_step_was_rest_ = false;
+  if (!state_.on_ground) {  // flying: never a fixed point, one flag test
+    rest_.valid = false;
+    integrate(cmd, dt_s, wind_ned_m_s);
+    return;
+  }
+  const bool same_inputs = rest_.valid && same_bits(cmd.pwm.data(), rest_.cmd.pwm.data(), 4) &&
+                           same_bits(&dt_s, &rest_.dt_s, 1) &&
+                           same_bits(wind_ned_m_s.data(), rest_.wind_ned_m_s.data(), 3);
+  if (same_inputs && same_bits(state_, rest_.state)) {
+    last_step_was_rest_ = true;
+    return;
+  }
+  const QuadState before = state_;
+  integrate(cmd, dt_s, wind_ned_m_s);
+  rest_.valid = same_bits(state_, before);
+  if (rest_.valid) {
+    rest_.state = state_;
+    rest_.cmd = cmd;
+    rest_.dt_s = dt_s;
+    rest_.wind_ned_m_s = wind_ned_m_s;
+  }
+}
+
+void QuadDynamics::integrate(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s) {
   QuadState& s = state_;
   // forces and torques of this step act at the attitude it starts with
   const Eigen::Matrix3d r_body_to_ned = s.attitude.toRotationMatrix();

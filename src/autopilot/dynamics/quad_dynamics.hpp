@@ -72,6 +72,9 @@ class QuadDynamics {
   /// Advances the model by dt_s with the given motor commands. Wind is the air velocity in NED.
   void step(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s = Vec3::Zero());
 
+  /// True when the last step() found the vehicle resting as the step before left it, with the same inputs, and
+  /// skipped the arithmetic (its result is that state again).
+  bool last_step_was_rest() const { return last_step_was_rest_; }
   const QuadState& state() const { return state_; }
   QuadState& mutable_state() { return state_; }
   const QuadParams& params() const { return params_; }
@@ -86,7 +89,8 @@ class QuadDynamics {
   double inflow_loss_n(double v_in_m_s) const { return inflow_ref_m_s2_ * v_in_m_s * std::fabs(v_in_m_s); }
 
  private:
-  // the phases of step(), in order
+  void integrate(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
+  // the phases of integrate(), in order
   double run_motors(const MotorCommands& cmd, double dt_s, double climb_in_m_s, Vec3& torque_body);
   void rotate(const Vec3& torque_body, double dt_s);
   void translate(const Eigen::Matrix3d& r_body_to_ned, const Vec3& air_vel_ned, const Vec3& air_vel_body,
@@ -108,6 +112,17 @@ class QuadDynamics {
   // apply_ground_contact's last levelling, input -> output: at rest with the motors off the attitude it levels is the
   // same loop after loop, and levelling costs two atan2, an asin and three sincos
   Eigen::Quaterniond levelled_from_{NAN, NAN, NAN, NAN}, levelled_to_ = Eigen::Quaterniond::Identity();
+  // a step on the ground that left the state bit for bit as it found it, and its inputs: step() is a pure function of
+  // state and inputs, so the same state with the same inputs again is that state again (a vehicle waiting on the
+  // ground, motors stopped or at a steady idle, costs a compare instead of the physics)
+  struct Rest {
+    bool valid = false;
+    QuadState state;
+    MotorCommands cmd;
+    double dt_s = 0.0;
+    Vec3 wind_ned_m_s = Vec3::Zero();
+  } rest_;
+  bool last_step_was_rest_ = false;
 };
 
 /// Euler angles (roll, pitch, yaw; ZYX convention) of a body -> NED rotation.

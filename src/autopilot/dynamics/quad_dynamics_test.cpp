@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace skyweave::autopilot {
 namespace {
@@ -147,6 +148,79 @@ TEST(QuadDynamics, YawFromQuaternionHasTheBitsOfTheEulerYaw) {
     EXPECT_EQ(std::bit_cast<uint64_t>(yaw_from_quaternion(q)), std::bit_cast<uint64_t>(euler_from_quaternion(q).z()))
         << i;
   }
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot
+
+namespace skyweave::autopilot {
+namespace {
+
+// step() skips the arithmetic when a resting vehicle's state and inputs repeat a step that changed nothing: its result
+// must be what the full step computes (a fresh model, whose first step always computes, is the reference)
+QuadState full_step(const QuadState& from, const MotorCommands& cmd, double dt_s, const Vec3& wind) {
+  QuadDynamics fresh;
+  fresh.mutable_state() = from;
+  fresh.step(cmd, dt_s, wind);
+  EXPECT_FALSE(fresh.last_step_was_rest());
+  return fresh.state();
+}
+
+void expect_same_bits(const QuadState& a, const QuadState& b) {
+  auto same = [](const double* x, const double* y, int n) { return std::memcmp(x, y, n * sizeof(double)) == 0; };
+  EXPECT_EQ(a.on_ground, b.on_ground);
+  EXPECT_TRUE(same(a.position_ned_m.data(), b.position_ned_m.data(), 3));
+  EXPECT_TRUE(same(a.velocity_ned_m_s.data(), b.velocity_ned_m_s.data(), 3));
+  EXPECT_TRUE(same(a.accel_ned_m_s2.data(), b.accel_ned_m_s2.data(), 3));
+  EXPECT_TRUE(same(a.attitude.coeffs().data(), b.attitude.coeffs().data(), 4));
+  EXPECT_TRUE(same(a.gyro_body_rad_s.data(), b.gyro_body_rad_s.data(), 3));
+  EXPECT_TRUE(same(a.motor_pwm.data(), b.motor_pwm.data(), 4));
+  EXPECT_TRUE(same(a.motor_thrust_n.data(), b.motor_thrust_n.data(), 4));
+}
+
+// one step of `d` against the full step from the same state; returns whether `d` skipped it
+bool step_matches_full_step(QuadDynamics& d, const MotorCommands& cmd, double dt_s, const Vec3& wind = Vec3::Zero()) {
+  const QuadState expected = full_step(d.state(), cmd, dt_s, wind);
+  d.step(cmd, dt_s, wind);
+  expect_same_bits(d.state(), expected);
+  return d.last_step_was_rest();
+}
+
+TEST(QuadDynamics, RestingOnTheGroundSkipsStepsWithTheFullStepsResult) {
+  QuadDynamics d;
+  d.reset(Vec3(2.0, -1.0, 0.0), 0.7);
+  const double dt = 1.0 / 400;
+  int skipped = 0;
+  for (int i = 0; i < 50; ++i) skipped += step_matches_full_step(d, all(0.0), dt);
+  EXPECT_GE(skipped, 45);  // the motors-off rest is a fixed point after a step or two
+  // a steady idle spin below the thrust threshold rests as well, once the slew has reached it
+  skipped = 0;
+  for (int i = 0; i < 50; ++i) skipped += step_matches_full_step(d, all(0.1), dt);
+  EXPECT_GE(skipped, 40);
+}
+
+TEST(QuadDynamics, AChangedInputOrStateEndsTheRest) {
+  QuadDynamics d;
+  d.reset(Vec3::Zero(), 0.2);
+  const double dt = 1.0 / 400;
+  for (int i = 0; i < 10; ++i) d.step(all(0.0), dt);
+  ASSERT_TRUE(d.last_step_was_rest());
+  EXPECT_FALSE(step_matches_full_step(d, all(0.05), dt));  // a motor command
+  for (int i = 0; i < 10; ++i) d.step(all(0.05), dt);
+  ASSERT_TRUE(d.last_step_was_rest());
+  EXPECT_FALSE(step_matches_full_step(d, all(0.05), dt, Vec3(3.0, 0.0, 0.0)));  // wind
+  for (int i = 0; i < 10; ++i) d.step(all(0.05), dt);
+  ASSERT_TRUE(d.last_step_was_rest());
+  EXPECT_FALSE(step_matches_full_step(d, all(0.05), dt / 2));  // the step length
+  for (int i = 0; i < 10; ++i) d.step(all(0.05), dt);
+  ASSERT_TRUE(d.last_step_was_rest());
+  d.mutable_state().attitude = quaternion_from_euler(0.01, 0.0, 1.0);  // someone moved the state
+  EXPECT_FALSE(step_matches_full_step(d, all(0.05), dt));
+  for (int i = 0; i < 10; ++i) d.step(all(0.05), dt);
+  ASSERT_TRUE(d.last_step_was_rest());
+  EXPECT_FALSE(step_matches_full_step(d, all(0.7), dt));  // full throttle: lifts off, never a rest in the air
+  for (int i = 0; i < 400; ++i) EXPECT_FALSE(step_matches_full_step(d, all(0.7), dt));
+  EXPECT_FALSE(d.state().on_ground);
 }
 
 }  // namespace
