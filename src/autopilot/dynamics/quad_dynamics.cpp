@@ -12,6 +12,18 @@ constexpr double kMaxGyroRadS = 2000.0 * kPi / 180.0;
 
 double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
 
+// bit-for-bit equality (== would call -0 and 0 equal and NaN unequal to itself)
+bool same_bits(const double* a, const double* b, size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+bool same_bits(const QuadState& a, const QuadState& b) {
+  return a.on_ground == b.on_ground && same_bits(a.position_ned_m.data(), b.position_ned_m.data(), 3) &&
+         same_bits(a.velocity_ned_m_s.data(), b.velocity_ned_m_s.data(), 3) &&
+         same_bits(a.accel_ned_m_s2.data(), b.accel_ned_m_s2.data(), 3) &&
+         same_bits(a.attitude.coeffs().data(), b.attitude.coeffs().data(), 4) &&
+         same_bits(a.gyro_body_rad_s.data(), b.gyro_body_rad_s.data(), 3) &&
+         same_bits(a.motor_pwm.data(), b.motor_pwm.data(), 4) &&
+         same_bits(a.motor_thrust_n.data(), b.motor_thrust_n.data(), 4);
+}
+
 }  // namespace
 
 Vec3 euler_from_quaternion(const Eigen::Quaterniond& q) {
@@ -68,6 +80,9 @@ QuadDynamics::QuadDynamics(const QuadParams& params) : params_(params) {
     torque_per_n_[i] = Vec3(-arm_body_m[i].y(), arm_body_m[i].x(), yaw_sign[i] * params_.yaw_torque_per_n_m);
   }
   inv_pwm_span_ = 1.0 / (params_.pwm_thrust_max - params_.pwm_thrust_min);
+  // translate()'s products of parameters, in the order it multiplied them (the same bits)
+  max_accel_m_s2_ = 64.0 * params_.gravity_m_s2;
+  drag_per_speed_ = -0.5 * params_.air_density_kg_m3 * params_.area_cd_m2;
   reset(Vec3::Zero(), 0.0);
 }
 
@@ -79,6 +94,31 @@ void QuadDynamics::reset(const Vec3& position_ned_m, double yaw_rad) {
 }
 
 void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s) {
+  last_step_was_rest_ = false;
+  if (!state_.on_ground) {  // flying: never a fixed point, one flag test
+    rest_.valid = false;
+    integrate(cmd, dt_s, wind_ned_m_s);
+    return;
+  }
+  const bool same_inputs = rest_.valid && same_bits(cmd.pwm.data(), rest_.cmd.pwm.data(), 4) &&
+                           same_bits(&dt_s, &rest_.dt_s, 1) &&
+                           same_bits(wind_ned_m_s.data(), rest_.wind_ned_m_s.data(), 3);
+  if (same_inputs && same_bits(state_, rest_.state)) {
+    last_step_was_rest_ = true;
+    return;
+  }
+  const QuadState before = state_;
+  integrate(cmd, dt_s, wind_ned_m_s);
+  rest_.valid = same_bits(state_, before);
+  if (rest_.valid) {
+    rest_.state = state_;
+    rest_.cmd = cmd;
+    rest_.dt_s = dt_s;
+    rest_.wind_ned_m_s = wind_ned_m_s;
+  }
+}
+
+void QuadDynamics::integrate(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s) {
   QuadState& s = state_;
   // forces and torques of this step act at the attitude it starts with
   const Eigen::Matrix3d r_body_to_ned = s.attitude.toRotationMatrix();
@@ -100,6 +140,8 @@ double QuadDynamics::run_motors(const MotorCommands& cmd, double dt_s, double cl
   // thrust = max_thrust ((1 - e) c + e c^2) = c (linear + quadratic c), coefficients fixed by the parameters
   const double linear_n = max_thrust_n_ * (1.0 - params_.thrust_expo), quadratic_n = max_thrust_n_ * params_.thrust_expo;
   double total_thrust_n = 0.0;
+  // summed in a local: through the reference the compiler stores and reloads it for every motor (it may alias s)
+  Vec3 torque = torque_body;
   for (int i = 0; i < 4; ++i) {
     const double demand = clamp(cmd.pwm[i], 0.0, 1.0);
     s.motor_pwm[i] = clamp(demand, s.motor_pwm[i] - max_change, s.motor_pwm[i] + max_change);
@@ -108,8 +150,9 @@ double QuadDynamics::run_motors(const MotorCommands& cmd, double dt_s, double cl
     s.motor_thrust_n[i] = thrust;
     total_thrust_n += thrust;
     // thrust acts along -z body at the arm: torque = r x (0, 0, -T), plus the rotor's reaction torque
-    torque_body += torque_per_n_[i] * thrust;
+    torque += torque_per_n_[i] * thrust;
   }
+  torque_body = torque;
   return total_thrust_n;
 }
 
@@ -139,9 +182,8 @@ void QuadDynamics::translate(const Eigen::Matrix3d& r_body_to_ned, const Vec3& a
   force_body.x() -= mom * air_vel_body.x();
   force_body.y() -= mom * air_vel_body.y();
   Vec3 accel_body = force_body / params_.mass_kg;
-  const double kMaxAccel = 64.0 * params_.gravity_m_s2;
-  for (int k = 0; k < 3; ++k) accel_body[k] = clamp(accel_body[k], -kMaxAccel, kMaxAccel);
-  const Vec3 drag_ned = air_vel_ned * (-0.5 * params_.air_density_kg_m3 * params_.area_cd_m2 * air_vel_ned.norm());
+  for (int k = 0; k < 3; ++k) accel_body[k] = clamp(accel_body[k], -max_accel_m_s2_, max_accel_m_s2_);
+  const Vec3 drag_ned = air_vel_ned * (drag_per_speed_ * air_vel_ned.norm());
   Vec3 accel_ned = r_body_to_ned * accel_body + drag_ned / params_.mass_kg;
   accel_ned.z() += params_.gravity_m_s2;
 
