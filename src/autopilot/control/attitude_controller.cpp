@@ -39,20 +39,25 @@ void AttitudeController::reset_rate_integrators() {
   rate_yaw_.reset();
 }
 
-void AttitudeController::shape_axis(int axis, double desired_angle, double accel_max, double dt_s) {
+// inlined into its two callers (issue 12: the call cost a fifth of it); p_inv_s is 1 / ATC_INPUT_TC (at least 0.01 s)
+[[gnu::always_inline]] inline void AttitudeController::shape_axis(int axis, double desired_angle, double accel_max,
+                                                                  double p_inv_s, double dt_s) {
   // angular velocity that closes the error with limited angular acceleration, reached at no more than accel_max
   const double error = axis == 2 ? wrap_pi(desired_angle - target_euler_[axis]) : desired_angle - target_euler_[axis];
-  const double desired_rate = sqrt_controller(error, 1.0 / std::max(params_.input_tc_s, 0.01), accel_max, dt_s);
+  const double desired_rate = sqrt_controller(error, p_inv_s, accel_max, dt_s);
   const double max_delta = accel_max * dt_s;
   target_euler_rate_[axis] += clamp(desired_rate - target_euler_rate_[axis], -max_delta, max_delta);
 }
 
+double AttitudeController::input_p() const { return 1.0 / std::max(params_.input_tc_s, 0.01); }
+
 void AttitudeController::input_euler_angle_roll_pitch_yaw(double roll_rad, double pitch_rad, double yaw_rad,
                                                           bool slew_yaw, double dt_s) {
   const double lim = params_.angle_max_rad;
-  shape_axis(0, clamp(roll_rad, -lim, lim), params_.accel_roll_max_rad_s2, dt_s);
-  shape_axis(1, clamp(pitch_rad, -lim, lim), params_.accel_pitch_max_rad_s2, dt_s);
-  shape_axis(2, yaw_rad, params_.accel_yaw_max_rad_s2, dt_s);
+  const double p = input_p();
+  shape_axis(0, clamp(roll_rad, -lim, lim), params_.accel_roll_max_rad_s2, p, dt_s);
+  shape_axis(1, clamp(pitch_rad, -lim, lim), params_.accel_pitch_max_rad_s2, p, dt_s);
+  shape_axis(2, yaw_rad, params_.accel_yaw_max_rad_s2, p, dt_s);
   if (slew_yaw) {
     target_euler_rate_[2] = clamp(target_euler_rate_[2], -params_.slew_yaw_rad_s, params_.slew_yaw_rad_s);
   }
@@ -63,8 +68,9 @@ void AttitudeController::input_euler_angle_roll_pitch_yaw(double roll_rad, doubl
 void AttitudeController::input_euler_angle_roll_pitch_euler_rate_yaw(double roll_rad, double pitch_rad,
                                                                      double yaw_rate_rad_s, double dt_s) {
   const double lim = params_.angle_max_rad;
-  shape_axis(0, clamp(roll_rad, -lim, lim), params_.accel_roll_max_rad_s2, dt_s);
-  shape_axis(1, clamp(pitch_rad, -lim, lim), params_.accel_pitch_max_rad_s2, dt_s);
+  const double p = input_p();
+  shape_axis(0, clamp(roll_rad, -lim, lim), params_.accel_roll_max_rad_s2, p, dt_s);
+  shape_axis(1, clamp(pitch_rad, -lim, lim), params_.accel_pitch_max_rad_s2, p, dt_s);
   const double max_delta = params_.accel_yaw_max_rad_s2 * dt_s;
   target_euler_rate_[2] += clamp(yaw_rate_rad_s - target_euler_rate_[2], -max_delta, max_delta);
   target_euler_ += target_euler_rate_ * dt_s;
@@ -108,9 +114,10 @@ RateOutputs AttitudeController::update(const QuadState& s, const MotorLimits& li
 }
 
 double AttitudeController::boosted_throttle(double throttle, const QuadState& s) {
-  // cos(tilt) is the NED z component of the body z axis
-  const Eigen::Matrix3d r = s.attitude.toRotationMatrix();
-  const double cos_tilt = r(2, 2);
+  // cos(tilt) is the NED z component of the body z axis: the rotation matrix's (2,2), 1 - 2x^2 - 2y^2, with the
+  // operations of Eigen's Quaternion::toRotationMatrix (same bits) and none of the other eight entries
+  const Eigen::Quaterniond& q = s.attitude;
+  const double cos_tilt = 1.0 - ((2.0 * q.x()) * q.x() + (2.0 * q.y()) * q.y());
   const double inverted_factor = clamp(2.0 * cos_tilt, 0.0, 1.0);
   const double boost = 1.0 / clamp(cos_tilt, 0.5, 1.0);
   return throttle * inverted_factor * boost;

@@ -41,9 +41,9 @@ class AttitudeController {
   void reset_to(const QuadState& s);
   /// Replaces the rate PID gains (integrators are kept).
   void set_rate_gains(const PidGains& roll, const PidGains& pitch, const PidGains& yaw) {
-    rate_roll_.gains() = roll;
-    rate_pitch_.gains() = pitch;
-    rate_yaw_.gains() = yaw;
+    rate_roll_.set_gains(roll);
+    rate_pitch_.set_gains(pitch);
+    rate_yaw_.set_gains(yaw);
   }
   /// Zeroes the rate integrators (ArduPilot's "relax" while landed).
   void reset_rate_integrators();
@@ -66,7 +66,8 @@ class AttitudeController {
   static double boosted_throttle(double throttle, const QuadState& s);
 
  private:
-  void shape_axis(int axis, double desired_angle, double accel_max, double dt_s);
+  void shape_axis(int axis, double desired_angle, double accel_max, double p_inv_s, double dt_s);
+  double input_p() const;  // sqrt controller gain 1 / ATC_INPUT_TC
 
   AttitudeParams params_;
   Pid rate_roll_, rate_pitch_, rate_yaw_;

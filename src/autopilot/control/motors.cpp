@@ -14,6 +14,15 @@ constexpr double kYawHeadroom = 0.2;  // MOT_YAW_HEADROOM 200
 
 double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
 
+// The expo curve's inverse (1 - e) c + e c^2 = t with its thrust-independent terms worked out once per output().
+struct ExpoInverse {
+  explicit ExpoInverse(double e) : linear(e <= 0.0), b(1.0 - e), b2(b * b), e4(4.0 * e), e2(2.0 * e) {}
+  /// t in [0, 1].
+  double operator()(double t) const { return linear ? t : (-b + std::sqrt(b2 + e4 * t)) / e2; }
+  bool linear;
+  double b, b2, e4, e2;
+};
+
 }  // namespace
 
 void Motors::set_armed(bool armed) {
@@ -26,18 +35,15 @@ void Motors::set_armed(bool armed) {
   }
 }
 
-double Motors::thrust_to_command(double t) const {
-  const double e = params_.thrust_expo;
-  t = clamp(t, 0.0, 1.0);
-  if (e <= 0.0) return t;
-  // invert (1 - e) c + e c^2 = t
-  const double b = 1.0 - e;
-  return (-b + std::sqrt(b * b + 4.0 * e * t)) / (2.0 * e);
-}
+double Motors::thrust_to_command(double t) const { return ExpoInverse(params_.thrust_expo)(clamp(t, 0.0, 1.0)); }
 
-void Motors::update_spool(double dt_s) {
+// The spool logic and the mixer's stages are forced inline into output(), their one caller (issue 12): as calls they
+// cost more than their arithmetic, and the four-motor arrays went through memory between them.
+
+[[gnu::always_inline]] inline void Motors::update_spool(double dt_s) {
   // AP_MotorsMulticopter::output_logic: one ramp step per MOT_SPOOL_TIME
-  const double step = params_.spool_time_s > 0.0 ? dt_s / params_.spool_time_s : 1.0;
+  // (worked out only in the states that ramp: ThrottleUnlimited, the flying one, does not)
+  const auto step = [&] { return params_.spool_time_s > 0.0 ? dt_s / params_.spool_time_s : 1.0; };
   if (!armed_ || !interlock_) {
     state_ = SpoolState::ShutDown;
     spin_up_ratio_ = 0.0;
@@ -53,19 +59,19 @@ void Motors::update_spool(double dt_s) {
     case SpoolState::GroundIdle:
       throttle_thrust_max_ = 0.0;
       if (desired_ == DesiredSpool::ShutDown) {
-        spin_up_ratio_ -= step;
+        spin_up_ratio_ -= step();
         if (spin_up_ratio_ <= 0.0) {
           spin_up_ratio_ = 0.0;
           state_ = SpoolState::ShutDown;
         }
       } else if (desired_ == DesiredSpool::ThrottleUnlimited) {
         // up to MOT_SPIN_MIN, then the throttle authority ramps (SpoolingUp)
-        spin_up_ratio_ = std::min(1.0, spin_up_ratio_ + step);
+        spin_up_ratio_ = std::min(1.0, spin_up_ratio_ + step());
         if (spin_up_ratio_ >= 1.0) state_ = SpoolState::SpoolingUp;
       } else {
         // idle at MOT_SPIN_ARM
         const double idle = params_.spin_min > 0.0 ? params_.spin_arm / params_.spin_min : 0.0;
-        spin_up_ratio_ += clamp(idle - spin_up_ratio_, -step, step);
+        spin_up_ratio_ += clamp(idle - spin_up_ratio_, -step(), step());
       }
       break;
     case SpoolState::SpoolingUp:
@@ -74,7 +80,7 @@ void Motors::update_spool(double dt_s) {
         break;
       }
       spin_up_ratio_ = 1.0;
-      throttle_thrust_max_ += step;
+      throttle_thrust_max_ += step();
       // done once the authority covers the throttle demanded: with the take-off's relaxed (zero) throttle that is
       // the first step, so lift-off waits for MOT_SPOOL_TIME once, not twice
       if (throttle_thrust_max_ >= std::min(throttle_in_, 1.0)) {
@@ -91,7 +97,7 @@ void Motors::update_spool(double dt_s) {
         state_ = SpoolState::SpoolingUp;
         break;
       }
-      throttle_thrust_max_ -= step;
+      throttle_thrust_max_ -= step();
       if (throttle_thrust_max_ <= 0.0) {
         throttle_thrust_max_ = 0.0;
         state_ = SpoolState::GroundIdle;
@@ -100,7 +106,7 @@ void Motors::update_spool(double dt_s) {
   }
 }
 
-double Motors::limit_throttle() {
+[[gnu::always_inline]] inline double Motors::limit_throttle() {
   double throttle = throttle_in_;
   if (throttle <= 0.0) {
     throttle = 0.0;
@@ -114,7 +120,7 @@ double Motors::limit_throttle() {
   return throttle;
 }
 
-std::array<double, 4> Motors::mix_roll_pitch() {
+[[gnu::always_inline]] inline std::array<double, 4> Motors::mix_roll_pitch() {
   // roll and pitch first; scale down when they alone exceed the output range
   std::array<double, 4> rp{};
   double rp_low = 0.0, rp_high = 0.0;
@@ -132,7 +138,7 @@ std::array<double, 4> Motors::mix_roll_pitch() {
   return rp;
 }
 
-double Motors::limit_yaw(const std::array<double, 4>& rp, double throttle) {
+[[gnu::always_inline]] inline double Motors::limit_yaw(const std::array<double, 4>& rp, double throttle) {
   // yaw gets what headroom is left around the best throttle for attitude control, at least MOT_YAW_HEADROOM
   const double thr_best = std::min(0.5, throttle);
   double yaw_allowed = 1.0;
@@ -146,7 +152,8 @@ double Motors::limit_yaw(const std::array<double, 4>& rp, double throttle) {
   return std::copysign(yaw_allowed, yaw_);
 }
 
-void Motors::fit_outputs(const std::array<double, 4>& rp, double yaw, double throttle, std::array<double, 4>& out) {
+[[gnu::always_inline]] inline void Motors::fit_outputs(const std::array<double, 4>& rp, double yaw, double throttle,
+                                      std::array<double, 4>& out) {
   double low = 1.0, high = -1.0;
   for (int i = 0; i < 4; ++i) {
     out[i] = rp[i] + yaw * kYawFactor[i];
@@ -172,7 +179,7 @@ void Motors::fit_outputs(const std::array<double, 4>& rp, double yaw, double thr
   throttle_out_ = thr;
 }
 
-void Motors::mix(std::array<double, 4>& out) {
+[[gnu::always_inline]] inline void Motors::mix(std::array<double, 4>& out) {
   limits_ = MotorLimits{};
   const double throttle = limit_throttle();
   const std::array<double, 4> rp = mix_roll_pitch();
@@ -198,7 +205,9 @@ MotorCommands Motors::output(double dt_s) {
       std::array<double, 4> thrust{};
       mix(thrust);
       const double span = params_.spin_max - params_.spin_min;
-      for (int i = 0; i < 4; ++i) cmd.pwm[i] = params_.spin_min + span * thrust_to_command(thrust[i]);
+      // the mixer's outputs are already within [0, 1] (fit_outputs), so thrust_to_command's clamp is left out
+      const ExpoInverse command(params_.thrust_expo);
+      for (int i = 0; i < 4; ++i) cmd.pwm[i] = params_.spin_min + span * command(thrust[i]);
       break;
     }
   }

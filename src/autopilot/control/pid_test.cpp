@@ -137,5 +137,60 @@ TEST(Pid, NonPositiveDtDoesNotIntegrate) {
   EXPECT_DOUBLE_EQ(pid.integrator(), 0.0);
 }
 
+// The filter coefficients are kept between steps (issue 12): a new cut-off, written through gains() or
+// set_gains(), or a new dt must be used from the next step on.
+double lowpass_alpha(double cutoff_hz, double dt) { return dt / (dt + 1.0 / (kTwoPi * cutoff_hz)); }
+
+TEST(Pid, NewDerivativeCutoffTakesEffectAtTheNextStep) {
+  const double dt = 0.01;
+  PidGains g = gains(0.0, 0.0, 1.0);
+  g.filt_d_hz = 5.0;
+  Pid pid(g);
+  pid.update(0.0, 0.0, dt);
+  const double first = pid.update(1.0, 0.0, dt);
+  ASSERT_NEAR(first, lowpass_alpha(5.0, dt) / dt, 1e-9);
+  pid.gains().filt_d_hz = 20.0;
+  // error held: the derivative decays by (1 - alpha) of the new cut-off
+  const double second = pid.update(1.0, 0.0, dt);
+  EXPECT_NEAR(second, first * (1.0 - lowpass_alpha(20.0, dt)), 1e-9);
+  g.filt_d_hz = 1.0;
+  pid.set_gains(g);
+  const double third = pid.update(1.0, 0.0, dt);
+  EXPECT_NEAR(third, second * (1.0 - lowpass_alpha(1.0, dt)), 1e-9);
+}
+
+TEST(Pid, NewErrorCutoffAndNewDtTakeEffectAtTheNextStep) {
+  PidGains g = gains(1.0, 0.0, 0.0);
+  g.filt_error_hz = 2.0;
+  Pid pid(g);
+  EXPECT_DOUBLE_EQ(pid.update(0.0, 0.0, 0.01), 0.0);
+  const double a1 = lowpass_alpha(2.0, 0.01);
+  EXPECT_NEAR(pid.update(1.0, 0.0, 0.01), a1, 1e-12);
+  g.filt_error_hz = 10.0;
+  pid.set_gains(g);
+  const double a2 = lowpass_alpha(10.0, 0.01);
+  const double e2 = a1 + a2 * (1.0 - a1);
+  EXPECT_NEAR(pid.update(1.0, 0.0, 0.01), e2, 1e-12);
+  // same gains, longer period: the coefficient follows dt
+  const double a3 = lowpass_alpha(10.0, 0.05);
+  EXPECT_NEAR(pid.update(1.0, 0.0, 0.05), e2 + a3 * (1.0 - e2), 1e-12);
+  // a non-positive dt restarts the filter at the raw error; the next step filters with the old dt's coefficient
+  EXPECT_DOUBLE_EQ(pid.update(3.0, 0.0, 0.0), 3.0);
+  EXPECT_NEAR(pid.update(1.0, 0.0, 0.05), 3.0 + a3 * (1.0 - 3.0), 1e-12);
+}
+
+TEST(Pid, NewGainsTakeEffectAfterAResetToo) {
+  PidGains g = gains(0.0, 0.0, 1.0);
+  g.filt_d_hz = 5.0;
+  Pid pid(g);
+  pid.update(0.0, 0.0, 0.01);
+  pid.update(1.0, 0.0, 0.01);
+  pid.reset();
+  g.filt_d_hz = 0.0;  // unfiltered
+  pid.set_gains(g);
+  EXPECT_DOUBLE_EQ(pid.update(0.0, 0.0, 0.01), 0.0);
+  EXPECT_NEAR(pid.update(1.0, 0.0, 0.01), 100.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace skyweave::autopilot
