@@ -140,6 +140,8 @@ double Motors::thrust_to_command(double t) const { return ExpoInverse(params_.th
 
 [[gnu::always_inline]] inline double Motors::limit_yaw(const std::array<double, 4>& rp, double throttle) {
   // yaw gets what headroom is left around the best throttle for attitude control, at least MOT_YAW_HEADROOM
+  // a demand within MOT_YAW_HEADROOM (the usual one) always fits: the allowance below is never smaller (or a NaN)
+  if (!(std::fabs(yaw_) > kYawHeadroom)) return yaw_;
   const double thr_best = std::min(0.5, throttle);
   double yaw_allowed = 1.0;
   for (int i = 0; i < 4; ++i) {
