@@ -218,22 +218,19 @@ TEST(Motors, YawIsCutToTheHeadroomLeft) {
   m.output(kDt);
   EXPECT_TRUE(m.limits().yaw);
   EXPECT_FALSE(m.limits().roll_pitch);
-}
-
-TEST(Motors, YawUpToTheHeadroomAlwaysFitsAndMoreIsCutToIt) {
-  // at 5 % throttle the clockwise pair has 0.1 of room, below MOT_YAW_HEADROOM (0.2): 0.2 passes, 0.3 is cut to 0.2
-  Motors m = spooled_motors();
+  // at 5 % throttle the clockwise pair has 0.1 of room, below MOT_YAW_HEADROOM (0.2): 0.2 passes, +-0.3 is cut to it
   m.set_throttle(0.05);
   m.set_roll_pitch_yaw(0.0, 0.0, 0.2);
   const MotorCommands at_headroom = m.output(kDt);
   EXPECT_FALSE(m.limits().yaw);
-  m.set_roll_pitch_yaw(0.0, 0.0, 0.3);
-  const MotorCommands above = m.output(kDt);
-  EXPECT_TRUE(m.limits().yaw);
-  for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(above.pwm[i], at_headroom.pwm[i]);
-  m.set_roll_pitch_yaw(0.0, 0.0, -0.3);
-  m.output(kDt);
-  EXPECT_TRUE(m.limits().yaw);
+  for (const double yaw : {0.3, -0.3}) {
+    m.set_roll_pitch_yaw(0.0, 0.0, yaw);
+    const MotorCommands cut = m.output(kDt);
+    EXPECT_TRUE(m.limits().yaw);
+    // the cut demand mixes as +-0.2 would: the counter-clockwise pair (right/left) gets +-0.1
+    EXPECT_DOUBLE_EQ(cut.pwm[kLeft] - cut.pwm[kFront], yaw > 0 ? at_headroom.pwm[kLeft] - at_headroom.pwm[kFront]
+                                                               : at_headroom.pwm[kFront] - at_headroom.pwm[kLeft]);
+  }
 }
 
 TEST(Motors, ThrustToCommandInvertsTheExpoCurve) {
