@@ -298,11 +298,19 @@ struct MissionClient::Impl {
   }
 };
 
+// Recomputes busy_ when a public call that may start or end an operation returns, also by an exception. Callbacks
+// it runs may call in again; each nested call recomputes on its way out and the outermost one has the last word.
+struct MissionClient::BusyUpdate {
+  MissionClient& client;
+  ~BusyUpdate() { client.busy_ = client.impl_->op != Op::None; }
+};
+
 MissionClient::MissionClient(MavlinkTransport& transport, Options options, Clock clock)
     : impl_(std::make_unique<Impl>(transport, options, std::move(clock))) {}
 MissionClient::~MissionClient() = default;
 
 void MissionClient::on_frame(const mavlink::Frame& f) {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
   if (f.sysid != m.options.target_sysid || f.compid != m.options.target_compid) return;
   const SimTime now = m.clock();
@@ -351,9 +359,9 @@ void MissionClient::on_frame(const mavlink::Frame& f) {
   }
 }
 
-void MissionClient::poll() {
+void MissionClient::poll_busy() {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
-  if (m.op == Op::None) return;
   const SimTime now = m.clock();
   if (now >= m.deadline) m.on_timeout(now);
 }
@@ -363,6 +371,7 @@ void MissionClient::upload(const mission::MissionPlan& plan, ResultCallback done
 }
 
 void MissionClient::upload_items(std::vector<MissionItem> items, uint8_t mission_type, ResultCallback done) {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
   if (!m.start_or_busy(Op::Upload, mission_type, done, nullptr)) return;
   if (items.size() > 65535) {
@@ -378,6 +387,7 @@ void MissionClient::upload_items(std::vector<MissionItem> items, uint8_t mission
 }
 
 void MissionClient::download(DownloadCallback done, uint8_t mission_type) {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
   if (!m.start_or_busy(Op::Download, mission_type, nullptr, done)) return;
   m.download_done = std::move(done);
@@ -386,6 +396,7 @@ void MissionClient::download(DownloadCallback done, uint8_t mission_type) {
 }
 
 void MissionClient::clear(ResultCallback done, uint8_t mission_type) {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
   if (!m.start_or_busy(Op::Clear, mission_type, done, nullptr)) return;
   m.done = std::move(done);
@@ -393,6 +404,7 @@ void MissionClient::clear(ResultCallback done, uint8_t mission_type) {
 }
 
 void MissionClient::set_current(uint16_t seq, ResultCallback done) {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
   if (!m.start_or_busy(Op::SetCurrent, mavlink::to_wire(mavlink::MavMissionType::Mission), done, nullptr)) return;
   m.done = std::move(done);
@@ -401,6 +413,7 @@ void MissionClient::set_current(uint16_t seq, ResultCallback done) {
 }
 
 void MissionClient::cancel() {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
   if (m.op == Op::None) return;
   if (m.op == Op::Upload || m.op == Op::Download) m.send_ack(to_wire(mavlink::MavMissionResult::OperationCancelled));

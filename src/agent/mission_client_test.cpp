@@ -212,6 +212,25 @@ TEST(MissionClient, UploadRepeatsCountThenTimesOut) {
   EXPECT_EQ(acks[0].type, to_wire(MavMissionResult::OperationCancelled));  // tells the vehicle to stop waiting
 }
 
+// poll() skips an idle client without looking at its state: an upload started from the callback of the one that
+// just timed out must still be polled, repeated and timed out
+TEST(MissionClient, UploadStartedFromATimeoutCallbackIsStillPolled) {
+  Rig rig;
+  const MissionClient::Options o;
+  const Duration give_up = o.timeout * (o.max_retries + 1);
+  std::vector<MissionResult> results;
+  rig.client.upload(square_plan(), [&](const MissionResult& r) {
+    results.push_back(r);
+    rig.client.upload(square_plan(), [&](const MissionResult& r2) { results.push_back(r2); });
+  });
+  rig.advance(give_up + Duration::ms(200));
+  ASSERT_EQ(results.size(), 1u);
+  rig.advance(give_up);
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(results[1].code, MissionResult::Code::Timeout);
+  EXPECT_EQ(of_type<mavlink::MissionCount>(rig.wire.all()).size(), static_cast<size_t>(2 * (1 + o.max_retries)));
+}
+
 // Timers run on the agent's clock from the instant the client sends, also when that is between frames.
 TEST(MissionClient, CountIsRepeatedOneTimeoutAfterTheSendInstant) {
   Rig rig;

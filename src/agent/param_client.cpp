@@ -272,26 +272,35 @@ struct ParamClient::Impl {
   }
 };
 
+// Recomputes busy_ when a public call that may start or end a request returns, also by an exception. Callbacks it
+// runs may call in again; each nested call recomputes on its way out and the outermost one has the last word.
+struct ParamClient::BusyUpdate {
+  ParamClient& client;
+  ~BusyUpdate() { client.busy_ = client.impl_->list_active || !client.impl_->ops.empty(); }
+};
+
 ParamClient::ParamClient(MavlinkTransport& transport, Options options, Clock clock)
     : impl_(std::make_unique<Impl>(transport, options, std::move(clock))) {}
 ParamClient::~ParamClient() = default;
 
 void ParamClient::on_frame(const mavlink::Frame& f) {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
   if (f.sysid != m.options.target_sysid || f.compid != m.options.target_compid) return;
   if (f.msgid != mavlink::ParamValue::kId) return;
   m.on_value(*mavlink::decode<mavlink::ParamValue>(f), m.clock());
 }
 
-void ParamClient::poll() {
+void ParamClient::poll_busy() {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
-  if (!m.list_active && m.ops.empty()) return;  // nothing under way: the agent polls every tick
   const SimTime now = m.clock();
   if (m.list_active) m.poll_list(now);
   m.poll_op(now);
 }
 
 void ParamClient::request_list(ListCallback done) {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
   if (m.list_active) {
     if (done) done(result(ParamResult::Code::Busy, "a parameter list download is running"), {});
@@ -312,6 +321,7 @@ void ParamClient::request_list(ListCallback done) {
 bool ParamClient::list_in_progress() const { return impl_->list_active; }
 
 void ParamClient::read(const std::string& name, ValueCallback done) {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
   Impl::Op op;
   op.name = wire_name(name);
@@ -321,6 +331,7 @@ void ParamClient::read(const std::string& name, ValueCallback done) {
 }
 
 void ParamClient::set(const std::string& name, float value, ValueCallback done, uint8_t type) {
+  const BusyUpdate update{*this};
   Impl& m = *impl_;
   Impl::Op op;
   op.is_set = true;

@@ -221,6 +221,27 @@ TEST(ParamClient, SetOfUnknownNameTimesOutAfterTwoRetries) {
   EXPECT_TRUE(got[1].ok());
 }
 
+// poll() skips the idle client without looking at its state: a request started from inside the callback of the one
+// that just ended (while the client counts as idle for a moment) must still be polled, retried and timed out
+TEST(ParamClient, SetStartedFromATimeoutCallbackIsStillPolled) {
+  Rig rig;
+  std::vector<ParamResult> got;
+  rig.client.set("NO_SUCH_PARAM", 1.0f, [&](const ParamResult& r, const ParamEntry&) {
+    got.push_back(r);
+    rig.client.set("NOR_THIS", 2.0f, [&](const ParamResult& r2, const ParamEntry&) { got.push_back(r2); });
+  });
+  rig.advance(Duration::ms(3100));
+  ASSERT_EQ(got.size(), 1u);
+  rig.advance(Duration::ms(3100));
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[1].code, ParamResult::Code::Timeout);
+  EXPECT_EQ(of_type<mavlink::ParamSet>(rig.wire.all()).size(),
+            static_cast<size_t>(2 * (1 + ParamClient::Options{}.set_retries)));
+  rig.advance(Duration::ms(5000));  // idle again: nothing more goes out
+  EXPECT_EQ(of_type<mavlink::ParamSet>(rig.wire.all()).size(),
+            static_cast<size_t>(2 * (1 + ParamClient::Options{}.set_retries)));
+}
+
 TEST(ParamClient, SetOfReadOnlyParameterIsRejected) {
   Rig rig;
   std::vector<std::pair<ParamResult, ParamEntry>> got;

@@ -8,11 +8,11 @@ namespace skyweave::engine {
 class BuiltinFlightController final : public FlightController {
  public:
   explicit BuiltinFlightController(const autopilot::CopterConfig& config)
-      : copter_(config), agent_channel_(copter_.open_channel()) {}
+      : copter_(config), agent_channel_(copter_.open_channel()), to_agent_(copter_.outbox(agent_channel_)) {}
 
   void from_agent(std::span<const uint8_t> bytes) override { copter_.receive(agent_channel_, bytes); }
   void step(SimTime now) override { copter_.step(now); }
-  mavlink::FrameBuffer& to_agent() override { return copter_.outbox(agent_channel_); }
+  mavlink::FrameBuffer& to_agent() override { return to_agent_; }
   const autopilot::VehicleTruth& state() const override { return copter_.truth(); }
   autopilot::VehicleMotion motion() const override { return copter_.motion(); }
   bool has_position() const override { return true; }
@@ -22,6 +22,9 @@ class BuiltinFlightController final : public FlightController {
  private:
   autopilot::Copter copter_;
   autopilot::Copter::ChannelId agent_channel_;
+  // read every tick: looked up once (a channel keeps its address while open, channel.hpp, and the agent's is never
+  // closed) instead of the channel search outbox() does
+  mavlink::FrameBuffer& to_agent_;
 };
 
 }  // namespace skyweave::engine

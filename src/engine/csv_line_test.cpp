@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -39,6 +41,30 @@ TEST(CsvLine, FixedIsPrintfsText) {
     ASSERT_EQ(line_fixed(v, p), printf_fixed(v, p)) << v << " precision " << p;
     const double tie = std::round(v * 1000.0) / 1000.0 + 0.0005;  // near-halfway cases
     ASSERT_EQ(line_fixed(tie, 3), printf_fixed(tie, 3)) << tie;
+  }
+}
+
+// the integer fast path (|v| * 10^N < 2^63) against printf: every binary exponent it takes, exact binary fractions
+// (ties at every precision), its range limits, and random bit patterns (mostly the to_chars fallback)
+TEST(CsvLine, ExactPathIsPrintfsTextAtEveryExponentAndTie) {
+  const double edges[] = {0.5, 1.5, 2.5, -0.5, 0.05, 0.25, 1e-300, 4503599627370495.5, 9007199254740991.0,
+                          9007199254740992.0, 8.99e16, 9.0e16, 8.99e9, 9.0e9, 8999999999.999999, 0.0009765625};
+  for (double v : edges)
+    for (int p = 0; p <= 10; ++p) EXPECT_EQ(line_fixed(v, p), printf_fixed(v, p)) << v << " precision " << p;
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), wide(-1e6, 1e6);
+  for (int i = 0; i < 300000; ++i) {
+    const int p = i % 10;
+    double v = 0.0;
+    switch (i % 3) {
+      case 0: v = std::ldexp(unit(gen), static_cast<int>(gen() % 130) - 70); break;
+      case 1: v = std::round(wide(gen)) / static_cast<double>(uint64_t{1} << (gen() % 24)); break;  // ties
+      default: {
+        const uint64_t bits = gen();
+        std::memcpy(&v, &bits, sizeof v);
+      }
+    }
+    ASSERT_EQ(line_fixed(v, p), printf_fixed(v, p)) << std::hexfloat << v << " precision " << p;
   }
 }
 

@@ -66,8 +66,11 @@ class MissionClient {
 
   /// A frame from the flight controller (frames from other systems/components are ignored).
   void on_frame(const mavlink::Frame& frame);
-  /// Timeouts and retries.
-  void poll();
+  /// Timeouts and retries. Inline: polled every tick, and with nothing under way it reads only busy_ (the state
+  /// behind impl_ is cold; touching it every tick cost cache misses at 1000 MAVs, issue 12).
+  void poll() {
+    if (busy_) poll_busy();
+  }
 
   /// Uploads plan.items (item 0 = home) as the vehicle's mission.
   void upload(const mission::MissionPlan& plan, ResultCallback done);
@@ -96,7 +99,10 @@ class MissionClient {
 
  private:
   struct Impl;
+  struct BusyUpdate;
+  void poll_busy();
   std::unique_ptr<Impl> impl_;
+  bool busy_ = false;  // an operation under way (impl_->op != None); kept by BusyUpdate
 };
 
 }  // namespace skyweave::agent

@@ -73,7 +73,11 @@ class ParamClient {
   ParamClient& operator=(const ParamClient&) = delete;
 
   void on_frame(const mavlink::Frame& frame);
-  void poll();
+  /// Inline: the agent polls every tick, and with no request under way this reads only busy_ (the state behind
+  /// impl_ is cold; touching it every tick cost cache misses at 1000 MAVs, issue 12).
+  void poll() {
+    if (busy_) poll_busy();
+  }
 
   /// Downloads every parameter; `done` gets them ordered by index (each index exactly once) on success.
   void request_list(ListCallback done);
@@ -91,7 +95,10 @@ class ParamClient {
 
  private:
   struct Impl;
+  struct BusyUpdate;
+  void poll_busy();
   std::unique_ptr<Impl> impl_;
+  bool busy_ = false;  // a list download or a read/set under way; kept by BusyUpdate
 };
 
 }  // namespace skyweave::agent
