@@ -88,6 +88,11 @@ class WaypointsReader {
       if (std::abs(lat) > 90.0) fail_field(line, 8, f[8], "a latitude in [-90, 90]" + what);
       if (std::abs(lon) > 180.0) fail_field(line, 9, f[9], "a longitude in [-180, 180]" + what);
     }
+    // A waypoint's "nan" is MISSION_ITEM_INT's unset x/y (INT32_MAX); home has no unset form (a .plan's
+    // plannedHomePosition is three numbers).
+    if (home && std::isnan(lat)) fail_field(line, 8, f[8], "a latitude in [-90, 90] (line 0 is the home position)");
+    if (home && std::isnan(lon)) fail_field(line, 9, f[9], "a longitude in [-180, 180] (line 0 is the home position)");
+    if (home && std::isnan(it.z)) fail_field(line, 10, f[10], "an altitude (line 0 is the home position)");
     if (!it.set_param5(lat)) fail_field(line, 8, f[8], "a value that fits MISSION_ITEM_INT.x");
     if (!it.set_param6(lon)) fail_field(line, 9, f[9], "a value that fits MISSION_ITEM_INT.y");
     return it;

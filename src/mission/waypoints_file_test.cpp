@@ -100,6 +100,21 @@ TEST(Waypoints, MalformedFilesGiveClearErrors) {
   expect_config_error(
       [] { parse_waypoints("QGC WPL 110\n0\t1\t4\t16\t0\t0\t0\t0\t43.000755\t478.7723\t0\t1\n", "h.waypoints"); },
       {"h.waypoints:2:", "field 'longitude/y'", "a longitude in [-180, 180] (line 0 is the home position)"});
+  // fuzz finding: a home line whose longitude was "nan" (MISSION_ITEM_INT's unset y) read, then its .plan did not
+  expect_config_error(
+      [] { parse_waypoints("QGC WPL 110\n0\t0\t0\t0\t0\t43.000\t478.770\t0\t0\tnan\t43.000723\t1\n", "u.waypoints"); },
+      {"u.waypoints:2:", "field 'longitude/y'", "got 'nan'", "(line 0 is the home position)"});
+  expect_config_error(
+      [] { parse_waypoints("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\tnan\t2\t3\t1\n", "u.waypoints"); },
+      {"u.waypoints:2:", "field 'latitude/x'", "got 'nan'"});
+  expect_config_error(
+      [] { parse_waypoints("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t1\t2\tnan\t1\n", "u.waypoints"); },
+      {"u.waypoints:2:", "field 'altitude/z'", "got 'nan'"});
+  // ... while a waypoint's unset latitude/longitude stays allowed
+  EXPECT_TRUE(std::isnan(
+      parse_waypoints("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t1\t2\t3\t1\n1\t0\t3\t16\t0\t0\t0\t0\tnan\tnan\t3\t1\n", "w")
+          .items[1]
+          .param5()));
   expect_config_error(
       [] { parse_waypoints("QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t1\t2\t1e39\t1\n", "z.waypoints"); },
       {"z.waypoints:2:", "field 'altitude/z'", "fits a 32-bit float", "got '1e39'"});
