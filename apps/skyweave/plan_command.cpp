@@ -138,7 +138,7 @@ void add_plan_command(CLI::App& app) {
   auto* plan = app.add_subcommand("plan", "Plan missions offline");
   plan->require_subcommand(1);
   auto* cov = plan->add_subcommand("coverage", "Minimum-energy coverage path(s) over a grid or lat/lon polygon");
-  cov->add_option("--area", a->area, "Area file (YAML/JSON: grid or polygon form, docs/coverage-planning.md)");
+  cov->add_option("--area", a->area, "Area file (YAML/JSON: grid or polygon form; README, Coverage planning)");
   cov->add_option("--rows", a->rows, "Grid rows (instead of --area)");
   cov->add_option("--cols", a->cols, "Grid columns");
   cov->add_option("--cell-m", a->cell_m, "Cell side in metres (default 10)");

@@ -178,7 +178,7 @@ static const ParamSpecs& coverage_specs() {
       ParamSpec::text("area", "", "area file to plan over (skyweave plan coverage --area format), relative to the scenario"),
       ParamSpec::text("file", "", "instead of `area`: a .plan / .waypoints mission to fly, relative to the scenario"),
       ParamSpec::text("start", "", "start cell ROW,COL (default: the area file's `start`)"),
-      ParamSpec::choice("algorithm", "lkhd", {"dls", "lkhd", "boustrophedon"}, "planning algorithm (docs/coverage-planning.md)"),
+      ParamSpec::choice("algorithm", "lkhd", {"dls", "lkhd", "boustrophedon"}, "planning algorithm (README, Coverage planning)"),
       ParamSpec::flag("return", true, "the path returns to the start cell"),
       ParamSpec::integer("seed", 1, "planning seed (LKH-D restarts)").at_least(0),
       ParamSpec::integer("restarts", 3, "LKH-D restarts").in(1, 100),
