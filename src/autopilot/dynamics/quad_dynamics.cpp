@@ -205,7 +205,7 @@ void QuadDynamics::apply_ground_contact() {
   s.accel_ned_m_s2 = Vec3::Zero();
   s.gyro_body_rad_s = Vec3::Zero();
   // the levelled attitude is a pure function of the attitude: the same bits in give the same bits out
-  if (std::memcmp(s.attitude.coeffs().data(), levelled_from_.coeffs().data(), 4 * sizeof(double)) != 0) {
+  if (!same_bits(s.attitude.coeffs().data(), levelled_from_.coeffs().data(), 4)) {
     levelled_from_ = s.attitude;
     levelled_to_ = quaternion_from_euler(0.0, 0.0, yaw_from_quaternion(s.attitude));
   }
