@@ -4,6 +4,7 @@
 #include "skyweave/agent/mission_client.hpp"
 #include "skyweave/agent/param_client.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <array>
 #include <deque>
@@ -134,7 +135,20 @@ struct Mcu::Impl {
   SimTime last_heartbeat_tx;
   bool heartbeat_sent = false;
   SimTime last_heartbeat_rx;
+  // poll()'s own work (heartbeat out, link timeout, ack timeout) is due no earlier than next_work, unless
+  // recheck: set by whatever changes its inputs (frames in, a command sent), cleared by the poll that recomputes it.
+  // Most polls then cost a compare.
+  bool recheck = true;
+  SimTime next_work;
   std::vector<FrameListener> listeners;
+
+  /// The earliest time poll() may have something to do, from its three conditions (see Mcu::poll).
+  SimTime earliest_work(bool connected) const {
+    SimTime t = last_heartbeat_tx + kHeartbeatPeriod;
+    if (connected) t = std::min(t, last_heartbeat_rx + kLinkTimeout);  // times out once now is past this
+    if (in_flight) t = std::min(t, sent_at + options.ack_timeout);
+    return t;
+  }
 
   template <class M>
   void send(const M& msg) {
@@ -149,6 +163,7 @@ struct Mcu::Impl {
     send(p.cmd);
     in_flight = true;
     sent_at = clock();
+    recheck = true;
     ++attempts;
   }
 
@@ -318,6 +333,7 @@ void Mcu::Impl::on_command_ack(const mavlink::Frame& f) {
 void Mcu::Impl::on_frames(std::span<const uint8_t> bytes, VehicleState& state, Telemetry& telemetry,
                           const StateCallback& state_cb) {
   const SimTime now = clock();
+  recheck = true;  // a HEARTBEAT or COMMAND_ACK may change the link or the command in flight
   const VehicleState before = state;
   Inbound in{state, telemetry, last_heartbeat_rx, now};
   parser.feed(bytes, [&](const mavlink::Frame& f) {
@@ -342,6 +358,11 @@ void Mcu::poll() {
   const SimTime now = m.clock();
   m.missions.poll();
   m.params.poll();
+  if (m.recheck || now >= m.next_work) poll_work(now);  // most polls: nothing due
+}
+
+void Mcu::poll_work(SimTime now) {
+  Impl& m = *impl_;
   if (!m.heartbeat_sent || now - m.last_heartbeat_tx >= kHeartbeatPeriod) {
     mavlink::Heartbeat hb{};
     hb.type = to_wire(MavType::OnboardController);
@@ -364,6 +385,9 @@ void Mcu::poll() {
       m.send_front();
     }
   }
+  // after the callbacks above, which may have sent a command or changed the link
+  m.next_work = m.earliest_work(state_.connected);
+  m.recheck = false;
 }
 
 void Mcu::arm(ResultCallback done) {

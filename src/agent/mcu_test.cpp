@@ -492,6 +492,47 @@ TEST(Mcu, UnansweredCommandIsRetriedWithRisingConfirmationThenTimesOut) {
   EXPECT_EQ(got[1], CommandResult::Accepted);
 }
 
+// poll() skips its checks until the earliest of its deadlines (heartbeat out, link timeout, ack timeout): polled
+// every millisecond, each still fires at its exact instant, including a command sent from a callback poll() ran.
+TEST(Mcu, EveryPollDeadlineFiresAtItsInstantWhenPolledEveryMillisecond) {
+  Mcu::Options o;
+  o.ack_timeout = Duration::ms(200);  // sooner than the next HEARTBEAT out: a deadline of its own
+  o.max_retries = 1;
+  Rig rig(o);
+  std::vector<SimTime> lost_at;
+  rig.mcu.on_state_change([&](const VehicleState& before, const VehicleState& now) {
+    if (before.connected && !now.connected) {
+      lost_at.push_back(rig.now);
+      rig.mcu.land();  // sent from inside poll(): its ack timeout must still be watched
+    }
+  });
+  rig.from_autopilot(autopilot_heartbeat(false, CopterMode::Guided));  // the only one, at t = 0
+  std::vector<SimTime> heartbeats;
+  std::vector<std::pair<SimTime, uint16_t>> commands;
+  for (int ms = 0; ms <= 5200; ++ms) {
+    rig.now = SimTime() + Duration::ms(ms);
+    if (ms == 700) {  // between two polls, as a mission timer would; the land waits behind the arm
+      rig.mcu.arm();
+      rig.mcu.land();
+    }
+    rig.mcu.poll();
+    for (const auto& f : rig.wire.drain()) {
+      if (f.msgid == mavlink::Heartbeat::kId) heartbeats.push_back(rig.now);
+      if (f.msgid == mavlink::CommandLong::kId)
+        commands.emplace_back(rig.now, mavlink::decode<mavlink::CommandLong>(f)->command);
+    }
+  }
+  const auto at = [](int ms) { return SimTime() + Duration::ms(ms); };
+  EXPECT_EQ(heartbeats, (std::vector<SimTime>{at(0), at(1000), at(2000), at(3000), at(4000), at(5000)}));
+  EXPECT_EQ(lost_at, std::vector<SimTime>{at(3501)});  // more than 3.5 s after the last HEARTBEAT
+  const uint16_t arm = to_wire(MavCmd::ComponentArmDisarm), land = to_wire(MavCmd::NavLand);
+  // the arm at 700 and its one retry 200 ms later; its timeout at 1100 sends the first land (from inside poll),
+  // retried at 1300; the link-lost callback's land at 3501 and its retry
+  const std::vector<std::pair<SimTime, uint16_t>> expected = {{at(700), arm},   {at(900), arm},   {at(1100), land},
+                                                               {at(1300), land}, {at(3501), land}, {at(3701), land}};
+  EXPECT_EQ(commands, expected);
+}
+
 TEST(Mcu, AckedRetryCompletesTheCommandOnce) {
   Rig rig;
   std::vector<CommandResult> got;

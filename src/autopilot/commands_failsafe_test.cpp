@@ -1,6 +1,7 @@
 // COMMAND_ACK results per state for the issue-3 commands, and the failsafes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "copter_test_support.hpp"
@@ -163,13 +164,22 @@ TEST(Failsafe, BatteryLowByCapacityLands) {
   EXPECT_GT(landed, 0.0);
 }
 
-TEST(Failsafe, GcsHeartbeatLossRtlAndRecovery) {
+/// The GCS failsafe on (FS_GCS_ENABLE 1: RTL), and the ground station's HEARTBEAT that keeps it off.
+CopterConfig gcs_failsafe_config() {
   CopterConfig cfg = Gcs::make_config();
   cfg.param_overrides = {{"FS_GCS_ENABLE", 1}};
-  Gcs g(cfg);
+  return cfg;
+}
+mavlink::Heartbeat gcs_heartbeat() {
   mavlink::Heartbeat hb;
-  hb.type = 6;
-  hb.autopilot = 8;
+  hb.type = 6;       // MAV_TYPE_GCS
+  hb.autopilot = 8;  // MAV_AUTOPILOT_INVALID
+  return hb;
+}
+
+TEST(Failsafe, GcsHeartbeatLossRtlAndRecovery) {
+  Gcs g(gcs_failsafe_config());
+  const mavlink::Heartbeat hb = gcs_heartbeat();
   auto beat = [&] { g.send(hb); };
   beat();
   g.set_mode(4);
@@ -192,6 +202,34 @@ TEST(Failsafe, GcsHeartbeatLossRtlAndRecovery) {
   beat();
   g.run(0.1);
   EXPECT_TRUE(g.has_text("GCS Failsafe Cleared"));
+}
+
+// The failsafes are evaluated only when an input changes or a timeout can run out (Vehicle::failsafe_check_due_):
+// the loss must still be seen on the first loop past FS_GCS_TIMEOUT, a parameter change in between must move it,
+// and a returning HEARTBEAT must clear it on the loop it arrives.
+TEST(Failsafe, GcsHeartbeatLossActsOnTheFirstLoopPastTheTimeout) {
+  Gcs g(gcs_failsafe_config());
+  const mavlink::Heartbeat hb = gcs_heartbeat();
+  auto count = [&](const std::string& text) { return std::count(g.texts.begin(), g.texts.end(), text); };
+  // steps until `text` is sent, at most `limit_s`; returns the time since `from` (the step that sent it)
+  auto time_to_text = [&](const std::string& text, SimTime from, double limit_s) {
+    const auto before = count(text);
+    while (count(text) == before && (g.now - from).seconds() < limit_s) g.step();
+    return g.now - from;
+  };
+  const Duration loop = g.copter.loop_period();
+  g.send(hb);
+  g.step();  // the HEARTBEAT is handled at this step's time
+  SimTime beat_at = g.now;
+  EXPECT_EQ(time_to_text("GCS Failsafe", beat_at, 10.0), Duration::s(5) + loop) << "FS_GCS_TIMEOUT 5 s: silence > 5 s";
+  g.send(hb);
+  g.step();
+  EXPECT_EQ(count("GCS Failsafe Cleared"), 1) << "cleared on the loop the HEARTBEAT arrives";
+  beat_at = g.now;
+  for (int i = 0; i < 400; ++i) g.step();  // 1 s of silence, then a shorter timeout
+  g.set_param("FS_GCS_TIMEOUT", 2.0f);
+  EXPECT_EQ(time_to_text("GCS Failsafe", beat_at, 10.0), Duration::s(2) + loop);
+  EXPECT_EQ(count("GCS Failsafe"), 2);
 }
 
 TEST(Failsafe, FenceCircleBreachReturns) {

@@ -45,6 +45,7 @@ void Copter::Impl::close_channel(int id) {
 }
 
 void Copter::Impl::receive_frames() {
+  bytes_received = false;
   channels.for_each([this](Channel& ch) {
     if (ch.inbox.empty()) return;
     ch.parser.feed(std::span<const uint8_t>(ch.inbox), [&](const mavlink::Frame& f) {
@@ -88,14 +89,25 @@ void Copter::Impl::send_outputs(SimTime now) {
   // 100 ms at most by default, i.e. once in 40 loops)
   mission.update();
   if (!vehicle.texts().empty()) send_statustexts();
-  if (vehicle.take_state_changed()) channels.broadcast(make_heartbeat(vehicle));
+  if (vehicle.take_state_changed()) send_heartbeat();
   const bool guided_arrived = guided.take_arrival();  // drained every step, so a stale arrival is never reported
   if (guided_arrived || vehicle.has_notices()) send_notices(guided_arrived);
   params.pump();
+  if (telemetry.any_due(now)) {
+    emit_telemetry(now);
+  } else {
+    channels.for_each([&](Channel& ch) { signing.flush(ch); });  // replies and notices of this step
+  }
+}
+
+void Copter::Impl::send_heartbeat() { channels.broadcast(make_heartbeat(vehicle)); }
+
+void Copter::Impl::emit_telemetry(SimTime now) {
   channels.for_each([&](Channel& ch) {
     telemetry.emit(ch, now);
     signing.flush(ch);
   });
+  telemetry.reschedule();
 }
 
 VehicleMotion Copter::Impl::motion() const {
@@ -139,7 +151,7 @@ void Copter::Impl::step(SimTime now) {
   // commands use the time of this step; the vehicle's clock moves before any frame is handled
   vehicle.update_clock(now);
   signing.advance_clock(now);
-  receive_frames();
+  if (bytes_received) receive_frames();
   rc.expire();
   vehicle.update(now);
   telemetry.invalidate_cache();
@@ -168,10 +180,24 @@ void Copter::close_channel(ChannelId id) { impl_->close_channel(id); }
 
 void Copter::receive(ChannelId id, std::span<const uint8_t> bytes) {
   Channel* ch = impl_->channels.find(id);
-  if (ch != nullptr) ch->inbox.insert(ch->inbox.end(), bytes.begin(), bytes.end());
+  if (ch == nullptr || bytes.empty()) return;
+  ch->inbox.insert(ch->inbox.end(), bytes.begin(), bytes.end());
+  impl_->bytes_received = true;
 }
 
 void Copter::step(SimTime now) { impl_->step(now); }
+
+bool Copter::step_and_report(ChannelId id, std::span<const uint8_t> bytes, SimTime now, VehicleMotion& motion) {
+  Impl& m = *impl_;
+  if (!bytes.empty()) receive(id, bytes);  // most loops the agent sent nothing
+  m.step(now);
+  const QuadState& s = m.vehicle.state();
+  motion.position_ned_m = s.position_ned_m;
+  motion.velocity_ned_m_s = s.velocity_ned_m_s;
+  motion.armed = m.vehicle.armed();
+  motion.airborne = m.vehicle.airborne();
+  return !m.vehicle.events().empty();
+}
 
 mavlink::FrameBuffer& Copter::outbox(ChannelId id) {
   Channel* ch = impl_->channels.find(id);

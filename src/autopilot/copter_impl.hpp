@@ -45,17 +45,24 @@ struct Copter::Impl {
   const VehicleTruth& truth_now();
   /// The truth's position, velocity, armed and airborne, read straight from the vehicle.
   VehicleMotion motion() const;
+  /// Some channel's inbox has bytes (set by Copter::receive): most loops no client sent anything, and step() then
+  /// skips the walk over the channels.
+  bool bytes_received = false;
 
  private:
   VehicleTruth truth;
   bool truth_stale = true;
   const char* truth_mode_name = nullptr;  // the mode-table name truth.mode_name was copied from
-  void receive_frames();
-  void send_statustexts();
+  [[gnu::noinline]] void receive_frames();  // out of step(): its common case is not to be called at all
+  [[gnu::noinline]] void send_statustexts();
   /// The vehicle's notices and GUIDED's arrival (taken by the caller) as MAVLink messages.
-  void send_notices(bool guided_arrived);
+  [[gnu::noinline]] void send_notices(bool guided_arrived);
   void broadcast_item_reached(uint16_t seq);
   void send_outputs(SimTime now);
+  // the rare cases of send_outputs(), kept out of it so that its common case (nothing to send) stays short
+  [[gnu::noinline]] void send_heartbeat();
+  /// Each channel's telemetry due at `now`, then its frames to the wire.
+  [[gnu::noinline]] void emit_telemetry(SimTime now);
   void update_truth();
 };
 

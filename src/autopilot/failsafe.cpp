@@ -4,7 +4,9 @@
 // fence (FENCE_ENABLE, FENCE_TYPE alt/circle, FENCE_RADIUS, FENCE_ALT_MAX, FENCE_ACTION), and skyweave's lost-companion
 // failsafe (CopterConfig::companion_failsafe: the GCS check watching the onboard computer's HEARTBEAT). Landed and
 // armed, a failsafe disarms; in the air it switches mode. While any is active HEARTBEAT reports CRITICAL.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 
@@ -17,6 +19,18 @@ namespace {
 /// ArduCopter failsafe_gcs_check's condition: enabled, a HEARTBEAT seen once, and silence longer than the timeout.
 bool heartbeat_lost(bool enabled, const std::optional<SimTime>& last, SimTime now, Duration timeout) {
   return enabled && last && now - *last > timeout;
+}
+
+/// The first time at which heartbeat_lost turns true (SimTime::max() for never): now - last > timeout <=>
+/// now >= last + timeout + 1 ns, saturated at the end of time.
+SimTime heartbeat_lost_at(bool enabled, const std::optional<SimTime>& last, Duration timeout) {
+  if (!enabled || !last) return SimTime::max();
+  int64_t due_ns = 0;
+  if (__builtin_add_overflow(last->count_ns(), timeout.count_ns(), &due_ns) ||
+      __builtin_add_overflow(due_ns, int64_t{1}, &due_ns)) {
+    return timeout.count_ns() > 0 ? SimTime::max() : SimTime::from_ns(INT64_MIN);
+  }
+  return SimTime::from_ns(due_ns);
 }
 
 std::string format_voltage(double v) {
@@ -75,6 +89,7 @@ void Vehicle::update_failsafes() {
   // The GCS, fence and companion checks act only when their condition differs from their flag (a new event or a
   // clearance), so each is entered only then: most loops this is three compares, not three calls.
   // the battery check's early-out here, where it is inlined (a call costs its frame: about half the check)
+  const uint32_t flags_before = failsafe_flags_;
   constexpr uint32_t kBatteryFlags = kFailsafeBatteryLow | kFailsafeBatteryCritical;
   if (battery_check_pending_ || (failsafe_flags_ & kBatteryFlags) != battery_flags_seen_ || now_ >= battery_check_due_) {
     update_battery_failsafe();
@@ -86,6 +101,24 @@ void Vehicle::update_failsafes() {
   const bool companion_lost = heartbeat_lost(companion_failsafe_.action != CompanionFailsafe::Action::Off,
                                              last_companion_heartbeat_, now_, companion_failsafe_.timeout);
   if (companion_lost != ((failsafe_flags_ & kFailsafeCompanion) != 0)) update_companion_failsafe();
+  // a flag that changed here is an input of the next loop's checks (the battery check compares its flags)
+  failsafe_check_due_ = failsafe_flags_ != flags_before || battery_check_pending_ ? kCheckNow : next_failsafe_change();
+}
+
+SimTime Vehicle::next_failsafe_change() const {
+  // the fence follows the position: checked every loop while it is on or its flag is set
+  if (loop_params_.fence_enabled || (failsafe_flags_ & kFailsafeFence) != 0) return kCheckNow;
+  // a lost heartbeat stays lost until one arrives (gcs_heartbeat, companion_heartbeat call recheck_failsafes): only
+  // a check whose flag is clear can change with time alone
+  SimTime due = battery_check_due_;
+  if ((failsafe_flags_ & kFailsafeGcs) == 0) {
+    due = std::min(due, heartbeat_lost_at(loop_params_.gcs_enabled, last_gcs_heartbeat_, loop_params_.gcs_timeout));
+  }
+  if ((failsafe_flags_ & kFailsafeCompanion) == 0) {
+    due = std::min(due, heartbeat_lost_at(companion_failsafe_.action != CompanionFailsafe::Action::Off,
+                                          last_companion_heartbeat_, companion_failsafe_.timeout));
+  }
+  return due;
 }
 
 Vehicle::BatteryState Vehicle::battery_state() {

@@ -24,8 +24,8 @@ SigningStats LinkSigning::stats(int channel_id) const {
   return link != nullptr ? link->stats : SigningStats{};
 }
 
-void LinkSigning::advance_clock(SimTime now) {
-  if (key_) clock_10us_ = std::max(clock_10us_, mavlink::signing_timestamp(kSimEpochUnixUs + now.micros()));
+void LinkSigning::advance_signing_clock(SimTime now) {
+  clock_10us_ = std::max(clock_10us_, mavlink::signing_timestamp(kSimEpochUnixUs + now.micros()));
 }
 
 bool LinkSigning::accept(const Channel& ch, const mavlink::Frame& f) {

@@ -29,8 +29,11 @@ class LinkSigning {
   void close(int channel_id) { links_.close(channel_id); }
   /// Counters of a channel (zeros for unknown ids and channels that do not sign).
   SigningStats stats(int channel_id) const;
-  /// Raises the signing clock to simulated time `now` (once per step, before frames are checked).
-  void advance_clock(SimTime now);
+  /// Raises the signing clock to simulated time `now` (once per step, before frames are checked). Inline: most
+  /// vehicles have no key.
+  void advance_clock(SimTime now) {
+    if (key_) advance_signing_clock(now);
+  }
   /// On a signing channel: checks `f` and counts it; false = drop. Always true elsewhere.
   bool accept(const Channel& ch, const mavlink::Frame& f);
   /// Moves this step's frames from ch.outbox to ch.wire, signing them once the channel signs. Inline: most loops
@@ -47,6 +50,7 @@ class LinkSigning {
     uint64_t last_signed_10us = 0;  // timestamp of the last frame we signed (strictly increasing)
     SigningStats stats;
   };
+  void advance_signing_clock(SimTime now);
   void move_to_wire(Channel& ch);
   void sign_into_wire(Channel& ch, Link& link);
 

@@ -15,7 +15,7 @@ double stick(double pwm, double lo, double trim, double hi) {
 
 }  // namespace
 
-RcInput::RcInput(Vehicle& vehicle, MessageRouter& router) : vehicle_(vehicle) {
+RcInput::RcInput(Vehicle& vehicle, MessageRouter& router) : vehicle_(vehicle), pilot_valid_(&vehicle.pilot().valid) {
   router.on_addressed<mavlink::RcChannelsOverride>(
       [this](Channel&, const mavlink::Frame&, const mavlink::RcChannelsOverride& m) { rc_override(m); });
   // MANUAL_CONTROL names only a target system, and must name ours
@@ -63,10 +63,10 @@ void RcInput::manual_control(const mavlink::ManualControl& m) {
   in.updated = vehicle_.now();
 }
 
-void RcInput::expire() {
+void RcInput::expire_stale() {
   PilotInput& in = vehicle_.pilot();
   const double timeout_s = vehicle_.params().get(ParamId::RC_OVERRIDE_TIME);
-  if (in.valid && timeout_s > 0.0 && vehicle_.now() - in.updated > Duration::from_seconds(timeout_s)) {
+  if (timeout_s > 0.0 && vehicle_.now() - in.updated > Duration::from_seconds(timeout_s)) {
     in = PilotInput{};
   }
 }

@@ -15,13 +15,18 @@ class RcInput {
   RcInput& operator=(const RcInput&) = delete;
 
   /// Releases the sticks once the last override is older than RC_OVERRIDE_TIME (before the vehicle's update).
-  void expire();
+  /// Inline: it runs every step, and most vehicles have no override to expire.
+  void expire() {
+    if (*pilot_valid_) expire_stale();
+  }
 
  private:
+  void expire_stale();
   void rc_override(const mavlink::RcChannelsOverride& m);
   void manual_control(const mavlink::ManualControl& m);
 
   Vehicle& vehicle_;
+  const bool* pilot_valid_;  // the vehicle's PilotInput::valid (the vehicle outlives this)
 };
 
 }  // namespace skyweave::autopilot

@@ -28,6 +28,7 @@ TelemetryService::TelemetryService(const Vehicle& vehicle, MessageRouter& router
       [this](Channel& ch, const mavlink::Frame&, const mavlink::RequestDataStream& m) {
         if (Link* link = links_.find(ch.id)) {
           link->streams.request_stream(m.req_stream_id, m.req_message_rate, m.start_stop != 0, vehicle_.now());
+          recheck_ = true;
         }
       });
   register_commands(commands);
@@ -38,6 +39,7 @@ void TelemetryService::register_commands(CommandService& commands) {
     Link* link = links_.find(src.channel.id);
     const auto id = param_as<uint32_t>(cmd.param1);
     if (cmd.param3 != 0.0f || link == nullptr || !id) return MavResult::Denied;
+    recheck_ = true;
     return link->streams.set_interval_us(*id, cmd.param2, vehicle_.now()) ? MavResult::Accepted : MavResult::Denied;
   });
   commands.add(to_wire(MavCmd::GetMessageInterval), [this](const CommandSource& src, const CommandRequest& cmd) {
@@ -82,11 +84,13 @@ MavResult TelemetryService::queue(Channel& ch, uint32_t msgid) {
   Link* link = links_.find(ch.id);
   if (link == nullptr) return MavResult::Failed;
   link->queued.push_back(msgid);
+  recheck_ = true;
   return MavResult::Accepted;
 }
 
 void TelemetryService::queue_everywhere(uint32_t msgid) {
   links_.for_each([msgid](int, Link& link) { link.queued.push_back(msgid); });
+  recheck_ = true;
 }
 
 void TelemetryService::send_now(Channel& ch, uint32_t msgid) {
@@ -103,7 +107,19 @@ void TelemetryService::apply_stream_param(const std::string& name, double value)
     if (suffix != s.suffix) continue;
     const uint16_t rate = static_cast<uint16_t>(std::clamp(value, 0.0, 400.0));
     link->streams.request_stream(s.stream_id, rate, rate > 0, vehicle_.now());
+    recheck_ = true;
   }
+}
+
+void TelemetryService::reschedule() {
+  SimTime next = SimTime::max();
+  bool queued = false;
+  links_.for_each([&](int, const Link& link) {
+    queued = queued || !link.queued.empty();
+    next = std::min(next, link.streams.next_due());
+  });
+  recheck_ = queued;  // emit() sends what is queued at once, so only a message queued after it is left
+  next_due_ = next;
 }
 
 void TelemetryService::emit_due(Channel& ch, Link& link, SimTime now) {

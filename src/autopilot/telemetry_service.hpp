@@ -28,7 +28,10 @@ class TelemetryService {
   using Responder = std::function<MavResult(Channel&, const CommandRequest&)>;
   void add_responder(uint32_t msgid, Responder responder);
 
-  void open(int channel_id) { links_.open(channel_id); }
+  void open(int channel_id) {
+    links_.open(channel_id);
+    recheck_ = true;
+  }
   void close(int channel_id) { links_.close(channel_id); }
   /// The vehicle moved: cached derived values (geodetic position) are stale.
   void invalidate_cache() { cache_.invalidate(); }
@@ -44,6 +47,12 @@ class TelemetryService {
     Link* link = links_.find(ch.id);
     if (link != nullptr && (!link->queued.empty() || link->streams.due(now))) emit_due(ch, *link, now);
   }
+  /// False when emit() at `now` would send nothing on any channel: nothing queued, no stream due. Then a step
+  /// skips the emit() calls (most loops: the fastest default stream is 10 Hz, one loop in 40).
+  bool any_due(SimTime now) const { return recheck_ || now >= next_due_; }
+  /// After emit() on every open channel: when any_due() next has to look (what is queued or re-rated since sets
+  /// recheck_ again).
+  void reschedule();
 
  private:
   struct Link {
@@ -59,6 +68,10 @@ class TelemetryService {
   TelemetryCache cache_;
   PerChannel<Link> links_;
   std::map<uint32_t, Responder> responders_;
+  // the earliest next_due of all links' streams, unless recheck_ (a link opened, a message queued, a stream
+  // re-rated since the last reschedule())
+  bool recheck_ = true;
+  SimTime next_due_;
 };
 
 }  // namespace skyweave::autopilot

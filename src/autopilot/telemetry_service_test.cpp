@@ -53,6 +53,21 @@ TEST(TelemetryService, GetMessageIntervalReportsOverrideOffAndUnstreamable) {
   EXPECT_EQ(interval_of(mavlink::CommandAck::kId), 0);  // not streamable
 }
 
+// A step skips the links' telemetry while the service knows nothing is due: a link opened mid-run and an interval
+// made faster mid-run must still be served from the very next step, not from the old next-due time.
+TEST(TelemetryService, ANewLinkAndAFasterIntervalAreServedFromTheNextStep) {
+  Gcs g;
+  for (int i = 0; i < 41; ++i) g.step();  // just past a 10 Hz send: the next message is ~100 ms away
+  ExtraLink other(g.copter, 254, 190);
+  g.step();
+  other.drain();
+  EXPECT_EQ(count_of(ids_of(other), mavlink::Heartbeat::kId), 1);  // a new link's streams start at once
+  EXPECT_EQ(g.command(kSetMessageInterval, mavlink::Attitude::kId, 2500.0f), kAccepted);  // every 400 Hz loop
+  g.msgids.clear();
+  for (int i = 0; i < 20; ++i) g.step();
+  EXPECT_GE(count_of(g.msgids, mavlink::Attitude::kId), 19);
+}
+
 TEST(TelemetryService, StreamParameterRatesItsOwnChannel) {
   Gcs g;                                // channel 0
   ExtraLink other(g.copter, 254, 190);  // channel 1

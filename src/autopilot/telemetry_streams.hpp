@@ -34,6 +34,8 @@ class TelemetryStreams {
 
   /// True when poll() at `now` would send something.
   bool due(SimTime now) const { return now >= next_due_; }
+  /// When poll() will next send something (SimTime::max() when every message is off).
+  SimTime next_due() const { return next_due_; }
   /// Calls send(msgid) for every message due at `now` and reschedules it.
   template <class F>
   void poll(SimTime now, F&& send) {

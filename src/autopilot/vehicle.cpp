@@ -32,6 +32,12 @@ constexpr double kBatteryReadHz = 10.0;
   v.disarm("BATTERY_EMPTY");
 }
 
+// the loop's rare outcomes out of line, so that the inlined checks need no frame for the strings
+[[gnu::noinline]] void disarm_after_delay(Vehicle& v) { v.disarm("DISARM_DELAY"); }
+[[gnu::noinline]] void record_lift_off_or_landing(Vehicle& v, bool airborne) {
+  v.record_event(airborne ? "TAKEOFF" : "LAND", v.mode().name());
+}
+
 }  // namespace
 
 Vehicle::Vehicle(const CopterConfig& config)
@@ -62,13 +68,14 @@ Vehicle::Vehicle(const CopterConfig& config)
   // physics cost, a quarter of all the instructions of a swarm run (issue 12)
   stack_.physics_substeps = std::max(1, static_cast<int>(std::lround(400.0 / config.loop_rate_hz)));
   battery_period_loops_ = std::max(1, static_cast<int>(std::lround(config.loop_rate_hz / kBatteryReadHz)));
+  land_.set_period(dt_s_);
   stack_.dynamics.reset(Vec3::Zero(), config.initial_yaw_deg * kPi / 180.0);
   stack_.attitude.reset_to(stack_.state());
-  euler_attitude_ = stack_.state().attitude;
-  euler_ = euler_from_quaternion(euler_attitude_);
-  heading_ = Heading::from_attitude(euler_attitude_);
+  euler_ = euler_from_quaternion(stack_.state().attitude);
+  heading_ = Heading::from_attitude(stack_.state().attitude);
   current_a_ = battery_.current_a();
   voltage_v_ = battery_.voltage_v();
+  battery_empty_ = battery_.empty();
   home_.geo = config.home;
   home_.ned_m = Vec3::Zero();
   home_.set = true;
@@ -91,16 +98,17 @@ const char* Vehicle::current_mode_name() const { return mode_->name(); }
 
 
 void Vehicle::refresh_tunables() {
-  if (params_generation_ == params_.generation()) return;
+  // (the loop calls this only when the generation moved)
   params_generation_ = params_.generation();
   apply_params(params_, stack_, tun_);
   using P = ParamId;
-  loop_params_.angle_boost = params_.get_int(P::ATC_ANGLE_BOOST) != 0;
+  stack_.angle_boost = params_.get_int(P::ATC_ANGLE_BOOST) != 0;  // (only the vehicle sets it)
   loop_params_.gcs_enabled = params_.get_int(P::FS_GCS_ENABLE) != 0;
   loop_params_.gcs_timeout = Duration::from_seconds(params_.get(P::FS_GCS_TIMEOUT));
   loop_params_.fence_enabled = params_.get_int(P::FENCE_ENABLE) != 0;
   loop_params_.disarm_delay = Duration::from_seconds(tun_.disarm_delay_s);
   battery_check_pending_ = true;  // the battery failsafe's thresholds may have changed
+  recheck_failsafes();            // and the GCS and fence checks' parameters
 }
 
 void Vehicle::send_text(Severity severity, std::string text) { texts_.push_back({severity, std::move(text)}); }
@@ -155,7 +163,8 @@ bool Vehicle::arm(ArmMethod method, bool force) {
   land_.set_land_complete(true);
   auto_armed_ = false;
   auto_disarm_begin_ = now_;
-  armed_at_ = now_;
+  // (now - armed at > ARMING_DELAY_SEC <=> now >= armed at + ARMING_DELAY_SEC + 1 ns)
+  interlock_at_ = now_ + Duration::ns(static_cast<int64_t>(kArmingDelayS * 1e9) + 1);
   stack_.motors.set_interlock(false);
   send_text(Severity::Info, "Arming motors");
   record_event("ARM", mode_->name());
@@ -166,6 +175,7 @@ bool Vehicle::arm(ArmMethod method, bool force) {
 void Vehicle::disarm(const std::string& reason) {
   if (!armed()) return;
   stack_.motors.set_armed(false);
+  interlock_at_ = SimTime::max();
   stack_.throttle = 0.0;
   speed_overrides_ = SpeedOverrides{};
   auto_armed_ = false;
@@ -207,16 +217,66 @@ int Vehicle::battery_remaining_pct() const {
   return static_cast<int>(std::clamp(std::round(100.0 * (1.0 - consumed_mah_ / cap)), 0.0, 100.0));
 }
 
+// The loop's housekeeping after the physics: inline in update (each was a call of its own; issue 12). Each works out
+// only what its case reads: a hovering vehicle's loop is a few compares here.
+inline void Vehicle::update_land_detector() {
+  const Vec3& accel = state().accel_ned_m_s2;
+  if (!armed()) {
+    land_.update_disarmed(accel);
+  } else if (land_.land_complete()) {
+    // the take-off inputs; is_taking_off (a virtual call) matters only with a flying throttle
+    const bool flying_throttle = stack_.motors.spool_state() == SpoolState::ThrottleUnlimited &&
+                                 stack_.motors.throttle_out() > 0.5 * tun_.hover_throttle && !mode_->is_taking_off();
+    land_.update_landed(accel, flying_throttle);
+  } else {
+    // the landing inputs; the throttle mix (virtual calls into the mode) only with the motors at their lower limit
+    const bool throttle_at_min = stack_.motors.limits().throttle_lower && throttle_mix_min();
+    land_.update_flying(accel, throttle_at_min, -state().velocity_ned_m_s.z());
+  }
+}
+
+inline void Vehicle::update_auto_disarm() {
+  // ArduCopter auto_disarm_check: landed with the throttle low for DISARM_DELAY seconds (the flying vehicle's
+  // condition, not landed, first)
+  if (land_.land_complete() && armed() && !(tun_.disarm_delay_s <= 0.0) && (!pilot_.valid || pilot_.throttle <= 0.05)) {
+    if (now_ - auto_disarm_begin_ >= loop_params_.disarm_delay) disarm_after_delay(*this);
+  } else {
+    auto_disarm_begin_ = now_;
+  }
+}
+
+inline void Vehicle::update_sensors() {
+  if (--sensor_countdown_ == 0) battery_due();
+  baro_.update(now_, start_alt_amsl_m_ - state().position_ned_m.z());
+}
+
+void Vehicle::battery_due() {
+  // the battery monitor's read every battery_period_loops_ (the first loop reads at once)
+  battery_loops_pending_ += sensor_countdown_loops_;
+  if (battery_loops_pending_ >= battery_read_after_loops_) read_battery();
+  // the pack empties only in a read, but a vehicle may be armed while it is empty: from then on every loop checks
+  if (battery_empty_ && armed()) stop_on_empty_battery(*this);
+  sensor_countdown_loops_ = battery_empty_ ? 1 : battery_read_after_loops_ - battery_loops_pending_;
+  sensor_countdown_ = sensor_countdown_loops_;
+}
+
+inline void Vehicle::update_flight_events() {
+  const QuadState& s = state();
+  const bool change = airborne_ ? s.on_ground : !s.on_ground && -s.position_ned_m.z() > kAirborneAltM;
+  if (change) {
+    airborne_ = !airborne_;
+    record_lift_off_or_landing(*this, airborne_);
+  }
+}
+
 void Vehicle::update(SimTime now) {
   update_clock(now);
-  refresh_tunables();
-  update_failsafes();
+  if (params_generation_ != params_.generation()) refresh_tunables();
+  if (now_ >= failsafe_check_due_) update_failsafes();
   mode_->run();
   update_motor_interlock();
-  stack_.angle_boost = loop_params_.angle_boost;
   stack_.run(dt_s_);
-  euler_attitude_ = stack_.state().attitude;
-  euler_stale_ = true;
+  euler_stale_ = true;  // euler() works them out from the attitude on first use
   heading_ = Heading::from_attitude(stack_.state().attitude);
   update_land_detector();
   update_auto_disarm();
@@ -224,55 +284,10 @@ void Vehicle::update(SimTime now) {
   update_flight_events();
 }
 
-void Vehicle::update_motor_interlock() {
-  stack_.motors.set_interlock(armed() && (now_ - armed_at_).count_ns() > static_cast<int64_t>(kArmingDelayS * 1e9));
-}
-
-void Vehicle::update_land_detector() {
-  // LandDetector::update reads the take-off inputs while landed and the landing inputs while flying, and the throttle
-  // mix only with the motors at their lower limit: only those are worked out (three are virtual calls into the mode)
-  LandDetectorInputs in;
-  in.armed = armed();
-  in.accel_ned_m_s2 = state().accel_ned_m_s2;
-  if (in.armed && land_.land_complete()) {
-    in.taking_off = mode_->is_taking_off();
-    in.throttle_unlimited = stack_.motors.spool_state() == SpoolState::ThrottleUnlimited;
-    in.throttle_out = stack_.motors.throttle_out();
-    in.hover_throttle = tun_.hover_throttle;
-  } else if (in.armed) {
-    in.motor_at_lower_limit = stack_.motors.limits().throttle_lower;
-    in.throttle_mix_at_min = in.motor_at_lower_limit && throttle_mix_min();
-    in.climb_rate_m_s = -state().velocity_ned_m_s.z();
-  }
-  land_.update(in, dt_s_);
-}
-
-void Vehicle::update_auto_disarm() {
-  // ArduCopter auto_disarm_check: landed with the throttle low for DISARM_DELAY seconds
-  const double delay_s = tun_.disarm_delay_s;
-  if (!armed() || delay_s <= 0.0) {
-    auto_disarm_begin_ = now_;
-    return;
-  }
-  const bool throttle_low = !pilot_.valid || pilot_.throttle <= 0.05;
-  if (!throttle_low || !land_complete()) {
-    auto_disarm_begin_ = now_;
-    return;
-  }
-  if (now_ - auto_disarm_begin_ >= loop_params_.disarm_delay) disarm("DISARM_DELAY");
-}
-
-void Vehicle::update_sensors() {
-  read_battery();
-  baro_.update(now_, start_alt_amsl_m_ - state().position_ned_m.z());
-  if (battery_.empty() && armed()) stop_on_empty_battery(*this);
-}
+void Vehicle::update_motor_interlock() { stack_.motors.set_interlock(now_ >= interlock_at_); }
 
 void Vehicle::read_battery() {
-  // the first loop reads at once (the monitor has a current from the start), then every battery_period_loops_
-  ++battery_loops_pending_;
-  if (battery_read_ && battery_loops_pending_ < battery_period_loops_) return;
-  battery_read_ = true;
+  battery_read_after_loops_ = battery_period_loops_;
   // the pack delivers the power the rotors draw now for the loops since the last read (AP_BattMonitor: current at the
   // read x the time since the previous read); the monitor counts mAh against BATT_CAPACITY
   battery_.draw(power_.electrical_power_w(state()), battery_loops_pending_ * dt_s_);
@@ -280,18 +295,9 @@ void Vehicle::read_battery() {
   current_a_ = battery_.current_a();
   voltage_v_ = battery_.voltage_v();
   consumed_mah_ = battery_.consumed_mah();
+  battery_empty_ = battery_.empty();
   battery_check_pending_ = true;  // the battery failsafe sees the new reading
-}
-
-void Vehicle::update_flight_events() {
-  const QuadState& s = state();
-  if (!airborne_ && !s.on_ground && -s.position_ned_m.z() > kAirborneAltM) {
-    airborne_ = true;
-    record_event("TAKEOFF", mode_->name());
-  } else if (airborne_ && s.on_ground) {
-    airborne_ = false;
-    record_event("LAND", mode_->name());
-  }
+  recheck_failsafes();
 }
 
 }  // namespace skyweave::autopilot

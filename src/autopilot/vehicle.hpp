@@ -154,7 +154,7 @@ class Vehicle {
   /// on first use after a loop: telemetry asks at its stream rates, the flight controllers use heading().
   const Vec3& euler() const {
     if (euler_stale_) {
-      euler_ = euler_from_quaternion(euler_attitude_);
+      euler_ = euler_from_quaternion(stack_.state().attitude);  // only the loop moves the attitude
       euler_stale_ = false;
     }
     return euler_;
@@ -183,13 +183,22 @@ class Vehicle {
   static constexpr uint32_t kFailsafeBatteryLow = 1, kFailsafeBatteryCritical = 2, kFailsafeGcs = 4, kFailsafeFence = 8,
                             kFailsafeCompanion = 16;
   /// A HEARTBEAT from the ground station (SYSID_MYGCS) arrived now.
-  void gcs_heartbeat() { last_gcs_heartbeat_ = now_; }
+  void gcs_heartbeat() {
+    last_gcs_heartbeat_ = now_;
+    recheck_failsafes();
+  }
   /// A HEARTBEAT from this vehicle's onboard computer (the agent) arrived now.
-  void companion_heartbeat() { last_companion_heartbeat_ = now_; }
+  void companion_heartbeat() {
+    last_companion_heartbeat_ = now_;
+    recheck_failsafes();
+  }
   /// Bit set of active failsafes (Failsafe enum bits); HEARTBEAT reports CRITICAL while any is set.
   uint32_t failsafe_flags() const { return failsafe_flags_; }
   bool any_failsafe() const { return failsafe_flags_ != 0; }
-  void set_failsafe_flag(uint32_t bit, bool on) { failsafe_flags_ = on ? (failsafe_flags_ | bit) : (failsafe_flags_ & ~bit); }
+  void set_failsafe_flag(uint32_t bit, bool on) {
+    failsafe_flags_ = on ? (failsafe_flags_ | bit) : (failsafe_flags_ & ~bit);
+    recheck_failsafes();
+  }
   /// Throttle mix is at minimum (used by the land detector): a descent is being demanded or the pilot is at zero.
   bool throttle_mix_min() const;
 
@@ -199,6 +208,7 @@ class Vehicle {
   void update_motor_interlock();
   void update_auto_disarm();
   void update_sensors();
+  void battery_due();
   void read_battery();
   void update_flight_events();
   // failsafe.cpp
@@ -207,6 +217,10 @@ class Vehicle {
     bool critical = false;
   };
   void update_failsafes();
+  /// One of update_failsafes' inputs changed (a heartbeat, a parameter, a battery reading, a flag): the next loop
+  /// runs it.
+  void recheck_failsafes() { failsafe_check_due_ = kCheckNow; }
+  SimTime next_failsafe_change() const;
   BatteryState battery_state();
   void update_battery_failsafe();
   void update_gcs_failsafe();
@@ -221,7 +235,6 @@ class Vehicle {
   Tunables tun_;
   // the per-loop checks' parameters in the units they compare, refreshed with the tunables (refresh_tunables)
   struct LoopParams {
-    bool angle_boost = true;         // ATC_ANGLE_BOOST
     bool gcs_enabled = false;        // FS_GCS_ENABLE != 0
     Duration gcs_timeout;            // FS_GCS_TIMEOUT
     bool fence_enabled = false;      // FENCE_ENABLE != 0
@@ -242,12 +255,16 @@ class Vehicle {
   bool airborne_ = false;
   bool state_changed_ = false;
   SimTime auto_disarm_begin_;
-  SimTime armed_at_;  // start of the arming delay (motor interlock withheld)
-  Eigen::Quaterniond euler_attitude_ = Eigen::Quaterniond::Identity();  // the attitude euler() describes
+  SimTime interlock_at_ = SimTime::max();  // the end of the arming delay (motor interlock withheld); max disarmed
   mutable Vec3 euler_ = Vec3::Zero();
   mutable bool euler_stale_ = false;
   Heading heading_;
   uint32_t failsafe_flags_ = 0;
+  // update_failsafes acts only when a check's condition differs from its flag. Between input changes (which call
+  // recheck_failsafes) the conditions change only at known times (a heartbeat timeout or the battery's low-voltage
+  // timer running out), or every loop while the position-dependent fence is on: the loop runs it from this time on
+  static constexpr SimTime kCheckNow = SimTime::from_ns(INT64_MIN);
+  SimTime failsafe_check_due_ = kCheckNow;
   std::optional<SimTime> last_gcs_heartbeat_;
   CompanionFailsafe companion_failsafe_;
   std::optional<SimTime> last_companion_heartbeat_;
@@ -260,10 +277,16 @@ class Vehicle {
   double current_a_ = 0.0, voltage_v_ = 0.0, consumed_mah_ = 0.0;
   RotorPowerModel power_;
   Battery battery_;
-  // the battery monitor's read period in whole loops (kBatteryReadHz) and the loops since its last read
+  // the battery monitor's read period in whole loops (kBatteryReadHz), the loops since its last read and the count
+  // at which it reads next (1 before the first read: the first loop reads)
   int battery_period_loops_ = 1;
   int battery_loops_pending_ = 0;
-  bool battery_read_ = false;
+  int battery_read_after_loops_ = 1;
+  bool battery_empty_ = false;  // the pack was empty at the last read
+  // update_sensors calls battery_due when this counts down to 0, after sensor_countdown_loops_ loops: at the next
+  // read, or every loop once the pack is empty
+  int sensor_countdown_ = 1;
+  int sensor_countdown_loops_ = 1;
   Barometer baro_;
   double start_alt_amsl_m_;
   std::vector<StatusText> texts_;

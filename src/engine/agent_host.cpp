@@ -103,8 +103,8 @@ void AgentHost::deliver(const net::Delivery& d) {
 void AgentHost::from_flight_controller(std::span<const uint8_t> bytes) {
   // the MCU runs the mission's command, parameter and subscription callbacks
   guarded("an MCU callback", [&] {
-    mcu_->on_bytes(bytes);
-    if (!stopped_) mcu_->poll();  // a coroutine may have failed in there
+    if (!bytes.empty()) mcu_->on_bytes(bytes);  // most ticks bring no frames
+    if (!stopped_) mcu_->poll();                // a coroutine may have failed in there
   });
 }
 

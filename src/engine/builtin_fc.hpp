@@ -12,6 +12,9 @@ class BuiltinFlightController final : public FlightController {
 
   void from_agent(std::span<const uint8_t> bytes) override { copter_.receive(agent_channel_, bytes); }
   void step(SimTime now) override { copter_.step(now); }
+  bool step_and_report(std::span<const uint8_t> bytes, SimTime now, autopilot::VehicleMotion& motion) override {
+    return copter_.step_and_report(agent_channel_, bytes, now, motion);
+  }
   mavlink::FrameBuffer& to_agent() override { return to_agent_; }
   const autopilot::VehicleTruth& state() const override { return copter_.truth(); }
   autopilot::VehicleMotion motion() const override { return copter_.motion(); }

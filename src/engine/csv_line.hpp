@@ -60,10 +60,26 @@ class CsvLine {
   // binary64: 53-bit significand m; s >= 0 below 2^53), so v * 10^N = m * 10^N / 2^s is one 128-bit multiply and
   // shift, and the remainder decides the rounding exactly: round half to even, as glibc's printf and Ryu round the
   // exact binary value. Returns false (nothing written) outside that range, for NaN/inf and for N > 9.
+  // the bound above for each N (2^53, or 9e18 / 10^N below it), worked out at compile time
+  static constexpr std::array<double, kMaxExactPrecision + 1> kLimitAbs = [] {
+    std::array<double, kMaxExactPrecision + 1> limits{};
+    for (size_t n = 0; n < limits.size(); ++n)
+      limits[n] = std::min(9007199254740992.0, 9.0e18 / static_cast<double>(kPow10[n]));
+    return limits;
+  }();
+  // "00" "01" ... "99": the fraction's digits two at a time (half the divisions of one at a time)
+  static constexpr std::array<char, 200> kDigitPairs = [] {
+    std::array<char, 200> pairs{};
+    for (size_t i = 0; i < 100; ++i) {
+      pairs[2 * i] = static_cast<char>('0' + i / 10);
+      pairs[2 * i + 1] = static_cast<char>('0' + i % 10);
+    }
+    return pairs;
+  }();
+
   bool put_fixed_exact(double v, int precision) {
     if (precision < 0 || precision > kMaxExactPrecision) return false;
-    const double limit_abs = std::min(9007199254740992.0, 9.0e18 / static_cast<double>(kPow10[precision]));
-    if (!(std::fabs(v) < limit_abs)) return false;
+    if (!(std::fabs(v) < kLimitAbs[static_cast<size_t>(precision)])) return false;
     SKYWEAVE_ASSERT(limit() - end_ >= 32, "CSV line longer than its buffer");  // sign, 19 digits, point, 9 digits
     const uint64_t bits = std::bit_cast<uint64_t>(v);
     const int biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
@@ -89,10 +105,16 @@ class CsvLine {
     if (precision == 0) return true;
     *end_++ = '.';
     uint64_t fraction = q % kPow10[precision];
-    for (int i = precision - 1; i >= 0; --i) {
-      end_[i] = static_cast<char>('0' + fraction % 10);
-      fraction /= 10;
+    char* digit = end_ + precision;  // filled from the last digit back
+    int left = precision;
+    for (; left >= 2; left -= 2) {
+      const size_t pair = 2 * static_cast<size_t>(fraction % 100);
+      fraction /= 100;
+      digit -= 2;
+      digit[0] = kDigitPairs[pair];
+      digit[1] = kDigitPairs[pair + 1];
     }
+    if (left == 1) *--digit = static_cast<char>('0' + fraction);
     end_ += precision;
     return true;
   }

@@ -60,6 +60,8 @@ class MavObject {
   MavObject(const VehicleConfig& cfg, std::unique_ptr<AgentHost> host, const GeoPoint& start,
             std::unique_ptr<FlightController> fc)
       : fc_(std::move(fc)),
+        to_agent_(&fc_->to_agent()),
+        external_(cfg.fc.external()),
         host_(std::move(host)),
         home_offset_ned_(cfg.north_m, cfg.east_m, 0.0),
         frame_(start),
@@ -67,6 +69,10 @@ class MavObject {
 
   const VehicleConfig& config() const { return config_; }
   FlightController& fc() { return *fc_; }
+  /// fc().to_agent(), looked up once (the same buffer for the flight controller's lifetime): read every tick.
+  mavlink::FrameBuffer& to_agent() { return *to_agent_; }
+  /// An external flight controller (one that may add frames of its own to the agent's link).
+  bool external() const { return external_; }
   const FlightController& fc() const { return *fc_; }
   AgentHost& host() { return *host_; }
   const AgentHost& host() const { return *host_; }
@@ -86,6 +92,8 @@ class MavObject {
 
  private:
   std::unique_ptr<FlightController> fc_;
+  mavlink::FrameBuffer* to_agent_;
+  bool external_;
   std::unique_ptr<AgentHost> host_;
   Vec3 home_offset_ned_;
   LocalFrame frame_;
@@ -110,13 +118,15 @@ struct Simulation::Core {
   std::vector<autopilot::VehicleMotion> motions;
   // what each MAV's step in the parallel pass leaves for the serial phases, in the order of mavs (each range writes
   // only its own entries): the frames its agent read in phase 2, logged to the tlog in phase 3; its telemetry row
-  // (empty when there is none this tick); whether its flight controller has events to record
+  // (empty when there is none this tick)
   struct TickOutput {
     mavlink::FrameBuffer read_from_fc;
     std::string telemetry_row;
-    bool has_events = false;
   };
   std::vector<TickOutput> outputs;
+  // whether each MAV's flight controller has events to record (phase 3 writes, phase 5 reads): one byte a MAV, so
+  // phase 5's scan over every MAV reads a small array
+  std::vector<uint8_t> has_events;
   // phase 4's input from phase 3, compact: each MAV's id and its true position and velocity in the scenario's frame
   std::vector<MavId> ids;
   std::vector<net::NodeState> nodes;
@@ -309,6 +319,7 @@ void Simulation::add_vehicle(const VehicleConfig& v, const agent::MissionRegistr
 void Simulation::add_nodes_and_schedule_starts() {
   for (auto& m : core_->mavs) core_->motions.push_back(m->fc().motion());
   core_->outputs.resize(core_->mavs.size());
+  core_->has_events.resize(core_->mavs.size());
   core_->nodes.resize(core_->mavs.size());
   core_->agent_done = std::make_unique<std::atomic<uint64_t>[]>(core_->mavs.size());
   for (auto& m : core_->mavs) core_->ids.push_back(m->config().id);
@@ -512,9 +523,10 @@ void Simulation::agent_phase(SimTime t) {
     for (size_t i = begin; i < end; ++i) {
       try {
         MavObject& m = *c.mavs[i];
-        mavlink::FrameBuffer& from_fc = m.fc().to_agent();
+        mavlink::FrameBuffer& from_fc = m.to_agent();
         m.host().from_flight_controller(from_fc.bytes());
-        std::swap(from_fc, c.outputs[i].read_from_fc);  // an empty buffer (cleared in phase 3) for the next frames
+        // an empty buffer (cleared in phase 3) for the next frames; most ticks bring none, and both are empty
+        if (!from_fc.empty()) std::swap(from_fc, c.outputs[i].read_from_fc);
       } catch (...) {
         // the run ends with this error (WorkerPool::run rethrows it); the rest of the range counts as done so that
         // no MAV after it waits forever for its turn
@@ -547,25 +559,26 @@ void Simulation::autopilot_phase(SimTime t) {
     for (size_t i = begin; i < end; ++i) {
       MavObject& m = *c.mavs[i];
       Core::TickOutput& out = c.outputs[i];
-      m.log_frames(out.read_from_fc, t);
-      out.read_from_fc.clear();
-      mavlink::FrameBuffer& to_fc = m.host().to_flight_controller();
-      m.fc().add_own_frames(to_fc);
-      if (!to_fc.empty()) {
-        m.log_frames(to_fc, t);
-        m.fc().from_agent(to_fc.bytes());
-        to_fc.clear();
+      if (!out.read_from_fc.empty()) {
+        m.log_frames(out.read_from_fc, t);
+        out.read_from_fc.clear();
       }
-      m.fc().step(t);
-      const autopilot::VehicleMotion& motion = c.motions[i] = m.fc().motion();
+      mavlink::FrameBuffer& to_fc = m.host().to_flight_controller();
+      if (m.external()) m.fc().add_own_frames(to_fc);
+      if (!to_fc.empty()) m.log_frames(to_fc, t);
+      // one call for the frames in, the step and the motion out (the motion written straight into phase 4's array)
+      autopilot::VehicleMotion& motion = c.motions[i];
+      c.has_events[i] = m.fc().step_and_report(to_fc.bytes(), t, motion);
+      if (!to_fc.empty()) to_fc.clear();
       m.flight.sample(motion.airborne, t);
       m.path.sample(motion.position_ned_m, motion.airborne);
       c.nodes[i] = net::NodeState{m.scenario_ned(motion), motion.velocity_ned_m_s};
-      out.has_events = !m.fc().events().empty();
-      out.telemetry_row.clear();
-      if (telemetry_tick && m.fc().has_position()) {  // no row before an external FC reports one
-        format_telemetry(line, t, telemetry_row(m));
-        line.move_to(out.telemetry_row);
+      if (telemetry_tick) {  // phase 5 reads the rows of telemetry ticks only
+        out.telemetry_row.clear();
+        if (m.fc().has_position()) {  // no row before an external FC reports one
+          format_telemetry(line, t, telemetry_row(m));
+          line.move_to(out.telemetry_row);
+        }
       }
     }
   };
@@ -614,7 +627,7 @@ void Simulation::record_packets() {
 void Simulation::record_events(SimTime) {
   Core& c = *core_;
   for (size_t i = 0; i < c.mavs.size(); ++i) {
-    if (!c.outputs[i].has_events) continue;
+    if (!c.has_events[i]) continue;
     MavObject& m = *c.mavs[i];
     auto& events = m.fc().events();
     for (const auto& e : events) c.recorder.event(e.time, m.config().id, e.kind, e.detail);

@@ -46,7 +46,9 @@ void TlogWriter::write(uint64_t unix_us, std::span<const uint8_t> frame) {
   for (size_t i = 0; i < kStampLen; ++i) rec[i] = static_cast<uint8_t>(unix_us >> (56 - 8 * i));
   std::memcpy(rec.data() + kStampLen, frame.data(), frame.size());
   const size_t n = kStampLen + frame.size();
-  if (std::fwrite(rec.data(), 1, n, file_) != n) throw std::runtime_error(path_ + ": tlog write failed");
+  // fwrite_unlocked (glibc, stdio(3)): a writer's file is used by one thread at a time (the engine's phases hand a
+  // MAV to one worker), so the stdio lock fwrite takes per record is pure cost
+  if (fwrite_unlocked(rec.data(), 1, n, file_) != n) throw std::runtime_error(path_ + ": tlog write failed");
 }
 
 void TlogWriter::flush() { std::fflush(file_); }

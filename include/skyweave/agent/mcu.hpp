@@ -148,6 +148,8 @@ class Mcu {
 
  private:
   struct Impl;
+  /// poll()'s heartbeat, link-timeout and ack-timeout work at `now`, once one of them may be due.
+  [[gnu::noinline]] void poll_work(SimTime now);
   std::unique_ptr<Impl> impl_;
   VehicleState state_;
   Telemetry telemetry_;

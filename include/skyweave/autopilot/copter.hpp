@@ -112,6 +112,9 @@ class Copter {
   void receive(ChannelId, std::span<const uint8_t> bytes);
   /// One loop period at simulated time `now`: received frames, modes, control, physics, telemetry out.
   void step(SimTime now);
+  /// receive(id, bytes), step(now) and motion() in one call, for a caller that steps every loop (the engine): the
+  /// motion after the step goes to `motion`; returns !events().empty(). Same effect as the three calls.
+  bool step_and_report(ChannelId id, std::span<const uint8_t> bytes, SimTime now, VehicleMotion& motion);
   /// Frames produced for that client since the caller last cleared it.
   mavlink::FrameBuffer& outbox(ChannelId);
   const VehicleTruth& truth() const;

@@ -21,7 +21,16 @@ class FlightController {
   virtual void from_agent(std::span<const uint8_t> bytes) = 0;
   /// One loop period at `now` (phase 3; may run on a worker thread, so it touches only its own state).
   virtual void step(SimTime now) = 0;
-  /// Frames for the agent's MCU since the engine last cleared this buffer (read in phase 2).
+  /// Phase 3's calls for one MAV in one: from_agent(bytes) when there are any, step(now), then motion() into
+  /// `motion`; returns !events().empty(). One virtual call a loop instead of four (the built-in one overrides it).
+  virtual bool step_and_report(std::span<const uint8_t> bytes, SimTime now, autopilot::VehicleMotion& motion) {
+    if (!bytes.empty()) from_agent(bytes);
+    step(now);
+    motion = this->motion();
+    return !events().empty();
+  }
+  /// Frames for the agent's MCU since the engine last cleared this buffer (read in phase 2). The same buffer for
+  /// the flight controller's lifetime (the engine keeps its address).
   virtual mavlink::FrameBuffer& to_agent() = 0;
   /// What the engine knows of the vehicle: the built-in one's truth, an external one's last reported telemetry.
   /// position_ned_m is relative to the vehicle's start (scenario home + north_m/east_m, ground level).

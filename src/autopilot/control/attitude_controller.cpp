@@ -34,8 +34,7 @@ void AttitudeController::reset_to(const QuadState& s) {
 }
 
 void AttitudeController::reset_rate_integrators() {
-  rate_roll_.reset();
-  rate_pitch_.reset();
+  rate_roll_pitch_.reset();
   rate_yaw_.reset();
 }
 
@@ -104,8 +103,10 @@ RateOutputs AttitudeController::update(const QuadState& s, const MotorLimits& li
                          ff_body.z() + params_.angle_p_yaw * err_body.z());
   const Vec3& gyro = s.gyro_body_rad_s;
   RateOutputs out;
-  out.roll = rate_roll_.update(rate_target.x(), gyro.x(), dt_s, limits.roll_pitch);
-  out.pitch = rate_pitch_.update(rate_target.y(), gyro.y(), dt_s, limits.roll_pitch);
+  const auto [roll, pitch] =
+      rate_roll_pitch_.update(rate_target.x(), rate_target.y(), gyro.x(), gyro.y(), dt_s, limits.roll_pitch);
+  out.roll = roll;
+  out.pitch = pitch;
   out.yaw = rate_yaw_.update(rate_target.z(), gyro.z(), dt_s, limits.yaw);
   out.roll = clamp(out.roll, -1.0, 1.0);
   out.pitch = clamp(out.pitch, -1.0, 1.0);

@@ -34,19 +34,22 @@ struct RateOutputs {
 
 class AttitudeController {
  public:
-  explicit AttitudeController(const AttitudeParams& params = {}) : params_(params), rate_roll_(params.rate_roll),
-      rate_pitch_(params.rate_pitch), rate_yaw_(params.rate_yaw) {}
+  explicit AttitudeController(const AttitudeParams& params = {})
+      : params_(params), rate_roll_pitch_(params.rate_roll, params.rate_pitch), rate_yaw_(params.rate_yaw) {}
 
   /// Sets the target to the current attitude with zero rates (used on the ground and at mode entry).
   void reset_to(const QuadState& s);
   /// Replaces the rate PID gains (integrators are kept).
   void set_rate_gains(const PidGains& roll, const PidGains& pitch, const PidGains& yaw) {
-    rate_roll_.set_gains(roll);
-    rate_pitch_.set_gains(pitch);
+    rate_roll_pitch_.set_gains(roll, pitch);
     rate_yaw_.set_gains(yaw);
   }
   /// Zeroes the rate integrators (ArduPilot's "relax" while landed).
   void reset_rate_integrators();
+  /// Every rate PID reset since the last update() (the modes reset them every loop on the ground).
+  bool rate_reset_pending() const {
+    return rate_roll_pitch_.reset_pending() && rate_yaw_.reset_pending();
+  }
 
   /// Roll/pitch angle targets plus a heading target; the heading is slewed at ATC_SLEW_YAW when `slew_yaw`.
   void input_euler_angle_roll_pitch_yaw(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw, double dt_s);
@@ -70,7 +73,8 @@ class AttitudeController {
   double input_p() const;  // sqrt controller gain 1 / ATC_INPUT_TC
 
   AttitudeParams params_;
-  Pid rate_roll_, rate_pitch_, rate_yaw_;
+  PidPair rate_roll_pitch_;  // ATC_RAT_RLL_*, ATC_RAT_PIT_*: same dt, limit flag and resets
+  Pid rate_yaw_;
   Vec3 target_euler_ = Vec3::Zero();       // roll, pitch, yaw target
   Vec3 target_euler_rate_ = Vec3::Zero();  // shaped Euler rates (feed-forward)
   HalfAngleSinCos half_roll_, half_pitch_, half_yaw_;  // of target_euler_, for update()

@@ -27,10 +27,17 @@ struct ControlStack {
 
   /// Rate loops, motor output and physics for one control period of dt_s.
   void run(double dt_s, const Vec3& wind_ned_m_s = Vec3::Zero()) {
-    const RateOutputs rpy = attitude.update(dynamics.state(), motors.limits(), dt_s);
-    motors.set_roll_pitch_yaw(rpy.roll, rpy.pitch, rpy.yaw);
     motors.set_throttle(angle_boost ? AttitudeController::boosted_throttle(throttle, dynamics.state()) : throttle);
-    const MotorCommands cmd = motors.output(dt_s);
+    motors.update_spool(dt_s);
+    // Stopped or idling motors do not use the rate loops' demands; with the rate PIDs reset and not run since (the
+    // modes reset them every loop on the ground) an update would only set up filter state that the next reset
+    // clears again, so it is left out (issue 12: 7 % of the 100-MAV bench run's loops). Without such a next reset
+    // (motors spooling up in a loop that does not reset) the PIDs start from that loop's error, not an idle loop's.
+    if (!(motors.demands_ignored() && attitude.rate_reset_pending())) {
+      const RateOutputs rpy = attitude.update(dynamics.state(), motors.limits(), dt_s);
+      motors.set_roll_pitch_yaw(rpy.roll, rpy.pitch, rpy.yaw);
+    }
+    const MotorCommands cmd = motors.output_commands();
     const double sub_dt = dt_s / physics_substeps;
     for (int i = 0; i < physics_substeps; ++i) dynamics.step(cmd, sub_dt, wind_ned_m_s);
   }

@@ -98,5 +98,27 @@ TEST(ControlStack, PhysicsAt400HzFliesLike1200Hz) {
   EXPECT_NEAR(one.alt(), 7.0, 0.05);
 }
 
+TEST(ControlStack, RateLoopsRestOnlyWhileTheMotorsIgnoreThemAndThePidsAreReset) {
+  ControlStack stack;
+  stack.dynamics.reset(Vec3::Zero(), 0.0);
+  stack.attitude.reset_to(stack.state());
+  // disarmed and reset: the rate loops are left out, so the PIDs still wait for their reset
+  stack.attitude.reset_rate_integrators();
+  for (int i = 0; i < 3; ++i) {
+    stack.run(kDt);
+    EXPECT_TRUE(stack.attitude.rate_reset_pending());
+  }
+  // ground idle, then spooling motors, which use the demands: they run although reset
+  stack.motors.set_armed(true);
+  stack.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+  for (int i = 0; i < 400 && stack.motors.demands_ignored(); ++i) {
+    stack.attitude.reset_rate_integrators();
+    stack.run(kDt);
+    EXPECT_EQ(stack.attitude.rate_reset_pending(), stack.motors.demands_ignored()) << i;
+  }
+  EXPECT_EQ(stack.motors.spool_state(), SpoolState::SpoolingUp);
+  EXPECT_FALSE(stack.attitude.rate_reset_pending());
+}
+
 }  // namespace
 }  // namespace skyweave::autopilot

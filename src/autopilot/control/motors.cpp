@@ -23,6 +23,17 @@ struct ExpoInverse {
   double b, b2, e4, e2;
 };
 
+// AP_MotorsMatrix's roll/pitch mix as the factor table has it; returns the range max - min over {0, rp}.
+[[gnu::cold, gnu::noinline]] double mix_matrix(double roll, double pitch, std::array<double, 4>& rp) {
+  double rp_low = 0.0, rp_high = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    rp[i] = roll * kRollFactor[i] + pitch * kPitchFactor[i];
+    rp_low = std::min(rp_low, rp[i]);
+    rp_high = std::max(rp_high, rp[i]);
+  }
+  return rp_high - rp_low;
+}
+
 }  // namespace
 
 void Motors::set_armed(bool armed) {
@@ -37,10 +48,10 @@ void Motors::set_armed(bool armed) {
 
 double Motors::thrust_to_command(double t) const { return ExpoInverse(params_.thrust_expo)(clamp(t, 0.0, 1.0)); }
 
-// The spool logic and the mixer's stages are forced inline into output(), their one caller (issue 12): as calls they
-// cost more than their arithmetic, and the four-motor arrays went through memory between them.
+// The mixer's stages are forced inline into output_commands(), their one caller (issue 12): as calls they cost more
+// than their arithmetic, and the four-motor arrays went through memory between them.
 
-[[gnu::always_inline]] inline void Motors::update_spool(double dt_s) {
+void Motors::update_spool(double dt_s) {
   // AP_MotorsMulticopter::output_logic: one ramp step per MOT_SPOOL_TIME
   // (worked out only in the states that ramp: ThrottleUnlimited, the flying one, does not)
   const auto step = [&] { return params_.spool_time_s > 0.0 ? dt_s / params_.spool_time_s : 1.0; };
@@ -121,15 +132,20 @@ double Motors::thrust_to_command(double t) const { return ExpoInverse(params_.th
 }
 
 [[gnu::always_inline]] inline std::array<double, 4> Motors::mix_roll_pitch() {
-  // roll and pitch first; scale down when they alone exceed the output range
-  std::array<double, 4> rp{};
-  double rp_low = 0.0, rp_high = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    rp[i] = roll_ * kRollFactor[i] + pitch_ * kPitchFactor[i];
-    rp_low = std::min(rp_low, rp[i]);
-    rp_high = std::max(rp_high, rp[i]);
+  // roll and pitch first; scale down when they alone exceed the output range.
+  // The "+" frame's products written out (issue 12): each motor has one factor of +-0.5 and one of 0, so for finite
+  // demands roll * kRollFactor[i] + pitch * kPitchFactor[i] is +-(demand / 2) exactly (the added 0 * demand only
+  // changes the sign of a zero, which the throttle added in fit_outputs removes), and the range max - min over
+  // {0, rp} is twice the larger half-demand. Non-finite demands take the matrix form (its 0 * inf and 0 * NaN).
+  const double r = roll_ * 0.5, p = pitch_ * 0.5;
+  std::array<double, 4> rp{-r, r, p, -p};
+  double rp_range;
+  if (std::isfinite(r + p)) {  // (finite halves never sum to an infinity)
+    const double half_range = std::max(std::fabs(r), std::fabs(p));
+    rp_range = half_range + half_range;
+  } else {
+    rp_range = mix_matrix(roll_, pitch_, rp);
   }
-  const double rp_range = rp_high - rp_low;
   if (rp_range > 1.0) {
     const double s = 1.0 / rp_range;
     for (double& v : rp) v *= s;
@@ -156,9 +172,11 @@ double Motors::thrust_to_command(double t) const { return ExpoInverse(params_.th
 
 [[gnu::always_inline]] inline void Motors::fit_outputs(const std::array<double, 4>& rp, double yaw, double throttle,
                                       std::array<double, 4>& out) {
+  // rp[i] + yaw * kYawFactor[i] with the factors' +-0.5 written out (x * -0.5 is -(x * 0.5) exactly)
+  const double y = yaw * 0.5;
+  out = {rp[0] + y, rp[1] + y, rp[2] - y, rp[3] - y};
   double low = 1.0, high = -1.0;
   for (int i = 0; i < 4; ++i) {
-    out[i] = rp[i] + yaw * kYawFactor[i];
     low = std::min(low, out[i]);
     high = std::max(high, out[i]);
   }
@@ -189,8 +207,7 @@ double Motors::thrust_to_command(double t) const { return ExpoInverse(params_.th
   fit_outputs(rp, yaw, throttle, out);
 }
 
-MotorCommands Motors::output(double dt_s) {
-  update_spool(dt_s);
+MotorCommands Motors::output_commands() {
   MotorCommands cmd;
   switch (state_) {
     case SpoolState::ShutDown:
@@ -209,7 +226,16 @@ MotorCommands Motors::output(double dt_s) {
       const double span = params_.spin_max - params_.spin_min;
       // the mixer's outputs are already within [0, 1] (fit_outputs), so thrust_to_command's clamp is left out
       const ExpoInverse command(params_.thrust_expo);
-      for (int i = 0; i < 4; ++i) cmd.pwm[i] = params_.spin_min + span * command(thrust[i]);
+      const Eigen::Map<const Eigen::Array4d> t(thrust.data());
+      Eigen::Map<Eigen::Array4d> pwm(cmd.pwm.data());
+      if (command.linear) {
+        pwm = params_.spin_min + span * t;
+      } else {
+        // ExpoInverse's arithmetic on the four motors at once (issue 12): the same correctly rounded operations, two
+        // motors per SSE2 instruction, and a square root without the scalar form's errno check (its argument is
+        // b^2 + 4 e t > 0 for t in [0, 1], or a NaN either way)
+        pwm = params_.spin_min + span * ((-command.b + (command.b2 + command.e4 * t).sqrt()) / command.e2);
+      }
       break;
     }
   }

@@ -50,7 +50,16 @@ class Motors {
   double throttle_out() const { return throttle_out_; }
 
   /// Runs the spool state machine for dt_s and produces the PWM commands.
-  MotorCommands output(double dt_s);
+  MotorCommands output(double dt_s) {
+    update_spool(dt_s);
+    return output_commands();
+  }
+  /// output() in its two halves: the spool state machine for dt_s (it reads the throttle demand, not roll/pitch/yaw),
+  /// then the PWM commands for the spool state it left.
+  void update_spool(double dt_s);
+  MotorCommands output_commands();
+  /// Stopped or idling (ShutDown, GroundIdle): output_commands() does not use the roll/pitch/yaw demands.
+  bool demands_ignored() const { return state_ == SpoolState::ShutDown || state_ == SpoolState::GroundIdle; }
   const MotorLimits& limits() const { return limits_; }
   MotorsParams& params() { return params_; }
   const MotorsParams& params() const { return params_; }
@@ -59,7 +68,6 @@ class Motors {
   double thrust_to_command(double thrust_fraction) const;
 
  private:
-  void update_spool(double dt_s);
   void mix(std::array<double, 4>& thrust);
   // the mixer's stages, in order; each sets its saturation flags in limits_
   double limit_throttle();

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace skyweave::autopilot {
 namespace {
@@ -176,6 +178,43 @@ TEST(Motors, MixingSpeedsUpTheRightMotors) {
   EXPECT_GT(c.pwm[kRight], c.pwm[kFront]);
   EXPECT_DOUBLE_EQ(c.pwm[kRight], c.pwm[kLeft]);
   EXPECT_DOUBLE_EQ(c.pwm[kFront], c.pwm[kBack]);
+}
+
+TEST(Motors, PlusFrameMixGivesEachMotorHalfItsAxisDemand) {
+  // AP_MotorsMatrix "+" factors (+-0.5 on one axis each): the written-out mix must give what the factor table does
+  Motors m = spooled_motors();
+  const MotorsParams& p = m.params();
+  const auto pwm_of = [&](double t) { return p.spin_min + (p.spin_max - p.spin_min) * m.thrust_to_command(t); };
+  m.set_throttle(0.5);
+  m.set_roll_pitch_yaw(0.2, -0.12, 0.1);
+  MotorCommands c = m.output(kDt);
+  EXPECT_DOUBLE_EQ(c.pwm[kRight], pwm_of(0.5 - 0.1 + 0.05));
+  EXPECT_DOUBLE_EQ(c.pwm[kLeft], pwm_of(0.5 + 0.1 + 0.05));
+  EXPECT_DOUBLE_EQ(c.pwm[kFront], pwm_of(0.5 - 0.06 - 0.05));
+  EXPECT_DOUBLE_EQ(c.pwm[kBack], pwm_of(0.5 + 0.06 - 0.05));
+  EXPECT_FALSE(m.limits().roll_pitch);
+  // roll and pitch alone beyond the output range: both scaled by 1 / max(|roll|, |pitch|), the larger one wins
+  m.set_roll_pitch_yaw(-0.4, 1.6, 0.0);
+  c = m.output(kDt);
+  EXPECT_TRUE(m.limits().roll_pitch);
+  EXPECT_NEAR(c.pwm[kFront], p.spin_max, 1e-12);
+  EXPECT_NEAR(c.pwm[kBack], p.spin_min, 1e-12);
+  EXPECT_DOUBLE_EQ(c.pwm[kRight], pwm_of(0.5 + 0.125));
+  EXPECT_DOUBLE_EQ(c.pwm[kLeft], pwm_of(0.5 - 0.125));
+}
+
+TEST(Motors, NonFiniteDemandReachesEveryMotorAsTheMatrixMixes) {
+  // the factor table's zero entries multiply a NaN or infinite demand into every motor (0 * inf is NaN)
+  Motors m = spooled_motors();
+  m.set_throttle(0.5);
+  m.set_roll_pitch_yaw(0.1, std::numeric_limits<double>::quiet_NaN(), 0.0);
+  for (double pwm : m.output(kDt).pwm) EXPECT_TRUE(std::isnan(pwm));
+  EXPECT_FALSE(m.limits().roll_pitch);  // NaNs compare false: the range stays 0
+  m.set_roll_pitch_yaw(std::numeric_limits<double>::infinity(), 0.1, 0.0);
+  for (double pwm : m.output(kDt).pwm) EXPECT_TRUE(std::isnan(pwm));
+  EXPECT_TRUE(m.limits().roll_pitch);  // an infinite range, scaled by 1 / inf
+  m.set_roll_pitch_yaw(0.1, 0.1, 0.0);
+  for (double pwm : m.output(kDt).pwm) EXPECT_FALSE(std::isnan(pwm));
 }
 
 TEST(Motors, ThrottleLimitsAreFlagged) {

@@ -1,6 +1,7 @@
 #pragma once
 // PID with feed-forward, integrator limit and first-order filters on error and derivative, after ArduPilot's
 // AC_PID. Time is passed in (dt_s); no clock. The integrator freezes while the caller reports saturation.
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -15,6 +16,15 @@ struct PidGains {
   double filt_error_hz = 0.0;  // 0 = unfiltered
   double filt_d_hz = 0.0;      // 0 = unfiltered
 };
+
+/// The error's and its derivative's first-order filters, for a double or a vector of lanes (PidPair).
+template <class T>
+inline void low_pass_error_and_derivative(T& error, T& derivative, T raw_error, T alpha_e, T alpha_d, double dt_s) {
+  const T prev = error;
+  error += alpha_e * (raw_error - error);
+  const T d = (error - prev) / dt_s;
+  derivative += alpha_d * (d - derivative);
+}
 
 class Pid {
  public:
@@ -42,6 +52,9 @@ class Pid {
     integrator_ = upper > -gains_.imax ? upper : -gains_.imax;
   }
   double integrator() const { return integrator_; }
+  /// reset() (or construction) since the last update(): the next update() starts the filters from its own error and
+  /// the integrator from 0, whatever came before.
+  bool reset_pending() const { return reset_filter_; }
   /// For changing the gains: write through the reference before the next update() (the filter coefficients are
   /// worked out again then); set_gains() is the safe form.
   PidGains& gains() { filter_dt_ = kNoDt; return gains_; }
@@ -52,10 +65,7 @@ class Pid {
   static constexpr double kNoDt = std::numeric_limits<double>::quiet_NaN();  // equals no dt
 
   void filter(double raw_error, double dt_s) {
-    const double prev = error_;
-    error_ += alpha_e_ * (raw_error - error_);
-    const double d = (error_ - prev) / dt_s;
-    derivative_ += alpha_d_ * (d - derivative_);
+    low_pass_error_and_derivative(error_, derivative_, raw_error, alpha_e_, alpha_d_, dt_s);
   }
   /// dt_s > 0.
   void integrate(double dt_s, bool limit) {
@@ -78,6 +88,64 @@ class Pid {
   // dt the filter coefficients alpha_e_/alpha_d_ hold for; kNoDt while a reset is pending or after gains()
   double filter_dt_ = kNoDt;
   double alpha_e_ = 1.0, alpha_d_ = 1.0;
+};
+
+/// Two PIDs stepped together, for loops that share dt, the saturation flag and resets (the roll and pitch rate
+/// loops): each lane computes exactly what a Pid with its gains does, with the same operations in the same order, and
+/// the two lanes go through one SSE2 instruction each (GCC vector extensions; issue 12: half the rate PIDs' cost).
+class PidPair {
+ public:
+  PidPair(const PidGains& a, const PidGains& b) { set_gains(a, b); }
+
+  /// Both lanes' Pid::update(target[i], measurement[i], dt_s, limit); returns {out_a, out_b}.
+  std::array<double, 2> update(double target_a, double target_b, double measurement_a, double measurement_b,
+                               double dt_s, bool limit) {
+    const V2 target{target_a, target_b};
+    const V2 raw_error = target - V2{measurement_a, measurement_b};
+    if (dt_s == filter_dt_) {
+      filter(raw_error, dt_s);
+      integrate(dt_s, limit);
+    } else {
+      update_slow(raw_error, dt_s, limit);
+    }
+    const V2 out = kp_ * error_ + integrator_ + kd_ * derivative_ + kff_ * target;
+    return {out[0], out[1]};
+  }
+  void reset() { integrator_ = V2{0.0, 0.0}; reset_filter_ = true; filter_dt_ = kNoDt; }
+  bool reset_pending() const { return reset_filter_; }
+  double integrator(int lane) const { return integrator_[lane]; }
+  const PidGains& gains(int lane) const { return gains_[lane]; }
+  /// Replaces both lanes' gains (the integrators are kept); the filter coefficients are worked out at the next step.
+  void set_gains(const PidGains& a, const PidGains& b);
+
+ private:
+  using V2 = double __attribute__((vector_size(16)));
+  using M2 = long __attribute__((vector_size(16)));  // a V2 comparison's lanes: -1 true, 0 false
+  static constexpr double kNoDt = std::numeric_limits<double>::quiet_NaN();
+
+  void filter(V2 raw_error, double dt_s) {
+    low_pass_error_and_derivative(error_, derivative_, raw_error, alpha_e_, alpha_d_, dt_s);
+  }
+  // Pid::integrate with its branches as lane masks: ki > 0 moves the integrator (while `limit` only towards zero),
+  // ki <= 0 clears it, a NaN ki leaves it
+  void integrate(double dt_s, bool limit) {
+    const V2 zero{0.0, 0.0};
+    const V2 delta = error_ * ki_ * dt_s;
+    const M2 moves = limit ? M2((delta > zero) != (integrator_ > zero)) : M2{-1, -1};
+    const V2 sum = integrator_ + delta;
+    const V2 upper = sum < imax_ ? sum : imax_;  // Pid::set_integrator
+    const V2 limited = upper > -imax_ ? upper : -imax_;
+    const V2 kept = ki_ <= zero ? zero : integrator_;
+    integrator_ = ((ki_ > zero) & moves) ? limited : kept;
+  }
+  void update_slow(V2 raw_error, double dt_s, bool limit);
+
+  PidGains gains_[2];
+  V2 kp_{}, ki_{}, kd_{}, kff_{}, imax_{};
+  V2 error_{}, derivative_{}, integrator_{};
+  V2 alpha_e_{1.0, 1.0}, alpha_d_{1.0, 1.0};
+  bool reset_filter_ = true;
+  double filter_dt_ = kNoDt;  // as Pid's
 };
 
 }  // namespace skyweave::autopilot

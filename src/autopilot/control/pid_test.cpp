@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
 
 namespace skyweave::autopilot {
 namespace {
@@ -190,6 +194,47 @@ TEST(Pid, NewGainsTakeEffectAfterAResetToo) {
   pid.set_gains(g);
   EXPECT_DOUBLE_EQ(pid.update(0.0, 0.0, 0.01), 0.0);
   EXPECT_NEAR(pid.update(1.0, 0.0, 0.01), 100.0, 1e-9);
+}
+
+bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
+
+TEST(PidPair, EachLaneGivesTheBitsOfItsPid) {
+  // filtered and unfiltered lanes, integrators that hit imax, saturation, resets, new gains (ki 0, negative, NaN),
+  // a new dt, zero and negative dt: every output and integrator bit for bit as two Pids give them
+  PidGains a{0.135, 0.135, 0.0036, 0.0, 0.5, 0.0, 20.0};
+  PidGains b{0.18, 2.5, 0.0, 0.1, 0.05, 2.5, 0.0};
+  Pid pa(a), pb(b);
+  PidPair pair(a, b);
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  double dt = 0.0025;
+  for (int i = 0; i < 20000; ++i) {
+    if (i % 997 == 0) {
+      pa.reset();
+      pb.reset();
+      pair.reset();
+    }
+    if (i % 1499 == 700) {
+      // each ki in turn after a positive one: 0 and negative clear the integrator, NaN leaves it
+      const double kis[] = {0.2, 0.0, 0.3, -0.1, 0.2, std::numeric_limits<double>::quiet_NaN()};
+      a.ki = kis[(i / 1499) % 6];
+      b.ki = kis[(i / 1499 + 3) % 6];
+      b.filt_d_hz = 10.0 + i % 7;
+      pa.set_gains(a);
+      pb.set_gains(b);
+      pair.set_gains(a, b);
+    }
+    if (i % 2003 == 1000) dt = i % 3 == 0 ? 0.0 : (i % 3 == 1 ? -0.001 : 0.005);
+    if (i % 2003 == 1003) dt = 0.0025;
+    const double ta = u(rng), tb = u(rng), ma = u(rng), mb = u(rng);
+    const bool limit = i % 5 == 0;
+    const auto out = pair.update(ta, tb, ma, mb, dt, limit);
+    EXPECT_TRUE(same_bits(out[0], pa.update(ta, ma, dt, limit))) << i;
+    EXPECT_TRUE(same_bits(out[1], pb.update(tb, mb, dt, limit))) << i;
+    EXPECT_TRUE(same_bits(pair.integrator(0), pa.integrator())) << i;
+    EXPECT_TRUE(same_bits(pair.integrator(1), pb.integrator())) << i;
+    if (::testing::Test::HasFailure()) break;
+  }
 }
 
 }  // namespace

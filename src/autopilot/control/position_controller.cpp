@@ -14,7 +14,45 @@ double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), 
 double tan_of_lean(double rad) { return rad == 0.0 ? rad : std::tan(rad); }
 double cos_of_lean(double rad) { return rad == 0.0 ? 1.0 : std::cos(rad); }
 
+// how close a settling shaped target must come to rest on its destination to be put there (see input_pos_xy)
+constexpr double kSettledPos_m = 1e-6;
+constexpr double kSettledVel_m_s = 1e-6;
+constexpr double kSettledAccel_m_s2 = 1e-6;
+
+bool within(double v, double target, double tol) { return std::fabs(v - target) <= tol; }
+
 }  // namespace
+
+bool PositionController::xy_at_rest() const {
+  return vel_desired_xy_.x() == 0.0 && vel_desired_xy_.y() == 0.0 && accel_desired_xy_.x() == 0.0 &&
+         accel_desired_xy_.y() == 0.0;
+}
+
+bool PositionController::xy_settled() const {
+  return within(vel_desired_xy_.x(), 0.0, kSettledVel_m_s) && within(vel_desired_xy_.y(), 0.0, kSettledVel_m_s) &&
+         within(accel_desired_xy_.x(), 0.0, kSettledAccel_m_s2) &&
+         within(accel_desired_xy_.y(), 0.0, kSettledAccel_m_s2);
+}
+
+void PositionController::rest_xy() {
+  vel_desired_xy_ = Vec2::Zero();
+  accel_desired_xy_ = Vec2::Zero();
+}
+
+bool PositionController::z_at_rest_on(double alt_m) const {
+  return vel_desired_z_ == 0.0 && accel_desired_z_ == 0.0 && alt_desired_ == alt_m;
+}
+
+bool PositionController::z_settled_on(double alt_m) const {
+  return within(vel_desired_z_, 0.0, kSettledVel_m_s) && within(accel_desired_z_, 0.0, kSettledAccel_m_s2) &&
+         within(alt_desired_, alt_m, kSettledPos_m);
+}
+
+void PositionController::rest_z_on(double alt_m) {
+  alt_desired_ = alt_m;
+  vel_desired_z_ = 0.0;
+  accel_desired_z_ = 0.0;
+}
 
 PositionController::PositionController(const PositionParams& params)
     : params_(params), vel_x_(params.vel_xy), vel_y_(params.vel_xy), vel_z_(params.vel_z), accel_z_pid_(params.accel_z) {}
@@ -45,24 +83,44 @@ void PositionController::init_z(const QuadState& s, double throttle, double hove
   accel_z_pid_.set_integrator(throttle - hover_throttle);
 }
 
+// A shaped target at rest (zero velocity and acceleration) on a still destination is a fixed point of the
+// shaping: the integration adds zero and every shaping stage asks for zero, so the input calls below return at
+// once there. A settling target only creeps towards that point (the jerk-limited approach is asymptotic), so once
+// it is within kSettled* of it (a micrometre, a micrometre per second, per second squared: far below anything the
+// vehicle or its sensors can show) it is put there exactly. A holding vehicle (GUIDED at its destination, the
+// takeoff's horizontal hold, the loiter of a mission) then skips its shaping every loop (issue 12).
 void PositionController::input_pos_xy(const Vec2& pos_ne_m, double dt_s, const Vec2& vel_ne_m_s) {
+  const bool still = vel_ne_m_s.x() == 0.0 && vel_ne_m_s.y() == 0.0;
+  if (still && xy_at_rest() && pos_desired_xy_ == pos_ne_m) return;
   update_pos_vel_accel(pos_desired_xy_, vel_desired_xy_, accel_desired_xy_, dt_s);
   shape_pos_vel_accel(pos_ne_m, vel_ne_m_s, Vec2::Zero(), pos_desired_xy_, vel_desired_xy_, accel_desired_xy_,
                       speed_xy_, accel_xy_, params_.jerk_xy_m_s3, dt_s, false);
+  if (still && xy_settled() && within(pos_desired_xy_.x(), pos_ne_m.x(), kSettledPos_m) &&
+      within(pos_desired_xy_.y(), pos_ne_m.y(), kSettledPos_m)) {
+    pos_desired_xy_ = pos_ne_m;
+    rest_xy();
+  }
 }
 
 void PositionController::input_vel_accel_xy(const Vec2& vel_ne_m_s, const Vec2& accel_ne_m_s2, double dt_s) {
+  const bool still = vel_ne_m_s.x() == 0.0 && vel_ne_m_s.y() == 0.0 && accel_ne_m_s2.x() == 0.0 &&
+                     accel_ne_m_s2.y() == 0.0;
+  if (still && xy_at_rest()) return;
   update_pos_vel_accel(pos_desired_xy_, vel_desired_xy_, accel_desired_xy_, dt_s);
   Vec2 vel = vel_ne_m_s;
   const double speed = vel.norm();
   if (speed > speed_xy_) vel *= speed_xy_ / speed;
   shape_vel_accel(vel, accel_ne_m_s2, vel_desired_xy_, accel_desired_xy_, accel_xy_, params_.jerk_xy_m_s3, dt_s, false);
+  if (still && xy_settled()) rest_xy();
 }
 
 void PositionController::input_pos_vel_z(double alt_m, double vel_up_m_s, double dt_s) {
+  const bool still = vel_up_m_s == 0.0;
+  if (still && z_at_rest_on(alt_m)) return;
   update_pos_vel_accel(alt_desired_, vel_desired_z_, accel_desired_z_, dt_s);
   shape_pos_vel_accel(alt_m, vel_up_m_s, 0.0, alt_desired_, vel_desired_z_, accel_desired_z_, -speed_down_, speed_up_,
                       -accel_z_, accel_z_, params_.jerk_z_m_s3, dt_s, false);
+  if (still && z_settled_on(alt_m)) rest_z_on(alt_m);
 }
 
 void PositionController::input_vel_z(double vel_up_m_s, double dt_s) {
@@ -98,9 +156,9 @@ Vec2 PositionController::update_xy(const QuadState& s, const Heading& heading, d
   const double fwd = accel.x() * cy + accel.y() * sy;
   const double right = -accel.x() * sy + accel.y() * cy;
   const double tan_pitch = -fwd / g;
-  const double pitch = std::atan(tan_pitch);
+  const double pitch = lean_atan(tan_pitch);
   // cos(atan(t)) = 1 / sqrt(1 + t^2): one sqrt instead of a cosine
-  const double roll = std::atan(right / (g * std::sqrt(1.0 + tan_pitch * tan_pitch)));
+  const double roll = lean_atan(right / (g * std::sqrt(1.0 + tan_pitch * tan_pitch)));
   return {roll, pitch};
 }
 

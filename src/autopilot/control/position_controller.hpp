@@ -41,6 +41,22 @@ struct Heading {
   }
 };
 
+/// Largest |tan| lean_atan sums from the series (about 7.1 degrees of lean: hover and gentle moves).
+inline constexpr double kLeanAtanSeriesMax = 0.125;
+
+/// atan of a lean angle's tangent. For |t| <= kLeanAtanSeriesMax it is the Taylor series t - t^3/3 + ... + t^17/17
+/// (Horner in t^2): the first term left off is below 0.125^18 / 19 ~ 3e-18 of the result, under a thirtieth of an ulp,
+/// so the result is within an ulp or two of libm, with the same bits on every machine (the components build with
+/// -ffp-contract=off; glibc picks an FMA or a non-FMA atan by CPU) for half the instructions of the libm call: the
+/// lean angles of a vehicle holding position are two atan every loop (issue 12). ArduPilot's accel_to_lean_angles
+/// (AC_PosControl.cpp) works them out with single-precision atanf. Beyond the range: libm.
+inline double lean_atan(double t) {
+  if (!(std::fabs(t) <= kLeanAtanSeriesMax)) return std::atan(t);
+  const double z = t * t;
+  return t * (1.0 + z * (-1.0 / 3.0 + z * (1.0 / 5.0 + z * (-1.0 / 7.0 + z * (1.0 / 9.0 + z * (-1.0 / 11.0 +
+         z * (1.0 / 13.0 + z * (-1.0 / 15.0 + z * (1.0 / 17.0)))))))));
+}
+
 class PositionController {
  public:
   explicit PositionController(const PositionParams& params = {});
@@ -70,7 +86,9 @@ class PositionController {
   bool xy_active() const { return xy_active_; }
 
   /// Shapes the kinematic target towards a NE position (metres from the start point), optionally moving at
-  /// `vel_ne_m_s` (the caller then advances the position itself).
+  /// `vel_ne_m_s` (the caller then advances the position itself). The input calls put a target that has settled
+  /// within a micrometre (per second, per second squared) of rest on a still destination exactly at rest there,
+  /// and skip the shaping while it stays so (the .cpp says why).
   void input_pos_xy(const Vec2& pos_ne_m, double dt_s, const Vec2& vel_ne_m_s = Vec2::Zero());
   /// Shapes towards a velocity (and feed-forward acceleration); the position target follows.
   void input_vel_accel_xy(const Vec2& vel_ne_m_s, const Vec2& accel_ne_m_s2, double dt_s);
@@ -121,6 +139,14 @@ class PositionController {
     }
     return accel_lean_limit_;
   }
+  // the horizontal shaped target: exactly at rest; within the settling tolerances of rest; put at rest
+  bool xy_at_rest() const;
+  bool xy_settled() const;
+  void rest_xy();
+  // the vertical shaped target, the same three states on a destination altitude
+  bool z_at_rest_on(double alt_m) const;
+  bool z_settled_on(double alt_m) const;
+  void rest_z_on(double alt_m);
   // shaped kinematic targets
   Vec2 pos_desired_xy_ = Vec2::Zero(), vel_desired_xy_ = Vec2::Zero(), accel_desired_xy_ = Vec2::Zero();
   double alt_desired_ = 0.0, vel_desired_z_ = 0.0, accel_desired_z_ = 0.0;

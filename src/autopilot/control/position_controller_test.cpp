@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace skyweave::autopilot {
 namespace {
@@ -226,6 +230,100 @@ TEST(PositionController, StoppingPointLiesAheadAlongTheVelocity) {
   EXPECT_GT(stop.x(), 1.0 + 5.0 * 5.0 / (2.0 * 2.5) - 1e-9);  // at least the constant-deceleration distance
   // climbing at 1 m/s: the vertical stopping point is above
   EXPECT_GT(p.stopping_point_z(s), 5.0);
+}
+
+TEST(PositionController, ASettledHorizontalTargetIsPutExactlyAtRestAndMovesAgainOnANewTarget) {
+  const QuadState s = state_at(Vec3::Zero());
+  PositionController p = controller_at(s);
+  const Vec2 goal(5.0, -3.0);
+  int settled_at = -1;
+  for (int i = 0; i < 60 * kSteps1s && settled_at < 0; ++i) {
+    p.input_pos_xy(goal, kDt);
+    if (p.pos_target_xy() == goal && p.vel_desired_xy() == Vec2::Zero()) settled_at = i;
+  }
+  ASSERT_GE(settled_at, 0);
+  // not before the move is done: a 5.8 m move takes seconds
+  EXPECT_GT(settled_at, 4 * kSteps1s);
+  // at rest it stays exactly there
+  for (int i = 0; i < kSteps1s; ++i) p.input_pos_xy(goal, kDt);
+  EXPECT_EQ(p.pos_target_xy(), goal);
+  EXPECT_EQ(p.vel_desired_xy(), Vec2::Zero());
+  // a new destination, or the same one with a velocity, starts the shaping again
+  // (the first step from rest changes the acceleration only; the velocity follows a step later)
+  for (int i = 0; i < 10; ++i) p.input_pos_xy(Vec2(5.0, 0.0), kDt);
+  EXPECT_GT(p.vel_desired_xy().y(), 0.0);
+  PositionController q = controller_at(state_at(Vec3(goal.x(), goal.y(), 0.0)));
+  for (int i = 0; i < 10; ++i) q.input_pos_xy(goal, kDt, Vec2(1.0, 0.0));
+  EXPECT_GT(q.vel_desired_xy().x(), 0.0);
+  // a velocity target from rest moves it too
+  PositionController r = controller_at(s);
+  for (int i = 0; i < 10; ++i) r.input_vel_accel_xy(Vec2(0.0, 2.0), Vec2::Zero(), kDt);
+  EXPECT_GT(r.vel_desired_xy().y(), 0.0);
+}
+
+TEST(PositionController, AZeroVelocityTargetSettlesExactlyAtRest) {
+  QuadState s = state_at(Vec3::Zero());
+  s.velocity_ned_m_s = Vec3(0.3, -0.2, 0.0);
+  PositionController p = controller_at(s);
+  for (int i = 0; i < 30 * kSteps1s; ++i) p.input_vel_accel_xy(Vec2::Zero(), Vec2::Zero(), kDt);
+  EXPECT_EQ(p.vel_desired_xy(), Vec2::Zero());
+  const Vec2 held = p.pos_target_xy();
+  for (int i = 0; i < kSteps1s; ++i) p.input_vel_accel_xy(Vec2::Zero(), Vec2::Zero(), kDt);
+  EXPECT_EQ(p.pos_target_xy(), held);
+}
+
+TEST(PositionController, ASettledAltitudeTargetIsPutExactlyAtRestAndMovesAgainOnANewTarget) {
+  const QuadState s = state_at(Vec3(0.0, 0.0, -10.0));
+  PositionController p = controller_at(s);
+  int settled_at = -1;
+  for (int i = 0; i < 60 * kSteps1s && settled_at < 0; ++i) {
+    p.input_pos_vel_z(12.0, 0.0, kDt);
+    if (p.pos_target_z() == 12.0 && p.vel_desired_z() == 0.0) settled_at = i;
+  }
+  ASSERT_GE(settled_at, 0);
+  EXPECT_GT(settled_at, 2 * kSteps1s);
+  for (int i = 0; i < kSteps1s; ++i) p.input_pos_vel_z(12.0, 0.0, kDt);
+  EXPECT_EQ(p.pos_target_z(), 12.0);
+  EXPECT_EQ(p.vel_desired_z(), 0.0);
+  for (int i = 0; i < 10; ++i) p.input_pos_vel_z(11.0, 0.0, kDt);
+  EXPECT_LT(p.vel_desired_z(), 0.0);
+  PositionController q = controller_at(state_at(Vec3(0.0, 0.0, -12.0)));
+  for (int i = 0; i < 10; ++i) q.input_pos_vel_z(12.0, 0.5, kDt);
+  EXPECT_GT(q.vel_desired_z(), 0.0);
+}
+
+// ulps between two finite doubles of the same sign
+int64_t ulps_apart(double a, double b) {
+  const int64_t ia = std::bit_cast<int64_t>(a), ib = std::bit_cast<int64_t>(b);
+  return ia > ib ? ia - ib : ib - ia;
+}
+
+TEST(LeanAtan, SeriesIsWithinAnUlpOfLibmOverItsRange) {
+  // dense sweep of the series range, and the small tangents of a hovering vehicle
+  int64_t worst = 0;
+  for (int i = -100000; i <= 100000; ++i) {
+    const double t = kLeanAtanSeriesMax * i / 100000.0;
+    worst = std::max(worst, ulps_apart(lean_atan(t), std::atan(t)));
+  }
+  for (double t = 1e-12; t < kLeanAtanSeriesMax; t *= 1.001) {
+    worst = std::max(worst, ulps_apart(lean_atan(t), std::atan(t)));
+    worst = std::max(worst, ulps_apart(lean_atan(-t), std::atan(-t)));
+  }
+  EXPECT_LE(worst, 1);
+  // odd, and zero keeps its sign
+  EXPECT_EQ(lean_atan(0.05), -lean_atan(-0.05));
+  EXPECT_TRUE(std::signbit(lean_atan(-0.0)));
+  EXPECT_EQ(lean_atan(0.0), 0.0);
+}
+
+TEST(LeanAtan, BeyondTheSeriesRangeItIsLibm) {
+  for (const double t : {std::nextafter(kLeanAtanSeriesMax, 1.0), 0.2, -0.3, 0.577, -1.7, 40.0}) {
+    EXPECT_EQ(lean_atan(t), std::atan(t)) << t;
+  }
+  EXPECT_TRUE(std::isnan(lean_atan(std::nan(""))));
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(lean_atan(inf), std::atan(inf));
+  EXPECT_EQ(lean_atan(-inf), std::atan(-inf));
 }
 
 }  // namespace

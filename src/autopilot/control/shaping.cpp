@@ -79,6 +79,10 @@ void shape_pos_vel_accel(const Vec2& pos_target, const Vec2& vel_target, const V
 
 void limit_accel_braking_first(const Vec2& vel, Vec2& accel, double accel_max) {
   if (accel_max <= 0.0) return;
+  // within the limit there is nothing to share out: the along/cross split below would only rebuild the same
+  // vector (to rounding). ArduPilot's limit_accel_corner_xy (AP_Math/control.cpp) returns here too; most loops
+  // take this exit (issue 12)
+  if (accel.squaredNorm() <= accel_max * accel_max) return;
   const double speed = vel.norm();
   if (speed <= 0.0) {
     limit_length(accel, accel_max);

@@ -90,12 +90,13 @@ void shape_pos_vel_accel(const Vec2& pos_target, const Vec2& vel_target, const V
 
 /// Integrates a kinematic target forward by dt (constant acceleration over the step).
 // inline: both run before every shaping call, a handful of multiplies each (issue 12; -ffp-contract=off keeps
-// the rounding of the out-of-line version)
+// the rounding of the out-of-line version). The 2-D one is forced: GCC kept it out of line (~12 instructions of
+// call and Eigen argument handling a loop).
 inline void update_pos_vel_accel(double& pos, double& vel, double accel, double dt) {
   pos += vel * dt + 0.5 * accel * dt * dt;
   vel += accel * dt;
 }
-inline void update_pos_vel_accel(Vec2& pos, Vec2& vel, const Vec2& accel, double dt) {
+[[gnu::always_inline]] inline void update_pos_vel_accel(Vec2& pos, Vec2& vel, const Vec2& accel, double dt) {
   pos += vel * dt + 0.5 * accel * dt * dt;
   vel += accel * dt;
 }

@@ -46,5 +46,40 @@ TEST(ShapePosVelAccel2D, StraightLineMove) {
   EXPECT_NEAR(pos.y(), 5.0, 1e-3);
 }
 
+TEST(LimitAccelBrakingFirst, WithinTheLimitTheAccelerationIsKeptBitForBit) {
+  // the early exit: nothing to share out, so the vector comes back untouched (no along/cross rebuild)
+  const Vec2 vel(1.3, -0.7);
+  Vec2 accel(0.3, 0.1);
+  const Vec2 before = accel;
+  limit_accel_braking_first(vel, accel, 2.5);
+  EXPECT_EQ(accel.x(), before.x());
+  EXPECT_EQ(accel.y(), before.y());
+  // exactly on the limit (3-4-5) is within it too
+  accel = Vec2(1.5, 2.0);
+  limit_accel_braking_first(vel, accel, 2.5);
+  EXPECT_EQ(accel, Vec2(1.5, 2.0));
+}
+
+TEST(LimitAccelBrakingFirst, BeyondTheLimitBrakingComesFirst) {
+  const Vec2 vel(2.0, 0.0);  // moving north
+  // braking (south) 2 m/s^2 and 2 m/s^2 sideways with a 2.5 limit: braking kept, the cross part gets what is left
+  Vec2 accel(-2.0, 2.0);
+  limit_accel_braking_first(vel, accel, 2.5);
+  EXPECT_NEAR(accel.norm(), 2.5, 1e-12);
+  EXPECT_NEAR(accel.x(), -2.0, 1e-12);
+  EXPECT_NEAR(accel.y(), 1.5, 1e-12);
+  // speeding up (north) with the same parts: the cross part is kept, the along part gets what is left
+  accel = Vec2(2.0, 2.0);
+  limit_accel_braking_first(vel, accel, 2.5);
+  EXPECT_NEAR(accel.norm(), 2.5, 1e-12);
+  EXPECT_NEAR(accel.x(), 1.5, 1e-12);
+  EXPECT_NEAR(accel.y(), 2.0, 1e-12);
+  // at rest: a plain length limit
+  accel = Vec2(3.0, 4.0);
+  limit_accel_braking_first(Vec2::Zero(), accel, 2.5);
+  EXPECT_NEAR(accel.x(), 1.5, 1e-12);
+  EXPECT_NEAR(accel.y(), 2.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace skyweave::autopilot

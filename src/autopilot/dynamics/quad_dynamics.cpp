@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace skyweave::autopilot {
 namespace {
 
@@ -14,14 +18,34 @@ double clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), 
 
 // bit-for-bit equality (== would call -0 and 0 equal and NaN unequal to itself)
 bool same_bits(const double* a, const double* b, size_t n) { return std::memcmp(a, b, n * sizeof(double)) == 0; }
+#if defined(__SSE2__)
+// clamp() of two lanes at once with clamp()'s NaN and -0 behaviour: std::max(v, lo) is (v < lo ? lo : v), which is
+// _mm_max_pd(lo, v), and std::min(v, hi) is (hi < v ? hi : v), _mm_min_pd(hi, v). Scalar, the compiler turns the
+// std::max / std::min into compares and branches (issue 12)
+__m128d clamp2(__m128d v, __m128d lo, __m128d hi) { return _mm_min_pd(hi, _mm_max_pd(lo, v)); }
+#endif
+
+// clamp() of each element, bit for bit
+void clamp3(Vec3& v, double lo, double hi) {
+#if defined(__SSE2__)
+  const __m128d l = _mm_set1_pd(lo), h = _mm_set1_pd(hi);
+  _mm_storeu_pd(v.data(), clamp2(_mm_loadu_pd(v.data()), l, h));
+  _mm_store_sd(v.data() + 2, _mm_min_sd(h, _mm_max_sd(l, _mm_load_sd(v.data() + 2))));
+#else
+  for (int k = 0; k < 3; ++k) v[k] = clamp(v[k], lo, hi);
+#endif
+}
+
 bool same_bits(const QuadState& a, const QuadState& b) {
-  return a.on_ground == b.on_ground && same_bits(a.position_ned_m.data(), b.position_ned_m.data(), 3) &&
+  // the motors first: on the ground they are what changes from step to step while the rest stays levelled and still,
+  // so an unequal pair is found after two comparisons instead of seven
+  return a.on_ground == b.on_ground && same_bits(a.motor_pwm.data(), b.motor_pwm.data(), 4) &&
+         same_bits(a.motor_thrust_n.data(), b.motor_thrust_n.data(), 4) &&
+         same_bits(a.position_ned_m.data(), b.position_ned_m.data(), 3) &&
          same_bits(a.velocity_ned_m_s.data(), b.velocity_ned_m_s.data(), 3) &&
          same_bits(a.accel_ned_m_s2.data(), b.accel_ned_m_s2.data(), 3) &&
          same_bits(a.attitude.coeffs().data(), b.attitude.coeffs().data(), 4) &&
-         same_bits(a.gyro_body_rad_s.data(), b.gyro_body_rad_s.data(), 3) &&
-         same_bits(a.motor_pwm.data(), b.motor_pwm.data(), 4) &&
-         same_bits(a.motor_thrust_n.data(), b.motor_thrust_n.data(), 4);
+         same_bits(a.gyro_body_rad_s.data(), b.gyro_body_rad_s.data(), 3);
 }
 
 }  // namespace
@@ -64,8 +88,8 @@ QuadDynamics::QuadDynamics(const QuadParams& params) : params_(params) {
   const double r = params_.diagonal_m * 0.5;
   const double ixx = 0.25 * params_.mass_kg * r * r;
   const double izz = 0.5 * params_.mass_kg * r * r;
-  inertia_ = Eigen::Vector3d(ixx, ixx, izz).asDiagonal();
   inertia_inv_ = Vec3(1.0 / ixx, 1.0 / ixx, 1.0 / izz);
+  inertia_difference_ = Vec3(izz - ixx, ixx - izz, ixx - ixx);
   angular_damping_per_s_ = (400.0 * kPi / 180.0) / (params_.ref_rot_rate_deg_s * kPi / 180.0);
   // "+" layout: M1 +90 deg CCW, M2 -90 deg CCW, M3 0 deg CW, M4 180 deg CW (angles from the nose, clockwise)
   const std::array<double, 4> angle_deg{90.0, -90.0, 0.0, 180.0};
@@ -77,12 +101,19 @@ QuadDynamics::QuadDynamics(const QuadParams& params) : params_(params) {
   // CCW props push the body clockwise (positive NED yaw)
   const std::array<double, 4> yaw_sign{1.0, 1.0, -1.0, -1.0};
   for (int i = 0; i < 4; ++i) {
-    torque_per_n_[i] = Vec3(-arm_body_m[i].y(), arm_body_m[i].x(), yaw_sign[i] * params_.yaw_torque_per_n_m);
+    torque_per_n_[0][i] = -arm_body_m[i].y();
+    torque_per_n_[1][i] = arm_body_m[i].x();
+    torque_per_n_[2][i] = yaw_sign[i] * params_.yaw_torque_per_n_m;
   }
   inv_pwm_span_ = 1.0 / (params_.pwm_thrust_max - params_.pwm_thrust_min);
-  // translate()'s products of parameters, in the order it multiplied them (the same bits)
+  // thrust = max_thrust ((1 - e) c + e c^2) = c (linear + quadratic c)
+  thrust_linear_n_ = max_thrust_n_ * (1.0 - params_.thrust_expo);
+  thrust_quadratic_n_ = max_thrust_n_ * params_.thrust_expo;
+  // translate()'s products of parameters
   max_accel_m_s2_ = 64.0 * params_.gravity_m_s2;
-  drag_per_speed_ = -0.5 * params_.air_density_kg_m3 * params_.area_cd_m2;
+  inv_mass_kg_ = 1.0 / params_.mass_kg;
+  momentum_drag_per_kg_ = momentum_drag_ * inv_mass_kg_;
+  drag_per_speed_per_kg_ = -0.5 * params_.air_density_kg_m3 * params_.area_cd_m2 * inv_mass_kg_;
   reset(Vec3::Zero(), 0.0);
 }
 
@@ -100,6 +131,11 @@ void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_
     integrate(cmd, dt_s, wind_ned_m_s);
     return;
   }
+  step_on_ground(cmd, dt_s, wind_ned_m_s);
+}
+
+// out of line: its copy of the state would otherwise cost every flying step a stack frame (issue 12)
+[[gnu::noinline]] void QuadDynamics::step_on_ground(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s) {
   const bool same_inputs = rest_.valid && same_bits(cmd.pwm.data(), rest_.cmd.pwm.data(), 4) &&
                            same_bits(&dt_s, &rest_.dt_s, 1) &&
                            same_bits(wind_ned_m_s.data(), rest_.wind_ned_m_s.data(), 3);
@@ -118,7 +154,8 @@ void QuadDynamics::step(const MotorCommands& cmd, double dt_s, const Vec3& wind_
   }
 }
 
-void QuadDynamics::integrate(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s) {
+[[gnu::always_inline]] inline void QuadDynamics::integrate(const MotorCommands& cmd, double dt_s,
+                                                            const Vec3& wind_ned_m_s) {
   QuadState& s = state_;
   // forces and torques of this step act at the attitude it starts with
   const Eigen::Matrix3d r_body_to_ned = s.attitude.toRotationMatrix();
@@ -131,60 +168,98 @@ void QuadDynamics::integrate(const MotorCommands& cmd, double dt_s, const Vec3& 
   apply_ground_contact();
 }
 
-double QuadDynamics::run_motors(const MotorCommands& cmd, double dt_s, double climb_in_m_s, Vec3& torque_body) {
+[[gnu::always_inline]] inline double QuadDynamics::slew_and_thrust(const std::array<double, 4>& cmd_pwm, double max_change,
+                                                                   double inflow_loss,
+                                     double linear_n, double quadratic_n, std::array<double, 4>& pwm,
+                                     std::array<double, 4>& thrust, Vec3& torque) const {
+  const double pwm_min = params_.pwm_thrust_min, span = inv_pwm_span_;
+#if defined(__SSE2__)
+  // two motors per instruction (the loop below costs ~40 instructions a motor, issue 12): each line is the scalar one's
+  // operation with the same operand order, so NaN and -0 come out bit for bit as they do from the loop
+  // (quad_dynamics_test.cpp compares the two)
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), change = _mm_set1_pd(max_change);
+  const __m128d v_min = _mm_set1_pd(pwm_min), v_span = _mm_set1_pd(span), loss = _mm_set1_pd(inflow_loss);
+  const __m128d lin = _mm_set1_pd(linear_n), quad = _mm_set1_pd(quadratic_n);
+  __m128d lanes[2];  // the thrust of motors 1 and 2, 3 and 4
+  for (int i = 0; i < 4; i += 2) {
+    const __m128d demand = clamp2(_mm_loadu_pd(&cmd_pwm[i]), zero, one);
+    const __m128d was = _mm_loadu_pd(&pwm[i]);
+    const __m128d now = clamp2(demand, _mm_sub_pd(was, change), _mm_add_pd(was, change));
+    _mm_storeu_pd(&pwm[i], now);
+    const __m128d c = clamp2(_mm_mul_pd(_mm_sub_pd(now, v_min), v_span), zero, one);
+    const __m128d lifted = _mm_max_pd(zero, _mm_sub_pd(_mm_mul_pd(c, _mm_add_pd(lin, _mm_mul_pd(quad, c))), loss));
+    lanes[i / 2] = _mm_and_pd(_mm_cmpgt_pd(c, zero), lifted);
+    _mm_storeu_pd(&thrust[i], lanes[i / 2]);
+  }
+  // sums in the fallback's order: (motor 1 + motor 3) + (motor 2 + motor 4)
+  const auto moment = [&](const std::array<double, 4>& per_n) {
+    return _mm_add_pd(_mm_mul_pd(lanes[0], _mm_loadu_pd(&per_n[0])), _mm_mul_pd(lanes[1], _mm_loadu_pd(&per_n[2])));
+  };
+  const __m128d x = moment(torque_per_n_[0]), y = moment(torque_per_n_[1]), z = moment(torque_per_n_[2]);
+  const __m128d total = _mm_add_pd(lanes[0], lanes[1]);
+  const __m128d xy = _mm_add_pd(_mm_unpacklo_pd(x, y), _mm_unpackhi_pd(x, y));
+  const __m128d z_total = _mm_add_pd(_mm_unpacklo_pd(z, total), _mm_unpackhi_pd(z, total));
+  _mm_storeu_pd(torque.data(), xy);
+  _mm_store_sd(torque.data() + 2, z_total);
+  return _mm_cvtsd_f64(_mm_unpackhi_pd(z_total, z_total));
+#else
+  for (int i = 0; i < 4; ++i) {
+    const double demand = clamp(cmd_pwm[i], 0.0, 1.0);
+    pwm[i] = clamp(demand, pwm[i] - max_change, pwm[i] + max_change);
+    const double c = clamp((pwm[i] - pwm_min) * span, 0.0, 1.0);
+    thrust[i] = c > 0.0 ? std::max(c * (linear_n + quadratic_n * c) - inflow_loss, 0.0) : 0.0;
+  }
+  for (int k = 0; k < 3; ++k) {
+    const std::array<double, 4>& per_n = torque_per_n_[k];
+    torque[k] = (per_n[0] * thrust[0] + per_n[2] * thrust[2]) + (per_n[1] * thrust[1] + per_n[3] * thrust[3]);
+  }
+  return (thrust[0] + thrust[2]) + (thrust[1] + thrust[3]);
+#endif
+}
+
+[[gnu::always_inline]] inline double QuadDynamics::run_motors(const MotorCommands& cmd, double dt_s, double climb_in_m_s,
+                                                              Vec3& torque_body) {
   // motors: slew-limited command -> thrust with the expo curve, less the inflow loss when climbing
   // (climb_in_m_s: air entering the discs from above)
   QuadState& s = state_;
   const double max_change = params_.motor_slew_per_s * dt_s;
   const double inflow_loss = inflow_loss_n(climb_in_m_s);
-  // thrust = max_thrust ((1 - e) c + e c^2) = c (linear + quadratic c), coefficients fixed by the parameters
-  const double linear_n = max_thrust_n_ * (1.0 - params_.thrust_expo), quadratic_n = max_thrust_n_ * params_.thrust_expo;
-  double total_thrust_n = 0.0;
-  // summed in a local: through the reference the compiler stores and reloads it for every motor (it may alias s)
-  Vec3 torque = torque_body;
-  for (int i = 0; i < 4; ++i) {
-    const double demand = clamp(cmd.pwm[i], 0.0, 1.0);
-    s.motor_pwm[i] = clamp(demand, s.motor_pwm[i] - max_change, s.motor_pwm[i] + max_change);
-    const double c = clamp((s.motor_pwm[i] - params_.pwm_thrust_min) * inv_pwm_span_, 0.0, 1.0);
-    const double thrust = c > 0.0 ? std::max(c * (linear_n + quadratic_n * c) - inflow_loss, 0.0) : 0.0;
-    s.motor_thrust_n[i] = thrust;
-    total_thrust_n += thrust;
-    // thrust acts along -z body at the arm: torque = r x (0, 0, -T), plus the rotor's reaction torque
-    torque += torque_per_n_[i] * thrust;
-  }
-  torque_body = torque;
-  return total_thrust_n;
+  // thrust acts along -z body at the arm: torque = r x (0, 0, -T), plus the rotor's reaction torque
+  return slew_and_thrust(cmd.pwm, max_change, inflow_loss, thrust_linear_n_, thrust_quadratic_n_, s.motor_pwm,
+                         s.motor_thrust_n, torque_body);
 }
 
-void QuadDynamics::rotate(const Vec3& torque_body, double dt_s) {
+[[gnu::always_inline]] inline void QuadDynamics::rotate(const Vec3& torque_body, double dt_s) {
   // rotational dynamics with SITL's angular damping
   QuadState& s = state_;
   const Vec3& w = s.gyro_body_rad_s;
-  // the inertia is diagonal: a product with the diagonal is the matrix product without its nine-term sums
-  const Vec3 gyroscopic = w.cross(inertia_.diagonal().cwiseProduct(w));
+  // w x (I w) for the diagonal inertia: (wy wz (Izz - Iyy), wz wx (Ixx - Izz), wx wy (Iyy - Ixx)), the differences
+  // fixed by the parameters (the z term is 0 with Ixx = Iyy)
+  const Vec3 gyroscopic = Vec3(w.y() * w.z(), w.z() * w.x(), w.x() * w.y()).cwiseProduct(inertia_difference_);
   Vec3 ang_accel = (torque_body - gyroscopic).cwiseProduct(inertia_inv_);
   ang_accel -= w * angular_damping_per_s_;
   s.gyro_body_rad_s += ang_accel * dt_s;
-  for (int k = 0; k < 3; ++k) s.gyro_body_rad_s[k] = clamp(s.gyro_body_rad_s[k], -kMaxGyroRadS, kMaxGyroRadS);
+  clamp3(s.gyro_body_rad_s, -kMaxGyroRadS, kMaxGyroRadS);
 
-  // attitude: q <- q * (1, w dt / 2), renormalised
+  // attitude: q <- q * (1, w dt / 2), renormalised to first order: q (3 - |q|^2) / 2 is q / |q| to within
+  // (|q|^2 - 1)^2 and |q|^2 - 1 is |w dt / 2|^2 (1e-5 at 400 Hz and 2.5 rad/s), so the norm stays 1 to ~1e-10 and each
+  // step pulls it back (SITL normalises its quaternion every step, SIM_Aircraft.cpp); no square root, no division
   const Vec3 half = s.gyro_body_rad_s * (0.5 * dt_s);
   s.attitude = s.attitude * Eigen::Quaterniond(1.0, half.x(), half.y(), half.z());
-  s.attitude.normalize();
+  s.attitude.coeffs() *= 1.5 - 0.5 * s.attitude.squaredNorm();
 }
 
-void QuadDynamics::translate(const Eigen::Matrix3d& r_body_to_ned, const Vec3& air_vel_ned, const Vec3& air_vel_body,
+[[gnu::always_inline]] inline void QuadDynamics::translate(const Eigen::Matrix3d& r_body_to_ned, const Vec3& air_vel_ned,
+                                                            const Vec3& air_vel_body,
                              double total_thrust_n, double dt_s) {
   // forces: thrust, momentum drag of the rotors (horizontal body), body drag in the air frame
   QuadState& s = state_;
-  Vec3 force_body(0.0, 0.0, -total_thrust_n);
-  const double mom = momentum_drag_ * std::sqrt(total_thrust_n);
-  force_body.x() -= mom * air_vel_body.x();
-  force_body.y() -= mom * air_vel_body.y();
-  Vec3 accel_body = force_body / params_.mass_kg;
-  for (int k = 0; k < 3; ++k) accel_body[k] = clamp(accel_body[k], -max_accel_m_s2_, max_accel_m_s2_);
-  const Vec3 drag_ned = air_vel_ned * (drag_per_speed_ * air_vel_ned.norm());
-  Vec3 accel_ned = r_body_to_ned * accel_body + drag_ned / params_.mass_kg;
+  // (forces divided by the mass: accelerations, with the mass's reciprocal folded into the constants)
+  const double mom_per_kg = momentum_drag_per_kg_ * std::sqrt(total_thrust_n);
+  Vec3 accel_body(-mom_per_kg * air_vel_body.x(), -mom_per_kg * air_vel_body.y(), -total_thrust_n * inv_mass_kg_);
+  clamp3(accel_body, -max_accel_m_s2_, max_accel_m_s2_);
+  const Vec3 drag_ned = air_vel_ned * (drag_per_speed_per_kg_ * air_vel_ned.norm());
+  Vec3 accel_ned = r_body_to_ned * accel_body + drag_ned;
   accel_ned.z() += params_.gravity_m_s2;
 
   s.velocity_ned_m_s += accel_ned * dt_s;
@@ -192,7 +267,7 @@ void QuadDynamics::translate(const Eigen::Matrix3d& r_body_to_ned, const Vec3& a
   s.accel_ned_m_s2 = accel_ned;
 }
 
-void QuadDynamics::apply_ground_contact() {
+[[gnu::always_inline]] inline void QuadDynamics::apply_ground_contact() {
   QuadState& s = state_;
   if (s.position_ned_m.z() < 0.0) {
     s.on_ground = false;

@@ -89,9 +89,16 @@ class QuadDynamics {
   double inflow_loss_n(double v_in_m_s) const { return inflow_ref_m_s2_ * v_in_m_s * std::fabs(v_in_m_s); }
 
  private:
+  void step_on_ground(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
+  // integrate() and its phases are defined inline in quad_dynamics.cpp, into step(): one body, no calls between them
   void integrate(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
   // the phases of integrate(), in order
   double run_motors(const MotorCommands& cmd, double dt_s, double climb_in_m_s, Vec3& torque_body);
+  // run_motors' per-motor part: slew-limits pwm towards the clamped commands, gives each motor's thrust, their body
+  // torque and (returned) their total thrust
+  double slew_and_thrust(const std::array<double, 4>& cmd_pwm, double max_change, double inflow_loss, double linear_n,
+                         double quadratic_n, std::array<double, 4>& pwm, std::array<double, 4>& thrust,
+                         Vec3& torque) const;
   void rotate(const Vec3& torque_body, double dt_s);
   void translate(const Eigen::Matrix3d& r_body_to_ned, const Vec3& air_vel_ned, const Vec3& air_vel_body,
                  double total_thrust_n, double dt_s);
@@ -102,13 +109,17 @@ class QuadDynamics {
   double max_thrust_n_ = 0.0;       // per motor
   double inflow_ref_m_s2_ = 0.0;    // thrust lost per (m/s)^2 of inflow, per motor
   double momentum_drag_ = 0.0;      // k of the momentum drag
-  Eigen::Matrix3d inertia_ = Eigen::Matrix3d::Identity();
   Vec3 inertia_inv_ = Vec3::Ones();
+  Vec3 inertia_difference_ = Vec3::Zero();  // (Izz - Iyy, Ixx - Izz, Iyy - Ixx): the gyroscopic term's factors
   double angular_damping_per_s_ = 0.0;  // SITL's 400 deg/s^2 per refRotRate, fixed by the parameters
-  std::array<Vec3, 4> torque_per_n_{};  // body torque (N m) per newton of each motor's thrust: arm x (0, 0, -1), yaw
+  // body torque (N m) per newton of each motor's thrust, arm x (0, 0, -1) plus the yaw reaction: [axis][motor]
+  std::array<std::array<double, 4>, 3> torque_per_n_{};
   double inv_pwm_span_ = 1.0;            // 1 / (pwm_thrust_max - pwm_thrust_min)
+  double thrust_linear_n_ = 0.0, thrust_quadratic_n_ = 0.0;  // the thrust curve's coefficients, newtons
   double max_accel_m_s2_ = 0.0;          // 64 g: the body acceleration's clamp
-  double drag_per_speed_ = 0.0;          // -0.5 rho CdA: body drag force per (m/s)^2 of air speed, as -F / (|v| v)
+  double inv_mass_kg_ = 1.0;
+  double momentum_drag_per_kg_ = 0.0;    // momentum_drag_ / mass
+  double drag_per_speed_per_kg_ = 0.0;   // -0.5 rho CdA / mass: body drag acceleration per (m/s)^2 of air speed
   // apply_ground_contact's last levelling, input -> output: at rest with the motors off the attitude it levels is the
   // same loop after loop, and levelling costs two atan2, an asin and three sincos
   Eigen::Quaterniond levelled_from_{NAN, NAN, NAN, NAN}, levelled_to_ = Eigen::Quaterniond::Identity();

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -221,6 +223,91 @@ TEST(QuadDynamics, AChangedInputOrStateEndsTheRest) {
   EXPECT_FALSE(step_matches_full_step(d, all(0.7), dt));  // full throttle: lifts off, never a rest in the air
   for (int i = 0; i < 400; ++i) EXPECT_FALSE(step_matches_full_step(d, all(0.7), dt));
   EXPECT_FALSE(d.state().on_ground);
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot
+
+namespace skyweave::autopilot {
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// run_motors' slew limit and thrust curve written motor by motor (the two-wide vector code must match it bit for bit,
+// NaN and -0 included): demand clamped to [0, 1], slewed by at most slew dt, thrust c (lin + quad c) less the inflow
+// loss, never negative, none from a motor below its thrust threshold
+void reference_motor(const QuadDynamics& d, double was, double cmd, double dt, double climb_in_m_s, double& pwm,
+                     double& thrust) {
+  const QuadParams& p = d.params();
+  const auto clamp = [](double v, double lo, double hi) { return std::min(std::max(v, lo), hi); };
+  const double change = p.motor_slew_per_s * dt, loss = d.inflow_loss_n(climb_in_m_s);
+  const double lin = d.max_thrust_per_motor_n() * (1.0 - p.thrust_expo);
+  const double quad = d.max_thrust_per_motor_n() * p.thrust_expo;
+  pwm = clamp(clamp(cmd, 0.0, 1.0), was - change, was + change);
+  const double c = clamp((pwm - p.pwm_thrust_min) * (1.0 / (p.pwm_thrust_max - p.pwm_thrust_min)), 0.0, 1.0);
+  thrust = c > 0.0 ? std::max(c * (lin + quad * c) - loss, 0.0) : 0.0;
+}
+
+TEST(QuadDynamics, MotorsMatchTheMotorByMotorSlewAndThrustBitForBit) {
+  const double nan = std::nan("");
+  const std::array<double, 12> commands{-0.5, -0.0, 0.0, 0.1, 0.15, 0.1500001, 0.4, 0.95, 0.97, 1.0, 1.5, nan};
+  const std::array<double, 7> before{0.0, -0.0, 0.15, 0.3, 0.6, 0.999, nan};
+  int compared = 0;
+  for (const double dt : {1.0 / 400, 0.1}) {
+    for (const double vz : {-4.0, 0.0, 6.0}) {  // NED: climbing (inflow loss), hovering, descending (inflow gain)
+      for (const double was : before) {
+        QuadDynamics d;
+        d.reset(Vec3(0, 0, -50), 0.0);  // level: the body z velocity is the NED one, bit for bit
+        d.mutable_state().velocity_ned_m_s = Vec3(0.0, 0.0, vz);
+        d.mutable_state().motor_pwm = {was, was, was, was};
+        // four different commands per step, one per motor, cycling through the list
+        for (size_t k = 0; k < commands.size(); ++k) {
+          QuadDynamics m = d;
+          MotorCommands cmd;
+          for (size_t i = 0; i < 4; ++i) cmd.pwm[i] = commands[(k + 5 * i) % commands.size()];
+          m.step(cmd, dt);
+          for (size_t i = 0; i < 4; ++i) {
+            double pwm = 0.0, thrust = 0.0;
+            reference_motor(d, was, cmd.pwm[i], dt, -vz, pwm, thrust);
+            EXPECT_TRUE(same_bits(m.state().motor_pwm[i], pwm))
+                << "motor " << i << " was " << was << " cmd " << cmd.pwm[i];
+            EXPECT_TRUE(same_bits(m.state().motor_thrust_n[i], thrust))
+                << "motor " << i << " was " << was << " cmd " << cmd.pwm[i] << " vz " << vz << ": "
+                << m.state().motor_thrust_n[i] << " vs " << thrust;
+            ++compared;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 2 * 3 * 7 * 12 * 4);
+}
+
+TEST(QuadDynamics, RotationRateIsClampedAt2000DegPerS) {
+  QuadDynamics d;
+  d.reset(Vec3(0, 0, -50), 0.0);
+  const double limit = 2000.0 * 3.14159265358979323846 / 180.0;
+  d.mutable_state().gyro_body_rad_s = Vec3(100.0, -100.0, 100.0);
+  d.step(all(0.0), 1.0 / 400);
+  EXPECT_EQ(d.state().gyro_body_rad_s, Vec3(limit, -limit, limit));
+  d.mutable_state().gyro_body_rad_s = Vec3(-100.0, 100.0, -100.0);
+  d.step(all(0.0), 1.0 / 400);
+  EXPECT_EQ(d.state().gyro_body_rad_s, Vec3(-limit, limit, -limit));
+}
+
+
+TEST(QuadDynamics, FirstOrderRenormalisationKeepsTheAttitudeAUnitQuaternion) {
+  QuadDynamics d;
+  d.reset(Vec3(0, 0, -1000), 0.4);
+  double worst = 0.0;
+  for (int i = 0; i < 400 * 20; ++i) {
+    // tumbling at up to ~10 rad/s about every axis (far beyond a flight's rates): q grows by |w dt / 2|^2 a step
+    d.mutable_state().gyro_body_rad_s = Vec3(6.0 * std::sin(i * 1e-3), -5.0, 7.0 * std::cos(i * 7e-4));
+    d.step(all(0.5), 1.0 / 400);
+    worst = std::max(worst, std::fabs(d.state().attitude.squaredNorm() - 1.0));
+  }
+  EXPECT_LT(worst, 5e-8);  // one step leaves (3/4) |w dt / 2|^4: 2e-8 at 10 rad/s, 1e-10 at a flight's 3 rad/s
+  EXPECT_GT(worst, 0.0);  // the correction is first order: not exactly 1, which a test of the sqrt would see
 }
 
 }  // namespace

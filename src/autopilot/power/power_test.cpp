@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 
 #include "copter_test_support.hpp"
 #include "dynamics/quad_dynamics.hpp"
@@ -248,6 +250,35 @@ TEST(Barometer, SamplesAtItsOwnRate) {
   EXPECT_EQ(b.pressure_pa(), first);
   b.update(SimTime::from_seconds(0.1), 500.0);
   EXPECT_NEAR(b.pressure_pa(), isa_pressure_pa(500.0), 10.0);
+}
+
+TEST(RotorPower, AllRotorsAtOnceHaveTheBitsOfEachRotorsShaftPower) {
+  // electrical_power_w computes the four rotors two at a time: the sum of rotor_shaft_power_w, bit for bit, for
+  // thrusts from none (and invalid) to full, in climb, descent, cruise and tilt
+  const RotorPowerModel m;
+  const double nan = std::nan("");
+  const std::array<std::array<double, 4>, 5> thrusts{{{0.0, 0.0, 0.0, 0.0},
+                                                       {7.3, 7.4, 7.5, 7.6},
+                                                       {0.0, -1.0, 12.0, 18.8},
+                                                       {nan, 3.0, 0.5, 9.0},
+                                                       {18.9, 0.001, 5.0, -0.0}}};
+  int compared = 0;
+  for (const auto& t : thrusts) {
+    for (const Vec3& v : {Vec3(0, 0, 0), Vec3(0, 0, -3), Vec3(0, 0, 2), Vec3(12, -4, 0.5), Vec3(30, 0, -1)}) {
+      for (const double pitch : {0.0, -0.4, 0.7}) {
+        QuadState s = flying(kWeightN, v, pitch);
+        s.motor_thrust_n = t;
+        const Vec3 v_body = s.attitude.conjugate() * s.velocity_ned_m_s;
+        double shaft_w = 0.0;
+        for (double thrust_n : t) shaft_w += m.rotor_shaft_power_w(thrust_n, -v_body.z(), v_body.head<2>().norm());
+        const double expected = shaft_w / m.params().drive_efficiency + m.params().avionics_w;
+        const double got = m.electrical_power_w(s);
+        EXPECT_EQ(std::memcmp(&expected, &got, sizeof got), 0) << expected << " vs " << got;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 5 * 5 * 3);
 }
 
 }  // namespace

@@ -44,6 +44,10 @@ class RotorPowerModel {
   const RotorPowerParams& params() const { return params_; }
 
  private:
+  // rotor_shaft_power_w of the four rotors at once (SSE2 builds), the same bits
+  void shaft_powers_w(const std::array<double, 4>& thrust_n, double axial_m_s, double edgewise_m_s,
+                      std::array<double, 4>& shaft_w) const;
+
   RotorPowerParams params_;
   double disc_area_m2_;
 };
