@@ -81,13 +81,14 @@ out=$("$bin" sweep --merge "$tmp/full" 2>&1)
 out=$("$bin" sweep --task "$tmp/local" 6 2>&1)
 [ $? -eq 2 ] && grep -q "expected a run index 0..5" <<<"$out" || fail "--task with an index out of range: $out"
 
-# --- SIGINT: the running run stops with whole files, no other starts, sweep.csv has every row
-"$bin" sweep "$scenario" --set vehicles.0.params.loiter_s=3000,3001 --set duration_s=4000 --seeds 1..2 --jobs 1 \
+# --- SIGINT: the running run stops with whole files, no other starts, sweep.csv has every row (a run of
+# 400,000 simulated seconds: at several thousand times real time it still outlasts the second before the signal)
+"$bin" sweep "$scenario" --set vehicles.0.params.loiter_s=300000,300001 --set duration_s=400000 --seeds 1..2 --jobs 1 \
   --no-tlog --out "$tmp/int" >"$tmp/int.log" 2>&1 &
 sweep_pid=$!
 PIDS+=("$sweep_pid")
 for _ in $(seq 50); do  # until the first run has started (at most 5 s)
-  [ -e "$tmp/int/runs/000-vehicles.0.params.loiter_s=3000-duration_s=4000-seed1/run.log" ] && break
+  [ -e "$tmp/int/runs/000-vehicles.0.params.loiter_s=300000-duration_s=400000-seed1/run.log" ] && break
   sleep 0.1
 done
 sleep 1
@@ -101,7 +102,7 @@ rows = list(csv.DictReader(open(sys.argv[1], newline="")))
 assert [r["outcome"] for r in rows] == ["interrupted", "not_run", "not_run", "not_run"], [r["outcome"] for r in rows]
 assert rows[0]["exit_status"] == "130" and rows[0]["interrupted"] == "true" and rows[0]["signal"] == "SIGINT", rows[0]
 PY
-[ "$(ls "$tmp/int/runs")" = "000-vehicles.0.params.loiter_s=3000-duration_s=4000-seed1" ] ||
+[ "$(ls "$tmp/int/runs")" = "000-vehicles.0.params.loiter_s=300000-duration_s=400000-seed1" ] ||
   fail "SIGINT: runs were started after the signal: $(ls "$tmp/int/runs")"
 
 [ "$failures" -eq 0 ] || exit 1
