@@ -16,6 +16,12 @@ if(SKYWEAVE_WITH_VIEW)
                    ${SKYWEAVE_VIEW_DIR}/node_modules ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(Web.ViewLiveAndReplayInChromium PROPERTIES LABELS "web;integration" TIMEOUT 600
                        SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  # Under a sanitizer the view's own thread costs several times more per frame, and its budget (5 % of a core,
+  # src/io/live_view.cpp) lowers the frame rate by design: 9.6 frames/s for 1000 MAVs under ASan on a busy host
+  # (2026-12-18), against 15 in a release build. The release build (make test) keeps the 10 frames/s floor.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    set_tests_properties(Web.ViewLiveAndReplayInChromium PROPERTIES ENVIRONMENT "SKYWEAVE_VIEW_MIN_FPS=5")
+  endif()
 endif()
 # --view changes no output file, with nobody watching and with headless Chromium watching (300 MAVs, ~10 s each)
 if(SKYWEAVE_WITH_VIEW)

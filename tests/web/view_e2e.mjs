@@ -17,7 +17,13 @@ if (!artefacts) {
 }
 const { chromium } = await import(resolve(nodeModules, 'playwright-core/index.mjs'));
 const CHROMIUM = process.env.SKYWEAVE_CHROMIUM ?? '/usr/bin/chromium';
-const MIN_FPS = 10;
+// the frame rate a page must reach; a sanitizer build sets a lower floor (tests/web/CMakeLists.txt: its view thread
+// costs several times more, and the view's 5 %-of-a-core budget then takes fewer frames, by design)
+const MIN_FPS = Number(process.env.SKYWEAVE_VIEW_MIN_FPS ?? 10);
+if (!(MIN_FPS > 0)) {
+  console.error(`SKYWEAVE_VIEW_MIN_FPS must be a positive number, not "${process.env.SKYWEAVE_VIEW_MIN_FPS}"`);
+  process.exit(2);
+}
 mkdirSync(artefacts, { recursive: true });
 const figures = {};
 const children = new Set();
