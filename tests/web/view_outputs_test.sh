@@ -21,8 +21,9 @@ fly() {  # NAME [--view]
 }
 fly plain
 fly unwatched --view
-# paced (5x real time, no ground-station ports): unpaced, the run now ends before headless Chromium has connected
-fly watched --view --speed 5 --no-gcs &
+# paced (real time, 15 s, no ground-station ports): unpaced, the run ends before headless Chromium has connected, and
+# at 5x (3 s) it ended before a busy machine (load 12) had started Chromium
+fly watched --view --speed 1 --no-gcs &
 pid=$!
 url=""
 for _ in $(seq 300); do

@@ -29,7 +29,9 @@ vehicles:
   - {id: 4, north_m: 27, ncu_port: $ncu}
   - {id: 5, north_m: 36, net: {bridge: "udp:127.0.0.1:$bridge", peer: "127.0.0.1:$bridge_peer"}}
 YAML
-speed=4
+# paced at 2x (about 21 s a run): at 4x a machine at load 12 started the attackers and the listening client only after
+# the run had ended (connection refused)
+speed=2
 start_run() {  # OUT: a paced run with every port open
   "$bin" run "$tmp/hostile.yaml" --speed $speed --gcs-tcp-port "$base" --gcs "udp:127.0.0.1:$gcs_udp" --quiet \
     --out "$1" >"$1.log" 2>&1 &
