@@ -45,7 +45,6 @@ void Copter::Impl::close_channel(int id) {
 }
 
 void Copter::Impl::receive_frames() {
-  bytes_received = false;
   channels.for_each([this](Channel& ch) {
     if (ch.inbox.empty()) return;
     ch.parser.feed(std::span<const uint8_t>(ch.inbox), [&](const mavlink::Frame& f) {
@@ -86,16 +85,28 @@ void Copter::Impl::broadcast_item_reached(uint16_t seq) {
 
 void Copter::Impl::send_outputs(SimTime now) {
   // each of these costs a compare when it has nothing to send, which is most loops (telemetry is due every
-  // 100 ms at most by default, i.e. once in 40 loops)
-  mission.update();
-  if (!vehicle.texts().empty()) send_statustexts();
-  if (vehicle.take_state_changed()) send_heartbeat();
+  // 100 ms at most by default, i.e. once in 40 loops). Only they and the replies to this step's frames put frames
+  // in the outboxes, so without any of them there is nothing to flush either
+  bool sent = bytes_received;  // frames were handled in this step (receive_frames)
+  bytes_received = false;
+  sent |= mission.update();
+  if (!vehicle.texts().empty()) {
+    send_statustexts();
+    sent = true;
+  }
+  if (vehicle.take_state_changed()) {
+    send_heartbeat();
+    sent = true;
+  }
   const bool guided_arrived = guided.take_arrival();  // drained every step, so a stale arrival is never reported
-  if (guided_arrived || vehicle.has_notices()) send_notices(guided_arrived);
-  params.pump();
+  if (guided_arrived || vehicle.has_notices()) {
+    send_notices(guided_arrived);
+    sent = true;
+  }
+  sent |= params.pump();
   if (telemetry.any_due(now)) {
     emit_telemetry(now);
-  } else {
+  } else if (sent) {
     channels.for_each([&](Channel& ch) { signing.flush(ch); });  // replies and notices of this step
   }
 }
@@ -147,13 +158,15 @@ const VehicleTruth& Copter::Impl::truth_now() {
 }
 
 void Copter::Impl::step(SimTime now) {
-  telemetry.invalidate_cache();
-  // commands use the time of this step; the vehicle's clock moves before any frame is handled
+  // commands use the time of this step; the vehicle's clock moves before any frame is handled (and the loop runs
+  // with it: run_loop)
   vehicle.update_clock(now);
   signing.advance_clock(now);
   if (bytes_received) receive_frames();
   rc.expire();
-  vehicle.update(now);
+  vehicle.run_loop();
+  // the telemetry cache holds what is derived from the vehicle's motion, which only the loop changes: invalid from
+  // here to the end of the next step's loop (the frames of the next step read the same motion)
   telemetry.invalidate_cache();
   send_outputs(now);
   // the engine reads motion() every step and the whole truth rarely (its attitude costs two atan2 and an asin):

@@ -378,6 +378,30 @@ TEST(Copter, SameInputsTwiceByteIdenticalOutbox) {
   EXPECT_EQ(a, b);
 }
 
+// The shell flushes the outboxes only in steps that can have put frames there (frames handled, texts, notices,
+// telemetry due): a reply still leaves in the step that handled its request, on telemetry ticks and between them.
+TEST(Copter, ReplyLeavesInTheStepThatHandledItsRequest) {
+  Gcs g;
+  g.keep_frames = true;
+  for (int k = 0; k < 80; ++k) {  // two telemetry periods of steps, each with one request
+    mavlink::ParamRequestRead r;
+    r.target_system = 1;
+    r.target_component = 1;
+    mavlink::set_string(r.param_id, "WPNAV_SPEED");
+    r.param_index = -1;
+    g.send(r);
+    g.frames.clear();
+    g.step();
+    EXPECT_EQ(g.received<mavlink::ParamValue>().size(), 1u) << "step " << k;
+  }
+  // a quiet step after it sends nothing but the telemetry due
+  for (int k = 0; k < 80; ++k) {
+    g.frames.clear();
+    g.step();
+    EXPECT_TRUE(g.received<mavlink::ParamValue>().empty()) << "quiet step " << k;
+  }
+}
+
 }  // namespace
 }  // namespace skyweave::autopilot
 

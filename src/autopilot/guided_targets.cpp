@@ -68,11 +68,6 @@ GuidedTargets::GuidedTargets(Vehicle& vehicle, MessageRouter& router, CommandSer
                [this](const CommandSource&, const CommandRequest& cmd) { return condition_yaw(cmd); });
 }
 
-bool GuidedTargets::take_arrival() {
-  // take_arrival() runs every step so an arrival flagged before a mode change is not reported later
-  return guided_.take_arrival() && &vehicle_.mode() == &guided_;
-}
-
 void GuidedTargets::set_position_target_global(const mavlink::SetPositionTargetGlobalInt& m) {
   Vehicle& v = vehicle_;
   ModeGuided* guided = active_mode_as<ModeGuided>(v, ModeNumber::Guided);

@@ -5,11 +5,9 @@
 // (MISSION_ITEM_REACHED seq 0, as ArduCopter).
 #include "command_service.hpp"
 #include "message_router.hpp"
+#include "modes/modes.hpp"
 
 namespace skyweave::autopilot {
-
-class Vehicle;
-class ModeGuided;
 
 class GuidedTargets {
  public:
@@ -17,8 +15,12 @@ class GuidedTargets {
   GuidedTargets(const GuidedTargets&) = delete;
   GuidedTargets& operator=(const GuidedTargets&) = delete;
 
-  /// True once when GUIDED, still the current mode, reached its position target this step.
-  bool take_arrival();
+  /// True once when GUIDED, still the current mode, reached its position target this step. Inline: the shell
+  /// asks every step.
+  bool take_arrival() {
+    // asked every step so an arrival flagged before a mode change is not reported later
+    return guided_.take_arrival() && &vehicle_.mode() == &guided_;
+  }
 
  private:
   void set_position_target_global(const mavlink::SetPositionTargetGlobalInt& m);

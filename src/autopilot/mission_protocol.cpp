@@ -243,8 +243,7 @@ void MissionProtocol::handle_clear_all(const Peer& from, const mavlink::MissionC
   vehicle_.note_mission_current_changed();
 }
 
-void MissionProtocol::update() {
-  if (!upload_.active) return;
+void MissionProtocol::update_upload() {
   const SimTime now = vehicle_.now();
   if (now - upload_.last_rx >= Duration::ms(8000)) {
     if (Channel* ch = channels_.find(upload_.channel)) {

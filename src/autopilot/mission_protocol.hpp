@@ -25,8 +25,13 @@ class MissionProtocol {
 
   void open(int channel_id) { links_.open(channel_id); }
   void close(int channel_id) { links_.close(channel_id); }
-  /// Upload timeouts: re-request the awaited item, or cancel after 8 s of silence (once per step).
-  void update();
+  /// Upload timeouts: re-request the awaited item, or cancel after 8 s of silence (once per step). False when no
+  /// upload is under way (nothing can have been sent); inline, as that is most steps.
+  bool update() {
+    if (!upload_.active) return false;
+    update_upload();
+    return true;
+  }
 
  private:
   /// Who a reply goes to: the requesting link and the sender's ids.
@@ -52,6 +57,7 @@ class MissionProtocol {
   void register_download(MessageRouter& router);
   void register_current(MessageRouter& router, CommandService& commands);
   void send_ack(const Peer& to, uint8_t result, uint8_t type) const;
+  void update_upload();
   void request_next_item(SimTime now);
   void handle_count(const Peer& from, const mavlink::MissionCount& m);
   void handle_item(const Peer& from, uint16_t seq, uint8_t mission_type, const MissionItem& item);

@@ -74,8 +74,7 @@ void ParamProtocol::set(const mavlink::ParamSet& m) {
   channels_.broadcast(param_value(*idx, true));
 }
 
-void ParamProtocol::pump() {
-  if (active_downloads_ == 0) return;
+void ParamProtocol::pump_downloads() {
   const size_t n = vehicle_.params().count();
   downloads_.for_each([&](int id, Download& d) {
     Channel* ch = channels_.find(id);

@@ -27,8 +27,13 @@ class ParamProtocol {
     if (const Download* d = downloads_.find(channel_id); d != nullptr && d->active) --active_downloads_;
     downloads_.close(channel_id);
   }
-  /// Sends the next PARAM_VALUEs of every list download in progress (once per step).
-  void pump();
+  /// Sends the next PARAM_VALUEs of every list download in progress (once per step). False when there is none
+  /// (nothing sent); inline, as that is most steps.
+  bool pump() {
+    if (active_downloads_ == 0) return false;
+    pump_downloads();
+    return true;
+  }
 
  private:
   /// A PARAM_REQUEST_LIST download on one channel.
@@ -36,6 +41,7 @@ class ParamProtocol {
     bool active = false;
     size_t next = 0;
   };
+  void pump_downloads();
   mavlink::ParamValue param_value(size_t index, bool broadcast_index) const;
   void request_list(Channel& ch);
   void request_read(Channel& ch, const mavlink::ParamRequestRead& m) const;

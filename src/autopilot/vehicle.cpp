@@ -269,8 +269,7 @@ inline void Vehicle::update_flight_events() {
   }
 }
 
-void Vehicle::update(SimTime now) {
-  update_clock(now);
+void Vehicle::run_loop() {
   if (params_generation_ != params_.generation()) refresh_tunables();
   if (now_ >= failsafe_check_due_) update_failsafes();
   mode_->run();

@@ -76,7 +76,13 @@ class Vehicle {
   Vehicle& operator=(const Vehicle&) = delete;
 
   /// One loop period: failsafes, mode, control, physics, land detector, auto-disarm. `now` is the end of the period.
-  void update(SimTime now);
+  void update(SimTime now) {
+    update_clock(now);
+    run_loop();
+  }
+  /// update() for a caller that has already moved the clock to the end of the period (update_clock): the shell
+  /// does before it handles the step's frames, and the loop need not do it again.
+  void run_loop();
   /// Moves the clock to `now` before the shell handles this step's frames (commands are stamped with it).
   void update_clock(SimTime now) {
     if (!started_) {
