@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "control/lanes.hpp"
 #include "control/shaping.hpp"
 
 namespace skyweave::autopilot {
@@ -38,25 +39,41 @@ void AttitudeController::reset_rate_integrators() {
   rate_yaw_.reset();
 }
 
-// inlined into its two callers (issue 12: the call cost a fifth of it); p_inv_s is 1 / ATC_INPUT_TC (at least 0.01 s)
-[[gnu::always_inline]] inline void AttitudeController::shape_axis(int axis, double desired_angle, double accel_max,
-                                                                  double p_inv_s, double dt_s) {
+// inlined into its caller (issue 12: the call cost a fifth of it); p_inv_s is 1 / ATC_INPUT_TC (at least 0.01 s)
+[[gnu::always_inline]] inline void AttitudeController::shape_yaw(double desired_yaw_rad, double p_inv_s,
+                                                                 double dt_s) {
   // angular velocity that closes the error with limited angular acceleration, reached at no more than accel_max
-  const double error = axis == 2 ? wrap_pi(desired_angle - target_euler_[axis]) : desired_angle - target_euler_[axis];
+  const double accel_max = params_.accel_yaw_max_rad_s2;
+  const double error = wrap_pi(desired_yaw_rad - target_euler_.z());
   const double desired_rate = sqrt_controller(error, p_inv_s, accel_max, dt_s);
   const double max_delta = accel_max * dt_s;
-  target_euler_rate_[axis] += clamp(desired_rate - target_euler_rate_[axis], -max_delta, max_delta);
+  target_euler_rate_.z() += clamp(desired_rate - target_euler_rate_.z(), -max_delta, max_delta);
 }
 
 double AttitudeController::input_p() const { return 1.0 / std::max(params_.input_tc_s, 0.01); }
 
+// shape_yaw's arithmetic (without the wrap) for roll and pitch at once, one lane each (lanes.hpp: the same operations,
+// so the same bits); the lean targets are first held to ANGLE_MAX. Inlined into its two callers.
+[[gnu::always_inline]] inline void AttitudeController::shape_roll_pitch(double roll_rad, double pitch_rad,
+                                                                        double p_inv_s, double dt_s) {
+  using lanes::V2;
+  const double lim = params_.angle_max_rad;
+  const V2 desired = lanes::clamp(V2{roll_rad, pitch_rad}, lanes::splat(-lim), lanes::splat(lim));
+  const V2 accel_max{params_.accel_roll_max_rad_s2, params_.accel_pitch_max_rad_s2};
+  const V2 error = desired - V2{target_euler_.x(), target_euler_.y()};
+  const V2 desired_rate = lanes::sqrt_controller(error, p_inv_s, accel_max, dt_s);
+  const V2 max_delta = accel_max * dt_s;
+  const V2 rate{target_euler_rate_.x(), target_euler_rate_.y()};
+  const V2 new_rate = rate + lanes::clamp(desired_rate - rate, -max_delta, max_delta);
+  target_euler_rate_.x() = new_rate[0];
+  target_euler_rate_.y() = new_rate[1];
+}
+
 void AttitudeController::input_euler_angle_roll_pitch_yaw(double roll_rad, double pitch_rad, double yaw_rad,
                                                           bool slew_yaw, double dt_s) {
-  const double lim = params_.angle_max_rad;
   const double p = input_p();
-  shape_axis(0, clamp(roll_rad, -lim, lim), params_.accel_roll_max_rad_s2, p, dt_s);
-  shape_axis(1, clamp(pitch_rad, -lim, lim), params_.accel_pitch_max_rad_s2, p, dt_s);
-  shape_axis(2, yaw_rad, params_.accel_yaw_max_rad_s2, p, dt_s);
+  shape_roll_pitch(roll_rad, pitch_rad, p, dt_s);
+  shape_yaw(yaw_rad, p, dt_s);
   if (slew_yaw) {
     target_euler_rate_[2] = clamp(target_euler_rate_[2], -params_.slew_yaw_rad_s, params_.slew_yaw_rad_s);
   }
@@ -66,10 +83,7 @@ void AttitudeController::input_euler_angle_roll_pitch_yaw(double roll_rad, doubl
 
 void AttitudeController::input_euler_angle_roll_pitch_euler_rate_yaw(double roll_rad, double pitch_rad,
                                                                      double yaw_rate_rad_s, double dt_s) {
-  const double lim = params_.angle_max_rad;
-  const double p = input_p();
-  shape_axis(0, clamp(roll_rad, -lim, lim), params_.accel_roll_max_rad_s2, p, dt_s);
-  shape_axis(1, clamp(pitch_rad, -lim, lim), params_.accel_pitch_max_rad_s2, p, dt_s);
+  shape_roll_pitch(roll_rad, pitch_rad, input_p(), dt_s);
   const double max_delta = params_.accel_yaw_max_rad_s2 * dt_s;
   target_euler_rate_[2] += clamp(yaw_rate_rad_s - target_euler_rate_[2], -max_delta, max_delta);
   target_euler_ += target_euler_rate_ * dt_s;
@@ -79,11 +93,11 @@ void AttitudeController::input_euler_angle_roll_pitch_euler_rate_yaw(double roll
 RateOutputs AttitudeController::update(const QuadState& s, const MotorLimits& limits, double dt_s) {
   // attitude error as a body-frame rotation vector (small-angle exact enough for 30 deg leans)
   // (quaternion_from_euler written out: its half-angle sines and cosines also give the full angles' below)
-  half_roll_.set(target_euler_.x());
-  half_pitch_.set(target_euler_.y());
+  half_roll_pitch_.set(target_euler_.x(), target_euler_.y());
   half_yaw_.set(target_euler_.z());
-  const double chr = half_roll_.cos(), shr = half_roll_.sin();
-  const double chp = half_pitch_.cos(), shp = half_pitch_.sin();
+  const lanes::V2 half_cos = half_roll_pitch_.cos(), half_sin = half_roll_pitch_.sin();
+  const double chr = half_cos[0], shr = half_sin[0];
+  const double chp = half_cos[1], shp = half_sin[1];
   const double chy = half_yaw_.cos(), shy = half_yaw_.sin();
   const Eigen::Quaterniond q_target(chr * chp * chy + shr * shp * shy, shr * chp * chy - chr * shp * shy,
                                     chr * shp * chy + shr * chp * shy, chr * chp * shy - shr * shp * chy);

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "control/half_angle.hpp"
+#include "control/lanes.hpp"
 #include "control/motors.hpp"
 #include "control/pid.hpp"
 #include "dynamics/quad_dynamics.hpp"
@@ -69,7 +70,8 @@ class AttitudeController {
   static double boosted_throttle(double throttle, const QuadState& s);
 
  private:
-  void shape_axis(int axis, double desired_angle, double accel_max, double p_inv_s, double dt_s);
+  void shape_roll_pitch(double roll_rad, double pitch_rad, double p_inv_s, double dt_s);
+  void shape_yaw(double desired_yaw_rad, double p_inv_s, double dt_s);
   double input_p() const;  // sqrt controller gain 1 / ATC_INPUT_TC
 
   AttitudeParams params_;
@@ -77,7 +79,8 @@ class AttitudeController {
   Pid rate_yaw_;
   Vec3 target_euler_ = Vec3::Zero();       // roll, pitch, yaw target
   Vec3 target_euler_rate_ = Vec3::Zero();  // shaped Euler rates (feed-forward)
-  HalfAngleSinCos half_roll_, half_pitch_, half_yaw_;  // of target_euler_, for update()
+  lanes::HalfAngleSinCosPair half_roll_pitch_;  // of target_euler_, for update()
+  HalfAngleSinCos half_yaw_;
   // reset_to's last attitude and its Euler angles
   Eigen::Quaterniond reset_from_{NAN, NAN, NAN, NAN};
   Vec3 reset_euler_ = Vec3::Zero();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/lanes.hpp"
+
 namespace skyweave::autopilot {
 namespace {
 
@@ -131,37 +133,41 @@ void Motors::update_spool(double dt_s) {
   return throttle;
 }
 
-[[gnu::always_inline]] inline std::array<double, 4> Motors::mix_roll_pitch() {
+[[gnu::always_inline]] inline Motors::Lanes Motors::mix_roll_pitch() {
   // roll and pitch first; scale down when they alone exceed the output range.
   // The "+" frame's products written out (issue 12): each motor has one factor of +-0.5 and one of 0, so for finite
   // demands roll * kRollFactor[i] + pitch * kPitchFactor[i] is +-(demand / 2) exactly (the added 0 * demand only
   // changes the sign of a zero, which the throttle added in fit_outputs removes), and the range max - min over
   // {0, rp} is twice the larger half-demand. Non-finite demands take the matrix form (its 0 * inf and 0 * NaN).
   const double r = roll_ * 0.5, p = pitch_ * 0.5;
-  std::array<double, 4> rp{-r, r, p, -p};
+  Lanes rp{V2{-r, r}, V2{p, -p}};
   double rp_range;
   if (std::isfinite(r + p)) {  // (finite halves never sum to an infinity)
     const double half_range = std::max(std::fabs(r), std::fabs(p));
     rp_range = half_range + half_range;
   } else {
-    rp_range = mix_matrix(roll_, pitch_, rp);
+    std::array<double, 4> m{};
+    rp_range = mix_matrix(roll_, pitch_, m);
+    rp = Lanes{V2{m[0], m[1]}, V2{m[2], m[3]}};
   }
   if (rp_range > 1.0) {
     const double s = 1.0 / rp_range;
-    for (double& v : rp) v *= s;
+    rp.m01 *= s;
+    rp.m23 *= s;
     limits_.roll_pitch = true;
   }
   return rp;
 }
 
-[[gnu::always_inline]] inline double Motors::limit_yaw(const std::array<double, 4>& rp, double throttle) {
+[[gnu::always_inline]] inline double Motors::limit_yaw(const Lanes& rp, double throttle) {
   // yaw gets what headroom is left around the best throttle for attitude control, at least MOT_YAW_HEADROOM
   // a demand within MOT_YAW_HEADROOM (the usual one) always fits: the allowance below is never smaller (or a NaN)
   if (!(std::fabs(yaw_) > kYawHeadroom)) return yaw_;
   const double thr_best = std::min(0.5, throttle);
+  const std::array<double, 4> rp4{rp.m01[0], rp.m01[1], rp.m23[0], rp.m23[1]};
   double yaw_allowed = 1.0;
   for (int i = 0; i < 4; ++i) {
-    const double room = (yaw_ * kYawFactor[i] > 0.0) ? 1.0 - (thr_best + rp[i]) : thr_best + rp[i];
+    const double room = (yaw_ * kYawFactor[i] > 0.0) ? 1.0 - (thr_best + rp4[i]) : thr_best + rp4[i];
     yaw_allowed = std::min(yaw_allowed, std::max(room, 0.0) / 0.5);
   }
   yaw_allowed = std::max(yaw_allowed, kYawHeadroom);
@@ -170,20 +176,23 @@ void Motors::update_spool(double dt_s) {
   return std::copysign(yaw_allowed, yaw_);
 }
 
-[[gnu::always_inline]] inline void Motors::fit_outputs(const std::array<double, 4>& rp, double yaw, double throttle,
-                                      std::array<double, 4>& out) {
+[[gnu::always_inline]] inline Motors::Lanes Motors::fit_outputs(const Lanes& rp, double yaw, double throttle) {
   // rp[i] + yaw * kYawFactor[i] with the factors' +-0.5 written out (x * -0.5 is -(x * 0.5) exactly)
-  const double y = yaw * 0.5;
-  out = {rp[0] + y, rp[1] + y, rp[2] - y, rp[3] - y};
-  double low = 1.0, high = -1.0;
-  for (int i = 0; i < 4; ++i) {
-    low = std::min(low, out[i]);
-    high = std::max(high, out[i]);
-  }
+  const V2 y = lanes::splat(yaw * 0.5);
+  Lanes out{rp.m01 + y, rp.m23 - y};
+  // The lowest and highest motor, together with 1 and -1 (NaN outputs compare false, so they are passed over). The
+  // scalar loop's order only decides which zero, 0 or -0, comes out when the extreme is a zero, and no use below
+  // tells them apart: thr + low and thr + high are compared only, thr = -low is taken only for low < 0 (thr >= 0),
+  // thr = 1 - high only for high > 0 (thr <= 1), and the scaled range is nonzero.
+  const V2 low2 = lanes::min(lanes::min(lanes::splat(1.0), out.m01), out.m23);
+  const V2 high2 = lanes::max(lanes::max(lanes::splat(-1.0), out.m01), out.m23);
+  double low = std::min(low2[0], low2[1]);
+  double high = std::max(high2[0], high2[1]);
   // shift throttle so attitude demands fit in [0, 1]; attitude wins over throttle
   if (high - low > 1.0) {
     const double s = 1.0 / (high - low);
-    for (double& v : out) v *= s;
+    out.m01 *= s;
+    out.m23 *= s;
     low *= s;
     high *= s;
     limits_.roll_pitch = true;
@@ -195,16 +204,19 @@ void Motors::update_spool(double dt_s) {
     thr = 1.0 - high;
     limits_.throttle_upper = true;
   }
-  for (double& v : out) v = clamp(v + thr, 0.0, 1.0);
+  const V2 t = lanes::splat(thr), zero = lanes::splat(0.0), one = lanes::splat(1.0);
+  out.m01 = lanes::clamp(out.m01 + t, zero, one);
+  out.m23 = lanes::clamp(out.m23 + t, zero, one);
   throttle_out_ = thr;
+  return out;
 }
 
-[[gnu::always_inline]] inline void Motors::mix(std::array<double, 4>& out) {
+[[gnu::always_inline]] inline Motors::Lanes Motors::mix() {
   limits_ = MotorLimits{};
   const double throttle = limit_throttle();
-  const std::array<double, 4> rp = mix_roll_pitch();
+  const Lanes rp = mix_roll_pitch();
   const double yaw = limit_yaw(rp, throttle);
-  fit_outputs(rp, yaw, throttle, out);
+  return fit_outputs(rp, yaw, throttle);
 }
 
 MotorCommands Motors::output_commands() {
@@ -221,21 +233,17 @@ MotorCommands Motors::output_commands() {
       cmd.pwm.fill(params_.spin_min * spin_up_ratio_);
       break;
     default: {
-      std::array<double, 4> thrust{};
-      mix(thrust);
+      const Lanes thrust = mix();
       const double span = params_.spin_max - params_.spin_min;
-      // the mixer's outputs are already within [0, 1] (fit_outputs), so thrust_to_command's clamp is left out
+      // the mixer's outputs are already within [0, 1] (fit_outputs), so thrust_to_command's clamp is left out;
+      // ExpoInverse's arithmetic on two motors per lane pair: the same correctly rounded operations
       const ExpoInverse command(params_.thrust_expo);
-      const Eigen::Map<const Eigen::Array4d> t(thrust.data());
-      Eigen::Map<Eigen::Array4d> pwm(cmd.pwm.data());
-      if (command.linear) {
-        pwm = params_.spin_min + span * t;
-      } else {
-        // ExpoInverse's arithmetic on the four motors at once (issue 12): the same correctly rounded operations, two
-        // motors per SSE2 instruction, and a square root without the scalar form's errno check (its argument is
-        // b^2 + 4 e t > 0 for t in [0, 1], or a NaN either way)
-        pwm = params_.spin_min + span * ((-command.b + (command.b2 + command.e4 * t).sqrt()) / command.e2);
-      }
+      const auto pwm_of = [&](V2 t) {
+        const V2 c = command.linear ? t : (-command.b + lanes::sqrt(command.b2 + command.e4 * t)) / command.e2;
+        return params_.spin_min + span * c;
+      };
+      const V2 pwm01 = pwm_of(thrust.m01), pwm23 = pwm_of(thrust.m23);
+      cmd.pwm = {pwm01[0], pwm01[1], pwm23[0], pwm23[1]};
       break;
     }
   }

@@ -68,12 +68,17 @@ class Motors {
   double thrust_to_command(double thrust_fraction) const;
 
  private:
-  void mix(std::array<double, 4>& thrust);
+  // four motor values as two SSE2 lane pairs (control/lanes.hpp): motors 1 and 2, motors 3 and 4
+  using V2 = double __attribute__((vector_size(16)));
+  struct Lanes {
+    V2 m01, m23;
+  };
+  Lanes mix();
   // the mixer's stages, in order; each sets its saturation flags in limits_
   double limit_throttle();
-  std::array<double, 4> mix_roll_pitch();
-  double limit_yaw(const std::array<double, 4>& rp, double throttle);
-  void fit_outputs(const std::array<double, 4>& rp, double yaw, double throttle, std::array<double, 4>& out);
+  Lanes mix_roll_pitch();
+  double limit_yaw(const Lanes& rp, double throttle);
+  Lanes fit_outputs(const Lanes& rp, double yaw, double throttle);
 
   MotorsParams params_;
   bool armed_ = false;

@@ -5,11 +5,93 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace skyweave::autopilot {
 namespace {
+
+bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
+
+// The mixer as a plain scalar loop over the AP_MotorsMatrix "+" factor table (the matrix form, one motor at a time)
+// and the expo inverse per motor: the identity test compares Motors' written-out, two-lane mixer against it.
+struct ReferenceMix {
+  std::array<double, 4> pwm{};
+  MotorLimits limits;
+  double throttle_out = 0.0;
+};
+ReferenceMix reference_mix(const MotorsParams& p, double roll, double pitch, double yaw, double throttle_in,
+                           double thrust_max) {
+  constexpr std::array<double, 4> kRoll{-0.5, 0.5, 0.0, 0.0}, kPitch{0.0, 0.0, 0.5, -0.5}, kYaw{0.5, 0.5, -0.5, -0.5};
+  const auto clamp = [](double v, double lo, double hi) { return std::min(std::max(v, lo), hi); };
+  ReferenceMix r;
+  double throttle = throttle_in;
+  if (throttle <= 0.0) {
+    throttle = 0.0;
+    r.limits.throttle_lower = true;
+  }
+  if (throttle >= thrust_max) {
+    throttle = thrust_max;
+    r.limits.throttle_upper = true;
+  }
+  std::array<double, 4> rp{};
+  double rp_low = 0.0, rp_high = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    rp[i] = roll * kRoll[i] + pitch * kPitch[i];
+    rp_low = std::min(rp_low, rp[i]);
+    rp_high = std::max(rp_high, rp[i]);
+  }
+  if (rp_high - rp_low > 1.0) {
+    const double s = 1.0 / (rp_high - rp_low);
+    for (double& v : rp) v *= s;
+    r.limits.roll_pitch = true;
+  }
+  if (std::fabs(yaw) > 0.2) {
+    const double thr_best = std::min(0.5, throttle);
+    double allowed = 1.0;
+    for (int i = 0; i < 4; ++i) {
+      const double room = (yaw * kYaw[i] > 0.0) ? 1.0 - (thr_best + rp[i]) : thr_best + rp[i];
+      allowed = std::min(allowed, std::max(room, 0.0) / 0.5);
+    }
+    allowed = std::max(allowed, 0.2);
+    if (std::fabs(yaw) > allowed) {
+      r.limits.yaw = true;
+      yaw = std::copysign(allowed, yaw);
+    }
+  }
+  std::array<double, 4> out{};
+  double low = 1.0, high = -1.0;
+  for (int i = 0; i < 4; ++i) {
+    out[i] = rp[i] + yaw * kYaw[i];
+    low = std::min(low, out[i]);
+    high = std::max(high, out[i]);
+  }
+  if (high - low > 1.0) {
+    const double s = 1.0 / (high - low);
+    for (double& v : out) v *= s;
+    low *= s;
+    high *= s;
+    r.limits.roll_pitch = true;
+    r.limits.yaw = true;
+  }
+  double thr = throttle;
+  if (thr + low < 0.0) thr = -low;
+  if (thr + high > 1.0) {
+    thr = 1.0 - high;
+    r.limits.throttle_upper = true;
+  }
+  const double e = p.thrust_expo, b = 1.0 - e;
+  for (int i = 0; i < 4; ++i) {
+    const double t = clamp(out[i] + thr, 0.0, 1.0);
+    const double c = e <= 0.0 ? t : (-b + std::sqrt(b * b + 4.0 * e * t)) / (2.0 * e);
+    r.pwm[i] = p.spin_min + (p.spin_max - p.spin_min) * c;
+  }
+  r.throttle_out = thr;
+  return r;
+}
 
 // 0.0625 s steps with MOT_SPOOL_TIME 0.5 s: every ramp takes exactly 8 steps (binary-exact fractions)
 constexpr double kDt = 0.0625;
@@ -283,6 +365,38 @@ TEST(Motors, ThrustToCommandInvertsTheExpoCurve) {
   EXPECT_DOUBLE_EQ(m.thrust_to_command(-1.0), 0.0);
   m.params().thrust_expo = 0.0;
   EXPECT_DOUBLE_EQ(m.thrust_to_command(0.3), 0.3);
+}
+
+TEST(Motors, MixerGivesTheScalarMatrixMixersBits) {
+  // finite demands of every size (within the output range, roll/pitch saturating, yaw cut, throttle pinned at
+  // either end), signed zeros, and both expo settings; pwm, throttle out and every limit flag the reference's
+  Motors m = spooled_motors();
+  uint64_t state = 0x2545F4914F6CDD1DULL;
+  const auto uniform = [&](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  const double specials[] = {0.0, -0.0, 0.2, -0.2, 1.0, -1.0, 0.5};
+  for (int i = 0; i < 200000; ++i) {
+    const double scale = i % 4 == 0 ? 0.05 : (i % 4 == 1 ? 0.4 : (i % 4 == 2 ? 1.0 : 3.0));
+    double roll = uniform(-scale, scale), pitch = uniform(-scale, scale), yaw = uniform(-scale, scale);
+    double throttle = uniform(-0.2, 1.2);
+    if (i % 7 == 0) roll = specials[(i / 7) % 7];
+    if (i % 11 == 0) pitch = specials[(i / 11) % 7];
+    if (i % 13 == 0) yaw = specials[(i / 13) % 7];
+    if (i % 17 == 0) throttle = specials[(i / 17) % 7];
+    m.params().thrust_expo = i % 10 == 0 ? 0.0 : 0.65;
+    m.set_roll_pitch_yaw(roll, pitch, yaw);
+    m.set_throttle(throttle);
+    const MotorCommands c = m.output(kDt);
+    const ReferenceMix r = reference_mix(m.params(), roll, pitch, yaw, throttle, 1.0);
+    for (int k = 0; k < 4; ++k) ASSERT_TRUE(same_bits(c.pwm[k], r.pwm[k])) << i << " motor " << k;
+    ASSERT_TRUE(same_bits(m.throttle_out(), r.throttle_out)) << i;
+    ASSERT_EQ(m.limits().roll_pitch, r.limits.roll_pitch) << i;
+    ASSERT_EQ(m.limits().yaw, r.limits.yaw) << i;
+    ASSERT_EQ(m.limits().throttle_lower, r.limits.throttle_lower) << i;
+    ASSERT_EQ(m.limits().throttle_upper, r.limits.throttle_upper) << i;
+  }
 }
 
 }  // namespace
