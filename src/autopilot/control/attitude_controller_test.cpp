@@ -316,7 +316,9 @@ TEST(AttitudeLanes, SeriesLanesAndHalfAnglePairGiveTheScalarBits) {
       const bool same = same_bits(s[0], ha.sin()) && same_bits(c[0], ha.cos()) && same_bits(s[1], hb.sin()) &&
                         same_bits(c[1], hb.cos());
       ASSERT_TRUE(same || (std::isnan(a) || std::isnan(b))) << a << " " << b;
-      if (std::isnan(a)) EXPECT_TRUE(std::isnan(s[0]) && std::isnan(c[0]));
+      if (std::isnan(a)) {
+        EXPECT_TRUE(std::isnan(s[0]) && std::isnan(c[0]));
+      }
     }
   }
 }
