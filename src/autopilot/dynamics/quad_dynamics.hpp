@@ -11,6 +11,12 @@
 
 #include "skyweave/core/geo.hpp"
 
+// GCC on x86-64 without -mavx: step() has a second copy of its arithmetic compiled for AVX, taken on CPUs that have it
+// (quad_dynamics.cpp). Clang (the fuzz build) and other targets have the one copy.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX__)
+#define SKYWEAVE_DYNAMICS_AVX_COPY 1
+#endif
+
 namespace skyweave::autopilot {
 
 /// Airframe constants. Defaults are SITL's "+" quad (3 kg, 0.35 m diagonal, hover at 39 % thrust).
@@ -71,6 +77,9 @@ class QuadDynamics {
   void reset(const Vec3& position_ned_m, double yaw_rad);
   /// Advances the model by dt_s with the given motor commands. Wind is the air velocity in NED.
   void step(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s = Vec3::Zero());
+  /// step()'s arithmetic in the build's baseline instructions (SSE2 on x86-64), without the resting shortcut: the
+  /// reference step()'s AVX copy must match bit for bit (quad_dynamics_test.cpp).
+  void step_plain(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s = Vec3::Zero());
 
   /// True when the last step() found the vehicle resting as the step before left it, with the same inputs, and
   /// skipped the arithmetic (its result is that state again).
@@ -92,6 +101,13 @@ class QuadDynamics {
   void step_on_ground(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
   // integrate() and its phases are defined inline in quad_dynamics.cpp, into step(): one body, no calls between them
   void integrate(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
+  // integrate() in the copy this CPU runs: the AVX one where there is one and the CPU has AVX
+  void integrate_on_this_cpu(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
+#if defined(SKYWEAVE_DYNAMICS_AVX_COPY)
+  // integrate() compiled for AVX, and for the build's baseline
+  void integrate_avx(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
+  void integrate_baseline(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
+#endif
   // the phases of integrate(), in order
   double run_motors(const MotorCommands& cmd, double dt_s, double climb_in_m_s, Vec3& torque_body);
   // run_motors' per-motor part: slew-limits pwm towards the clamped commands, gives each motor's thrust, their body

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <random>
 
 namespace skyweave::autopilot {
 namespace {
@@ -308,6 +309,110 @@ TEST(QuadDynamics, FirstOrderRenormalisationKeepsTheAttitudeAUnitQuaternion) {
   }
   EXPECT_LT(worst, 5e-8);  // one step leaves (3/4) |w dt / 2|^4: 2e-8 at 10 rad/s, 1e-10 at a flight's 3 rad/s
   EXPECT_GT(worst, 0.0);  // the correction is first order: not exactly 1, which a test of the sqrt would see
+}
+
+}  // namespace
+}  // namespace skyweave::autopilot
+
+namespace skyweave::autopilot {
+namespace {
+
+// step() (SSE2 lane pairs on x86-64) against step_plain() (Eigen alone) from the same state: every field bit for bit
+void expect_step_matches_plain(const QuadDynamics& from, const MotorCommands& cmd, double dt_s, const Vec3& wind) {
+  QuadDynamics fast = from, plain = from;
+  fast.step(cmd, dt_s, wind);
+  plain.step_plain(cmd, dt_s, wind);
+  expect_same_bits(fast.state(), plain.state());
+}
+
+TEST(QuadDynamics, StepHasThePlainStepsBitsInRandomStates) {
+  std::mt19937_64 rng(12);  // fixed seed: the same cases every run
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto vec = [&](double scale) { return Vec3(scale * unit(rng), scale * unit(rng), scale * unit(rng)); };
+  for (int i = 0; i < 20000; ++i) {
+    QuadDynamics d;
+    d.reset(Vec3::Zero(), 0.0);
+    QuadState& s = d.mutable_state();
+    const double tumble = i % 4 == 0 ? 3.0 : 0.3;  // a quarter far from level, the rest near it
+    s.attitude = quaternion_from_euler(tumble * unit(rng), tumble * unit(rng), 3.2 * unit(rng));
+    if (i % 7 == 0) s.attitude.coeffs() *= 1.0 + 1e-9 * unit(rng);  // as the first-order renormalisation leaves it
+    s.position_ned_m = vec(50.0);
+    s.position_ned_m.z() = i % 5 == 0 ? 1e-3 * unit(rng) : -std::fabs(s.position_ned_m.z());  // some on the ground
+    s.on_ground = i % 10 == 0;
+    s.velocity_ned_m_s = vec(i % 3 == 0 ? 25.0 : 3.0);
+    s.gyro_body_rad_s = vec(i % 11 == 0 ? 60.0 : 4.0);  // some beyond the 2000 deg/s clamp
+    s.accel_ned_m_s2 = vec(5.0);
+    for (double& p : s.motor_pwm) p = 0.5 + 0.5 * unit(rng);
+    MotorCommands cmd;
+    for (double& p : cmd.pwm) p = 0.5 + 0.6 * unit(rng);
+    const double dt = i % 9 == 0 ? 0.05 : 1.0 / 400;
+    expect_step_matches_plain(d, cmd, dt, i % 2 == 0 ? Vec3::Zero() : vec(8.0));
+    if (HasFailure()) FAIL() << "case " << i;
+  }
+}
+
+TEST(QuadDynamics, StepHasThePlainStepsBitsAlongAFlight) {
+  // take-off, a climbing, yawing, rolling flight and the landing, one step against the other at every step
+  QuadDynamics fast, plain;
+  fast.reset(Vec3(1.0, 2.0, 0.0), 0.4);
+  plain.reset(Vec3(1.0, 2.0, 0.0), 0.4);
+  for (int i = 0; i < 400 * 30; ++i) {
+    MotorCommands cmd;
+    const double t = i / 400.0;
+    const double base = t < 10.0 ? 0.55 : 0.35;
+    cmd.pwm = {base + 0.03 * std::sin(t), base - 0.03 * std::sin(t), base + 0.02 * std::cos(2 * t), base};
+    const Vec3 wind(2.0 * std::sin(0.1 * t), 1.0, 0.0);
+    fast.step(cmd, 1.0 / 400, wind);
+    plain.step_plain(cmd, 1.0 / 400, wind);
+    expect_same_bits(fast.state(), plain.state());
+    if (HasFailure()) FAIL() << "step " << i;
+  }
+  EXPECT_TRUE(fast.state().on_ground);  // it flew and came back down
+}
+
+// NaN for NaN, and every other value bit for bit: where two NaNs meet in an addition or a multiplication, x86 returns
+// the first operand's, and the compiler orders the operands of these commutative operations as its register allocation
+// suits each copy, so a NaN's sign may differ between them
+void expect_same_bits_or_both_nan(const QuadState& a, const QuadState& b) {
+  const auto same = [](const double* x, const double* y, int n) {
+    for (int i = 0; i < n; ++i) {
+      if (std::isnan(x[i]) != std::isnan(y[i])) return false;
+      if (!std::isnan(x[i]) && std::memcmp(x + i, y + i, sizeof(double)) != 0) return false;
+    }
+    return true;
+  };
+  EXPECT_EQ(a.on_ground, b.on_ground);
+  EXPECT_TRUE(same(a.position_ned_m.data(), b.position_ned_m.data(), 3));
+  EXPECT_TRUE(same(a.velocity_ned_m_s.data(), b.velocity_ned_m_s.data(), 3));
+  EXPECT_TRUE(same(a.accel_ned_m_s2.data(), b.accel_ned_m_s2.data(), 3));
+  EXPECT_TRUE(same(a.attitude.coeffs().data(), b.attitude.coeffs().data(), 4));
+  EXPECT_TRUE(same(a.gyro_body_rad_s.data(), b.gyro_body_rad_s.data(), 3));
+  EXPECT_TRUE(same(a.motor_pwm.data(), b.motor_pwm.data(), 4));
+  EXPECT_TRUE(same(a.motor_thrust_n.data(), b.motor_thrust_n.data(), 4));
+}
+
+TEST(QuadDynamics, StepHasThePlainStepsBitsForNaNAndSignedZero) {
+  const double nan = std::nan("");
+  for (int k = 0; k < 6; ++k) {
+    QuadDynamics d;
+    d.reset(Vec3(0, 0, -10), 0.2);
+    QuadState& s = d.mutable_state();
+    s.on_ground = false;
+    s.motor_pwm = {0.5, 0.5, 0.5, 0.5};
+    MotorCommands cmd = all(0.5);
+    Vec3 wind = Vec3::Zero();
+    if (k == 0) s.velocity_ned_m_s = Vec3(-0.0, 0.0, -0.0);
+    if (k == 1) s.gyro_body_rad_s = Vec3(nan, 0.0, 0.1);
+    if (k == 2) s.velocity_ned_m_s = Vec3(0.0, nan, 0.0);
+    if (k == 3) cmd.pwm[2] = nan;
+    if (k == 4) wind = Vec3(0.0, 0.0, -nan);
+    if (k == 5) s.attitude.coeffs()[1] = nan;
+    QuadDynamics fast = d, plain = d;
+    fast.step(cmd, 1.0 / 400, wind);
+    plain.step_plain(cmd, 1.0 / 400, wind);
+    expect_same_bits_or_both_nan(fast.state(), plain.state());
+    if (HasFailure()) FAIL() << "case " << k;
+  }
 }
 
 }  // namespace
