@@ -2,7 +2,10 @@
 // BRAKE, CIRCLE.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 #include <cstdio>
 
 #include "copter_test_support.hpp"
@@ -244,6 +247,42 @@ TEST(Modes, PosHoldFliesLeanAnglesThenBrakesAndHolds) {
   g.run(4.0);
   EXPECT_LT((g.pos() - held).norm(), 0.3);  // holds after braking
   EXPECT_NEAR(-g.pos().z(), 5.0, 0.4);
+}
+
+// GUIDED sets the WPNAV limits every loop only when something they come from has changed (Mode::keep_wpnav_limits):
+// a PARAM_SET and a DO_CHANGE_SPEED while it holds position, and a LAND interlude that sets its own vertical limits,
+// all reach the next move
+TEST(Modes, GuidedPicksUpSpeedChangesWhileHolding) {
+  Gcs g;
+  g.take_off_guided(5.0f);
+  const auto peak_speed_of_move = [&](double north_m, double alt_m, double seconds) {
+    g.go_to_relative(north_m, 0.0, static_cast<float>(alt_m));
+    double peak_xy = 0.0, peak_down = 0.0;
+    g.run_until([&] {
+      const Vec3& v = g.copter.truth().velocity_ned_m_s;
+      peak_xy = std::max(peak_xy, v.head<2>().norm());
+      peak_down = std::max(peak_down, v.z());
+      return false;
+    }, seconds);
+    return std::pair{peak_xy, peak_down};
+  };
+  g.set_param("WPNAV_SPEED", 300.0f);  // 3 m/s while holding
+  g.run(1.0);
+  auto [xy, down] = peak_speed_of_move(30.0, 5.0, 20.0);
+  EXPECT_NEAR(xy, 3.0, 0.15);
+  ASSERT_EQ(g.command(178, 1.0f, 1.5f), kAccepted);  // DO_CHANGE_SPEED ground 1.5 m/s while holding
+  g.run(1.0);
+  std::tie(xy, down) = peak_speed_of_move(10.0, 5.0, 20.0);
+  EXPECT_NEAR(xy, 1.5, 0.1);
+  // LAND sets its own descent limit; back in GUIDED, WPNAV_SPEED_DN (0.5 m/s here) holds again
+  g.set_param("WPNAV_SPEED_DN", 50.0f);
+  ASSERT_EQ(g.set_mode(9), kAccepted);
+  g.run(0.5);
+  ASSERT_EQ(g.set_mode(4), kAccepted);
+  g.run(3.0);
+  std::tie(xy, down) = peak_speed_of_move(10.0, 2.0, 10.0);
+  EXPECT_LT(down, 0.55);
+  EXPECT_GT(down, 0.4);
 }
 
 TEST(Modes, NotArmableModes) {

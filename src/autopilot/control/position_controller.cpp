@@ -1,6 +1,7 @@
 #include "control/position_controller.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace skyweave::autopilot {
@@ -55,7 +56,7 @@ void PositionController::rest_z_on(double alt_m) {
 }
 
 PositionController::PositionController(const PositionParams& params)
-    : params_(params), vel_x_(params.vel_xy), vel_y_(params.vel_xy), vel_z_(params.vel_z), accel_z_pid_(params.accel_z) {}
+    : params_(params), vel_xy_(params.vel_xy, params.vel_xy), vel_z_(params.vel_z), accel_z_pid_(params.accel_z) {}
 
 void PositionController::init_xy(const QuadState& s, double lean_roll_rad, double lean_pitch_rad) {
   pos_desired_xy_ = s.position_ned_m.head<2>();
@@ -68,8 +69,7 @@ void PositionController::init_xy(const QuadState& s, double lean_roll_rad, doubl
   accel_desired_xy_ = Vec2(fwd * h.cos_yaw - right * h.sin_yaw, fwd * h.sin_yaw + right * h.cos_yaw);
   const double accel_len = accel_desired_xy_.norm();
   if (accel_len > accel_xy_) accel_desired_xy_ *= accel_xy_ / accel_len;
-  vel_x_.reset();
-  vel_y_.reset();
+  vel_xy_.reset();
   xy_active_ = true;
 }
 
@@ -146,8 +146,9 @@ Vec2 PositionController::update_xy(const QuadState& s, const Heading& heading, d
   const double g = 9.80665;
   const double accel_limit = lean_accel_limit();
   // the integrator stops growing while the lean limit was active in the previous step
-  Vec2 accel(vel_x_.update(vel_target.x(), vel.x(), dt_s, xy_accel_limited_),
-             vel_y_.update(vel_target.y(), vel.y(), dt_s, xy_accel_limited_));
+  const std::array<double, 2> pid =
+      vel_xy_.update(vel_target.x(), vel_target.y(), vel.x(), vel.y(), dt_s, xy_accel_limited_);
+  Vec2 accel(pid[0], pid[1]);
   accel += accel_desired_xy_;
   xy_accel_limited_ = accel.norm() > accel_limit;
   if (xy_accel_limited_) accel *= accel_limit / accel.norm();
@@ -156,10 +157,10 @@ Vec2 PositionController::update_xy(const QuadState& s, const Heading& heading, d
   const double fwd = accel.x() * cy + accel.y() * sy;
   const double right = -accel.x() * sy + accel.y() * cy;
   const double tan_pitch = -fwd / g;
-  const double pitch = lean_atan(tan_pitch);
   // cos(atan(t)) = 1 / sqrt(1 + t^2): one sqrt instead of a cosine
-  const double roll = lean_atan(right / (g * std::sqrt(1.0 + tan_pitch * tan_pitch)));
-  return {roll, pitch};
+  const double tan_roll = right / (g * std::sqrt(1.0 + tan_pitch * tan_pitch));
+  const std::array<double, 2> roll_pitch = lean_atan_pair(tan_roll, tan_pitch);
+  return {roll_pitch[0], roll_pitch[1]};
 }
 
 double PositionController::update_z(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s) {

@@ -4,7 +4,9 @@
 // acceleration, which becomes lean angles (horizontal) or throttle around the hover throttle (vertical).
 // Horizontal axes are NE metres; vertical is altitude UP in metres (alt = -z_ned). Pure: dt is passed in.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 #include "control/motors.hpp"
 #include "control/pid.hpp"
@@ -57,6 +59,20 @@ inline double lean_atan(double t) {
          z * (1.0 / 13.0 + z * (-1.0 / 15.0 + z * (1.0 / 17.0)))))))));
 }
 
+/// lean_atan of two tangents, {lean_atan(a), lean_atan(b)} bit for bit: when both are in the series range the two
+/// Horner sums run in the two lanes of SSE2 registers (GCC vector extensions), each lane doing the scalar series'
+/// operations in the same order, so half the series instructions (update_xy's roll and pitch; issue 12).
+/// position_controller_test checks the identity with the scalar form.
+inline std::array<double, 2> lean_atan_pair(double a, double b) {
+  if (!(std::fabs(a) <= kLeanAtanSeriesMax && std::fabs(b) <= kLeanAtanSeriesMax)) return {lean_atan(a), lean_atan(b)};
+  using V2 = double __attribute__((vector_size(16)));
+  const V2 t{a, b};
+  const V2 z = t * t;
+  const V2 r = t * (1.0 + z * (-1.0 / 3.0 + z * (1.0 / 5.0 + z * (-1.0 / 7.0 + z * (1.0 / 9.0 + z * (-1.0 / 11.0 +
+               z * (1.0 / 13.0 + z * (-1.0 / 15.0 + z * (1.0 / 17.0)))))))));
+  return {r[0], r[1]};
+}
+
 class PositionController {
  public:
   explicit PositionController(const PositionParams& params = {});
@@ -64,11 +80,13 @@ class PositionController {
   // limits (SI): horizontal speed and acceleration; vertical speeds down/up (positive numbers) and acceleration.
   // inline: the position modes set them every loop (ArduCopter's set_max_speed_accel_xy/z calls; issue 12)
   void set_max_speed_accel_xy(double speed_m_s, double accel_m_s2) {
+    ++limits_generation_;
     speed_xy_ = std::max(speed_m_s, 0.1);
     // never shape more acceleration than the lean limit can give
     accel_xy_ = std::clamp(accel_m_s2, 0.1, lean_accel_limit());
   }
   void set_max_speed_accel_z(double speed_down_m_s, double speed_up_m_s, double accel_m_s2) {
+    ++limits_generation_;
     speed_down_ = std::max(std::fabs(speed_down_m_s), 0.05);
     speed_up_ = std::max(std::fabs(speed_up_m_s), 0.05);
     accel_z_ = std::max(accel_m_s2, 0.1);
@@ -78,6 +96,9 @@ class PositionController {
   double max_speed_up() const { return speed_up_; }
   double max_speed_down() const { return speed_down_; }
   double max_accel_z() const { return accel_z_; }
+  /// Moves on every set_max_speed_accel_xy/z call: a caller that set the limits can tell that nobody has set them
+  /// since (Mode::keep_wpnav_limits).
+  uint32_t limits_generation() const { return limits_generation_; }
 
   /// Starts horizontal control from the current state (target = position, velocity, acceleration now).
   void init_xy(const QuadState& s, double lean_roll_rad, double lean_pitch_rad);
@@ -118,17 +139,20 @@ class PositionController {
   PositionParams& mutable_params() { return params_; }
   /// Copies the PID gains from mutable_params() into the controllers (integrators are kept).
   void apply_gains() {
-    vel_x_.gains() = params_.vel_xy;
-    vel_y_.gains() = params_.vel_xy;
+    vel_xy_.set_gains(params_.vel_xy, params_.vel_xy);
     vel_z_.gains() = params_.vel_z;
     accel_z_pid_.gains() = params_.accel_z;
   }
 
  private:
   PositionParams params_;
-  Pid vel_x_, vel_y_, vel_z_, accel_z_pid_;
+  // the north and east velocity loops: one PidPair, lane 0 north, lane 1 east (same gains, dt and saturation flag;
+  // each lane computes what a Pid does, bit for bit)
+  PidPair vel_xy_;
+  Pid vel_z_, accel_z_pid_;
   double speed_xy_ = 10.0, accel_xy_ = 2.5;
   double speed_up_ = 2.5, speed_down_ = 1.5, accel_z_ = 1.0;
+  uint32_t limits_generation_ = 0;
   bool xy_active_ = false;
   bool xy_accel_limited_ = false;
   double tan_angle_for_ = -1.0, accel_lean_limit_ = 0.0;  // g tan(angle_max), cached

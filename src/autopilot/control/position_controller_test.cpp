@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 namespace skyweave::autopilot {
 namespace {
@@ -324,6 +325,29 @@ TEST(LeanAtan, BeyondTheSeriesRangeItIsLibm) {
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(lean_atan(inf), std::atan(inf));
   EXPECT_EQ(lean_atan(-inf), std::atan(-inf));
+}
+
+// the paired series is the scalar one lane by lane, bit for bit, in and out of the series range
+TEST(LeanAtan, PairIsTheScalarFormBitForBit) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> ts;
+  for (int i = -2000; i <= 2000; ++i) ts.push_back(0.15 * i / 2000.0);
+  for (double t = 1e-300; t < 1.0; t *= 1.37) {
+    ts.push_back(t);
+    ts.push_back(-t);
+  }
+  for (const double t : {0.0, -0.0, kLeanAtanSeriesMax, -kLeanAtanSeriesMax, std::nextafter(kLeanAtanSeriesMax, 1.0),
+                         0.577, -40.0, inf, -inf, std::nan("")}) {
+    ts.push_back(t);
+  }
+  const auto same = [](double x, double y) { return std::bit_cast<uint64_t>(x) == std::bit_cast<uint64_t>(y); };
+  for (size_t i = 0; i < ts.size(); ++i) {
+    for (const size_t j : {i, ts.size() - 1 - i, (i * 7919) % ts.size()}) {
+      const std::array<double, 2> r = lean_atan_pair(ts[i], ts[j]);
+      ASSERT_TRUE(same(r[0], lean_atan(ts[i]))) << ts[i] << " with " << ts[j];
+      ASSERT_TRUE(same(r[1], lean_atan(ts[j]))) << ts[j] << " with " << ts[i];
+    }
+  }
 }
 
 }  // namespace

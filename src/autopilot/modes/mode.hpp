@@ -1,6 +1,7 @@
 #pragma once
 // Flight-mode interface (after ArduCopter's Mode class) and the helpers modes share: ground handling, landing
 // control, position hold. One mode per file (mode_<name>.cpp); modes.hpp declares the concrete classes.
+#include <cstdint>
 #include <string>
 
 #include "mode_numbers.hpp"
@@ -53,6 +54,23 @@ class Mode {
   void run_position_controllers(double yaw_rad, bool slew_yaw);
   /// Sets the speed limits the position modes use (WPNAV_*).
   void set_wpnav_limits();
+  /// set_wpnav_limits() for every loop of a position mode (ArduCopter sets them each run): skipped while nothing it
+  /// reads has changed since this mode last set them here: the parameters' generation (the vehicle applies a change
+  /// to the tunables before the mode runs), the DO_CHANGE_SPEED overrides, and the controller's limits (nobody else
+  /// set them since). Inline: one compare per input on the usual path (issue 12).
+  void keep_wpnav_limits() {
+    const SpeedOverrides& o = v_.speed_overrides();
+    if (wpnav_kept_ && wpnav_kept_params_ == v_.params().generation() &&
+        wpnav_kept_limits_ == stack().position.limits_generation() && o.xy_m_s == wpnav_kept_overrides_.xy_m_s &&
+        o.up_m_s == wpnav_kept_overrides_.up_m_s && o.dn_m_s == wpnav_kept_overrides_.dn_m_s) {
+      return;
+    }
+    set_wpnav_limits();
+    wpnav_kept_ = true;
+    wpnav_kept_params_ = v_.params().generation();
+    wpnav_kept_limits_ = stack().position.limits_generation();
+    wpnav_kept_overrides_ = o;
+  }
   /// Current descent rate for landing at the current height (m/s, positive).
   double land_descent_rate() const;
   /// Pilot climb-rate demand from the throttle stick (10 % deadzone around mid), m/s up.
@@ -69,6 +87,10 @@ class Mode {
 
   bool user_takeoff_active_ = false;
   double user_takeoff_alt_m_ = 0.0;
+  // what keep_wpnav_limits() last set the limits from
+  bool wpnav_kept_ = false;
+  uint32_t wpnav_kept_params_ = 0, wpnav_kept_limits_ = 0;
+  SpeedOverrides wpnav_kept_overrides_;
 
   Vehicle& v_;
   ControlStack& stack() { return v_.stack(); }

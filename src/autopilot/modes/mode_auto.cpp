@@ -300,7 +300,7 @@ void ModeAuto::run() {
   }
   if (run_landed()) return;
   stack().motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
-  set_wpnav_limits();
+  keep_wpnav_limits();
   if (paused_ || active_ == nullptr) {
     hold_position();  // paused, before the first item or after the last
     return;

@@ -144,7 +144,7 @@ void ModeGuided::pos_run() {
     return;
   }
   s.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
-  set_wpnav_limits();
+  keep_wpnav_limits();
   s.position.input_pos_xy(target_ned_m_.head<2>(), v_.dt());
   s.position.input_pos_vel_z(-target_ned_m_.z(), 0.0, v_.dt());
   run_position_controllers(auto_yaw(true), true);
@@ -170,7 +170,7 @@ void ModeGuided::vel_run() {
     use_yaw_rate_ = false;
   }
   s.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
-  set_wpnav_limits();
+  keep_wpnav_limits();
   s.position.input_vel_accel_xy(target_vel_ned_m_s_.head<2>(), Vec2::Zero(), v_.dt());
   s.position.input_vel_z(-target_vel_ned_m_s_.z(), v_.dt());
   if (use_yaw_rate_) {
@@ -193,7 +193,7 @@ void ModeGuided::posvel_run() {
     target_vel_ned_m_s_ = Vec3::Zero();
   }
   s.motors.set_desired_spool(DesiredSpool::ThrottleUnlimited);
-  set_wpnav_limits();
+  keep_wpnav_limits();
   // the target moves with its velocity
   target_ned_m_ += target_vel_ned_m_s_ * v_.dt();
   s.position.input_pos_xy(target_ned_m_.head<2>(), v_.dt(), target_vel_ned_m_s_.head<2>());
