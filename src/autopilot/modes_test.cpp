@@ -274,15 +274,15 @@ TEST(Modes, GuidedPicksUpSpeedChangesWhileHolding) {
   g.run(1.0);
   std::tie(xy, down) = peak_speed_of_move(10.0, 5.0, 20.0);
   EXPECT_NEAR(xy, 1.5, 0.1);
-  // LAND sets its own descent limit; back in GUIDED, WPNAV_SPEED_DN (0.5 m/s here) holds again
-  g.set_param("WPNAV_SPEED_DN", 50.0f);
+  // LAND sets its own descent limit (at least LAND_SPEED 0.5 m/s); back in GUIDED, WPNAV_SPEED_DN (0.3 m/s) holds again
+  g.set_param("WPNAV_SPEED_DN", 30.0f);
   ASSERT_EQ(g.set_mode(9), kAccepted);
   g.run(0.5);
   ASSERT_EQ(g.set_mode(4), kAccepted);
   g.run(3.0);
   std::tie(xy, down) = peak_speed_of_move(10.0, 2.0, 10.0);
-  EXPECT_LT(down, 0.55);
-  EXPECT_GT(down, 0.4);
+  EXPECT_LT(down, 0.36);
+  EXPECT_GT(down, 0.25);
 }
 
 TEST(Modes, NotArmableModes) {
