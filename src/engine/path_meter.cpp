@@ -16,8 +16,13 @@ void PathMeter::sample(const Vec3& position_ned_m, bool airborne) {
     return;
   }
   const Vec3 step = position_ned_m - *anchor_;
-  if (step.norm() < step_m_) return;
-  length_m_ += step.norm();
+  // hovering moves far less than a step: the squared length settles that without the square root (a bound 0.1 %
+  // below step_m_^2, so that every sample it skips is one the exact test below would skip too)
+  const double step_sq_m2 = step.squaredNorm();
+  if (step_sq_m2 < surely_short_sq_m2_) return;
+  const double step_len_m = std::sqrt(step_sq_m2);  // = step.norm()
+  if (step_len_m < step_m_) return;
+  length_m_ += step_len_m;
   anchor_ = position_ned_m;
   const Eigen::Vector2d horizontal = step.head<2>();
   // a mostly vertical step (take-off, landing) has no heading of its own

@@ -12,7 +12,7 @@ namespace skyweave::engine {
 
 class PathMeter {
  public:
-  explicit PathMeter(double step_m = 1.0) : step_m_(step_m) {}
+  explicit PathMeter(double step_m = 1.0) : step_m_(step_m), surely_short_sq_m2_(0.999 * step_m * step_m) {}
   /// One sample of the true position (NED metres); a landing ends the path (the next take-off starts a new one).
   void sample(const Vec3& position_ned_m, bool airborne);
   double length_m() const { return length_m_; }
@@ -20,6 +20,7 @@ class PathMeter {
 
  private:
   double step_m_;
+  double surely_short_sq_m2_;  // squared lengths below this are shorter than step_m_ whatever the rounding
   std::optional<Vec3> anchor_;
   std::optional<Eigen::Vector2d> heading_;  // unit direction of the last horizontal segment
   double length_m_ = 0.0;

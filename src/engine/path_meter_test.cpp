@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace skyweave::engine {
 namespace {
@@ -49,6 +51,54 @@ TEST(PathMeter, OnTheGroundNothingCounts) {
   for (int i = 0; i <= 20; ++i) m.sample(Vec3(20, i, -5), true);
   EXPECT_EQ(m.turning_deg(), 0.0);
   EXPECT_NEAR(m.length_m(), 40.0, 2.0);
+}
+
+// the plain meter, with the step length tested by its square root alone (PathMeter skips that root when the
+// squared length is surely short): both must sum exactly the same path
+struct PlainPathMeter {
+  double step_m = 1.0;
+  std::optional<Vec3> anchor;
+  std::optional<Eigen::Vector2d> heading;
+  double length_m = 0.0, turning_deg = 0.0;
+  void sample(const Vec3& p, bool airborne) {
+    if (!airborne) {
+      anchor.reset();
+      heading.reset();
+      return;
+    }
+    if (!anchor) {
+      anchor = p;
+      return;
+    }
+    const Vec3 step = p - *anchor;
+    if (step.norm() < step_m) return;
+    length_m += step.norm();
+    anchor = p;
+    const Eigen::Vector2d horizontal = step.head<2>();
+    if (horizontal.norm() < 0.5 * step_m) return;
+    const Eigen::Vector2d dir = horizontal.normalized();
+    if (heading) turning_deg += std::acos(std::clamp(heading->dot(dir), -1.0, 1.0)) * (180.0 / M_PI);
+    heading = dir;
+  }
+};
+
+TEST(PathMeter, SquaredLengthShortcutIsExact) {
+  PathMeter m;
+  PlainPathMeter plain;
+  // steps spread tightly around the 1 m threshold (within a few ulps and within 0.1 %), plus hover jitter
+  Vec3 p(0, 0, -5);
+  for (int i = 0; i < 20000; ++i) {
+    const double len = i % 3 == 0 ? 0.01 * std::sin(i * 0.37)
+                                   : std::nextafter(1.0, i % 2 ? 2.0 : 0.0) + 1e-3 * std::sin(i * 1.7) * (i % 5 == 0);
+    const double a = i * 0.013;
+    const Vec3 next = p + Vec3(len * std::cos(a), len * std::sin(a), 1e-4 * std::cos(i * 0.1));
+    m.sample(next, i % 997 != 0);
+    plain.sample(next, i % 997 != 0);
+    p = next;
+  }
+  EXPECT_GT(plain.length_m, 1000.0);
+  EXPECT_EQ(m.length_m(), plain.length_m);
+  EXPECT_EQ(m.turning_deg(), plain.turning_deg);
 }
 
 }  // namespace

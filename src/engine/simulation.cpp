@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <atomic>
+#include <cstring>
 #include <filesystem>
 #include <thread>
 #include <nlohmann/json.hpp>
@@ -592,7 +593,7 @@ void Simulation::autopilot_phase(SimTime t) {
 // 4. true positions (from phase 3), then the packets agents sent in phase 2 (tx time = send time + one tick)
 void Simulation::network_phase() {
   Core& c = *core_;
-  for (size_t i = 0; i < c.nodes.size(); ++i) c.network->update_node(c.ids[i], c.nodes[i]);
+  c.network->update_nodes(c.ids, c.nodes);
   for (auto& o : c.outgoing) {
     ++c.packets_sent;
     const auto port = c.bridges.find(o.src);
@@ -623,11 +624,16 @@ void Simulation::record_packets() {
   }
 }
 
-// the airborne time and path were sampled in phase 3; here only the MAVs with events are visited
+// the airborne time and path were sampled in phase 3; here only the MAVs with events are visited. Most ticks no MAV
+// has any: memchr skips the zero bytes many at a time (a plain loop costs ~9 serial instructions a MAV every tick)
 void Simulation::record_events(SimTime) {
   Core& c = *core_;
-  for (size_t i = 0; i < c.mavs.size(); ++i) {
-    if (!c.has_events[i]) continue;
+  const uint8_t* flags = c.has_events.data();
+  const size_t n = c.has_events.size();
+  for (size_t i = 0; i < n; ++i) {
+    const void* next = std::memchr(flags + i, 1, n - i);
+    if (next == nullptr) break;
+    i = static_cast<size_t>(static_cast<const uint8_t*>(next) - flags);
     MavObject& m = *c.mavs[i];
     auto& events = m.fc().events();
     for (const auto& e : events) c.recorder.event(e.time, m.config().id, e.kind, e.detail);

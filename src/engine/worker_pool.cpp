@@ -17,7 +17,13 @@ inline void cpu_relax() {
 #endif
 }
 
-constexpr int kSpinsBeforeSleep = 2000;  // ~50 us: spinning longer burns the CPU a loaded machine needs
+constexpr int kSpinsBeforeSleep = 2000;  // ~40 us of pause (AMD EPYC): spinning longer burns the CPU a loaded machine needs
+// then a worker yields its core this many times before it sleeps: ~0.5-1 us each on a quiet core, so ~100-200 us
+// more awake, which covers the serial phases between two runs of a 1000-MAV tick (~25-50 us, longer than the spin);
+// a sleeping worker costs the next run a futex wake-up (measured on a loaded machine, 1000 MAVs, 2 threads: a
+// quarter of the wall time went to publishing jobs to sleeping workers, ~0 with the yields). On a loaded machine a
+// yield hands the core to whoever needs it.
+constexpr int kYieldsBeforeSleep = 200;
 constexpr int kIndexBits = 24;            // a ticket: job sequence number above, next index (< 16 M) below
 constexpr uint64_t kIndexMask = (uint64_t{1} << kIndexBits) - 1;
 constexpr size_t kChunksPerPart = 8;      // small enough to rebalance, large enough to keep claims rare
@@ -113,6 +119,9 @@ void WorkerPool::worker_loop(unsigned index) {
   for (;;) {
     for (int spins = 0; !published() && !stopping_.load(std::memory_order_acquire) && spins < kSpinsBeforeSleep; ++spins)
       cpu_relax();
+    for (int yields = 0; !published() && !stopping_.load(std::memory_order_acquire) && yields < kYieldsBeforeSleep;
+         ++yields)
+      std::this_thread::yield();
     if (!published()) {
       std::unique_lock<std::mutex> lock(mutex_);
       start_cv_.wait(lock, [&] { return stopping_.load(std::memory_order_acquire) || published(); });

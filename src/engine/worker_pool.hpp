@@ -6,7 +6,7 @@
 // and takes it in small chunks; a thread that runs out of its own takes chunks from the others' ranges. So when
 // the machine is busy and a worker is not scheduled, the caller does the work itself instead of waiting a time
 // slice for it (a static split made 2 threads ~9x slower than 1 on a loaded 2-core machine).
-// Workers spin briefly for the next tick's job before sleeping: a tick's work is tens of microseconds,
+// Workers spin, then yield, for the next tick's job before sleeping: a tick's work is tens of microseconds,
 // so a condition-variable wake-up per tick would cost more than the parallelism gains.
 #include <atomic>
 #include <condition_variable>

@@ -39,6 +39,11 @@ void RangeModel::update_node(MavId id, const NodeState& state) {
   if (Node* n = find(id)) n->state = state;
 }
 
+void RangeModel::update_nodes(std::span<const MavId> ids, std::span<const NodeState> states) {
+  for (size_t i = 0; i < ids.size(); ++i)
+    if (Node* n = find(ids[i])) n->state = states[i];
+}
+
 void RangeModel::submit(const Packet& packet) {
   Node* src = find(packet.src);
   if (src) {

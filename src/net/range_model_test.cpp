@@ -168,5 +168,29 @@ TEST(RangeModel, ConfigFromSettings) {
   }
 }
 
+// the engine's one call a tick: the same positions as one update_node a MAV (an unknown id is ignored by both)
+TEST(RangeModel, UpdateNodesMovesEachNodeAsUpdateNode) {
+  Harness h = make(RangeConfig{});
+  h.add(1, Vec3(0, 0, 0));
+  h.add(2, Vec3(50, 0, 0));
+  h.add(3, Vec3(0, 50, 0));
+  NodeState a, b, unknown;
+  a.position_ned_m = Vec3(0, 0, -10);
+  b.position_ned_m = Vec3(0, 150, 0);  // out of range of 1 from here
+  unknown.position_ned_m = Vec3(1, 2, 3);
+  const std::vector<MavId> ids{1, 3, 9};
+  const std::vector<NodeState> states{a, b, unknown};
+  h.model().update_nodes(ids, states);
+  h.send(ms(0), 1, kBroadcastId, 5);
+  h.run_until(ms(5));
+  ASSERT_EQ(h.records.size(), 2u);
+  EXPECT_EQ(h.records[0].dst, 2);
+  EXPECT_NEAR(h.records[0].distance_m, std::hypot(50.0, 10.0), 1e-9);  // 1 moved, 2 did not
+  EXPECT_TRUE(h.records[0].delivered());
+  EXPECT_EQ(h.records[1].dst, 3);
+  EXPECT_NEAR(h.records[1].distance_m, std::hypot(150.0, 10.0), 1e-9);
+  EXPECT_EQ(h.records[1].loss, LossReason::OutOfRange);
+}
+
 }  // namespace
 }  // namespace skyweave::net

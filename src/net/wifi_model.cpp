@@ -79,6 +79,11 @@ void WifiModel::update_node(MavId id, const NodeState& state) {
   if (const NodeIndex i = index_of(id); i != kNoNode) nodes_[i].state = state;
 }
 
+void WifiModel::update_nodes(std::span<const MavId> ids, std::span<const NodeState> states) {
+  for (size_t i = 0; i < ids.size(); ++i)
+    if (const NodeIndex n = index_of(ids[i]); n != kNoNode) nodes_[n].state = states[i];
+}
+
 void WifiModel::submit(const Packet& packet) {
   Track track;
   track.packet = packet;

@@ -23,6 +23,7 @@ class WifiModel final : public NetworkModel {
   std::string name() const override { return "wifi"; }
   void add_node(MavId id, const NodeState& initial) override;
   void update_node(MavId id, const NodeState& state) override;
+  void update_nodes(std::span<const MavId> ids, std::span<const NodeState> states) override;
   void submit(const Packet& packet) override;
   void advance_to(SimTime until, std::vector<Delivery>& deliveries, std::vector<PacketRecord>& records) override;
   void finish(SimTime end, std::vector<PacketRecord>& records) override;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,11 @@ class NetworkModel {
   virtual void add_node(MavId id, const NodeState& initial) = 0;
   /// globalPositionChanged: called every tick for every MAV, in id order, before submits.
   virtual void update_node(MavId id, const NodeState& state) = 0;
+  /// Every MAV's update_node of one tick at once (ids[i] gets states[i], same order and sizes): one virtual call a
+  /// tick instead of one a MAV, in the engine's serial phase. A model may override it with a plain copy.
+  virtual void update_nodes(std::span<const MavId> ids, std::span<const NodeState> states) {
+    for (size_t i = 0; i < ids.size(); ++i) update_node(ids[i], states[i]);
+  }
   /// netDataReady: queue a packet for transmission at packet.tx_time (the current time).
   virtual void submit(const Packet& packet) = 0;
   /// netSendData: advance the model to `until`, appending deliveries with rx_time <= until (in rx_time
