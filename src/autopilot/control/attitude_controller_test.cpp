@@ -297,7 +297,7 @@ TEST(AttitudeLanes, SeriesLanesAndHalfAnglePairGiveTheScalarBits) {
   for (int i = 0; i < 100000; ++i) {
     const double a = rng.uniform(-kHalfAngleSeriesMaxRad, kHalfAngleSeriesMaxRad), b = rng.uniform(-0.3, 0.3);
     lanes::V2 s2, c2;
-    lanes::series_sin_cos(lanes::V2{a, b}, s2, c2);
+    series_sin_cos(lanes::V2{a, b}, s2, c2);  // the template on two lanes against it on one
     double sa, ca, sb, cb;
     series_sin_cos(a, sa, ca);
     series_sin_cos(b, sb, cb);

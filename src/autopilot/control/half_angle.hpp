@@ -18,8 +18,10 @@ inline constexpr double kHalfAngleSeriesMaxRad = 0.75;
 
 /// sin and cos of |x| <= kHalfAngleSeriesMaxRad by their Taylor series in x^2 (Horner): sin to x^17, cos to x^18,
 /// so the first term left off is below 0.75^19 / 19! ~ 4e-20, a thousandth of an ulp of the result.
-inline void series_sin_cos(double x, double& sin_x, double& cos_x) {
-  const double z = x * x;
+/// T is double, or a GCC vector of doubles (control/lanes.hpp: two angles at once, each lane these operations).
+template <class T>
+inline void series_sin_cos(T x, T& sin_x, T& cos_x) {
+  const T z = x * x;
   sin_x = x * (1.0 + z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0 +
           z * (-1.0 / 39916800.0 + z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 +
           z * (1.0 / 355687428096000.0)))))))));

@@ -45,17 +45,6 @@ inline V2 sqrt(V2 v) {
 #endif
 }
 
-/// series_sin_cos (half_angle.hpp) on two half angles: the same Horner sums, lane by lane.
-inline void series_sin_cos(V2 x, V2& sin_x, V2& cos_x) {
-  const V2 z = x * x;
-  sin_x = x * (1.0 + z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0 +
-          z * (-1.0 / 39916800.0 + z * (1.0 / 6227020800.0 + z * (-1.0 / 1307674368000.0 +
-          z * (1.0 / 355687428096000.0)))))))));
-  cos_x = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0 + z * (-1.0 / 3628800.0 +
-          z * (1.0 / 479001600.0 + z * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0 +
-          z * (-1.0 / 6402373705728000.0)))))))));
-}
-
 /// HalfAngleSinCos for two angles (the roll and pitch targets), kept while both are bit for bit the same; when both
 /// half angles are within the series' range (lean targets always are) the two series go through one vector sum.
 class HalfAngleSinCosPair {

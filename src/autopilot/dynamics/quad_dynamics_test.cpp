@@ -169,8 +169,20 @@ QuadState full_step(const QuadState& from, const MotorCommands& cmd, double dt_s
   return fresh.state();
 }
 
-void expect_same_bits(const QuadState& a, const QuadState& b) {
-  auto same = [](const double* x, const double* y, int n) { return std::memcmp(x, y, n * sizeof(double)) == 0; };
+// nan_for_nan: NaN for NaN, and every other value bit for bit. Where two NaNs meet in an addition or a multiplication,
+// x86 returns the first operand's, and the compiler orders the operands of these commutative operations as its
+// register allocation suits each copy, so a NaN's sign may differ between the step's two copies
+void expect_same_bits(const QuadState& a, const QuadState& b, bool nan_for_nan = false) {
+  const auto same = [nan_for_nan](const double* x, const double* y, int n) {
+    for (int i = 0; i < n; ++i) {
+      if (nan_for_nan && (std::isnan(x[i]) || std::isnan(y[i]))) {
+        if (std::isnan(x[i]) != std::isnan(y[i])) return false;
+      } else if (std::memcmp(x + i, y + i, sizeof(double)) != 0) {
+        return false;
+      }
+    }
+    return true;
+  };
   EXPECT_EQ(a.on_ground, b.on_ground);
   EXPECT_TRUE(same(a.position_ned_m.data(), b.position_ned_m.data(), 3));
   EXPECT_TRUE(same(a.velocity_ned_m_s.data(), b.velocity_ned_m_s.data(), 3));
@@ -370,27 +382,6 @@ TEST(QuadDynamics, StepHasThePlainStepsBitsAlongAFlight) {
   EXPECT_TRUE(fast.state().on_ground);  // it flew and came back down
 }
 
-// NaN for NaN, and every other value bit for bit: where two NaNs meet in an addition or a multiplication, x86 returns
-// the first operand's, and the compiler orders the operands of these commutative operations as its register allocation
-// suits each copy, so a NaN's sign may differ between them
-void expect_same_bits_or_both_nan(const QuadState& a, const QuadState& b) {
-  const auto same = [](const double* x, const double* y, int n) {
-    for (int i = 0; i < n; ++i) {
-      if (std::isnan(x[i]) != std::isnan(y[i])) return false;
-      if (!std::isnan(x[i]) && std::memcmp(x + i, y + i, sizeof(double)) != 0) return false;
-    }
-    return true;
-  };
-  EXPECT_EQ(a.on_ground, b.on_ground);
-  EXPECT_TRUE(same(a.position_ned_m.data(), b.position_ned_m.data(), 3));
-  EXPECT_TRUE(same(a.velocity_ned_m_s.data(), b.velocity_ned_m_s.data(), 3));
-  EXPECT_TRUE(same(a.accel_ned_m_s2.data(), b.accel_ned_m_s2.data(), 3));
-  EXPECT_TRUE(same(a.attitude.coeffs().data(), b.attitude.coeffs().data(), 4));
-  EXPECT_TRUE(same(a.gyro_body_rad_s.data(), b.gyro_body_rad_s.data(), 3));
-  EXPECT_TRUE(same(a.motor_pwm.data(), b.motor_pwm.data(), 4));
-  EXPECT_TRUE(same(a.motor_thrust_n.data(), b.motor_thrust_n.data(), 4));
-}
-
 TEST(QuadDynamics, StepHasThePlainStepsBitsForNaNAndSignedZero) {
   const double nan = std::nan("");
   for (int k = 0; k < 6; ++k) {
@@ -410,7 +401,7 @@ TEST(QuadDynamics, StepHasThePlainStepsBitsForNaNAndSignedZero) {
     QuadDynamics fast = d, plain = d;
     fast.step(cmd, 1.0 / 400, wind);
     plain.step_plain(cmd, 1.0 / 400, wind);
-    expect_same_bits_or_both_nan(fast.state(), plain.state());
+    expect_same_bits(fast.state(), plain.state(), /*nan_for_nan=*/true);
     if (HasFailure()) FAIL() << "case " << k;
   }
 }
