@@ -45,6 +45,7 @@ void Copter::Impl::close_channel(int id) {
 }
 
 void Copter::Impl::receive_frames() {
+  bytes_received = false;  // every inbox is emptied here
   channels.for_each([this](Channel& ch) {
     if (ch.inbox.empty()) return;
     ch.parser.feed(std::span<const uint8_t>(ch.inbox), [&](const mavlink::Frame& f) {
@@ -85,29 +86,18 @@ void Copter::Impl::broadcast_item_reached(uint16_t seq) {
 
 void Copter::Impl::send_outputs(SimTime now) {
   // each of these costs a compare when it has nothing to send, which is most loops (telemetry is due every
-  // 100 ms at most by default, i.e. once in 40 loops). Only they and the replies to this step's frames put frames
-  // in the outboxes, so without any of them there is nothing to flush either
-  bool sent = bytes_received;  // frames were handled in this step (receive_frames)
-  bytes_received = false;
-  sent |= mission.update();
-  if (!vehicle.texts().empty()) {
-    send_statustexts();
-    sent = true;
-  }
-  if (vehicle.take_state_changed()) {
-    send_heartbeat();
-    sent = true;
-  }
+  // 100 ms at most by default, i.e. once in 40 loops)
+  mission.update();
+  if (!vehicle.texts().empty()) send_statustexts();
+  if (vehicle.take_state_changed()) send_heartbeat();
   const bool guided_arrived = guided.take_arrival();  // drained every step, so a stale arrival is never reported
-  if (guided_arrived || vehicle.has_notices()) {
-    send_notices(guided_arrived);
-    sent = true;
-  }
-  sent |= params.pump();
+  if (guided_arrived || vehicle.has_notices()) send_notices(guided_arrived);
+  params.pump();
   if (telemetry.any_due(now)) {
     emit_telemetry(now);
-  } else if (sent) {
-    channels.for_each([&](Channel& ch) { signing.flush(ch); });  // replies and notices of this step
+  } else {
+    // replies and notices of this step; an empty outbox costs one compare (LinkSigning::flush)
+    channels.for_each([&](Channel& ch) { signing.flush(ch); });
   }
 }
 

@@ -46,8 +46,7 @@ struct Copter::Impl {
   /// The truth's position, velocity, armed and airborne, read straight from the vehicle.
   VehicleMotion motion() const;
   /// Some channel's inbox has bytes (set by Copter::receive): most loops no client sent anything, and step() then
-  /// skips the walk over the channels. Cleared at the end of the step (send_outputs), which flushes the outboxes
-  /// only after a step that handled frames or sent something itself.
+  /// skips the walk over the channels. Cleared by receive_frames(), which empties every inbox.
   bool bytes_received = false;
 
  private:
@@ -59,7 +58,7 @@ struct Copter::Impl {
   /// The vehicle's notices and GUIDED's arrival (taken by the caller) as MAVLink messages.
   [[gnu::noinline]] void send_notices(bool guided_arrived);
   void broadcast_item_reached(uint16_t seq);
-  /// Everything the step sends, and the end of the step's bytes_received.
+  /// Everything the step sends, then this step's frames to the wire.
   void send_outputs(SimTime now);
   // the rare cases of send_outputs(), kept out of it so that its common case (nothing to send) stays short
   [[gnu::noinline]] void send_heartbeat();

@@ -25,12 +25,10 @@ class MissionProtocol {
 
   void open(int channel_id) { links_.open(channel_id); }
   void close(int channel_id) { links_.close(channel_id); }
-  /// Upload timeouts: re-request the awaited item, or cancel after 8 s of silence (once per step). False when no
-  /// upload is under way (nothing can have been sent); inline, as that is most steps.
-  bool update() {
-    if (!upload_.active) return false;
-    update_upload();
-    return true;
+  /// Upload timeouts: re-request the awaited item, or cancel after 8 s of silence (once per step). Inline: most
+  /// steps no upload is under way.
+  void update() {
+    if (upload_.active) update_upload();
   }
 
  private:

@@ -27,12 +27,10 @@ class ParamProtocol {
     if (const Download* d = downloads_.find(channel_id); d != nullptr && d->active) --active_downloads_;
     downloads_.close(channel_id);
   }
-  /// Sends the next PARAM_VALUEs of every list download in progress (once per step). False when there is none
-  /// (nothing sent); inline, as that is most steps.
-  bool pump() {
-    if (active_downloads_ == 0) return false;
-    pump_downloads();
-    return true;
+  /// Sends the next PARAM_VALUEs of every list download in progress (once per step). Inline: most steps there is
+  /// none.
+  void pump() {
+    if (active_downloads_ != 0) pump_downloads();
   }
 
  private:
