@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <vector>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -22,11 +23,13 @@ namespace {
 
 using testing_support::slurp;
 
+constexpr int kMavs = 50;
+
 std::string run(unsigned threads) {
   const testing_support::BuiltinRegistries reg;
   const auto sc = parse_scenario(
       "name: t\nseed: 3\nduration_s: 20\nnetwork: {model: range, range_m: 30}\nvehicles:\n"
-      "  - count: 24\n    spacing_north_m: 6\n    spacing_east_m: 6\n    columns: 6\n    mission: takeoff-loiter-land\n"
+      "  - count: 50\n    spacing_north_m: 6\n    spacing_east_m: 6\n    columns: 10\n    mission: takeoff-loiter-land\n"
       "    params: {altitude_m: 4, east_m: 3, loiter_s: 5}\n",
       "t.yaml");
   RunOptions o;
@@ -41,9 +44,15 @@ std::string run(unsigned threads) {
   return o.out_dir;
 }
 
+// 50 MAVs, every output file (each MAV's tlog among them) compared
 TEST(SimulationThreads, TwoThreadsGiveTheSameBytesAsOne) {
   const std::string one = run(1), two = run(2), three = run(3);
-  for (const char* f : {"events.csv", "telemetry.csv", "packets.csv", "mav-7.tlog"}) {
+  std::vector<std::string> files = {"events.csv", "telemetry.csv", "packets.csv", "traffic.csv", "summary.json"};
+  for (int id = 1; id <= kMavs; ++id) files.push_back("mav-" + std::to_string(id) + ".tlog");
+  size_t compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(one)) compared += entry.is_regular_file();
+  EXPECT_EQ(compared, files.size()) << "a new output file: add it to the comparison";
+  for (const std::string& f : files) {
     const std::string a = slurp(one + "/" + f);
     EXPECT_FALSE(a.empty()) << f;
     EXPECT_EQ(a, slurp(two + "/" + f)) << f;
