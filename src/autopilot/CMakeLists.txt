@@ -16,7 +16,7 @@ skyweave_add_component(autopilot
     dynamics/quad_dynamics_test.cpp power/power_test.cpp battery_failsafe_test.cpp control/shaping_test.cpp control/control_stack_test.cpp
     copter_test.cpp modes_test.cpp param_protocol_test.cpp mission_test.cpp commands_failsafe_test.cpp
     companion_failsafe_test.cpp link_signing_test.cpp message_fuzz_test.cpp
-    message_router_test.cpp command_service_test.cpp flight_commands_test.cpp telemetry_service_test.cpp
+    channel_test.cpp message_router_test.cpp command_service_test.cpp flight_commands_test.cpp telemetry_service_test.cpp
     standard_modes_test.cpp mission_protocol_test.cpp guided_targets_test.cpp rc_input_test.cpp time_sync_test.cpp
     control/pid_test.cpp control/half_angle_test.cpp
     control/motors_test.cpp

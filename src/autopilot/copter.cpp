@@ -96,8 +96,7 @@ void Copter::Impl::send_outputs(SimTime now) {
   if (telemetry.any_due(now)) {
     emit_telemetry(now);
   } else {
-    // replies and notices of this step; an empty outbox costs one compare (LinkSigning::flush)
-    channels.for_each([&](Channel& ch) { signing.flush(ch); });
+    channels.flush_pending([&](Channel& ch) { signing.flush(ch); });  // replies and notices of this step
   }
 }
 

@@ -58,7 +58,7 @@ StandardModes::StandardModes(const Vehicle& vehicle, TelemetryService& telemetry
 MavResult StandardModes::request_available_modes(Channel& ch, const CommandRequest& cmd) const {
   const float index = cmd.param2;
   if (!(index >= 0.0f) || index != std::floor(index)) return MavResult::Failed;
-  const bool sent = send_available_modes(vehicle_, static_cast<uint32_t>(index), ch.sender, ch.outbox);
+  const bool sent = send_available_modes(vehicle_, static_cast<uint32_t>(index), ch.sender, ch.outbox_to_fill());
   return sent ? MavResult::Accepted : MavResult::Failed;
 }
 

@@ -94,7 +94,7 @@ void TelemetryService::queue_everywhere(uint32_t msgid) {
 }
 
 void TelemetryService::send_now(Channel& ch, uint32_t msgid) {
-  send_telemetry(msgid, vehicle_, cache_, ch.sender, ch.outbox);
+  send_telemetry(msgid, vehicle_, cache_, ch.sender, ch.outbox_to_fill());
 }
 
 void TelemetryService::apply_stream_param(const std::string& name, double value) {
