@@ -36,19 +36,6 @@ void clamp3(Vec3& v, double lo, double hi) {
 #endif
 }
 
-// x86-64 CPUs with AVX (every Intel and AMD one since 2011) fly the step from a copy of it compiled for AVX
-// (integrate_avx): the same source, so the same IEEE operations in the same order and the same bits (a NaN's sign
-// aside, quad_dynamics_test.cpp), in three-operand VEX instructions where SSE2's two-operand ones need a register copy
-// before most operations (a quarter of the step's instructions, issue 12). Known once, before main(); a step before
-// then takes the SSE2 copy, with the same result.
-#if defined(SKYWEAVE_DYNAMICS_AVX_COPY)
-bool cpu_has_avx() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx");
-}
-const bool kStepWithAvx = cpu_has_avx();
-#endif
-
 bool same_bits(const QuadState& a, const QuadState& b) {
   // the motors first: on the ground they are what changes from step to step while the rest stays levelled and still,
   // so an unequal pair is found after two comparisons instead of seven
@@ -139,8 +126,8 @@ void QuadDynamics::reset(const Vec3& position_ned_m, double yaw_rad) {
 
 [[gnu::always_inline]] inline void QuadDynamics::integrate_on_this_cpu(const MotorCommands& cmd, double dt_s,
                                                                         const Vec3& wind_ned_m_s) {
-#if defined(SKYWEAVE_DYNAMICS_AVX_COPY)
-  if (kStepWithAvx) {
+#if defined(SKYWEAVE_AVX_COPY)
+  if (kCpuHasAvx) {
     integrate_avx(cmd, dt_s, wind_ned_m_s);
     return;
   }
@@ -319,10 +306,11 @@ void QuadDynamics::step_plain(const MotorCommands& cmd, double dt_s, const Vec3&
   s.attitude = levelled_to_;
 }
 
-#if defined(SKYWEAVE_DYNAMICS_AVX_COPY)
-// The two copies out of line, so that step() is a flag test and a jump to one of them. AVX with 128-bit vectors only:
-// the levelling's 256-bit ones made the copy realign its stack on every call (and need vzeroupper) for nothing.
-[[gnu::target("avx,prefer-vector-width=128"), gnu::noinline]] void QuadDynamics::integrate_avx(
+#if defined(SKYWEAVE_AVX_COPY)
+// The two copies out of line, so that step() is a flag test and a jump to one of them (cpu_copy.hpp: the AVX copy is
+// the same source in three-operand instructions, a quarter fewer of them; the same bits, a NaN's sign aside,
+// quad_dynamics_test.cpp)
+[[SKYWEAVE_AVX_COPY_ATTRIBUTES]] void QuadDynamics::integrate_avx(
     const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s) {
   integrate(cmd, dt_s, wind_ned_m_s);
 }

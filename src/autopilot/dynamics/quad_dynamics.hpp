@@ -9,13 +9,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "cpu_copy.hpp"
 #include "skyweave/core/geo.hpp"
-
-// GCC on x86-64 without -mavx: step() has a second copy of its arithmetic compiled for AVX, taken on CPUs that have it
-// (quad_dynamics.cpp). Clang (the fuzz build) and other targets have the one copy.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX__)
-#define SKYWEAVE_DYNAMICS_AVX_COPY 1
-#endif
 
 namespace skyweave::autopilot {
 
@@ -103,7 +98,7 @@ class QuadDynamics {
   void integrate(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
   // integrate() in the copy this CPU runs: the AVX one where there is one and the CPU has AVX
   void integrate_on_this_cpu(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
-#if defined(SKYWEAVE_DYNAMICS_AVX_COPY)
+#if defined(SKYWEAVE_AVX_COPY)
   // integrate() compiled for AVX, and for the build's baseline
   void integrate_avx(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
   void integrate_baseline(const MotorCommands& cmd, double dt_s, const Vec3& wind_ned_m_s);
