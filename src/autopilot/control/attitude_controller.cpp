@@ -69,8 +69,8 @@ double AttitudeController::input_p() const { return 1.0 / std::max(params_.input
   target_euler_rate_.y() = new_rate[1];
 }
 
-void AttitudeController::input_euler_angle_roll_pitch_yaw(double roll_rad, double pitch_rad, double yaw_rad,
-                                                          bool slew_yaw, double dt_s) {
+[[gnu::always_inline]] inline void AttitudeController::input_euler_angle_roll_pitch_yaw_body(
+    double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw, double dt_s) {
   const double p = input_p();
   shape_roll_pitch(roll_rad, pitch_rad, p, dt_s);
   shape_yaw(yaw_rad, p, dt_s);
@@ -90,7 +90,8 @@ void AttitudeController::input_euler_angle_roll_pitch_euler_rate_yaw(double roll
   target_euler_[2] = wrap_pi(target_euler_[2]);
 }
 
-RateOutputs AttitudeController::update(const QuadState& s, const MotorLimits& limits, double dt_s) {
+[[gnu::always_inline]] inline RateOutputs AttitudeController::update_body(const QuadState& s,
+                                                                           const MotorLimits& limits, double dt_s) {
   // attitude error as a body-frame rotation vector (small-angle exact enough for 30 deg leans)
   // (quaternion_from_euler written out: its half-angle sines and cosines also give the full angles' below)
   half_roll_pitch_.set(target_euler_.x(), target_euler_.y());
@@ -127,6 +128,27 @@ RateOutputs AttitudeController::update(const QuadState& s, const MotorLimits& li
   out.yaw = clamp(out.yaw, -1.0, 1.0);
   return out;
 }
+
+// The copies of the two bodies (cpu_copy.hpp; the header picks one): out of line, each with its inline helpers
+[[gnu::noinline]] void AttitudeController::input_euler_angle_roll_pitch_yaw_baseline(double roll_rad, double pitch_rad,
+                                                                                     double yaw_rad, bool slew_yaw,
+                                                                                     double dt_s) {
+  input_euler_angle_roll_pitch_yaw_body(roll_rad, pitch_rad, yaw_rad, slew_yaw, dt_s);
+}
+[[gnu::noinline]] RateOutputs AttitudeController::update_baseline(const QuadState& s, const MotorLimits& limits,
+                                                                  double dt_s) {
+  return update_body(s, limits, dt_s);
+}
+#if defined(SKYWEAVE_AVX_COPY)
+[[SKYWEAVE_AVX_COPY_ATTRIBUTES]] void AttitudeController::input_euler_angle_roll_pitch_yaw_avx(
+    double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw, double dt_s) {
+  input_euler_angle_roll_pitch_yaw_body(roll_rad, pitch_rad, yaw_rad, slew_yaw, dt_s);
+}
+[[SKYWEAVE_AVX_COPY_ATTRIBUTES]] RateOutputs AttitudeController::update_avx(const QuadState& s,
+                                                                           const MotorLimits& limits, double dt_s) {
+  return update_body(s, limits, dt_s);
+}
+#endif
 
 double AttitudeController::boosted_throttle(double throttle, const QuadState& s) {
   // cos(tilt) is the NED z component of the body z axis: the rotation matrix's (2,2), 1 - 2x^2 - 2y^2, with the

@@ -9,6 +9,7 @@
 #include "control/lanes.hpp"
 #include "control/motors.hpp"
 #include "control/pid.hpp"
+#include "cpu_copy.hpp"
 #include "dynamics/quad_dynamics.hpp"
 
 namespace skyweave::autopilot {
@@ -53,12 +54,37 @@ class AttitudeController {
   }
 
   /// Roll/pitch angle targets plus a heading target; the heading is slewed at ATC_SLEW_YAW when `slew_yaw`.
-  void input_euler_angle_roll_pitch_yaw(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw, double dt_s);
+  // The two hottest functions (with update()) run from a copy compiled for AVX on CPUs that have it (cpu_copy.hpp:
+  // the same source and bits, a fifth fewer instructions), picked here so that the caller jumps straight to it.
+  void input_euler_angle_roll_pitch_yaw(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw, double dt_s) {
+#if defined(SKYWEAVE_AVX_COPY)
+    if (kCpuHasAvx) {
+      input_euler_angle_roll_pitch_yaw_avx(roll_rad, pitch_rad, yaw_rad, slew_yaw, dt_s);
+      return;
+    }
+#endif
+    input_euler_angle_roll_pitch_yaw_baseline(roll_rad, pitch_rad, yaw_rad, slew_yaw, dt_s);
+  }
   /// Roll/pitch angle targets plus a heading rate (pilot yaw stick, CONDITION_YAW rate).
   void input_euler_angle_roll_pitch_euler_rate_yaw(double roll_rad, double pitch_rad, double yaw_rate_rad_s, double dt_s);
 
   /// Runs the angle and rate loops against the measured state; `limits` freeze integrators when saturated.
-  RateOutputs update(const QuadState& s, const MotorLimits& limits, double dt_s);
+  RateOutputs update(const QuadState& s, const MotorLimits& limits, double dt_s) {
+#if defined(SKYWEAVE_AVX_COPY)
+    if (kCpuHasAvx) return update_avx(s, limits, dt_s);
+#endif
+    return update_baseline(s, limits, dt_s);
+  }
+
+  /// update() and input_euler_angle_roll_pitch_yaw() in the build's baseline instructions (SSE2 on x86-64): the
+  /// reference their AVX copies must match bit for bit (attitude_controller_test.cpp).
+  RateOutputs update_plain(const QuadState& s, const MotorLimits& limits, double dt_s) {
+    return update_baseline(s, limits, dt_s);
+  }
+  void input_euler_angle_roll_pitch_yaw_plain(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw,
+                                              double dt_s) {
+    input_euler_angle_roll_pitch_yaw_baseline(roll_rad, pitch_rad, yaw_rad, slew_yaw, dt_s);
+  }
 
   double target_roll_rad() const { return target_euler_.x(); }
   double target_pitch_rad() const { return target_euler_.y(); }
@@ -70,6 +96,18 @@ class AttitudeController {
   static double boosted_throttle(double throttle, const QuadState& s);
 
  private:
+  // the two functions' arithmetic, defined inline in the .cpp into each copy: for the build's baseline and for AVX
+  void input_euler_angle_roll_pitch_yaw_body(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw,
+                                             double dt_s);
+  RateOutputs update_body(const QuadState& s, const MotorLimits& limits, double dt_s);
+  void input_euler_angle_roll_pitch_yaw_baseline(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw,
+                                                 double dt_s);
+  RateOutputs update_baseline(const QuadState& s, const MotorLimits& limits, double dt_s);
+#if defined(SKYWEAVE_AVX_COPY)
+  void input_euler_angle_roll_pitch_yaw_avx(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw,
+                                            double dt_s);
+  RateOutputs update_avx(const QuadState& s, const MotorLimits& limits, double dt_s);
+#endif
   void shape_roll_pitch(double roll_rad, double pitch_rad, double p_inv_s, double dt_s);
   void shape_yaw(double desired_yaw_rad, double p_inv_s, double dt_s);
   double input_p() const;  // sqrt controller gain 1 / ATC_INPUT_TC

@@ -373,5 +373,71 @@ TEST(AttitudeLanes, ControllerGivesTheScalarControllersBits) {
   }
 }
 
+// The AVX copies of update() and input_euler_angle_roll_pitch_yaw() (cpu_copy.hpp; on a CPU without AVX, or a
+// build without the copy, both sides run the baseline) against the baseline copies, the *_plain forms: two
+// controllers driven in lockstep with the same inputs give the same bits at every step. NaN inputs only have to give
+// a NaN for a NaN (the copies may pick the other operand's NaN of a commutative operation).
+bool same_or_both_nan(double a, double b) { return same_bits(a, b) || (std::isnan(a) && std::isnan(b)); }
+
+void expect_same_controllers(const AttitudeController& fast, const AttitudeController& plain, const RateOutputs& f,
+                             const RateOutputs& p) {
+  EXPECT_TRUE(same_or_both_nan(f.roll, p.roll) && same_or_both_nan(f.pitch, p.pitch) && same_or_both_nan(f.yaw, p.yaw));
+  EXPECT_TRUE(same_or_both_nan(fast.target_roll_rad(), plain.target_roll_rad()) &&
+              same_or_both_nan(fast.target_pitch_rad(), plain.target_pitch_rad()) &&
+              same_or_both_nan(fast.target_yaw_rad(), plain.target_yaw_rad()));
+  EXPECT_EQ(fast.rate_reset_pending(), plain.rate_reset_pending());
+}
+
+TEST(AttitudeCopies, AvxCopiesGiveTheBaselineBitsForRandomInputs) {
+  Lcg rng;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double dts[] = {kDt, kDt, kDt, 0.05, 1.0 / 1200, 0.0, -kDt};  // the odd ones take the PIDs' slow path
+  AttitudeController fast, plain;
+  for (int i = 0; i < 60000; ++i) {
+    if (i % 400 == 0) {  // a fresh pair from a random attitude, sometimes with other gains or angle limits
+      AttitudeParams params;
+      if (i % 1200 == 400) params.angle_max_rad = rng.uniform(0.1, 1.4);
+      if (i % 1200 == 800) params.input_tc_s = rng.uniform(0.0, 0.5);
+      fast = AttitudeController(params);
+      QuadState s;
+      s.attitude = quaternion_from_euler(rng.uniform(-3.2, 3.2), rng.uniform(-1.5, 1.5), rng.uniform(-3.2, 3.2));
+      fast.reset_to(s);
+      plain = fast;
+    }
+    if (i % 997 == 0) {
+      const PidGains g{rng.uniform(0.0, 0.3), rng.uniform(0.0, 0.3), rng.uniform(0.0, 0.01), rng.uniform(0.0, 0.1),
+                       rng.uniform(0.0, 1.0), rng.uniform(0.0, 30.0), rng.uniform(0.0, 30.0)};
+      fast.set_rate_gains(g, g, g);
+      plain.set_rate_gains(g, g, g);
+    }
+    if (i % 613 == 0) {
+      fast.reset_rate_integrators();
+      plain.reset_rate_integrators();
+    }
+    const double dt = dts[i % 7];
+    // lean demands within and beyond ANGLE_MAX, headings across pi and far beyond it (the fmod branch)
+    double roll = rng.uniform(-1.2, 1.2), pitch = rng.uniform(-1.2, 1.2);
+    double yaw = i % 50 == 0 ? rng.uniform(-40.0, 40.0) : rng.uniform(-3.3, 3.3);
+    if (i % 101 == 0) roll = -0.0;
+    if (i % 103 == 0) yaw = 0.0;
+    if (i % 4001 == 0) pitch = nan;
+    const bool slew_yaw = i % 3 != 0;
+    fast.input_euler_angle_roll_pitch_yaw(roll, pitch, yaw, slew_yaw, dt);
+    plain.input_euler_angle_roll_pitch_yaw_plain(roll, pitch, yaw, slew_yaw, dt);
+    QuadState s;
+    s.attitude = quaternion_from_euler(rng.uniform(-3.2, 3.2), rng.uniform(-1.5, 1.5), rng.uniform(-3.2, 3.2));
+    if (i % 5 == 0) s.attitude.coeffs() *= 1.0 + 1e-9 * rng.uniform(-1.0, 1.0);
+    s.gyro_body_rad_s = Vec3(rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0), rng.uniform(-2.0, 2.0));
+    if (i % 4003 == 0) s.gyro_body_rad_s.y() = nan;
+    MotorLimits limits;
+    limits.roll_pitch = i % 13 == 0;
+    limits.yaw = i % 17 == 0;
+    const RateOutputs f = fast.update(s, limits, dt);
+    const RateOutputs p = plain.update_plain(s, limits, dt);
+    expect_same_controllers(fast, plain, f, p);
+    if (HasFailure()) FAIL() << "step " << i;
+  }
+}
+
 }  // namespace
 }  // namespace skyweave::autopilot

@@ -11,6 +11,10 @@
 #include <limits>
 #include <vector>
 
+#include "control/attitude_controller.hpp"
+#include "control/motors.hpp"
+#include "dynamics/quad_dynamics.hpp"
+
 namespace skyweave::autopilot {
 namespace {
 
@@ -348,6 +352,96 @@ TEST(LeanAtan, PairIsTheScalarFormBitForBit) {
       ASSERT_TRUE(same(r[1], lean_atan(ts[j]))) << ts[j] << " with " << ts[i];
     }
   }
+}
+
+// A whole flight of the inner loops (position and attitude control, mixer, physics) twice in lockstep: once with
+// every function that has an AVX copy (cpu_copy.hpp) called as the vehicle calls it, once with the baseline copies
+// (the *_plain forms). Any bit the copies give differently feeds back into the flight, so the states would part.
+class CopiesFlight {
+ public:
+  explicit CopiesFlight(bool plain) : plain_(plain) {
+    dynamics_.reset(Vec3(3.0, -2.0, 0.0), 2.8);
+    motors_.set_armed(true);
+    motors_.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+    position_.set_max_speed_accel_xy(10.0, 2.5);
+    position_.set_max_speed_accel_z(1.5, 2.5, 1.0);
+    position_.init_xy(state(), 0.0, 0.0);
+    position_.init_z(state(), 0.0, kHover);
+    attitude_.reset_to(state());
+  }
+  const QuadState& state() const { return dynamics_.state(); }
+  const MotorCommands& commands() const { return cmd_; }
+  void step(const Vec2& ne_m, double alt_m, double yaw_rad, const Vec3& wind_ned_m_s) {
+    position_.input_pos_xy(ne_m, kDt);
+    position_.input_pos_vel_z(alt_m, 0.0, kDt);
+    const Heading heading = Heading::from_attitude(state().attitude);
+    const Vec2 lean = position_.update_xy(state(), heading, kDt);
+    const double throttle = position_.update_z(state(), motors_.limits(), kHover, kDt);
+    if (plain_) {
+      attitude_.input_euler_angle_roll_pitch_yaw_plain(lean.x(), lean.y(), yaw_rad, true, kDt);
+    } else {
+      attitude_.input_euler_angle_roll_pitch_yaw(lean.x(), lean.y(), yaw_rad, true, kDt);
+    }
+    motors_.set_throttle(AttitudeController::boosted_throttle(throttle, state()));
+    motors_.update_spool(kDt);
+    const RateOutputs rpy = plain_ ? attitude_.update_plain(state(), motors_.limits(), kDt)
+                                   : attitude_.update(state(), motors_.limits(), kDt);
+    motors_.set_roll_pitch_yaw(rpy.roll, rpy.pitch, rpy.yaw);
+    cmd_ = motors_.output_commands();
+    if (plain_) {
+      dynamics_.step_plain(cmd_, kDt, wind_ned_m_s);
+    } else {
+      dynamics_.step(cmd_, kDt, wind_ned_m_s);
+    }
+  }
+
+ private:
+  bool plain_;
+  QuadDynamics dynamics_;
+  Motors motors_;
+  AttitudeController attitude_;
+  PositionController position_;
+  MotorCommands cmd_;
+};
+
+bool same_bits(const double* a, const double* b, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (std::bit_cast<uint64_t>(a[i]) != std::bit_cast<uint64_t>(b[i])) return false;
+  }
+  return true;
+}
+
+TEST(ControllerCopies, AFlightWithTheAvxCopiesHasTheBaselineFlightsBits) {
+  CopiesFlight fast(false), plain(true);
+  // take-off to 10 m, a 40 m leg with a turn across pi, a climb, a hover in gusts, the descent to the ground
+  struct Leg {
+    double until_s;
+    Vec2 ne_m;
+    double alt_m, yaw_rad;
+  };
+  const Leg legs[] = {{8.0, Vec2(3.0, -2.0), 10.0, 2.8},  {25.0, Vec2(40.0, 15.0), 10.0, -3.0},
+                      {35.0, Vec2(40.0, 15.0), 18.0, 1.0}, {45.0, Vec2(38.0, 14.0), 18.0, 1.0},
+                      {70.0, Vec2(38.0, 14.0), -1.0, 1.0}};
+  double max_alt = 0.0;
+  int leg = 0;
+  for (int i = 0; i < 70 * kSteps1s; ++i) {
+    const double t = i * kDt;
+    while (t >= legs[leg].until_s) ++leg;
+    const Vec3 wind = leg == 3 ? Vec3(4.0 * std::sin(t), 2.0, 0.5 * std::cos(3.0 * t)) : Vec3(1.0, 0.0, 0.0);
+    fast.step(legs[leg].ne_m, legs[leg].alt_m, legs[leg].yaw_rad, wind);
+    plain.step(legs[leg].ne_m, legs[leg].alt_m, legs[leg].yaw_rad, wind);
+    const QuadState &a = fast.state(), &b = plain.state();
+    ASSERT_TRUE(same_bits(fast.commands().pwm.data(), plain.commands().pwm.data(), 4) &&
+                same_bits(a.position_ned_m.data(), b.position_ned_m.data(), 3) &&
+                same_bits(a.velocity_ned_m_s.data(), b.velocity_ned_m_s.data(), 3) &&
+                same_bits(a.attitude.coeffs().data(), b.attitude.coeffs().data(), 4) &&
+                same_bits(a.gyro_body_rad_s.data(), b.gyro_body_rad_s.data(), 3))
+        << "step " << i;
+    max_alt = std::max(max_alt, -a.position_ned_m.z());
+  }
+  EXPECT_GT(max_alt, 17.0);                    // it flew the legs
+  EXPECT_NEAR(fast.state().position_ned_m.x(), 38.0, 0.5);
+  EXPECT_TRUE(fast.state().on_ground);         // and landed
 }
 
 }  // namespace
