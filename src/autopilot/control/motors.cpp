@@ -219,7 +219,7 @@ void Motors::update_spool(double dt_s) {
   return fit_outputs(rp, yaw, throttle);
 }
 
-MotorCommands Motors::output_commands() {
+[[gnu::always_inline]] inline MotorCommands Motors::output_commands_body() {
   MotorCommands cmd;
   switch (state_) {
     case SpoolState::ShutDown:
@@ -249,5 +249,11 @@ MotorCommands Motors::output_commands() {
   }
   return cmd;
 }
+
+// The copies of output_commands() (cpu_copy.hpp; the header picks one): out of line, each with the inline stages
+[[gnu::noinline]] MotorCommands Motors::output_commands_baseline() { return output_commands_body(); }
+#if defined(SKYWEAVE_AVX_COPY)
+[[SKYWEAVE_AVX_COPY_ATTRIBUTES]] MotorCommands Motors::output_commands_avx() { return output_commands_body(); }
+#endif
 
 }  // namespace skyweave::autopilot

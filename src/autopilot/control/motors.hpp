@@ -4,6 +4,7 @@
 // MOT_SPIN_ARM/MIN/MAX) to normalised PWM. Pure: time is the dt passed to output().
 #include <array>
 
+#include "cpu_copy.hpp"
 #include "dynamics/quad_dynamics.hpp"
 
 namespace skyweave::autopilot {
@@ -57,7 +58,17 @@ class Motors {
   /// output() in its two halves: the spool state machine for dt_s (it reads the throttle demand, not roll/pitch/yaw),
   /// then the PWM commands for the spool state it left.
   void update_spool(double dt_s);
-  MotorCommands output_commands();
+  // from a copy compiled for AVX on CPUs that have it (cpu_copy.hpp: the same source and bits, fewer instructions),
+  // picked here so that the caller calls it directly
+  MotorCommands output_commands() {
+#if defined(SKYWEAVE_AVX_COPY)
+    if (kCpuHasAvx) return output_commands_avx();
+#endif
+    return output_commands_baseline();
+  }
+  /// output_commands() in the build's baseline instructions (SSE2 on x86-64): the reference its AVX copy must match
+  /// bit for bit (motors_test.cpp).
+  MotorCommands output_commands_plain() { return output_commands_baseline(); }
   /// Stopped or idling (ShutDown, GroundIdle): output_commands() does not use the roll/pitch/yaw demands.
   bool demands_ignored() const { return state_ == SpoolState::ShutDown || state_ == SpoolState::GroundIdle; }
   const MotorLimits& limits() const { return limits_; }
@@ -73,6 +84,12 @@ class Motors {
   struct Lanes {
     V2 m01, m23;
   };
+  // output_commands()'s arithmetic, defined inline in the .cpp into each copy: for the build's baseline and for AVX
+  MotorCommands output_commands_body();
+  MotorCommands output_commands_baseline();
+#if defined(SKYWEAVE_AVX_COPY)
+  MotorCommands output_commands_avx();
+#endif
   Lanes mix();
   // the mixer's stages, in order; each sets its saturation flags in limits_
   double limit_throttle();

@@ -399,5 +399,49 @@ TEST(Motors, MixerGivesTheScalarMatrixMixersBits) {
   }
 }
 
+// output_commands()'s AVX copy (cpu_copy.hpp; on a CPU without AVX, or a build without the copy, both sides run the
+// baseline) against its baseline copy, output_commands_plain(): the same motors in every spool state, with demands of
+// every size, signed zeros, infinities and NaN, give the same commands, throttle out and limits. A NaN output only
+// has to be a NaN (a copy may pick the other operand's NaN of a commutative operation).
+TEST(Motors, AvxCopyGivesTheBaselineCopysBits) {
+  uint64_t state = 0x9E3779B97F4A7C15ULL;
+  const auto uniform = [&](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const double specials[] = {0.0, -0.0, 0.2, -0.2, 1.0, -1.0, inf, -inf, nan};
+  const auto same = [](double a, double b) { return same_bits(a, b) || (std::isnan(a) && std::isnan(b)); };
+  Motors m;
+  m.set_armed(true);
+  for (int i = 0; i < 200000; ++i) {
+    // through every spool state: shut down, idle, spooling up, flying, spooling down, now and then disarmed
+    const int phase = (i / 500) % 6;
+    m.set_armed(phase != 5 || i % 500 > 10);
+    m.set_desired_spool(phase == 0 ? DesiredSpool::ShutDown
+                                   : (phase == 1 ? DesiredSpool::GroundIdle : DesiredSpool::ThrottleUnlimited));
+    if (phase == 4) m.set_desired_spool(i % 500 < 250 ? DesiredSpool::GroundIdle : DesiredSpool::ThrottleUnlimited);
+    const double scale = i % 4 == 0 ? 0.05 : (i % 4 == 1 ? 0.4 : (i % 4 == 2 ? 1.0 : 3.0));
+    double roll = uniform(-scale, scale), pitch = uniform(-scale, scale), yaw = uniform(-scale, scale);
+    double throttle = uniform(-0.2, 1.2);
+    if (i % 7 == 0) roll = specials[(i / 7) % 9];
+    if (i % 11 == 0) pitch = specials[(i / 11) % 9];
+    if (i % 13 == 0) yaw = specials[(i / 13) % 9];
+    if (i % 17 == 0) throttle = specials[(i / 17) % 9];
+    m.params().thrust_expo = i % 10 == 0 ? 0.0 : 0.65;
+    m.set_roll_pitch_yaw(roll, pitch, yaw);
+    m.set_throttle(throttle);
+    m.update_spool(kDt);
+    Motors plain = m;
+    const MotorCommands c = m.output_commands(), p = plain.output_commands_plain();
+    for (int k = 0; k < 4; ++k) ASSERT_TRUE(same(c.pwm[k], p.pwm[k])) << i << " motor " << k;
+    ASSERT_TRUE(same(m.throttle_out(), plain.throttle_out())) << i;
+    ASSERT_EQ(m.limits().roll_pitch, plain.limits().roll_pitch) << i;
+    ASSERT_EQ(m.limits().yaw, plain.limits().yaw) << i;
+    ASSERT_EQ(m.limits().throttle_lower, plain.limits().throttle_lower) << i;
+    ASSERT_EQ(m.limits().throttle_upper, plain.limits().throttle_upper) << i;
+  }
+}
+
 }  // namespace
 }  // namespace skyweave::autopilot

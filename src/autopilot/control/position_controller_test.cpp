@@ -387,7 +387,7 @@ class CopiesFlight {
     const RateOutputs rpy = plain_ ? attitude_.update_plain(state(), motors_.limits(), kDt)
                                    : attitude_.update(state(), motors_.limits(), kDt);
     motors_.set_roll_pitch_yaw(rpy.roll, rpy.pitch, rpy.yaw);
-    cmd_ = motors_.output_commands();
+    cmd_ = plain_ ? motors_.output_commands_plain() : motors_.output_commands();
     if (plain_) {
       dynamics_.step_plain(cmd_, kDt, wind_ned_m_s);
     } else {
