@@ -139,7 +139,8 @@ void PositionController::relax_z_target(const QuadState& s) {
   accel_desired_z_ = 0.0;
 }
 
-Vec2 PositionController::update_xy(const QuadState& s, const Heading& heading, double dt_s) {
+[[gnu::always_inline]] inline Vec2 PositionController::update_xy_body(const QuadState& s, const Heading& heading,
+                                                                       double dt_s) {
   const Vec2 pos = s.position_ned_m.head<2>();
   const Vec2 vel = s.velocity_ned_m_s.head<2>();
   const Vec2 vel_target = sqrt_controller(Vec2(pos_desired_xy_ - pos), params_.pos_xy_p, accel_xy_, dt_s) + vel_desired_xy_;
@@ -163,7 +164,8 @@ Vec2 PositionController::update_xy(const QuadState& s, const Heading& heading, d
   return {roll_pitch[0], roll_pitch[1]};
 }
 
-double PositionController::update_z(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s) {
+[[gnu::always_inline]] inline double PositionController::update_z_body(const QuadState& s, const MotorLimits& limits,
+                                                                        double hover_throttle, double dt_s) {
   const double alt = -s.position_ned_m.z();
   const double climb = -s.velocity_ned_m_s.z();
   const double vel_target = sqrt_controller(alt_desired_ - alt, params_.pos_z_p, accel_z_, dt_s) + vel_desired_z_;
@@ -173,6 +175,25 @@ double PositionController::update_z(const QuadState& s, const MotorLimits& limit
   const bool limit = (limits.throttle_lower && err < 0.0) || (limits.throttle_upper && err > 0.0);
   return hover_throttle + accel_z_pid_.update(accel_target_z_, accel_up, dt_s, limit);
 }
+
+// The copies of the two bodies (cpu_copy.hpp; the header picks one): out of line, each with its inline helpers
+[[gnu::noinline]] Vec2 PositionController::update_xy_baseline(const QuadState& s, const Heading& heading, double dt_s) {
+  return update_xy_body(s, heading, dt_s);
+}
+[[gnu::noinline]] double PositionController::update_z_baseline(const QuadState& s, const MotorLimits& limits,
+                                                               double hover_throttle, double dt_s) {
+  return update_z_body(s, limits, hover_throttle, dt_s);
+}
+#if defined(SKYWEAVE_AVX_COPY)
+[[SKYWEAVE_AVX_COPY_ATTRIBUTES]] Vec2 PositionController::update_xy_avx(const QuadState& s, const Heading& heading,
+                                                                        double dt_s) {
+  return update_xy_body(s, heading, dt_s);
+}
+[[SKYWEAVE_AVX_COPY_ATTRIBUTES]] double PositionController::update_z_avx(const QuadState& s, const MotorLimits& limits,
+                                                                         double hover_throttle, double dt_s) {
+  return update_z_body(s, limits, hover_throttle, dt_s);
+}
+#endif
 
 Vec2 PositionController::stopping_point_xy(const QuadState& s) const {
   const Vec2 pos = s.position_ned_m.head<2>();

@@ -11,6 +11,7 @@
 #include "control/motors.hpp"
 #include "control/pid.hpp"
 #include "control/shaping.hpp"
+#include "cpu_copy.hpp"
 #include "dynamics/quad_dynamics.hpp"
 
 namespace skyweave::autopilot {
@@ -124,9 +125,29 @@ class PositionController {
 
   /// Tracks the horizontal target; returns (roll, pitch) lean targets in radians for heading `yaw_rad`.
   Vec2 update_xy(const QuadState& s, double yaw_rad, double dt_s) { return update_xy(s, Heading::from_yaw(yaw_rad), dt_s); }
-  Vec2 update_xy(const QuadState& s, const Heading& heading, double dt_s);
+  // The two trackers run from a copy compiled for AVX on CPUs that have it (cpu_copy.hpp: the same source and bits,
+  // fewer instructions), picked here so that the caller calls it directly.
+  Vec2 update_xy(const QuadState& s, const Heading& heading, double dt_s) {
+#if defined(SKYWEAVE_AVX_COPY)
+    if (kCpuHasAvx) return update_xy_avx(s, heading, dt_s);
+#endif
+    return update_xy_baseline(s, heading, dt_s);
+  }
   /// Tracks the vertical target; returns throttle (thrust fraction, before angle boost).
-  double update_z(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
+  double update_z(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s) {
+#if defined(SKYWEAVE_AVX_COPY)
+    if (kCpuHasAvx) return update_z_avx(s, limits, hover_throttle, dt_s);
+#endif
+    return update_z_baseline(s, limits, hover_throttle, dt_s);
+  }
+  /// update_xy() and update_z() in the build's baseline instructions (SSE2 on x86-64): the reference their AVX copies
+  /// must match bit for bit (position_controller_test.cpp).
+  Vec2 update_xy_plain(const QuadState& s, const Heading& heading, double dt_s) {
+    return update_xy_baseline(s, heading, dt_s);
+  }
+  double update_z_plain(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s) {
+    return update_z_baseline(s, limits, hover_throttle, dt_s);
+  }
 
   const Vec2& pos_target_xy() const { return pos_desired_xy_; }
   const Vec2& vel_desired_xy() const { return vel_desired_xy_; }
@@ -163,6 +184,16 @@ class PositionController {
     }
     return accel_lean_limit_;
   }
+  // update_xy()'s and update_z()'s arithmetic, defined inline in the .cpp into each copy: for the build's baseline
+  // and for AVX
+  Vec2 update_xy_body(const QuadState& s, const Heading& heading, double dt_s);
+  double update_z_body(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
+  Vec2 update_xy_baseline(const QuadState& s, const Heading& heading, double dt_s);
+  double update_z_baseline(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
+#if defined(SKYWEAVE_AVX_COPY)
+  Vec2 update_xy_avx(const QuadState& s, const Heading& heading, double dt_s);
+  double update_z_avx(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
+#endif
   // the horizontal shaped target: exactly at rest; within the settling tolerances of rest; put at rest
   bool xy_at_rest() const;
   bool xy_settled() const;

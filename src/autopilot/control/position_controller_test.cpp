@@ -375,8 +375,9 @@ class CopiesFlight {
     position_.input_pos_xy(ne_m, kDt);
     position_.input_pos_vel_z(alt_m, 0.0, kDt);
     const Heading heading = Heading::from_attitude(state().attitude);
-    const Vec2 lean = position_.update_xy(state(), heading, kDt);
-    const double throttle = position_.update_z(state(), motors_.limits(), kHover, kDt);
+    const Vec2 lean = plain_ ? position_.update_xy_plain(state(), heading, kDt) : position_.update_xy(state(), heading, kDt);
+    const double throttle = plain_ ? position_.update_z_plain(state(), motors_.limits(), kHover, kDt)
+                                   : position_.update_z(state(), motors_.limits(), kHover, kDt);
     if (plain_) {
       attitude_.input_euler_angle_roll_pitch_yaw_plain(lean.x(), lean.y(), yaw_rad, true, kDt);
     } else {
@@ -409,6 +410,68 @@ bool same_bits(const double* a, const double* b, int n) {
     if (std::bit_cast<uint64_t>(a[i]) != std::bit_cast<uint64_t>(b[i])) return false;
   }
   return true;
+}
+
+// update_xy()'s and update_z()'s AVX copies (cpu_copy.hpp; on a CPU without AVX, or a build without the copies,
+// both sides run the baseline) against the baseline copies, the *_plain forms: two controllers driven in lockstep
+// with random states, headings, limits and targets (near and far, so both the linear and the square-root branches
+// and the lean limit), odd dt, changed gains and ANGLE_MAX give the same bits at every step. A NaN only has to give
+// a NaN (a copy may pick the other operand's NaN of a commutative operation).
+TEST(ControllerCopies, PositionAvxCopiesGiveTheBaselineBitsForRandomInputs) {
+  uint64_t seed = 0xD1B54A32D192ED03ULL;
+  const auto uniform = [&](double lo, double hi) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(seed >> 11) * 0x1.0p-53;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto same = [](double a, double b) {
+    return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b) || (std::isnan(a) && std::isnan(b));
+  };
+  const double dts[] = {kDt, kDt, kDt, 0.05, 1.0 / 1200, 0.0, -kDt};  // the odd ones take the PIDs' slow path
+  PositionController fast, plain;
+  for (int i = 0; i < 60000; ++i) {
+    QuadState s = state_at(Vec3(uniform(-50.0, 50.0), uniform(-50.0, 50.0), uniform(-30.0, 0.0)),
+                           uniform(-3.2, 3.2));
+    s.attitude = quaternion_from_euler(uniform(-0.6, 0.6), uniform(-0.6, 0.6), uniform(-3.2, 3.2));
+    s.velocity_ned_m_s = Vec3(uniform(-12.0, 12.0), uniform(-12.0, 12.0), uniform(-3.0, 3.0));
+    s.accel_ned_m_s2 = Vec3(uniform(-5.0, 5.0), uniform(-5.0, 5.0), uniform(-15.0, -5.0));
+    if (i % 300 == 0) {  // a fresh pair, sometimes with other gains or ANGLE_MAX
+      PositionParams params;
+      if (i % 900 == 300) params.angle_max_rad = uniform(0.1, 1.2);
+      if (i % 900 == 600) {
+        params.vel_xy = PidGains{uniform(0.0, 3.0), uniform(0.0, 2.0), uniform(0.0, 1.0), uniform(0.0, 0.5),
+                                 uniform(0.0, 10.0), uniform(0.0, 10.0), uniform(0.0, 10.0)};
+        params.accel_z.ki = uniform(-0.1, 0.3);
+      }
+      fast = PositionController(params);
+      fast.set_max_speed_accel_xy(uniform(1.0, 12.0), uniform(0.5, 5.0));
+      fast.set_max_speed_accel_z(uniform(0.5, 3.0), uniform(0.5, 3.0), uniform(0.5, 3.0));
+      fast.init_xy(s, uniform(-0.3, 0.3), uniform(-0.3, 0.3));
+      fast.init_z(s, uniform(0.2, 0.6), kHover);
+      plain = fast;
+    }
+    const double dt = dts[i % 7];
+    // targets a metre or a hundred away: the position loops' square-root branch and the lean limit
+    const double reach = i % 3 == 0 ? 100.0 : 1.0;
+    const Vec2 target(uniform(-reach, reach), uniform(-reach, reach));
+    const double alt = uniform(-reach, reach);
+    fast.input_pos_xy(target, kDt);
+    plain.input_pos_xy(target, kDt);
+    fast.input_pos_vel_z(alt, 0.0, kDt);
+    plain.input_pos_vel_z(alt, 0.0, kDt);
+    Heading heading = Heading::from_attitude(s.attitude);
+    if (i % 101 == 0) heading = Heading{-0.0, 1.0};
+    if (i % 4001 == 0) s.velocity_ned_m_s.x() = nan;
+    if (i % 4003 == 0) s.accel_ned_m_s2.z() = nan;
+    MotorLimits limits;
+    limits.throttle_lower = i % 13 == 0;
+    limits.throttle_upper = i % 17 == 0;
+    const Vec2 lean_fast = fast.update_xy(s, heading, dt), lean_plain = plain.update_xy_plain(s, heading, dt);
+    const double thr_fast = fast.update_z(s, limits, kHover, dt);
+    const double thr_plain = plain.update_z_plain(s, limits, kHover, dt);
+    ASSERT_TRUE(same(lean_fast.x(), lean_plain.x()) && same(lean_fast.y(), lean_plain.y())) << "step " << i;
+    ASSERT_TRUE(same(thr_fast, thr_plain) && same(fast.accel_target_z(), plain.accel_target_z())) << "step " << i;
+  }
 }
 
 TEST(ControllerCopies, AFlightWithTheAvxCopiesHasTheBaselineFlightsBits) {
