@@ -114,7 +114,8 @@ void PositionController::input_vel_accel_xy(const Vec2& vel_ne_m_s, const Vec2& 
   if (still && xy_settled()) rest_xy();
 }
 
-void PositionController::input_pos_vel_z(double alt_m, double vel_up_m_s, double dt_s) {
+[[gnu::always_inline]] inline void PositionController::input_pos_vel_z_body(double alt_m, double vel_up_m_s,
+                                                                             double dt_s) {
   const bool still = vel_up_m_s == 0.0;
   if (still && z_at_rest_on(alt_m)) return;
   update_pos_vel_accel(alt_desired_, vel_desired_z_, accel_desired_z_, dt_s);
@@ -176,7 +177,10 @@ void PositionController::relax_z_target(const QuadState& s) {
   return hover_throttle + accel_z_pid_.update(accel_target_z_, accel_up, dt_s, limit);
 }
 
-// The copies of the two bodies (cpu_copy.hpp; the header picks one): out of line, each with its inline helpers
+// The copies of the three bodies (cpu_copy.hpp; the header picks one): out of line, each with its inline helpers
+[[gnu::noinline]] void PositionController::input_pos_vel_z_baseline(double alt_m, double vel_up_m_s, double dt_s) {
+  input_pos_vel_z_body(alt_m, vel_up_m_s, dt_s);
+}
 [[gnu::noinline]] Vec2 PositionController::update_xy_baseline(const QuadState& s, const Heading& heading, double dt_s) {
   return update_xy_body(s, heading, dt_s);
 }
@@ -185,6 +189,10 @@ void PositionController::relax_z_target(const QuadState& s) {
   return update_z_body(s, limits, hover_throttle, dt_s);
 }
 #if defined(SKYWEAVE_AVX_COPY)
+[[SKYWEAVE_AVX_COPY_ATTRIBUTES]] void PositionController::input_pos_vel_z_avx(double alt_m, double vel_up_m_s,
+                                                                              double dt_s) {
+  input_pos_vel_z_body(alt_m, vel_up_m_s, dt_s);
+}
 [[SKYWEAVE_AVX_COPY_ATTRIBUTES]] Vec2 PositionController::update_xy_avx(const QuadState& s, const Heading& heading,
                                                                         double dt_s) {
   return update_xy_body(s, heading, dt_s);

@@ -115,7 +115,20 @@ class PositionController {
   /// Shapes towards a velocity (and feed-forward acceleration); the position target follows.
   void input_vel_accel_xy(const Vec2& vel_ne_m_s, const Vec2& accel_ne_m_s2, double dt_s);
   /// Shapes towards an altitude above home (metres, up) with an optional velocity feed-forward.
-  void input_pos_vel_z(double alt_m, double vel_up_m_s, double dt_s);
+  // (from a copy compiled for AVX on CPUs that have it, as update_xy() and update_z() below)
+  void input_pos_vel_z(double alt_m, double vel_up_m_s, double dt_s) {
+#if defined(SKYWEAVE_AVX_COPY)
+    if (kCpuHasAvx) {
+      input_pos_vel_z_avx(alt_m, vel_up_m_s, dt_s);
+      return;
+    }
+#endif
+    input_pos_vel_z_baseline(alt_m, vel_up_m_s, dt_s);
+  }
+  /// input_pos_vel_z() in the build's baseline instructions: the reference its AVX copy must match bit for bit.
+  void input_pos_vel_z_plain(double alt_m, double vel_up_m_s, double dt_s) {
+    input_pos_vel_z_baseline(alt_m, vel_up_m_s, dt_s);
+  }
   /// Shapes towards a climb rate (m/s, up).
   void input_vel_z(double vel_up_m_s, double dt_s);
   /// Moves the altitude target by climb_rate*dt without shaping (used when landing into the ground).
@@ -184,13 +197,16 @@ class PositionController {
     }
     return accel_lean_limit_;
   }
-  // update_xy()'s and update_z()'s arithmetic, defined inline in the .cpp into each copy: for the build's baseline
-  // and for AVX
+  // input_pos_vel_z()'s, update_xy()'s and update_z()'s arithmetic, defined inline in the .cpp into each copy: for
+  // the build's baseline and for AVX
+  void input_pos_vel_z_body(double alt_m, double vel_up_m_s, double dt_s);
+  void input_pos_vel_z_baseline(double alt_m, double vel_up_m_s, double dt_s);
   Vec2 update_xy_body(const QuadState& s, const Heading& heading, double dt_s);
   double update_z_body(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
   Vec2 update_xy_baseline(const QuadState& s, const Heading& heading, double dt_s);
   double update_z_baseline(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
 #if defined(SKYWEAVE_AVX_COPY)
+  void input_pos_vel_z_avx(double alt_m, double vel_up_m_s, double dt_s);
   Vec2 update_xy_avx(const QuadState& s, const Heading& heading, double dt_s);
   double update_z_avx(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
 #endif

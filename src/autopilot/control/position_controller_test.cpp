@@ -373,7 +373,11 @@ class CopiesFlight {
   const MotorCommands& commands() const { return cmd_; }
   void step(const Vec2& ne_m, double alt_m, double yaw_rad, const Vec3& wind_ned_m_s) {
     position_.input_pos_xy(ne_m, kDt);
-    position_.input_pos_vel_z(alt_m, 0.0, kDt);
+    if (plain_) {
+      position_.input_pos_vel_z_plain(alt_m, 0.0, kDt);
+    } else {
+      position_.input_pos_vel_z(alt_m, 0.0, kDt);
+    }
     const Heading heading = Heading::from_attitude(state().attitude);
     const Vec2 lean = plain_ ? position_.update_xy_plain(state(), heading, kDt) : position_.update_xy(state(), heading, kDt);
     const double throttle = plain_ ? position_.update_z_plain(state(), motors_.limits(), kHover, kDt)
@@ -412,7 +416,7 @@ bool same_bits(const double* a, const double* b, int n) {
   return true;
 }
 
-// update_xy()'s and update_z()'s AVX copies (cpu_copy.hpp; on a CPU without AVX, or a build without the copies,
+// input_pos_vel_z()'s, update_xy()'s and update_z()'s AVX copies (cpu_copy.hpp; on a CPU without AVX, or a build without the copies,
 // both sides run the baseline) against the baseline copies, the *_plain forms: two controllers driven in lockstep
 // with random states, headings, limits and targets (near and far, so both the linear and the square-root branches
 // and the lean limit), odd dt, changed gains and ANGLE_MAX give the same bits at every step. A NaN only has to give
@@ -457,8 +461,13 @@ TEST(ControllerCopies, PositionAvxCopiesGiveTheBaselineBitsForRandomInputs) {
     const double alt = uniform(-reach, reach);
     fast.input_pos_xy(target, kDt);
     plain.input_pos_xy(target, kDt);
-    fast.input_pos_vel_z(alt, 0.0, kDt);
-    plain.input_pos_vel_z(alt, 0.0, kDt);
+    // now and then the same altitude again (the held target's early return), a climb-rate feed-forward, odd dt
+    const double vel_up = i % 5 == 0 ? uniform(-2.0, 2.0) : 0.0;
+    const double alt_dt = i % 11 == 0 ? dt : kDt;
+    fast.input_pos_vel_z(i % 9 == 0 ? fast.pos_target_z() : alt, vel_up, alt_dt);
+    plain.input_pos_vel_z_plain(i % 9 == 0 ? plain.pos_target_z() : alt, vel_up, alt_dt);
+    ASSERT_TRUE(same(fast.pos_target_z(), plain.pos_target_z()) && same(fast.vel_desired_z(), plain.vel_desired_z()))
+        << "step " << i;
     Heading heading = Heading::from_attitude(s.attitude);
     if (i % 101 == 0) heading = Heading{-0.0, 1.0};
     if (i % 4001 == 0) s.velocity_ned_m_s.x() = nan;
