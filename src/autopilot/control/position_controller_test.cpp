@@ -379,7 +379,8 @@ class CopiesFlight {
       position_.input_pos_vel_z(alt_m, 0.0, kDt);
     }
     const Heading heading = Heading::from_attitude(state().attitude);
-    const Vec2 lean = plain_ ? position_.update_xy_plain(state(), heading, kDt) : position_.update_xy(state(), heading, kDt);
+    const Vec2 lean =
+        plain_ ? position_.update_xy_plain(state(), heading, kDt) : position_.update_xy(state(), heading, kDt);
     const double throttle = plain_ ? position_.update_z_plain(state(), motors_.limits(), kHover, kDt)
                                    : position_.update_z(state(), motors_.limits(), kHover, kDt);
     if (plain_) {
@@ -416,11 +417,11 @@ bool same_bits(const double* a, const double* b, int n) {
   return true;
 }
 
-// input_pos_vel_z()'s, update_xy()'s and update_z()'s AVX copies (cpu_copy.hpp; on a CPU without AVX, or a build without the copies,
-// both sides run the baseline) against the baseline copies, the *_plain forms: two controllers driven in lockstep
-// with random states, headings, limits and targets (near and far, so both the linear and the square-root branches
-// and the lean limit), odd dt, changed gains and ANGLE_MAX give the same bits at every step. A NaN only has to give
-// a NaN (a copy may pick the other operand's NaN of a commutative operation).
+// input_pos_vel_z()'s, update_xy()'s and update_z()'s AVX copies (cpu_copy.hpp; on a CPU without AVX, or a build
+// without the copies, both sides run the baseline) against the baseline copies, the *_plain forms: two controllers
+// driven in lockstep with random states, headings, limits and targets (near and far, so both the linear and the
+// square-root branches and the lean limit), odd dt, changed gains and ANGLE_MAX give the same bits at every step. A
+// NaN only has to give a NaN (a copy may pick the other operand's NaN of a commutative operation).
 TEST(ControllerCopies, PositionAvxCopiesGiveTheBaselineBitsForRandomInputs) {
   uint64_t seed = 0xD1B54A32D192ED03ULL;
   const auto uniform = [&](double lo, double hi) {
