@@ -11,6 +11,10 @@
 #include <limits>
 #include <vector>
 
+#include "control/attitude_controller.hpp"
+#include "control/motors.hpp"
+#include "dynamics/quad_dynamics.hpp"
+
 namespace skyweave::autopilot {
 namespace {
 
@@ -348,6 +352,169 @@ TEST(LeanAtan, PairIsTheScalarFormBitForBit) {
       ASSERT_TRUE(same(r[1], lean_atan(ts[j]))) << ts[j] << " with " << ts[i];
     }
   }
+}
+
+// A whole flight of the inner loops (position and attitude control, mixer, physics) twice in lockstep: once with
+// every function that has an AVX copy (cpu_copy.hpp) called as the vehicle calls it, once with the baseline copies
+// (the *_plain forms). Any bit the copies give differently feeds back into the flight, so the states would part.
+class CopiesFlight {
+ public:
+  explicit CopiesFlight(bool plain) : plain_(plain) {
+    dynamics_.reset(Vec3(3.0, -2.0, 0.0), 2.8);
+    motors_.set_armed(true);
+    motors_.set_desired_spool(DesiredSpool::ThrottleUnlimited);
+    position_.set_max_speed_accel_xy(10.0, 2.5);
+    position_.set_max_speed_accel_z(1.5, 2.5, 1.0);
+    position_.init_xy(state(), 0.0, 0.0);
+    position_.init_z(state(), 0.0, kHover);
+    attitude_.reset_to(state());
+  }
+  const QuadState& state() const { return dynamics_.state(); }
+  const MotorCommands& commands() const { return cmd_; }
+  void step(const Vec2& ne_m, double alt_m, double yaw_rad, const Vec3& wind_ned_m_s) {
+    position_.input_pos_xy(ne_m, kDt);
+    if (plain_) {
+      position_.input_pos_vel_z_plain(alt_m, 0.0, kDt);
+    } else {
+      position_.input_pos_vel_z(alt_m, 0.0, kDt);
+    }
+    const Heading heading = Heading::from_attitude(state().attitude);
+    const Vec2 lean =
+        plain_ ? position_.update_xy_plain(state(), heading, kDt) : position_.update_xy(state(), heading, kDt);
+    const double throttle = plain_ ? position_.update_z_plain(state(), motors_.limits(), kHover, kDt)
+                                   : position_.update_z(state(), motors_.limits(), kHover, kDt);
+    if (plain_) {
+      attitude_.input_euler_angle_roll_pitch_yaw_plain(lean.x(), lean.y(), yaw_rad, true, kDt);
+    } else {
+      attitude_.input_euler_angle_roll_pitch_yaw(lean.x(), lean.y(), yaw_rad, true, kDt);
+    }
+    motors_.set_throttle(AttitudeController::boosted_throttle(throttle, state()));
+    motors_.update_spool(kDt);
+    const RateOutputs rpy = plain_ ? attitude_.update_plain(state(), motors_.limits(), kDt)
+                                   : attitude_.update(state(), motors_.limits(), kDt);
+    motors_.set_roll_pitch_yaw(rpy.roll, rpy.pitch, rpy.yaw);
+    cmd_ = plain_ ? motors_.output_commands_plain() : motors_.output_commands();
+    if (plain_) {
+      dynamics_.step_plain(cmd_, kDt, wind_ned_m_s);
+    } else {
+      dynamics_.step(cmd_, kDt, wind_ned_m_s);
+    }
+  }
+
+ private:
+  bool plain_;
+  QuadDynamics dynamics_;
+  Motors motors_;
+  AttitudeController attitude_;
+  PositionController position_;
+  MotorCommands cmd_;
+};
+
+bool same_bits(const double* a, const double* b, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (std::bit_cast<uint64_t>(a[i]) != std::bit_cast<uint64_t>(b[i])) return false;
+  }
+  return true;
+}
+
+// input_pos_vel_z()'s, update_xy()'s and update_z()'s AVX copies (cpu_copy.hpp; on a CPU without AVX, or a build
+// without the copies, both sides run the baseline) against the baseline copies, the *_plain forms: two controllers
+// driven in lockstep with random states, headings, limits and targets (near and far, so both the linear and the
+// square-root branches and the lean limit), odd dt, changed gains and ANGLE_MAX give the same bits at every step. A
+// NaN only has to give a NaN (a copy may pick the other operand's NaN of a commutative operation).
+TEST(ControllerCopies, PositionAvxCopiesGiveTheBaselineBitsForRandomInputs) {
+  uint64_t seed = 0xD1B54A32D192ED03ULL;
+  const auto uniform = [&](double lo, double hi) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(seed >> 11) * 0x1.0p-53;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto same = [](double a, double b) {
+    return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b) || (std::isnan(a) && std::isnan(b));
+  };
+  const double dts[] = {kDt, kDt, kDt, 0.05, 1.0 / 1200, 0.0, -kDt};  // the odd ones take the PIDs' slow path
+  PositionController fast, plain;
+  for (int i = 0; i < 60000; ++i) {
+    QuadState s = state_at(Vec3(uniform(-50.0, 50.0), uniform(-50.0, 50.0), uniform(-30.0, 0.0)),
+                           uniform(-3.2, 3.2));
+    s.attitude = quaternion_from_euler(uniform(-0.6, 0.6), uniform(-0.6, 0.6), uniform(-3.2, 3.2));
+    s.velocity_ned_m_s = Vec3(uniform(-12.0, 12.0), uniform(-12.0, 12.0), uniform(-3.0, 3.0));
+    s.accel_ned_m_s2 = Vec3(uniform(-5.0, 5.0), uniform(-5.0, 5.0), uniform(-15.0, -5.0));
+    if (i % 300 == 0) {  // a fresh pair, sometimes with other gains or ANGLE_MAX
+      PositionParams params;
+      if (i % 900 == 300) params.angle_max_rad = uniform(0.1, 1.2);
+      if (i % 900 == 600) {
+        params.vel_xy = PidGains{uniform(0.0, 3.0), uniform(0.0, 2.0), uniform(0.0, 1.0), uniform(0.0, 0.5),
+                                 uniform(0.0, 10.0), uniform(0.0, 10.0), uniform(0.0, 10.0)};
+        params.accel_z.ki = uniform(-0.1, 0.3);
+      }
+      fast = PositionController(params);
+      fast.set_max_speed_accel_xy(uniform(1.0, 12.0), uniform(0.5, 5.0));
+      fast.set_max_speed_accel_z(uniform(0.5, 3.0), uniform(0.5, 3.0), uniform(0.5, 3.0));
+      fast.init_xy(s, uniform(-0.3, 0.3), uniform(-0.3, 0.3));
+      fast.init_z(s, uniform(0.2, 0.6), kHover);
+      plain = fast;
+    }
+    const double dt = dts[i % 7];
+    // targets a metre or a hundred away: the position loops' square-root branch and the lean limit
+    const double reach = i % 3 == 0 ? 100.0 : 1.0;
+    const Vec2 target(uniform(-reach, reach), uniform(-reach, reach));
+    const double alt = uniform(-reach, reach);
+    fast.input_pos_xy(target, kDt);
+    plain.input_pos_xy(target, kDt);
+    // now and then the same altitude again (the held target's early return), a climb-rate feed-forward, odd dt
+    const double vel_up = i % 5 == 0 ? uniform(-2.0, 2.0) : 0.0;
+    const double alt_dt = i % 11 == 0 ? dt : kDt;
+    fast.input_pos_vel_z(i % 9 == 0 ? fast.pos_target_z() : alt, vel_up, alt_dt);
+    plain.input_pos_vel_z_plain(i % 9 == 0 ? plain.pos_target_z() : alt, vel_up, alt_dt);
+    ASSERT_TRUE(same(fast.pos_target_z(), plain.pos_target_z()) && same(fast.vel_desired_z(), plain.vel_desired_z()))
+        << "step " << i;
+    Heading heading = Heading::from_attitude(s.attitude);
+    if (i % 101 == 0) heading = Heading{-0.0, 1.0};
+    if (i % 4001 == 0) s.velocity_ned_m_s.x() = nan;
+    if (i % 4003 == 0) s.accel_ned_m_s2.z() = nan;
+    MotorLimits limits;
+    limits.throttle_lower = i % 13 == 0;
+    limits.throttle_upper = i % 17 == 0;
+    const Vec2 lean_fast = fast.update_xy(s, heading, dt), lean_plain = plain.update_xy_plain(s, heading, dt);
+    const double thr_fast = fast.update_z(s, limits, kHover, dt);
+    const double thr_plain = plain.update_z_plain(s, limits, kHover, dt);
+    ASSERT_TRUE(same(lean_fast.x(), lean_plain.x()) && same(lean_fast.y(), lean_plain.y())) << "step " << i;
+    ASSERT_TRUE(same(thr_fast, thr_plain) && same(fast.accel_target_z(), plain.accel_target_z())) << "step " << i;
+  }
+}
+
+TEST(ControllerCopies, AFlightWithTheAvxCopiesHasTheBaselineFlightsBits) {
+  CopiesFlight fast(false), plain(true);
+  // take-off to 10 m, a 40 m leg with a turn across pi, a climb, a hover in gusts, the descent to the ground
+  struct Leg {
+    double until_s;
+    Vec2 ne_m;
+    double alt_m, yaw_rad;
+  };
+  const Leg legs[] = {{8.0, Vec2(3.0, -2.0), 10.0, 2.8},  {25.0, Vec2(40.0, 15.0), 10.0, -3.0},
+                      {35.0, Vec2(40.0, 15.0), 18.0, 1.0}, {45.0, Vec2(38.0, 14.0), 18.0, 1.0},
+                      {70.0, Vec2(38.0, 14.0), -1.0, 1.0}};
+  double max_alt = 0.0;
+  int leg = 0;
+  for (int i = 0; i < 70 * kSteps1s; ++i) {
+    const double t = i * kDt;
+    while (t >= legs[leg].until_s) ++leg;
+    const Vec3 wind = leg == 3 ? Vec3(4.0 * std::sin(t), 2.0, 0.5 * std::cos(3.0 * t)) : Vec3(1.0, 0.0, 0.0);
+    fast.step(legs[leg].ne_m, legs[leg].alt_m, legs[leg].yaw_rad, wind);
+    plain.step(legs[leg].ne_m, legs[leg].alt_m, legs[leg].yaw_rad, wind);
+    const QuadState &a = fast.state(), &b = plain.state();
+    ASSERT_TRUE(same_bits(fast.commands().pwm.data(), plain.commands().pwm.data(), 4) &&
+                same_bits(a.position_ned_m.data(), b.position_ned_m.data(), 3) &&
+                same_bits(a.velocity_ned_m_s.data(), b.velocity_ned_m_s.data(), 3) &&
+                same_bits(a.attitude.coeffs().data(), b.attitude.coeffs().data(), 4) &&
+                same_bits(a.gyro_body_rad_s.data(), b.gyro_body_rad_s.data(), 3))
+        << "step " << i;
+    max_alt = std::max(max_alt, -a.position_ned_m.z());
+  }
+  EXPECT_GT(max_alt, 17.0);                    // it flew the legs
+  EXPECT_NEAR(fast.state().position_ned_m.x(), 38.0, 0.5);
+  EXPECT_TRUE(fast.state().on_ground);         // and landed
 }
 
 }  // namespace
