@@ -8,9 +8,11 @@
 // of the attitude controller's instructions, a quarter of the physics step's).
 //
 // Only GCC on x86-64 without -mavx has the two copies (SKYWEAVE_AVX_COPY); Clang (the fuzz build), other targets and
-// -mavx builds have the one copy. Each file with a copy declares it with SKYWEAVE_AVX_COPY_ATTRIBUTES, keeps a
-// baseline copy beside it, and picks one with kCpuHasAvx; each copy is checked bit for bit against the baseline in
-// its test (the *_plain member functions run the baseline copy).
+// -mavx builds have the one copy. A function f with a copy: its body inline in the .cpp, compiled into f_plain (out
+// of line, the build's baseline instructions: what the tests compare the AVX copy with) and, under SKYWEAVE_AVX_COPY,
+// into f_avx (declared with SKYWEAVE_AVX_COPY_ATTRIBUTES); f itself is inline in the header and only picks one,
+// SKYWEAVE_CALL_CPU_COPY(f_avx, f_plain, args...), so that its caller calls the copy directly (an out-of-line picker
+// cannot tail-call a function returning a struct: ~7 instructions a call).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX__)
 #define SKYWEAVE_AVX_COPY 1
 #endif
@@ -32,4 +34,11 @@ inline bool cpu_has_avx() {
 inline const bool kCpuHasAvx = cpu_has_avx();
 
 }  // namespace skyweave::autopilot
+
+/// The body of a function with two copies: returns avx_copy(args...) on CPUs with AVX, baseline_copy(args...) on
+/// the others (void functions too: a void expression may be returned).
+#define SKYWEAVE_CALL_CPU_COPY(avx_copy, baseline_copy, ...) \
+  return ::skyweave::autopilot::kCpuHasAvx ? avx_copy(__VA_ARGS__) : baseline_copy(__VA_ARGS__)
+#else
+#define SKYWEAVE_CALL_CPU_COPY(avx_copy, baseline_copy, ...) return baseline_copy(__VA_ARGS__)
 #endif

@@ -130,13 +130,13 @@ void AttitudeController::input_euler_angle_roll_pitch_euler_rate_yaw(double roll
 }
 
 // The copies of the two bodies (cpu_copy.hpp; the header picks one): out of line, each with its inline helpers
-[[gnu::noinline]] void AttitudeController::input_euler_angle_roll_pitch_yaw_baseline(double roll_rad, double pitch_rad,
-                                                                                     double yaw_rad, bool slew_yaw,
-                                                                                     double dt_s) {
+[[gnu::noinline]] void AttitudeController::input_euler_angle_roll_pitch_yaw_plain(double roll_rad, double pitch_rad,
+                                                                                  double yaw_rad, bool slew_yaw,
+                                                                                  double dt_s) {
   input_euler_angle_roll_pitch_yaw_body(roll_rad, pitch_rad, yaw_rad, slew_yaw, dt_s);
 }
-[[gnu::noinline]] RateOutputs AttitudeController::update_baseline(const QuadState& s, const MotorLimits& limits,
-                                                                  double dt_s) {
+[[gnu::noinline]] RateOutputs AttitudeController::update_plain(const QuadState& s, const MotorLimits& limits,
+                                                               double dt_s) {
   return update_body(s, limits, dt_s);
 }
 #if defined(SKYWEAVE_AVX_COPY)

@@ -57,34 +57,22 @@ class AttitudeController {
   // The two hottest functions (with update()) run from a copy compiled for AVX on CPUs that have it (cpu_copy.hpp:
   // the same source and bits, a fifth fewer instructions), picked here so that the caller jumps straight to it.
   void input_euler_angle_roll_pitch_yaw(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw, double dt_s) {
-#if defined(SKYWEAVE_AVX_COPY)
-    if (kCpuHasAvx) {
-      input_euler_angle_roll_pitch_yaw_avx(roll_rad, pitch_rad, yaw_rad, slew_yaw, dt_s);
-      return;
-    }
-#endif
-    input_euler_angle_roll_pitch_yaw_baseline(roll_rad, pitch_rad, yaw_rad, slew_yaw, dt_s);
+    SKYWEAVE_CALL_CPU_COPY(input_euler_angle_roll_pitch_yaw_avx, input_euler_angle_roll_pitch_yaw_plain, roll_rad,
+                           pitch_rad, yaw_rad, slew_yaw, dt_s);
   }
   /// Roll/pitch angle targets plus a heading rate (pilot yaw stick, CONDITION_YAW rate).
   void input_euler_angle_roll_pitch_euler_rate_yaw(double roll_rad, double pitch_rad, double yaw_rate_rad_s, double dt_s);
 
   /// Runs the angle and rate loops against the measured state; `limits` freeze integrators when saturated.
   RateOutputs update(const QuadState& s, const MotorLimits& limits, double dt_s) {
-#if defined(SKYWEAVE_AVX_COPY)
-    if (kCpuHasAvx) return update_avx(s, limits, dt_s);
-#endif
-    return update_baseline(s, limits, dt_s);
+    SKYWEAVE_CALL_CPU_COPY(update_avx, update_plain, s, limits, dt_s);
   }
 
   /// update() and input_euler_angle_roll_pitch_yaw() in the build's baseline instructions (SSE2 on x86-64): the
   /// reference their AVX copies must match bit for bit (attitude_controller_test.cpp).
-  RateOutputs update_plain(const QuadState& s, const MotorLimits& limits, double dt_s) {
-    return update_baseline(s, limits, dt_s);
-  }
+  RateOutputs update_plain(const QuadState& s, const MotorLimits& limits, double dt_s);
   void input_euler_angle_roll_pitch_yaw_plain(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw,
-                                              double dt_s) {
-    input_euler_angle_roll_pitch_yaw_baseline(roll_rad, pitch_rad, yaw_rad, slew_yaw, dt_s);
-  }
+                                              double dt_s);
 
   double target_roll_rad() const { return target_euler_.x(); }
   double target_pitch_rad() const { return target_euler_.y(); }
@@ -100,9 +88,6 @@ class AttitudeController {
   void input_euler_angle_roll_pitch_yaw_body(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw,
                                              double dt_s);
   RateOutputs update_body(const QuadState& s, const MotorLimits& limits, double dt_s);
-  void input_euler_angle_roll_pitch_yaw_baseline(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw,
-                                                 double dt_s);
-  RateOutputs update_baseline(const QuadState& s, const MotorLimits& limits, double dt_s);
 #if defined(SKYWEAVE_AVX_COPY)
   void input_euler_angle_roll_pitch_yaw_avx(double roll_rad, double pitch_rad, double yaw_rad, bool slew_yaw,
                                             double dt_s);

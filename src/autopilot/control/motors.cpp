@@ -251,7 +251,7 @@ void Motors::update_spool(double dt_s) {
 }
 
 // The copies of output_commands() (cpu_copy.hpp; the header picks one): out of line, each with the inline stages
-[[gnu::noinline]] MotorCommands Motors::output_commands_baseline() { return output_commands_body(); }
+[[gnu::noinline]] MotorCommands Motors::output_commands_plain() { return output_commands_body(); }
 #if defined(SKYWEAVE_AVX_COPY)
 [[SKYWEAVE_AVX_COPY_ATTRIBUTES]] MotorCommands Motors::output_commands_avx() { return output_commands_body(); }
 #endif

@@ -60,15 +60,10 @@ class Motors {
   void update_spool(double dt_s);
   // from a copy compiled for AVX on CPUs that have it (cpu_copy.hpp: the same source and bits, fewer instructions),
   // picked here so that the caller calls it directly
-  MotorCommands output_commands() {
-#if defined(SKYWEAVE_AVX_COPY)
-    if (kCpuHasAvx) return output_commands_avx();
-#endif
-    return output_commands_baseline();
-  }
+  MotorCommands output_commands() { SKYWEAVE_CALL_CPU_COPY(output_commands_avx, output_commands_plain); }
   /// output_commands() in the build's baseline instructions (SSE2 on x86-64): the reference its AVX copy must match
   /// bit for bit (motors_test.cpp).
-  MotorCommands output_commands_plain() { return output_commands_baseline(); }
+  MotorCommands output_commands_plain();
   /// Stopped or idling (ShutDown, GroundIdle): output_commands() does not use the roll/pitch/yaw demands.
   bool demands_ignored() const { return state_ == SpoolState::ShutDown || state_ == SpoolState::GroundIdle; }
   const MotorLimits& limits() const { return limits_; }
@@ -86,7 +81,6 @@ class Motors {
   };
   // output_commands()'s arithmetic, defined inline in the .cpp into each copy: for the build's baseline and for AVX
   MotorCommands output_commands_body();
-  MotorCommands output_commands_baseline();
 #if defined(SKYWEAVE_AVX_COPY)
   MotorCommands output_commands_avx();
 #endif

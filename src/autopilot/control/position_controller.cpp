@@ -178,14 +178,14 @@ void PositionController::relax_z_target(const QuadState& s) {
 }
 
 // The copies of the three bodies (cpu_copy.hpp; the header picks one): out of line, each with its inline helpers
-[[gnu::noinline]] void PositionController::input_pos_vel_z_baseline(double alt_m, double vel_up_m_s, double dt_s) {
+[[gnu::noinline]] void PositionController::input_pos_vel_z_plain(double alt_m, double vel_up_m_s, double dt_s) {
   input_pos_vel_z_body(alt_m, vel_up_m_s, dt_s);
 }
-[[gnu::noinline]] Vec2 PositionController::update_xy_baseline(const QuadState& s, const Heading& heading, double dt_s) {
+[[gnu::noinline]] Vec2 PositionController::update_xy_plain(const QuadState& s, const Heading& heading, double dt_s) {
   return update_xy_body(s, heading, dt_s);
 }
-[[gnu::noinline]] double PositionController::update_z_baseline(const QuadState& s, const MotorLimits& limits,
-                                                               double hover_throttle, double dt_s) {
+[[gnu::noinline]] double PositionController::update_z_plain(const QuadState& s, const MotorLimits& limits,
+                                                            double hover_throttle, double dt_s) {
   return update_z_body(s, limits, hover_throttle, dt_s);
 }
 #if defined(SKYWEAVE_AVX_COPY)

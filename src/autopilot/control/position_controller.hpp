@@ -117,18 +117,10 @@ class PositionController {
   /// Shapes towards an altitude above home (metres, up) with an optional velocity feed-forward.
   // (from a copy compiled for AVX on CPUs that have it, as update_xy() and update_z() below)
   void input_pos_vel_z(double alt_m, double vel_up_m_s, double dt_s) {
-#if defined(SKYWEAVE_AVX_COPY)
-    if (kCpuHasAvx) {
-      input_pos_vel_z_avx(alt_m, vel_up_m_s, dt_s);
-      return;
-    }
-#endif
-    input_pos_vel_z_baseline(alt_m, vel_up_m_s, dt_s);
+    SKYWEAVE_CALL_CPU_COPY(input_pos_vel_z_avx, input_pos_vel_z_plain, alt_m, vel_up_m_s, dt_s);
   }
   /// input_pos_vel_z() in the build's baseline instructions: the reference its AVX copy must match bit for bit.
-  void input_pos_vel_z_plain(double alt_m, double vel_up_m_s, double dt_s) {
-    input_pos_vel_z_baseline(alt_m, vel_up_m_s, dt_s);
-  }
+  void input_pos_vel_z_plain(double alt_m, double vel_up_m_s, double dt_s);
   /// Shapes towards a climb rate (m/s, up).
   void input_vel_z(double vel_up_m_s, double dt_s);
   /// Moves the altitude target by climb_rate*dt without shaping (used when landing into the ground).
@@ -141,26 +133,16 @@ class PositionController {
   // The two trackers run from a copy compiled for AVX on CPUs that have it (cpu_copy.hpp: the same source and bits,
   // fewer instructions), picked here so that the caller calls it directly.
   Vec2 update_xy(const QuadState& s, const Heading& heading, double dt_s) {
-#if defined(SKYWEAVE_AVX_COPY)
-    if (kCpuHasAvx) return update_xy_avx(s, heading, dt_s);
-#endif
-    return update_xy_baseline(s, heading, dt_s);
+    SKYWEAVE_CALL_CPU_COPY(update_xy_avx, update_xy_plain, s, heading, dt_s);
   }
   /// Tracks the vertical target; returns throttle (thrust fraction, before angle boost).
   double update_z(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s) {
-#if defined(SKYWEAVE_AVX_COPY)
-    if (kCpuHasAvx) return update_z_avx(s, limits, hover_throttle, dt_s);
-#endif
-    return update_z_baseline(s, limits, hover_throttle, dt_s);
+    SKYWEAVE_CALL_CPU_COPY(update_z_avx, update_z_plain, s, limits, hover_throttle, dt_s);
   }
   /// update_xy() and update_z() in the build's baseline instructions (SSE2 on x86-64): the reference their AVX copies
   /// must match bit for bit (position_controller_test.cpp).
-  Vec2 update_xy_plain(const QuadState& s, const Heading& heading, double dt_s) {
-    return update_xy_baseline(s, heading, dt_s);
-  }
-  double update_z_plain(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s) {
-    return update_z_baseline(s, limits, hover_throttle, dt_s);
-  }
+  Vec2 update_xy_plain(const QuadState& s, const Heading& heading, double dt_s);
+  double update_z_plain(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
 
   const Vec2& pos_target_xy() const { return pos_desired_xy_; }
   const Vec2& vel_desired_xy() const { return vel_desired_xy_; }
@@ -200,11 +182,8 @@ class PositionController {
   // input_pos_vel_z()'s, update_xy()'s and update_z()'s arithmetic, defined inline in the .cpp into each copy: for
   // the build's baseline and for AVX
   void input_pos_vel_z_body(double alt_m, double vel_up_m_s, double dt_s);
-  void input_pos_vel_z_baseline(double alt_m, double vel_up_m_s, double dt_s);
   Vec2 update_xy_body(const QuadState& s, const Heading& heading, double dt_s);
   double update_z_body(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
-  Vec2 update_xy_baseline(const QuadState& s, const Heading& heading, double dt_s);
-  double update_z_baseline(const QuadState& s, const MotorLimits& limits, double hover_throttle, double dt_s);
 #if defined(SKYWEAVE_AVX_COPY)
   void input_pos_vel_z_avx(double alt_m, double vel_up_m_s, double dt_s);
   Vec2 update_xy_avx(const QuadState& s, const Heading& heading, double dt_s);
