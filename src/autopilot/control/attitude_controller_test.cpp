@@ -10,21 +10,15 @@
 #include <limits>
 
 #include "control/lanes.hpp"
+#include "control/bits_test_support.hpp"
 #include "control/shaping.hpp"
 
 namespace skyweave::autopilot {
 namespace {
 
-bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
-
-// Deterministic inputs for the identity tests (a 64-bit LCG; the values only need to cover the branches).
-struct Lcg {
-  uint64_t state = 0x853c49e6748fea9bULL;
-  double uniform(double lo, double hi) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
-  }
-};
+using testing_bits::Lcg;
+using testing_bits::same_bits;
+using testing_bits::same_bits_or_both_nan;
 
 // The controller as it was before its roll and pitch lanes went through lanes.hpp (scalar shaping per axis and a
 // half-angle cache per angle): the identity tests compare the controller's bits against it.
@@ -377,14 +371,13 @@ TEST(AttitudeLanes, ControllerGivesTheScalarControllersBits) {
 // build without the copy, both sides run the baseline) against the baseline copies, the *_plain forms: two
 // controllers driven in lockstep with the same inputs give the same bits at every step. NaN inputs only have to give
 // a NaN for a NaN (the copies may pick the other operand's NaN of a commutative operation).
-bool same_or_both_nan(double a, double b) { return same_bits(a, b) || (std::isnan(a) && std::isnan(b)); }
 
 void expect_same_controllers(const AttitudeController& fast, const AttitudeController& plain, const RateOutputs& f,
                              const RateOutputs& p) {
-  EXPECT_TRUE(same_or_both_nan(f.roll, p.roll) && same_or_both_nan(f.pitch, p.pitch) && same_or_both_nan(f.yaw, p.yaw));
-  EXPECT_TRUE(same_or_both_nan(fast.target_roll_rad(), plain.target_roll_rad()) &&
-              same_or_both_nan(fast.target_pitch_rad(), plain.target_pitch_rad()) &&
-              same_or_both_nan(fast.target_yaw_rad(), plain.target_yaw_rad()));
+  EXPECT_TRUE(same_bits_or_both_nan(f.roll, p.roll) && same_bits_or_both_nan(f.pitch, p.pitch) && same_bits_or_both_nan(f.yaw, p.yaw));
+  EXPECT_TRUE(same_bits_or_both_nan(fast.target_roll_rad(), plain.target_roll_rad()) &&
+              same_bits_or_both_nan(fast.target_pitch_rad(), plain.target_pitch_rad()) &&
+              same_bits_or_both_nan(fast.target_yaw_rad(), plain.target_yaw_rad()));
   EXPECT_EQ(fast.rate_reset_pending(), plain.rate_reset_pending());
 }
 

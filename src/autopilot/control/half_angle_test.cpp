@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdint>
 
+#include "control/bits_test_support.hpp"
+
 namespace skyweave::autopilot {
 namespace {
 
-bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
+using testing_bits::same_bits;
 // distance in units in the last place between two finite doubles of the same sign
 int64_t ulps(double a, double b) {
   return std::llabs(static_cast<int64_t>(std::bit_cast<uint64_t>(a)) - static_cast<int64_t>(std::bit_cast<uint64_t>(b)));

@@ -11,10 +11,14 @@
 #include <cstdint>
 #include <limits>
 
+#include "control/bits_test_support.hpp"
+
 namespace skyweave::autopilot {
 namespace {
 
-bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
+using testing_bits::Lcg;
+using testing_bits::same_bits;
+using testing_bits::same_bits_or_both_nan;
 
 // The mixer as a plain scalar loop over the AP_MotorsMatrix "+" factor table (the matrix form, one motor at a time)
 // and the expo inverse per motor: the identity test compares Motors' written-out, two-lane mixer against it.
@@ -371,11 +375,8 @@ TEST(Motors, MixerGivesTheScalarMatrixMixersBits) {
   // finite demands of every size (within the output range, roll/pitch saturating, yaw cut, throttle pinned at
   // either end), signed zeros, and both expo settings; pwm, throttle out and every limit flag the reference's
   Motors m = spooled_motors();
-  uint64_t state = 0x2545F4914F6CDD1DULL;
-  const auto uniform = [&](double lo, double hi) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
-  };
+  Lcg rng{0x2545F4914F6CDD1DULL};
+  const auto uniform = [&](double lo, double hi) { return rng.uniform(lo, hi); };
   const double specials[] = {0.0, -0.0, 0.2, -0.2, 1.0, -1.0, 0.5};
   for (int i = 0; i < 200000; ++i) {
     const double scale = i % 4 == 0 ? 0.05 : (i % 4 == 1 ? 0.4 : (i % 4 == 2 ? 1.0 : 3.0));
@@ -404,14 +405,11 @@ TEST(Motors, MixerGivesTheScalarMatrixMixersBits) {
 // every size, signed zeros, infinities and NaN, give the same commands, throttle out and limits. A NaN output only
 // has to be a NaN (a copy may pick the other operand's NaN of a commutative operation).
 TEST(Motors, AvxCopyGivesTheBaselineCopysBits) {
-  uint64_t state = 0x9E3779B97F4A7C15ULL;
-  const auto uniform = [&](double lo, double hi) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
-  };
+  Lcg rng{0x9E3779B97F4A7C15ULL};
+  const auto uniform = [&](double lo, double hi) { return rng.uniform(lo, hi); };
   const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
   const double specials[] = {0.0, -0.0, 0.2, -0.2, 1.0, -1.0, inf, -inf, nan};
-  const auto same = [](double a, double b) { return same_bits(a, b) || (std::isnan(a) && std::isnan(b)); };
+  const auto same = same_bits_or_both_nan;
   Motors m;
   m.set_armed(true);
   for (int i = 0; i < 200000; ++i) {

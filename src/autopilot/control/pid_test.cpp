@@ -9,6 +9,8 @@
 #include <limits>
 #include <random>
 
+#include "control/bits_test_support.hpp"
+
 namespace skyweave::autopilot {
 namespace {
 
@@ -196,7 +198,7 @@ TEST(Pid, NewGainsTakeEffectAfterAResetToo) {
   EXPECT_NEAR(pid.update(1.0, 0.0, 0.01), 100.0, 1e-9);
 }
 
-bool same_bits(double a, double b) { return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b); }
+using testing_bits::same_bits;
 
 TEST(PidPair, EachLaneGivesTheBitsOfItsPid) {
   // filtered and unfiltered lanes, integrators that hit imax, saturation, resets, new gains (ki 0, negative, NaN),

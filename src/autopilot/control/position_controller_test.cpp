@@ -13,6 +13,7 @@
 
 #include "control/attitude_controller.hpp"
 #include "control/motors.hpp"
+#include "control/bits_test_support.hpp"
 #include "dynamics/quad_dynamics.hpp"
 
 namespace skyweave::autopilot {
@@ -410,12 +411,7 @@ class CopiesFlight {
   MotorCommands cmd_;
 };
 
-bool same_bits(const double* a, const double* b, int n) {
-  for (int i = 0; i < n; ++i) {
-    if (std::bit_cast<uint64_t>(a[i]) != std::bit_cast<uint64_t>(b[i])) return false;
-  }
-  return true;
-}
+using testing_bits::same_bits;
 
 // input_pos_vel_z()'s, update_xy()'s and update_z()'s AVX copies (cpu_copy.hpp; on a CPU without AVX, or a build
 // without the copies, both sides run the baseline) against the baseline copies, the *_plain forms: two controllers
@@ -423,15 +419,10 @@ bool same_bits(const double* a, const double* b, int n) {
 // square-root branches and the lean limit), odd dt, changed gains and ANGLE_MAX give the same bits at every step. A
 // NaN only has to give a NaN (a copy may pick the other operand's NaN of a commutative operation).
 TEST(ControllerCopies, PositionAvxCopiesGiveTheBaselineBitsForRandomInputs) {
-  uint64_t seed = 0xD1B54A32D192ED03ULL;
-  const auto uniform = [&](double lo, double hi) {
-    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * static_cast<double>(seed >> 11) * 0x1.0p-53;
-  };
+  testing_bits::Lcg rng{0xD1B54A32D192ED03ULL};
+  const auto uniform = [&](double lo, double hi) { return rng.uniform(lo, hi); };
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto same = [](double a, double b) {
-    return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b) || (std::isnan(a) && std::isnan(b));
-  };
+  const auto same = testing_bits::same_bits_or_both_nan;
   const double dts[] = {kDt, kDt, kDt, 0.05, 1.0 / 1200, 0.0, -kDt};  // the odd ones take the PIDs' slow path
   PositionController fast, plain;
   for (int i = 0; i < 60000; ++i) {
