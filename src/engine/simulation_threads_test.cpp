@@ -2,10 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <vector>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
+#include <vector>
 
 #include "run_test_support.hpp"
 #include "skyweave/engine/simulation.hpp"
@@ -29,7 +29,8 @@ std::string run(unsigned threads) {
   const testing_support::BuiltinRegistries reg;
   const auto sc = parse_scenario(
       "name: t\nseed: 3\nduration_s: 20\nnetwork: {model: range, range_m: 30}\nvehicles:\n"
-      "  - count: 50\n    spacing_north_m: 6\n    spacing_east_m: 6\n    columns: 10\n    mission: takeoff-loiter-land\n"
+      "  - count: " + std::to_string(kMavs) +
+          "\n    spacing_north_m: 6\n    spacing_east_m: 6\n    columns: 10\n    mission: takeoff-loiter-land\n"
       "    params: {altitude_m: 4, east_m: 3, loiter_s: 5}\n",
       "t.yaml");
   RunOptions o;
