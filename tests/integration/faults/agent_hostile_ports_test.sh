@@ -9,7 +9,7 @@ bin=$1
 src=$2
 . "$(dirname "$0")/faults_lib.sh"
 
-base=$(free_tcp_base 2) || { echo "no free TCP ports in 30000-31999"; exit 1; }
+base=$(free_tcp_base 2) || { echo "no free TCP ports in this test's range (faults_lib.sh)"; exit 1; }
 "$bin" run "$src/tests/integration/agent/two-mav-fcs.yaml" --speed 1 --gcs-tcp-port "$base" --quiet --no-tlog \
   --out "$tmp/fcs" >"$tmp/fcs.log" 2>&1 &
 pids+=($!)

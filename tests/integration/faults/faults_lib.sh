@@ -19,9 +19,26 @@ hostile=$here/hostile_client.py  # executable, so that $! of "$hostile ... &" is
 
 # free_udp_port: a UDP port the kernel had free just now
 free_udp_port() { python3 -c 'import socket; s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])'; }
-# free_tcp_base N: a base port in 30000-31999 (this test family's range) with BASE + 10*i free for i < N
+# free_tcp_base N: a base port with BASE + 10*i free for i < N, in the calling script's own part of 30000-31999
+# (this family's range). The scripts run in parallel under ctest: drawing from one shared range, two could pick
+# overlapping bases, and one's run bind a port between the other's check and its run's listen ("Address already in
+# use", seen in make test).
 source "$(dirname "${BASH_SOURCE[0]}")/../../lib/ports.sh"
-free_tcp_base() { free_tcp_base_in 30000 32000 "$1"; }
+free_tcp_base() {
+  local first size=400
+  # interrupted_scenarios_test.sh runs twice at once (its ns3 and plain halves, the script's $which): 200 ports each
+  case "$(basename "$0"):${which:-}" in
+    hostile_ports_test.sh:) first=30000 ;;
+    agent_hostile_ports_test.sh:) first=30400 ;;
+    gcs_reconnect_test.sh:) first=30800 ;;
+    never_reading_client_test.sh:) first=31200 ;;
+    interrupted_scenarios_test.sh:plain) first=31600 size=200 ;;
+    interrupted_scenarios_test.sh:ns3) first=31800 size=200 ;;
+    *) echo "faults_lib.sh: no TCP port range for $(basename "$0") ${which:-}: give it one in free_tcp_base" >&2
+       return 1 ;;
+  esac
+  free_tcp_base_in "$first" $((first + size)) "$1"
+}
 
 # wait_listening PORT: until a TCP port accepts (the run has opened its ground-station ports), at most 10 s
 wait_listening() {

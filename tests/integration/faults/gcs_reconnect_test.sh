@@ -12,7 +12,7 @@ src=$2
 . "$(dirname "$0")/faults_lib.sh"
 
 speed=2
-base=$(free_tcp_base 3) || { echo "no free TCP ports in 30000-31999"; exit 1; }
+base=$(free_tcp_base 3) || { echo "no free TCP ports in this test's range (faults_lib.sh)"; exit 1; }
 cat >"$tmp/gcs3.yaml" <<'YAML'
 name: gcs3
 seed: 1

@@ -10,7 +10,7 @@ bin=$1
 src=$2
 . "$(dirname "$0")/faults_lib.sh"
 
-base=$(free_tcp_base 5) || { echo "no free TCP ports in 30000-31999"; exit 1; }
+base=$(free_tcp_base 5) || { echo "no free TCP ports in this test's range (faults_lib.sh)"; exit 1; }
 ncu=$(free_udp_port)
 bridge=$(free_udp_port)
 bridge_peer=$(free_udp_port)

@@ -9,7 +9,7 @@ bin=$1
 src=$2
 . "$(dirname "$0")/faults_lib.sh"
 
-base=$(free_tcp_base 3) || { echo "no free TCP ports in 30000-31999"; exit 1; }
+base=$(free_tcp_base 3) || { echo "no free TCP ports in this test's range (faults_lib.sh)"; exit 1; }
 uport=$(free_udp_port)
 "$hostile" udp-peer "$uport" --seconds 15 >"$tmp/udp-peer" &
 peer_pid=$!
